@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(reebdex VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+# core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
+file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+add_library(reebdex_core STATIC ${REEBDEX_CORE_SOURCES})
+target_include_directories(reebdex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reebdex_core PUBLIC Threads::Threads)
+
+# api/: JSON codecs (later: routes, auth, limits). Thin: parse, call core and storage, serialise.
+file(GLOB_RECURSE REEBDEX_API_SOURCES CONFIGURE_DEPENDS api/*.cpp)
+add_library(reebdex_api STATIC ${REEBDEX_API_SOURCES})
+target_link_libraries(reebdex_api PUBLIC reebdex_core nlohmann_json::nlohmann_json)
+
+# server/: the `reebdex` executable (CLI subcommands).
+file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
+add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
+target_link_libraries(reebdex PRIVATE reebdex_api)
+
+option(REEBDEX_BUILD_TESTS "Build the GoogleTest suite" ON)
+if(REEBDEX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
