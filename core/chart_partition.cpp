@@ -1,0 +1,325 @@
+#include "core/chart_partition.h"
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <string>
+
+#include "core/disjoint_sets.h"
+#include "core/level_set_area.h"
+
+namespace reebdex {
+namespace {
+
+// Per-triangle facts reused by every step: corner order by f and the value range.
+struct TriangleRange {
+  std::array<int, 3> sorted;  // corner vertex ids by increasing f
+  double low, high;
+};
+
+class Partitioner {
+ public:
+  Partitioner(const TriangleMesh& mesh, const MeshConnectivity& connectivity,
+              std::span<const double> f)
+      : mesh_(mesh), conn_(connectivity), f_(f) {}
+
+  Result<ChartPartition> run(std::span<const int> node_vertices);
+
+ private:
+  void make_levels(std::span<const int> node_vertices);
+  void make_pieces();
+  void mark_fibre(int level);
+  void unite_pieces(DisjointSets& sets) const;
+  void glue_cancelled_branches(DisjointSets& sets);
+  Result<bool> summarise_charts(DisjointSets& sets);
+  void count_cells();
+
+  int piece(int t, int slab) const { return out_.piece_offsets[t] + slab - out_.first_level[t]; }
+  int slab_first(double low) const;   // first slab strictly above low
+  int slab_last(double high) const;   // last slab strictly below high
+  double segment_length(int t, double value) const;
+
+  const TriangleMesh& mesh_;
+  const MeshConnectivity& conn_;
+  std::span<const double> f_;
+  std::vector<TriangleRange> ranges_;
+  std::vector<int> node_vertices_;
+  std::vector<char> is_extremum_;
+  // For the boundary between pieces k-1 and k of a triangle (indexed by piece k): the node whose
+  // singular level curve runs there, or -1 for a regular level curve.
+  std::vector<int> fibre_node_;
+  ChartPartition out_;
+};
+
+int Partitioner::slab_first(double low) const {
+  return int(std::upper_bound(out_.levels.begin(), out_.levels.end(), low) - out_.levels.begin());
+}
+int Partitioner::slab_last(double high) const {
+  return int(std::lower_bound(out_.levels.begin(), out_.levels.end(), high) - out_.levels.begin());
+}
+
+void Partitioner::make_levels(std::span<const int> node_vertices) {
+  node_vertices_.assign(node_vertices.begin(), node_vertices.end());
+  std::vector<int> order(node_vertices.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return f_[node_vertices[a]] < f_[node_vertices[b]]; });
+  for (int node : order) {
+    out_.levels.push_back(f_[node_vertices[node]]);
+    out_.level_node.push_back(node);
+  }
+  is_extremum_.assign(node_vertices.size(), 0);
+  for (std::size_t node = 0; node < node_vertices.size(); ++node) {
+    const int v = node_vertices[node];
+    int lower = 0;
+    const auto ring = conn_.ring(v);
+    for (int w : ring) lower += f_[w] < f_[v];
+    is_extremum_[node] = lower == 0 || lower == int(ring.size());
+  }
+}
+
+void Partitioner::make_pieces() {
+  const int nt = mesh_.triangle_count();
+  ranges_.resize(nt);
+  out_.piece_offsets.assign(nt + 1, 0);
+  out_.first_level.resize(nt);
+  for (int t = 0; t < nt; ++t) {
+    TriangleRange& r = ranges_[t];
+    r.sorted = mesh_.triangles[t];
+    std::sort(r.sorted.begin(), r.sorted.end(), [&](int a, int b) { return f_[a] < f_[b]; });
+    r.low = f_[r.sorted[0]];
+    r.high = f_[r.sorted[2]];
+    out_.first_level[t] = slab_first(r.low);
+    out_.piece_offsets[t + 1] = out_.piece_offsets[t] + slab_last(r.high) - out_.first_level[t] + 1;
+  }
+  fibre_node_.assign(out_.piece_offsets[nt], -1);
+}
+
+// Follows the level curve through the node of `level` from triangle to triangle, marking the
+// piece boundaries it runs along.
+void Partitioner::mark_fibre(int level) {
+  const int node = out_.level_node[level];
+  const int n = node_vertices_[node];
+  const double value = out_.levels[level];
+  std::vector<int> stack;
+  auto visit = [&](int t) {
+    const int k = level - out_.first_level[t] + 1;
+    if (k < 1 || k >= out_.piece_count(t)) return;  // level does not cross t's interior
+    int& mark = fibre_node_[out_.piece_offsets[t] + k];
+    if (mark == node) return;
+    mark = node;
+    stack.push_back(t);
+  };
+  for (int t : conn_.triangles_around(n)) visit(t);
+  while (!stack.empty()) {
+    const int t = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < 3; ++i) {
+      const double a = f_[mesh_.triangles[t][i]], b = f_[mesh_.triangles[t][(i + 1) % 3]];
+      if ((a < value && value < b) || (b < value && value < a)) visit(conn_.neighbour(t, i));
+    }
+  }
+}
+
+void Partitioner::unite_pieces(DisjointSets& sets) const {
+  const int nt = mesh_.triangle_count();
+  for (int t = 0; t < nt; ++t) {
+    for (int k = 1; k < out_.piece_count(t); ++k)
+      if (fibre_node_[out_.piece_offsets[t] + k] < 0)
+        sets.unite(out_.piece_offsets[t] + k - 1, out_.piece_offsets[t] + k);
+    for (int i = 0; i < 3; ++i) {
+      const int other = conn_.neighbour(t, i);
+      if (other < t) continue;
+      const double a = f_[mesh_.triangles[t][i]], b = f_[mesh_.triangles[t][(i + 1) % 3]];
+      const int last = slab_last(std::max(a, b));
+      for (int s = slab_first(std::min(a, b)); s <= last; ++s) sets.unite(piece(t, s), piece(other, s));
+    }
+  }
+}
+
+double Partitioner::segment_length(int t, double value) const {
+  Vec3 ends[2];
+  int found = 0;
+  for (int i = 0; i < 3 && found < 2; ++i) {
+    const int u = mesh_.triangles[t][i], w = mesh_.triangles[t][(i + 1) % 3];
+    const double a = f_[u], b = f_[w];
+    if ((a < value && value < b) || (b < value && value < a))
+      ends[found++] = lerp(mesh_.positions[u], mesh_.positions[w], (value - a) / (b - a));
+    else if (a == value)
+      ends[found++] = mesh_.positions[u];
+  }
+  return found == 2 ? norm(ends[1] - ends[0]) : 0;
+}
+
+// A region that touches a node only on one side belonged to a branch cancelled by persistence:
+// it is glued to the chart across its boundary curve (the chart the branch sprouted from).
+void Partitioner::glue_cancelled_branches(DisjointSets& sets) {
+  const int nt = mesh_.triangle_count();
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<char> has_lower(out_.piece_chart.size(), 0), has_upper(out_.piece_chart.size(), 0);
+    for (int t = 0; t < nt; ++t)
+      for (int k = 1; k < out_.piece_count(t); ++k) {
+        const int p = out_.piece_offsets[t] + k;
+        if (fibre_node_[p] < 0 || sets.find(p - 1) == sets.find(p)) continue;
+        has_upper[sets.find(p - 1)] = 1;
+        has_lower[sets.find(p)] = 1;
+      }
+    for (std::size_t node = 0; node < node_vertices_.size(); ++node) {
+      if (!is_extremum_[node]) continue;
+      const int v = node_vertices_[node];
+      for (int t : conn_.triangles_around(v)) {
+        const bool is_min = ranges_[t].sorted[0] == v;
+        const int p = is_min ? out_.piece_offsets[t] : out_.piece_offsets[t + 1] - 1;
+        (is_min ? has_lower : has_upper)[sets.find(p)] = 1;
+      }
+    }
+    for (int t = 0; t < nt && !changed; ++t)
+      for (int k = 1; k < out_.piece_count(t); ++k) {
+        const int p = out_.piece_offsets[t] + k;
+        if (fibre_node_[p] < 0) continue;
+        const int below = sets.find(p - 1), above = sets.find(p);
+        if (below == above) continue;
+        if (!has_upper[above] || !has_lower[below]) {
+          sets.unite(below, above);
+          changed = true;
+          break;
+        }
+      }
+  }
+}
+
+Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
+  const int np = out_.piece_offsets.back();
+  std::vector<int> root_chart(np, -1);
+  out_.piece_chart.resize(np);
+  for (int p = 0; p < np; ++p) {
+    int& chart = root_chart[sets.find(p)];
+    if (chart < 0) {
+      chart = int(out_.charts.size());
+      out_.charts.emplace_back();
+    }
+    out_.piece_chart[p] = chart;
+  }
+  for (auto& c : out_.charts) c.f_min = INFINITY, c.f_max = -INFINITY;
+
+  auto set_end = [](int& end, int node) -> bool {
+    if (end >= 0 && end != node) return false;
+    end = node;
+    return true;
+  };
+  const int nt = mesh_.triangle_count();
+  for (int t = 0; t < nt; ++t) {
+    const TriangleRange& r = ranges_[t];
+    const double area = triangle_area(mesh_.positions[mesh_.triangles[t][0]],
+                                      mesh_.positions[mesh_.triangles[t][1]],
+                                      mesh_.positions[mesh_.triangles[t][2]]);
+    int previous_chart = -1;
+    for (int k = 0; k < out_.piece_count(t); ++k) {
+      const int p = out_.piece_offsets[t] + k;
+      PartitionChart& c = out_.charts[out_.piece_chart[p]];
+      const double lo = out_.piece_low(t, k, r.low), hi = out_.piece_high(t, k, r.high);
+      const double fa = f_[r.sorted[0]], fb = f_[r.sorted[1]], fc = f_[r.sorted[2]];
+      c.area += area_below(fa, fb, fc, area, hi) - area_below(fa, fb, fc, area, lo);
+      c.f_min = std::min(c.f_min, lo);
+      c.f_max = std::max(c.f_max, hi);
+      if (out_.piece_chart[p] != previous_chart) ++c.face_count;
+      if (k > 0 && fibre_node_[p] >= 0 && out_.piece_chart[p] != out_.piece_chart[p - 1]) {
+        PartitionChart& below = out_.charts[out_.piece_chart[p - 1]];
+        const double length = segment_length(t, lo);
+        below.upper_perimeter += length;
+        c.lower_perimeter += length;
+        if (!set_end(below.upper_node, fibre_node_[p]) || !set_end(c.lower_node, fibre_node_[p]))
+          return make_error("reeb_graph_inconsistent",
+                            "a chart is bounded by two different nodes on one side");
+      }
+      previous_chart = out_.piece_chart[p];
+    }
+  }
+  for (std::size_t node = 0; node < node_vertices_.size(); ++node) {
+    if (!is_extremum_[node]) continue;
+    const int v = node_vertices_[node];
+    for (int t : conn_.triangles_around(v)) {
+      const bool is_min = ranges_[t].sorted[0] == v;
+      const int p = is_min ? out_.piece_offsets[t] : out_.piece_offsets[t + 1] - 1;
+      PartitionChart& c = out_.charts[out_.piece_chart[p]];
+      if (!set_end(is_min ? c.lower_node : c.upper_node, int(node)))
+        return make_error("reeb_graph_inconsistent", "an extremum touches a bounded chart");
+    }
+  }
+  for (const PartitionChart& c : out_.charts)
+    if (c.lower_node < 0 || c.upper_node < 0)
+      return make_error("reeb_graph_inconsistent", "a chart is not bounded by a node on both sides");
+  return true;
+}
+
+// Euler characteristic of each open chart: its cells (pieces, edge pieces, level segments, mesh
+// vertices and cut points) whose incident pieces all lie in it, counted +1 / -1 / +1.
+void Partitioner::count_cells() {
+  const auto& chart = out_.piece_chart;
+  auto add = [&](int c, int delta) { out_.charts[c].euler_characteristic += delta; };
+  const int nt = mesh_.triangle_count();
+  for (int t = 0; t < nt; ++t) {
+    for (int k = 0; k < out_.piece_count(t); ++k) {
+      const int p = out_.piece_offsets[t] + k;
+      add(chart[p], +1);
+      if (k > 0 && chart[p] == chart[p - 1]) add(chart[p], -1);
+    }
+    for (int i = 0; i < 3; ++i) {
+      const int other = conn_.neighbour(t, i);
+      if (other < t) continue;
+      const double a = f_[mesh_.triangles[t][i]], b = f_[mesh_.triangles[t][(i + 1) % 3]];
+      const int first = slab_first(std::min(a, b)), last = slab_last(std::max(a, b));
+      for (int s = first; s <= last; ++s) {
+        add(chart[piece(t, s)], -1);  // the edge's piece in slab s; both sides share its chart
+        if (s == last) break;
+        const int c = chart[piece(t, s)];
+        if (c == chart[piece(t, s + 1)] && c == chart[piece(other, s)] &&
+            c == chart[piece(other, s + 1)])
+          add(c, +1);  // the cut point at level s lies inside one chart
+      }
+    }
+  }
+  for (int v = 0; v < mesh_.vertex_count(); ++v) {
+    int c = -2;
+    auto meet = [&](int p) { c = c == -2 ? chart[p] : (c == chart[p] ? c : -1); };
+    const int s = slab_first(f_[v]);
+    const bool on_level = s > 0 && out_.levels[s - 1] == f_[v];
+    for (int t : conn_.triangles_around(v)) {
+      if (f_[v] == ranges_[t].low) {
+        meet(out_.piece_offsets[t]);
+      } else if (f_[v] == ranges_[t].high) {
+        meet(out_.piece_offsets[t + 1] - 1);
+      } else {
+        meet(piece(t, s));
+        if (on_level) meet(piece(t, s - 1));
+      }
+    }
+    if (c >= 0) add(c, +1);
+  }
+}
+
+Result<ChartPartition> Partitioner::run(std::span<const int> node_vertices) {
+  make_levels(node_vertices);
+  make_pieces();
+  for (int level = 0; level < int(out_.levels.size()); ++level) mark_fibre(level);
+  DisjointSets sets(out_.piece_offsets.back());
+  unite_pieces(sets);
+  out_.piece_chart.assign(out_.piece_offsets.back(), 0);
+  glue_cancelled_branches(sets);
+  auto ok = summarise_charts(sets);
+  if (!ok) return ok.error();
+  count_cells();
+  return std::move(out_);
+}
+
+}  // namespace
+
+Result<ChartPartition> partition_into_charts(const TriangleMesh& mesh,
+                                             const MeshConnectivity& connectivity,
+                                             std::span<const double> f,
+                                             std::span<const int> node_vertices) {
+  return Partitioner(mesh, connectivity, f).run(node_vertices);
+}
+
+}  // namespace reebdex

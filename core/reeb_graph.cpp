@@ -1,0 +1,103 @@
+#include "core/reeb_graph.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/disjoint_sets.h"
+
+namespace reebdex {
+
+int ReebGraph::loops() const {
+  DisjointSets sets(int(nodes.size()));
+  int components = int(nodes.size());
+  for (const ReebArc& a : arcs) components -= sets.unite(a.lower, a.upper);
+  return int(arcs.size()) - int(nodes.size()) + components;
+}
+
+ReebGraph reeb_graph(const std::vector<ReebNode>& nodes, const ChartPartition& partition) {
+  ReebGraph graph;
+  graph.nodes = nodes;
+  for (const PartitionChart& c : partition.charts) graph.arcs.push_back({c.lower_node, c.upper_node});
+  return graph;
+}
+
+namespace {
+
+// Mutable view of the graph for simplification.
+struct WorkingGraph {
+  explicit WorkingGraph(const ReebGraph& g) : nodes(g.nodes), arcs(g.arcs) {
+    node_alive.assign(nodes.size(), 1);
+    arc_alive.assign(arcs.size(), 1);
+  }
+  std::vector<int> arcs_of(int node, bool up) const {
+    std::vector<int> out;
+    for (int a = 0; a < int(arcs.size()); ++a)
+      if (arc_alive[a] && (up ? arcs[a].lower : arcs[a].upper) == node) out.push_back(a);
+    return out;
+  }
+  bool is_extremum(int node) const { return nodes[node].kind != CriticalKind::saddle; }
+
+  // A node with one arc up and one down is no longer critical in the graph: merge its arcs.
+  void drop_if_regular(int node) {
+    const auto down = arcs_of(node, false), up = arcs_of(node, true);
+    if (down.size() != 1 || up.size() != 1 || is_extremum(node)) return;
+    arcs[down[0]].upper = arcs[up[0]].upper;
+    arc_alive[up[0]] = 0;
+    node_alive[node] = 0;
+  }
+
+  std::vector<ReebNode> nodes;
+  std::vector<ReebArc> arcs;
+  std::vector<char> node_alive, arc_alive;
+};
+
+struct Cancellation {
+  int leaf = -1, arc = -1, saddle = -1;
+  double span = std::numeric_limits<double>::infinity();
+};
+
+// The cheapest leaf branch that may be cancelled, or leaf == -1.
+Cancellation cheapest_branch(const WorkingGraph& g, double threshold) {
+  Cancellation best;
+  for (int leaf = 0; leaf < int(g.nodes.size()); ++leaf) {
+    if (!g.node_alive[leaf] || !g.is_extremum(leaf)) continue;
+    const bool is_max = g.nodes[leaf].kind == CriticalKind::maximum;
+    const auto arcs = g.arcs_of(leaf, !is_max);
+    if (arcs.size() != 1 || !g.arcs_of(leaf, is_max).empty()) continue;
+    const ReebArc& arc = g.arcs[arcs[0]];
+    const int saddle = is_max ? arc.lower : arc.upper;
+    if (g.is_extremum(saddle)) continue;
+    const auto same_side = g.arcs_of(saddle, is_max), other_side = g.arcs_of(saddle, !is_max);
+    if (same_side.size() < 2) continue;  // the saddle would become an extremum
+    if (same_side.size() == 2 && other_side.size() == 1) {
+      // The saddle becomes regular and its two remaining arcs join: refuse to join two extrema.
+      const int kept = same_side[0] == arcs[0] ? same_side[1] : same_side[0];
+      const int far_a = is_max ? g.arcs[kept].upper : g.arcs[kept].lower;
+      const int far_b = is_max ? g.arcs[other_side[0]].lower : g.arcs[other_side[0]].upper;
+      if (g.is_extremum(far_a) && g.is_extremum(far_b)) continue;
+    }
+    const double span = std::abs(g.nodes[leaf].f - g.nodes[saddle].f);
+    if (span < threshold && span < best.span) best = {leaf, arcs[0], saddle, span};
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<int> persistent_nodes(const ReebGraph& graph, double threshold) {
+  WorkingGraph g(graph);
+  for (int node = 0; node < int(g.nodes.size()); ++node) g.drop_if_regular(node);
+  for (;;) {
+    const Cancellation c = cheapest_branch(g, threshold);
+    if (c.leaf < 0) break;
+    g.node_alive[c.leaf] = 0;
+    g.arc_alive[c.arc] = 0;
+    g.drop_if_regular(c.saddle);
+  }
+  std::vector<int> kept;
+  for (int node = 0; node < int(g.nodes.size()); ++node)
+    if (g.node_alive[node]) kept.push_back(node);
+  return kept;
+}
+
+}  // namespace reebdex
