@@ -1,0 +1,150 @@
+#include "core/shape_signature.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "core/fast_marching.h"
+
+namespace reebdex {
+namespace {
+
+class StageClock {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+Result<ReebGraph> checked_graph(const std::vector<ReebNode>& nodes, const ChartPartition& partition,
+                                int genus) {
+  ReebGraph graph = reeb_graph(nodes, partition);
+  if (graph.loops() != genus)
+    return make_error("reeb_loops_mismatch", "the Reeb graph has " + std::to_string(graph.loops()) +
+                                                 " loops but the surface has genus " +
+                                                 std::to_string(genus));
+  return graph;
+}
+
+std::vector<ReebChart> describe_charts(const ShapeSignature& s, double area, double max_f) {
+  std::vector<ReebChart> charts;
+  for (int id = 0; id < int(s.partition.charts.size()); ++id) {
+    const PartitionChart& c = s.partition.charts[id];
+    ReebChart chart;
+    chart.id = id;
+    chart.lower_node = c.lower_node;
+    chart.upper_node = c.upper_node;
+    const bool lower_is_extremum = s.reeb_graph.nodes[c.lower_node].kind != CriticalKind::saddle;
+    const bool upper_is_extremum = s.reeb_graph.nodes[c.upper_node].kind != CriticalKind::saddle;
+    chart.type = lower_is_extremum || upper_is_extremum ? ChartType::disk : ChartType::annulus;
+    chart.area_ratio = c.area / area;
+    chart.f_span_ratio = (s.reeb_graph.nodes[c.upper_node].f - s.reeb_graph.nodes[c.lower_node].f) / max_f;
+    if (chart.type == ChartType::disk)
+      chart.boundary_perimeters = {lower_is_extremum ? c.upper_perimeter : c.lower_perimeter};
+    else
+      chart.boundary_perimeters = {std::min(c.lower_perimeter, c.upper_perimeter),
+                                   std::max(c.lower_perimeter, c.upper_perimeter)};
+    chart.face_count = c.face_count;
+    chart.euler_characteristic = c.euler_characteristic;
+    charts.push_back(chart);
+  }
+  return charts;
+}
+
+// rho = 0 at the chart's extremum, or at the annulus boundary of shorter perimeter.
+std::vector<ChartFrame> chart_frames(const ShapeSignature& s, double span_floor) {
+  std::vector<ChartFrame> frames;
+  for (const ReebChart& chart : s.charts) {
+    const PartitionChart& c = s.partition.charts[chart.id];
+    const double lower = s.reeb_graph.nodes[c.lower_node].f, upper = s.reeb_graph.nodes[c.upper_node].f;
+    bool origin_is_lower;
+    if (chart.type == ChartType::disk)
+      origin_is_lower = s.reeb_graph.nodes[c.lower_node].kind != CriticalKind::saddle;
+    else
+      origin_is_lower = c.lower_perimeter <= c.upper_perimeter;
+    frames.push_back({origin_is_lower ? lower : upper, origin_is_lower ? upper : lower, chart.type,
+                      std::max(upper - lower, span_floor)});
+  }
+  return frames;
+}
+
+Result<bool> check_chart_topology(const std::vector<ReebChart>& charts) {
+  for (const ReebChart& c : charts) {
+    const int expected = c.type == ChartType::disk ? 1 : 0;
+    if (c.euler_characteristic != expected)
+      return make_error("reeb_chart_topology",
+                        "chart " + std::to_string(c.id) + " is a " + chart_type_name(c.type) +
+                            " but has Euler characteristic " +
+                            std::to_string(c.euler_characteristic));
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
+                                               const SignatureOptions& options) {
+  ShapeSignature s;
+  s.genus = genus;
+  StageClock clock;
+  auto connectivity = MeshConnectivity::build(mesh);
+  if (!connectivity) return connectivity.error();
+  s.surface_area = surface_area(mesh);
+  s.timings_ms.connectivity = clock.lap();
+  const FastMarchingSolver solver(mesh);
+  s.timings_ms.geodesic_setup = clock.lap();
+
+  s.feature_points = feature_points(mesh, *connectivity, solver, options.feature_points);
+  s.timings_ms.feature_points = clock.lap();
+
+  s.f = strictly_ordered(solver.distances(s.feature_points.vertices));
+  const double max_f = *std::max_element(s.f.begin(), s.f.end());
+  s.timings_ms.morse_function = clock.lap();
+
+  std::vector<ReebNode> nodes;
+  std::vector<int> node_vertices;
+  for (const CriticalPoint& c : critical_points(*connectivity, s.f)) {
+    nodes.push_back({c.vertex, s.f[c.vertex], c.kind});
+    node_vertices.push_back(c.vertex);
+  }
+  s.unsimplified_nodes = int(nodes.size());
+  s.timings_ms.critical_points = clock.lap();
+
+  // Full Reeb graph, checked; then simplified and cut again at the surviving nodes only.
+  auto full_partition = partition_into_charts(mesh, *connectivity, s.f, node_vertices);
+  if (!full_partition) return full_partition.error();
+  auto full_graph = checked_graph(nodes, *full_partition, genus);
+  if (!full_graph) return full_graph.error();
+  std::vector<ReebNode> kept_nodes;
+  std::vector<int> kept_vertices;
+  for (int node : persistent_nodes(*full_graph, options.persistence_fraction * max_f)) {
+    kept_nodes.push_back(nodes[node]);
+    kept_vertices.push_back(node_vertices[node]);
+  }
+  s.timings_ms.reeb_graph = clock.lap();
+
+  auto partition = partition_into_charts(mesh, *connectivity, s.f, kept_vertices);
+  if (!partition) return partition.error();
+  s.partition = std::move(*partition);
+  auto graph = checked_graph(kept_nodes, s.partition, genus);
+  if (!graph) return graph.error();
+  s.reeb_graph = std::move(*graph);
+  s.charts = describe_charts(s, s.surface_area, max_f);
+  auto topology = check_chart_topology(s.charts);
+  if (!topology) return topology.error();
+  s.timings_ms.charts = clock.lap();
+
+  const std::vector<ChartFrame> frames = chart_frames(s, options.span_floor_fraction * max_f);
+  const std::vector<Signature> signatures = stretching_signatures(mesh, s.f, s.partition, frames);
+  for (ReebChart& chart : s.charts) chart.signature = signatures[chart.id];
+  s.timings_ms.signatures = clock.lap();
+  return s;
+}
+
+}  // namespace reebdex

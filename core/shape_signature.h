@@ -1,0 +1,70 @@
+// The whole of DESIGN §2.2–2.7 on a clean closed mesh: geodesics, feature points, the Morse
+// function, critical points, the Reeb graph simplified by persistence, Reeb charts with exact
+// level-curve boundaries, and one stretching signature per chart.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/chart_partition.h"
+#include "core/feature_points.h"
+#include "core/mesh.h"
+#include "core/reeb_graph.h"
+#include "core/result.h"
+#include "core/stretching_signature.h"
+
+namespace reebdex {
+
+// Version of the algorithm that produced a signature; stored with every indexed model so that a
+// change of method is detected and the index rebuilt.
+constexpr int kSignatureVersion = 1;
+
+struct SignatureOptions {
+  FeaturePointOptions feature_points;
+  // Branches of the Reeb graph whose f-span is below this fraction of max f are cancelled.
+  double persistence_fraction = 0.05;
+  // Chart lengths are normalised by the chart's f-span, but never by less than this fraction of
+  // max f: a band between two saddles at nearly the same level (ties on symmetric shapes) would
+  // otherwise get a signature that grows without bound as its span vanishes.
+  double span_floor_fraction = 0.02;
+};
+
+struct ReebChart {
+  int id = 0;
+  ChartType type = ChartType::disk;
+  int lower_node = -1, upper_node = -1;  // the arc of the Reeb graph this chart is the preimage of
+  double area_ratio = 0;                 // chart area / surface area
+  double f_span_ratio = 0;               // f-span / max f
+  std::vector<double> boundary_perimeters;  // disk: one; annulus: the shorter first
+  int face_count = 0;
+  int euler_characteristic = 0;
+  Signature signature{};
+};
+
+struct StageTimings {
+  double connectivity = 0, geodesic_setup = 0, feature_points = 0, morse_function = 0, critical_points = 0,
+         reeb_graph = 0, charts = 0, signatures = 0;
+  double total() const {
+    return connectivity + geodesic_setup + feature_points + morse_function + critical_points + reeb_graph +
+           charts + signatures;
+  }
+};
+
+struct ShapeSignature {
+  int genus = 0;
+  double surface_area = 0;
+  FeaturePoints feature_points;
+  std::vector<double> f;           // the Morse function, strictly ordered
+  ReebGraph reeb_graph;            // simplified; arc i is chart i
+  ChartPartition partition;        // pieces of triangles -> charts, for drawing segmentations
+  std::vector<ReebChart> charts;
+  int unsimplified_nodes = 0;      // critical points before persistence simplification
+  StageTimings timings_ms;
+};
+
+// `mesh` must be a closed oriented manifold of the given genus (as clean_mesh returns). Fails with
+// "reeb_graph_inconsistent" or "reeb_loops_mismatch" if the construction's checks fail.
+Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
+                                               const SignatureOptions& options = {});
+
+}  // namespace reebdex

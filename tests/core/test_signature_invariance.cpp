@@ -1,0 +1,67 @@
+// Rigid motions, uniform scaling (by 0.01 and by 100) and renumbering of vertices and faces leave
+// the multiset of (chart type, signature) unchanged: within 1e-3 per chart (L1 / 64).
+#include <gtest/gtest.h>
+
+#include "core/shape_signature.h"
+#include "support/shapes.h"
+#include "support/signature_matching.h"
+
+namespace reebdex {
+namespace {
+
+constexpr double kTolerance = 1e-3;
+
+ShapeSignature signature_of(const TriangleMesh& mesh, int genus) {
+  auto s = compute_shape_signature(mesh, genus);
+  EXPECT_TRUE(s.ok()) << s.error().message;
+  return s.ok() ? *s : ShapeSignature{};
+}
+
+void expect_same_charts(const ShapeSignature& a, const ShapeSignature& b) {
+  const auto pairing = testing::pair_charts(a.charts, b.charts);
+  EXPECT_TRUE(pairing.same_counts) << a.charts.size() << " vs " << b.charts.size() << " charts";
+  EXPECT_LE(pairing.worst, kTolerance);
+}
+
+struct Shape {
+  const char* name;
+  TriangleMesh mesh;
+  int genus;
+};
+
+class Invariance : public ::testing::TestWithParam<int> {
+ protected:
+  static Shape shape(int which) {
+    if (which == 0) return {"body with 4 limbs", shapes::body_with_limbs(4, 12), 0};
+    return {"genus 2", shapes::genus_surface(2, 10), 2};
+  }
+};
+
+TEST_P(Invariance, RigidMotion) {
+  const Shape s = shape(GetParam());
+  const auto moved = shapes::transformed(s.mesh, shapes::rotation_matrix({1, 2, 3}, 0.7), {5, -3, 2}, 1);
+  expect_same_charts(signature_of(s.mesh, s.genus), signature_of(moved, s.genus));
+}
+
+TEST_P(Invariance, ScaleByOneHundredth) {
+  const Shape s = shape(GetParam());
+  const auto small = shapes::transformed(s.mesh, shapes::rotation_matrix({0, 0, 1}, 0), {0, 0, 0}, 0.01);
+  expect_same_charts(signature_of(s.mesh, s.genus), signature_of(small, s.genus));
+}
+
+TEST_P(Invariance, ScaleByOneHundred) {
+  const Shape s = shape(GetParam());
+  const auto large = shapes::transformed(s.mesh, shapes::rotation_matrix({0, 0, 1}, 0), {0, 0, 0}, 100);
+  expect_same_charts(signature_of(s.mesh, s.genus), signature_of(large, s.genus));
+}
+
+TEST_P(Invariance, RenumberedVerticesAndFaces) {
+  const Shape s = shape(GetParam());
+  expect_same_charts(signature_of(s.mesh, s.genus),
+                     signature_of(shapes::renumbered(s.mesh, 1234), s.genus));
+}
+
+INSTANTIATE_TEST_SUITE_P(LimbsAndGenusTwo, Invariance, ::testing::Values(0, 1));
+
+}  // namespace
+}  // namespace reebdex
