@@ -33,10 +33,16 @@ class Partitioner {
   void glue_cancelled_branches(DisjointSets& sets);
   Result<bool> summarise_charts(DisjointSets& sets);
   void count_cells();
+  struct EndClaim {
+    int node;
+    bool from_below;  // the chart lies above the node's curve
+    double length;
+  };
+  Result<bool> resolve_ends(const std::vector<EndClaim>& claims, PartitionChart& chart) const;
 
   int piece(int t, int slab) const { return out_.piece_offsets[t] + slab - out_.first_level[t]; }
-  int slab_first(double low) const;   // first slab strictly above low
-  int slab_last(double high) const;   // last slab strictly below high
+  int slab_first(double low) const;  // first slab strictly above low
+  int slab_last(double high) const;  // last slab strictly below high
   double segment_length(int t, double value) const;
 
   const TriangleMesh& mesh_;
@@ -132,7 +138,8 @@ void Partitioner::unite_pieces(DisjointSets& sets) const {
       if (other < t) continue;
       const double a = f_[mesh_.triangles[t][i]], b = f_[mesh_.triangles[t][(i + 1) % 3]];
       const int last = slab_last(std::max(a, b));
-      for (int s = slab_first(std::min(a, b)); s <= last; ++s) sets.unite(piece(t, s), piece(other, s));
+      for (int s = slab_first(std::min(a, b)); s <= last; ++s)
+        sets.unite(piece(t, s), piece(other, s));
     }
   }
 }
@@ -155,36 +162,41 @@ double Partitioner::segment_length(int t, double value) const {
 // it is glued to the chart across its boundary curve (the chart the branch sprouted from).
 void Partitioner::glue_cancelled_branches(DisjointSets& sets) {
   const int nt = mesh_.triangle_count();
+  const int np = out_.piece_offsets.back();
+  std::vector<int> root(np);
+  std::vector<char> has_lower(np), has_upper(np), glued(np);
   for (bool changed = true; changed;) {
     changed = false;
-    std::vector<char> has_lower(out_.piece_chart.size(), 0), has_upper(out_.piece_chart.size(), 0);
+    for (int p = 0; p < np; ++p) root[p] = sets.find(p);
+    std::fill(has_lower.begin(), has_lower.end(), 0);
+    std::fill(has_upper.begin(), has_upper.end(), 0);
+    std::fill(glued.begin(), glued.end(), 0);
     for (int t = 0; t < nt; ++t)
       for (int k = 1; k < out_.piece_count(t); ++k) {
         const int p = out_.piece_offsets[t] + k;
-        if (fibre_node_[p] < 0 || sets.find(p - 1) == sets.find(p)) continue;
-        has_upper[sets.find(p - 1)] = 1;
-        has_lower[sets.find(p)] = 1;
+        if (fibre_node_[p] < 0 || root[p - 1] == root[p]) continue;
+        has_upper[root[p - 1]] = 1;
+        has_lower[root[p]] = 1;
       }
     for (std::size_t node = 0; node < node_vertices_.size(); ++node) {
       if (!is_extremum_[node]) continue;
-      const int v = node_vertices_[node];
-      for (int t : conn_.triangles_around(v)) {
-        const bool is_min = ranges_[t].sorted[0] == v;
+      for (int t : conn_.triangles_around(node_vertices_[node])) {
+        const bool is_min = ranges_[t].sorted[0] == node_vertices_[node];
         const int p = is_min ? out_.piece_offsets[t] : out_.piece_offsets[t + 1] - 1;
-        (is_min ? has_lower : has_upper)[sets.find(p)] = 1;
+        (is_min ? has_lower : has_upper)[root[p]] = 1;
       }
     }
-    for (int t = 0; t < nt && !changed; ++t)
+    // Every region missing an end is glued, once, to a region across its boundary curve.
+    for (int t = 0; t < nt; ++t)
       for (int k = 1; k < out_.piece_count(t); ++k) {
         const int p = out_.piece_offsets[t] + k;
         if (fibre_node_[p] < 0) continue;
-        const int below = sets.find(p - 1), above = sets.find(p);
+        const int below = root[p - 1], above = root[p];
         if (below == above) continue;
-        if (!has_upper[above] || !has_lower[below]) {
-          sets.unite(below, above);
-          changed = true;
-          break;
-        }
+        const int lacking = !has_upper[above] ? above : !has_lower[below] ? below : -1;
+        if (lacking < 0 || glued[lacking]) continue;
+        glued[lacking] = 1;
+        changed = sets.unite(below, above) || changed;
       }
   }
 }
@@ -203,10 +215,15 @@ Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
   }
   for (auto& c : out_.charts) c.f_min = INFINITY, c.f_max = -INFINITY;
 
-  auto set_end = [](int& end, int node) -> bool {
-    if (end >= 0 && end != node) return false;
-    end = node;
-    return true;
+  // Which nodes' curves bound each chart, from which side, and how long the curves are.
+  std::vector<std::vector<EndClaim>> claims(out_.charts.size());
+  auto claim = [&](int chart, int node, bool from_below, double length) {
+    for (EndClaim& c : claims[chart])
+      if (c.node == node && c.from_below == from_below) {
+        c.length += length;
+        return;
+      }
+    claims[chart].push_back({node, from_below, length});
   };
   const int nt = mesh_.triangle_count();
   for (int t = 0; t < nt; ++t) {
@@ -225,13 +242,9 @@ Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
       c.f_max = std::max(c.f_max, hi);
       if (out_.piece_chart[p] != previous_chart) ++c.face_count;
       if (k > 0 && fibre_node_[p] >= 0 && out_.piece_chart[p] != out_.piece_chart[p - 1]) {
-        PartitionChart& below = out_.charts[out_.piece_chart[p - 1]];
         const double length = segment_length(t, lo);
-        below.upper_perimeter += length;
-        c.lower_perimeter += length;
-        if (!set_end(below.upper_node, fibre_node_[p]) || !set_end(c.lower_node, fibre_node_[p]))
-          return make_error("reeb_graph_inconsistent",
-                            "a chart is bounded by two different nodes on one side");
+        claim(out_.piece_chart[p - 1], fibre_node_[p], false, length);  // chart below the curve
+        claim(out_.piece_chart[p], fibre_node_[p], true, length);
       }
       previous_chart = out_.piece_chart[p];
     }
@@ -242,14 +255,39 @@ Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
     for (int t : conn_.triangles_around(v)) {
       const bool is_min = ranges_[t].sorted[0] == v;
       const int p = is_min ? out_.piece_offsets[t] : out_.piece_offsets[t + 1] - 1;
-      PartitionChart& c = out_.charts[out_.piece_chart[p]];
-      if (!set_end(is_min ? c.lower_node : c.upper_node, int(node)))
-        return make_error("reeb_graph_inconsistent", "an extremum touches a bounded chart");
+      claim(out_.piece_chart[p], int(node), is_min, 0);
     }
   }
-  for (const PartitionChart& c : out_.charts)
-    if (c.lower_node < 0 || c.upper_node < 0)
-      return make_error("reeb_graph_inconsistent", "a chart is not bounded by a node on both sides");
+  for (std::size_t chart = 0; chart < out_.charts.size(); ++chart) {
+    auto ends = resolve_ends(claims[chart], out_.charts[chart]);
+    if (!ends) return ends.error();
+  }
+  return true;
+}
+
+// A chart lies above its lower node and below its upper one. A branch glued back to the chart it
+// sprouts from can also touch its saddle's curve from the other side, next to a third region;
+// that curve is still the chart's upper (or lower) end, so the ends are the lowest node seen from
+// above and the highest seen from below, and every curve must belong to one of the two.
+Result<bool> Partitioner::resolve_ends(const std::vector<EndClaim>& claims,
+                                       PartitionChart& chart) const {
+  auto level = [&](int node) { return f_[node_vertices_[node]]; };
+  for (const EndClaim& c : claims) {
+    int& end = c.from_below ? chart.lower_node : chart.upper_node;
+    if (end < 0 || (c.from_below ? level(c.node) < level(end) : level(c.node) > level(end)))
+      end = c.node;
+  }
+  if (chart.lower_node < 0 || chart.upper_node < 0 || chart.lower_node == chart.upper_node)
+    return make_error("reeb_graph_inconsistent", "a chart is not bounded by a node on both sides");
+  for (const EndClaim& c : claims) {
+    if (c.node == chart.lower_node)
+      chart.lower_perimeter += c.length;
+    else if (c.node == chart.upper_node)
+      chart.upper_perimeter += c.length;
+    else
+      return make_error("reeb_graph_inconsistent",
+                        "a chart is bounded by two different nodes on one side");
+  }
   return true;
 }
 

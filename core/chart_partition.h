@@ -25,11 +25,11 @@ struct PartitionChart {
 };
 
 struct ChartPartition {
-  std::vector<double> levels;       // node values, increasing
-  std::vector<int> level_node;      // node index of each level
-  std::vector<int> piece_offsets;   // pieces of triangle t: [piece_offsets[t], piece_offsets[t+1])
-  std::vector<int> first_level;     // per triangle: index of the first level above its minimum
-  std::vector<int> piece_chart;     // chart of every piece
+  std::vector<double> levels;      // node values, increasing
+  std::vector<int> level_node;     // node index of each level
+  std::vector<int> piece_offsets;  // pieces of triangle t: [piece_offsets[t], piece_offsets[t+1])
+  std::vector<int> first_level;    // per triangle: index of the first level above its minimum
+  std::vector<int> piece_chart;    // chart of every piece
   std::vector<PartitionChart> charts;
 
   int piece_count(int t) const { return piece_offsets[t + 1] - piece_offsets[t]; }

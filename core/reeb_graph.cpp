@@ -17,38 +17,58 @@ int ReebGraph::loops() const {
 ReebGraph reeb_graph(const std::vector<ReebNode>& nodes, const ChartPartition& partition) {
   ReebGraph graph;
   graph.nodes = nodes;
-  for (const PartitionChart& c : partition.charts) graph.arcs.push_back({c.lower_node, c.upper_node});
+  for (const PartitionChart& c : partition.charts)
+    graph.arcs.push_back({c.lower_node, c.upper_node});
   return graph;
 }
 
 namespace {
 
-// Mutable view of the graph for simplification.
+// Mutable view of the graph for simplification, with the arcs above and below every node.
 struct WorkingGraph {
-  explicit WorkingGraph(const ReebGraph& g) : nodes(g.nodes), arcs(g.arcs) {
+  explicit WorkingGraph(const ReebGraph& g)
+      : nodes(g.nodes), arcs(g.arcs), up(g.nodes.size()), down(g.nodes.size()) {
     node_alive.assign(nodes.size(), 1);
-    arc_alive.assign(arcs.size(), 1);
+    for (int a = 0; a < int(arcs.size()); ++a) {
+      up[arcs[a].lower].push_back(a);
+      down[arcs[a].upper].push_back(a);
+    }
   }
-  std::vector<int> arcs_of(int node, bool up) const {
-    std::vector<int> out;
-    for (int a = 0; a < int(arcs.size()); ++a)
-      if (arc_alive[a] && (up ? arcs[a].lower : arcs[a].upper) == node) out.push_back(a);
-    return out;
+  const std::vector<int>& arcs_of(int node, bool upward) const {
+    return upward ? up[node] : down[node];
   }
   bool is_extremum(int node) const { return nodes[node].kind != CriticalKind::saddle; }
 
+  void remove_arc(int arc) {
+    erase(up[arcs[arc].lower], arc);
+    erase(down[arcs[arc].upper], arc);
+  }
+
   // A node with one arc up and one down is no longer critical in the graph: merge its arcs.
   void drop_if_regular(int node) {
-    const auto down = arcs_of(node, false), up = arcs_of(node, true);
-    if (down.size() != 1 || up.size() != 1 || is_extremum(node)) return;
-    arcs[down[0]].upper = arcs[up[0]].upper;
-    arc_alive[up[0]] = 0;
+    if (down[node].size() != 1 || up[node].size() != 1 || is_extremum(node)) return;
+    const int below = down[node][0], above = up[node][0];
+    const int top = arcs[above].upper;
+    remove_arc(above);
+    erase(down[node], below);
+    arcs[below].upper = top;
+    down[top].push_back(below);
     node_alive[node] = 0;
   }
 
   std::vector<ReebNode> nodes;
   std::vector<ReebArc> arcs;
-  std::vector<char> node_alive, arc_alive;
+  std::vector<std::vector<int>> up, down;
+  std::vector<char> node_alive;
+
+ private:
+  static void erase(std::vector<int>& v, int x) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (v[i] == x) {
+        v.erase(v.begin() + i);
+        return;
+      }
+  }
 };
 
 struct Cancellation {
@@ -62,12 +82,13 @@ Cancellation cheapest_branch(const WorkingGraph& g, double threshold) {
   for (int leaf = 0; leaf < int(g.nodes.size()); ++leaf) {
     if (!g.node_alive[leaf] || !g.is_extremum(leaf)) continue;
     const bool is_max = g.nodes[leaf].kind == CriticalKind::maximum;
-    const auto arcs = g.arcs_of(leaf, !is_max);
+    const auto& arcs = g.arcs_of(leaf, !is_max);
     if (arcs.size() != 1 || !g.arcs_of(leaf, is_max).empty()) continue;
     const ReebArc& arc = g.arcs[arcs[0]];
     const int saddle = is_max ? arc.lower : arc.upper;
     if (g.is_extremum(saddle)) continue;
-    const auto same_side = g.arcs_of(saddle, is_max), other_side = g.arcs_of(saddle, !is_max);
+    const auto& same_side = g.arcs_of(saddle, is_max);
+    const auto& other_side = g.arcs_of(saddle, !is_max);
     if (same_side.size() < 2) continue;  // the saddle would become an extremum
     if (same_side.size() == 2 && other_side.size() == 1) {
       // The saddle becomes regular and its two remaining arcs join: refuse to join two extrema.
@@ -91,7 +112,7 @@ std::vector<int> persistent_nodes(const ReebGraph& graph, double threshold) {
     const Cancellation c = cheapest_branch(g, threshold);
     if (c.leaf < 0) break;
     g.node_alive[c.leaf] = 0;
-    g.arc_alive[c.arc] = 0;
+    g.remove_arc(c.arc);
     g.drop_if_regular(c.saddle);
   }
   std::vector<int> kept;
