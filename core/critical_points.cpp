@@ -8,9 +8,12 @@ namespace reebdex {
 
 const char* critical_kind_name(CriticalKind kind) {
   switch (kind) {
-    case CriticalKind::minimum: return "minimum";
-    case CriticalKind::maximum: return "maximum";
-    case CriticalKind::saddle: return "saddle";
+    case CriticalKind::minimum:
+      return "minimum";
+    case CriticalKind::maximum:
+      return "maximum";
+    case CriticalKind::saddle:
+      return "saddle";
   }
   return "saddle";
 }
@@ -18,14 +21,16 @@ const char* critical_kind_name(CriticalKind kind) {
 std::vector<double> strictly_ordered(std::span<const double> f) {
   std::vector<int> order(f.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return f[a] < f[b] || (f[a] == f[b] && a < b); });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return f[a] < f[b] || (f[a] == f[b] && a < b); });
   double range = 0;
   for (double v : f) range = std::max(range, std::abs(v));
   const double step = std::max(range, 1e-300) * 1e-13;
   std::vector<double> out(f.begin(), f.end());
   for (std::size_t k = 1; k < order.size(); ++k) {
     const double previous = out[order[k - 1]];
-    if (out[order[k]] <= previous) out[order[k]] = std::max(previous + step, std::nextafter(previous, INFINITY));
+    if (out[order[k]] <= previous)
+      out[order[k]] = std::max(previous + step, std::nextafter(previous, INFINITY));
   }
   return out;
 }
@@ -50,8 +55,9 @@ std::vector<CriticalPoint> critical_points(const MeshConnectivity& connectivity,
       out.push_back({v, CriticalKind::saddle, changes / 2 - 1});
     }
   }
-  std::sort(out.begin(), out.end(),
-            [&](const CriticalPoint& a, const CriticalPoint& b) { return f[a.vertex] < f[b.vertex]; });
+  std::sort(out.begin(), out.end(), [&](const CriticalPoint& a, const CriticalPoint& b) {
+    return f[a.vertex] < f[b.vertex];
+  });
   return out;
 }
 

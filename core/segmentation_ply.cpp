@@ -57,7 +57,8 @@ struct PlyBuilder {
         << "element vertex " << vertices.size()
         << "\nproperty float x\nproperty float y\nproperty float z\n"
         << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-        << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+        << "element face " << faces.size()
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
     for (std::size_t i = 0; i < vertices.size(); ++i)
       out << vertices[i].x << ' ' << vertices[i].y << ' ' << vertices[i].z << ' ' << colours[i][0]
           << ' ' << colours[i][1] << ' ' << colours[i][2] << '\n';
@@ -97,7 +98,8 @@ std::string segmentation_ply(const TriangleMesh& mesh, std::span<const double> f
     for (int k = 0; k < partition.piece_count(t); ++k) {
       std::vector<Corner> piece = triangle;
       if (k > 0) piece = clip(piece, partition.piece_low(t, k, low), +1);
-      if (k + 1 < partition.piece_count(t)) piece = clip(piece, partition.piece_high(t, k, high), -1);
+      if (k + 1 < partition.piece_count(t))
+        piece = clip(piece, partition.piece_high(t, k, high), -1);
       if (piece.size() < 3) continue;
       std::vector<Vec3> points;
       for (const Corner& c : piece) points.push_back(c.p);

@@ -44,7 +44,8 @@ std::vector<ReebChart> describe_charts(const ShapeSignature& s, double area, dou
     const bool upper_is_extremum = s.reeb_graph.nodes[c.upper_node].kind != CriticalKind::saddle;
     chart.type = lower_is_extremum || upper_is_extremum ? ChartType::disk : ChartType::annulus;
     chart.area_ratio = c.area / area;
-    chart.f_span_ratio = (s.reeb_graph.nodes[c.upper_node].f - s.reeb_graph.nodes[c.lower_node].f) / max_f;
+    chart.f_span_ratio =
+        (s.reeb_graph.nodes[c.upper_node].f - s.reeb_graph.nodes[c.lower_node].f) / max_f;
     if (chart.type == ChartType::disk)
       chart.boundary_perimeters = {lower_is_extremum ? c.upper_perimeter : c.lower_perimeter};
     else
@@ -62,7 +63,8 @@ std::vector<ChartFrame> chart_frames(const ShapeSignature& s, double span_floor)
   std::vector<ChartFrame> frames;
   for (const ReebChart& chart : s.charts) {
     const PartitionChart& c = s.partition.charts[chart.id];
-    const double lower = s.reeb_graph.nodes[c.lower_node].f, upper = s.reeb_graph.nodes[c.upper_node].f;
+    const double lower = s.reeb_graph.nodes[c.lower_node].f,
+                 upper = s.reeb_graph.nodes[c.upper_node].f;
     bool origin_is_lower;
     if (chart.type == ChartType::disk)
       origin_is_lower = s.reeb_graph.nodes[c.lower_node].kind != CriticalKind::saddle;
@@ -78,10 +80,10 @@ Result<bool> check_chart_topology(const std::vector<ReebChart>& charts) {
   for (const ReebChart& c : charts) {
     const int expected = c.type == ChartType::disk ? 1 : 0;
     if (c.euler_characteristic != expected)
-      return make_error("reeb_chart_topology",
-                        "chart " + std::to_string(c.id) + " is a " + chart_type_name(c.type) +
-                            " but has Euler characteristic " +
-                            std::to_string(c.euler_characteristic));
+      return make_error("reeb_chart_topology", "chart " + std::to_string(c.id) + " is a " +
+                                                   chart_type_name(c.type) +
+                                                   " but has Euler characteristic " +
+                                                   std::to_string(c.euler_characteristic));
   }
   return true;
 }

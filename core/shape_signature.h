@@ -22,7 +22,7 @@ constexpr int kSignatureVersion = 1;
 struct SignatureOptions {
   FeaturePointOptions feature_points;
   // Branches of the Reeb graph whose f-span is below this fraction of max f are cancelled.
-  double persistence_fraction = 0.05;
+  double persistence_fraction = 0.07;  // chosen by chart-count stability on TOSCA, see README
   // Chart lengths are normalised by the chart's f-span, but never by less than this fraction of
   // max f: a band between two saddles at nearly the same level (ties on symmetric shapes) would
   // otherwise get a signature that grows without bound as its span vanishes.
@@ -42,11 +42,11 @@ struct ReebChart {
 };
 
 struct StageTimings {
-  double connectivity = 0, geodesic_setup = 0, feature_points = 0, morse_function = 0, critical_points = 0,
-         reeb_graph = 0, charts = 0, signatures = 0;
+  double connectivity = 0, geodesic_setup = 0, feature_points = 0, morse_function = 0,
+         critical_points = 0, reeb_graph = 0, charts = 0, signatures = 0;
   double total() const {
-    return connectivity + geodesic_setup + feature_points + morse_function + critical_points + reeb_graph +
-           charts + signatures;
+    return connectivity + geodesic_setup + feature_points + morse_function + critical_points +
+           reeb_graph + charts + signatures;
   }
 };
 
@@ -54,11 +54,11 @@ struct ShapeSignature {
   int genus = 0;
   double surface_area = 0;
   FeaturePoints feature_points;
-  std::vector<double> f;           // the Morse function, strictly ordered
-  ReebGraph reeb_graph;            // simplified; arc i is chart i
-  ChartPartition partition;        // pieces of triangles -> charts, for drawing segmentations
+  std::vector<double> f;     // the Morse function, strictly ordered
+  ReebGraph reeb_graph;      // simplified; arc i is chart i
+  ChartPartition partition;  // pieces of triangles -> charts, for drawing segmentations
   std::vector<ReebChart> charts;
-  int unsimplified_nodes = 0;      // critical points before persistence simplification
+  int unsimplified_nodes = 0;  // critical points before persistence simplification
   StageTimings timings_ms;
 };
 

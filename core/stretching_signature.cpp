@@ -8,7 +8,9 @@
 
 namespace reebdex {
 
-const char* chart_type_name(ChartType type) { return type == ChartType::disk ? "disk" : "annulus"; }
+const char* chart_type_name(ChartType type) {
+  return type == ChartType::disk ? "disk" : "annulus";
+}
 
 namespace {
 
@@ -29,7 +31,8 @@ struct AreaAccumulator {
     if (piece_area <= 0) return;
     int k = std::max(1, int(std::floor(lo * kSignatureSamples)));
     for (; k < kBins && double(k) / kSignatureSamples < hi; ++k)
-      if (double(k) / kSignatureSamples > lo) partial[k] += below(double(k) / kSignatureSamples) - base;
+      if (double(k) / kSignatureSamples > lo)
+        partial[k] += below(double(k) / kSignatureSamples) - base;
     if (k < kBins) whole[k] += piece_area;
   }
 
@@ -64,8 +67,8 @@ std::vector<Signature> stretching_signatures(const TriangleMesh& mesh, std::span
   std::vector<AreaAccumulator> acc(partition.charts.size());
   for (int t = 0; t < mesh.triangle_count(); ++t) {
     const Triangle& tri = mesh.triangles[t];
-    const double area = triangle_area(mesh.positions[tri[0]], mesh.positions[tri[1]],
-                                      mesh.positions[tri[2]]);
+    const double area =
+        triangle_area(mesh.positions[tri[0]], mesh.positions[tri[1]], mesh.positions[tri[2]]);
     const double low = std::min({f[tri[0]], f[tri[1]], f[tri[2]]});
     const double high = std::max({f[tri[0]], f[tri[1]], f[tri[2]]});
     for (int k = 0; k < partition.piece_count(t); ++k) {
@@ -88,8 +91,8 @@ Signature stretching_signature(const TriangleMesh& mesh, std::span<const double>
                                const ChartFrame& frame) {
   AreaAccumulator acc;
   for (const Triangle& tri : mesh.triangles) {
-    const double area = triangle_area(mesh.positions[tri[0]], mesh.positions[tri[1]],
-                                      mesh.positions[tri[2]]);
+    const double area =
+        triangle_area(mesh.positions[tri[0]], mesh.positions[tri[1]], mesh.positions[tri[2]]);
     const std::array<double, 3> r{rho_of(f[tri[0]], frame), rho_of(f[tri[1]], frame),
                                   rho_of(f[tri[2]], frame)};
     acc.add(r, area, std::min({r[0], r[1], r[2]}), std::max({r[0], r[1], r[2]}));

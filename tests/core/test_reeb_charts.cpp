@@ -47,7 +47,8 @@ TEST_P(BodyWithLimbs, EveryLimbTipIsAFeaturePointWithItsDisk) {
   for (const Vec3& direction : shapes::limb_directions(limbs)) {
     const Vec3 tip = direction * 2.8;
     double nearest = INFINITY;
-    for (int v : s->feature_points.vertices) nearest = std::min(nearest, norm(body.positions[v] - tip));
+    for (int v : s->feature_points.vertices)
+      nearest = std::min(nearest, norm(body.positions[v] - tip));
     EXPECT_LT(nearest, 0.3) << "no feature point at the limb tip " << tip.x << "," << tip.y << ","
                             << tip.z;
   }

@@ -16,7 +16,9 @@ std::vector<double> distances_from_vertex_0(const TriangleMesh& mesh) {
   return geodesic_distances(mesh, std::span<const int>(&source, 1));
 }
 
-double rho(int k) { return double(k + 1) / kSignatureSamples; }
+double rho(int k) {
+  return double(k + 1) / kSignatureSamples;
+}
 
 TEST(StretchingSignature, FlatDiskWithExactDistanceIsOne) {
   const TriangleMesh disk = shapes::flat_disk(48, 6, 1.0);

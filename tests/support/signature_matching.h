@@ -12,9 +12,9 @@ namespace reebdex::testing {
 double signature_distance(const Signature& a, const Signature& b);
 
 struct ChartPairing {
-  bool same_counts = false;             // as many disks and as many annuli on both sides
-  double worst = 0;                     // largest distance among paired charts
-  std::vector<double> distances;        // one per pair
+  bool same_counts = false;       // as many disks and as many annuli on both sides
+  double worst = 0;               // largest distance among paired charts
+  std::vector<double> distances;  // one per pair
 };
 
 ChartPairing pair_charts(const std::vector<ReebChart>& a, const std::vector<ReebChart>& b);
