@@ -166,6 +166,65 @@ TEST(shapes, BodyWithLimbs) {
   }
 }
 
+TEST(shapes, BodyWithBentLimb) {
+  using shapes::LimbProfile;
+  for (LimbProfile profile : {LimbProfile::cylinder, LimbProfile::tapered}) {
+    const char* name = profile == LimbProfile::cylinder ? "cylinder" : "tapered";
+    const TriangleMesh straight = shapes::body_with_bent_limb(0, profile, 16);
+    const TriangleMesh bent = shapes::body_with_bent_limb(90, profile, 16);
+    std::printf(
+        "body_with_bent_limb(0 / 90, %s, 16): %d / %d vertices, area %.3f / %.3f, "
+        "max dihedral turn %.1f / %.1f deg\n",
+        name, straight.vertex_count(), bent.vertex_count(), surface_area(straight),
+        surface_area(bent), max_dihedral_turn_degrees(straight), max_dihedral_turn_degrees(bent));
+    for (const auto& [mesh, bend] : {std::pair{&straight, 0.0}, std::pair{&bent, 90.0}}) {
+      SCOPED_TRACE(std::string(name) + " bent by " + std::to_string(bend));
+      expect_closed_outward(*mesh, "body with bent limb");
+      EXPECT_EQ(shapes::euler_characteristic(*mesh), 2);
+      EXPECT_LT(max_dihedral_turn_degrees(*mesh), 60.0);
+      // The tip is on the surface: the mesh's farthest point along the forearm is there.
+      const Vec3 tip = shapes::bent_limb_tip(bend);
+      const Vec3 dir{std::cos(bend * kPi / 180), 0, std::sin(bend * kPi / 180)};
+      double reach = -1e9, nearest = 1e9;
+      for (const Vec3& p : mesh->positions) {
+        reach = std::max(reach, dot(p - tip, dir));
+        nearest = std::min(nearest, norm(p - tip));
+      }
+      EXPECT_NEAR(reach, 0.0, 0.05);
+      EXPECT_LT(nearest, 0.1);
+    }
+    // Bending moves the limb, it does not grow or shrink it (the voxel boundaries differ, so
+    // vertex counts match only closely).
+    EXPECT_NEAR(bent.vertex_count(), straight.vertex_count(), 0.03 * straight.vertex_count());
+    EXPECT_NEAR(surface_area(bent), surface_area(straight), 0.02 * surface_area(straight));
+  }
+  // The profiles are clearly different shapes of the same length.
+  const TriangleMesh cylinder = shapes::body_with_bent_limb(0, LimbProfile::cylinder, 16);
+  const TriangleMesh tapered = shapes::body_with_bent_limb(0, LimbProfile::tapered, 16);
+  double x_cylinder = 0, x_tapered = 0;
+  for (const Vec3& p : cylinder.positions) x_cylinder = std::max(x_cylinder, p.x);
+  for (const Vec3& p : tapered.positions) x_tapered = std::max(x_tapered, p.x);
+  EXPECT_NEAR(x_tapered, x_cylinder, 0.02);
+  // Radius of the straight limb's cross-section at x (its surface points' largest |y| there).
+  auto radius_at = [](const TriangleMesh& m, double x) {
+    double r = 0;
+    for (const Vec3& p : m.positions)
+      if (std::abs(p.x - x) < 0.05) r = std::max(r, std::abs(p.y));
+    return r;
+  };
+  // Thick near the body (1.5, half a unit out) and thin near the tip (3.5) when tapered.
+  EXPECT_NEAR(radius_at(cylinder, 1.5), 0.35, 0.03);
+  EXPECT_NEAR(radius_at(cylinder, 3.5), 0.35, 0.03);
+  EXPECT_NEAR(radius_at(tapered, 1.5), 0.48, 0.03);
+  EXPECT_NEAR(radius_at(tapered, 3.5), 0.20, 0.03);
+  // The reference limbs' tips are where they are said to be.
+  for (Vec3 tip : shapes::reference_limb_tips()) {
+    double nearest = 1e9;
+    for (const Vec3& p : cylinder.positions) nearest = std::min(nearest, norm(p - tip));
+    EXPECT_LT(nearest, 0.1);
+  }
+}
+
 TEST(shapes, TubeCountsAndVolume) {
   const std::vector<Vec3> line = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
   const TriangleMesh m = shapes::tube(line, {0.5, 0.5, 0.5, 0.5}, 48, 12);

@@ -2,6 +2,8 @@
 // the multiset of (chart type, signature) unchanged: within 1e-3 per chart (L1 / 64).
 #include <gtest/gtest.h>
 
+#include "core/mesh_cleaning.h"
+#include "core/mesh_reader.h"
 #include "core/shape_signature.h"
 #include "support/shapes.h"
 #include "support/signature_matching.h"
@@ -30,28 +32,41 @@ struct Shape {
 };
 
 class Invariance : public ::testing::TestWithParam<int> {
- protected:
+ public:
   static Shape shape(int which) {
     if (which == 0) return {"body with 4 limbs", shapes::body_with_limbs(4, 12), 0};
-    return {"genus 2", shapes::genus_surface(2, 10), 2};
+    if (which == 1) return {"genus 2", shapes::genus_surface(2, 10), 2};
+    return {"TOSCA cat", real_mesh("cat3.off"), 0};
+  }
+  static TriangleMesh real_mesh(const std::string& name) {
+    auto soup =
+        read_mesh_file(std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/" + name);
+    EXPECT_TRUE(soup.ok()) << name;
+    if (!soup) return {};
+    auto clean = clean_mesh(*soup);
+    EXPECT_TRUE(clean.ok()) << name;
+    return clean ? clean->mesh : TriangleMesh{};
   }
 };
 
 TEST_P(Invariance, RigidMotion) {
   const Shape s = shape(GetParam());
-  const auto moved = shapes::transformed(s.mesh, shapes::rotation_matrix({1, 2, 3}, 0.7), {5, -3, 2}, 1);
+  const auto moved =
+      shapes::transformed(s.mesh, shapes::rotation_matrix({1, 2, 3}, 0.7), {5, -3, 2}, 1);
   expect_same_charts(signature_of(s.mesh, s.genus), signature_of(moved, s.genus));
 }
 
 TEST_P(Invariance, ScaleByOneHundredth) {
   const Shape s = shape(GetParam());
-  const auto small = shapes::transformed(s.mesh, shapes::rotation_matrix({0, 0, 1}, 0), {0, 0, 0}, 0.01);
+  const auto small =
+      shapes::transformed(s.mesh, shapes::rotation_matrix({0, 0, 1}, 0), {0, 0, 0}, 0.01);
   expect_same_charts(signature_of(s.mesh, s.genus), signature_of(small, s.genus));
 }
 
 TEST_P(Invariance, ScaleByOneHundred) {
   const Shape s = shape(GetParam());
-  const auto large = shapes::transformed(s.mesh, shapes::rotation_matrix({0, 0, 1}, 0), {0, 0, 0}, 100);
+  const auto large =
+      shapes::transformed(s.mesh, shapes::rotation_matrix({0, 0, 1}, 0), {0, 0, 0}, 100);
   expect_same_charts(signature_of(s.mesh, s.genus), signature_of(large, s.genus));
 }
 
@@ -61,7 +76,16 @@ TEST_P(Invariance, RenumberedVerticesAndFaces) {
                      signature_of(shapes::renumbered(s.mesh, 1234), s.genus));
 }
 
-INSTANTIATE_TEST_SUITE_P(LimbsAndGenusTwo, Invariance, ::testing::Values(0, 1));
+// The comparison is not vacuous: another pose of the same cat is not within the tolerance.
+TEST(InvarianceCheck, AnotherPoseIsNotWithinTolerance) {
+  const auto a = signature_of(Invariance::real_mesh("cat3.off"), 0);
+  const auto b = signature_of(Invariance::real_mesh("cat4.off"), 0);
+  const auto pairing = testing::pair_charts(a.charts, b.charts);
+  EXPECT_TRUE(!pairing.same_counts || pairing.worst > 10 * kTolerance);
+}
+
+// A generated genus-0 body, a generated genus-2 surface and a real mesh.
+INSTANTIATE_TEST_SUITE_P(LimbsGenusTwoAndCat, Invariance, ::testing::Values(0, 1, 2));
 
 }  // namespace
 }  // namespace reebdex
