@@ -20,8 +20,8 @@ struct TriangleRange {
 class Partitioner {
  public:
   Partitioner(const TriangleMesh& mesh, const MeshConnectivity& connectivity,
-              std::span<const double> f)
-      : mesh_(mesh), conn_(connectivity), f_(f) {}
+              std::span<const double> f, PartitionDetail detail)
+      : mesh_(mesh), conn_(connectivity), f_(f), full_(detail == PartitionDetail::full) {}
 
   Result<ChartPartition> run(std::span<const int> node_vertices);
 
@@ -41,28 +41,30 @@ class Partitioner {
   Result<bool> resolve_ends(const std::vector<EndClaim>& claims, PartitionChart& chart) const;
 
   int piece(int t, int slab) const { return out_.piece_offsets[t] + slab - out_.first_level[t]; }
-  int slab_first(double low) const;  // first slab strictly above low
-  int slab_last(double high) const;  // last slab strictly below high
+  // Slabs are the open intervals between consecutive levels; slab s lies below level s.
+  int slab_above(int v) const { return slab_above_[v]; }  // first slab above vertex v
+  int slab_below(int v) const { return slab_below_[v]; }  // last slab below vertex v
+  // The slabs an edge (u, w) crosses, [first, last].
+  std::pair<int, int> edge_slabs(int u, int w) const {
+    return f_[u] < f_[w] ? std::pair{slab_above(u), slab_below(w)}
+                         : std::pair{slab_above(w), slab_below(u)};
+  }
   double segment_length(int t, double value) const;
 
   const TriangleMesh& mesh_;
   const MeshConnectivity& conn_;
   std::span<const double> f_;
+  bool full_;
   std::vector<TriangleRange> ranges_;
   std::vector<int> node_vertices_;
   std::vector<char> is_extremum_;
+  std::vector<int> slab_above_, slab_below_;  // per vertex: levels <= f(v), levels < f(v)
   // For the boundary between pieces k-1 and k of a triangle (indexed by piece k): the node whose
   // singular level curve runs there, or -1 for a regular level curve.
   std::vector<int> fibre_node_;
   ChartPartition out_;
 };
 
-int Partitioner::slab_first(double low) const {
-  return int(std::upper_bound(out_.levels.begin(), out_.levels.end(), low) - out_.levels.begin());
-}
-int Partitioner::slab_last(double high) const {
-  return int(std::lower_bound(out_.levels.begin(), out_.levels.end(), high) - out_.levels.begin());
-}
 
 void Partitioner::make_levels(std::span<const int> node_vertices) {
   node_vertices_.assign(node_vertices.begin(), node_vertices.end());
@@ -82,6 +84,14 @@ void Partitioner::make_levels(std::span<const int> node_vertices) {
     for (int w : ring) lower += f_[w] < f_[v];
     is_extremum_[node] = lower == 0 || lower == int(ring.size());
   }
+  const auto& levels = out_.levels;
+  slab_above_.resize(f_.size());
+  slab_below_.resize(f_.size());
+  for (std::size_t v = 0; v < f_.size(); ++v) {
+    slab_below_[v] = int(std::lower_bound(levels.begin(), levels.end(), f_[v]) - levels.begin());
+    const bool on_level = slab_below_[v] < int(levels.size()) && levels[slab_below_[v]] == f_[v];
+    slab_above_[v] = slab_below_[v] + on_level;
+  }
 }
 
 void Partitioner::make_pieces() {
@@ -95,8 +105,9 @@ void Partitioner::make_pieces() {
     std::sort(r.sorted.begin(), r.sorted.end(), [&](int a, int b) { return f_[a] < f_[b]; });
     r.low = f_[r.sorted[0]];
     r.high = f_[r.sorted[2]];
-    out_.first_level[t] = slab_first(r.low);
-    out_.piece_offsets[t + 1] = out_.piece_offsets[t] + slab_last(r.high) - out_.first_level[t] + 1;
+    out_.first_level[t] = slab_above(r.sorted[0]);
+    out_.piece_offsets[t + 1] =
+        out_.piece_offsets[t] + slab_below(r.sorted[2]) - out_.first_level[t] + 1;
   }
   fibre_node_.assign(out_.piece_offsets[nt], -1);
 }
@@ -136,10 +147,8 @@ void Partitioner::unite_pieces(DisjointSets& sets) const {
     for (int i = 0; i < 3; ++i) {
       const int other = conn_.neighbour(t, i);
       if (other < t) continue;
-      const double a = f_[mesh_.triangles[t][i]], b = f_[mesh_.triangles[t][(i + 1) % 3]];
-      const int last = slab_last(std::max(a, b));
-      for (int s = slab_first(std::min(a, b)); s <= last; ++s)
-        sets.unite(piece(t, s), piece(other, s));
+      const auto [first, last] = edge_slabs(mesh_.triangles[t][i], mesh_.triangles[t][(i + 1) % 3]);
+      for (int s = first; s <= last; ++s) sets.unite(piece(t, s), piece(other, s));
     }
   }
 }
@@ -228,6 +237,15 @@ Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
   const int nt = mesh_.triangle_count();
   for (int t = 0; t < nt; ++t) {
     const TriangleRange& r = ranges_[t];
+    if (!full_) {
+      for (int k = 1; k < out_.piece_count(t); ++k) {
+        const int p = out_.piece_offsets[t] + k;
+        if (fibre_node_[p] < 0 || out_.piece_chart[p] == out_.piece_chart[p - 1]) continue;
+        claim(out_.piece_chart[p - 1], fibre_node_[p], false, 0);
+        claim(out_.piece_chart[p], fibre_node_[p], true, 0);
+      }
+      continue;
+    }
     const double area = triangle_area(mesh_.positions[mesh_.triangles[t][0]],
                                       mesh_.positions[mesh_.triangles[t][1]],
                                       mesh_.positions[mesh_.triangles[t][2]]);
@@ -306,8 +324,7 @@ void Partitioner::count_cells() {
     for (int i = 0; i < 3; ++i) {
       const int other = conn_.neighbour(t, i);
       if (other < t) continue;
-      const double a = f_[mesh_.triangles[t][i]], b = f_[mesh_.triangles[t][(i + 1) % 3]];
-      const int first = slab_first(std::min(a, b)), last = slab_last(std::max(a, b));
+      const auto [first, last] = edge_slabs(mesh_.triangles[t][i], mesh_.triangles[t][(i + 1) % 3]);
       for (int s = first; s <= last; ++s) {
         add(chart[piece(t, s)], -1);  // the edge's piece in slab s; both sides share its chart
         if (s == last) break;
@@ -321,8 +338,8 @@ void Partitioner::count_cells() {
   for (int v = 0; v < mesh_.vertex_count(); ++v) {
     int c = -2;
     auto meet = [&](int p) { c = c == -2 ? chart[p] : (c == chart[p] ? c : -1); };
-    const int s = slab_first(f_[v]);
-    const bool on_level = s > 0 && out_.levels[s - 1] == f_[v];
+    const int s = slab_above(v);
+    const bool on_level = s != slab_below(v);
     for (int t : conn_.triangles_around(v)) {
       if (f_[v] == ranges_[t].low) {
         meet(out_.piece_offsets[t]);
@@ -347,7 +364,7 @@ Result<ChartPartition> Partitioner::run(std::span<const int> node_vertices) {
   glue_cancelled_branches(sets);
   auto ok = summarise_charts(sets);
   if (!ok) return ok.error();
-  count_cells();
+  if (full_) count_cells();
   return std::move(out_);
 }
 
@@ -356,8 +373,9 @@ Result<ChartPartition> Partitioner::run(std::span<const int> node_vertices) {
 Result<ChartPartition> partition_into_charts(const TriangleMesh& mesh,
                                              const MeshConnectivity& connectivity,
                                              std::span<const double> f,
-                                             std::span<const int> node_vertices) {
-  return Partitioner(mesh, connectivity, f).run(node_vertices);
+                                             std::span<const int> node_vertices,
+                                             PartitionDetail detail) {
+  return Partitioner(mesh, connectivity, f, detail).run(node_vertices);
 }
 
 }  // namespace reebdex

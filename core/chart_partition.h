@@ -42,12 +42,17 @@ struct ChartPartition {
   }
 };
 
+// How much to compute: `graph` gives the charts' end nodes only (enough for the Reeb graph);
+// `full` adds areas, perimeters, face counts and Euler characteristics.
+enum class PartitionDetail { graph, full };
+
 // Cuts the surface at the level curves through node_vertices (f strictly ordered). A region cut
 // off by a node that keeps only some of its branches (a branch cancelled by persistence) is
 // glued to the chart across its boundary, so every chart ends at exactly one node on each side.
 Result<ChartPartition> partition_into_charts(const TriangleMesh& mesh,
                                              const MeshConnectivity& connectivity,
                                              std::span<const double> f,
-                                             std::span<const int> node_vertices);
+                                             std::span<const int> node_vertices,
+                                             PartitionDetail detail = PartitionDetail::full);
 
 }  // namespace reebdex

@@ -55,11 +55,10 @@ std::vector<char> neighbourhood_maxima(const MeshConnectivity& connectivity, Geo
 FeaturePoints feature_points(const TriangleMesh& mesh, const MeshConnectivity& connectivity,
                              const FastMarchingSolver& solver, const FeaturePointOptions& options) {
   FeaturePoints out;
-  std::vector<double> f1, f2, scratch;
-  // Repeated farthest-point sweeps until the diameter estimate stops growing.
-  const int start = sweep_start(mesh);
-  solver.distances(std::span<const int>(&start, 1), scratch);
-  int v1 = farthest(scratch);
+  std::vector<double> f1, f2;
+  // Repeated farthest-point sweeps until the diameter estimate stops growing, from the vertex
+  // farthest from the centroid (already an extremity, which saves the usual first sweep).
+  int v1 = sweep_start(mesh);
   solver.distances(std::span<const int>(&v1, 1), f1);
   int v2 = farthest(f1);
   for (int sweep = 0;; ++sweep) {

@@ -76,8 +76,13 @@ std::vector<ChartFrame> chart_frames(const ShapeSignature& s, double span_floor)
   return frames;
 }
 
-Result<bool> check_chart_topology(const std::vector<ReebChart>& charts) {
+Result<bool> check_chart_topology(const std::vector<ReebChart>& charts, const ReebGraph& graph) {
   for (const ReebChart& c : charts) {
+    if (graph.nodes[c.lower_node].kind != CriticalKind::saddle &&
+        graph.nodes[c.upper_node].kind != CriticalKind::saddle)
+      return make_error("mesh_too_coarse",
+                        "the Reeb graph is a single arc from a minimum to a maximum: the mesh is "
+                        "too coarse to separate its feature points");
     const int expected = c.type == ChartType::disk ? 1 : 0;
     if (c.euler_characteristic != expected)
       return make_error("reeb_chart_topology", "chart " + std::to_string(c.id) + " is a " +
@@ -119,7 +124,8 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   s.timings_ms.critical_points = clock.lap();
 
   // Full Reeb graph, checked; then simplified and cut again at the surviving nodes only.
-  auto full_partition = partition_into_charts(mesh, *connectivity, s.f, node_vertices);
+  auto full_partition =
+      partition_into_charts(mesh, *connectivity, s.f, node_vertices, PartitionDetail::graph);
   if (!full_partition) return full_partition.error();
   auto full_graph = checked_graph(nodes, *full_partition, genus);
   if (!full_graph) return full_graph.error();
@@ -138,7 +144,7 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   if (!graph) return graph.error();
   s.reeb_graph = std::move(*graph);
   s.charts = describe_charts(s, s.surface_area, max_f);
-  auto topology = check_chart_topology(s.charts);
+  auto topology = check_chart_topology(s.charts, s.reeb_graph);
   if (!topology) return topology.error();
   s.timings_ms.charts = clock.lap();
 
