@@ -23,5 +23,8 @@ foreach(test_file ${REEBDEX_TEST_FILES})
       REEBDEX_SHARED_DIR="${REEBDEX_SHARED_DIR}"
       REEBDEX_CGAL_MESHES_DIR="${REEBDEX_CGAL_MESHES_DIR}"
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>")
+  if(test_file MATCHES "/server/")
+    add_dependencies(${test_name} reebdex)  # runs the real executable
+  endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

@@ -1,0 +1,78 @@
+#include "api/signature_json.h"
+
+namespace reebdex {
+namespace {
+
+nlohmann::json position_json(Vec3 p) {
+  return nlohmann::json::array({p.x, p.y, p.z});
+}
+
+nlohmann::json graph_json(const ReebGraph& graph) {
+  nlohmann::json nodes = nlohmann::json::array(), arcs = nlohmann::json::array();
+  for (int id = 0; id < int(graph.nodes.size()); ++id) {
+    const ReebNode& n = graph.nodes[id];
+    nodes.push_back(
+        {{"id", id}, {"vertex", n.vertex}, {"f", n.f}, {"kind", critical_kind_name(n.kind)}});
+  }
+  for (const ReebArc& a : graph.arcs) arcs.push_back({{"from", a.lower}, {"to", a.upper}});
+  return {{"nodes", nodes}, {"arcs", arcs}, {"loops", graph.loops()}};
+}
+
+nlohmann::json chart_json(const ReebChart& c) {
+  return {{"id", c.id},
+          {"type", chart_type_name(c.type)},
+          {"arc", c.id},
+          {"area_ratio", c.area_ratio},
+          {"f_span_ratio", c.f_span_ratio},
+          {"boundary_perimeters", c.boundary_perimeters},
+          {"face_count", c.face_count},
+          {"euler_characteristic", c.euler_characteristic},
+          {"signature", c.signature}};
+}
+
+nlohmann::json timings_json(const MeshAnalysis& a) {
+  const StageTimings& t = a.signature.timings_ms;
+  return {{"read", a.read_ms},
+          {"clean", a.clean_ms},
+          {"connectivity", t.connectivity},
+          {"geodesic_setup", t.geodesic_setup},
+          {"feature_points", t.feature_points},
+          {"morse_function", t.morse_function},
+          {"critical_points", t.critical_points},
+          {"reeb_graph", t.reeb_graph},
+          {"charts", t.charts},
+          {"signatures", t.signatures},
+          {"total", a.total_ms()}};
+}
+
+}  // namespace
+
+nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
+  const TriangleMesh& mesh = analysis.clean.mesh;
+  const ShapeSignature& s = analysis.signature;
+  nlohmann::json repairs = nlohmann::json::array(), features = nlohmann::json::array(),
+                 charts = nlohmann::json::array();
+  for (const Repair& r : analysis.clean.repairs)
+    repairs.push_back({{"kind", r.kind}, {"count", r.count}, {"message", r.message}});
+  for (int v : s.feature_points.vertices)
+    features.push_back({{"vertex", v}, {"position", position_json(mesh.positions[v])}});
+  for (const ReebChart& c : s.charts) charts.push_back(chart_json(c));
+  return {{"signature_version", kSignatureVersion},
+          {"vertices", mesh.vertex_count()},
+          {"faces", mesh.triangle_count()},
+          {"genus", s.genus},
+          {"surface_area", s.surface_area},
+          {"geodesic_diameter", s.feature_points.diameter},
+          {"repairs", repairs},
+          {"feature_points", features},
+          {"critical_points_before_simplification", s.unsimplified_nodes},
+          {"reeb_graph", graph_json(s.reeb_graph)},
+          {"charts", charts},
+          {"timings_ms", timings_json(analysis)}};
+}
+
+nlohmann::json error_to_json(const Error& error) {
+  return {{"error", {{"code", error.code}, {"message", error.message}}}};
+}
+
+}  // namespace reebdex

@@ -1,0 +1,14 @@
+// JSON form of a mesh analysis, as printed by `reebdex signature --json` and returned by the API.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "core/mesh_analysis.h"
+#include "core/result.h"
+
+namespace reebdex {
+
+nlohmann::json analysis_to_json(const MeshAnalysis& analysis);
+nlohmann::json error_to_json(const Error& error);
+
+}  // namespace reebdex

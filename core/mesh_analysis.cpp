@@ -1,0 +1,71 @@
+#include "core/mesh_analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "core/mesh_writing.h"
+
+namespace reebdex {
+namespace {
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+// A mesh of a few hundred vertices cannot resolve the level sets of f (on a tetrahedron the two
+// diameter ends are neighbours and the Reeb graph collapses to one arc): refine it first.
+void refine_coarse_mesh(CleanMesh& clean, int min_vertices) {
+  const int before = clean.mesh.vertex_count();
+  if (before >= min_vertices) return;
+  int rounds = 0;
+  while (clean.mesh.vertex_count() < min_vertices) {
+    clean.mesh = midpoint_subdivision(clean.mesh);
+    ++rounds;
+  }
+  clean.repairs.push_back({"subdivided_coarse_mesh", rounds,
+                           "subdivided " + std::to_string(rounds) + " times (midpoint, shape "
+                           "unchanged) from " + std::to_string(before) + " to " +
+                               std::to_string(clean.mesh.vertex_count()) + " vertices"});
+}
+
+Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
+                                  const AnalysisOptions& options) {
+  if (!soup) return soup.error();
+  MeshAnalysis out;
+  out.read_ms = read_ms;
+  const auto start = std::chrono::steady_clock::now();
+  CleanOptions clean_options = options.clean;
+  clean_options.max_vertices = std::min(clean_options.max_vertices, options.read.max_vertices);
+  auto clean = clean_mesh(*soup, clean_options);
+  if (!clean) return clean.error();
+  out.clean = std::move(*clean);
+  refine_coarse_mesh(out.clean, options.min_vertices);
+  out.clean_ms = elapsed_ms(start);
+  auto signature = compute_shape_signature(out.clean.mesh, out.clean.genus, options.signature);
+  if (!signature) return signature.error();
+  out.signature = std::move(*signature);
+  return out;
+}
+
+}  // namespace
+
+Result<MeshAnalysis> analyse_mesh_file(const std::string& path, const AnalysisOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto soup = read_mesh_file(path, options.read);
+  return analyse_read(std::move(soup), elapsed_ms(start), options);
+}
+
+Result<MeshAnalysis> analyse_mesh_bytes(std::string_view bytes, MeshFormat format,
+                                        const AnalysisOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto soup = read_mesh(bytes, format, options.read);
+  return analyse_read(std::move(soup), elapsed_ms(start), options);
+}
+
+Result<MeshAnalysis> analyse_polygon_soup(const PolygonSoup& soup, const AnalysisOptions& options) {
+  return analyse_read(soup, 0, options);
+}
+
+}  // namespace reebdex

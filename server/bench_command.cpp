@@ -1,0 +1,104 @@
+// `reebdex bench`: the per-stage cost of the signature pipeline on real meshes, as a Markdown
+// table of medians over several runs (single thread), and the growth exponent between sizes.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/mesh_analysis.h"
+#include "core/mesh_writing.h"
+#include "server/analysis_options.h"
+#include "server/command_line.h"
+#include "server/commands.h"
+
+namespace reebdex {
+namespace {
+
+constexpr int kStages = 11;
+const char* kStageNames[kStages] = {"read",        "clean",      "connectivity", "geodesic setup",
+                                    "feature pts", "f",          "critical",     "Reeb graph",
+                                    "charts",      "signatures", "total"};
+
+std::array<double, kStages> stage_times(const MeshAnalysis& a) {
+  const StageTimings& t = a.signature.timings_ms;
+  return {a.read_ms,        a.clean_ms,       t.connectivity,    t.geodesic_setup,
+          t.feature_points, t.morse_function, t.critical_points, t.reeb_graph,
+          t.charts,         t.signatures,     a.total_ms()};
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+int run_bench_command(int argc, char** argv) {
+  const CommandLine line(argc, argv, 2, {});
+  if (!line.problem().empty() || line.positional().empty()) {
+    std::fprintf(stderr, "usage: reebdex bench [--runs N] [--subdivide K] MESH...\n");
+    return 2;
+  }
+  const int runs = std::max(1, int(line.number("runs", 11)));
+  const int subdivide = int(line.number("subdivide", 0));
+  const AnalysisOptions options = analysis_options(line);
+
+  std::printf("| mesh | vertices |");
+  for (const char* name : kStageNames) std::printf(" %s |", name);
+  std::printf("\n|---|---:|");
+  for (int i = 0; i < kStages; ++i) std::printf("---:|");
+  std::printf("\n");
+  std::vector<std::pair<double, double>> sizes;  // (vertices, total ms)
+  for (const std::string& path : line.positional()) {
+    std::string bytes = file_bytes(path);
+    MeshFormat format = mesh_format_from_name(path);
+    if (subdivide > 0) {
+      auto first = analyse_mesh_bytes(bytes, format, options);
+      if (!first) {
+        std::fprintf(stderr, "%s: %s\n", path.c_str(), first.error().message.c_str());
+        return 1;
+      }
+      TriangleMesh mesh = first->clean.mesh;
+      for (int k = 0; k < subdivide; ++k) mesh = midpoint_subdivision(mesh);
+      bytes = off_text(mesh);
+      format = MeshFormat::off;
+    }
+    std::vector<std::vector<double>> samples(kStages);
+    int vertices = 0;
+    for (int run = 0; run < runs; ++run) {
+      auto a = analyse_mesh_bytes(bytes, format, options);
+      if (!a) {
+        std::fprintf(stderr, "%s: %s\n", path.c_str(), a.error().message.c_str());
+        return 1;
+      }
+      vertices = a->clean.mesh.vertex_count();
+      const auto t = stage_times(*a);
+      for (int i = 0; i < kStages; ++i) samples[i].push_back(t[i]);
+    }
+    std::string name = path.substr(path.find_last_of('/') + 1);
+    if (subdivide > 0) name += " (subdivided x" + std::to_string(subdivide) + ")";
+    std::printf("| %s | %d |", name.c_str(), vertices);
+    for (int i = 0; i < kStages; ++i) std::printf(" %.2f |", median(samples[i]));
+    std::printf("\n");
+    sizes.emplace_back(vertices, median(samples[kStages - 1]));
+    std::fflush(stdout);
+  }
+  for (std::size_t i = 1; i < sizes.size(); ++i)
+    std::printf("growth exponent %zu->%zu: %.2f\n", i, i + 1,
+                std::log(sizes[i].second / sizes[i - 1].second) /
+                    std::log(sizes[i].first / sizes[i - 1].first));
+  std::printf("medians of %d runs, milliseconds, one thread\n", runs);
+  return 0;
+}
+
+}  // namespace reebdex

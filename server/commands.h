@@ -1,0 +1,10 @@
+// The subcommands of the `reebdex` executable; each returns the process exit code.
+#pragma once
+
+namespace reebdex {
+
+int run_signature_command(int argc, char** argv);
+int run_bench_command(int argc, char** argv);
+int run_chart_stats_command(int argc, char** argv);
+
+}  // namespace reebdex

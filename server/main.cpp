@@ -1,0 +1,41 @@
+#include <malloc.h>
+
+#include <cstdio>
+#include <string>
+
+#include "server/commands.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: reebdex COMMAND ...\n"
+    "  signature MESH [--json] [--segmentation OUT.ply] [--persistence F] [--feature-radius F]\n"
+    "                 [--max-vertices N]   Reeb charts and stretching signatures of one mesh\n"
+    "  bench [--runs N] [--subdivide K] MESH...\n"
+    "                 per-stage timings (median over runs) of the signature pipeline\n"
+    "  chart-stats DIR --labels labels.csv [--persistence a,b,...]\n"
+    "                 feature points and charts per class, and their stability across poses\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Keep freed memory in the heap instead of returning it to the system: every stage allocates
+  // arrays of mesh size, and on this kind of VM each fresh page costs about 10 us to fault in,
+  // which doubled the pipeline's time.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  if (command == "signature") return reebdex::run_signature_command(argc, argv);
+  if (command == "bench") return reebdex::run_bench_command(argc, argv);
+  if (command == "chart-stats") return reebdex::run_chart_stats_command(argc, argv);
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  std::fprintf(stderr, "reebdex: unknown command '%s'\n%s", command.c_str(), kUsage);
+  return 2;
+}
