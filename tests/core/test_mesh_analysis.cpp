@@ -12,7 +12,8 @@ namespace {
 // The corner of a cube cut off: three right angles at the origin, so each of the four corners is
 // an extremity (on a regular tetrahedron the farthest points are face centres instead).
 TriangleMesh tetrahedron() {
-  return {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+  return {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+          {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
 }
 
 TEST(MeshAnalysis, TetrahedronIsRefinedAndGetsAFeaturePointPerCorner) {

@@ -80,6 +80,10 @@ struct ClosedCgalMesh {
   int genus;
 };
 
+void PrintTo(const ClosedCgalMesh& m, std::ostream* out) {
+  *out << m.file;
+}
+
 class CgalClosed : public ::testing::TestWithParam<ClosedCgalMesh> {};
 
 TEST_P(CgalClosed, ChartsWithLoopsEqualToGenus) {
@@ -111,6 +115,10 @@ struct BrokenCgalMesh {
   const char* repair_or_error;  // a repair kind when the mesh is analysed, else an error code
   int genus;
 };
+
+void PrintTo(const BrokenCgalMesh& m, std::ostream* out) {
+  *out << m.file;
+}
 
 class CgalBroken : public ::testing::TestWithParam<BrokenCgalMesh> {};
 

@@ -48,6 +48,10 @@ struct ConeCase {
   double radius, height;
 };
 
+void PrintTo(const ConeCase& c, std::ostream* out) {
+  *out << "r=" << c.radius << " h=" << c.height;
+}
+
 class ConeSignature : public ::testing::TestWithParam<ConeCase> {};
 
 TEST_P(ConeSignature, IsSineOfHalfApexAngle) {
@@ -66,7 +70,10 @@ TEST_P(ConeSignature, IsSineOfHalfApexAngle) {
 // Half apex angles of about 63, 45 and 18 degrees.
 INSTANTIATE_TEST_SUITE_P(ThreeApexAngles, ConeSignature,
                          ::testing::Values(ConeCase{1.0, 0.5}, ConeCase{1.0, 1.0},
-                                           ConeCase{1.0, 3.0}));
+                                           ConeCase{1.0, 3.0}),
+                         [](const auto& info) {
+                           return "height" + std::to_string(int(info.param.height * 10)) + "tenths";
+                         });
 
 TEST(StretchingSignature, FlatAnnulusMatchesItsClosedForm) {
   // A flat annulus between radii 1 and 2, rho from the inner circle: A(rho) = pi((1+rho)^2 - 1),
