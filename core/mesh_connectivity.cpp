@@ -1,26 +1,32 @@
 #include "core/mesh_connectivity.h"
 
+#include <algorithm>
 #include <string>
 
 namespace reebdex {
 namespace {
 
 // Orders the link edges (a -> b) of one vertex into a single cycle. Returns false when they do
-// not form exactly one cycle.
+// not form exactly one cycle. Edges are looked up by their start through a sorted index, so a
+// vertex of valence d costs d log d (fan caps of hole filling have valences in the hundreds).
 bool chain_link(std::span<const int> from, std::span<const int> to, std::span<const int> tris,
-                std::span<int> ring_out, std::span<int> tris_out) {
+                std::span<int> ring_out, std::span<int> tris_out, std::vector<int>& by_start) {
   const std::size_t n = from.size();
+  by_start.resize(n);
+  for (std::size_t j = 0; j < n; ++j) by_start[j] = int(j);
+  std::sort(by_start.begin(), by_start.end(), [&](int a, int b) { return from[a] < from[b]; });
+  for (std::size_t j = 1; j < n; ++j)
+    if (from[by_start[j]] == from[by_start[j - 1]]) return false;  // not a disk link
+  auto starting_at = [&](int vertex) -> std::size_t {
+    auto it = std::lower_bound(by_start.begin(), by_start.end(), vertex,
+                               [&](int edge, int v) { return from[edge] < v; });
+    return it != by_start.end() && from[*it] == vertex ? std::size_t(*it) : n;
+  };
   std::size_t current = 0;
   for (std::size_t k = 0; k < n; ++k) {
     ring_out[k] = from[current];
     tris_out[k] = tris[current];
-    const int next_vertex = to[current];
-    std::size_t next = n;
-    for (std::size_t j = 0; j < n; ++j)
-      if (from[j] == next_vertex) {
-        if (next != n) return false;  // two link edges leave the same vertex: not a disk link
-        next = j;
-      }
+    const std::size_t next = starting_at(to[current]);
     if (next == n) return false;
     if (k + 1 < n && next == 0) return false;  // closed a shorter cycle: several fans
     current = next;
@@ -54,32 +60,33 @@ Result<MeshConnectivity> MeshConnectivity::build(const TriangleMesh& mesh) {
 
   c.ring_.resize(total);
   c.ring_triangles_.resize(total);
+  std::vector<int> by_start;
   for (int v = 0; v < nv; ++v) {
     const int begin = c.offsets_[v], n = c.offsets_[v + 1] - begin;
     if (n < 3 ||
         !chain_link({from.data() + begin, std::size_t(n)}, {to.data() + begin, std::size_t(n)},
                     {tris.data() + begin, std::size_t(n)}, {c.ring_.data() + begin, std::size_t(n)},
-                    {c.ring_triangles_.data() + begin, std::size_t(n)}))
+                    {c.ring_triangles_.data() + begin, std::size_t(n)}, by_start))
       return make_error("mesh_not_manifold",
                         "vertex " + std::to_string(v) + " is not surrounded by one closed fan");
   }
 
-  // The triangle across edge (u -> w) of t is the one around w whose link edge starts at u...
-  // found by scanning w's fan, which is short.
+  // In u's fan, triangles_around(u)[i] spans (ring[i], ring[i+1]) and the one before it spans
+  // (ring[i-1], ring[i]): so across the edge from u to ring[i] lies the previous fan triangle.
   c.neighbours_.assign(3 * nt, -1);
-  for (int t = 0; t < nt; ++t)
-    for (int i = 0; i < 3; ++i) {
-      const int u = mesh.triangles[t][i], w = mesh.triangles[t][(i + 1) % 3];
-      for (int tri : c.triangles_around(u)) {
-        if (tri == t) continue;
-        const Triangle& o = mesh.triangles[tri];
-        for (int j = 0; j < 3; ++j)
-          if (o[j] == w && o[(j + 1) % 3] == u) c.neighbours_[3 * t + i] = tri;
-      }
-      if (c.neighbours_[3 * t + i] < 0)
-        return make_error("mesh_not_manifold", "edge " + std::to_string(u) + "-" +
-                                                   std::to_string(w) + " has no opposite triangle");
+  for (int u = 0; u < nv; ++u) {
+    const auto fan = c.triangles_around(u);
+    const int n = int(fan.size());
+    for (int i = 0; i < n; ++i) {
+      const int t = fan[i], w = c.ring_[c.offsets_[u] + i];
+      const Triangle& tri = mesh.triangles[t];
+      const int corner = tri[0] == u ? 0 : tri[1] == u ? 1 : 2;
+      if (tri[(corner + 1) % 3] != w)
+        return make_error("mesh_not_manifold",
+                          "vertex " + std::to_string(u) + " has an inconsistent fan");
+      c.neighbours_[3 * t + corner] = fan[(i + n - 1) % n];
     }
+  }
   return c;
 }
 
