@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <numeric>
 #include <string>
+#include <tuple>
 
 #include "core/disjoint_sets.h"
 #include "core/level_set_area.h"
@@ -24,14 +26,16 @@ class Partitioner {
       : mesh_(mesh), conn_(connectivity), f_(f), full_(detail == PartitionDetail::full) {}
 
   Result<ChartPartition> run(std::span<const int> node_vertices);
+  Result<ChartPartition> merge(std::span<const int> node_vertices, const ChartPartition& cut,
+                               std::span<const int> chart_of, std::span<const ChartEnds> ends);
 
  private:
   void make_levels(std::span<const int> node_vertices);
   void make_pieces();
   void mark_fibre(int level);
   void unite_pieces(DisjointSets& sets) const;
-  void glue_cancelled_branches(DisjointSets& sets);
-  Result<bool> summarise_charts(DisjointSets& sets);
+  void label_charts(DisjointSets& sets);
+  Result<bool> summarise_charts(const std::vector<char>& kept);
   void count_cells();
   struct EndClaim {
     int node;
@@ -64,7 +68,6 @@ class Partitioner {
   std::vector<int> fibre_node_;
   ChartPartition out_;
 };
-
 
 void Partitioner::make_levels(std::span<const int> node_vertices) {
   node_vertices_.assign(node_vertices.begin(), node_vertices.end());
@@ -167,62 +170,23 @@ double Partitioner::segment_length(int t, double value) const {
   return found == 2 ? norm(ends[1] - ends[0]) : 0;
 }
 
-// A region that touches a node only on one side belonged to a branch cancelled by persistence:
-// it is glued to the chart across its boundary curve (the chart the branch sprouted from).
-void Partitioner::glue_cancelled_branches(DisjointSets& sets) {
-  const int nt = mesh_.triangle_count();
-  const int np = out_.piece_offsets.back();
-  std::vector<int> root(np);
-  std::vector<char> has_lower(np), has_upper(np), glued(np);
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int p = 0; p < np; ++p) root[p] = sets.find(p);
-    std::fill(has_lower.begin(), has_lower.end(), 0);
-    std::fill(has_upper.begin(), has_upper.end(), 0);
-    std::fill(glued.begin(), glued.end(), 0);
-    for (int t = 0; t < nt; ++t)
-      for (int k = 1; k < out_.piece_count(t); ++k) {
-        const int p = out_.piece_offsets[t] + k;
-        if (fibre_node_[p] < 0 || root[p - 1] == root[p]) continue;
-        has_upper[root[p - 1]] = 1;
-        has_lower[root[p]] = 1;
-      }
-    for (std::size_t node = 0; node < node_vertices_.size(); ++node) {
-      if (!is_extremum_[node]) continue;
-      for (int t : conn_.triangles_around(node_vertices_[node])) {
-        const bool is_min = ranges_[t].sorted[0] == node_vertices_[node];
-        const int p = is_min ? out_.piece_offsets[t] : out_.piece_offsets[t + 1] - 1;
-        (is_min ? has_lower : has_upper)[root[p]] = 1;
-      }
-    }
-    // Every region missing an end is glued, once, to a region across its boundary curve.
-    for (int t = 0; t < nt; ++t)
-      for (int k = 1; k < out_.piece_count(t); ++k) {
-        const int p = out_.piece_offsets[t] + k;
-        if (fibre_node_[p] < 0) continue;
-        const int below = root[p - 1], above = root[p];
-        if (below == above) continue;
-        const int lacking = !has_upper[above] ? above : !has_lower[below] ? below : -1;
-        if (lacking < 0 || glued[lacking]) continue;
-        glued[lacking] = 1;
-        changed = sets.unite(below, above) || changed;
-      }
-  }
-}
-
-Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
+void Partitioner::label_charts(DisjointSets& sets) {
   const int np = out_.piece_offsets.back();
   std::vector<int> root_chart(np, -1);
   out_.piece_chart.resize(np);
+  int charts = 0;
   for (int p = 0; p < np; ++p) {
     int& chart = root_chart[sets.find(p)];
-    if (chart < 0) {
-      chart = int(out_.charts.size());
-      out_.charts.emplace_back();
-    }
+    if (chart < 0) chart = charts++;
     out_.piece_chart[p] = chart;
   }
-  for (auto& c : out_.charts) c.f_min = INFINITY, c.f_max = -INFINITY;
+  out_.charts.assign(charts, {});
+}
+
+// Areas and face counts (full detail), the curves between charts with their lengths, and each
+// chart's two end nodes. Only nodes in `kept` bound charts (all of them for a first cut).
+Result<bool> Partitioner::summarise_charts(const std::vector<char>& kept) {
+  std::map<std::tuple<int, int, int>, double> contacts;  // (below, above, node) -> length
 
   // Which nodes' curves bound each chart, from which side, and how long the curves are.
   std::vector<std::vector<EndClaim>> claims(out_.charts.size());
@@ -241,8 +205,10 @@ Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
       for (int k = 1; k < out_.piece_count(t); ++k) {
         const int p = out_.piece_offsets[t] + k;
         if (fibre_node_[p] < 0 || out_.piece_chart[p] == out_.piece_chart[p - 1]) continue;
-        claim(out_.piece_chart[p - 1], fibre_node_[p], false, 0);
-        claim(out_.piece_chart[p], fibre_node_[p], true, 0);
+        const double length = segment_length(t, out_.levels[out_.first_level[t] + k - 1]);
+        claim(out_.piece_chart[p - 1], fibre_node_[p], false, length);
+        claim(out_.piece_chart[p], fibre_node_[p], true, length);
+        contacts[{out_.piece_chart[p - 1], out_.piece_chart[p], fibre_node_[p]}] += length;
       }
       continue;
     }
@@ -256,19 +222,18 @@ Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
       const double lo = out_.piece_low(t, k, r.low), hi = out_.piece_high(t, k, r.high);
       const double fa = f_[r.sorted[0]], fb = f_[r.sorted[1]], fc = f_[r.sorted[2]];
       c.area += area_below(fa, fb, fc, area, hi) - area_below(fa, fb, fc, area, lo);
-      c.f_min = std::min(c.f_min, lo);
-      c.f_max = std::max(c.f_max, hi);
       if (out_.piece_chart[p] != previous_chart) ++c.face_count;
       if (k > 0 && fibre_node_[p] >= 0 && out_.piece_chart[p] != out_.piece_chart[p - 1]) {
         const double length = segment_length(t, lo);
         claim(out_.piece_chart[p - 1], fibre_node_[p], false, length);  // chart below the curve
         claim(out_.piece_chart[p], fibre_node_[p], true, length);
+        contacts[{out_.piece_chart[p - 1], out_.piece_chart[p], fibre_node_[p]}] += length;
       }
       previous_chart = out_.piece_chart[p];
     }
   }
   for (std::size_t node = 0; node < node_vertices_.size(); ++node) {
-    if (!is_extremum_[node]) continue;
+    if (!is_extremum_[node] || !kept[node]) continue;
     const int v = node_vertices_[node];
     for (int t : conn_.triangles_around(v)) {
       const bool is_min = ranges_[t].sorted[0] == v;
@@ -280,17 +245,23 @@ Result<bool> Partitioner::summarise_charts(DisjointSets& sets) {
     auto ends = resolve_ends(claims[chart], out_.charts[chart]);
     if (!ends) return ends.error();
   }
+  out_.contacts.clear();
+  for (const auto& [key, length] : contacts)
+    out_.contacts.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), length});
   return true;
 }
 
-// A chart lies above its lower node and below its upper one. A branch glued back to the chart it
-// sprouts from can also touch its saddle's curve from the other side, next to a third region;
-// that curve is still the chart's upper (or lower) end, so the ends are the lowest node seen from
-// above and the highest seen from below, and every curve must belong to one of the two.
+// A chart of a cut lies above its lower node and below its upper one: the lowest node seen from
+// above and the highest seen from below. Merged charts come with their ends (the simplified
+// graph's arcs): a cancelled branch glued on can make a chart touch its upper node's curve from
+// above, beside another chart, so sides prove nothing there. Either way every curve bounding the
+// chart must belong to one of its two ends, and its length counts towards that end.
 Result<bool> Partitioner::resolve_ends(const std::vector<EndClaim>& claims,
                                        PartitionChart& chart) const {
   auto level = [&](int node) { return f_[node_vertices_[node]]; };
+  const bool ends_given = chart.lower_node >= 0 && chart.upper_node >= 0;
   for (const EndClaim& c : claims) {
+    if (ends_given) break;
     int& end = c.from_below ? chart.lower_node : chart.upper_node;
     if (end < 0 || (c.from_below ? level(c.node) < level(end) : level(c.node) > level(end)))
       end = c.node;
@@ -360,11 +331,37 @@ Result<ChartPartition> Partitioner::run(std::span<const int> node_vertices) {
   for (int level = 0; level < int(out_.levels.size()); ++level) mark_fibre(level);
   DisjointSets sets(out_.piece_offsets.back());
   unite_pieces(sets);
-  out_.piece_chart.assign(out_.piece_offsets.back(), 0);
-  glue_cancelled_branches(sets);
-  auto ok = summarise_charts(sets);
+  label_charts(sets);
+  auto ok = summarise_charts(std::vector<char>(node_vertices.size(), 1));
   if (!ok) return ok.error();
   if (full_) count_cells();
+  out_.boundary_node = fibre_node_;
+  return std::move(out_);
+}
+
+Result<ChartPartition> Partitioner::merge(std::span<const int> node_vertices,
+                                          const ChartPartition& cut, std::span<const int> chart_of,
+                                          std::span<const ChartEnds> ends) {
+  make_levels(node_vertices);
+  make_pieces();
+  fibre_node_ = cut.boundary_node;
+  int charts = 0;
+  out_.piece_chart.resize(cut.piece_chart.size());
+  for (std::size_t p = 0; p < cut.piece_chart.size(); ++p) {
+    out_.piece_chart[p] = chart_of[cut.piece_chart[p]];
+    charts = std::max(charts, out_.piece_chart[p] + 1);
+  }
+  out_.charts.assign(std::max<std::size_t>(charts, ends.size()), {});
+  std::vector<char> kept(node_vertices.size(), 0);
+  for (std::size_t c = 0; c < ends.size(); ++c) {
+    out_.charts[c].lower_node = ends[c].lower;
+    out_.charts[c].upper_node = ends[c].upper;
+    kept[ends[c].lower] = kept[ends[c].upper] = 1;
+  }
+  auto ok = summarise_charts(kept);
+  if (!ok) return ok.error();
+  count_cells();
+  out_.boundary_node = fibre_node_;
   return std::move(out_);
 }
 
@@ -376,6 +373,14 @@ Result<ChartPartition> partition_into_charts(const TriangleMesh& mesh,
                                              std::span<const int> node_vertices,
                                              PartitionDetail detail) {
   return Partitioner(mesh, connectivity, f, detail).run(node_vertices);
+}
+
+Result<ChartPartition> merge_charts(const TriangleMesh& mesh, const MeshConnectivity& connectivity,
+                                    std::span<const double> f, std::span<const int> node_vertices,
+                                    const ChartPartition& cut, std::span<const int> chart_of,
+                                    std::span<const ChartEnds> ends) {
+  return Partitioner(mesh, connectivity, f, PartitionDetail::full)
+      .merge(node_vertices, cut, chart_of, ends);
 }
 
 }  // namespace reebdex

@@ -21,7 +21,17 @@ struct PartitionChart {
   double upper_perimeter = 0;
   int euler_characteristic = 0;  // of the open chart (compactly supported): disk 1, annulus 0
   int face_count = 0;            // triangles with a piece in the chart
-  double f_min = 0, f_max = 0;
+};
+
+// The nodes a chart runs between (node indices), lower first.
+struct ChartEnds {
+  int lower = -1, upper = -1;
+};
+
+// A stretch of a node's level curve with one chart below it and another above.
+struct ChartContact {
+  int below = -1, above = -1, node = -1;
+  double length = 0;
 };
 
 struct ChartPartition {
@@ -30,7 +40,11 @@ struct ChartPartition {
   std::vector<int> piece_offsets;  // pieces of triangle t: [piece_offsets[t], piece_offsets[t+1])
   std::vector<int> first_level;    // per triangle: index of the first level above its minimum
   std::vector<int> piece_chart;    // chart of every piece
+  // Per piece k >= 1 of a triangle: the node whose level curve separates it from piece k-1, or
+  // -1 for a regular level curve.
+  std::vector<int> boundary_node;
   std::vector<PartitionChart> charts;
+  std::vector<ChartContact> contacts;  // between different charts, summed per (below, above, node)
 
   int piece_count(int t) const { return piece_offsets[t + 1] - piece_offsets[t]; }
   // Value range [lo, hi] of piece k of triangle t, given the triangle's own range.
@@ -46,13 +60,20 @@ struct ChartPartition {
 // `full` adds areas, perimeters, face counts and Euler characteristics.
 enum class PartitionDetail { graph, full };
 
-// Cuts the surface at the level curves through node_vertices (f strictly ordered). A region cut
-// off by a node that keeps only some of its branches (a branch cancelled by persistence) is
-// glued to the chart across its boundary, so every chart ends at exactly one node on each side.
+// Cuts the surface at the level curves through node_vertices (f strictly ordered): every chart
+// ends at exactly one node on each side, or the cut fails with "reeb_graph_inconsistent".
 Result<ChartPartition> partition_into_charts(const TriangleMesh& mesh,
                                              const MeshConnectivity& connectivity,
                                              std::span<const double> f,
                                              std::span<const int> node_vertices,
                                              PartitionDetail detail = PartitionDetail::full);
+
+// The charts of a coarser Reeb graph as unions of a cut's charts: chart c of `cut` becomes chart
+// chart_of[c], which runs between ends[chart_of[c]]. Computes every measure of the result, and
+// fails if a merged chart is bounded by a curve of any other node.
+Result<ChartPartition> merge_charts(const TriangleMesh& mesh, const MeshConnectivity& connectivity,
+                                    std::span<const double> f, std::span<const int> node_vertices,
+                                    const ChartPartition& cut, std::span<const int> chart_of,
+                                    std::span<const ChartEnds> ends);
 
 }  // namespace reebdex

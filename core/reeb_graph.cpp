@@ -27,8 +27,14 @@ namespace {
 // Mutable view of the graph for simplification, with the arcs above and below every node.
 struct WorkingGraph {
   explicit WorkingGraph(const ReebGraph& g)
-      : nodes(g.nodes), arcs(g.arcs), up(g.nodes.size()), down(g.nodes.size()) {
+      : nodes(g.nodes),
+        arcs(g.arcs),
+        up(g.nodes.size()),
+        down(g.nodes.size()),
+        regions(int(g.arcs.size())) {
     node_alive.assign(nodes.size(), 1);
+    representative.resize(arcs.size());
+    for (int a = 0; a < int(arcs.size()); ++a) representative[a] = a;
     for (int a = 0; a < int(arcs.size()); ++a) {
       up[arcs[a].lower].push_back(a);
       down[arcs[a].upper].push_back(a);
@@ -54,12 +60,20 @@ struct WorkingGraph {
     arcs[below].upper = top;
     down[top].push_back(below);
     node_alive[node] = 0;
+    regions.unite(below, above);
+    keep_representative(below);
   }
+
+  // The working arc id stays the id under which the region set is found.
+  void keep_representative(int arc) { representative[regions.find(arc)] = arc; }
+  int arc_of_region(int original_arc) { return representative[regions.find(original_arc)]; }
 
   std::vector<ReebNode> nodes;
   std::vector<ReebArc> arcs;
   std::vector<std::vector<int>> up, down;
   std::vector<char> node_alive;
+  DisjointSets regions;             // original arcs (charts) merged so far
+  std::vector<int> representative;  // region root -> the working arc that holds it
 
  private:
   static void erase(std::vector<int>& v, int x) {
@@ -103,22 +117,58 @@ Cancellation cheapest_branch(const WorkingGraph& g, double threshold) {
   return best;
 }
 
+// The arc across `saddle`'s curve from the cancelled branch `arc` (on the other side) that
+// shares the longest boundary with it; ties go to the smaller arc id.
+int glue_target(WorkingGraph& g, int arc, int saddle, bool branch_is_above,
+                const std::vector<ChartContact>& contacts) {
+  const std::vector<int>& candidates = g.arcs_of(saddle, !branch_is_above);
+  std::vector<double> shared(candidates.size(), 0);
+  for (const ChartContact& c : contacts) {
+    const int branch_side = branch_is_above ? c.above : c.below;
+    const int other_side = branch_is_above ? c.below : c.above;
+    if (g.arc_of_region(branch_side) != arc) continue;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (g.arc_of_region(other_side) == candidates[i]) shared[i] += c.length;
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < candidates.size(); ++i)
+    if (shared[i] > shared[best] || (shared[i] == shared[best] && candidates[i] < candidates[best]))
+      best = i;
+  return candidates[best];
+}
+
 }  // namespace
 
-std::vector<int> persistent_nodes(const ReebGraph& graph, double threshold) {
+Simplification simplify_by_persistence(const ReebGraph& graph, double threshold,
+                                       const std::vector<ChartContact>& contacts) {
   WorkingGraph g(graph);
   for (int node = 0; node < int(g.nodes.size()); ++node) g.drop_if_regular(node);
   for (;;) {
     const Cancellation c = cheapest_branch(g, threshold);
     if (c.leaf < 0) break;
+    const bool above = g.nodes[c.leaf].kind == CriticalKind::maximum;
     g.node_alive[c.leaf] = 0;
     g.remove_arc(c.arc);
+    // Glue the branch's region across the saddle's curve, then let the saddle go if it became
+    // regular (its two remaining arcs join, taking the branch along).
+    const int target = glue_target(g, c.arc, c.saddle, above, contacts);
+    g.regions.unite(target, c.arc);
+    g.keep_representative(target);
     g.drop_if_regular(c.saddle);
   }
-  std::vector<int> kept;
+  Simplification out;
   for (int node = 0; node < int(g.nodes.size()); ++node)
-    if (g.node_alive[node]) kept.push_back(node);
-  return kept;
+    if (g.node_alive[node]) out.kept_nodes.push_back(node);
+  std::vector<int> new_id(g.arcs.size(), -1);
+  for (int a = 0; a < int(g.arcs.size()); ++a) {
+    const int arc = g.arc_of_region(a);
+    if (new_id[arc] < 0) {
+      new_id[arc] = int(out.arcs.size());
+      out.arcs.push_back(g.arcs[arc]);
+    }
+    out.arc_of.push_back(new_id[arc]);
+  }
+  return out;
 }
 
 }  // namespace reebdex

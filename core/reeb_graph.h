@@ -16,10 +16,7 @@ struct ReebNode {
   CriticalKind kind = CriticalKind::saddle;
 };
 
-struct ReebArc {
-  int lower = -1;  // node ids; lower has the smaller f
-  int upper = -1;
-};
+using ReebArc = ChartEnds;  // node ids; lower has the smaller f
 
 struct ReebGraph {
   std::vector<ReebNode> nodes;
@@ -31,10 +28,21 @@ struct ReebGraph {
 
 ReebGraph reeb_graph(const std::vector<ReebNode>& nodes, const ChartPartition& partition);
 
+// The simplified graph as a merge of the original one: which nodes remain, which new arc each
+// original arc (chart) became part of, and the new arcs' ends (original node ids).
+struct Simplification {
+  std::vector<int> kept_nodes;
+  std::vector<int> arc_of;  // original arc -> new arc
+  std::vector<ReebArc> arcs;
+};
+
 // Cancels leaf branches (an extremum and the saddle it hangs from) whose f-span is below
 // `threshold`, smallest first, while the saddle keeps another branch on that side; nodes left
-// with one arc up and one down are dropped. Loops are never cancelled, and a branch is kept when
-// cancelling it would join two extrema directly. Returns the ids of the nodes that remain.
-std::vector<int> persistent_nodes(const ReebGraph& graph, double threshold);
+// with one arc up and one down are dropped and their arcs joined. Loops are never cancelled, and
+// a branch is kept when cancelling it would join two extrema directly. A cancelled branch joins
+// the arc across the saddle's curve with which it shares the longest boundary (`contacts`, from
+// the cut the graph was built from), so the result does not depend on vertex numbering.
+Simplification simplify_by_persistence(const ReebGraph& graph, double threshold,
+                                       const std::vector<ChartContact>& contacts);
 
 }  // namespace reebdex

@@ -32,6 +32,37 @@ Result<ReebGraph> checked_graph(const std::vector<ReebNode>& nodes, const ChartP
   return graph;
 }
 
+// The simplified graph with its nodes renumbered 0..k-1, checked against the merged charts (each
+// must end where the simplification says) and against the genus; charts get the new node ids.
+Result<ReebGraph> simplified_graph(const std::vector<ReebNode>& nodes,
+                                   const Simplification& simplified, ChartPartition& partition,
+                                   int genus) {
+  std::vector<int> new_id(nodes.size(), -1);
+  ReebGraph graph;
+  for (int node : simplified.kept_nodes) {
+    new_id[node] = int(graph.nodes.size());
+    graph.nodes.push_back(nodes[node]);
+  }
+  if (partition.charts.size() != simplified.arcs.size())
+    return make_error("reeb_graph_inconsistent",
+                      "the merged charts do not match the simplified graph");
+  for (std::size_t c = 0; c < partition.charts.size(); ++c) {
+    PartitionChart& chart = partition.charts[c];
+    if (chart.lower_node != simplified.arcs[c].lower ||
+        chart.upper_node != simplified.arcs[c].upper)
+      return make_error("reeb_graph_inconsistent",
+                        "merged chart " + std::to_string(c) + " does not end where its arc does");
+    chart.lower_node = new_id[chart.lower_node];
+    chart.upper_node = new_id[chart.upper_node];
+    graph.arcs.push_back({chart.lower_node, chart.upper_node});
+  }
+  if (graph.loops() != genus)
+    return make_error("reeb_loops_mismatch",
+                      "the simplified Reeb graph has " + std::to_string(graph.loops()) +
+                          " loops but the surface has genus " + std::to_string(genus));
+  return graph;
+}
+
 std::vector<ReebChart> describe_charts(const ShapeSignature& s, double area, double max_f) {
   std::vector<ReebChart> charts;
   for (int id = 0; id < int(s.partition.charts.size()); ++id) {
@@ -123,24 +154,20 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   s.unsimplified_nodes = int(nodes.size());
   s.timings_ms.critical_points = clock.lap();
 
-  // Full Reeb graph, checked; then simplified and cut again at the surviving nodes only.
-  auto full_partition =
-      partition_into_charts(mesh, *connectivity, s.f, node_vertices, PartitionDetail::graph);
-  if (!full_partition) return full_partition.error();
-  auto full_graph = checked_graph(nodes, *full_partition, genus);
+  // Full Reeb graph, checked; simplified by persistence; its charts merged accordingly.
+  auto cut = partition_into_charts(mesh, *connectivity, s.f, node_vertices, PartitionDetail::graph);
+  if (!cut) return cut.error();
+  auto full_graph = checked_graph(nodes, *cut, genus);
   if (!full_graph) return full_graph.error();
-  std::vector<ReebNode> kept_nodes;
-  std::vector<int> kept_vertices;
-  for (int node : persistent_nodes(*full_graph, options.persistence_fraction * max_f)) {
-    kept_nodes.push_back(nodes[node]);
-    kept_vertices.push_back(node_vertices[node]);
-  }
+  const Simplification simplified =
+      simplify_by_persistence(*full_graph, options.persistence_fraction * max_f, cut->contacts);
   s.timings_ms.reeb_graph = clock.lap();
 
-  auto partition = partition_into_charts(mesh, *connectivity, s.f, kept_vertices);
+  auto partition = merge_charts(mesh, *connectivity, s.f, node_vertices, *cut, simplified.arc_of,
+                                simplified.arcs);
   if (!partition) return partition.error();
   s.partition = std::move(*partition);
-  auto graph = checked_graph(kept_nodes, s.partition, genus);
+  auto graph = simplified_graph(nodes, simplified, s.partition, genus);
   if (!graph) return graph.error();
   s.reeb_graph = std::move(*graph);
   s.charts = describe_charts(s, s.surface_area, max_f);

@@ -29,7 +29,8 @@ struct AreaAccumulator {
     auto below = [&](double x) { return area_below(r[0], r[1], r[2], area, x); };
     const double base = below(lo), piece_area = below(hi) - base;
     if (piece_area <= 0) return;
-    int k = std::max(1, int(std::floor(lo * kSignatureSamples)));
+    // In double first: rho can be huge for pieces far outside the chart's span.
+    int k = int(std::clamp(std::floor(lo * kSignatureSamples), 1.0, double(kBins)));
     for (; k < kBins && double(k) / kSignatureSamples < hi; ++k)
       if (double(k) / kSignatureSamples > lo)
         partial[k] += below(double(k) / kSignatureSamples) - base;

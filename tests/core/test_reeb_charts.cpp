@@ -93,7 +93,9 @@ TEST(ReebCharts, PersistenceThresholdMergesSmallBranches) {
   strong.persistence_fraction = 0.2;
   auto a = compute_shape_signature(body, 0, none), b = compute_shape_signature(body, 0, strong);
   ASSERT_TRUE(a.ok() && b.ok());
-  EXPECT_GE(a->charts.size(), b->charts.size());
+  // Measured: 78 charts without simplification, 7 at 0.2; the four limb tips keep their disks.
+  EXPECT_LT(b->charts.size(), a->charts.size() / 2);
+  EXPECT_GE(count(*b, ChartType::disk), 4);
   expect_valid_charts(body, *a, 0);
   expect_valid_charts(body, *b, 0);
 }

@@ -76,6 +76,20 @@ TEST_P(Invariance, RenumberedVerticesAndFaces) {
                      signature_of(shapes::renumbered(s.mesh, 1234), s.genus));
 }
 
+// Repaired meshes have high-valence cap centres and multi-saddles, where cancelled branches must
+// be glued back by geometry, not by triangle order: every renumbering gives the same charts.
+TEST(InvarianceCheck, RenumberedRepairedMeshGivesTheSameCharts) {
+  auto soup = read_mesh_file(std::string(REEBDEX_CGAL_MESHES_DIR) + "/elephant-with-holes.off");
+  ASSERT_TRUE(soup.ok());
+  auto clean = clean_mesh(*soup);
+  ASSERT_TRUE(clean.ok());
+  const auto original = signature_of(clean->mesh, 3);
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    expect_same_charts(original, signature_of(shapes::renumbered(clean->mesh, seed), 3));
+  }
+}
+
 // The comparison is not vacuous: another pose of the same cat is not within the tolerance.
 TEST(InvarianceCheck, AnotherPoseIsNotWithinTolerance) {
   const auto a = signature_of(Invariance::real_mesh("cat3.off"), 0);
