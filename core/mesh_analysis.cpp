@@ -25,8 +25,10 @@ void refine_coarse_mesh(CleanMesh& clean, int min_vertices) {
     ++rounds;
   }
   clean.repairs.push_back({"subdivided_coarse_mesh", rounds,
-                           "subdivided " + std::to_string(rounds) + " times (midpoint, shape "
-                           "unchanged) from " + std::to_string(before) + " to " +
+                           "subdivided " + std::to_string(rounds) +
+                               " times (midpoint, shape "
+                               "unchanged) from " +
+                               std::to_string(before) + " to " +
                                std::to_string(clean.mesh.vertex_count()) + " vertices"});
 }
 

@@ -6,5 +6,7 @@ namespace reebdex {
 int run_signature_command(int argc, char** argv);
 int run_bench_command(int argc, char** argv);
 int run_chart_stats_command(int argc, char** argv);
+int run_eval_command(int argc, char** argv);
+int run_bench_ranking_command(int argc, char** argv);
 
 }  // namespace reebdex

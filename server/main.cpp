@@ -14,7 +14,12 @@ const char* kUsage =
     "  bench [--runs N] [--subdivide K] MESH...\n"
     "                 per-stage timings (median over runs) of the signature pipeline\n"
     "  chart-stats DIR --labels labels.csv [--persistence a,b,...]\n"
-    "                 feature points and charts per class, and their stability across poses\n";
+    "                 feature points and charts per class, and their stability across poses\n"
+    "  eval DIR --labels labels.csv [--method rcu|hba|d2|all] [--matrix OUT.csv]\n"
+    "                 [--plot pr.svg] [--json] [--threads N] [matching options]\n"
+    "                 leave-one-out NN, tiers, E-measure and DCG on a labelled set\n"
+    "  bench-ranking DIR [--runs N]\n"
+    "                 ranking time against 106, 1,000 and 10,000 models\n";
 
 }  // namespace
 
@@ -32,6 +37,8 @@ int main(int argc, char** argv) {
   if (command == "signature") return reebdex::run_signature_command(argc, argv);
   if (command == "bench") return reebdex::run_bench_command(argc, argv);
   if (command == "chart-stats") return reebdex::run_chart_stats_command(argc, argv);
+  if (command == "eval") return reebdex::run_eval_command(argc, argv);
+  if (command == "bench-ranking") return reebdex::run_bench_ranking_command(argc, argv);
   if (command == "--help" || command == "-h" || command == "help") {
     std::fputs(kUsage, stdout);
     return 0;

@@ -1,0 +1,118 @@
+// `reebdex eval` as a user runs it on the TOSCA set: every output it promises (tables, JSON,
+// distance matrix CSV, precision-recall SVG), failures reported and excluded, not fatal.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct CommandRun {
+  int exit_code;
+  std::string out;
+};
+
+CommandRun run(const std::string& arguments) {
+  const std::string command = std::string(REEBDEX_BINARY) + " " + arguments + " 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  char buffer[65536];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+const std::string kTosca = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
+  const std::string dir = ::testing::TempDir();
+  const std::string matrix = dir + "/matrix.csv", plot = dir + "/pr.svg";
+  const CommandRun r =
+      run("eval " + kTosca + "/meshes --labels " + kTosca +
+          "/labels-kind.csv --method all --json --matrix " + matrix + " --plot " + plot);
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["models"], 100);
+  ASSERT_EQ(j["methods"].size(), 3u);
+  for (const auto& m : j["methods"]) {
+    for (const char* key : {"nn", "first_tier", "second_tier", "e_measure", "dcg"}) {
+      const double x = m["scores"][key];
+      EXPECT_GE(x, 0);
+      EXPECT_LE(x, 1);
+    }
+    EXPECT_EQ(m["per_class"].size(), 7u);
+    EXPECT_EQ(m["precision_recall"].size(), 21u);
+  }
+  EXPECT_EQ(j["methods"][0]["method"], "RCU");
+  // Pose-invariant charts beat the pose-sensitive global D2 on this articulated set.
+  EXPECT_GT(j["methods"][0]["scores"]["first_tier"], j["methods"][2]["scores"]["first_tier"]);
+
+  std::istringstream csv(read_file(matrix));
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("file,label,", 0), 0u);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 101);
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 101) << row.substr(0, 40);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 100);
+
+  const std::string svg = read_file(plot);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("RCU"), std::string::npos);
+  EXPECT_NE(svg.find("D2"), std::string::npos);
+}
+
+TEST(EvalCommand, FailedFilesAreReportedAndExcluded) {
+  const std::string dir = ::testing::TempDir() + "/eval-small";
+  std::filesystem::create_directories(dir);
+  std::ofstream labels(dir + "/labels.csv");
+  labels << "file,class\n";
+  for (const char* f : {"cat0.off", "cat1.off", "horse0.off", "horse5.off"}) {
+    std::filesystem::copy_file(kTosca + "/meshes/" + f, dir + "/" + f,
+                               std::filesystem::copy_options::overwrite_existing);
+    labels << f << ',' << std::string(f).substr(0, std::string(f).find_first_of("0123456789"))
+           << '\n';
+  }
+  std::ofstream(dir + "/broken.off") << "OFF\n3 1 0\n0 0 0\n";
+  labels << "broken.off,cat\nmissing.off,horse\n";
+  labels.close();
+  const CommandRun r = run("eval " + dir + " --labels " + dir + "/labels.csv --json");
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["models"], 4);
+  ASSERT_EQ(j["failures"].size(), 2u);
+  EXPECT_NE(j["failures"][0].get<std::string>().find("broken.off: mesh_truncated"),
+            std::string::npos);
+  EXPECT_NE(j["failures"][1].get<std::string>().find("missing.off: io_error"), std::string::npos);
+}
+
+TEST(EvalCommand, TableHasThePapersColumns) {
+  const CommandRun r = run("eval " + kTosca + "/meshes --labels " + kTosca + "/labels.csv");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("| method | NN | 1st tier | 2nd tier | E-measure | DCG |"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("| RCU |"), std::string::npos);
+  EXPECT_NE(r.out.find("most frequent wrong first results"), std::string::npos);
+}
+
+TEST(EvalCommand, UnknownMethodIsAUsageError) {
+  EXPECT_EQ(
+      run("eval " + kTosca + "/meshes --labels " + kTosca + "/labels.csv --method x").exit_code, 2);
+}
+
+}  // namespace
