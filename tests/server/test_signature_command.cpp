@@ -83,6 +83,8 @@ TEST(SignatureCommand, BrokenFileGivesJsonErrorAndExitOne) {
   EXPECT_FALSE(j["error"]["message"].get<std::string>().empty());
 }
 
-TEST(SignatureCommand, UsageErrorExitsTwo) { EXPECT_EQ(run("signature").exit_code, 2); }
+TEST(SignatureCommand, UsageErrorExitsTwo) {
+  EXPECT_EQ(run("signature").exit_code, 2);
+}
 
 }  // namespace
