@@ -9,27 +9,23 @@
 namespace reebdex {
 namespace {
 
-ChartSet random_set(std::mt19937& rng) {
+ChartDescriptor random_chart(std::mt19937& rng, int id) {
   std::uniform_real_distribution<float> lambda(0.1f, 3.0f);
+  ChartDescriptor c;
+  c.chart_id = id;
+  c.area_ratio = lambda(rng) / 30;
+  for (float& x : c.signature) x = lambda(rng);
+  compute_log_signature(c);
+  return c;
+}
+
+ChartSet random_set(std::mt19937& rng) {
   std::uniform_int_distribution<int> count(1, 8);
   ChartSet s;
   int id = 0;
-  for (int i = count(rng); i > 0; --i) {
-    ChartDescriptor c;
-    c.chart_id = id++;
-    c.area_ratio = lambda(rng) / 30;
-    for (float& x : c.signature) x = lambda(rng);
-    compute_log_signature(c);
-    s.disks.push_back(c);
-  }
-  for (int i = count(rng) / 2; i > 0; --i) {
-    ChartDescriptor c;
-    c.chart_id = id++;
-    c.area_ratio = lambda(rng) / 30;
-    for (float& x : c.signature) x = lambda(rng);
-    compute_log_signature(c);
-    s.annuli.push_back(c);
-  }
+  for (int i = count(rng); i > 0; --i) s.disks.push_back(random_chart(rng, id++));
+  for (int i = count(rng) / 2; i > 0; --i) s.annuli.push_back(random_chart(rng, id++));
+  s.minimum_disks = s.disks.size();
   return s;
 }
 

@@ -10,21 +10,14 @@
 #include <sstream>
 #include <string>
 
+#include "support/command_run.h"
+
 namespace {
 
-struct CommandRun {
-  int exit_code;
-  std::string out;
-};
+using reebdex::testing::CommandRun;
 
 CommandRun run(const std::string& arguments) {
-  const std::string command = std::string(REEBDEX_BINARY) + " " + arguments + " 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buffer[65536];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
+  return reebdex::testing::run_reebdex(arguments);
 }
 
 const std::string kTosca = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k";
