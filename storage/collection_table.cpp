@@ -1,0 +1,68 @@
+#include "storage/collection_table.h"
+
+namespace reebdex {
+namespace {
+
+constexpr const char* kSelectCollections =
+    "SELECT c.id, c.name, c.created_at, "
+    "(SELECT COUNT(*) FROM models m WHERE m.collection_id = c.id) FROM collections c ";
+
+CollectionRow read_collection(const SqliteStatement& row) {
+  CollectionRow collection;
+  collection.row = row.column_int64(0);
+  collection.info.name = row.column_text(1);
+  collection.info.created_at = row.column_text(2);
+  collection.info.models = row.column_int64(3);
+  return collection;
+}
+
+}  // namespace
+
+Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connection,
+                                                     const std::string& name) {
+  Result<SqliteStatement> select =
+      connection.prepare(std::string(kSelectCollections) + "WHERE c.name = ?1");
+  if (!select) return select.error();
+  Result<bool> row = select->bind_text(1, name).step();
+  if (!row) return row.error();
+  if (!*row) return std::optional<CollectionRow>();
+  return std::optional<CollectionRow>(read_collection(*select));
+}
+
+Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name) {
+  Result<std::optional<CollectionRow>> found = find_collection(connection, name);
+  if (!found) return found.error();
+  if (!*found) return make_error("collection_not_found", "no collection named " + name);
+  return **found;
+}
+
+Result<std::vector<CollectionRow>> all_collections(SqliteConnection& connection) {
+  Result<SqliteStatement> select =
+      connection.prepare(std::string(kSelectCollections) + "ORDER BY c.name");
+  if (!select) return select.error();
+  std::vector<CollectionRow> collections;
+  for (;;) {
+    Result<bool> row = select->step();
+    if (!row) return row.error();
+    if (!*row) return collections;
+    collections.push_back(read_collection(*select));
+  }
+}
+
+Result<std::int64_t> insert_collection(SqliteConnection& connection, const std::string& name,
+                                       const std::string& created_at) {
+  Result<SqliteStatement> insert =
+      connection.prepare("INSERT INTO collections (name, created_at) VALUES (?1, ?2)");
+  if (!insert) return insert.error();
+  Result<bool> done = insert->bind_text(1, name).bind_text(2, created_at).run();
+  if (!done) return done.error();
+  return connection.last_insert_rowid();
+}
+
+Result<bool> delete_collection_row(SqliteConnection& connection, std::int64_t row) {
+  Result<SqliteStatement> remove = connection.prepare("DELETE FROM collections WHERE id = ?1");
+  if (!remove) return remove.error();
+  return remove->bind_int64(1, row).run();
+}
+
+}  // namespace reebdex

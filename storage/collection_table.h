@@ -1,0 +1,31 @@
+// Reading and writing rows of the collections table (see schema_migrations.cpp).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "storage/model_index.h"
+#include "storage/sqlite_connection.h"
+
+namespace reebdex {
+
+struct CollectionRow {
+  std::int64_t row = 0;  // collections.id
+  CollectionInfo info;   // with its model count
+};
+
+Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connection,
+                                                     const std::string& name);
+// As find_collection, but "collection_not_found" when there is none.
+Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name);
+// By name, as the snapshot sorts them.
+Result<std::vector<CollectionRow>> all_collections(SqliteConnection& connection);
+Result<std::int64_t> insert_collection(SqliteConnection& connection, const std::string& name,
+                                       const std::string& created_at);
+// Its models and their charts go with it (ON DELETE CASCADE).
+Result<bool> delete_collection_row(SqliteConnection& connection, std::int64_t row);
+
+}  // namespace reebdex

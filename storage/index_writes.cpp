@@ -1,0 +1,106 @@
+#include "storage/index_writes.h"
+
+#include "storage/chart_table.h"
+#include "storage/collection_table.h"
+#include "storage/model_table.h"
+#include "storage/snapshot_edits.h"
+#include "storage/utc_timestamp.h"
+
+namespace reebdex {
+namespace {
+
+// The collection as published; an empty one if the snapshot lacks it (it cannot, since every
+// write that adds a row publishes it, but a missing entry must not take the daemon down).
+std::shared_ptr<const CollectionSnapshot> published_collection(const IndexSnapshot& current,
+                                                               const std::string& name) {
+  if (auto collection = current.find(name)) return collection;
+  auto empty = std::make_shared<CollectionSnapshot>();
+  empty->name = name;
+  return empty;
+}
+
+// Writes the model's row and charts; returns its created_at (the first write's, on replace).
+Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t collection_row,
+                                     const std::optional<FoundModel>& existing,
+                                     const PreparedModel& model) {
+  std::int64_t model_row = 0;
+  if (existing) {
+    model_row = existing->row;
+    Result<bool> updated = update_model(connection, model_row, model.row);
+    if (!updated) return updated.error();
+    Result<bool> deleted = delete_charts(connection, model_row);
+    if (!deleted) return deleted.error();
+  } else {
+    Result<std::int64_t> inserted = insert_model(connection, collection_row, model.row);
+    if (!inserted) return inserted.error();
+    model_row = *inserted;
+  }
+  Result<bool> charts = insert_charts(connection, model_row, model.charts);
+  if (!charts) return charts.error();
+  return existing ? existing->summary.created_at : model.row.summary.created_at;
+}
+
+}  // namespace
+
+Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& connection,
+                                                             const IndexSnapshot& current,
+                                                             const std::string& name) {
+  Result<std::optional<CollectionRow>> found = find_collection(connection, name);
+  if (!found) return found.error();
+  if (*found) return make_error("collection_exists", "a collection named " + name + " exists");
+  CollectionInfo info{name, 0, iso8601_utc_now()};
+  Result<std::int64_t> inserted = insert_collection(connection, name, info.created_at);
+  if (!inserted) return inserted.error();
+  auto empty = std::make_shared<CollectionSnapshot>();
+  empty->name = name;
+  return WriteOutcome<CollectionInfo>{std::move(info), index_with_collection(current, empty)};
+}
+
+Result<WriteOutcome<bool>> delete_collection_write(SqliteConnection& connection,
+                                                   const IndexSnapshot& current,
+                                                   const std::string& name) {
+  Result<CollectionRow> collection = existing_collection(connection, name);
+  if (!collection) return collection.error();
+  Result<bool> deleted = delete_collection_row(connection, collection->row);
+  if (!deleted) return deleted.error();
+  return WriteOutcome<bool>{true, index_without_collection(current, name)};
+}
+
+Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
+                                                   const IndexSnapshot& current,
+                                                   const std::string& collection,
+                                                   PreparedModel& model, bool replace) {
+  Result<CollectionRow> owner = existing_collection(connection, collection);
+  if (!owner) return owner.error();
+  const std::string& id = model.row.summary.id;
+  Result<std::optional<FoundModel>> existing = find_model(connection, owner->row, id);
+  if (!existing) return existing.error();
+  if (*existing && !replace)
+    return make_error("model_exists", "collection " + collection + " already has a model " + id);
+  Result<std::string> created_at = write_model_rows(connection, owner->row, *existing, model);
+  if (!created_at) return created_at.error();
+
+  ModelSummary summary = model.row.summary;
+  summary.created_at = std::move(*created_at);
+  auto changed = collection_with_model(*published_collection(current, collection), id,
+                                       summary.label, std::move(model.chart_set));
+  return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};
+}
+
+Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,
+                                              const IndexSnapshot& current,
+                                              const std::string& collection,
+                                              const std::string& id) {
+  Result<CollectionRow> owner = existing_collection(connection, collection);
+  if (!owner) return owner.error();
+  Result<std::optional<FoundModel>> existing = find_model(connection, owner->row, id);
+  if (!existing) return existing.error();
+  if (!*existing)
+    return make_error("model_not_found", "collection " + collection + " has no model " + id);
+  Result<bool> deleted = delete_model_row(connection, (*existing)->row);
+  if (!deleted) return deleted.error();
+  auto changed = collection_without_model(*published_collection(current, collection), id);
+  return WriteOutcome<bool>{true, index_with_collection(current, changed)};
+}
+
+}  // namespace reebdex

@@ -1,0 +1,37 @@
+// The four writes, each run inside a transaction that the caller commits: each changes the rows
+// and returns, with its answer, the snapshot to publish once the COMMIT has succeeded. Building
+// the snapshot before committing means nothing can fail between COMMIT and publication.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/result.h"
+#include "storage/model_index.h"
+#include "storage/prepared_model.h"
+#include "storage/sqlite_connection.h"
+
+namespace reebdex {
+
+template <class T>
+struct WriteOutcome {
+  T answer;
+  std::shared_ptr<const IndexSnapshot> snapshot;
+};
+
+Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& connection,
+                                                             const IndexSnapshot& current,
+                                                             const std::string& name);
+Result<WriteOutcome<bool>> delete_collection_write(SqliteConnection& connection,
+                                                   const IndexSnapshot& current,
+                                                   const std::string& name);
+// Replacing keeps the model's row (and its created_at) and replaces all of its charts.
+Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
+                                                   const IndexSnapshot& current,
+                                                   const std::string& collection,
+                                                   PreparedModel& model, bool replace);
+Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,
+                                              const IndexSnapshot& current,
+                                              const std::string& collection, const std::string& id);
+
+}  // namespace reebdex

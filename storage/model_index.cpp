@@ -1,0 +1,225 @@
+#include "storage/model_index.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+#include "storage/collection_table.h"
+#include "storage/exception_barrier.h"
+#include "storage/index_connection.h"
+#include "storage/index_writes.h"
+#include "storage/mesh_compression.h"
+#include "storage/model_table.h"
+#include "storage/name_validation.h"
+#include "storage/prepared_model.h"
+#include "storage/published_snapshot.h"
+#include "storage/schema_migrations.h"
+#include "storage/snapshot_loading.h"
+#include "storage/sqlite_transaction.h"
+
+namespace reebdex {
+
+struct ModelIndex::State {
+  State(SqliteConnection c, std::shared_ptr<const IndexSnapshot> first)
+      : connection(std::move(c)), published(std::move(first)) {}
+
+  // Runs `change` in a write transaction and publishes its snapshot once COMMIT has succeeded;
+  // on any failure the transaction is rolled back and the published snapshot stays as it was.
+  template <class T, class Change>
+  Result<T> write(Change&& change) {
+    std::lock_guard<std::mutex> lock(mutex);
+    Result<SqliteTransaction> transaction = SqliteTransaction::begin(connection);
+    if (!transaction) return transaction.error();
+    Result<WriteOutcome<T>> outcome = change(connection, *published.load());
+    if (!outcome) return outcome.error();
+    Result<bool> committed = transaction->commit();
+    if (!committed) return committed.error();
+    published.store(std::move(outcome->snapshot));
+    return std::move(outcome->answer);
+  }
+
+  // The one connection, for writes and reads alike; the mutex serialises every use of it.
+  std::mutex mutex;
+  SqliteConnection connection;
+  // Replaced only under `mutex`, read by anyone at any time.
+  PublishedSnapshot published;
+};
+
+namespace {
+
+// Reads refuse what no write could have stored, with the same "invalid_name" as writes.
+std::optional<Error> check_names(const std::string& collection, const std::string* id) {
+  if (auto error = check_name(collection, "collection name")) return error;
+  if (id) return check_name(*id, "model id");
+  return std::nullopt;
+}
+
+Error model_not_found(const std::string& collection, const std::string& id) {
+  return make_error("model_not_found", "collection " + collection + " has no model " + id);
+}
+
+}  // namespace
+
+ModelIndex::~ModelIndex() = default;
+
+Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path) {
+  return without_exceptions([&]() -> Result<std::unique_ptr<ModelIndex>> {
+    Result<SqliteConnection> connection = open_index_connection(path);
+    if (!connection) return connection.error();
+    Result<int> migrated = migrate_schema(*connection, schema_migrations());
+    if (!migrated) return migrated.error();
+    Result<std::shared_ptr<const IndexSnapshot>> first = load_snapshot(*connection);
+    if (!first) return first.error();
+    std::unique_ptr<ModelIndex> index(new ModelIndex());
+    index->state_ = std::make_unique<State>(std::move(*connection), std::move(*first));
+    return index;
+  });
+}
+
+std::shared_ptr<const IndexSnapshot> ModelIndex::snapshot() const {
+  return state_->published.load();
+}
+
+Result<CollectionInfo> ModelIndex::create_collection(const std::string& name) {
+  return without_exceptions([&]() -> Result<CollectionInfo> {
+    if (auto error = check_names(name, nullptr)) return *error;
+    return state_->write<CollectionInfo>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return insert_collection_write(c, current, name);
+    });
+  });
+}
+
+Result<bool> ModelIndex::delete_collection(const std::string& name) {
+  return without_exceptions([&]() -> Result<bool> {
+    if (auto error = check_names(name, nullptr)) return *error;
+    return state_->write<bool>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return delete_collection_write(c, current, name);
+    });
+  });
+}
+
+Result<ModelSummary> ModelIndex::put_model(const std::string& collection, const ModelToStore& model,
+                                           bool replace) {
+  return without_exceptions([&]() -> Result<ModelSummary> {
+    if (auto error = check_names(collection, nullptr)) return *error;
+    Result<PreparedModel> prepared = prepare_model(model);
+    if (!prepared) return prepared.error();
+    return state_->write<ModelSummary>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return put_model_write(c, current, collection, *prepared, replace);
+    });
+  });
+}
+
+Result<bool> ModelIndex::delete_model(const std::string& collection, const std::string& id) {
+  return without_exceptions([&]() -> Result<bool> {
+    if (auto error = check_names(collection, &id)) return *error;
+    return state_->write<bool>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return delete_model_write(c, current, collection, id);
+    });
+  });
+}
+
+Result<std::vector<CollectionInfo>> ModelIndex::collections() {
+  return without_exceptions([&]() -> Result<std::vector<CollectionInfo>> {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<std::vector<CollectionRow>> rows = all_collections(state_->connection);
+    if (!rows) return rows.error();
+    std::vector<CollectionInfo> infos;
+    for (CollectionRow& row : *rows) infos.push_back(std::move(row.info));
+    return infos;
+  });
+}
+
+Result<CollectionInfo> ModelIndex::collection(const std::string& name) {
+  return without_exceptions([&]() -> Result<CollectionInfo> {
+    if (auto error = check_names(name, nullptr)) return *error;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<CollectionRow> row = existing_collection(state_->connection, name);
+    if (!row) return row.error();
+    return row->info;
+  });
+}
+
+Result<std::vector<ModelSummary>> ModelIndex::models(const std::string& collection,
+                                                     std::int64_t offset, std::int64_t limit,
+                                                     std::int64_t* total) {
+  return without_exceptions([&]() -> Result<std::vector<ModelSummary>> {
+    if (auto error = check_names(collection, nullptr)) return *error;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<CollectionRow> row = existing_collection(state_->connection, collection);
+    if (!row) return row.error();
+    if (total) *total = row->info.models;
+    // Out-of-range paging gives an empty page, never "all rows" (SQLite's LIMIT -1).
+    return model_page(state_->connection, row->row, std::max<std::int64_t>(offset, 0),
+                      std::max<std::int64_t>(limit, 0));
+  });
+}
+
+Result<ModelSummary> ModelIndex::model(const std::string& collection, const std::string& id) {
+  return without_exceptions([&]() -> Result<ModelSummary> {
+    if (auto error = check_names(collection, &id)) return *error;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<CollectionRow> row = existing_collection(state_->connection, collection);
+    if (!row) return row.error();
+    Result<std::optional<FoundModel>> found = find_model(state_->connection, row->row, id);
+    if (!found) return found.error();
+    if (!*found) return model_not_found(collection, id);
+    return (*found)->summary;
+  });
+}
+
+Result<StoredMesh> ModelIndex::mesh(const std::string& collection, const std::string& id) {
+  return without_exceptions([&]() -> Result<StoredMesh> {
+    if (auto error = check_names(collection, &id)) return *error;
+    Result<std::optional<CompressedMesh>> found = std::optional<CompressedMesh>();
+    {
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      Result<CollectionRow> row = existing_collection(state_->connection, collection);
+      if (!row) return row.error();
+      found = find_mesh(state_->connection, row->row, id);
+    }
+    if (!found) return found.error();
+    if (!*found) return model_not_found(collection, id);
+    // Decompressed outside the lock: it takes milliseconds the other users need not wait.
+    Result<std::string> bytes = decompress_mesh((*found)->data, (*found)->size);
+    if (!bytes) return bytes.error();
+    return StoredMesh{std::move(*bytes), mesh_format_from_name((*found)->format),
+                      std::move((*found)->label)};
+  });
+}
+
+Result<std::optional<std::string>> ModelIndex::content_hash(const std::string& collection,
+                                                            const std::string& id) {
+  return without_exceptions([&]() -> Result<std::optional<std::string>> {
+    if (auto error = check_names(collection, &id)) return *error;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<CollectionRow> row = existing_collection(state_->connection, collection);
+    if (!row) return row.error();
+    Result<std::optional<FoundModel>> found = find_model(state_->connection, row->row, id);
+    if (!found) return found.error();
+    if (!*found) return std::optional<std::string>();
+    return std::optional<std::string>((*found)->summary.content_hash);
+  });
+}
+
+Result<bool> ModelIndex::write_copy(const std::string& path) {
+  return without_exceptions([&]() -> Result<bool> {
+    if (path.empty()) return make_error("storage_error", "no path given for the copy");
+    // SQLite refuses an existing file too, but says only "output file already exists".
+    std::error_code error;
+    const auto type = std::filesystem::symlink_status(path, error).type();
+    if (type != std::filesystem::file_type::not_found && type != std::filesystem::file_type::none)
+      return make_error("storage_error",
+                        path + " already exists; a copy is never written over a file");
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<SqliteStatement> vacuum = state_->connection.prepare("VACUUM INTO ?1");
+    if (!vacuum) return vacuum.error();
+    Result<bool> done = vacuum->bind_text(1, path).run();
+    if (!done)
+      return make_error(done.error().code,
+                        "copying the index to " + path + ": " + done.error().message);
+    return true;
+  });
+}
+
+}  // namespace reebdex

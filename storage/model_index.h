@@ -1,0 +1,109 @@
+// The SQLite index of DESIGN §5: collections, models (with the uploaded mesh, compressed, so the
+// index can be rebuilt) and their charts, behind one writer connection; and the in-memory
+// snapshot that searches rank against, replaced atomically after every write. Knows nothing of
+// HTTP.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/chart_set.h"
+#include "core/mesh_analysis.h"
+#include "core/result.h"
+
+namespace reebdex {
+
+// One collection as searches see it: parallel arrays, immutable once published.
+struct CollectionSnapshot {
+  std::string name;
+  std::vector<std::string> ids;
+  std::vector<std::string> labels;
+  std::vector<ChartSet> charts;
+};
+
+// Every collection at one moment. Shared by readers; never modified after publication.
+struct IndexSnapshot {
+  std::vector<std::shared_ptr<const CollectionSnapshot>> collections;  // sorted by name
+  std::shared_ptr<const CollectionSnapshot> find(const std::string& name) const;
+};
+
+struct CollectionInfo {
+  std::string name;
+  std::int64_t models = 0;
+  std::string created_at;  // ISO 8601, UTC
+};
+
+struct ModelSummary {
+  std::string id, label;
+  int vertices = 0, faces = 0, genus = 0, charts = 0;
+  double surface_area = 0;
+  std::string content_hash;  // hex SHA-256 of the uploaded bytes
+  int signature_version = 0;
+  std::string created_at;
+};
+
+// What a write stores: the analysis of a mesh plus the bytes it came from.
+struct ModelToStore {
+  std::string id, label;
+  std::string mesh_bytes;  // as uploaded
+  MeshFormat format = MeshFormat::unknown;
+  const MeshAnalysis* analysis = nullptr;
+};
+
+struct StoredMesh {
+  std::string bytes;  // decompressed, as uploaded
+  MeshFormat format = MeshFormat::unknown;
+  std::string label;
+};
+
+// Error codes: "storage_error" (SQLite failed; message has its text), "storage_corrupt"
+// (a chart BLOB of the wrong length, an unknown schema version), "collection_not_found",
+// "collection_exists", "model_not_found", "model_exists", "invalid_name".
+class ModelIndex {
+ public:
+  // Opens or creates the database (WAL, synchronous=FULL, foreign_keys=ON), migrates the
+  // schema forward (PRAGMA user_version), and loads every signature into the first snapshot.
+  static Result<std::unique_ptr<ModelIndex>> open(const std::string& path);
+  ~ModelIndex();
+  ModelIndex(const ModelIndex&) = delete;
+  ModelIndex& operator=(const ModelIndex&) = delete;
+
+  // The current snapshot; cheap (an atomic shared_ptr load), safe from any thread.
+  std::shared_ptr<const IndexSnapshot> snapshot() const;
+
+  // Writes (serialised internally on the one writer connection). Each publishes a new snapshot.
+  Result<CollectionInfo> create_collection(const std::string& name);
+  Result<bool> delete_collection(const std::string& name);
+  // A model and its charts in one transaction; "model_exists" unless replace is true.
+  Result<ModelSummary> put_model(const std::string& collection, const ModelToStore& model,
+                                 bool replace);
+  Result<bool> delete_model(const std::string& collection, const std::string& id);
+
+  // Reads (from the writer connection, under its lock; they are rare and small).
+  Result<std::vector<CollectionInfo>> collections();
+  Result<CollectionInfo> collection(const std::string& name);
+  Result<std::vector<ModelSummary>> models(const std::string& collection, std::int64_t offset,
+                                           std::int64_t limit, std::int64_t* total);
+  Result<ModelSummary> model(const std::string& collection, const std::string& id);
+  Result<StoredMesh> mesh(const std::string& collection, const std::string& id);
+  // The content hash of a stored model, if any (for skipping unchanged files).
+  Result<std::optional<std::string>> content_hash(const std::string& collection,
+                                                  const std::string& id);
+
+  // A consistent copy of the whole database (VACUUM INTO), for backups and read replicas.
+  Result<bool> write_copy(const std::string& path);
+
+ private:
+  ModelIndex() = default;
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Hex SHA-256 of bytes (content hashes).
+std::string sha256_hex(std::string_view bytes);
+
+}  // namespace reebdex

@@ -1,0 +1,60 @@
+// Reading and writing rows of the models table (see schema_migrations.cpp). Models are listed
+// in external-id order (bytewise, as SQLite's BINARY collation and std::string compare), the
+// order of the snapshot.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "storage/model_index.h"
+#include "storage/sqlite_connection.h"
+
+namespace reebdex {
+
+// A model's row as a write stores it. summary.charts is not a column: it is counted from the
+// charts table when read.
+struct ModelRow {
+  ModelSummary summary;
+  std::string mesh_format;
+  std::int64_t mesh_size = 0;   // uncompressed
+  std::string compressed_mesh;  // zlib
+};
+
+struct FoundModel {
+  std::int64_t row = 0;  // models.id
+  ModelSummary summary;
+};
+
+// What the snapshot keeps of a model, besides its charts.
+struct ModelKey {
+  std::int64_t row = 0;
+  std::string id, label;
+};
+
+struct CompressedMesh {
+  std::string format, label;
+  std::int64_t size = 0;
+  std::string data;
+};
+
+Result<std::optional<FoundModel>> find_model(SqliteConnection& connection,
+                                             std::int64_t collection_row, const std::string& id);
+Result<std::vector<ModelSummary>> model_page(SqliteConnection& connection,
+                                             std::int64_t collection_row, std::int64_t offset,
+                                             std::int64_t limit);
+Result<std::vector<ModelKey>> model_keys(SqliteConnection& connection, std::int64_t collection_row);
+Result<std::optional<CompressedMesh>> find_mesh(SqliteConnection& connection,
+                                                std::int64_t collection_row, const std::string& id);
+
+Result<std::int64_t> insert_model(SqliteConnection& connection, std::int64_t collection_row,
+                                  const ModelRow& model);
+// Everything but the external id and created_at, which stay those of the first write.
+Result<bool> update_model(SqliteConnection& connection, std::int64_t model_row,
+                          const ModelRow& model);
+// Its charts go with it (ON DELETE CASCADE).
+Result<bool> delete_model_row(SqliteConnection& connection, std::int64_t model_row);
+
+}  // namespace reebdex

@@ -1,0 +1,26 @@
+// What may name a collection or a model, and what a label may be: well-formed UTF-8 without
+// control characters, of bounded length. Anything else (slashes, quotes, SQL) is allowed: names
+// only ever reach SQLite as bound parameters.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "core/result.h"
+
+namespace reebdex {
+
+constexpr std::size_t kMaxNameBytes = 128;
+constexpr std::size_t kMaxLabelBytes = 128;
+
+// True for well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF)
+// without C0 or C1 control characters or DEL.
+bool is_printable_utf8(std::string_view text);
+
+// "invalid_name" unless 1..kMaxNameBytes bytes of printable UTF-8; `what` names the thing in
+// the message ("collection name", "model id").
+std::optional<Error> check_name(std::string_view name, std::string_view what);
+// Labels may be empty; otherwise as names, "invalid_name".
+std::optional<Error> check_label(std::string_view label);
+
+}  // namespace reebdex

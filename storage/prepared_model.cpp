@@ -1,0 +1,38 @@
+#include "storage/prepared_model.h"
+
+#include "storage/mesh_compression.h"
+#include "storage/name_validation.h"
+#include "storage/utc_timestamp.h"
+
+namespace reebdex {
+
+Result<PreparedModel> prepare_model(const ModelToStore& model) {
+  if (auto error = check_name(model.id, "model id")) return *error;
+  if (auto error = check_label(model.label)) return *error;
+  if (model.analysis == nullptr)
+    return make_error("storage_error", "model " + model.id + " has no analysis to store");
+  Result<std::string> compressed = compress_mesh(model.mesh_bytes);
+  if (!compressed) return compressed.error();
+
+  const MeshAnalysis& analysis = *model.analysis;
+  PreparedModel prepared;
+  ModelSummary& s = prepared.row.summary;
+  s.id = model.id;
+  s.label = model.label;
+  s.vertices = analysis.clean.mesh.vertex_count();
+  s.faces = analysis.clean.mesh.triangle_count();
+  s.genus = analysis.signature.genus;
+  s.charts = static_cast<int>(analysis.signature.charts.size());
+  s.surface_area = analysis.signature.surface_area;
+  s.content_hash = sha256_hex(model.mesh_bytes);
+  s.signature_version = kSignatureVersion;
+  s.created_at = iso8601_utc_now();
+  prepared.row.mesh_format = mesh_format_name(model.format);
+  prepared.row.mesh_size = static_cast<std::int64_t>(model.mesh_bytes.size());
+  prepared.row.compressed_mesh = std::move(*compressed);
+  prepared.charts = stored_charts(analysis.signature);
+  prepared.chart_set = chart_set_from_stored(prepared.charts);
+  return prepared;
+}
+
+}  // namespace reebdex

@@ -1,0 +1,24 @@
+// Everything a model write stores, computed before the write lock is taken (hashing and
+// compressing a mesh takes milliseconds that other writers need not wait for).
+#pragma once
+
+#include <vector>
+
+#include "core/chart_set.h"
+#include "core/result.h"
+#include "storage/model_index.h"
+#include "storage/model_table.h"
+#include "storage/stored_chart.h"
+
+namespace reebdex {
+
+struct PreparedModel {
+  ModelRow row;
+  std::vector<StoredChart> charts;
+  ChartSet chart_set;  // what the snapshot will hold, as a load would rebuild it
+};
+
+// "invalid_name" for a bad id or label, "mesh_too_large", "storage_error" without an analysis.
+Result<PreparedModel> prepare_model(const ModelToStore& model);
+
+}  // namespace reebdex

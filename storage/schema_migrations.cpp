@@ -1,0 +1,110 @@
+#include "storage/schema_migrations.h"
+
+#include <string>
+
+#include "storage/sqlite_transaction.h"
+
+namespace reebdex {
+namespace {
+
+// Version 1. Models keep their uploaded mesh (compressed) so that the index can be rebuilt when
+// the signature algorithm changes; the mesh is the last column because SQLite reads the columns
+// after a large BLOB from its overflow pages, and loading the snapshot never needs the mesh.
+// Charts are a WITHOUT ROWID table clustered by (model_id, chart_index): a model's charts are
+// stored together, its primary key serves lookups and cascading deletes by model_id, and no
+// separate index on charts(model_id) is needed. models' UNIQUE(collection_id, external_id)
+// likewise serves lookups and cascades by collection.
+const char* const kVersion1 = R"sql(
+CREATE TABLE collections (
+  id INTEGER PRIMARY KEY,
+  name TEXT UNIQUE NOT NULL,
+  created_at TEXT NOT NULL
+);
+CREATE TABLE models (
+  id INTEGER PRIMARY KEY,
+  collection_id INTEGER NOT NULL REFERENCES collections(id) ON DELETE CASCADE,
+  external_id TEXT NOT NULL,
+  label TEXT NOT NULL DEFAULT '',
+  vertices INTEGER NOT NULL,
+  faces INTEGER NOT NULL,
+  genus INTEGER NOT NULL,
+  surface_area REAL NOT NULL,
+  content_hash TEXT NOT NULL,
+  signature_version INTEGER NOT NULL,
+  mesh_format TEXT NOT NULL,
+  mesh_size INTEGER NOT NULL,
+  created_at TEXT NOT NULL,
+  mesh BLOB,
+  UNIQUE (collection_id, external_id)
+);
+CREATE TABLE charts (
+  model_id INTEGER NOT NULL REFERENCES models(id) ON DELETE CASCADE,
+  chart_index INTEGER NOT NULL,
+  chart_id INTEGER NOT NULL,
+  type INTEGER NOT NULL CHECK (type IN (0, 1)),
+  at_minimum INTEGER NOT NULL CHECK (at_minimum IN (0, 1)),
+  area_ratio REAL NOT NULL,
+  f_span_ratio REAL NOT NULL,
+  perimeter_short REAL,
+  perimeter_long REAL,
+  face_count INTEGER NOT NULL,
+  samples BLOB NOT NULL,
+  PRIMARY KEY (model_id, chart_index)
+) WITHOUT ROWID;
+)sql";
+
+Result<int> user_version(SqliteConnection& connection) {
+  Result<SqliteStatement> statement = connection.prepare("PRAGMA user_version");
+  if (!statement) return statement.error();
+  Result<bool> row = statement->step();
+  if (!row) return row.error();
+  return *row ? static_cast<int>(statement->column_int64(0)) : 0;
+}
+
+Result<bool> apply(SqliteConnection& connection, const SchemaMigration& migration,
+                   int new_version) {
+  Result<SqliteTransaction> transaction = SqliteTransaction::begin(connection);
+  if (!transaction) return transaction.error();
+  Result<bool> done = connection.execute(migration.sql);
+  if (!done) {
+    return make_error(done.error().code, "migrating the schema to version " +
+                                             std::to_string(new_version) + " (" +
+                                             migration.description + "): " + done.error().message);
+  }
+  // PRAGMA takes no bound parameters; the version is a number we made.
+  done = connection.execute("PRAGMA user_version = " + std::to_string(new_version));
+  if (!done) return done;
+  return transaction->commit();
+}
+
+}  // namespace
+
+std::span<const SchemaMigration> schema_migrations() {
+  static const SchemaMigration kMigrations[] = {
+      {"collections, models and charts", kVersion1},
+  };
+  return kMigrations;
+}
+
+int latest_schema_version() {
+  return static_cast<int>(schema_migrations().size());
+}
+
+Result<int> migrate_schema(SqliteConnection& connection,
+                           std::span<const SchemaMigration> migrations) {
+  Result<int> found = user_version(connection);
+  if (!found) return found;
+  const int known = static_cast<int>(migrations.size());
+  if (*found > known || *found < 0) {
+    return make_error("storage_corrupt", "the index has schema version " + std::to_string(*found) +
+                                             ", this reebdex knows up to " + std::to_string(known) +
+                                             " (written by a newer reebdex?)");
+  }
+  for (int version = *found; version < known; ++version) {
+    Result<bool> done = apply(connection, migrations[std::size_t(version)], version + 1);
+    if (!done) return done.error();
+  }
+  return found;
+}
+
+}  // namespace reebdex

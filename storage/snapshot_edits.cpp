@@ -1,0 +1,91 @@
+#include "storage/snapshot_edits.h"
+
+#include <algorithm>
+
+namespace reebdex {
+namespace {
+
+std::size_t model_position(const CollectionSnapshot& c, const std::string& id) {
+  return std::size_t(std::lower_bound(c.ids.begin(), c.ids.end(), id) - c.ids.begin());
+}
+
+std::size_t collection_position(const IndexSnapshot& s, const std::string& name) {
+  const auto at = std::lower_bound(s.collections.begin(), s.collections.end(), name,
+                                   [](const std::shared_ptr<const CollectionSnapshot>& c,
+                                      const std::string& n) { return c->name < n; });
+  return std::size_t(at - s.collections.begin());
+}
+
+// A copy of `v` with `value` at `position`, either replacing the element there or inserted
+// before it; copied once, into a vector of the final size.
+template <class T>
+std::vector<T> copy_with(const std::vector<T>& v, std::size_t position, bool replace, T value) {
+  std::vector<T> out;
+  out.reserve(v.size() + (replace ? 0 : 1));
+  out.insert(out.end(), v.begin(), v.begin() + std::ptrdiff_t(position));
+  out.push_back(std::move(value));
+  out.insert(out.end(), v.begin() + std::ptrdiff_t(position + (replace ? 1 : 0)), v.end());
+  return out;
+}
+
+template <class T>
+std::vector<T> copy_without(const std::vector<T>& v, std::size_t position) {
+  std::vector<T> out;
+  out.reserve(v.size() - 1);
+  out.insert(out.end(), v.begin(), v.begin() + std::ptrdiff_t(position));
+  out.insert(out.end(), v.begin() + std::ptrdiff_t(position + 1), v.end());
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const CollectionSnapshot> collection_with_model(const CollectionSnapshot& before,
+                                                                const std::string& id,
+                                                                const std::string& label,
+                                                                ChartSet charts) {
+  const std::size_t at = model_position(before, id);
+  const bool replace = at < before.ids.size() && before.ids[at] == id;
+  auto after = std::make_shared<CollectionSnapshot>();
+  after->name = before.name;
+  after->ids = copy_with(before.ids, at, replace, id);
+  after->labels = copy_with(before.labels, at, replace, label);
+  after->charts = copy_with(before.charts, at, replace, std::move(charts));
+  return after;
+}
+
+std::shared_ptr<const CollectionSnapshot> collection_without_model(const CollectionSnapshot& before,
+                                                                   const std::string& id) {
+  const std::size_t at = model_position(before, id);
+  if (at == before.ids.size() || before.ids[at] != id)
+    return std::make_shared<CollectionSnapshot>(before);
+  auto after = std::make_shared<CollectionSnapshot>();
+  after->name = before.name;
+  after->ids = copy_without(before.ids, at);
+  after->labels = copy_without(before.labels, at);
+  after->charts = copy_without(before.charts, at);
+  return after;
+}
+
+std::shared_ptr<const IndexSnapshot> index_with_collection(
+    const IndexSnapshot& before, std::shared_ptr<const CollectionSnapshot> collection) {
+  const std::size_t at = collection_position(before, collection->name);
+  const bool replace =
+      at < before.collections.size() && before.collections[at]->name == collection->name;
+  auto after = std::make_shared<IndexSnapshot>();
+  after->collections = copy_with(before.collections, at, replace, std::move(collection));
+  return after;
+}
+
+std::shared_ptr<const IndexSnapshot> index_without_collection(const IndexSnapshot& before,
+                                                              const std::string& name) {
+  const std::size_t at = collection_position(before, name);
+  auto after = std::make_shared<IndexSnapshot>();
+  if (at == before.collections.size() || before.collections[at]->name != name) {
+    after->collections = before.collections;
+  } else {
+    after->collections = copy_without(before.collections, at);
+  }
+  return after;
+}
+
+}  // namespace reebdex

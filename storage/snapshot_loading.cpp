@@ -1,0 +1,48 @@
+#include "storage/snapshot_loading.h"
+
+#include "storage/chart_table.h"
+#include "storage/collection_table.h"
+#include "storage/model_table.h"
+#include "storage/stored_chart.h"
+
+namespace reebdex {
+namespace {
+
+Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnection& connection,
+                                                                  ChartReader& charts,
+                                                                  const CollectionRow& row) {
+  Result<std::vector<ModelKey>> keys = model_keys(connection, row.row);
+  if (!keys) return keys.error();
+  auto collection = std::make_shared<CollectionSnapshot>();
+  collection->name = row.info.name;
+  collection->ids.reserve(keys->size());
+  collection->labels.reserve(keys->size());
+  collection->charts.reserve(keys->size());
+  for (ModelKey& key : *keys) {
+    Result<std::vector<StoredChart>> stored = charts.charts_of(key.row);
+    if (!stored) return stored.error();
+    collection->ids.push_back(std::move(key.id));
+    collection->labels.push_back(std::move(key.label));
+    collection->charts.push_back(chart_set_from_stored(*stored));
+  }
+  return std::shared_ptr<const CollectionSnapshot>(std::move(collection));
+}
+
+}  // namespace
+
+Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& connection) {
+  Result<std::vector<CollectionRow>> rows = all_collections(connection);
+  if (!rows) return rows.error();
+  Result<ChartReader> charts = ChartReader::prepare(connection);
+  if (!charts) return charts.error();
+  auto snapshot = std::make_shared<IndexSnapshot>();
+  for (const CollectionRow& row : *rows) {
+    Result<std::shared_ptr<const CollectionSnapshot>> collection =
+        load_collection(connection, *charts, row);
+    if (!collection) return collection.error();
+    snapshot->collections.push_back(std::move(*collection));
+  }
+  return std::shared_ptr<const IndexSnapshot>(std::move(snapshot));
+}
+
+}  // namespace reebdex

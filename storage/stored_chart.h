@@ -1,0 +1,35 @@
+// A Reeb chart as the charts table keeps it: what ranking needs (type, which end of f a disk
+// holds, attributes, samples) plus what listings show (perimeters, face count), and the way
+// back from stored rows to the ChartSet that core's chart_set() builds.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/chart_set.h"
+#include "core/shape_signature.h"
+
+namespace reebdex {
+
+struct StoredChart {
+  int chart_index = 0;  // position in the shape's chart list
+  int chart_id = 0;
+  ChartType type = ChartType::disk;
+  bool at_minimum = false;  // a disk whose lower node is a minimum of f (a feature point)
+  double area_ratio = 0;
+  double f_span_ratio = 0;
+  std::optional<double> perimeter_short, perimeter_long;  // a disk has one boundary
+  int face_count = 0;
+  Signature samples{};
+};
+
+// The shape's charts in their own order, chart_index = position.
+std::vector<StoredChart> stored_charts(const ShapeSignature& shape);
+
+// The ChartSet chart_set(shape) gives, bit for bit, from stored_charts(shape) in chart_index
+// order: disks at minima, then disks at maxima, then annuli, each group in chart order, with
+// attributes narrowed to float as chart_set() narrows them and the log signature recomputed.
+ChartSet chart_set_from_stored(std::span<const StoredChart> charts);
+
+}  // namespace reebdex
