@@ -11,6 +11,10 @@ add_compile_options(-Wall -Wextra)
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -18,15 +22,21 @@ add_library(reebdex_core STATIC ${REEBDEX_CORE_SOURCES})
 target_include_directories(reebdex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reebdex_core PUBLIC Threads::Threads)
 
-# api/: JSON codecs (later: routes, auth, limits). Thin: parse, call core and storage, serialise.
+# storage/: the SQLite index and the in-memory snapshot. No HTTP.
+file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)
+add_library(reebdex_storage STATIC ${REEBDEX_STORAGE_SOURCES})
+target_link_libraries(reebdex_storage PUBLIC reebdex_core SQLite::SQLite3 ZLIB::ZLIB)
+
+# api/: routes, JSON codecs, auth, limits. Thin: parse, call core and storage, serialise.
 file(GLOB_RECURSE REEBDEX_API_SOURCES CONFIGURE_DEPENDS api/*.cpp)
 add_library(reebdex_api STATIC ${REEBDEX_API_SOURCES})
-target_link_libraries(reebdex_api PUBLIC reebdex_core nlohmann_json::nlohmann_json)
+target_link_libraries(reebdex_api PUBLIC reebdex_core reebdex_storage nlohmann_json::nlohmann_json
+                      PkgConfig::HTTPLIB)
 
 # server/: the `reebdex` executable (CLI subcommands).
 file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
-target_link_libraries(reebdex PRIVATE reebdex_api)
+target_link_libraries(reebdex PRIVATE reebdex_api reebdex_storage)
 
 option(REEBDEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(REEBDEX_BUILD_TESTS)

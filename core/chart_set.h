@@ -1,6 +1,6 @@
 // What ranking keeps of a shape: its charts' types, attributes and signatures, split by type
 // because disks are only ever matched with disks and annuli with annuli. Compact (one chart is
-// 328 bytes) so that tens of thousands of models stay in memory.
+// 524 bytes) so that tens of thousands of models stay in memory.
 #pragma once
 
 #include <vector>

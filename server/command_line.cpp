@@ -1,5 +1,6 @@
 #include "server/command_line.h"
 
+#include <cctype>
 #include <cstdlib>
 
 namespace reebdex {
@@ -7,11 +8,14 @@ namespace reebdex {
 CommandLine::CommandLine(int argc, char** argv, int first, std::set<std::string> switches) {
   for (int i = first; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg.rfind("--", 0) != 0 || arg == "--") {
+    // "--name" or a one-letter "-k"; anything else ("-", "--", "-0.5", a path) is positional.
+    const bool long_flag = arg.rfind("--", 0) == 0 && arg.size() > 2;
+    const bool short_flag = arg.size() == 2 && arg[0] == '-' && std::isalpha((unsigned char)arg[1]);
+    if (!long_flag && !short_flag) {
       positional_.push_back(arg);
       continue;
     }
-    const std::string flag = arg.substr(2);
+    const std::string flag = arg.substr(long_flag ? 2 : 1);
     if (switches.count(flag)) {
       set_.insert(flag);
     } else if (i + 1 < argc) {

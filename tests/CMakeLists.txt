@@ -14,16 +14,17 @@ set(REEBDEX_CGAL_MESHES_DIR "${CMAKE_BINARY_DIR}/cgal-data/meshes" CACHE PATH
     "data/meshes of Debian's libcgal-demo, unpacked by scripts/fetch-test-data")
 
 # One executable per test file, so that each file builds and runs on its own.
-file(GLOB_RECURSE REEBDEX_TEST_FILES CONFIGURE_DEPENDS core/test_*.cpp api/test_*.cpp server/test_*.cpp)
+file(GLOB_RECURSE REEBDEX_TEST_FILES CONFIGURE_DEPENDS core/test_*.cpp storage/test_*.cpp api/test_*.cpp server/test_*.cpp)
 foreach(test_file ${REEBDEX_TEST_FILES})
   get_filename_component(test_name ${test_file} NAME_WE)
   add_executable(${test_name} ${test_file})
-  target_link_libraries(${test_name} PRIVATE reebdex_test_support reebdex_api GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE reebdex_test_support reebdex_api reebdex_storage
+                        GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
       REEBDEX_SHARED_DIR="${REEBDEX_SHARED_DIR}"
       REEBDEX_CGAL_MESHES_DIR="${REEBDEX_CGAL_MESHES_DIR}"
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>")
-  if(test_file MATCHES "/server/")
+  if(test_file MATCHES "/server/|/api/test_http_api")
     add_dependencies(${test_name} reebdex)  # runs the real executable
   endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
