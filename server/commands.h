@@ -8,5 +8,11 @@ int run_bench_command(int argc, char** argv);
 int run_chart_stats_command(int argc, char** argv);
 int run_eval_command(int argc, char** argv);
 int run_bench_ranking_command(int argc, char** argv);
+int run_serve_command(int argc, char** argv);
+int run_index_command(int argc, char** argv);
+int run_search_command(int argc, char** argv);
+int run_collections_command(int argc, char** argv);
+int run_models_command(int argc, char** argv);
+int run_reindex_command(int argc, char** argv);
 
 }  // namespace reebdex

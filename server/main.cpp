@@ -9,6 +9,12 @@ namespace {
 
 const char* kUsage =
     "usage: reebdex COMMAND ...\n"
+    "  index --db FILE --collection NAME [--labels CSV] [--threads N] PATH...\n"
+    "                 analyse and store meshes (folders recursively), skipping unchanged files\n"
+    "  search --db FILE --collection NAME [-k N] [--json] MESH\n"
+    "                 the most similar models of a collection\n"
+    "  collections --db FILE | models --db FILE --collection NAME [--offset N] [--limit N]\n"
+    "  reindex --db FILE   recompute every signature from the stored meshes\n"
     "  signature MESH [--json] [--segmentation OUT.ply] [--persistence F] [--feature-radius F]\n"
     "                 [--max-vertices N]   Reeb charts and stretching signatures of one mesh\n"
     "  bench [--runs N] [--subdivide K] MESH...\n"
@@ -19,7 +25,9 @@ const char* kUsage =
     "                 [--plot pr.svg] [--json] [--threads N] [matching options]\n"
     "                 leave-one-out NN, tiers, E-measure and DCG on a labelled set\n"
     "  bench-ranking DIR [--runs N]\n"
-    "                 ranking time against 106, 1,000 and 10,000 models\n";
+    "                 ranking time against 106, 1,000 and 10,000 models\n"
+    "  serve --db FILE [--listen HOST:PORT] [--threads N] [--admin-key-file F]\n"
+    "                 [--search-key-file F] [--max-body BYTES]   the HTTP daemon\n";
 
 }  // namespace
 
@@ -39,6 +47,12 @@ int main(int argc, char** argv) {
   if (command == "chart-stats") return reebdex::run_chart_stats_command(argc, argv);
   if (command == "eval") return reebdex::run_eval_command(argc, argv);
   if (command == "bench-ranking") return reebdex::run_bench_ranking_command(argc, argv);
+  if (command == "serve") return reebdex::run_serve_command(argc, argv);
+  if (command == "index") return reebdex::run_index_command(argc, argv);
+  if (command == "search") return reebdex::run_search_command(argc, argv);
+  if (command == "collections") return reebdex::run_collections_command(argc, argv);
+  if (command == "models") return reebdex::run_models_command(argc, argv);
+  if (command == "reindex") return reebdex::run_reindex_command(argc, argv);
   if (command == "--help" || command == "-h" || command == "help") {
     std::fputs(kUsage, stdout);
     return 0;

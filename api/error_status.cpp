@@ -1,0 +1,103 @@
+#include "api/error_status.h"
+
+#include <array>
+#include <utility>
+
+namespace reebdex {
+namespace {
+
+struct CodeStatus {
+  std::string_view code;
+  int status;
+};
+
+// Keep in step with api/openapi.yaml (components/responses/Error).
+constexpr std::array<CodeStatus, 42> kTable{{
+    // The request itself is malformed.
+    {"bad_request", 400},
+    {"invalid_json", 400},
+    {"invalid_parameter", 400},
+    {"invalid_name", 400},
+    {"invalid_id", 400},
+    {"invalid_path", 400},
+    {"mesh_missing", 400},
+    {"mesh_empty", 400},
+    {"mesh_parse_error", 400},
+    {"mesh_truncated", 400},
+    {"mesh_coordinates_not_finite", 400},
+    {"mesh_index_out_of_range", 400},
+    // Keys.
+    {"unauthorized", 401},
+    {"forbidden", 403},
+    // Nothing there.
+    {"not_found", 404},
+    {"collection_not_found", 404},
+    {"model_not_found", 404},
+    {"method_not_allowed", 405},
+    // Already there.
+    {"collection_exists", 409},
+    {"model_exists", 409},
+    // Body limits.
+    {"length_required", 411},
+    {"body_too_large", 413},
+    {"uri_too_long", 414},
+    {"mesh_format_unknown", 415},
+    {"unsupported_media_type", 415},
+    // A well-formed mesh that reebdex refuses to index.
+    {"mesh_too_many_vertices", 422},
+    {"mesh_too_many_faces", 422},
+    {"mesh_not_manifold", 422},
+    {"mesh_not_orientable", 422},
+    {"mesh_open", 422},
+    {"mesh_no_area", 422},
+    {"mesh_too_coarse", 422},
+    {"reeb_graph_inconsistent", 422},
+    {"reeb_loops_mismatch", 422},
+    {"reeb_chart_topology", 422},
+    // The server's side.
+    {"internal_error", 500},
+    {"io_error", 500},
+    {"storage_error", 500},
+    {"storage_corrupt", 500},
+    {"out_of_memory", 503},
+    {"not_ready", 503},
+    {"storage_busy", 503},
+}};
+
+}  // namespace
+
+int http_status_for(std::string_view code) {
+  for (const CodeStatus& e : kTable)
+    if (e.code == code) return e.status;
+  if (code.starts_with("mesh_") || code.starts_with("reeb_")) return 422;
+  return 500;
+}
+
+const char* error_code_for_status(int status) {
+  switch (status) {
+    case 400:
+      return "bad_request";
+    case 401:
+      return "unauthorized";
+    case 403:
+      return "forbidden";
+    case 404:
+      return "not_found";
+    case 405:
+      return "method_not_allowed";
+    case 411:
+      return "length_required";
+    case 413:
+      return "body_too_large";
+    case 414:
+      return "uri_too_long";
+    case 415:
+      return "unsupported_media_type";
+    case 503:
+      return "not_ready";
+    default:
+      return status >= 500 ? "internal_error" : "bad_request";
+  }
+}
+
+}  // namespace reebdex

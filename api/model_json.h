@@ -1,0 +1,31 @@
+// JSON forms of the index's records and of ranked results, as the HTTP API returns them.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+
+#include "core/chart_set.h"
+#include "core/mesh_analysis.h"
+#include "core/ranking.h"
+#include "storage/model_index.h"
+
+namespace reebdex {
+
+// {"name", "models", "created_at"}
+nlohmann::json collection_to_json(const CollectionInfo& info);
+// {"id", "label", "vertices", "faces", "genus", "chart_count", "surface_area", "content_hash",
+//  "signature_version", "created_at"}
+nlohmann::json model_summary_to_json(const ModelSummary& model);
+// [{"id", "type", "area_ratio", "f_span_ratio", "signature"}] in chart id order: what ranking
+// keeps of a model (the snapshot's form).
+nlohmann::json chart_set_to_json(const ChartSet& charts);
+// What a search says of its query mesh: {"vertices", "faces", "genus", "surface_area", "charts",
+// "disks", "annuli", "repairs"}.
+nlohmann::json query_to_json(const MeshAnalysis& analysis, const ChartSet& charts);
+// {"results": [{"id", "label", "distance", "matches": [{"query_chart", "model_chart",
+//  "distance"}]}]}'s array.
+nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
+                              const CollectionSnapshot& collection);
+
+}  // namespace reebdex

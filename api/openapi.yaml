@@ -1,0 +1,595 @@
+openapi: 3.0.3
+info:
+  title: reebdex
+  version: 0.1.0
+  description: |
+    Finds 3D shapes by shape, whatever their pose: Reeb chart unfolding signatures (Tierny,
+    Vandeborre, Daoudi 2007) kept in a SQLite index, queries ranked against an in-memory snapshot
+    by an optimal chart matching.
+
+    Every route is listed in api/route_table.h; tests/api/test_openapi.cpp checks that this file
+    and that table agree, route for route and method for method.
+
+    Path segments are percent-decoded. Collection names and model ids may hold any printable
+    UTF-8 (at most 128 bytes) except '/': an encoded slash (%2F) in a path is refused with
+    `invalid_path`.
+
+    Meshes are OFF, OBJ, PLY or STL (ASCII or binary), sent either as the raw body or as the
+    multipart/form-data part named "mesh". The format is taken from the first of: `?format=`
+    (or a multipart field "format"), the file name (the part's, or `?filename=`), the
+    Content-Type (model/stl, application/sla, model/obj, application/ply, model/x-off, ...),
+    the bytes themselves.
+
+    Bodies are limited (64 MiB by default, `reebdex serve --max-body`) after chunked decoding and
+    after Content-Encoding gzip/deflate/br decompression alike: 413 `body_too_large`. A POST or
+    PUT that needs a body and announces none (no Content-Length, not chunked) gets 411.
+    `Expect: 100-continue` is answered with the final error at once when the key is refused or
+    the Content-Length is over the limit.
+
+    Keys (`reebdex serve --admin-key-file/--search-key-file`, or REEBDEX_ADMIN_KEY /
+    REEBDEX_SEARCH_KEY) are sent as `Authorization: Bearer KEY`. Read routes need the search key
+    or the admin key when a search key is configured (otherwise they are open); write routes need
+    the admin key (and are refused when none is configured). No key: 401; a key that is not good
+    enough, a search key on a write route included: 403. Without any key configured the daemon
+    only listens on loopback, and everything is open.
+
+    Every error, unknown routes (404), wrong methods (405) and internal errors (500) included,
+    is `{"error": {"code": "...", "message": "..."}}`.
+  license:
+    name: see the repository
+servers:
+  - url: http://127.0.0.1:8080
+security:
+  - bearer: []
+tags:
+  - name: service
+  - name: collections
+  - name: models
+  - name: search
+
+paths:
+  /health:
+    get:
+      tags: [service]
+      summary: liveness
+      security: []
+      responses:
+        "200":
+          description: the daemon answers
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  status: {type: string, enum: [ok]}
+  /ready:
+    get:
+      tags: [service]
+      summary: readiness (the index is loaded and the daemon is not stopping)
+      security: []
+      responses:
+        "200":
+          description: ready
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  status: {type: string, enum: [ready]}
+                  collections: {type: integer}
+                  models: {type: integer}
+        "503": {$ref: "#/components/responses/Error"}
+  /metrics:
+    get:
+      tags: [service]
+      summary: Prometheus metrics
+      description: |
+        reebdex_requests_total{route,status}, reebdex_request_duration_seconds{route}
+        (histogram), reebdex_errors_total{code}, reebdex_signature_seconds (histogram),
+        reebdex_models{collection}, reebdex_charts{collection}, reebdex_collections,
+        reebdex_ready. `route` is the route's path template, or "unmatched".
+      responses:
+        "200":
+          description: text exposition format 0.0.4
+          content:
+            text/plain:
+              schema: {type: string}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+
+  /v1/collections:
+    get:
+      tags: [collections]
+      summary: list collections
+      responses:
+        "200":
+          description: every collection
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  collections:
+                    type: array
+                    items: {$ref: "#/components/schemas/Collection"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+    post:
+      tags: [collections]
+      summary: create a collection (admin key)
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name]
+              properties:
+                name: {type: string, description: "printable UTF-8 without '/', at most 128 bytes"}
+      responses:
+        "201":
+          description: created; Location gives its path
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Collection"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+
+  /v1/collections/{collection}:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+    get:
+      tags: [collections]
+      summary: a collection's statistics
+      responses:
+        "200":
+          description: the collection, with its chart counts
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: "#/components/schemas/Collection"
+                  - type: object
+                    properties:
+                      charts: {type: integer}
+                      disks: {type: integer}
+                      annuli: {type: integer}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+    delete:
+      tags: [collections]
+      summary: delete a collection and all its models (admin key)
+      responses:
+        "204": {description: deleted}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+
+  /v1/collections/{collection}/models:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+    get:
+      tags: [models]
+      summary: list models, paged (in the index's order)
+      parameters:
+        - {name: offset, in: query, schema: {type: integer, minimum: 0, default: 0}}
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
+      responses:
+        "200":
+          description: one page
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  results:
+                    type: array
+                    items: {$ref: "#/components/schemas/ModelSummary"}
+                  offset: {type: integer}
+                  limit: {type: integer}
+                  total: {type: integer}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+    post:
+      tags: [models]
+      summary: add a mesh (admin key)
+      description: |
+        The id is `?id=` (or the multipart field "id"), else the file name without its extension,
+        else the first 16 hex digits of the mesh's SHA-256. An existing id is a 409 (use PUT to
+        replace).
+      parameters:
+        - {name: id, in: query, schema: {type: string}}
+        - {name: label, in: query, schema: {type: string}}
+        - $ref: "#/components/parameters/format"
+        - $ref: "#/components/parameters/filename"
+      requestBody: {$ref: "#/components/requestBodies/Mesh"}
+      responses:
+        "201":
+          description: stored; Location gives its path
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/StoredModel"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+
+  /v1/collections/{collection}/models/{id}:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+      - $ref: "#/components/parameters/id"
+    get:
+      tags: [models]
+      summary: a model's summary and the charts ranking uses
+      responses:
+        "200":
+          description: the model
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: "#/components/schemas/ModelSummary"
+                  - type: object
+                    properties:
+                      charts:
+                        type: array
+                        items: {$ref: "#/components/schemas/RankingChart"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+    put:
+      tags: [models]
+      summary: add or replace a mesh (admin key)
+      parameters:
+        - {name: label, in: query, schema: {type: string}}
+        - $ref: "#/components/parameters/format"
+        - $ref: "#/components/parameters/filename"
+      requestBody: {$ref: "#/components/requestBodies/Mesh"}
+      responses:
+        "200":
+          description: replaced
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/StoredModel"}
+        "201":
+          description: created
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/StoredModel"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+    delete:
+      tags: [models]
+      summary: delete a model (admin key)
+      responses:
+        "204": {description: deleted}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+
+  /v1/collections/{collection}/models/{id}/mesh:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+      - $ref: "#/components/parameters/id"
+    get:
+      tags: [models]
+      summary: the stored mesh, byte for byte as uploaded
+      responses:
+        "200":
+          description: the mesh file; X-Mesh-Format says off, obj, ply or stl
+          content:
+            application/octet-stream:
+              schema: {type: string, format: binary}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+
+  /v1/collections/{collection}/models/{id}/similar:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+      - $ref: "#/components/parameters/id"
+    get:
+      tags: [search]
+      summary: rank the collection against a stored model (itself left out)
+      parameters:
+        - $ref: "#/components/parameters/k"
+      responses:
+        "200":
+          description: the k nearest models
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  results:
+                    type: array
+                    items: {$ref: "#/components/schemas/RankedModel"}
+                  query:
+                    type: object
+                    properties:
+                      id: {type: string}
+                      label: {type: string}
+                      charts: {type: integer}
+                      disks: {type: integer}
+                      annuli: {type: integer}
+                  timings_ms:
+                    type: object
+                    properties:
+                      ranking: {type: number}
+                      total: {type: number}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+
+  /v1/collections/{collection}/search:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+    post:
+      tags: [search]
+      summary: rank the collection against an uploaded mesh (nothing stored)
+      parameters:
+        - $ref: "#/components/parameters/k"
+        - $ref: "#/components/parameters/format"
+        - $ref: "#/components/parameters/filename"
+      requestBody: {$ref: "#/components/requestBodies/Mesh"}
+      responses:
+        "200":
+          description: the k nearest models
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  results:
+                    type: array
+                    items: {$ref: "#/components/schemas/RankedModel"}
+                  query:
+                    type: object
+                    properties:
+                      vertices: {type: integer}
+                      faces: {type: integer}
+                      genus: {type: integer}
+                      surface_area: {type: number}
+                      charts: {type: integer}
+                      disks: {type: integer}
+                      annuli: {type: integer}
+                      format: {type: string}
+                      repairs:
+                        type: array
+                        items: {$ref: "#/components/schemas/Repair"}
+                  timings_ms:
+                    type: object
+                    properties:
+                      analysis: {type: number}
+                      ranking: {type: number}
+                      total: {type: number}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+
+  /v1/signatures:
+    post:
+      tags: [search]
+      summary: the Reeb graph, charts and signatures of a mesh (nothing stored)
+      description: The same object as `reebdex signature --json` prints, plus "format".
+      parameters:
+        - $ref: "#/components/parameters/format"
+        - $ref: "#/components/parameters/filename"
+      requestBody: {$ref: "#/components/requestBodies/Mesh"}
+      responses:
+        "200":
+          description: the analysis
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Analysis"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+
+  /v1/snapshot:
+    post:
+      tags: [service]
+      summary: a consistent copy of the whole index file, for backups and read replicas (admin key)
+      description: |
+        Written with VACUUM INTO next to the database, streamed back, and removed. No body.
+      responses:
+        "200":
+          description: the SQLite database
+          content:
+            application/vnd.sqlite3:
+              schema: {type: string, format: binary}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "500": {$ref: "#/components/responses/Error"}
+
+components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+  parameters:
+    collection:
+      name: collection
+      in: path
+      required: true
+      schema: {type: string}
+    id:
+      name: id
+      in: path
+      required: true
+      schema: {type: string}
+    k:
+      name: k
+      in: query
+      schema: {type: integer, minimum: 1, maximum: 1000, default: 10}
+    format:
+      name: format
+      in: query
+      schema: {type: string, enum: [off, obj, ply, stl]}
+    filename:
+      name: filename
+      in: query
+      description: a file name whose extension gives the format
+      schema: {type: string}
+  requestBodies:
+    Mesh:
+      required: true
+      content:
+        application/octet-stream:
+          schema: {type: string, format: binary}
+        multipart/form-data:
+          schema:
+            type: object
+            required: [mesh]
+            properties:
+              mesh: {type: string, format: binary}
+              id: {type: string}
+              label: {type: string}
+              format: {type: string}
+  responses:
+    Error:
+      description: |
+        An error. Codes and statuses (api/error_status.cpp): 400 bad_request, invalid_json,
+        invalid_parameter, invalid_name, invalid_id, invalid_path, mesh_missing, mesh_empty,
+        mesh_parse_error, mesh_truncated, mesh_coordinates_not_finite, mesh_index_out_of_range;
+        401 unauthorized; 403 forbidden; 404 not_found, collection_not_found, model_not_found;
+        405 method_not_allowed; 409 collection_exists, model_exists; 411 length_required;
+        413 body_too_large; 414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
+        422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
+        mesh_open, mesh_no_area, mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
+        reeb_chart_topology; 500 internal_error, io_error, storage_error, storage_corrupt;
+        503 out_of_memory, not_ready, storage_busy.
+      content:
+        application/json:
+          schema: {$ref: "#/components/schemas/Error"}
+  schemas:
+    Error:
+      type: object
+      required: [error]
+      properties:
+        error:
+          type: object
+          required: [code, message]
+          properties:
+            code: {type: string, example: mesh_not_manifold}
+            message: {type: string}
+    Collection:
+      type: object
+      properties:
+        name: {type: string}
+        models: {type: integer}
+        created_at: {type: string, format: date-time}
+    ModelSummary:
+      type: object
+      properties:
+        id: {type: string}
+        label: {type: string}
+        vertices: {type: integer}
+        faces: {type: integer}
+        genus: {type: integer}
+        chart_count: {type: integer}
+        surface_area: {type: number}
+        content_hash: {type: string, description: hex SHA-256 of the uploaded bytes}
+        signature_version: {type: integer}
+        created_at: {type: string, format: date-time}
+    StoredModel:
+      allOf:
+        - $ref: "#/components/schemas/ModelSummary"
+        - type: object
+          properties:
+            format: {type: string}
+            repairs:
+              type: array
+              items: {$ref: "#/components/schemas/Repair"}
+            charts:
+              type: array
+              items: {$ref: "#/components/schemas/Chart"}
+            timings_ms: {type: object, additionalProperties: {type: number}}
+    Repair:
+      type: object
+      properties:
+        kind: {type: string}
+        count: {type: integer}
+        message: {type: string}
+    Chart:
+      type: object
+      properties:
+        id: {type: integer}
+        type: {type: string, enum: [disk, annulus]}
+        arc: {type: integer}
+        area_ratio: {type: number}
+        f_span_ratio: {type: number}
+        boundary_perimeters: {type: array, items: {type: number}}
+        face_count: {type: integer}
+        euler_characteristic: {type: integer}
+        signature: {type: array, items: {type: number}, minItems: 64, maxItems: 64}
+    RankingChart:
+      type: object
+      properties:
+        id: {type: integer}
+        type: {type: string, enum: [disk, annulus]}
+        area_ratio: {type: number}
+        f_span_ratio: {type: number}
+        signature: {type: array, items: {type: number}, minItems: 64, maxItems: 64}
+    RankedModel:
+      type: object
+      properties:
+        id: {type: string}
+        label: {type: string}
+        distance: {type: number}
+        matches:
+          type: array
+          items:
+            type: object
+            properties:
+              query_chart: {type: integer}
+              model_chart: {type: integer}
+              distance: {type: number}
+    Analysis:
+      type: object
+      properties:
+        signature_version: {type: integer}
+        vertices: {type: integer}
+        faces: {type: integer}
+        genus: {type: integer}
+        surface_area: {type: number}
+        geodesic_diameter: {type: number}
+        format: {type: string}
+        repairs:
+          type: array
+          items: {$ref: "#/components/schemas/Repair"}
+        feature_points: {type: array, items: {type: object}}
+        critical_points_before_simplification: {type: integer}
+        reeb_graph: {type: object}
+        charts:
+          type: array
+          items: {$ref: "#/components/schemas/Chart"}
+        timings_ms: {type: object, additionalProperties: {type: number}}

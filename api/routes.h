@@ -1,0 +1,55 @@
+// The HTTP API of DESIGN §6 on a cpp-httplib server: the routes of api/route_table.h, keys,
+// body limits, JSON errors on every path (unknown routes and exceptions included), metrics and
+// one log line per request. Thin: parse, call core and storage, serialise.
+#pragma once
+
+#include <httplib.h>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <semaphore>
+#include <string>
+#include <string_view>
+
+#include "api/auth.h"
+#include "api/metrics.h"
+#include "api/request_body.h"
+#include "core/mesh_analysis.h"
+#include "core/model_distance.h"
+#include "storage/model_index.h"
+
+namespace reebdex {
+
+struct ApiLimits {
+  BodyLimits body;  // max_bytes: 64 MiB by default
+  int default_k = 10, max_k = 1000;
+  std::int64_t default_page = 100, max_page = 1000;
+};
+
+struct ApiContext {
+  ApiContext(ModelIndex& index, std::string db_path, int concurrent_analyses = 0);
+
+  ModelIndex& index;
+  std::string db_path;  // POST /v1/snapshot writes its copy next to it, then removes it
+  AnalysisOptions analysis;
+  ModelDistanceOptions distance;
+  int ranking_threads = 0;  // rank_models(): 0 = the machine's cores (only for large collections)
+  ApiLimits limits;
+  ApiKeys keys;
+  Metrics metrics;
+  std::atomic<bool> ready{false};  // /ready answers 503 until set, and again once stopping
+  // One line per request (method, path, status, milliseconds; never a header's content), or
+  // nothing when empty.
+  std::function<void(const std::string&)> log;
+  // Mesh analyses running at once (each takes a core and memory in proportion to the mesh);
+  // further requests wait for a slot.
+  std::unique_ptr<std::counting_semaphore<>> analysis_slots;
+};
+
+// Registers every route of kRoutes, and the pre-routing, Expect: 100-continue, error, exception
+// and logging handlers, and the Content-Length payload limit. `context` must outlive `server`'s
+// serving.
+void install_routes(httplib::Server& server, ApiContext& context);
+
+}  // namespace reebdex

@@ -1,0 +1,27 @@
+// Text checks and encodings at the HTTP edge: path segments, ids, log lines.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace reebdex {
+
+// Percent-encodes everything but RFC 3986's unreserved characters (A-Z a-z 0-9 - . _ ~).
+std::string percent_encode_segment(std::string_view segment);
+
+// Whether the path part of a raw request target (before '?') holds %2F or %2f. cpp-httplib
+// decodes the path before matching routes, so an encoded '/' would split a segment in two.
+bool target_has_encoded_slash(std::string_view target);
+
+bool valid_utf8(std::string_view text);
+
+// Why an id cannot be a model id at the HTTP edge, or nullopt: ids are path segments, so never
+// empty and without '/'. (Storage checks the rest: printable UTF-8, at most 128 bytes.)
+std::optional<std::string> invalid_id_reason(std::string_view id);
+
+// At most max_bytes of text with control and non-ASCII bytes as %XX, for log lines.
+std::string printable(std::string_view text, std::size_t max_bytes);
+
+}  // namespace reebdex

@@ -1,0 +1,85 @@
+// Keys: who may call what (api/auth.h), bearer parsing, constant-time comparison, key files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "api/auth.h"
+
+namespace {
+
+using reebdex::Access;
+using reebdex::ApiKeys;
+
+std::string check(const ApiKeys& keys, Access access, const std::string& header) {
+  const auto refused = keys.check(access, header);
+  return refused ? refused->code : "ok";
+}
+
+TEST(Auth, NoKeysMeansOpen) {
+  const ApiKeys keys;
+  EXPECT_FALSE(keys.any());
+  for (Access a : {Access::open, Access::read, Access::write}) EXPECT_EQ(check(keys, a, ""), "ok");
+}
+
+TEST(Auth, BothKeys) {
+  const ApiKeys keys("admin-key", "search-key");
+  EXPECT_EQ(check(keys, Access::open, ""), "ok");
+  EXPECT_EQ(check(keys, Access::read, ""), "unauthorized");
+  EXPECT_EQ(check(keys, Access::read, "Bearer wrong"), "forbidden");
+  EXPECT_EQ(check(keys, Access::read, "Bearer search-key"), "ok");
+  EXPECT_EQ(check(keys, Access::read, "Bearer admin-key"), "ok");
+  EXPECT_EQ(check(keys, Access::write, ""), "unauthorized");
+  EXPECT_EQ(check(keys, Access::write, "Bearer search-key"), "forbidden");
+  EXPECT_EQ(check(keys, Access::write, "Bearer admin-key"), "ok");
+  EXPECT_EQ(check(keys, Access::write, "Basic admin-key"), "unauthorized");
+  EXPECT_EQ(check(keys, Access::write, "Bearer admin-key2"), "forbidden");
+  EXPECT_EQ(check(keys, Access::write, "Bearer admin-ke"), "forbidden");
+}
+
+TEST(Auth, OnlyAnAdminKeyLeavesReadsOpen) {
+  const ApiKeys keys("admin-key", "");
+  EXPECT_EQ(check(keys, Access::read, ""), "ok");
+  EXPECT_EQ(check(keys, Access::write, ""), "unauthorized");
+  EXPECT_EQ(check(keys, Access::write, "Bearer admin-key"), "ok");
+}
+
+TEST(Auth, OnlyASearchKeyIsReadOnly) {
+  const ApiKeys keys("", "search-key");
+  EXPECT_EQ(check(keys, Access::read, "Bearer search-key"), "ok");
+  EXPECT_EQ(check(keys, Access::write, "Bearer search-key"), "forbidden");
+  EXPECT_EQ(check(keys, Access::write, "Bearer anything"), "forbidden");
+}
+
+TEST(Auth, BearerToken) {
+  using reebdex::bearer_token;
+  EXPECT_EQ(bearer_token("Bearer abc").value_or("-"), "abc");
+  EXPECT_EQ(bearer_token("  bearer \t abc  ").value_or("-"), "abc");
+  EXPECT_EQ(bearer_token("BEARER abc").value_or("-"), "abc");
+  EXPECT_FALSE(bearer_token("Bearer"));
+  EXPECT_FALSE(bearer_token("Bearer   "));
+  EXPECT_FALSE(bearer_token("Bearerabc"));
+  EXPECT_FALSE(bearer_token("Basic abc"));
+  EXPECT_FALSE(bearer_token(""));
+}
+
+TEST(Auth, ConstantTimeEqual) {
+  using reebdex::constant_time_equal;
+  EXPECT_TRUE(constant_time_equal("", ""));
+  EXPECT_TRUE(constant_time_equal("abc", "abc"));
+  EXPECT_FALSE(constant_time_equal("abc", "abd"));
+  EXPECT_FALSE(constant_time_equal("abc", "ab"));
+  EXPECT_FALSE(constant_time_equal(std::string("a\0b", 3), std::string("a\0c", 3)));
+}
+
+TEST(Auth, KeyFiles) {
+  const std::string path = ::testing::TempDir() + "/reebdex-key-" + std::to_string(::getpid());
+  std::ofstream(path) << "  s3cret key \n\n";
+  EXPECT_EQ(reebdex::read_key_file(path).value(), "s3cret key");
+  std::ofstream(path) << " \n";
+  EXPECT_EQ(reebdex::read_key_file(path).error().code, "invalid_parameter");
+  std::filesystem::remove(path);
+  EXPECT_EQ(reebdex::read_key_file(path).error().code, "io_error");
+}
+
+}  // namespace

@@ -1,0 +1,53 @@
+// The Prometheus text of api/metrics.h.
+#include <gtest/gtest.h>
+
+#include "api/metrics.h"
+
+namespace {
+
+TEST(Metrics, HistogramBucketsAreCumulative) {
+  reebdex::Histogram h({0.1, 1});
+  h.observe(0.05);
+  h.observe(0.1);
+  h.observe(0.5);
+  h.observe(7);
+  std::string out;
+  h.render(out, "x_seconds", "route=\"/a\"");
+  EXPECT_EQ(out,
+            "x_seconds_bucket{route=\"/a\",le=\"0.1\"} 2\n"
+            "x_seconds_bucket{route=\"/a\",le=\"1\"} 3\n"
+            "x_seconds_bucket{route=\"/a\",le=\"+Inf\"} 4\n"
+            "x_seconds_sum{route=\"/a\"} 7.65\n"
+            "x_seconds_count{route=\"/a\"} 4\n");
+}
+
+TEST(Metrics, RequestsErrorsSignaturesAndModels) {
+  reebdex::Metrics m;
+  m.record_request("/v1/collections", 200, 0.002);
+  m.record_request("/v1/collections", 200, 0.003);
+  m.record_request("unmatched", 404, 0.0001);
+  m.record_error("not_found");
+  m.record_signature(0.02);
+  reebdex::IndexSnapshot snapshot;
+  auto c = std::make_shared<reebdex::CollectionSnapshot>();
+  c->name = "to\"sca";
+  c->ids = {"a", "b"};
+  c->labels = {"x", "y"};
+  c->charts.resize(2);
+  c->charts[0].disks.resize(3);
+  snapshot.collections.push_back(c);
+  const std::string text = m.prometheus(snapshot, true);
+  for (const char* line :
+       {"# TYPE reebdex_requests_total counter\n",
+        "reebdex_requests_total{route=\"/v1/collections\",status=\"200\"} 2\n",
+        "reebdex_requests_total{route=\"unmatched\",status=\"404\"} 1\n",
+        "# TYPE reebdex_request_duration_seconds histogram\n",
+        "reebdex_request_duration_seconds_count{route=\"/v1/collections\"} 2\n",
+        "reebdex_errors_total{code=\"not_found\"} 1\n", "reebdex_signature_seconds_count 1\n",
+        "reebdex_ready 1\n", "reebdex_collections 1\n",
+        "reebdex_models{collection=\"to\\\"sca\"} 2\n",
+        "reebdex_charts{collection=\"to\\\"sca\"} 3\n"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+}
+
+}  // namespace

@@ -1,0 +1,49 @@
+// Path segments, ids and log text at the HTTP edge (api/url_text.h).
+#include <gtest/gtest.h>
+
+#include "api/url_text.h"
+
+namespace {
+
+using namespace reebdex;
+
+TEST(UrlText, PercentEncodesAllButUnreserved) {
+  EXPECT_EQ(percent_encode_segment("abc-._~XYZ09"), "abc-._~XYZ09");
+  EXPECT_EQ(percent_encode_segment("a b/c?d%"), "a%20b%2Fc%3Fd%25");
+  EXPECT_EQ(percent_encode_segment("caf\xC3\xA9"), "caf%C3%A9");
+}
+
+TEST(UrlText, EncodedSlashOnlyCountsInThePath) {
+  EXPECT_TRUE(target_has_encoded_slash("/v1/collections/a%2Fb"));
+  EXPECT_TRUE(target_has_encoded_slash("/v1/collections/a%2fb/models"));
+  EXPECT_FALSE(target_has_encoded_slash("/v1/collections/a%252Fb"));
+  EXPECT_FALSE(target_has_encoded_slash("/v1/collections/a?id=x%2Fy"));
+  EXPECT_FALSE(target_has_encoded_slash("/v1/collections/%2"));
+}
+
+TEST(UrlText, Utf8) {
+  EXPECT_TRUE(valid_utf8(""));
+  EXPECT_TRUE(valid_utf8("plain"));
+  EXPECT_TRUE(valid_utf8("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x90\x88"));
+  EXPECT_FALSE(valid_utf8("\xC3"));              // cut short
+  EXPECT_FALSE(valid_utf8("\xC0\xAF"));          // overlong '/'
+  EXPECT_FALSE(valid_utf8("\xED\xA0\x80"));      // surrogate
+  EXPECT_FALSE(valid_utf8("\xF4\x90\x80\x80"));  // past U+10FFFF
+  EXPECT_FALSE(valid_utf8("\xFF"));
+  EXPECT_FALSE(valid_utf8("a\x80"));
+}
+
+TEST(UrlText, Ids) {
+  EXPECT_FALSE(invalid_id_reason("cat0"));
+  EXPECT_FALSE(invalid_id_reason("chat \xC3\xBC"));
+  EXPECT_TRUE(invalid_id_reason(""));
+  EXPECT_TRUE(invalid_id_reason("a/b"));
+}
+
+TEST(UrlText, PrintableForLogs) {
+  EXPECT_EQ(printable("/v1/x?y=1", 100), "/v1/x?y=1");
+  EXPECT_EQ(printable("a b\n\xC3\xA9", 100), "a%20b%0A%C3%A9");
+  EXPECT_EQ(printable("abcdef", 3), "abc...");
+}
+
+}  // namespace
