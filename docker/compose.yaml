@@ -1,0 +1,16 @@
+# docker compose -f docker/compose.yaml up -d   (from the repository root)
+services:
+  reebdex:
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+    ports:
+      - "127.0.0.1:8080:8080"
+    environment:
+      REEBDEX_ADMIN_KEY: ${REEBDEX_ADMIN_KEY:?set an admin key}
+      REEBDEX_SEARCH_KEY: ${REEBDEX_SEARCH_KEY:?set a search key}
+    volumes:
+      - reebdex-index:/var/lib/reebdex
+    restart: unless-stopped
+volumes:
+  reebdex-index:
