@@ -23,7 +23,8 @@ foreach(test_file ${REEBDEX_TEST_FILES})
   target_compile_definitions(${test_name} PRIVATE
       REEBDEX_SHARED_DIR="${REEBDEX_SHARED_DIR}"
       REEBDEX_CGAL_MESHES_DIR="${REEBDEX_CGAL_MESHES_DIR}"
-      REEBDEX_BINARY="$<TARGET_FILE:reebdex>")
+      REEBDEX_BINARY="$<TARGET_FILE:reebdex>"
+      REEBDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(test_file MATCHES "/server/|/api/test_http_api")
     add_dependencies(${test_name} reebdex)  # runs the real executable
   endif()

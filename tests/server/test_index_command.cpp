@@ -2,7 +2,6 @@
 // held-back poses find their class first, re-running skips unchanged files, failures are
 // summarised with a non-zero exit, and reindex recomputes everything from the stored meshes.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,7 +18,9 @@ using reebdex::testing::run_reebdex;
 
 const std::string kMeshes = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes";
 
-std::string class_of(const std::string& name) { return name.substr(0, name.find_first_of("0123456789")); }
+std::string class_of(const std::string& name) {
+  return name.substr(0, name.find_first_of("0123456789"));
+}
 
 // A folder with some TOSCA meshes of three classes and their labels; the poses held back for
 // querying are cat3, horse7 and michael3.
@@ -95,7 +96,9 @@ TEST_F(IndexCommand, ReindexRecomputesFromStoredMeshes) {
 
 TEST_F(IndexCommand, SearchInAMissingCollectionFails) {
   ASSERT_EQ(run_reebdex(index_args()).exit_code, 0);
-  EXPECT_EQ(run_reebdex("search --db " + db_ + " --collection nope " + kMeshes + "/cat3.off").exit_code, 1);
+  EXPECT_EQ(
+      run_reebdex("search --db " + db_ + " --collection nope " + kMeshes + "/cat3.off").exit_code,
+      1);
 }
 
 }  // namespace
