@@ -17,6 +17,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Built anew rather than replaced in place: GCC 12 warns (-Wrestrict, a false positive) on
+// std::string::replace here.
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  std::string out;
+  std::size_t start = 0;
+  for (std::size_t at; (at = s.find(from, start)) != std::string::npos; start = at + from.size())
+    out += s.substr(start, at - start) + to;
+  s = out + s.substr(start);
+}
+
 std::vector<std::string> readme_curl_commands() {
   std::ifstream in(std::string(REEBDEX_SOURCE_DIR) + "/README.md");
   std::stringstream s;
@@ -26,7 +36,7 @@ std::vector<std::string> readme_curl_commands() {
   const auto begin = text.find("```sh\n", section) + 6;
   const auto end = text.find("```", begin);
   std::string block = text.substr(begin, end - begin);
-  for (std::size_t at; (at = block.find("\\\n")) != std::string::npos;) block.replace(at, 2, " ");
+  replace_all(block, "\\\n", " ");
   std::vector<std::string> commands;
   std::istringstream lines(block);
   for (std::string line; std::getline(lines, line);)
@@ -34,10 +44,6 @@ std::vector<std::string> readme_curl_commands() {
   return commands;
 }
 
-void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size())
-    s.replace(at, from.size(), to);
-}
 
 TEST(ReadmeExamples, EveryCurlExampleSucceeds) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("readme-" + std::to_string(::getpid()));
