@@ -53,6 +53,8 @@ int main(int argc, char** argv) {
   if (command == "collections") return reebdex::run_collections_command(argc, argv);
   if (command == "models") return reebdex::run_models_command(argc, argv);
   if (command == "reindex") return reebdex::run_reindex_command(argc, argv);
+  if (command == "bench-fill") return reebdex::run_bench_fill_command(argc, argv);
+  if (command == "bench-http") return reebdex::run_bench_http_command(argc, argv);
   if (command == "--help" || command == "-h" || command == "help") {
     std::fputs(kUsage, stdout);
     return 0;
