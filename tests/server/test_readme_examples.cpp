@@ -44,7 +44,6 @@ std::vector<std::string> readme_curl_commands() {
   return commands;
 }
 
-
 TEST(ReadmeExamples, EveryCurlExampleSucceeds) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("readme-" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -53,12 +52,13 @@ TEST(ReadmeExamples, EveryCurlExampleSucceeds) {
                                   (dir / "daemon.log").string());
   ASSERT_GT(daemon.port(), 0);
   const auto commands = readme_curl_commands();
-  ASSERT_GE(commands.size(), 14u) << "README lost its examples";
+  ASSERT_GE(commands.size(), 18u) << "README lost its examples";
   for (std::string command : commands) {
     replace_all(command, "127.0.0.1:8080", "127.0.0.1:" + std::to_string(daemon.port()));
     replace_all(command, "../shared", std::string(REEBDEX_SHARED_DIR));
     command = "cd " + dir.string() + " && curl -o /dev/null -w '%{http_code}' " + command.substr(5);
-    if (command.find(" -o backup.db") != std::string::npos)
+    if (command.find(" -o backup.db") != std::string::npos ||
+        command.find(" -o cat0-stored.off") != std::string::npos)
       replace_all(command, "-o /dev/null ", "");
     FILE* pipe = popen(command.c_str(), "r");
     char status[16] = {0};
@@ -68,6 +68,8 @@ TEST(ReadmeExamples, EveryCurlExampleSucceeds) {
     EXPECT_EQ(code.substr(0, 1), "2") << command << " -> " << code;
   }
   EXPECT_TRUE(fs::exists(dir / "backup.db"));
+  EXPECT_EQ(fs::file_size(dir / "cat0-stored.off"),
+            fs::file_size(std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/cat0.off"));
   EXPECT_EQ(daemon.stop(), 0);
   fs::remove_all(dir);
 }
