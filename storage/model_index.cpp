@@ -190,16 +190,10 @@ Result<StoredMesh> ModelIndex::mesh(const std::string& collection, const std::st
 
 Result<std::optional<std::string>> ModelIndex::content_hash(const std::string& collection,
                                                             const std::string& id) {
-  return without_exceptions([&]() -> Result<std::optional<std::string>> {
-    if (auto error = check_names(collection, &id)) return *error;
-    std::lock_guard<std::mutex> lock(state_->mutex);
-    Result<CollectionRow> row = existing_collection(state_->connection, collection);
-    if (!row) return row.error();
-    Result<std::optional<FoundModel>> found = find_model(state_->connection, row->row, id);
-    if (!found) return found.error();
-    if (!*found) return std::optional<std::string>();
-    return std::optional<std::string>((*found)->summary.content_hash);
-  });
+  Result<ModelSummary> found = model(collection, id);
+  if (found) return std::optional<std::string>(found->content_hash);
+  if (found.error().code == "model_not_found") return std::optional<std::string>();
+  return found.error();
 }
 
 Result<bool> ModelIndex::write_copy(const std::string& path) {
