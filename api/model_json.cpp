@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "api/signature_json.h"
+
 namespace reebdex {
 
 nlohmann::json collection_to_json(const CollectionInfo& info) {
@@ -39,9 +41,6 @@ nlohmann::json chart_set_to_json(const ChartSet& charts) {
 }
 
 nlohmann::json query_to_json(const MeshAnalysis& analysis, const ChartSet& charts) {
-  nlohmann::json repairs = nlohmann::json::array();
-  for (const Repair& r : analysis.clean.repairs)
-    repairs.push_back({{"kind", r.kind}, {"count", r.count}, {"message", r.message}});
   return {{"vertices", analysis.clean.mesh.vertex_count()},
           {"faces", analysis.clean.mesh.triangle_count()},
           {"genus", analysis.signature.genus},
@@ -49,7 +48,7 @@ nlohmann::json query_to_json(const MeshAnalysis& analysis, const ChartSet& chart
           {"charts", charts.size()},
           {"disks", charts.disks.size()},
           {"annuli", charts.annuli.size()},
-          {"repairs", repairs}};
+          {"repairs", repairs_to_json(analysis.clean.repairs)}};
 }
 
 nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,

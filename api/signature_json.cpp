@@ -50,10 +50,7 @@ nlohmann::json timings_json(const MeshAnalysis& a) {
 nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
   const TriangleMesh& mesh = analysis.clean.mesh;
   const ShapeSignature& s = analysis.signature;
-  nlohmann::json repairs = nlohmann::json::array(), features = nlohmann::json::array(),
-                 charts = nlohmann::json::array();
-  for (const Repair& r : analysis.clean.repairs)
-    repairs.push_back({{"kind", r.kind}, {"count", r.count}, {"message", r.message}});
+  nlohmann::json features = nlohmann::json::array(), charts = nlohmann::json::array();
   for (int v : s.feature_points.vertices)
     features.push_back({{"vertex", v}, {"position", position_json(mesh.positions[v])}});
   for (const ReebChart& c : s.charts) charts.push_back(chart_json(c));
@@ -63,12 +60,19 @@ nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
           {"genus", s.genus},
           {"surface_area", s.surface_area},
           {"geodesic_diameter", s.feature_points.diameter},
-          {"repairs", repairs},
+          {"repairs", repairs_to_json(analysis.clean.repairs)},
           {"feature_points", features},
           {"critical_points_before_simplification", s.unsimplified_nodes},
           {"reeb_graph", graph_json(s.reeb_graph)},
           {"charts", charts},
           {"timings_ms", timings_json(analysis)}};
+}
+
+nlohmann::json repairs_to_json(const std::vector<Repair>& repairs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Repair& r : repairs)
+    out.push_back({{"kind", r.kind}, {"count", r.count}, {"message", r.message}});
+  return out;
 }
 
 nlohmann::json error_to_json(const Error& error) {

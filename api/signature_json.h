@@ -10,5 +10,7 @@ namespace reebdex {
 
 nlohmann::json analysis_to_json(const MeshAnalysis& analysis);
 nlohmann::json error_to_json(const Error& error);
+// [{"kind", "count", "message"}] for each repair cleaning made.
+nlohmann::json repairs_to_json(const std::vector<Repair>& repairs);
 
 }  // namespace reebdex

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "api/signature_json.h"
+#include "api/model_json.h"
 #include "core/ranking.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
@@ -35,7 +35,8 @@ int run_search_command(int argc, char** argv) {
   const CommandLine line(argc, argv, 2, {"json"});
   const auto collection = line.value("collection");
   if (!line.problem().empty() || !collection || line.positional().size() != 1) {
-    std::fprintf(stderr, "usage: reebdex search --db FILE --collection NAME [-k N] [--json] MESH\n");
+    std::fprintf(stderr,
+                 "usage: reebdex search --db FILE --collection NAME [-k N] [--json] MESH\n");
     return 2;
   }
   auto index = open_index(line);
@@ -50,15 +51,7 @@ int run_search_command(int argc, char** argv) {
   const int k = int(line.number("k", 10));
   const auto ranked = rank_models(chart_set(query->signature), models->charts, k, *matching);
   if (line.has("json")) {
-    nlohmann::json results = nlohmann::json::array();
-    for (const RankedModel& r : ranked) {
-      nlohmann::json matches = nlohmann::json::array();
-      for (const ChartMatch& m : r.matches)
-        matches.push_back({{"query_chart", m.query_chart}, {"model_chart", m.model_chart}, {"distance", m.distance}});
-      results.push_back({{"id", models->ids[r.index]}, {"label", models->labels[r.index]},
-                         {"distance", r.distance}, {"matches", matches}});
-    }
-    std::cout << nlohmann::json{{"results", results}}.dump() << '\n';
+    std::cout << nlohmann::json{{"results", ranked_to_json(ranked, *models)}}.dump() << '\n';
     return 0;
   }
   std::printf("| rank | id | label | distance |\n|---:|---|---|---:|\n");
@@ -84,7 +77,8 @@ int run_models_command(int argc, char** argv) {
   const CommandLine line(argc, argv, 2, {});
   const auto collection = line.value("collection");
   if (!collection) {
-    std::fprintf(stderr, "usage: reebdex models --db FILE --collection NAME [--offset N] [--limit N]\n");
+    std::fprintf(stderr,
+                 "usage: reebdex models --db FILE --collection NAME [--offset N] [--limit N]\n");
     return 2;
   }
   auto index = open_index(line);
