@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +11,7 @@
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"
+#include "server/mesh_files.h"
 
 namespace reebdex {
 namespace {
@@ -34,13 +33,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-std::string file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 int run_bench_command(int argc, char** argv) {
@@ -60,7 +52,9 @@ int run_bench_command(int argc, char** argv) {
   std::printf("\n");
   std::vector<std::pair<double, double>> sizes;  // (vertices, total ms)
   for (const std::string& path : line.positional()) {
-    std::string bytes = file_bytes(path);
+    auto read = file_bytes(path);
+    if (!read) return std::fprintf(stderr, "%s\n", read.error().message.c_str()), 1;
+    std::string bytes = std::move(*read);
     MeshFormat format = mesh_format_from_name(path);
     if (subdivide > 0) {
       auto first = analyse_mesh_bytes(bytes, format, options);

@@ -21,14 +21,6 @@
 namespace reebdex {
 namespace {
 
-Result<std::string> file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error("io_error", "cannot open " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct IndexTally {
   std::atomic<int> added{0}, skipped{0};
   std::mutex mutex;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/mesh_format.h"
 
@@ -29,6 +31,14 @@ std::vector<MeshFile> find_mesh_files(const std::vector<std::string>& paths,
   }
   std::sort(files.begin(), files.end(), [](const MeshFile& a, const MeshFile& b) { return a.id < b.id; });
   return files;
+}
+
+Result<std::string> file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error("io_error", "cannot open " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace reebdex

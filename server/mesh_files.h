@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
+
 namespace reebdex {
 
 struct MeshFile {
@@ -15,5 +17,8 @@ struct MeshFile {
 // (any case). Sorted by id; missing paths are reported in `missing`.
 std::vector<MeshFile> find_mesh_files(const std::vector<std::string>& paths,
                                       std::vector<std::string>& missing);
+
+// A file's bytes; `io_error` when it cannot be opened.
+Result<std::string> file_bytes(const std::string& path);
 
 }  // namespace reebdex
