@@ -35,12 +35,15 @@ const char* kServeUsage =
     "                     [--persistence F] [--feature-radius F] [matching options]\n"
     "  --listen defaults to 127.0.0.1:8080; port 0 picks a free port. Keys also come from\n"
     "  REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is open and the\n"
-    "  daemon only listens on a loopback address.\n";
+    "  daemon only listens on a loopback address. --threads (default 128) is how many\n"
+    "  connections are served at once; analyses are capped by --max-analyses (default: cores).\n";
 
 struct ListenAddress {
   std::string host;
   int port = 0;
 };
+
+constexpr unsigned kDefaultWorkers = 128;
 
 std::optional<ListenAddress> parse_listen(const std::string& text) {
   const std::size_t colon = text.rfind(':');
@@ -131,7 +134,10 @@ int run_serve_command(int argc, char** argv) {
   if (!listen) return usage_error("--listen must be HOST:PORT (e.g. 127.0.0.1:8080, [::1]:0)");
   std::string problem;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const auto threads = positive_integer(line, "threads", std::max(4u, 2 * cores), &problem);
+  // cpp-httplib gives each connection a worker until it closes, and an idle or slow client
+  // holds one for up to a timeout per read: workers are cheap (analyses are capped apart, by
+  // --max-analyses), so keep many, and a few held connections cannot stall the daemon.
+  const auto threads = positive_integer(line, "threads", kDefaultWorkers, &problem);
   const auto read_timeout = positive_integer(line, "read-timeout", 10, &problem);
   const auto write_timeout = positive_integer(line, "write-timeout", 10, &problem);
   const auto keep_alive_requests = positive_integer(line, "keep-alive-requests", 1, &problem);
