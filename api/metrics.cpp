@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "api/resident_memory.h"
+
 namespace reebdex {
 namespace {
 
@@ -124,6 +126,8 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const
     out += "reebdex_charts{collection=\"" + prometheus_label_value(c->name) + "\"} " +
            std::to_string(charts) + "\n";
   }
+  header(out, "process_resident_memory_bytes", "gauge", "resident memory of the daemon");
+  out += "process_resident_memory_bytes " + std::to_string(resident_memory_bytes()) + "\n";
   return out;
 }
 

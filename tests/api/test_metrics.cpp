@@ -1,7 +1,10 @@
 // The Prometheus text of api/metrics.h.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "api/metrics.h"
+#include "api/resident_memory.h"
 
 namespace {
 
@@ -51,3 +54,15 @@ TEST(Metrics, RequestsErrorsSignaturesAndModels) {
 }
 
 }  // namespace
+
+// The resident memory gauge reads this process's real RSS: a 64 MB block, touched, shows.
+TEST(Metrics, ResidentMemoryFollowsTheProcess) {
+  const std::size_t before = reebdex::resident_memory_bytes();
+  ASSERT_GT(before, 0u);
+  std::vector<char> block(64u << 20, 1);
+  const std::size_t after = reebdex::resident_memory_bytes();
+  EXPECT_GT(after, before + (48u << 20)) << block[block.size() / 2];
+  reebdex::Metrics m;
+  EXPECT_NE(m.prometheus(reebdex::IndexSnapshot{}, true).find("\nprocess_resident_memory_bytes "),
+            std::string::npos);
+}

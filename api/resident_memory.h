@@ -1,0 +1,11 @@
+// The daemon's own resident memory, for /metrics (process_resident_memory_bytes) and the soak.
+#pragma once
+
+#include <cstddef>
+
+namespace reebdex {
+
+// Resident set size of this process in bytes, from /proc/self/statm; 0 where it cannot be read.
+std::size_t resident_memory_bytes();
+
+}  // namespace reebdex
