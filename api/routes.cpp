@@ -171,14 +171,8 @@ Result<Upload> read_upload(Call& call) {
   return upload;
 }
 
-struct AnalysisSlot {
-  explicit AnalysisSlot(std::counting_semaphore<>& s) : slots(s) { slots.acquire(); }
-  ~AnalysisSlot() { slots.release(); }
-  std::counting_semaphore<>& slots;
-};
-
 Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms) {
-  const AnalysisSlot slot(*call.ctx.analysis_slots);
+  const AdmissionQueue::Place slot(*call.ctx.analysis_slots);
   const auto start = Clock::now();
   Result<MeshAnalysis> analysis = [&]() -> Result<MeshAnalysis> {
     try {
@@ -601,7 +595,7 @@ ApiContext::ApiContext(ModelIndex& index_, std::string db_path_, int concurrent_
     : index(index_), db_path(std::move(db_path_)) {
   if (concurrent_analyses <= 0)
     concurrent_analyses = int(std::max(1u, std::thread::hardware_concurrency()));
-  analysis_slots = std::make_unique<std::counting_semaphore<>>(concurrent_analyses);
+  analysis_slots = std::make_unique<AdmissionQueue>(concurrent_analyses);
 }
 
 void install_routes(httplib::Server& server, ApiContext& ctx) {

@@ -8,10 +8,10 @@
 #include <atomic>
 #include <functional>
 #include <memory>
-#include <semaphore>
 #include <string>
 #include <string_view>
 
+#include "api/admission_queue.h"
 #include "api/auth.h"
 #include "api/metrics.h"
 #include "api/request_body.h"
@@ -43,8 +43,8 @@ struct ApiContext {
   // nothing when empty.
   std::function<void(const std::string&)> log;
   // Mesh analyses running at once (each takes a core and memory in proportion to the mesh);
-  // further requests wait for a slot.
-  std::unique_ptr<std::counting_semaphore<>> analysis_slots;
+  // further requests wait their turn, first come first served.
+  std::unique_ptr<AdmissionQueue> analysis_slots;
 };
 
 // Registers every route of kRoutes, and the pre-routing, Expect: 100-continue, error, exception
