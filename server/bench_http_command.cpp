@@ -6,33 +6,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"
+#include "server/latency_percentile.h"
+#include "server/mesh_files.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
-namespace {
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[std::min(v.size() - 1, std::size_t(p * (v.size() - 1) + 0.5))];
-}
-
-}  // namespace
-
 int run_bench_fill_command(int argc, char** argv) {
   const CommandLine line(argc, argv, 2, {});
   const auto db = line.value("db"), collection = line.value("collection");
@@ -51,7 +35,9 @@ int run_bench_fill_command(int argc, char** argv) {
   };
   std::vector<Source> sources;
   for (const std::string& path : line.positional()) {
-    std::string bytes = read_bytes(path);
+    auto read = file_bytes(path);
+    if (!read) return std::fprintf(stderr, "reebdex: %s\n", read.error().message.c_str()), 1;
+    std::string bytes = std::move(*read);
     const MeshFormat format = mesh_format_from_name(path);
     auto a = analyse_mesh_bytes(bytes, format, analysis_options(line));
     if (a) sources.push_back({std::move(bytes), format, std::move(*a)});
@@ -81,7 +67,8 @@ int run_bench_http_command(int argc, char** argv) {
   }
   const int clients = std::max(1, int(line.number("clients", 1)));
   const int requests = std::max(1, int(line.number("requests", 50)));
-  const std::string body = read_bytes(line.positional()[0]);
+  const auto body = file_bytes(line.positional()[0]);
+  if (!body) return std::fprintf(stderr, "reebdex: %s\n", body.error().message.c_str()), 1;
   const std::string format = mesh_format_name(mesh_format_from_name(line.positional()[0]));
   const std::string path = "/v1/collections/" + *collection + "/search?k=10&format=" + format;
   std::vector<double> latencies;
@@ -95,7 +82,7 @@ int run_bench_http_command(int argc, char** argv) {
       client.set_read_timeout(60);
       for (int r = 0; r < requests / clients; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
-        auto res = client.Post(path, body, "application/octet-stream");
+        auto res = client.Post(path, *body, "application/octet-stream");
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard<std::mutex> lock(mutex);

@@ -16,5 +16,6 @@ int run_models_command(int argc, char** argv);
 int run_reindex_command(int argc, char** argv);
 int run_bench_fill_command(int argc, char** argv);
 int run_bench_http_command(int argc, char** argv);
+int run_bench_soak_command(int argc, char** argv);
 
 }  // namespace reebdex

@@ -1,7 +1,9 @@
 #include <malloc.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <thread>
 
 #include "server/commands.h"
 
@@ -26,6 +28,7 @@ const char* kUsage =
     "                 leave-one-out NN, tiers, E-measure and DCG on a labelled set\n"
     "  bench-ranking DIR [--runs N]\n"
     "                 ranking time against 106, 1,000 and 10,000 models\n"
+    "  bench-fill | bench-http | bench-soak   HTTP benchmarks against a running daemon (README)\n"
     "  serve --db FILE [--listen HOST:PORT] [--threads N] [--admin-key-file F]\n"
     "                 [--search-key-file F] [--max-body BYTES]   the HTTP daemon\n";
 
@@ -37,6 +40,9 @@ int main(int argc, char** argv) {
   // which doubled the pipeline's time.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // With the daemon's many workers glibc would grow an arena per busy thread (up to 8 per core)
+  // and each keeps its peak: under a soak that was 226 MB against 88 MB with one per core.
+  mallopt(M_ARENA_MAX, int(std::max(2u, std::thread::hardware_concurrency())));
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return 2;
@@ -55,6 +61,7 @@ int main(int argc, char** argv) {
   if (command == "reindex") return reebdex::run_reindex_command(argc, argv);
   if (command == "bench-fill") return reebdex::run_bench_fill_command(argc, argv);
   if (command == "bench-http") return reebdex::run_bench_http_command(argc, argv);
+  if (command == "bench-soak") return reebdex::run_bench_soak_command(argc, argv);
   if (command == "--help" || command == "-h" || command == "help") {
     std::fputs(kUsage, stdout);
     return 0;

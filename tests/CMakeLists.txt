@@ -28,5 +28,10 @@ foreach(test_file ${REEBDEX_TEST_FILES})
   if(test_file MATCHES "/server/|/api/test_http_api")
     add_dependencies(${test_name} reebdex)  # runs the real executable
   endif()
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(test_name STREQUAL "test_soak")
+    # It loads both cores for a minute: nothing else runs beside it, to keep it and them fair.
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endforeach()
