@@ -1,31 +1,11 @@
 #include "core/segmentation_ply.h"
 
-#include <cmath>
 #include <sstream>
+
+#include "core/chart_pieces.h"
 
 namespace reebdex {
 namespace {
-
-struct Corner {
-  Vec3 p;
-  double f;
-};
-
-// Keeps the part of a convex polygon where sign * (f - level) >= 0.
-std::vector<Corner> clip(const std::vector<Corner>& polygon, double level, double sign) {
-  std::vector<Corner> out;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Corner& a = polygon[i];
-    const Corner& b = polygon[(i + 1) % polygon.size()];
-    const double da = sign * (a.f - level), db = sign * (b.f - level);
-    if (da >= 0) out.push_back(a);
-    if ((da < 0) != (db < 0)) {
-      const double t = da / (da - db);
-      out.push_back({lerp(a.p, b.p, t), level});
-    }
-  }
-  return out;
-}
 
 struct PlyBuilder {
   std::vector<Vec3> vertices;
@@ -73,39 +53,12 @@ struct PlyBuilder {
 
 }  // namespace
 
-std::array<int, 3> chart_colour(int chart) {
-  const double hue = std::fmod(chart * 0.618033988749895, 1.0) * 6;
-  const double s = 0.65, v = 0.9;
-  const int sector = int(hue);
-  const double frac = hue - sector;
-  const double p = v * (1 - s), q = v * (1 - s * frac), t = v * (1 - s * (1 - frac));
-  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
-  const auto& c = rgb[sector % 6];
-  return {int(c[0] * 255), int(c[1] * 255), int(c[2] * 255)};
-}
-
 std::string segmentation_ply(const TriangleMesh& mesh, std::span<const double> f,
                              const ChartPartition& partition, std::span<const int> feature_vertices,
                              double marker_size) {
   PlyBuilder ply;
-  for (int t = 0; t < mesh.triangle_count(); ++t) {
-    std::vector<Corner> triangle;
-    double low = INFINITY, high = -INFINITY;
-    for (int v : mesh.triangles[t]) {
-      triangle.push_back({mesh.positions[v], f[v]});
-      low = std::min(low, f[v]), high = std::max(high, f[v]);
-    }
-    for (int k = 0; k < partition.piece_count(t); ++k) {
-      std::vector<Corner> piece = triangle;
-      if (k > 0) piece = clip(piece, partition.piece_low(t, k, low), +1);
-      if (k + 1 < partition.piece_count(t))
-        piece = clip(piece, partition.piece_high(t, k, high), -1);
-      if (piece.size() < 3) continue;
-      std::vector<Vec3> points;
-      for (const Corner& c : piece) points.push_back(c.p);
-      ply.polygon(points, chart_colour(partition.piece_chart[partition.piece_offsets[t] + k]));
-    }
-  }
+  for (const ChartPiece& piece : chart_pieces(mesh, f, partition))
+    ply.polygon(piece.corners, chart_colour(piece.chart));
   for (int v : feature_vertices) ply.octahedron(mesh.positions[v], marker_size);
   return ply.text();
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/chart_colour.h"
 #include "core/chart_partition.h"
 #include "core/mesh.h"
 
@@ -15,8 +16,5 @@ namespace reebdex {
 std::string segmentation_ply(const TriangleMesh& mesh, std::span<const double> f,
                              const ChartPartition& partition, std::span<const int> feature_vertices,
                              double marker_size);
-
-// Distinct colours for chart ids (golden-ratio hues), as 0..255 RGB.
-std::array<int, 3> chart_colour(int chart);
 
 }  // namespace reebdex
