@@ -6,17 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/line_plot_svg.h"
 #include "core/retrieval_metrics.h"
 
 namespace reebdex {
 
-// Where the unit square of the plot lands, in SVG user units (y grows downwards): recall 0 is
-// x = left, recall 1 is x = left + width; precision 1 is y = top, precision 0 is y = top + height.
-struct PrecisionRecallSvgLayout {
-  static constexpr double left = 70, top = 60, width = 400, height = 380;
-  static constexpr double legend_left = 500;  // legend to the right of the plot
-  static constexpr double canvas_width = 760, canvas_height = 500;  // taller if the legend needs
-};
+// The layout is line_plot_svg's, with recall on x and precision on y, both from 0 to 1.
+using PrecisionRecallSvgLayout = LinePlotSvgLayout;
 
 // One polyline per curve, in order, each in its own colour (10 fixed colours, then distinct hues),
 // named in the legend; axes from 0 to 1 with ticks and a grid every 0.1, labelled "recall" (x) and

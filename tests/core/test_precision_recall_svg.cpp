@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/precision_recall_svg.h"
+#include "support/svg_text.h"
 
 namespace reebdex {
 namespace {
@@ -16,13 +17,7 @@ namespace {
 using Curves = std::vector<std::pair<std::string, std::vector<PrecisionRecallPoint>>>;
 using Layout = PrecisionRecallSvgLayout;
 
-int count_of(const std::string& text, const std::string& what) {
-  int count = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
-    ++count;
-  }
-  return count;
-}
+using testing::count_of;
 
 // The value of attribute `name` in each element whose tag is `tag`, in order.
 std::vector<std::string> attributes(const std::string& svg, const std::string& tag,
