@@ -1,10 +1,16 @@
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "api/signature_json.h"
 #include "core/mesh_analysis.h"
 #include "core/segmentation_ply.h"
+#include "core/segmentation_svg.h"
+#include "core/signature_curves_svg.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"
@@ -34,13 +40,69 @@ void print_summary(const std::string& path, const MeshAnalysis& a) {
   std::printf("  %.1f ms in all\n", a.total_ms());
 }
 
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  if (file) return true;
+  std::fprintf(stderr, "reebdex: cannot write %s\n", path.c_str());
+  return false;
+}
+
+// "3,5,8" -> {3, 5, 8}; nullopt for anything else.
+std::optional<std::vector<int>> chart_list(const std::string& text) {
+  std::vector<int> ids;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    char* end = nullptr;
+    const long id = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || id < 0) return std::nullopt;
+    ids.push_back(int(id));
+    at = comma + 1;
+  }
+  return ids;
+}
+
+// --segmentation (PLY), --render (SVG picture of the charts), --plot (SVG of λ(ρ)).
+bool write_drawings(const CommandLine& line, const std::string& path, const MeshAnalysis& a,
+                    const std::vector<int>& charts) {
+  const ShapeSignature& s = a.signature;
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (auto out = line.value("segmentation"))
+    if (!write_file(*out,
+                    segmentation_ply(a.clean.mesh, s.f, s.partition, s.feature_points.vertices,
+                                     0.01 * s.feature_points.diameter)))
+      return false;
+  if (auto out = line.value("render"))
+    if (!write_file(
+            *out, segmentation_svg(a.clean.mesh, s.f, s.partition, s.feature_points.vertices,
+                                   name + ": " + std::to_string(s.charts.size()) + " Reeb charts")))
+      return false;
+  if (auto out = line.value("plot"))
+    if (!write_file(*out, signature_curves_svg(s, charts, name + ": stretching signatures")))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 int run_signature_command(int argc, char** argv) {
   const CommandLine line(argc, argv, 2, {"json"});
   if (!line.problem().empty() || line.positional().size() != 1) {
-    std::fprintf(stderr, "usage: reebdex signature MESH [--json] [--segmentation OUT.ply]\n");
+    std::fprintf(stderr,
+                 "usage: reebdex signature MESH [--json] [--segmentation OUT.ply] "
+                 "[--render OUT.svg] [--plot OUT.svg [--charts ID,ID,...]]\n");
     return 2;
+  }
+  std::vector<int> charts;
+  if (auto text = line.value("charts")) {
+    auto ids = chart_list(*text);
+    if (!ids) {
+      std::fprintf(stderr, "reebdex: --charts takes chart ids separated by commas, e.g. 0,3,4\n");
+      return 2;
+    }
+    charts = *ids;
   }
   const std::string& path = line.positional()[0];
   auto analysis = analyse_mesh_file(path, analysis_options(line));
@@ -50,16 +112,7 @@ int run_signature_command(int argc, char** argv) {
                  analysis.error().code.c_str());
     return 1;
   }
-  if (auto out = line.value("segmentation")) {
-    const ShapeSignature& s = analysis->signature;
-    std::ofstream file(*out, std::ios::binary);
-    file << segmentation_ply(analysis->clean.mesh, s.f, s.partition, s.feature_points.vertices,
-                             0.01 * s.feature_points.diameter);
-    if (!file) {
-      std::fprintf(stderr, "reebdex: cannot write %s\n", out->c_str());
-      return 1;
-    }
-  }
+  if (!write_drawings(line, path, *analysis, charts)) return 1;
   if (line.has("json"))
     std::cout << analysis_to_json(*analysis).dump() << '\n';
   else

@@ -2,10 +2,12 @@
 // segmentation file, and a JSON error with a non-zero exit for a broken file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "support/command_run.h"
@@ -64,6 +66,29 @@ TEST(SignatureCommand, SegmentationIsAColouredPly) {
   }
   EXPECT_TRUE(colour);
   EXPECT_GE(faces, 9996);  // every triangle at least once, split ones more
+}
+
+// --render draws the charts as an SVG picture and --plot their λ(ρ), for the charts chosen.
+TEST(SignatureCommand, RenderAndPlotWriteSvgFiles) {
+  const std::string render = ::testing::TempDir() + "/horse0-charts.svg";
+  const std::string plot = ::testing::TempDir() + "/horse0-signatures.svg";
+  std::filesystem::remove(render);
+  std::filesystem::remove(plot);
+  ASSERT_EQ(run("signature " + kMesh + " --render " + render + " --plot " + plot + " --charts 0,2")
+                .exit_code,
+            0);
+  std::ifstream r(render), p(plot);
+  std::stringstream picture_stream, curves_stream;
+  picture_stream << r.rdbuf();
+  curves_stream << p.rdbuf();
+  const std::string picture = picture_stream.str(), curves = curves_stream.str();
+  EXPECT_EQ(picture.rfind("<svg", 0), 0u);
+  EXPECT_GE(int(std::count(picture.begin(), picture.end(), '\n')), 9996);
+  EXPECT_NE(picture.find("data-chart=\"0\""), std::string::npos);
+  EXPECT_NE(curves.find("chart 0 ("), std::string::npos);
+  EXPECT_NE(curves.find("chart 2 ("), std::string::npos);
+  EXPECT_EQ(curves.find("chart 1 ("), std::string::npos);
+  EXPECT_EQ(run("signature " + kMesh + " --plot " + plot + " --charts 1,x").exit_code, 2);
 }
 
 TEST(SignatureCommand, BrokenFileGivesJsonErrorAndExitOne) {
