@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 42> kTable{{
+constexpr std::array<CodeStatus, 43> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -62,6 +62,7 @@ constexpr std::array<CodeStatus, 42> kTable{{
     {"out_of_memory", 503},
     {"not_ready", 503},
     {"storage_busy", 503},
+    {"storage_full", 507},
 }};
 
 }  // namespace

@@ -486,7 +486,7 @@ components:
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology; 500 internal_error, io_error, storage_error, storage_corrupt;
-        503 out_of_memory, not_ready, storage_busy.
+        503 out_of_memory, not_ready, storage_busy; 507 storage_full.
       content:
         application/json:
           schema: {$ref: "#/components/schemas/Error"}

@@ -60,7 +60,8 @@ struct StoredMesh {
   std::string label;
 };
 
-// Error codes: "storage_error" (SQLite failed; message has its text), "storage_corrupt"
+// Error codes: "storage_error" (SQLite failed; message has its text), "storage_full" (no
+// space left for a write), "storage_corrupt"
 // (a chart BLOB of the wrong length, an unknown schema version), "collection_not_found",
 // "collection_exists", "model_not_found", "model_exists", "invalid_name".
 class ModelIndex {

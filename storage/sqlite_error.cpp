@@ -17,6 +17,7 @@ Error sqlite_error(sqlite3* db, int code, std::string_view doing) {
   const char* kind = "storage_error";
   if (primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB) kind = "storage_corrupt";
   if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED) kind = "storage_busy";
+  if (primary == SQLITE_FULL) kind = "storage_full";
   return make_error(kind, std::move(message));
 }
 

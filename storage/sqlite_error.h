@@ -1,6 +1,8 @@
 // SQLite failures as reebdex errors: "storage_corrupt" when SQLite says the file is damaged or
 // not a database, "storage_busy" when another process holds its lock (worth retrying later),
-// "storage_error" otherwise, with SQLite's own message.
+// "storage_full" when the disk (or a size limit) is full (SQLITE_FULL: SQLite's unix VFS
+// reports ENOSPC and short writes so), "storage_error" otherwise (I/O errors included), with
+// SQLite's own message.
 #pragma once
 
 #include <string_view>

@@ -32,6 +32,7 @@ TEST(ErrorStatus, EveryFamilyHasItsStatus) {
     EXPECT_EQ(http_status_for(code), 500) << code;
   for (const char* code : {"out_of_memory", "not_ready", "storage_busy"})
     EXPECT_EQ(http_status_for(code), 503) << code;
+  EXPECT_EQ(http_status_for("storage_full"), 507);
 }
 
 TEST(ErrorStatus, UnknownCodesFallBackByFamily) {
