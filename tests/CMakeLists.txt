@@ -8,6 +8,11 @@ add_library(reebdex_test_support STATIC ${REEBDEX_TEST_SUPPORT_SOURCES})
 target_include_directories(reebdex_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reebdex_test_support PUBLIC reebdex_core SQLite::SQLite3)
 
+# An LD_PRELOAD library that fails, or kills the process at, the Nth write or sync of an index
+# file, for the daemon tests (the daemon itself has no fault injection).
+add_library(reebdex_io_fault_preload SHARED support/io_fault_preload/io_fault_preload.cpp)
+target_link_libraries(reebdex_io_fault_preload PRIVATE ${CMAKE_DL_LIBS})
+
 # Where the shared data lives: ../shared next to the checkout, as in CI; overridable.
 get_filename_component(REEBDEX_DEFAULT_SHARED "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 set(REEBDEX_SHARED_DIR "${REEBDEX_DEFAULT_SHARED}" CACHE PATH "the shared/ folder (datasets)")
@@ -25,9 +30,10 @@ foreach(test_file ${REEBDEX_TEST_FILES})
       REEBDEX_SHARED_DIR="${REEBDEX_SHARED_DIR}"
       REEBDEX_CGAL_MESHES_DIR="${REEBDEX_CGAL_MESHES_DIR}"
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>"
+      REEBDEX_IO_FAULT_PRELOAD="$<TARGET_FILE:reebdex_io_fault_preload>"
       REEBDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(test_file MATCHES "/server/|/api/test_http_api")
-    add_dependencies(${test_name} reebdex)  # runs the real executable
+    add_dependencies(${test_name} reebdex reebdex_io_fault_preload)  # runs the real executable
   endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
