@@ -269,6 +269,7 @@ class CrashRecovery : public ::testing::Test {
   std::string plan_;
 };
 
+// 25 rounds on one file; each round's kill and checks in run_round.
 TEST_F(CrashRecovery, KilledAtRandomMomentsTheIndexKeepsEveryAcknowledgedModelWhole) {
   const std::uint32_t the_seed = seed();
   std::printf("REEBDEX_CRASH_SEED=%u\n", the_seed);

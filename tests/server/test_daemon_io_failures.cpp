@@ -66,6 +66,7 @@ class DaemonIoFailures : public ::testing::Test {
   FaultyDaemonFolder folder{"io-failures"};
 };
 
+// Four faults, each on a POST and (where a delete reaches the failing call) on a DELETE.
 TEST_F(DaemonIoFailures, FailedWritesAreCleanErrorsAndTheDaemonRecoversWithoutRestart) {
   const std::vector<std::string> names = {"cat0", "dog0", "horse0", "david0"};  // one per fault
   std::set<std::string> stored;

@@ -189,6 +189,7 @@ class IoFailures : public ::testing::Test {
 
 std::vector<Sample>* IoFailures::samples_ = nullptr;
 
+// Every write and sync of adding a model, failed in turn, three ways.
 TEST_F(IoFailures, FailedPutModelChangesNothingAndTheIndexRecovers) {
   for (const Fault& fault : faults()) {
     const int calls = sweep(put_limbs4, fault, {"sphere", "limbs2", "limbs4", "genus1"});
@@ -196,6 +197,7 @@ TEST_F(IoFailures, FailedPutModelChangesNothingAndTheIndexRecovers) {
   }
 }
 
+// Every write and sync of deleting a model, failed in turn, three ways.
 TEST_F(IoFailures, FailedDeleteModelChangesNothingAndTheIndexRecovers) {
   for (const Fault& fault : faults()) {
     const int calls = sweep(delete_sphere, fault, {"limbs2", "genus1"});
