@@ -83,7 +83,7 @@ class AsciiStlReader {
       } else if (equals_keyword(token, "facet")) {
         error = read_facet();
       } else {
-        error = parse_error(s_.line(), "expected \"facet\", got " + quote_token(token));
+        error = unexpected(token, "\"facet\"");
       }
       if (error) return *error;
     }
@@ -92,20 +92,30 @@ class AsciiStlReader {
   }
 
  private:
+  // A token that is not what was expected: a file cut in the middle of its last token (nothing
+  // follows it) is truncated, anything else garbled.
+  Error unexpected(std::string_view token, const std::string& expected) {
+    if (s_.at_end())
+      return truncated_error("the file ends in the middle of " + quote_token(token) +
+                             " (expected " + expected + ")");
+    return parse_error(s_.line(), "expected " + expected + ", got " + quote_token(token));
+  }
+
   std::optional<Error> expect(std::string_view keyword) {
     std::string_view token = s_.next_token();
     if (token.empty()) return truncated_error("expected \"" + std::string(keyword) + "\"");
-    if (!equals_keyword(token, keyword))
-      return parse_error(s_.line(),
-                         "expected \"" + std::string(keyword) + "\", got " + quote_token(token));
+    if (!equals_keyword(token, keyword)) {
+      std::string quoted = "\"";  // appended, not prepended: GCC 12 -Wrestrict false positive
+      quoted.append(keyword).append("\"");
+      return unexpected(token, quoted);
+    }
     return std::nullopt;
   }
 
   std::optional<Error> read_number(double& out) {
     std::string_view token = s_.next_token();
     if (token.empty()) return truncated_error("a facet is incomplete");
-    if (!parse_double(token, out))
-      return parse_error(s_.line(), "expected a number, got " + quote_token(token));
+    if (!parse_double(token, out)) return unexpected(token, "a number");
     return std::nullopt;
   }
 
@@ -124,8 +134,7 @@ class AsciiStlReader {
     for (std::string_view token = s_.next_token(); !equals_keyword(token, "endloop");
          token = s_.next_token()) {
       if (token.empty()) return truncated_error("a facet is incomplete");
-      if (!equals_keyword(token, "vertex"))
-        return parse_error(s_.line(), "expected \"vertex\", got " + quote_token(token));
+      if (!equals_keyword(token, "vertex")) return unexpected(token, "\"vertex\"");
       if (soup_.positions.size() >= options_.max_vertices)
         return too_many_vertices_error(soup_.positions.size() + 1, options_.max_vertices);
       Vec3 p;

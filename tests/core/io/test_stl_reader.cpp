@@ -127,6 +127,21 @@ TEST(stl_reader, Truncated) {
   EXPECT_NE(message.find("facet"), std::string::npos) << message;
 }
 
+// A cut anywhere inside a facet, in the middle of a token included, is truncation, not a
+// garbled token: nothing follows the cut.
+TEST(stl_reader, AsciiCutInsideAFacetIsTruncated) {
+  const std::string ascii = to_ascii_stl(tetrahedron());
+  const std::size_t first = ascii.find("facet"), last = ascii.rfind("endfacet");
+  for (std::size_t cut = first + 1; cut < last + 7; ++cut) {
+    const std::string kept = ascii.substr(0, cut);
+    const std::string trimmed = kept.substr(0, kept.find_last_not_of(" \n") + 1);
+    if (trimmed.ends_with("endfacet")) continue;  // whole facets: a smaller valid file
+    const auto soup = read_stl_bytes(kept);
+    ASSERT_FALSE(soup.ok()) << cut;
+    EXPECT_EQ(soup.error().code, "mesh_truncated") << cut << ": " << soup.error().message;
+  }
+}
+
 TEST(stl_reader, GarbledTokenNamesTheLine) {
   std::string ascii = to_ascii_stl(tetrahedron());
   std::size_t at = ascii.find("vertex", ascii.find("vertex") + 1);
