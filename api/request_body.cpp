@@ -70,6 +70,21 @@ bool declares_body(const httplib::Request& request) {
   return lower(request.get_header_value("Transfer-Encoding")).find("chunked") != std::string::npos;
 }
 
+std::optional<Error> body_header_error(const httplib::Request& request) {
+  if (request.has_header("Content-Length")) {
+    const std::string length = request.get_header_value("Content-Length");
+    if (length.empty() || length.size() > 19 ||
+        length.find_first_not_of("0123456789") != std::string::npos)
+      return make_error("bad_request", "Content-Length must be a decimal byte count");
+  }
+  const std::string encoding = request.get_header_value("Content-Encoding");
+  if (!encoding.empty() && encoding != "identity" && encoding != "gzip" && encoding != "deflate" &&
+      encoding != "br")
+    return make_error("unsupported_media_type",
+                      "unsupported Content-Encoding: use gzip, deflate, br or none");
+  return std::nullopt;
+}
+
 Result<RequestBody> read_request_body(const httplib::Request& request, httplib::Response& response,
                                       const httplib::ContentReader& reader,
                                       const BodyLimits& limits) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,6 +41,12 @@ struct RequestBody {
 // either a request has no body (RFC 9112 §6.3); cpp-httplib 0.11 would instead read until the
 // connection closes, so such requests are never handed to its reader.
 bool declares_body(const httplib::Request& request);
+
+// What makes a body unreadable from the headers alone, checked before any of it is read: a
+// Content-Length that is not a decimal number ("bad_request"; cpp-httplib would take "12abc" as
+// 12), or a Content-Encoding other than gzip, deflate, br or identity ("unsupported_media_type";
+// cpp-httplib would hand such bytes on still encoded).
+std::optional<Error> body_header_error(const httplib::Request& request);
 
 // Reads the whole body (empty when none is declared). Errors: "body_too_large" (413),
 // "unsupported_media_type" (an unknown Content-Encoding, 415), "mesh_missing" (multipart without a

@@ -22,6 +22,7 @@
 #include "api/url_text.h"
 #include "core/chart_set.h"
 #include "core/ranking.h"
+#include "storage/name_validation.h"
 
 namespace reebdex {
 namespace {
@@ -232,9 +233,8 @@ Result<Reply> create_collection(Call& call) {
   if (!request.contains("name") || !request["name"].is_string())
     return make_error("invalid_name", "\"name\" must be a string");
   const std::string name = request["name"];
-  if (name.find('/') != std::string::npos)
-    return make_error("invalid_name",
-                      "a collection name cannot contain '/' (it is a path segment)");
+  if (auto problem = invalid_segment_reason(name, "a collection name"))
+    return make_error("invalid_name", *problem);
   auto info = call.ctx.index.create_collection(name);
   if (!info) return info.error();
   call.res.set_header("Location", "/v1/collections/" + percent_encode_segment(name));
@@ -292,6 +292,7 @@ Result<Reply> store_model(Call& call, bool replace) {
   if (id.empty() && !upload->body.bytes.empty()) id = sha256_hex(upload->body.bytes).substr(0, 16);
   if (auto problem = invalid_id_reason(id)) return make_error("invalid_id", *problem);
   const std::string label = field_or_query(call, upload->body, "label");
+  if (auto problem = check_label(label)) return *problem;
 
   double analysis_ms = 0;
   Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
@@ -549,8 +550,8 @@ std::string log_line(const httplib::Request& req, int status, double ms) {
   std::snprintf(timing, sizeof timing, "%.1fms", ms);
   return utc_now() + " " + (req.remote_addr.empty() ? "-" : req.remote_addr) + " " +
          (req.method.empty() ? "-" : printable(req.method, 16)) + " " +
-         (req.target.empty() ? "-" : printable(req.target, 400)) + " " + std::to_string(status) +
-         " " + timing;
+         (req.target.empty() ? "-" : printable(target_for_log(req.target), 400)) + " " +
+         std::to_string(status) + " " + timing;
 }
 
 std::string status_message(int status, const httplib::Request& req, const ApiContext& ctx) {
@@ -633,6 +634,12 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
   server.set_pre_routing_handler([&ctx](const httplib::Request& req, httplib::Response& res) {
     begin_request_at_pre_routing();
     using R = httplib::Server::HandlerResponse;
+    if (auto unreadable = body_header_error(req)) {
+      t_request.route = find_route(req.method, req.path);
+      send_error(ctx, res, *unreadable);
+      res.set_header("Connection", "close");
+      return R::Handled;
+    }
     if (expects_body(req.method) && !declares_body(req)) {
       // No body announced. cpp-httplib would read until the connection closes before looking
       // for a route, so answer here: 404/405 without a route, 411 for a route that needs a body;

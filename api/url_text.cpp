@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "storage/name_validation.h"
+
 namespace reebdex {
 namespace {
 
@@ -73,9 +75,18 @@ bool valid_utf8(std::string_view text) {
   return true;
 }
 
+std::optional<std::string> invalid_segment_reason(std::string_view segment, std::string_view what) {
+  const std::string name(what);
+  if (segment.empty()) return name + " is empty";
+  if (segment.find('/') != std::string_view::npos) return name + " cannot contain '/'";
+  if (segment == "." || segment == "..")
+    return name + " cannot be '.' or '..': URLs resolve those away";
+  return std::nullopt;
+}
+
 std::optional<std::string> invalid_id_reason(std::string_view id) {
-  if (id.empty()) return "the model id is empty";
-  if (id.find('/') != std::string_view::npos) return "a model id cannot contain '/'";
+  if (auto reason = invalid_segment_reason(id, "a model id")) return reason;
+  if (auto error = check_name(id, "the model id")) return error->message;
   return std::nullopt;
 }
 
@@ -90,6 +101,12 @@ std::string printable(std::string_view text, std::size_t max_bytes) {
   }
   if (text.size() > max_bytes) out += "...";
   return out;
+}
+
+std::string target_for_log(std::string_view target) {
+  const std::size_t query = target.find('?');
+  if (query == std::string_view::npos) return std::string(target);
+  return std::string(target.substr(0, query)) + "?...";
 }
 
 }  // namespace reebdex

@@ -17,11 +17,19 @@ bool target_has_encoded_slash(std::string_view target);
 
 bool valid_utf8(std::string_view text);
 
-// Why an id cannot be a model id at the HTTP edge, or nullopt: ids are path segments, so never
-// empty and without '/'. (Storage checks the rest: printable UTF-8, at most 128 bytes.)
+// Why a collection name or model id (`what`) cannot be one path segment, or nullopt: empty,
+// holding '/', or "." or ".." (which clients resolve away, RFC 3986 §5.2.4).
+std::optional<std::string> invalid_segment_reason(std::string_view segment, std::string_view what);
+
+// Why an id cannot be a model id, or nullopt: not a path segment (above), or not a name storage
+// takes (printable UTF-8, at most kMaxNameBytes); checked before a mesh is analysed.
 std::optional<std::string> invalid_id_reason(std::string_view id);
 
 // At most max_bytes of text with control and non-ASCII bytes as %XX, for log lines.
 std::string printable(std::string_view text, std::size_t max_bytes);
+
+// A request target as log lines show it: the path, and "?..." for a query, whose names and
+// values are never written (a client may put a key there).
+std::string target_for_log(std::string_view target);
 
 }  // namespace reebdex

@@ -26,6 +26,7 @@
 
 #include "api/route_table.h"
 #include "api/routes.h"
+#include "support/raw_http.h"
 
 namespace {
 
@@ -101,56 +102,9 @@ TEST(RouteTable, RegexesMatchOneSegmentPerParameter) {
   for (const auto& r : kRoutes) EXPECT_TRUE(unique.emplace(r.method, r.path).second) << r.path;
 }
 
-// A raw HTTP exchange, for what cpp-httplib's client will not send.
-struct RawResponse {
-  int status = 0;
-  std::string head, body;
-};
-
-int connect_to(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(std::uint16_t(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-// Reads one response (headers, then a Content-Length body or, without one, everything until the
-// connection closes), waiting at most `timeout`.
-RawResponse read_response(int fd, std::chrono::milliseconds timeout) {
-  RawResponse r;
-  std::string data;
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    const std::size_t end = data.find("\r\n\r\n");
-    if (end != std::string::npos) {
-      r.head = data.substr(0, end);
-      r.status = std::stoi(r.head.substr(9, 3));
-      const std::size_t at = r.head.find("Content-Length: ");
-      if (at != std::string::npos) {
-        const std::size_t length = std::stoul(r.head.substr(at + 16));
-        if (data.size() >= end + 4 + length) {
-          r.body = data.substr(end + 4, length);
-          return r;
-        }
-      }
-    }
-    pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, 50) <= 0) continue;
-    char buffer[4096];
-    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
-    if (n <= 0) break;
-    data.append(buffer, std::size_t(n));
-  }
-  const std::size_t end = data.find("\r\n\r\n");
-  if (end != std::string::npos) r.body = data.substr(end + 4);
-  return r;
-}
+using reebdex::testing::connect_to;
+using reebdex::testing::RawResponse;
+using reebdex::testing::read_response;
 
 std::string code_of(const std::string& body) {
   const json j = json::parse(body, nullptr, false);
@@ -434,7 +388,7 @@ TEST_F(Routes, LogLinesHaveMethodPathStatusAndTime) {
   start();
   auto c = client();
   c.Get("/v1/collections", {{"Authorization", "Bearer secret-admin"}});
-  c.Get("/missing?x=%01");
+  c.Get("/missing?key=secret-admin");
   // A line is logged once its response is sent: the two may come in either order.
   for (int i = 0; i < 100 && lines.size() < 2; ++i) {
     mutex.unlock();
@@ -448,7 +402,9 @@ TEST_F(Routes, LogLinesHaveMethodPathStatusAndTime) {
   EXPECT_NE(lines[0].find(" 127.0.0.1 GET /v1/collections 200 "), std::string::npos) << lines[0];
   EXPECT_NE(lines[0].find("ms"), std::string::npos);
   EXPECT_EQ(lines[0].find("secret-admin"), std::string::npos);
-  EXPECT_NE(lines[1].find("GET /missing?x=%01 404"), std::string::npos) << lines[1];
+  // The query is never logged: a client may put a key there.
+  EXPECT_NE(lines[1].find("GET /missing?... 404"), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[1].find("secret-admin"), std::string::npos) << lines[1];
 }
 
 }  // namespace

@@ -38,6 +38,24 @@ TEST(UrlText, Ids) {
   EXPECT_FALSE(invalid_id_reason("chat \xC3\xBC"));
   EXPECT_TRUE(invalid_id_reason(""));
   EXPECT_TRUE(invalid_id_reason("a/b"));
+  // Dot segments, which clients resolve away, and what storage would refuse after the analysis.
+  EXPECT_TRUE(invalid_id_reason("."));
+  EXPECT_TRUE(invalid_id_reason(".."));
+  EXPECT_FALSE(invalid_id_reason("..."));
+  EXPECT_FALSE(invalid_id_reason("a\\b\\.."));
+  EXPECT_TRUE(invalid_id_reason("\xFF"));
+  EXPECT_TRUE(invalid_id_reason(std::string("a\0b", 3)));
+  EXPECT_TRUE(invalid_id_reason(std::string(129, 'i')));
+  EXPECT_FALSE(invalid_id_reason(std::string(128, 'i')));
+  EXPECT_TRUE(reebdex::invalid_segment_reason("..", "a collection name"));
+}
+
+// Log lines never show a query: a client may put a key there.
+TEST(UrlText, TargetsForLogsDropTheQuery) {
+  using reebdex::target_for_log;
+  EXPECT_EQ(target_for_log("/v1/collections"), "/v1/collections");
+  EXPECT_EQ(target_for_log("/v1/collections?key=secret"), "/v1/collections?...");
+  EXPECT_EQ(target_for_log("/v1/x?"), "/v1/x?...");
 }
 
 TEST(UrlText, PrintableForLogs) {
