@@ -29,6 +29,9 @@ ApiKeys::ApiKeys(std::string_view admin_key, std::string_view search_key) {
 std::optional<Error> ApiKeys::check(Access access, std::string_view authorization_header) const {
   if (access == Access::open || !any()) return std::nullopt;
   if (access == Access::read && !has_search()) return std::nullopt;  // reads are public
+  // No key would help: say so rather than ask for one.
+  if (access == Access::write && !has_admin())
+    return make_error("forbidden", "writes are disabled: no admin key is configured");
   const std::optional<std::string_view> token = bearer_token(authorization_header);
   if (!token)
     return make_error("unauthorized", "this route needs a key: send 'Authorization: Bearer KEY'");
@@ -37,8 +40,6 @@ std::optional<Error> ApiKeys::check(Access access, std::string_view authorizatio
   const bool search = digest_matches(*token, search_digest_);
   if (access == Access::write) {
     if (admin) return std::nullopt;
-    if (!has_admin())
-      return make_error("forbidden", "writes are disabled: no admin key is configured");
     return make_error("forbidden", "this route needs the admin key");
   }
   if (admin || search) return std::nullopt;

@@ -7,8 +7,8 @@
 //   open   /health, /ready: always allowed.
 //   no key configured at all: everything allowed (the daemon then listens on loopback only).
 //   read   needs the search key or the admin key, if a search key is configured; otherwise open.
-//   write  needs the admin key; without an admin key configured, writes are refused (a read-only
-//          daemon).
+//   write  needs the admin key; without an admin key configured, writes are refused with
+//          "forbidden" whatever is sent (a read-only daemon: no key would help).
 // No (or a non-Bearer) Authorization header where a key is needed: "unauthorized" (401). A key
 // that is not good enough, a search key on a write route included: "forbidden" (403).
 #pragma once

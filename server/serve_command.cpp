@@ -1,6 +1,8 @@
 // `reebdex serve`: the daemon. Opens the index, loads its snapshot, serves the HTTP API of
 // api/routes.h, and stops gracefully on SIGTERM or SIGINT (the requests being served finish, the
 // database is closed, exit 0). Only wiring: everything the API does is in api/.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <pthread.h>
 #include <signal.h>
 
@@ -57,8 +59,14 @@ std::optional<ListenAddress> parse_listen(const std::string& text) {
   return a;
 }
 
+// "localhost", or an address (not a name) in 127.0.0.0/8 or ::1. A name that merely starts like
+// one ("127.example.com") may resolve to any interface.
 bool is_loopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+  if (host == "localhost") return true;
+  in_addr v4{};
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
 std::optional<std::size_t> parse_bytes(const std::string& text) {

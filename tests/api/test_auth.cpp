@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "api/auth.h"
+#include "storage/model_index.h"
 
 namespace {
 
@@ -49,6 +50,25 @@ TEST(Auth, OnlyASearchKeyIsReadOnly) {
   EXPECT_EQ(check(keys, Access::read, "Bearer search-key"), "ok");
   EXPECT_EQ(check(keys, Access::write, "Bearer search-key"), "forbidden");
   EXPECT_EQ(check(keys, Access::write, "Bearer anything"), "forbidden");
+  EXPECT_EQ(check(keys, Access::write, ""), "forbidden");  // no key would help
+}
+
+// Presented keys are hashed and compared digest to digest over all 32 bytes: a key one byte off
+// at its very end, a prefix or an extension of a key, and the key's own stored digest are all
+// refused, however long the key.
+TEST(Auth, KeysAreComparedAsFullDigests) {
+  const std::string admin(1000, 'a'), search = "s" + std::string(63, 'e');
+  const ApiKeys keys(admin, search);
+  for (const std::string& key : {admin, search}) {
+    std::string last_byte_off = key;
+    last_byte_off.back() ^= 1;
+    const std::string wrong[] = {last_byte_off, key.substr(0, key.size() - 1), key + "a", key + key,
+                                 key.substr(1), reebdex::sha256_hex(key)};
+    for (const std::string& w : wrong)
+      EXPECT_EQ(check(keys, Access::read, "Bearer " + w), "forbidden") << w.size();
+    EXPECT_EQ(check(keys, Access::read, "Bearer " + key), "ok");
+  }
+  EXPECT_EQ(check(keys, Access::write, "Bearer " + search), "forbidden");
 }
 
 TEST(Auth, BearerToken) {
