@@ -25,7 +25,7 @@ foreach(test_file ${REEBDEX_TEST_FILES})
       REEBDEX_CGAL_MESHES_DIR="${REEBDEX_CGAL_MESHES_DIR}"
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>"
       REEBDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  if(test_file MATCHES "/server/|/api/test_http_api")
+  if(test_file MATCHES "/server/|/api/test_(http_api|bad_input|access_table)")
     add_dependencies(${test_name} reebdex)  # runs the real executable
   endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
