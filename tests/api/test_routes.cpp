@@ -388,7 +388,7 @@ TEST_F(Routes, LogLinesHaveMethodPathStatusAndTime) {
   start();
   auto c = client();
   c.Get("/v1/collections", {{"Authorization", "Bearer secret-admin"}});
-  c.Get("/missing?x=%01");
+  c.Get("/missing?key=secret-admin");
   // A line is logged once its response is sent: the two may come in either order.
   for (int i = 0; i < 100 && lines.size() < 2; ++i) {
     mutex.unlock();
@@ -402,7 +402,9 @@ TEST_F(Routes, LogLinesHaveMethodPathStatusAndTime) {
   EXPECT_NE(lines[0].find(" 127.0.0.1 GET /v1/collections 200 "), std::string::npos) << lines[0];
   EXPECT_NE(lines[0].find("ms"), std::string::npos);
   EXPECT_EQ(lines[0].find("secret-admin"), std::string::npos);
-  EXPECT_NE(lines[1].find("GET /missing?x=%01 404"), std::string::npos) << lines[1];
+  // The query is never logged: a client may put a key there.
+  EXPECT_NE(lines[1].find("GET /missing?... 404"), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[1].find("secret-admin"), std::string::npos) << lines[1];
 }
 
 }  // namespace

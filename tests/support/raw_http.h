@@ -1,5 +1,5 @@
-// Raw HTTP over a loopback socket, for what cpp-httplib's client will not send (lying lengths,
-// half-sent headers, held-open connections).
+// One HTTP exchange over a plain loopback socket, for requests that cpp-httplib's client will not
+// send (a lying Content-Length, a hand-made gzip or chunked body, half-sent or held-open requests).
 #pragma once
 
 #include <arpa/inet.h>
@@ -15,10 +15,11 @@
 namespace reebdex::testing {
 
 struct RawResponse {
-  int status = 0;
+  int status = 0;  // 0 when no status line came back
   std::string head, body;
 };
 
+// A socket connected to 127.0.0.1:port, or -1.
 inline int connect_to(int port) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in address{};
@@ -61,6 +62,17 @@ inline RawResponse read_response(int fd, std::chrono::milliseconds timeout) {
   }
   const std::size_t end = data.find("\r\n\r\n");
   if (end != std::string::npos) r.body = data.substr(end + 4);
+  return r;
+}
+
+// Sends `request` as it is (the server may answer before all of it is sent) and reads the answer.
+inline RawResponse raw_exchange(int port, const std::string& request,
+                                std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
+  const int fd = connect_to(port);
+  if (fd < 0) return {};
+  ::send(fd, request.data(), request.size(), MSG_NOSIGNAL);
+  RawResponse r = read_response(fd, timeout);
+  ::close(fd);
   return r;
 }
 
