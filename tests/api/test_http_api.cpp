@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "support/daemon_process.h"
+#include "support/raw_http.h"
 
 namespace {
 
@@ -580,36 +581,32 @@ TEST_F(HttpApi, SigtermLetsTheRequestInFlightFinish) {
   auto c = client(*daemon);
   create_collection(*c, "tosca");
   add(*c, "tosca", "cat0", "cat");
-  // A search whose body arrives slowly: SIGTERM comes while it is being received.
+  // A search whose body arrives slowly: SIGTERM comes while it is being received. The request
+  // asks for 100 Continue, so the test knows a worker holds it before the signal is sent
+  // (a client's first bytes alone may still sit in the accept queue, which stop() drops).
   const std::string query = mesh("cat1");
-  std::atomic<bool> started{false};
-  httplib::Result result{nullptr, httplib::Error::Unknown};
-  std::thread request([&] {
-    httplib::Client slow("127.0.0.1", daemon->port());
-    slow.set_read_timeout(60, 0);
-    result = slow.Post(
-        "/v1/collections/tosca/search?k=1&format=off", bearer(kSearchKey),
-        [&](std::size_t offset, httplib::DataSink& sink) {
-          if (offset >= query.size()) {
-            sink.done();
-            return true;
-          }
-          if (offset > 0) {
-            started = true;
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
-          }
-          return sink.write(query.data() + offset,
-                            std::min<std::size_t>(64 << 10, query.size() - offset));
-        },
-        "application/octet-stream");
-  });
-  while (!started) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const int fd = reebdex::testing::connect_to(daemon->port());
+  ASSERT_GE(fd, 0);
+  const std::string head =
+      "POST /v1/collections/tosca/search?k=1&format=off HTTP/1.1\r\n"
+      "Host: x\r\nAuthorization: Bearer " +
+      kSearchKey + "\r\nContent-Length: " + std::to_string(query.size()) +
+      "\r\nExpect: 100-continue\r\nConnection: close\r\n\r\n";
+  ASSERT_EQ(::send(fd, head.data(), head.size(), MSG_NOSIGNAL), ssize_t(head.size()));
+  const auto continued = reebdex::testing::read_head(fd, std::chrono::seconds(30));
+  ASSERT_EQ(continued.status, 100) << continued.head;
   const auto stopping = std::chrono::steady_clock::now();
-  EXPECT_EQ(daemon->stop(SIGTERM), 0) << daemon->log();
-  request.join();
-  ASSERT_TRUE(result) << httplib::to_string(result.error());
-  EXPECT_EQ(result->status, 200) << result->body;
-  EXPECT_EQ(body_json(result)["results"][0]["id"], "cat0");
+  ::kill(daemon->pid(), SIGTERM);
+  for (std::size_t offset = 0; offset < query.size(); offset += 64 << 10) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const std::size_t n = std::min<std::size_t>(64 << 10, query.size() - offset);
+    ASSERT_EQ(::send(fd, query.data() + offset, n, MSG_NOSIGNAL), ssize_t(n));
+  }
+  const auto answer = reebdex::testing::read_response(fd, std::chrono::seconds(60));
+  ::close(fd);
+  EXPECT_EQ(answer.status, 200) << answer.head;
+  EXPECT_EQ(json::parse(answer.body, nullptr, false)["results"][0]["id"], "cat0") << answer.body;
+  EXPECT_EQ(daemon->wait_exit(std::chrono::seconds(30)), 0) << daemon->log();
   EXPECT_LT(std::chrono::steady_clock::now() - stopping, std::chrono::seconds(20));
   EXPECT_NE(daemon->log().find("SIGTERM, stopping"), std::string::npos);
 }

@@ -79,6 +79,7 @@ class Daemon {
   }
 
   int port() const { return port_; }
+  pid_t pid() const { return pid_; }
   std::string stdout_text() const { return stdout_; }
   std::string log() const { return daemon_read_file(log_path_); }
 

@@ -65,6 +65,23 @@ inline RawResponse read_response(int fd, std::chrono::milliseconds timeout) {
   return r;
 }
 
+// Reads one interim head such as "100 Continue" (a status line and headers, no body), a byte at a
+// time so that nothing after it is consumed.
+inline RawResponse read_head(int fd, std::chrono::milliseconds timeout) {
+  RawResponse r;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until && r.head.find("\r\n\r\n") == std::string::npos) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 50) <= 0) continue;
+    char c;
+    if (::recv(fd, &c, 1, 0) != 1) break;
+    r.head += c;
+  }
+  if (r.head.size() >= 12 && r.head.rfind("HTTP/1.", 0) == 0)
+    r.status = std::stoi(r.head.substr(9, 3));
+  return r;
+}
+
 // Sends `request` as it is (the server may answer before all of it is sent) and reads the answer.
 inline RawResponse raw_exchange(int port, const std::string& request,
                                 std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
