@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 42> kTable{{
+constexpr std::array<CodeStatus, 44> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -33,6 +33,8 @@ constexpr std::array<CodeStatus, 42> kTable{{
     {"not_found", 404},
     {"collection_not_found", 404},
     {"model_not_found", 404},
+    {"web_page_not_built", 404},
+    {"web_file_not_found", 404},
     {"method_not_allowed", 405},
     // Already there.
     {"collection_exists", 409},

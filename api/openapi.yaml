@@ -46,6 +46,7 @@ tags:
   - name: collections
   - name: models
   - name: search
+  - name: web
 
 paths:
   /health:
@@ -340,6 +341,39 @@ paths:
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
+  /v1/collections/{collection}/models/{id}/charts:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+      - $ref: "#/components/parameters/id"
+    get:
+      tags: [models]
+      summary: a stored model analysed again, as the web page draws it
+      description: |
+        The stored mesh is read back and analysed with the daemon's options (one analysis, like
+        a search's): the analysis of POST /v1/signatures, plus "id", "label", "geometry" (the
+        cleaned mesh the charts refer to, which is not the uploaded one: cleaning merges, drops
+        and reorders), and "matches_index" (whether the chart count equals the index's, which
+        it does unless the daemon's analysis options differ from those the model was indexed
+        with; chart ids are then those of search matches' "model_chart").
+      responses:
+        "200":
+          description: the analysis with its geometry
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - {$ref: "#/components/schemas/Analysis"}
+                  - type: object
+                    properties:
+                      id: {type: string}
+                      label: {type: string}
+                      matches_index: {type: boolean}
+                      geometry: {$ref: "#/components/schemas/Geometry"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+
   /v1/collections/{collection}/search:
     parameters:
       - $ref: "#/components/parameters/collection"
@@ -350,6 +384,7 @@ paths:
         - $ref: "#/components/parameters/k"
         - $ref: "#/components/parameters/format"
         - $ref: "#/components/parameters/filename"
+        - $ref: "#/components/parameters/geometry"
       requestBody: {$ref: "#/components/requestBodies/Mesh"}
       responses:
         "200":
@@ -376,6 +411,7 @@ paths:
                       repairs:
                         type: array
                         items: {$ref: "#/components/schemas/Repair"}
+                      geometry: {$ref: "#/components/schemas/Geometry"}
                   timings_ms:
                     type: object
                     properties:
@@ -395,10 +431,13 @@ paths:
     post:
       tags: [search]
       summary: the Reeb graph, charts and signatures of a mesh (nothing stored)
-      description: The same object as `reebdex signature --json` prints, plus "format".
+      description: |
+        The same object as `reebdex signature --json` prints, plus "format", and "geometry" with
+        `?geometry=1`.
       parameters:
         - $ref: "#/components/parameters/format"
         - $ref: "#/components/parameters/filename"
+        - $ref: "#/components/parameters/geometry"
       requestBody: {$ref: "#/components/requestBodies/Mesh"}
       responses:
         "200":
@@ -430,6 +469,42 @@ paths:
         "403": {$ref: "#/components/responses/Error"}
         "500": {$ref: "#/components/responses/Error"}
 
+  /:
+    get:
+      tags: [web]
+      summary: the web page (search by shape, match view, a model's charts)
+      security: []
+      description: |
+        index.html from `reebdex serve --web-root` (default: web/ beside the executable, built
+        by scripts/build from the repository's web/ folder). Its scripts come from /web/{file};
+        nothing is loaded from elsewhere. Without a built page: 404 `web_page_not_built`.
+      responses:
+        "200":
+          description: the page
+          content:
+            text/html:
+              schema: {type: string}
+        "404": {$ref: "#/components/responses/Error"}
+  /web/{file}:
+    parameters:
+      - name: file
+        in: path
+        required: true
+        schema: {type: string}
+    get:
+      tags: [web]
+      summary: one file of the web page (app.js, style.css, ...)
+      security: []
+      responses:
+        "200":
+          description: the file, with the Content-Type of its extension
+          content:
+            text/javascript:
+              schema: {type: string}
+            text/css:
+              schema: {type: string}
+        "404": {$ref: "#/components/responses/Error"}
+
 components:
   securitySchemes:
     bearer:
@@ -459,6 +534,11 @@ components:
       in: query
       description: a file name whose extension gives the format
       schema: {type: string}
+    geometry:
+      name: geometry
+      in: query
+      description: 1 or true adds "geometry", the analysed mesh with each triangle's chart
+      schema: {type: string, enum: ["0", "1", "true", "false"]}
   requestBodies:
     Mesh:
       required: true
@@ -573,6 +653,18 @@ components:
               query_chart: {type: integer}
               model_chart: {type: integer}
               distance: {type: number}
+    Geometry:
+      type: object
+      description: |
+        The analysed mesh (cleaned, maybe refined) that the chart ids refer to, for drawing.
+        Triangle t is (triangles[3t], triangles[3t+1], triangles[3t+2]), vertex v at
+        positions[3v..3v+2]; face_charts[t] is the chart holding the triangle's mean f (a
+        triangle crossed by a chart boundary is split there in the analysis, not here).
+      properties:
+        positions: {type: array, items: {type: number}}
+        triangles: {type: array, items: {type: integer}}
+        face_charts: {type: array, items: {type: integer}}
+        chart_types: {type: array, items: {type: string, enum: [disk, annulus]}}
     Analysis:
       type: object
       properties:

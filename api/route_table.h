@@ -25,10 +25,13 @@ enum class RouteId {
   put_model,
   delete_model,
   get_model_mesh,
+  get_model_charts,
   similar_models,
   search,
   signatures,
   snapshot,
+  web_page,
+  web_file,
 };
 
 struct RouteSpec {
@@ -40,7 +43,7 @@ struct RouteSpec {
   std::string_view summary;
 };
 
-inline constexpr std::array<RouteSpec, 17> kRoutes{{
+inline constexpr std::array<RouteSpec, 20> kRoutes{{
     {RouteId::health, "GET", "/health", Access::open, false, "liveness"},
     {RouteId::ready, "GET", "/ready", Access::open, false, "readiness: the index is loaded"},
     {RouteId::metrics, "GET", "/metrics", Access::read, false, "Prometheus metrics"},
@@ -63,6 +66,9 @@ inline constexpr std::array<RouteSpec, 17> kRoutes{{
      false, "delete a model"},
     {RouteId::get_model_mesh, "GET", "/v1/collections/{collection}/models/{id}/mesh", Access::read,
      false, "the stored mesh, as uploaded"},
+    {RouteId::get_model_charts, "GET", "/v1/collections/{collection}/models/{id}/charts",
+     Access::read, false,
+     "a stored model's analysed mesh, per-face charts, Reeb graph, signatures"},
     {RouteId::similar_models, "GET", "/v1/collections/{collection}/models/{id}/similar",
      Access::read, false, "rank the collection against a stored model"},
     {RouteId::search, "POST", "/v1/collections/{collection}/search", Access::read, true,
@@ -71,6 +77,8 @@ inline constexpr std::array<RouteSpec, 17> kRoutes{{
      "charts and signatures of a mesh, nothing stored"},
     {RouteId::snapshot, "POST", "/v1/snapshot", Access::write, false,
      "a consistent copy of the index file"},
+    {RouteId::web_page, "GET", "/", Access::open, false, "the web page (search and chart views)"},
+    {RouteId::web_file, "GET", "/web/{file}", Access::open, false, "the web page's scripts"},
 }};
 
 // The route's regular expression for cpp-httplib: each {name} becomes one segment, ([^/]+).

@@ -16,10 +16,12 @@
 #include <thread>
 
 #include "api/error_status.h"
+#include "api/geometry_json.h"
 #include "api/model_json.h"
 #include "api/route_table.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
+#include "api/web_files.h"
 #include "core/chart_set.h"
 #include "core/ranking.h"
 
@@ -171,12 +173,12 @@ Result<Upload> read_upload(Call& call) {
   return upload;
 }
 
-Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms) {
+Result<MeshAnalysis> analyse(Call& call, std::string_view bytes, MeshFormat format, double* ms) {
   const AdmissionQueue::Place slot(*call.ctx.analysis_slots);
   const auto start = Clock::now();
   Result<MeshAnalysis> analysis = [&]() -> Result<MeshAnalysis> {
     try {
-      return analyse_mesh_bytes(upload.body.bytes, upload.format, call.ctx.analysis);
+      return analyse_mesh_bytes(bytes, format, call.ctx.analysis);
     } catch (const std::bad_alloc&) {
       return make_error("out_of_memory", "not enough memory to analyse this mesh");
     }
@@ -184,6 +186,16 @@ Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms) {
   *ms = ms_since(start);
   if (analysis) call.ctx.metrics.record_signature(*ms / 1000);
   return analysis;
+}
+
+Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms) {
+  return analyse(call, upload.body.bytes, upload.format, ms);
+}
+
+// ?geometry=1 (or true): the answer also holds the analysed mesh with its per-face charts.
+bool wants_geometry(const Call& call) {
+  const std::string value = call.query("geometry");
+  return value == "1" || value == "true";
 }
 
 // ---- routes ----
@@ -346,6 +358,26 @@ Result<Reply> get_model_mesh(Call& call) {
   return Reply{200, json(), true};
 }
 
+// The stored mesh analysed again, as the page draws it: the cleaned mesh with each triangle's
+// chart, the Reeb graph and every chart's signature. `matches_index` says whether the charts are
+// the ones the index holds (same count and types); they are unless the analysis options changed.
+Result<Reply> get_model_charts(Call& call) {
+  const std::string collection = call.segment(1), id = call.segment(2);
+  auto summary = call.ctx.index.model(collection, id);
+  if (!summary) return summary.error();
+  auto mesh = call.ctx.index.mesh(collection, id);
+  if (!mesh) return mesh.error();
+  double analysis_ms = 0;
+  Result<MeshAnalysis> analysis = analyse(call, mesh->bytes, mesh->format, &analysis_ms);
+  if (!analysis) return analysis.error();
+  json out = analysis_to_json(*analysis);
+  out["id"] = id;
+  out["label"] = summary->label;
+  out["geometry"] = geometry_to_json(*analysis);
+  out["matches_index"] = int(analysis->signature.charts.size()) == summary->charts;
+  return ok(out);
+}
+
 Result<Reply> similar_models(Call& call) {
   const auto start = Clock::now();
   const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
@@ -393,6 +425,7 @@ Result<Reply> search(Call& call) {
   const double ranking_ms = ms_since(ranking_start);
   json query_json = query_to_json(*analysis, query);
   query_json["format"] = mesh_format_name(upload->format);
+  if (wants_geometry(call)) query_json["geometry"] = geometry_to_json(*analysis);
   return ok({{"results", ranked_to_json(ranked, **collection)},
              {"query", query_json},
              {"timings_ms",
@@ -407,7 +440,25 @@ Result<Reply> signatures(Call& call) {
   if (!analysis) return analysis.error();
   json out = analysis_to_json(*analysis);
   out["format"] = mesh_format_name(upload->format);
+  if (wants_geometry(call)) out["geometry"] = geometry_to_json(*analysis);
   return ok(out);
+}
+
+Result<Reply> send_web_file(Call& call, const std::string& name) {
+  Result<WebFile> file = read_web_file(call.ctx.web_root, name);
+  if (!file) return file.error();
+  call.res.status = 200;
+  call.res.set_header("Cache-Control", "no-cache");
+  call.res.set_content(std::move(file->bytes), file->content_type);
+  return Reply{200, json(), true};
+}
+
+Result<Reply> web_page(Call& call) {
+  return send_web_file(call, "index.html");
+}
+
+Result<Reply> web_file(Call& call) {
+  return send_web_file(call, call.segment(1));
 }
 
 // A file descriptor closed with the last copy of the content provider that reads it.
@@ -482,6 +533,8 @@ Handler handler_for(RouteId id) {
       return delete_model;
     case RouteId::get_model_mesh:
       return get_model_mesh;
+    case RouteId::get_model_charts:
+      return get_model_charts;
     case RouteId::similar_models:
       return similar_models;
     case RouteId::search:
@@ -490,6 +543,10 @@ Handler handler_for(RouteId id) {
       return signatures;
     case RouteId::snapshot:
       return snapshot;
+    case RouteId::web_page:
+      return web_page;
+    case RouteId::web_file:
+      return web_file;
   }
   return nullptr;
 }

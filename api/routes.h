@@ -32,6 +32,7 @@ struct ApiContext {
 
   ModelIndex& index;
   std::string db_path;  // POST /v1/snapshot writes its copy next to it, then removes it
+  std::string web_root;  // the built web page (index.html and its scripts), served at / and /web/
   AnalysisOptions analysis;
   ModelDistanceOptions distance;
   int ranking_threads = 0;  // rank_models(): 0 = the machine's cores (only for large collections)

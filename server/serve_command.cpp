@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,10 +34,13 @@ const char* kServeUsage =
     "                     [--keep-alive-requests N] [--keep-alive-timeout S]\n"
     "                     [--max-analyses N] [--ranking-threads N] [--max-vertices N]\n"
     "                     [--persistence F] [--feature-radius F] [matching options]\n"
+    "                     [--web-root DIR]\n"
     "  --listen defaults to 127.0.0.1:8080; port 0 picks a free port. Keys also come from\n"
     "  REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is open and the\n"
     "  daemon only listens on a loopback address. --threads (default 128) is how many\n"
-    "  connections are served at once; analyses are capped by --max-analyses (default: cores).\n";
+    "  connections are served at once; analyses are capped by --max-analyses (default: cores).\n"
+    "  --web-root is the built web page served at / (default: the folder web/ beside the\n"
+    "  executable, where scripts/build puts it).\n";
 
 struct ListenAddress {
   std::string host;
@@ -44,6 +48,13 @@ struct ListenAddress {
 };
 
 constexpr unsigned kDefaultWorkers = 128;
+
+// The folder web/ beside the running executable (build/web for build/reebdex).
+std::string default_web_root() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string("web") : (exe.parent_path() / "web").string();
+}
 
 std::optional<ListenAddress> parse_listen(const std::string& text) {
   const std::size_t colon = text.rfind(':');
@@ -193,6 +204,7 @@ int run_serve_command(int argc, char** argv) {
   context.limits.body.max_bytes = *max_body;
   context.keys = keys;
   context.log = log_line;
+  context.web_root = line.value("web-root").value_or(default_web_root());
 
   httplib::Server server;
   const std::size_t pool = std::size_t(*threads);

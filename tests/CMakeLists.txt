@@ -25,7 +25,7 @@ foreach(test_file ${REEBDEX_TEST_FILES})
       REEBDEX_CGAL_MESHES_DIR="${REEBDEX_CGAL_MESHES_DIR}"
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>"
       REEBDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  if(test_file MATCHES "/server/|/api/test_http_api")
+  if(test_file MATCHES "/server/|/api/test_http_api|/api/test_web_routes")
     add_dependencies(${test_name} reebdex)  # runs the real executable
   endif()
   if(test_name STREQUAL "test_soak")
@@ -35,3 +35,10 @@ foreach(test_file ${REEBDEX_TEST_FILES})
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# The web page in Debian's chromium, driven by playwright-core (web/tests, node's test runner):
+# needs the page built into build/web (scripts/build-web) and web/node_modules.
+add_test(NAME web_page_in_chromium
+         COMMAND node --test --test-concurrency=1 ${CMAKE_SOURCE_DIR}/web/tests/page.test.mjs)
+set_tests_properties(web_page_in_chromium PROPERTIES TIMEOUT 300 PROCESSORS 2 ENVIRONMENT
+    "REEBDEX_BINARY=$<TARGET_FILE:reebdex>;REEBDEX_WEB_ROOT=${CMAKE_BINARY_DIR}/web;REEBDEX_SHARED_DIR=${REEBDEX_SHARED_DIR};REEBDEX_WEB_ARTEFACTS=${CMAKE_BINARY_DIR}/web-test-artefacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")

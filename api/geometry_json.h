@@ -1,0 +1,16 @@
+// The analysed mesh as a browser draws it: the cleaned (and possibly refined) mesh that the
+// charts refer to, which is not the uploaded one (cleaning merges, drops and reorders), with the
+// chart of every triangle and the type of every chart.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "core/mesh_analysis.h"
+
+namespace reebdex {
+
+// {"positions": [x0, y0, z0, x1, ...], "triangles": [a0, b0, c0, ...], "face_charts": [chart of
+//  each triangle], "chart_types": ["disk" | "annulus", ... by chart id]}; positions as floats.
+nlohmann::json geometry_to_json(const MeshAnalysis& analysis);
+
+}  // namespace reebdex
