@@ -64,9 +64,30 @@ std::string dump(const json& j) {
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
+// Bodies from this size on are sent as they are, never compressed: cpp-httplib (as Debian builds
+// it) answers "Accept-Encoding: br", which every browser sends, with brotli at quality 11, about
+// 3 s for a 500 kB model geometry or the page's script on this machine. Smaller bodies are left to
+// cpp-httplib as before.
+constexpr std::size_t kUncompressedFrom = 64 << 10;
+
+// A body with a Content-Length that cpp-httplib sends as is: it compresses only set_content()
+// bodies and chunked providers.
+void set_uncompressed_content(httplib::Response& res, std::string body, const char* type) {
+  auto bytes = std::make_shared<const std::string>(std::move(body));
+  res.set_content_provider(
+      bytes->size(), type,
+      [bytes](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+        return sink.write(bytes->data() + offset, length);
+      });
+}
+
 void send_json(httplib::Response& res, int status, const json& body) {
   res.status = status;
-  res.set_content(dump(body), "application/json");
+  std::string text = dump(body);
+  if (text.size() >= kUncompressedFrom)
+    set_uncompressed_content(res, std::move(text), "application/json");
+  else
+    res.set_content(std::move(text), "application/json");
 }
 
 void send_error(ApiContext& ctx, httplib::Response& res, const Error& error) {
@@ -449,7 +470,7 @@ Result<Reply> send_web_file(Call& call, const std::string& name) {
   if (!file) return file.error();
   call.res.status = 200;
   call.res.set_header("Cache-Control", "no-cache");
-  call.res.set_content(std::move(file->bytes), file->content_type);
+  set_uncompressed_content(call.res, std::move(file->bytes), file->content_type.c_str());
   return Reply{200, json(), true};
 }
 

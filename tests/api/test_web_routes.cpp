@@ -105,6 +105,15 @@ TEST_F(WebRoutes, StoredModelChartsAreTheIndexedOnesWithTheirGeometry) {
       error_code(client_->Get("/v1/collections/tosca/models/nope/charts", bearer(kSearchKey))),
       "model_not_found");
   EXPECT_EQ(client_->Get("/v1/collections/tosca/models/cat0/charts")->status, 401);
+
+  // A browser's Accept-Encoding gets the large answer uncompressed: cpp-httplib's brotli takes
+  // seconds on it.
+  httplib::Headers browser = bearer(kSearchKey);
+  browser.emplace("Accept-Encoding", "gzip, deflate, br");
+  auto plain = client_->Get("/v1/collections/tosca/models/cat0/charts", browser);
+  ASSERT_EQ(plain->status, 200);
+  EXPECT_FALSE(plain->has_header("Content-Encoding"));
+  EXPECT_EQ(body_json(plain)["geometry"], a["geometry"]);  // (timings differ)
 }
 
 TEST_F(WebRoutes, SearchAndSignaturesAddTheQueryGeometryOnRequest) {
