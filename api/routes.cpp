@@ -15,6 +15,7 @@
 #include <limits>
 #include <thread>
 
+#include "api/collection_request.h"
 #include "api/error_status.h"
 #include "api/model_json.h"
 #include "api/route_table.h"
@@ -226,15 +227,9 @@ Result<Reply> list_collections(Call& call) {
 Result<Reply> create_collection(Call& call) {
   Result<RequestBody> body = call.body();
   if (!body) return body.error();
-  const json request = json::parse(body->bytes, nullptr, false);
-  if (request.is_discarded() || !request.is_object())
-    return make_error("invalid_json", "the body must be a JSON object: {\"name\": \"...\"}");
-  if (!request.contains("name") || !request["name"].is_string())
-    return make_error("invalid_name", "\"name\" must be a string");
-  const std::string name = request["name"];
-  if (name.find('/') != std::string::npos)
-    return make_error("invalid_name",
-                      "a collection name cannot contain '/' (it is a path segment)");
+  Result<CollectionRequest> request = parse_collection_request(body->bytes);
+  if (!request) return request.error();
+  const std::string& name = request->name;
   auto info = call.ctx.index.create_collection(name);
   if (!info) return info.error();
   call.res.set_header("Location", "/v1/collections/" + percent_encode_segment(name));
