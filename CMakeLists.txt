@@ -9,6 +9,18 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# Fuzzing (scripts/fuzz): clang's libFuzzer, with every library built under AddressSanitizer and
+# UndefinedBehaviorSanitizer so that the targets in fuzz/ see memory errors and UB in core and api.
+option(REEBDEX_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(REEBDEX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "REEBDEX_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLite3 REQUIRED)
@@ -37,6 +49,10 @@ target_link_libraries(reebdex_api PUBLIC reebdex_core reebdex_storage nlohmann_j
 file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
 target_link_libraries(reebdex PRIVATE reebdex_api reebdex_storage)
+
+if(REEBDEX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 option(REEBDEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(REEBDEX_BUILD_TESTS)

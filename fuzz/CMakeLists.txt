@@ -1,0 +1,14 @@
+# One libFuzzer executable per fuzz_*.cpp (REEBDEX_FUZZ=ON only; run them with scripts/fuzz).
+file(GLOB REEBDEX_FUZZ_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(fuzz_file ${REEBDEX_FUZZ_FILES})
+  get_filename_component(fuzz_name ${fuzz_file} NAME_WE)
+  add_executable(${fuzz_name} ${fuzz_file})
+  target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${fuzz_name} PRIVATE reebdex_core)
+endforeach()
+
+# The request bodies' parsers and the name checks they feed, compiled from their own files: the
+# rest of reebdex_api and reebdex_storage (cpp-httplib, SQLite) would only slow the build.
+target_sources(fuzz_request_json PRIVATE ${CMAKE_SOURCE_DIR}/api/collection_request.cpp
+               ${CMAKE_SOURCE_DIR}/storage/name_validation.cpp)
+target_link_libraries(fuzz_request_json PRIVATE nlohmann_json::nlohmann_json)
