@@ -99,6 +99,11 @@ class HeaderParser {
     std::int64_t count = 0;
     if (words.size() != 3 || !parse_int(words[2], count) || count < 0)
       return parse_error(line_, "expected \"element <name> <count>\"");
+    // The caps and the reading apply to one vertex and one face element.
+    if (words[1] == "vertex" || words[1] == "face")
+      for (const PlyElement& earlier : header_.elements)
+        if (earlier.name == words[1])
+          return parse_error(line_, "more than one \"" + std::string(words[1]) + "\" element");
     header_.elements.push_back(
         PlyElement{std::string(words[1]), static_cast<std::uint64_t>(count), {}});
     return std::nullopt;

@@ -229,6 +229,8 @@ class BodyReader {
   }
 
   std::optional<Error> skip_element(const PlyElement& element) {
+    // Records without properties hold nothing, whatever their count (which no size check bounds).
+    if (element.properties.empty()) return std::nullopt;
     std::size_t fixed = 0;
     bool has_list = false;
     for (const PlyProperty& p : element.properties) {

@@ -185,6 +185,47 @@ TEST(ply_reader, HeaderAnnouncingTenMillionVerticesFailsFast) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
 }
 
+// Found by fuzz_ply_reader: an element declared without properties has records of no bytes, so
+// no size check bounds its count; an ASCII reader that skipped it record by record looped for
+// as long as the count said (here 4e9 times, and up to 9e18 times).
+TEST(ply_reader, ElementWithoutPropertiesIsSkippedAtOnce) {
+  const std::string tetra = cluttered_ply(tetrahedron(), Encoding::ascii);
+  const std::size_t header_end = tetra.find("end_header\n");
+  for (const char* count : {"4000000000", "9223372036854775807"}) {
+    const std::string text =
+        tetra.substr(0, header_end) + "element nothing " + count + "\n" + tetra.substr(header_end);
+    const auto start = std::chrono::steady_clock::now();
+    Result<PolygonSoup> soup = read_ply_bytes(text);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100)) << count;
+    ASSERT_TRUE(soup.ok()) << soup.error().message;
+    EXPECT_EQ(soup->faces, tetrahedron().faces);
+  }
+}
+
+// Found reading ply_reader for the fuzzing work: a second "vertex" or "face" element escaped the
+// caps, which were checked on the first only, and replaced what the first had read.
+TEST(ply_reader, SecondVertexOrFaceElementIsAnError) {
+  const std::string tetra = cluttered_ply(tetrahedron(), Encoding::ascii);
+  const std::size_t header_end = tetra.find("end_header\n");
+  const std::string extra_faces = "element face 6\nproperty list uchar int vertex_indices\n";
+  const std::string extra_vertices =
+      "element vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\n";
+  for (const std::string& extra : {extra_faces, extra_vertices}) {
+    std::string records = "0 0 0\n";
+    if (extra == extra_faces)
+      for (int f = 0; f < 6; ++f) records = (f ? records : "") + "3 0 1 2\n";
+    const std::string text =
+        tetra.substr(0, header_end) + extra + tetra.substr(header_end) + records;
+    // Without the check: six faces read under a cap of five, or the tetrahedron's four vertices
+    // replaced by one.
+    ReadOptions small;
+    small.max_faces = 5;
+    std::string message = expect_error(read_ply_bytes(text, small), "mesh_parse_error");
+    EXPECT_NE(message.find("more than one"), std::string::npos) << message;
+  }
+}
+
 TEST(ply_reader, GarbledTokenNamesTheLine) {
   std::string text = cluttered_ply(tetrahedron(), Encoding::ascii);
   std::size_t body = text.find("end_header\n") + 11;
