@@ -5,7 +5,7 @@ FROM debian:bookworm AS build
 COPY . /src
 WORKDIR /src
 RUN bash scripts/setup && cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DREEBDEX_BUILD_TESTS=OFF \
-    && cmake --build build -j "$(nproc)"
+    && cmake --build build -j "$(nproc)" && bash scripts/build-web
 
 FROM debian:bookworm
 RUN apt-get update -qq \
@@ -14,6 +14,7 @@ RUN apt-get update -qq \
     && rm -rf /var/lib/apt/lists/* \
     && useradd --system --create-home --home-dir /var/lib/reebdex reebdex
 COPY --from=build /src/build/reebdex /usr/local/bin/reebdex
+COPY --from=build /src/build/web /usr/local/share/reebdex/web
 USER reebdex
 VOLUME /var/lib/reebdex
 EXPOSE 8080
@@ -21,4 +22,5 @@ EXPOSE 8080
 # daemon may listen on every interface.
 HEALTHCHECK --interval=30s --timeout=3s --start-period=10s \
   CMD curl -fsS http://127.0.0.1:8080/health || exit 1
-CMD ["reebdex", "serve", "--db", "/var/lib/reebdex/index.db", "--listen", "0.0.0.0:8080"]
+CMD ["reebdex", "serve", "--db", "/var/lib/reebdex/index.db", "--listen", "0.0.0.0:8080", \
+     "--web-root", "/usr/local/share/reebdex/web"]
