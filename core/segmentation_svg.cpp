@@ -85,9 +85,10 @@ std::vector<std::size_t> painting_order(const std::vector<ChartPiece>& pieces,
 
 SegmentationView segmentation_view(const TriangleMesh& mesh) {
   const auto [low, high] = bounding_box(mesh);
+  const std::array<double, 3> extent{high[0] - low[0], high[1] - low[1], high[2] - low[2]};
   std::array<int, 3> by_extent{0, 1, 2};
   std::stable_sort(by_extent.begin(), by_extent.end(),
-                   [&](int a, int b) { return high[a] - low[a] < high[b] - low[b]; });
+                   [&](int a, int b) { return extent[a] < extent[b]; });
   return {by_extent[0], by_extent[2], by_extent[1]};
 }
 
