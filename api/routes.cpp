@@ -378,7 +378,7 @@ Result<Reply> get_model_mesh(Call& call) {
 
 // The stored mesh analysed again, as the page draws it: the cleaned mesh with each triangle's
 // chart, the Reeb graph and every chart's signature. `matches_index` says whether the charts are
-// the ones the index holds (same count and types); they are unless the analysis options changed.
+// the ones the index holds (the same count); they are unless the analysis options changed.
 Result<Reply> get_model_charts(Call& call) {
   const std::string collection = call.segment(1), id = call.segment(2);
   auto summary = call.ctx.index.model(collection, id);

@@ -1,3 +1,5 @@
+#include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -56,8 +58,10 @@ std::optional<std::vector<int>> chart_list(const std::string& text) {
     const std::size_t comma = std::min(text.find(',', at), text.size());
     const std::string item = text.substr(at, comma - at);
     char* end = nullptr;
+    errno = 0;
     const long id = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || id < 0) return std::nullopt;
+    if (item.empty() || *end != '\0' || id < 0 || id > INT_MAX || errno == ERANGE)
+      return std::nullopt;
     ids.push_back(int(id));
     at = comma + 1;
   }
@@ -79,6 +83,10 @@ bool write_drawings(const CommandLine& line, const std::string& path, const Mesh
             *out, segmentation_svg(a.clean.mesh, s.f, s.partition, s.feature_points.vertices,
                                    name + ": " + std::to_string(s.charts.size()) + " Reeb charts")))
       return false;
+  for (int id : charts)
+    if (id >= int(s.charts.size()))
+      std::fprintf(stderr, "reebdex: warning: no chart %d (the mesh has charts 0 to %zu)\n", id,
+                   s.charts.size() - 1);
   if (auto out = line.value("plot"))
     if (!write_file(*out, signature_curves_svg(s, charts, name + ": stretching signatures")))
       return false;

@@ -91,6 +91,12 @@ TEST(HeldConnections, FiftyIdleOrSlowConnectionsDoNotDelayASearch) {
   const double later_ms = timed_search(daemon.port(), query);
   EXPECT_GT(later_ms, 0) << daemon.log();
   EXPECT_LT(later_ms, 1000);
+  // The premise: the slow clients still hold their workers, the idle ones were let go.
+  for (const auto& s : slow) EXPECT_FALSE(s->closed_by_server());
+  for (int fd : idle) {
+    char byte;
+    EXPECT_EQ(::recv(fd, &byte, 1, MSG_DONTWAIT), 0) << "an idle connection is still open";
+  }
   std::printf("search with 25 idle + 25 slow connections held: %.1f ms; 3 s later: %.1f ms\n",
               held_ms, later_ms);
   httplib::Client health("127.0.0.1", daemon.port());

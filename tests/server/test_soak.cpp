@@ -1,7 +1,8 @@
 // A bounded soak of the real daemon: 16 search clients and 2 writers (adding models and
 // deleting older ones) for 60 s through `reebdex bench-soak`. Checks: not one 5xx or dropped
 // connection, every request answered, and resident memory levelling off (a leak of a mesh per
-// request would double it between a third of the way and the end). p99 and memory are printed.
+// request would double it between a third of the way and the end, and an arena per worker would
+// add 150 MB). p99 and memory are printed.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -52,6 +53,10 @@ TEST(Soak, SixteenSearchersAndTwoWritersForAMinute) {
   EXPECT_GT(third, 0);
   EXPECT_LT(end - third, 0.5 * third)
       << "resident memory grew from " << third / (1 << 20) << " MB to " << end / (1 << 20) << " MB";
+  // And an absolute bound: glibc's default of up to 8 malloc arenas per core, each keeping its
+  // peak, ended this load at 237-257 MB; one arena per core ends it at 83-86 MB.
+  EXPECT_LT(end - memory.front(), 150.0 * (1 << 20))
+      << "resident memory grew by " << (end - memory.front()) / (1 << 20) << " MB";
   httplib::Client health("127.0.0.1", daemon.port());
   auto h = health.Get("/health");
   ASSERT_TRUE(h);
