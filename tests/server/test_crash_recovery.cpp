@@ -27,9 +27,9 @@
 namespace {
 
 using nlohmann::json;
-using reebdex::testing::error_code_of;
+using reebdex::testing::body_json;
+using reebdex::testing::error_code;
 using reebdex::testing::FaultyDaemonFolder;
-using reebdex::testing::json_of;
 
 constexpr int kRounds = 25;
 const std::string kCollection = "tosca";
@@ -78,7 +78,7 @@ class Ingest {
         return;
       }
       EXPECT_EQ(r->status, 201) << name << ": " << r->body;
-      const json j = json_of(r);
+      const json j = body_json(r);
       if (r->status == 201)
         acknowledged_[name] = {int(j["charts"].size()), j["vertices"].get<int>(),
                                j["content_hash"].get<std::string>()};
@@ -178,7 +178,7 @@ class CrashRecovery : public ::testing::Test {
     auto got = c.Get("/v1/collections/" + kCollection + "/models/" + id);
     ASSERT_TRUE(got);
     ASSERT_EQ(got->status, 200) << got->body;
-    const json j = json_of(got);
+    const json j = body_json(got);
     stored[id] = {int(j["charts"].size()), j["vertices"].get<int>(),
                   j["content_hash"].get<std::string>()};
     EXPECT_EQ(j["content_hash"], reebdex::sha256_hex(reebdex::testing::tosca_mesh(id)));
@@ -189,7 +189,7 @@ class CrashRecovery : public ::testing::Test {
     ASSERT_TRUE(listed);
     ASSERT_EQ(listed->status, 200) << listed->body;
     std::set<std::string> ids;
-    const json page = json_of(listed);
+    const json page = body_json(listed);
     for (const json& m : page["results"]) ids.insert(m["id"].get<std::string>());
     EXPECT_EQ(ids.size(), stored.size());
     int charts = 0;
@@ -198,7 +198,7 @@ class CrashRecovery : public ::testing::Test {
       auto got = c.Get("/v1/collections/" + kCollection + "/models/" + id);
       ASSERT_TRUE(got);
       ASSERT_EQ(got->status, 200) << id << ": " << got->body;
-      const json j = json_of(got);
+      const json j = body_json(got);
       EXPECT_EQ(j["charts"].size(), std::size_t(ack.charts)) << id;
       EXPECT_EQ(j["vertices"], ack.vertices) << id;
       EXPECT_EQ(j["content_hash"], ack.content_hash) << id;
@@ -206,8 +206,8 @@ class CrashRecovery : public ::testing::Test {
     }
     auto stats = c.Get("/v1/collections/" + kCollection);
     ASSERT_TRUE(stats);
-    EXPECT_EQ(json_of(stats)["models"], stored.size());
-    EXPECT_EQ(json_of(stats)["charts"], charts);
+    EXPECT_EQ(body_json(stats)["models"], stored.size());
+    EXPECT_EQ(body_json(stats)["charts"], charts);
     if (query.empty()) return;
     const std::string bytes = reebdex::testing::tosca_mesh(query);
     auto mesh = c.Get("/v1/collections/" + kCollection + "/models/" + query + "/mesh");
@@ -217,7 +217,7 @@ class CrashRecovery : public ::testing::Test {
                         "application/octet-stream");
     ASSERT_TRUE(found);
     ASSERT_EQ(found->status, 200) << found->body;
-    const json first = json_of(found)["results"][0];
+    const json first = body_json(found)["results"][0];
     EXPECT_EQ(first["id"], query);
     EXPECT_EQ(first["distance"].get<double>(), 0.0) << query;
   }

@@ -15,9 +15,9 @@
 namespace {
 
 using nlohmann::json;
-using reebdex::testing::error_code_of;
+using reebdex::testing::body_json;
+using reebdex::testing::error_code;
 using reebdex::testing::FaultyDaemonFolder;
-using reebdex::testing::json_of;
 using reebdex::testing::tosca_mesh;
 
 const std::string kModels = "/v1/collections/tosca/models";
@@ -52,15 +52,15 @@ class DaemonIoFailures : public ::testing::Test {
     auto listed = c.Get(kModels + "?limit=1000");
     ASSERT_TRUE(listed) << context;
     std::set<std::string> got;
-    const json page = json_of(listed);
+    const json page = body_json(listed);
     for (const json& m : page["results"]) got.insert(m["id"].get<std::string>());
     EXPECT_EQ(got, ids) << context;
-    EXPECT_EQ(json_of(c.Get("/v1/collections/tosca"))["models"], ids.size()) << context;
+    EXPECT_EQ(body_json(c.Get("/v1/collections/tosca"))["models"], ids.size()) << context;
   }
   void expect_failure(const httplib::Result& r, const Fault& fault, const std::string& context) {
     ASSERT_TRUE(r) << context << ": no answer";
     EXPECT_EQ(r->status, fault.status) << context << ": " << r->body;
-    EXPECT_EQ(error_code_of(r), fault.code) << context;
+    EXPECT_EQ(error_code(r), fault.code) << context;
   }
 
   FaultyDaemonFolder folder{"io-failures"};
@@ -120,7 +120,7 @@ TEST_F(DaemonIoFailures, FailedWritesAreCleanErrorsAndTheDaemonRecoversWithoutRe
   auto found = c->Post("/v1/collections/tosca/search?k=1&format=off", tosca_mesh(names.back()),
                        "application/octet-stream");
   ASSERT_TRUE(found);
-  EXPECT_EQ(json_of(found)["results"][0]["id"], names.back()) << found->body;
+  EXPECT_EQ(body_json(found)["results"][0]["id"], names.back()) << found->body;
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
 

@@ -1,8 +1,7 @@
 // The real daemon on a real index file in a fresh folder, with the I/O fault library
 // (tests/support/io_fault_preload) preloaded: arm() makes the daemon's Nth write or sync of the
 // index fail, or kills the daemon just before it; disarm() lets every call through again. The
-// daemon itself contains no fault injection. Plus the TOSCA meshes and the JSON bits the daemon
-// tests need.
+// daemon itself contains no fault injection. Plus the TOSCA mesh names.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -18,13 +17,14 @@
 #include <vector>
 
 #include "support/daemon_process.h"
+#include "support/http_testing.h"
 
 namespace reebdex::testing {
 
 inline const std::string kToscaMeshes =
     std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes";
 
-// The TOSCA mesh names (cat0, ...), sorted, and one mesh's bytes.
+// The TOSCA mesh names (cat0, ...), sorted (tosca_mesh() of http_testing.h reads one).
 inline std::vector<std::string> tosca_names() {
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(kToscaMeshes))
@@ -32,21 +32,6 @@ inline std::vector<std::string> tosca_names() {
   std::sort(names.begin(), names.end());
   return names;
 }
-inline std::string tosca_mesh(const std::string& name) {
-  return daemon_read_file(kToscaMeshes + "/" + name + ".off");
-}
-
-inline nlohmann::json json_of(const httplib::Result& r) {
-  return r ? nlohmann::json::parse(r->body, nullptr, false) : nlohmann::json();
-}
-// The error code of a JSON error answer, or a description of what came instead.
-inline std::string error_code_of(const httplib::Result& r) {
-  const nlohmann::json j = json_of(r);
-  if (!j.is_object() || !j.contains("error") || !j["error"].contains("code"))
-    return "(no JSON error: " + (r ? r->body : "no answer") + ")";
-  return j["error"]["code"];
-}
-
 class FaultyDaemonFolder {
  public:
   explicit FaultyDaemonFolder(const std::string& tag) {
