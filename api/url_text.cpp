@@ -39,42 +39,6 @@ bool target_has_encoded_slash(std::string_view target) {
   return false;
 }
 
-bool valid_utf8(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t n = 0;
-    std::uint32_t code = 0;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if ((c & 0xE0) == 0xC0) {
-      n = 1;
-      code = c & 0x1F;
-    } else if ((c & 0xF0) == 0xE0) {
-      n = 2;
-      code = c & 0x0F;
-    } else if ((c & 0xF8) == 0xF0) {
-      n = 3;
-      code = c & 0x07;
-    } else {
-      return false;
-    }
-    if (i + n >= text.size()) return false;  // the sequence is cut short
-    for (std::size_t k = 1; k <= n; ++k) {
-      const auto d = static_cast<unsigned char>(text[i + k]);
-      if ((d & 0xC0) != 0x80) return false;
-      code = (code << 6) | (d & 0x3F);
-    }
-    // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8.
-    if ((n == 1 && code < 0x80) || (n == 2 && code < 0x800) || (n == 3 && code < 0x10000) ||
-        (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF)
-      return false;
-    i += n + 1;
-  }
-  return true;
-}
-
 std::optional<std::string> invalid_segment_reason(std::string_view segment, std::string_view what) {
   const std::string name(what);
   if (segment.empty()) return name + " is empty";

@@ -15,8 +15,6 @@ std::string percent_encode_segment(std::string_view segment);
 // decodes the path before matching routes, so an encoded '/' would split a segment in two.
 bool target_has_encoded_slash(std::string_view target);
 
-bool valid_utf8(std::string_view text);
-
 // Why a collection name or model id (`what`) cannot be one path segment, or nullopt: empty,
 // holding '/', or "." or ".." (which clients resolve away, RFC 3986 §5.2.4).
 std::optional<std::string> invalid_segment_reason(std::string_view segment, std::string_view what);

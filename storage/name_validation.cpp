@@ -10,6 +10,17 @@ bool is_control(std::uint32_t code_point) {
   return code_point < 0x20 || (code_point >= 0x7f && code_point <= 0x9f);
 }
 
+// Code points that change how the text around them is shown rather than showing themselves:
+// bidirectional controls (U+202E turns "gpj.exe" into "exe.jpg"), line and paragraph separators,
+// the byte order mark, and the noncharacters (U+FDD0..U+FDEF, U+xFFFE and U+xFFFF).
+bool is_invisible_or_noncharacter(std::uint32_t c) {
+  const bool bidi = c == 0x061c || c == 0x200e || c == 0x200f || (c >= 0x202a && c <= 0x202e) ||
+                    (c >= 0x2066 && c <= 0x2069);
+  const bool separator = c == 0x2028 || c == 0x2029;
+  const bool noncharacter = (c >= 0xfdd0 && c <= 0xfdef) || (c & 0xfffe) == 0xfffe;
+  return bidi || separator || c == 0xfeff || noncharacter;
+}
+
 // The code point starting at text[i], advancing i past it; nullopt if malformed.
 std::optional<std::uint32_t> next_code_point(std::string_view text, std::size_t& i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
@@ -46,10 +57,17 @@ Error invalid(std::string_view what, const std::string& why) {
 
 }  // namespace
 
+bool is_utf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();)
+    if (!next_code_point(text, i)) return false;
+  return true;
+}
+
 bool is_printable_utf8(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
     const std::optional<std::uint32_t> code_point = next_code_point(text, i);
-    if (!code_point || is_control(*code_point)) return false;
+    if (!code_point || is_control(*code_point) || is_invisible_or_noncharacter(*code_point))
+      return false;
   }
   return true;
 }
@@ -60,7 +78,9 @@ std::optional<Error> check_name(std::string_view name, std::string_view what) {
     return invalid(what, "is " + std::to_string(name.size()) + " bytes long; at most " +
                              std::to_string(kMaxNameBytes) + " are allowed");
   if (!is_printable_utf8(name))
-    return invalid(what, "is not UTF-8 text without control characters");
+    return invalid(what,
+                   "is not UTF-8 text without control characters, bidirectional controls, line "
+                   "separators, byte order marks or noncharacters");
   return std::nullopt;
 }
 

@@ -1,6 +1,6 @@
 // What may name a collection or a model, and what a label may be: well-formed UTF-8 without
-// control characters, of bounded length. Anything else (slashes, quotes, SQL) is allowed: names
-// only ever reach SQLite as bound parameters.
+// control characters or characters that disguise text, of bounded length. Anything else (slashes,
+// quotes, SQL) is allowed: names only ever reach SQLite as bound parameters.
 #pragma once
 
 #include <optional>
@@ -13,8 +13,12 @@ namespace reebdex {
 constexpr std::size_t kMaxNameBytes = 128;
 constexpr std::size_t kMaxLabelBytes = 128;
 
-// True for well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF)
-// without C0 or C1 control characters or DEL.
+// True for well-formed UTF-8: no overlong forms, surrogates or code points past U+10FFFF.
+bool is_utf8(std::string_view text);
+// Well-formed UTF-8 without C0 or C1 control characters or DEL, bidirectional controls
+// (U+061C, U+200E, U+200F, U+202A..U+202E, U+2066..U+2069), line and paragraph separators
+// (U+2028, U+2029), the byte order mark (U+FEFF) or noncharacters (U+FDD0..U+FDEF, U+xFFFE,
+// U+xFFFF).
 bool is_printable_utf8(std::string_view text);
 
 // "invalid_name" unless 1..kMaxNameBytes bytes of printable UTF-8; `what` names the thing in

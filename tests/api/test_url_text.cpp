@@ -21,18 +21,6 @@ TEST(UrlText, EncodedSlashOnlyCountsInThePath) {
   EXPECT_FALSE(target_has_encoded_slash("/v1/collections/%2"));
 }
 
-TEST(UrlText, Utf8) {
-  EXPECT_TRUE(valid_utf8(""));
-  EXPECT_TRUE(valid_utf8("plain"));
-  EXPECT_TRUE(valid_utf8("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x90\x88"));
-  EXPECT_FALSE(valid_utf8("\xC3"));              // cut short
-  EXPECT_FALSE(valid_utf8("\xC0\xAF"));          // overlong '/'
-  EXPECT_FALSE(valid_utf8("\xED\xA0\x80"));      // surrogate
-  EXPECT_FALSE(valid_utf8("\xF4\x90\x80\x80"));  // past U+10FFFF
-  EXPECT_FALSE(valid_utf8("\xFF"));
-  EXPECT_FALSE(valid_utf8("a\x80"));
-}
-
 TEST(UrlText, Ids) {
   EXPECT_FALSE(invalid_id_reason("cat0"));
   EXPECT_FALSE(invalid_id_reason("chat \xC3\xBC"));

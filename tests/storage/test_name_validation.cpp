@@ -61,5 +61,53 @@ TEST(NameValidation, LabelsMayBeEmptyButNotControl) {
   EXPECT_TRUE(check_label(std::string(129, 'l')));
 }
 
+TEST(NameValidation, Utf8WellFormedness) {
+  EXPECT_TRUE(is_utf8(""));
+  EXPECT_TRUE(is_utf8("plain"));
+  EXPECT_TRUE(is_utf8("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x90\x88"));
+  EXPECT_FALSE(is_utf8("\xC3"));              // cut short
+  EXPECT_FALSE(is_utf8("\xC0\xAF"));          // overlong '/'
+  EXPECT_FALSE(is_utf8("\xED\xA0\x80"));      // surrogate
+  EXPECT_FALSE(is_utf8("\xF4\x90\x80\x80"));  // past U+10FFFF
+  EXPECT_FALSE(is_utf8("\xFF"));
+  EXPECT_FALSE(is_utf8("a\x80"));
+}
+
+// Issue 10, item 7: characters that disguise a name when it is shown (a right-to-left override
+// makes "cat\u202Egpj.exe" read "catexe.jpg") are refused in names, ids and labels.
+TEST(NameValidation, RefusesBidiControlsSeparatorsBomAndNoncharacters) {
+  for (const char* name : {
+           "cat\xE2\x80\xAEgpj.exe",  // U+202E RIGHT-TO-LEFT OVERRIDE
+           "a\xE2\x80\x8F"
+           "b",  // U+200F RIGHT-TO-LEFT MARK
+           "a\xE2\x81\xA6"
+           "b",  // U+2066 LEFT-TO-RIGHT ISOLATE
+           "a\xD8\x9C"
+           "b",  // U+061C ARABIC LETTER MARK
+           "line\xE2\x80\xA8"
+           "break",                  // U+2028 LINE SEPARATOR
+           "para\xE2\x80\xA9graph",  // U+2029 PARAGRAPH SEPARATOR
+           "\xEF\xBB\xBF"
+           "bom",                // U+FEFF BYTE ORDER MARK
+           "x\xEF\xBF\xBF",      // U+FFFF
+           "x\xEF\xBF\xBE",      // U+FFFE
+           "x\xEF\xB7\x90",      // U+FDD0
+           "x\xF0\x9F\xBF\xBF",  // U+1FFFF
+       }) {
+    EXPECT_TRUE(check_name(name, "model id")) << name;
+    EXPECT_TRUE(check_label(name)) << name;
+  }
+  // Their neighbours stay allowed: U+2027, U+202F (narrow no-break space), U+FFFD, U+FDF0.
+  for (const char* name : {"a\xE2\x80\xA7"
+                           "b",
+                           "a\xE2\x80\xAF"
+                           "b",
+                           "a\xEF\xBF\xBD"
+                           "b",
+                           "a\xEF\xB7\xB0"
+                           "b"})
+    EXPECT_FALSE(check_name(name, "model id")) << name;
+}
+
 }  // namespace
 }  // namespace reebdex
