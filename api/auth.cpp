@@ -1,6 +1,8 @@
 #include "api/auth.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -15,15 +17,32 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-bool digest_matches(std::string_view token, const std::string& digest) {
-  return !digest.empty() && constant_time_equal(sha256_hex(token), digest);
+// The digest of a key: of a block of fixed size (the key's bytes, zeros, its length), so that
+// hashing a presented key takes the same time whatever its length. A presented key longer than
+// any configured one keeps its true length in the block, and so never matches.
+std::string key_digest(std::string_view key) {
+  std::string block(kMaxKeyBytes + 8, '\0');
+  key.copy(block.data(), std::min(key.size(), kMaxKeyBytes));
+  std::uint64_t length = key.size();
+  for (int i = 0; i < 8; ++i, length >>= 8)
+    block[kMaxKeyBytes + std::size_t(i)] = char(length & 0xff);
+  return sha256_hex(block);
+}
+
+bool digest_matches(const std::string& presented, const std::string& digest) {
+  return !digest.empty() && constant_time_equal(presented, digest);
 }
 
 }  // namespace
 
 ApiKeys::ApiKeys(std::string_view admin_key, std::string_view search_key) {
-  if (!admin_key.empty()) admin_digest_ = sha256_hex(admin_key);
-  if (!search_key.empty()) search_digest_ = sha256_hex(search_key);
+  // A key over kMaxKeyBytes (refused by check_key where keys are read) fails closed: its digest
+  // is one no presented key has.
+  auto digest = [](std::string_view key) {
+    return key.size() > kMaxKeyBytes ? std::string("-") : key_digest(key);
+  };
+  if (!admin_key.empty()) admin_digest_ = digest(admin_key);
+  if (!search_key.empty()) search_digest_ = digest(search_key);
 }
 
 std::optional<Error> ApiKeys::check(Access access, std::string_view authorization_header) const {
@@ -35,9 +54,11 @@ std::optional<Error> ApiKeys::check(Access access, std::string_view authorizatio
   const std::optional<std::string_view> token = bearer_token(authorization_header);
   if (!token)
     return make_error("unauthorized", "this route needs a key: send 'Authorization: Bearer KEY'");
-  // Both digests are always compared, whichever matches, so timing says nothing about which.
-  const bool admin = digest_matches(*token, admin_digest_);
-  const bool search = digest_matches(*token, search_digest_);
+  // One digest of fixed work, compared with both, whichever matches: timing says nothing about
+  // the key's length or which key it is.
+  const std::string presented = key_digest(*token);
+  const bool admin = digest_matches(presented, admin_digest_);
+  const bool search = digest_matches(presented, search_digest_);
   if (access == Access::write) {
     if (admin) return std::nullopt;
     return make_error("forbidden", "this route needs the admin key");
@@ -72,7 +93,15 @@ Result<std::string> read_key_file(const std::string& path) {
   content << in.rdbuf();
   const std::string key(trim(content.str()));
   if (key.empty()) return make_error("invalid_parameter", "key file " + path + " is empty");
+  if (auto problem = check_key(key, "key file " + path)) return *problem;
   return key;
+}
+
+std::optional<Error> check_key(std::string_view key, const std::string& where) {
+  if (key.size() > kMaxKeyBytes)
+    return make_error("invalid_parameter", where + ": a key may have at most " +
+                                               std::to_string(kMaxKeyBytes) + " bytes");
+  return std::nullopt;
 }
 
 }  // namespace reebdex

@@ -1,6 +1,7 @@
 // API keys (DESIGN §6): an admin key for writes and a search key for reads, sent as
-// `Authorization: Bearer KEY`. Only SHA-256 digests of the keys are kept, and presented keys are
-// compared digest to digest in constant time, so neither a key's bytes nor its length leak
+// `Authorization: Bearer KEY`. Only SHA-256 digests of the keys are kept (of a fixed-size block
+// holding the key, so hashing takes the same time for every presented key), and presented keys
+// are compared digest to digest in constant time, so neither a key's bytes nor its length leak
 // through timing.
 //
 // Rules, per route access level (api/route_table.h):
@@ -21,6 +22,12 @@
 #include "core/result.h"
 
 namespace reebdex {
+
+// Configured keys are at most this long (a presented key of any length is hashed in fixed time).
+constexpr std::size_t kMaxKeyBytes = 256;
+
+// "invalid_parameter" for a configured key over kMaxKeyBytes; `where` names its source.
+std::optional<Error> check_key(std::string_view key, const std::string& where);
 
 class ApiKeys {
  public:

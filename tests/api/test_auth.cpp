@@ -55,9 +55,9 @@ TEST(Auth, OnlyASearchKeyIsReadOnly) {
 
 // Presented keys are hashed and compared digest to digest over all 32 bytes: a key one byte off
 // at its very end, a prefix or an extension of a key, and the key's own stored digest are all
-// refused, however long the key.
+// refused, for the longest key allowed too.
 TEST(Auth, KeysAreComparedAsFullDigests) {
-  const std::string admin(1000, 'a'), search = "s" + std::string(63, 'e');
+  const std::string admin(reebdex::kMaxKeyBytes, 'a'), search = "s" + std::string(63, 'e');
   const ApiKeys keys(admin, search);
   for (const std::string& key : {admin, search}) {
     std::string last_byte_off = key;
@@ -69,6 +69,24 @@ TEST(Auth, KeysAreComparedAsFullDigests) {
     EXPECT_EQ(check(keys, Access::read, "Bearer " + key), "ok");
   }
   EXPECT_EQ(check(keys, Access::write, "Bearer " + search), "forbidden");
+}
+
+// Issue 10, item 7: presented keys are hashed as a block of fixed size (so a longer key takes no
+// longer to check). The block keeps the key's true length, so a presented key that shares the
+// first kMaxKeyBytes bytes of a configured key but goes on is refused; configured keys longer
+// than the block are refused where they are read, and fail closed if they get through.
+TEST(Auth, FixedSizeDigestKeepsLongKeysApart) {
+  const std::string key(reebdex::kMaxKeyBytes, 'k');
+  const ApiKeys keys(key, "");
+  EXPECT_EQ(check(keys, Access::write, "Bearer " + key), "ok");
+  EXPECT_EQ(check(keys, Access::write, "Bearer " + key + "k"), "forbidden");
+  EXPECT_EQ(check(keys, Access::write, "Bearer " + key + std::string(100000, 'x')), "forbidden");
+  EXPECT_TRUE(reebdex::check_key(key + "k", "REEBDEX_ADMIN_KEY"));
+  EXPECT_FALSE(reebdex::check_key(key, "REEBDEX_ADMIN_KEY"));
+  const std::string too_long = key + "k";
+  const ApiKeys closed(too_long, "");
+  EXPECT_EQ(check(closed, Access::write, "Bearer " + too_long), "forbidden");
+  EXPECT_EQ(check(closed, Access::write, "Bearer " + key), "forbidden");
 }
 
 TEST(Auth, BearerToken) {
