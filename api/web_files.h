@@ -13,9 +13,10 @@ struct WebFile {
   std::string content_type;
 };
 
-// `name` is one path segment (no '/'); names starting with '.' are refused, so nothing outside
-// `root` is reached. Fails with "web_page_not_built" when `root` has no index.html, and with
-// "web_file_not_found" for any other missing file.
+// `name` is one path segment (no '/', no control byte); names starting with '.' and symbolic
+// links are refused, so nothing outside `root` is reached. Fails with "web_page_not_built" when
+// `root` has no index.html, and with "web_file_not_found" for any other missing file; messages
+// never name `root`.
 Result<WebFile> read_web_file(const std::string& root, const std::string& name);
 
 }  // namespace reebdex
