@@ -94,7 +94,7 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
   ByteBudget budget(limits);
   bool read_ok = false;
   bool too_many_parts = false;
-  std::string field_too_long;
+  std::string field_too_long, field_repeated;
   if (request.is_multipart_form_data()) {
     body.multipart = true;
     std::size_t parts = 0;
@@ -107,6 +107,13 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
             return false;
           }
           current = part.name;
+          // A second part of a name would be appended to the first (two meshes stored as one
+          // file, two ids as one): refused, as is any ambiguity about what was meant.
+          if ((current == "mesh" && have_mesh) ||
+              (is_field(current) && body.fields.count(current))) {
+            field_repeated = current;
+            return false;
+          }
           if (current == "mesh") {
             have_mesh = true;
             body.filename = part.filename;
@@ -131,6 +138,11 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
           }  // other parts are counted and dropped
           return true;
         });
+    if (!field_repeated.empty()) {
+      response.set_header("Connection", "close");
+      return make_error("bad_request", "the multipart body has more than one part named \"" +
+                                           field_repeated + "\"");
+    }
     if (read_ok && !budget.exceeded() && !have_mesh) {
       return make_error("mesh_missing",
                         "the multipart body has no part named \"mesh\" holding the mesh file");
