@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 45> kTable{{
+constexpr std::array<CodeStatus, 51> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -29,6 +29,8 @@ constexpr std::array<CodeStatus, 45> kTable{{
     // Keys.
     {"unauthorized", 401},
     {"forbidden", 403},
+    {"host_not_allowed", 403},
+    {"origin_not_allowed", 403},
     // Nothing there.
     {"not_found", 404},
     {"collection_not_found", 404},
@@ -36,6 +38,7 @@ constexpr std::array<CodeStatus, 45> kTable{{
     {"web_page_not_built", 404},
     {"web_file_not_found", 404},
     {"method_not_allowed", 405},
+    {"request_timeout", 408},
     // Already there.
     {"collection_exists", 409},
     {"model_exists", 409},
@@ -45,6 +48,7 @@ constexpr std::array<CodeStatus, 45> kTable{{
     {"uri_too_long", 414},
     {"mesh_format_unknown", 415},
     {"unsupported_media_type", 415},
+    {"headers_too_large", 431},
     // A well-formed mesh that reebdex refuses to index.
     {"mesh_too_many_vertices", 422},
     {"mesh_too_many_faces", 422},
@@ -58,12 +62,14 @@ constexpr std::array<CodeStatus, 45> kTable{{
     {"reeb_chart_topology", 422},
     // The server's side.
     {"internal_error", 500},
+    {"transfer_encoding_unsupported", 501},
     {"io_error", 500},
     {"storage_error", 500},
     {"storage_corrupt", 500},
     {"out_of_memory", 503},
     {"not_ready", 503},
     {"storage_busy", 503},
+    {"http_version_not_supported", 505},
     {"storage_full", 507},
 }};
 

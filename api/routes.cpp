@@ -10,7 +10,6 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <thread>
@@ -19,8 +18,10 @@
 #include "api/error_status.h"
 #include "api/geometry_json.h"
 #include "api/model_json.h"
+#include "api/request_log.h"
 #include "api/route_table.h"
 #include "api/signature_json.h"
+#include "api/snapshot_copies.h"
 #include "api/url_text.h"
 #include "api/web_files.h"
 #include "core/chart_set.h"
@@ -320,7 +321,6 @@ Result<Reply> store_model(Call& call, bool replace) {
   double analysis_ms = 0;
   Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
   if (!analysis) return analysis.error();
-  const bool existed = snapshot_position(**existing, id) >= 0;
   ModelToStore model{id, label, std::move(upload->body.bytes), upload->format, &*analysis};
   auto summary = call.ctx.index.put_model(collection, model, replace);
   if (!summary) return summary.error();
@@ -332,7 +332,7 @@ Result<Reply> store_model(Call& call, bool replace) {
   out["charts"] = full["charts"];
   out["timings_ms"] = full["timings_ms"];
   call.res.set_header("Location", model_location(collection, id));
-  return ok(out, existed ? 200 : 201);
+  return ok(out, summary->replaced ? 200 : 201);
 }
 
 Result<Reply> add_model(Call& call) {
@@ -489,11 +489,7 @@ struct OpenFile {
 
 Result<Reply> snapshot(Call& call) {
   static std::atomic<unsigned> counter{0};
-  std::filesystem::path dir = std::filesystem::path(call.ctx.db_path).parent_path();
-  if (dir.empty()) dir = ".";
-  const std::filesystem::path copy =
-      dir / (".reebdex-snapshot-" + std::to_string(::getpid()) + "-" +
-             std::to_string(counter.fetch_add(1)) + ".sqlite3");
+  const std::filesystem::path copy = snapshot_copy_path(call.ctx.db_path, counter.fetch_add(1));
   std::error_code ignored;
   std::filesystem::remove(copy, ignored);
   auto written = call.ctx.index.write_copy(copy.string());
@@ -571,6 +567,15 @@ Handler handler_for(RouteId id) {
 
 // ---- the common path of every routed request ----
 
+// The first query parameter given twice (?k=1&k=5: which one was meant?), if any.
+std::optional<std::string> repeated_parameter(const httplib::Request& req) {
+  for (auto it = req.params.begin(); it != req.params.end(); ++it) {
+    const auto next = std::next(it);
+    if (next != req.params.end() && next->first == it->first) return it->first;
+  }
+  return std::nullopt;
+}
+
 void run(ApiContext& ctx, const RouteSpec& spec, Handler handler, const httplib::Request& req,
          httplib::Response& res, const httplib::ContentReader* reader) {
   begin_request();
@@ -580,6 +585,9 @@ void run(ApiContext& ctx, const RouteSpec& spec, Handler handler, const httplib:
     if (auto refused = ctx.keys.check(spec.access, req.get_header_value("Authorization")))
       return *refused;
     if (target_has_encoded_slash(req.target)) return encoded_slash_error();
+    if (auto repeated = repeated_parameter(req))
+      return make_error("invalid_parameter",
+                        "the query parameter " + *repeated + " is given more than once");
     try {
       return handler(call);
     } catch (const std::bad_alloc&) {
@@ -602,24 +610,6 @@ void run(ApiContext& ctx, const RouteSpec& spec, Handler handler, const httplib:
   }
   if (!reply->streamed) send_json(res, reply->status, reply->body);
   res.status = reply->status;
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buffer;
-}
-
-std::string log_line(const httplib::Request& req, int status, double ms) {
-  char timing[32];
-  std::snprintf(timing, sizeof timing, "%.1fms", ms);
-  return utc_now() + " " + (req.remote_addr.empty() ? "-" : req.remote_addr) + " " +
-         (req.method.empty() ? "-" : printable(req.method, 16)) + " " +
-         (req.target.empty() ? "-" : printable(target_for_log(req.target), 400)) + " " +
-         std::to_string(status) + " " + timing;
 }
 
 std::string status_message(int status, const httplib::Request& req, const ApiContext& ctx) {
@@ -664,6 +654,42 @@ void answer_unrouted(ApiContext& ctx, const httplib::Request& req, httplib::Resp
   ctx.metrics.record_error(error.code);
 }
 
+std::optional<std::string_view> header(const httplib::Request& req, const char* name) {
+  if (!req.has_header(name)) return std::nullopt;
+  const auto it = req.headers.find(name);
+  return std::string_view(it->second);
+}
+
+// The Host and Origin rules of api/origin_policy.h; a request from a --cors-origin page gets
+// that origin's Access-Control-Allow-Origin on whatever it is answered.
+std::optional<Error> refused_origin(ApiContext& ctx, const httplib::Request& req,
+                                    httplib::Response& res) {
+  const auto origin = header(req, "Origin");
+  if (origin && is_cors_origin(ctx.origins, *origin) &&
+      !res.has_header("Access-Control-Allow-Origin")) {
+    res.set_header("Access-Control-Allow-Origin", std::string(*origin));
+    res.set_header("Vary", "Origin");
+  }
+  return check_request_origin(ctx.origins, req.method, req.get_header_value("Host"), origin);
+}
+
+// OPTIONS: a CORS preflight from a --cors-origin page gets 204 with what it may send; any other
+// OPTIONS gets the path's methods (405 for the method itself, as for any unserved method).
+void answer_options(ApiContext& ctx, const httplib::Request& req, httplib::Response& res) {
+  std::string allow;
+  const bool routed = path_has_other_methods(req.path, &allow);
+  const auto origin = header(req, "Origin");
+  if (routed && origin && is_cors_origin(ctx.origins, *origin) &&
+      req.has_header("Access-Control-Request-Method")) {
+    res.status = 204;
+    res.set_header("Access-Control-Allow-Methods", allow);
+    res.set_header("Access-Control-Allow-Headers", "Authorization, Content-Type, Content-Encoding");
+    res.set_header("Access-Control-Max-Age", "600");
+    return;
+  }
+  answer_unrouted(ctx, req, res, 404);
+}
+
 }  // namespace
 
 ApiContext::ApiContext(ModelIndex& index_, std::string db_path_, int concurrent_analyses)
@@ -702,6 +728,16 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
   server.set_pre_routing_handler([&ctx](const httplib::Request& req, httplib::Response& res) {
     begin_request_at_pre_routing();
     using R = httplib::Server::HandlerResponse;
+    if (auto refused = refused_origin(ctx, req, res)) {
+      t_request.route = find_route(req.method, req.path);
+      send_error(ctx, res, *refused);
+      res.set_header("Connection", "close");
+      return R::Handled;
+    }
+    if (req.method == "OPTIONS") {
+      answer_options(ctx, req, res);
+      return R::Handled;
+    }
     if (auto unreadable = body_header_error(req)) {
       t_request.route = find_route(req.method, req.path);
       send_error(ctx, res, *unreadable);
@@ -745,6 +781,12 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
   server.set_expect_100_continue_handler(
       [&ctx](const httplib::Request& req, httplib::Response& res) {
         begin_request_at_expect();
+        if (auto refused = refused_origin(ctx, req, res)) {
+          t_request.route = find_route(req.method, req.path);
+          send_error(ctx, res, *refused);
+          res.set_header("Connection", "close");
+          return res.status;
+        }
         if (const RouteSpec* spec = find_route(req.method, req.path)) {
           t_request.route = spec;
           if (auto refused = ctx.keys.check(spec->access, req.get_header_value("Authorization"))) {
@@ -780,7 +822,7 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
     const double ms = t_request.active ? ms_since(t_request.start) : 0.0;
     const std::string_view route = t_request.route ? t_request.route->path : "unmatched";
     ctx.metrics.record_request(route, res.status, ms / 1000);
-    if (ctx.log) ctx.log(log_line(req, res.status, ms));
+    if (ctx.log) ctx.log(request_log_line(req.remote_addr, req.method, req.target, res.status, ms));
     t_request = RequestState{};
   });
 }

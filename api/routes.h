@@ -13,7 +13,9 @@
 
 #include "api/admission_queue.h"
 #include "api/auth.h"
+#include "api/http_server.h"
 #include "api/metrics.h"
+#include "api/origin_policy.h"
 #include "api/request_body.h"
 #include "core/mesh_analysis.h"
 #include "core/model_distance.h"
@@ -31,13 +33,14 @@ struct ApiContext {
   ApiContext(ModelIndex& index, std::string db_path, int concurrent_analyses = 0);
 
   ModelIndex& index;
-  std::string db_path;  // POST /v1/snapshot writes its copy next to it, then removes it
+  std::string db_path;   // POST /v1/snapshot writes its copy next to it, then removes it
   std::string web_root;  // the built web page (index.html and its scripts), served at / and /web/
   AnalysisOptions analysis;
   ModelDistanceOptions distance;
   int ranking_threads = 0;  // rank_models(): 0 = the machine's cores (only for large collections)
   ApiLimits limits;
   ApiKeys keys;
+  OriginPolicy origins;  // Host and Origin rules, CORS (api/origin_policy.h)
   Metrics metrics;
   std::atomic<bool> ready{false};  // /ready answers 503 until set, and again once stopping
   // One line per request (method, path, status, milliseconds; never a header's content), or
@@ -52,5 +55,9 @@ struct ApiContext {
 // and logging handlers, and the Content-Length payload limit. `context` must outlive `server`'s
 // serving.
 void install_routes(httplib::Server& server, ApiContext& context);
+
+// The daemon's head checks on `server` (api/request_head.h), with 405's Allow from the route
+// table, and each refusal logged and counted like any answer.
+void install_head_checks(HttpServer& server, ApiContext& context);
 
 }  // namespace reebdex

@@ -1,8 +1,6 @@
 // `reebdex serve`: the daemon. Opens the index, loads its snapshot, serves the HTTP API of
 // api/routes.h, and stops gracefully on SIGTERM or SIGINT (the requests being served finish, the
 // database is closed, exit 0). Only wiring: everything the API does is in api/.
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <pthread.h>
 #include <signal.h>
 
@@ -20,6 +18,7 @@
 
 #include "api/auth.h"
 #include "api/routes.h"
+#include "api/snapshot_copies.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"
@@ -36,13 +35,15 @@ const char* kServeUsage =
     "                     [--keep-alive-requests N] [--keep-alive-timeout S]\n"
     "                     [--max-analyses N] [--ranking-threads N] [--max-vertices N]\n"
     "                     [--persistence F] [--feature-radius F] [matching options]\n"
-    "                     [--web-root DIR]\n"
+    "                     [--web-root DIR] [--cors-origin ORIGIN[,ORIGIN...]]\n"
     "  --listen defaults to 127.0.0.1:8080; port 0 picks a free port. Keys also come from\n"
     "  REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is open and the\n"
     "  daemon only listens on a loopback address. --threads (default 128) is how many\n"
     "  connections are served at once; analyses are capped by --max-analyses (default: cores).\n"
     "  --web-root is the built web page served at / (default: the folder web/ beside the\n"
-    "  executable, where scripts/build puts it).\n";
+    "  executable, where scripts/build puts it). --cors-origin names the origins of pages\n"
+    "  elsewhere that may call the API from a browser (e.g. https://app.example.org); writes\n"
+    "  from a page of any other origin are refused.\n";
 
 struct ListenAddress {
   std::string host;
@@ -71,16 +72,6 @@ std::optional<ListenAddress> parse_listen(const std::string& text) {
   a.port = std::stoi(port);
   if (a.port > 65535) return std::nullopt;
   return a;
-}
-
-// "localhost", or an address (not a name) in 127.0.0.0/8 or ::1. A name that merely starts like
-// one ("127.example.com") may resolve to any interface.
-bool is_loopback(const std::string& host) {
-  if (host == "localhost") return true;
-  in_addr v4{};
-  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
-  in6_addr v6{};
-  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
 std::optional<std::size_t> parse_bytes(const std::string& text) {
@@ -127,6 +118,7 @@ Result<std::string> key_from(const CommandLine& line, const char* flag, const ch
   std::string key = env;
   while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
   while (!key.empty() && std::isspace(static_cast<unsigned char>(key.front()))) key.erase(0, 1);
+  if (auto problem = check_key(key, variable)) return *problem;
   return key;
 }
 
@@ -177,7 +169,7 @@ int run_serve_command(int argc, char** argv) {
     if (!*key) return usage_error(key->error().message);
   const ApiKeys keys(*admin_key, *search_key);
   if (!keys.any()) {
-    if (!is_loopback(listen->host))
+    if (!is_loopback_address(listen->host))
       return usage_error(
           "no admin or search key is configured, so the API would be open to "
           "anyone: refusing to listen on " +
@@ -198,6 +190,9 @@ int run_serve_command(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
 
+  if (const std::size_t stale = remove_stale_snapshot_copies(*db))
+    std::fprintf(stderr, "reebdex serve: removed %zu snapshot copies left by a daemon that died\n",
+                 stale);
   auto index = ModelIndex::open(*db);
   if (!index) {
     std::fprintf(stderr, "reebdex serve: cannot open %s: %s (%s)\n", db->c_str(),
@@ -213,8 +208,21 @@ int run_serve_command(int argc, char** argv) {
   context.keys = keys;
   context.log = log_line;
   context.web_root = line.value("web-root").value_or(default_web_root());
+  context.origins.loopback_hosts_only = !keys.any();
+  if (auto origins = line.value("cors-origin")) {
+    std::size_t at = 0;
+    while (at <= origins->size()) {
+      const std::size_t comma = std::min(origins->find(',', at), origins->size());
+      const std::string origin = origins->substr(at, comma - at);
+      if (!is_origin_text(origin))
+        return usage_error("--cors-origin: '" + origin +
+                           "' is not an origin (scheme://host[:port], no path)");
+      context.origins.cors_origins.push_back(origin);
+      at = comma + 1;
+    }
+  }
 
-  httplib::Server server;
+  HttpServer server;
   const std::size_t pool = std::size_t(*threads);
   server.new_task_queue = [pool] { return new httplib::ThreadPool(pool); };
   server.set_read_timeout(*read_timeout, 0);
@@ -222,6 +230,7 @@ int run_serve_command(int argc, char** argv) {
   server.set_keep_alive_max_count(std::size_t(*keep_alive_requests));
   server.set_keep_alive_timeout(*keep_alive_timeout);
   install_routes(server, context);
+  install_head_checks(server, context);
 
   int port = listen->port;
   const bool bound = port == 0 ? (port = server.bind_to_any_port(listen->host)) > 0

@@ -82,6 +82,7 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
 
   ModelSummary summary = model.row.summary;
   summary.created_at = std::move(*created_at);
+  summary.replaced = existing->has_value();
   auto changed = collection_with_model(*published_collection(current, collection), id,
                                        summary.label, std::move(model.chart_set));
   return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};

@@ -44,6 +44,9 @@ struct ModelSummary {
   std::string content_hash;  // hex SHA-256 of the uploaded bytes
   int signature_version = 0;
   std::string created_at;
+  // Set by put_model, inside its transaction: whether a model of this id was replaced (so that
+  // of concurrent first writes of one id exactly one is told it created it).
+  bool replaced = false;
 };
 
 // What a write stores: the analysis of a mesh plus the bytes it came from.

@@ -375,7 +375,9 @@ std::vector<Case> refused_cases() {
       {"id .", put("/v1/collections/zoo/models/%2E?format=off", off), 400, "invalid_id"},
       {"id of invalid utf-8", put("/v1/collections/zoo/models/%FF%FE?format=off", off), 400,
        "invalid_id"},
-      {"id with a NUL", put("/v1/collections/zoo/models/a%00b?format=off", off), 400, "invalid_id"},
+      // An encoded NUL anywhere in a path is refused with the request head (issue 10, item 7).
+      {"id with a NUL", put("/v1/collections/zoo/models/a%00b?format=off", off), 400,
+       "invalid_path"},
       {"id too long",
        put("/v1/collections/zoo/models/" + std::string(129, 'i') + "?format=off", off), 400,
        "invalid_id"},

@@ -1,0 +1,55 @@
+// The head of an HTTP/1.x request (request line and header fields), read and judged by the daemon
+// itself before cpp-httplib sees it. cpp-httplib 0.11 keeps every header it is sent, takes the
+// first of two Content-Lengths, reads a body framed by both Content-Length and Transfer-Encoding,
+// waits for a chunked framing that "gzip, chunked" never brings, and answers Range requests with
+// partial and multi-part bodies of any count. Here the head is bounded, its framing must be
+// unambiguous, and what the daemon does not serve (Range) is taken out of it.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/result.h"
+
+namespace reebdex {
+
+struct HeadLimits {
+  std::size_t max_bytes = 32 << 10;  // request line, fields and the blank line
+  std::size_t max_fields = 100;
+  std::size_t max_target = 8192;
+};
+
+struct RequestHead {
+  std::string method, target, version;                      // as on the request line
+  std::vector<std::pair<std::string, std::string>> fields;  // kept fields, names as sent
+  std::string forwarded;  // the head handed on: request line, kept fields, blank line
+};
+
+// A head judged: `head` holds what could be parsed (the request line once it is valid), and
+// `refusal` the first defect found, if any.
+struct HeadCheck {
+  RequestHead head;
+  std::optional<Error> refusal;
+};
+
+// The offset just past the blank line that ends a head starting at bytes[0], or npos while the
+// head has not ended.
+std::size_t request_head_end(std::string_view bytes);
+
+// Judges a whole head (as request_head_end delimits it). Refusal codes: headers_too_large (431),
+// uri_too_long (414), bad_request (400: a malformed line or an ambiguous body framing),
+// invalid_path (400: a control byte in the target, an encoded NUL in its path), method_not_allowed
+// (405: a method the daemon never serves, such as TRACE or a lower-case "get"),
+// transfer_encoding_unsupported (501: a transfer coding other than chunked),
+// http_version_not_supported (505). Range and If-Range fields are dropped: every answer is the
+// whole body.
+HeadCheck check_request_head(std::string_view head, const HeadLimits& limits = {});
+
+// The methods the daemon serves at all; any other is refused before routing.
+bool is_served_method(std::string_view method);
+
+}  // namespace reebdex
