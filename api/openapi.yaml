@@ -562,13 +562,17 @@ components:
         An error. Codes and statuses (api/error_status.cpp): 400 bad_request, invalid_json,
         invalid_parameter, invalid_name, invalid_id, invalid_path, mesh_missing, mesh_empty,
         mesh_parse_error, mesh_truncated, mesh_coordinates_not_finite, mesh_index_out_of_range;
-        401 unauthorized; 403 forbidden; 404 not_found, collection_not_found, model_not_found;
-        405 method_not_allowed; 409 collection_exists, model_exists; 411 length_required;
-        413 body_too_large; 414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
+        401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed; 404 not_found,
+        collection_not_found, model_not_found; 405 method_not_allowed; 408 request_timeout;
+        409 collection_exists, model_exists; 411 length_required; 413 body_too_large;
+        414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
+        431 headers_too_large;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology; 500 internal_error, io_error, storage_error, storage_corrupt;
-        503 out_of_memory, not_ready, storage_busy; 507 storage_full.
+        501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy;
+        505 http_version_not_supported; 507 storage_full. Range and If-Range are ignored:
+        every answer is the whole body.
       content:
         application/json:
           schema: {$ref: "#/components/schemas/Error"}

@@ -13,3 +13,6 @@ target_sources(fuzz_request_json PRIVATE ${CMAKE_SOURCE_DIR}/api/collection_requ
                ${CMAKE_SOURCE_DIR}/api/url_text.cpp
                ${CMAKE_SOURCE_DIR}/storage/name_validation.cpp)
 target_link_libraries(fuzz_request_json PRIVATE nlohmann_json::nlohmann_json)
+
+# The request heads the daemon judges itself, before cpp-httplib (api/request_head.cpp).
+target_sources(fuzz_request_head PRIVATE ${CMAKE_SOURCE_DIR}/api/request_head.cpp)

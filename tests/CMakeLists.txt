@@ -32,7 +32,7 @@ foreach(test_file ${REEBDEX_TEST_FILES})
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>"
       REEBDEX_IO_FAULT_PRELOAD="$<TARGET_FILE:reebdex_io_fault_preload>"
       REEBDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  if(test_file MATCHES "/server/|/api/test_(http_api|bad_input|access_table|web_routes)")
+  if(test_file MATCHES "/server/|/api/test_(http_api|bad_input|access_table|web_routes|hostile_requests|cross_site)")
     add_dependencies(${test_name} reebdex reebdex_io_fault_preload)  # runs the real executable
   endif()
   if(test_name STREQUAL "test_soak")
