@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstring>
 
 #include "api/error_status.h"
@@ -63,12 +64,17 @@ class ConnectionStream final : public httplib::Stream {
       if (!is_readable()) return -1;
       // Large reads (bodies) go straight to the caller; small ones (cpp-httplib reads its line
       // reader's bytes one at a time) come from the buffer.
-      if (size >= kChunk) return receive(ptr, size);
+      if (size >= kChunk) {
+        const ssize_t n = receive(ptr, size);
+        if (n > 0) delivered_ += std::uint64_t(n);
+        return n;
+      }
       if (fill() <= 0) return -1;
     }
     const std::size_t n = std::min(size, buffer_.size() - at_);
     std::memcpy(ptr, buffer_.data() + at_, n);
     at_ += n;
+    delivered_ += n;
     return ssize_t(n);
   }
 
@@ -148,7 +154,17 @@ class ConnectionStream final : public httplib::Stream {
     if (check.refusal) return Head::refused;
     buffer_ = check.head.forwarded + buffer_.substr(at_ + end);
     at_ = 0;
+    delivered_ = 0;
     return Head::ready;
+  }
+
+  // Whether cpp-httplib read exactly the head and the Content-Length body it was handed, so
+  // that what follows on the connection is the next request. A request refused before its body
+  // was read (or halfway through it) leaves the body unread: were the connection kept, that
+  // body would be served as a request of its own, past every check made on the first. Chunked
+  // bodies are not followed to their end here, so their connections always close.
+  bool read_exactly(const RequestHead& head) const {
+    return !head.chunked && delivered_ == head.forwarded.size() + head.content_length;
   }
 
  private:
@@ -175,6 +191,7 @@ class ConnectionStream final : public httplib::Stream {
   int read_timeout_ms_, write_timeout_ms_;
   std::string buffer_;
   std::size_t at_ = 0;
+  std::uint64_t delivered_ = 0;  // bytes read by cpp-httplib since the last head was judged
 };
 
 const char* reason_phrase(int status) {
@@ -241,9 +258,9 @@ bool HttpServer::process_and_close_socket(socket_t sock) {
     }
     bool closed = false;
     t_serving = &stream;
-    served = process_request(stream, left == 1, closed, nullptr);
+    served = process_request(stream, left == 1 || check.head.chunked, closed, nullptr);
     t_serving = nullptr;
-    if (!served || closed) break;
+    if (!served || closed || !stream.read_exactly(check.head)) break;
   }
   ::shutdown(sock, SHUT_RDWR);
   ::close(sock);

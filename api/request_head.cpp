@@ -41,11 +41,7 @@ Error bad_request(std::string message) {
   return make_error("bad_request", std::move(message));
 }
 
-std::optional<Error> check_target(std::string_view method, std::string_view target,
-                                  const HeadLimits& limits) {
-  if (target.size() > limits.max_target)
-    return make_error("uri_too_long", "the request target is longer than " +
-                                          std::to_string(limits.max_target) + " bytes");
+std::optional<Error> check_target(std::string_view method, std::string_view target) {
   for (unsigned char c : target)
     if (c <= 0x20 || c >= 0x7f)
       return make_error("invalid_path",
@@ -62,6 +58,9 @@ std::optional<Error> check_target(std::string_view method, std::string_view targ
 
 std::optional<Error> check_request_line(std::string_view line, RequestHead& head,
                                         const HeadLimits& limits) {
+  if (line.size() + 2 > limits.max_line)
+    return make_error("uri_too_long", "the request line is longer than " +
+                                          std::to_string(limits.max_line) + " bytes");
   const std::size_t first = line.find(' ');
   const std::size_t last = line.rfind(' ');
   if (first == std::string_view::npos || first == last || first == 0 || last + 1 == line.size())
@@ -84,7 +83,7 @@ std::optional<Error> check_request_line(std::string_view line, RequestHead& head
   if (!is_served_method(method))
     return make_error("method_not_allowed",
                       "the method " + head.method + " is not served (methods are case-sensitive)");
-  return check_target(method, target, limits);
+  return check_target(method, target);
 }
 
 // One header field line into `head.fields`, or why it is refused.
@@ -112,17 +111,19 @@ std::vector<std::string> values_of(const RequestHead& head, std::string_view low
 
 // Transfer-Encoding must be exactly "chunked": RFC 9112 §6.3 makes a request whose final coding
 // is not chunked unreadable (400); other codings before it are not implemented here (501).
+// Empty list items (", chunked") and a second field are refused too: cpp-httplib compares the
+// first field with "chunked" as it is, so any other spelling would be read another way.
 std::optional<Error> check_transfer_encoding(const std::vector<std::string>& fields) {
+  if (fields.size() > 1) return bad_request("more than one Transfer-Encoding field");
   std::vector<std::string> codings;
-  for (const std::string& field : fields) {
-    std::string_view rest = field;
-    while (true) {
-      const std::size_t comma = rest.find(',');
-      const std::string_view item = trim(rest.substr(0, comma));
-      if (!item.empty()) codings.push_back(lower(item));
-      if (comma == std::string_view::npos) break;
-      rest.remove_prefix(comma + 1);
-    }
+  std::string_view rest = fields.front();
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = trim(rest.substr(0, comma));
+    if (item.empty()) return bad_request("an empty item in Transfer-Encoding");
+    codings.push_back(lower(item));
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
   }
   if (codings.empty() || codings.back() != "chunked")
     return bad_request("Transfer-Encoding must end in chunked");
@@ -136,7 +137,7 @@ std::optional<Error> check_transfer_encoding(const std::vector<std::string>& fie
   return std::nullopt;
 }
 
-std::optional<Error> check_framing(const RequestHead& head) {
+std::optional<Error> check_framing(RequestHead& head) {
   const auto lengths = values_of(head, "content-length");
   const auto codings = values_of(head, "transfer-encoding");
   for (const std::string& length : lengths)
@@ -149,10 +150,28 @@ std::optional<Error> check_framing(const RequestHead& head) {
     if (head.version == "HTTP/1.0")
       return bad_request("Transfer-Encoding is not defined for HTTP/1.0");
     if (auto problem = check_transfer_encoding(codings)) return problem;
+    head.chunked = true;
   }
-  const auto hosts = values_of(head, "host");
-  if (hosts.size() > 1) return bad_request("more than one Host header");
-  if (hosts.empty() && head.version == "HTTP/1.1") return bad_request("HTTP/1.1 needs a Host");
+  if (!lengths.empty()) head.content_length = std::stoull(lengths.front());
+  // cpp-httplib reads no body for these methods: one would be taken for the next request.
+  if ((head.chunked || head.content_length > 0) &&
+      (head.method == "GET" || head.method == "HEAD" || head.method == "OPTIONS"))
+    return bad_request(head.method + " takes no body");
+  return std::nullopt;
+}
+
+// Host and Origin decide what a request may do (api/origin_policy.h): one of each at most, and
+// no '%' (cpp-httplib percent-decodes field values, so "localhost%00.evil" would read as
+// "localhost").
+std::optional<Error> check_authority_fields(const RequestHead& head) {
+  for (const char* name : {"host", "origin"}) {
+    const auto values = values_of(head, name);
+    if (values.size() > 1) return bad_request("more than one " + std::string(name) + " field");
+    if (!values.empty() && values.front().find_first_of("% \t") != std::string::npos)
+      return bad_request("the " + std::string(name) + " field may not hold '%' or blanks");
+  }
+  if (values_of(head, "host").empty() && head.version == "HTTP/1.1")
+    return bad_request("HTTP/1.1 needs a Host");
   return std::nullopt;
 }
 
@@ -167,6 +186,10 @@ std::string forwarded_head(const RequestHead& head) {
     if (key == "content-length") {
       if (length_given) continue;
       length_given = true;
+    }
+    if (key == "transfer-encoding") {
+      out += "Transfer-Encoding: chunked\r\n";  // as cpp-httplib compares it
+      continue;
     }
     out += name + ": " + value + "\r\n";
   }
@@ -221,6 +244,10 @@ HeadCheck check_request_head(std::string_view bytes, const HeadLimits& limits) {
         return refuse(std::move(*problem));
       continue;
     }
+    if (line.size() + 2 > limits.max_line)
+      return refuse(
+          make_error("headers_too_large",
+                     "a header line is longer than " + std::to_string(limits.max_line) + " bytes"));
     if (++lines > limits.max_fields)
       return refuse(make_error(
           "headers_too_large",
@@ -229,6 +256,7 @@ HeadCheck check_request_head(std::string_view bytes, const HeadLimits& limits) {
   }
   if (first) return refuse(bad_request("the request has no request line"));
   if (auto problem = check_framing(check.head)) return refuse(std::move(*problem));
+  if (auto problem = check_authority_fields(check.head)) return refuse(std::move(*problem));
   check.head.forwarded = forwarded_head(check.head);
   return check;
 }

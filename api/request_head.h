@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,13 +21,18 @@ namespace reebdex {
 struct HeadLimits {
   std::size_t max_bytes = 32 << 10;  // request line, fields and the blank line
   std::size_t max_fields = 100;
-  std::size_t max_target = 8192;
+  // The request line and each field line, CRLF included: cpp-httplib's own limits, so that it
+  // never refuses on its own a head judged here.
+  std::size_t max_line = 8192;
 };
 
 struct RequestHead {
   std::string method, target, version;                      // as on the request line
   std::vector<std::pair<std::string, std::string>> fields;  // kept fields, names as sent
   std::string forwarded;  // the head handed on: request line, kept fields, blank line
+  // How the body is framed: its Content-Length, or chunked, or neither (no body).
+  std::uint64_t content_length = 0;
+  bool chunked = false;
 };
 
 // A head judged: `head` holds what could be parsed (the request line once it is valid), and
@@ -40,8 +46,10 @@ struct HeadCheck {
 // head has not ended.
 std::size_t request_head_end(std::string_view bytes);
 
-// Judges a whole head (as request_head_end delimits it). Refusal codes: headers_too_large (431),
-// uri_too_long (414), bad_request (400: a malformed line or an ambiguous body framing),
+// Judges a whole head (as request_head_end delimits it). Refusal codes: headers_too_large (431:
+// too many fields, too many bytes, a field line over max_line), uri_too_long (414: a request
+// line over max_line), bad_request (400: a malformed line, an ambiguous body framing, a body on
+// GET, HEAD or OPTIONS, a Host or Origin that is repeated or holds '%'),
 // invalid_path (400: a control byte in the target, an encoded NUL in its path), method_not_allowed
 // (405: a method the daemon never serves, such as TRACE or a lower-case "get"),
 // transfer_encoding_unsupported (501: a transfer coding other than chunked),

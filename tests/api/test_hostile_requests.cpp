@@ -111,8 +111,9 @@ TEST_F(HostileRequests, Item3RangeIsIgnoredEverywhere) {
   for (const std::string& range : {ranges, std::string("bytes=0-9"), std::string("bytes=99999999-"),
                                    std::string("bytes=-5")}) {
     SCOPED_TRACE(range.substr(0, 20));
-    const RawResponse r = send("GET /v1/collections/c/models/m/mesh HTTP/1.1\r\nHost: 127.0.0.1\r\n" +
-                               auth_line + "Range: " + range + "\r\nConnection: close\r\n\r\n");
+    const RawResponse r =
+        send("GET /v1/collections/c/models/m/mesh HTTP/1.1\r\nHost: 127.0.0.1\r\n" + auth_line +
+             "Range: " + range + "\r\nConnection: close\r\n\r\n");
     EXPECT_EQ(r.status, 200) << r.head;
     EXPECT_EQ(r.body, mesh_);
     EXPECT_EQ(header_value(r.head, "Content-Range"), "");
@@ -140,8 +141,9 @@ TEST_F(HostileRequests, Item4HeaderFloodIs431AndCostsNoMemory) {
   std::string many = "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\n";
   for (int i = 0; i < 101; ++i) many += "X-" + std::to_string(i) + ": v\r\n";
   EXPECT_EQ(send(many + "\r\n").status, 431);
-  const std::string big = "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: " +
-                          std::string(40 << 10, 'c') + "\r\n\r\n";
+  const std::string big =
+      "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: " + std::string(40 << 10, 'c') +
+      "\r\n\r\n";
   EXPECT_EQ(send(big).status, 431);
   EXPECT_TRUE(healthy());
   const double after = resident_mb(daemon_->port());
@@ -152,8 +154,10 @@ TEST_F(HostileRequests, Item4HeaderFloodIs431AndCostsNoMemory) {
 // "first wins"; "gzip, chunked" hung until the client gave up. All are answered at once.
 TEST_F(HostileRequests, Item7AmbiguousFramingIsRefusedAtOnce) {
   const json before = fingerprint();
-  const std::string start = "POST /v1/collections/c/models?id=smuggled&format=off HTTP/1.1\r\n"
-                            "Host: 127.0.0.1\r\nAuthorization: Bearer " + kAdmin + "\r\n";
+  const std::string start =
+      "POST /v1/collections/c/models?id=smuggled&format=off HTTP/1.1\r\n"
+      "Host: 127.0.0.1\r\nAuthorization: Bearer " +
+      kAdmin + "\r\n";
   struct Row {
     std::string fields;
     int status;
@@ -222,10 +226,71 @@ TEST_F(HostileRequests, ASlowHeadIsCutOffWithItsTimeout) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
 }
 
+// Found by review: on a kept-alive connection, a request refused before its body was read (a
+// foreign Origin, a missing key, a body too large, cpp-httplib's own 414) left that body to be
+// served as the next request, past every check made on the first; and cpp-httplib reads no body
+// on GET or HEAD, so one there was the next request too. Such connections now close.
+TEST(HostileKeepAlive, AnUnreadBodyIsNeverServedAsARequest) {
+  TempDir dir;
+  Daemon daemon(
+      {"--db", dir.file("index.db"), "--listen", "127.0.0.1:0", "--keep-alive-requests", "10"},
+      dir.file("daemon.log"), {"REEBDEX_ADMIN_KEY=" + kAdmin});
+  ASSERT_GT(daemon.port(), 0) << daemon.log();
+  const std::string key = "Authorization: Bearer " + kAdmin + "\r\n";
+  auto inner = [&](const std::string& name) {
+    const std::string body = "{\"name\":\"" + name + "\"}";
+    return "POST /v1/collections HTTP/1.1\r\nHost: 127.0.0.1\r\n" + key +
+           "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+  };
+  struct Row {
+    std::string name, outer_head;
+  };
+  const std::string length_of = "Content-Length: ";
+  const std::vector<Row> rows = {
+      {"foreign", "POST /v1/collections HTTP/1.1\r\nHost: 127.0.0.1\r\n" + key +
+                      "Origin: http://evil.example\r\nContent-Type: text/plain\r\n"},
+      {"nokey", "POST /v1/collections HTTP/1.1\r\nHost: 127.0.0.1\r\n"},
+      {"badjson", "POST /v1/collections HTTP/1.1\r\nHost: 127.0.0.1\r\n" + key},
+      {"repeated",
+       "POST /v1/collections/none/models?id=a&id=b HTTP/1.1\r\nHost: 127.0.0.1\r\n" + key},
+  };
+  for (const Row& row : rows) {
+    SCOPED_TRACE(row.name);
+    const std::string smuggled = inner("smuggled-" + row.name);
+    const std::string body = row.name == "badjson" ? "{" + smuggled : smuggled;
+    const int fd = connect_to(daemon.port());
+    const std::string request =
+        row.outer_head + length_of + std::to_string(body.size()) + "\r\n\r\n" + body;
+    ::send(fd, request.data(), request.size(), MSG_NOSIGNAL);
+    const RawResponse first = read_response(fd, 5s);
+    const RawResponse second = read_response(fd, 1s);
+    ::close(fd);
+    EXPECT_GE(first.status, 400) << first.head;
+    EXPECT_EQ(second.status, 0) << second.head << second.body;
+  }
+  const std::string head_with_body =
+      "HEAD /health HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: " +
+      std::to_string(inner("via-head").size()) + "\r\n\r\n" + inner("via-head");
+  const RawResponse head = raw_exchange(daemon.port(), head_with_body, 3s);
+  EXPECT_EQ(head.status, 400);
+  httplib::Client client("127.0.0.1", daemon.port());
+  auto list = client.Get("/v1/collections", reebdex::testing::bearer(kAdmin));
+  ASSERT_TRUE(list);
+  EXPECT_EQ(list->body, R"({"collections":[]})");
+  // Requests that were read whole keep the connection: two on one socket, both answered.
+  const int fd = connect_to(daemon.port());
+  const std::string two = inner("kept-1") + inner("kept-2");
+  ::send(fd, two.data(), two.size(), MSG_NOSIGNAL);
+  EXPECT_EQ(read_response(fd, 5s).status, 201);
+  EXPECT_EQ(read_response(fd, 5s).status, 201);
+  ::close(fd);
+}
+
 // Item 7: concurrent PUTs of one new id all answered 201; exactly one created it.
 TEST_F(HostileRequests, Item7ConcurrentFirstPutsGetExactlyOne201) {
   for (int round = 0; round < 3; ++round) {
-    const std::string target = "/v1/collections/c/models/race" + std::to_string(round) + "?format=off";
+    const std::string target =
+        "/v1/collections/c/models/race" + std::to_string(round) + "?format=off";
     std::vector<int> statuses(6, 0);
     std::vector<std::thread> writers;
     for (std::size_t i = 0; i < statuses.size(); ++i)
@@ -243,8 +308,8 @@ TEST_F(HostileRequests, Item7ConcurrentFirstPutsGetExactlyOne201) {
 TEST_F(HostileRequests, Item7RepeatedFieldsAre400) {
   const json before = fingerprint();
   const std::string second = reebdex::off_text(reebdex::shapes::icosphere(2, 1.0));
-  const httplib::MultipartFormDataItems twice_mesh = {
-      {"mesh", mesh_, "a.off", "model/off"}, {"mesh", second, "b.off", "model/off"}};
+  const httplib::MultipartFormDataItems twice_mesh = {{"mesh", mesh_, "a.off", "model/off"},
+                                                      {"mesh", second, "b.off", "model/off"}};
   const httplib::MultipartFormDataItems twice_id = {
       {"id", "first", "", ""}, {"id", "second", "", ""}, {"mesh", mesh_, "a.off", "model/off"}};
   for (const auto* items : {&twice_mesh, &twice_id}) {
@@ -253,8 +318,8 @@ TEST_F(HostileRequests, Item7RepeatedFieldsAre400) {
     EXPECT_EQ(r->status, 400) << r->body;
     EXPECT_EQ(reebdex::testing::error_code(r), "bad_request");
   }
-  auto r = client().Post("/v1/collections/c/models?id=a&id=b&format=off", auth(), mesh_,
-                         "model/off");
+  auto r =
+      client().Post("/v1/collections/c/models?id=a&id=b&format=off", auth(), mesh_, "model/off");
   EXPECT_EQ(r->status, 400);
   EXPECT_EQ(reebdex::testing::error_code(r), "invalid_parameter");
   EXPECT_EQ(fingerprint(), before);
@@ -275,8 +340,7 @@ TEST(HostileStart, Item7StaleSnapshotCopiesAreRemovedAtStart) {
   for (const std::string& name : stale) std::ofstream(dir.file(name)) << "partial";
   std::ofstream(dir.file(kept)) << "being written";
   std::ofstream(dir.file(".reebdex-snapshot-notes.txt")) << "not ours";
-  Daemon daemon({"--db", dir.file("index.db"), "--listen", "127.0.0.1:0"},
-                dir.file("daemon.log"));
+  Daemon daemon({"--db", dir.file("index.db"), "--listen", "127.0.0.1:0"}, dir.file("daemon.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
   for (const std::string& name : stale) EXPECT_FALSE(fs::exists(dir.file(name))) << name;
   EXPECT_TRUE(fs::exists(dir.file(kept)));
@@ -293,9 +357,9 @@ TEST(HostileStart, Item7WebRootKeepsItsFilesAndItsPath) {
   std::ofstream(dir.file("secret.txt")) << "outside the web root";
   fs::create_symlink(dir.file("secret.txt"), web / "app.js");
   {
-    Daemon daemon({"--db", dir.file("index.db"), "--listen", "127.0.0.1:0", "--web-root",
-                   web.string()},
-                  dir.file("daemon.log"));
+    Daemon daemon(
+        {"--db", dir.file("index.db"), "--listen", "127.0.0.1:0", "--web-root", web.string()},
+        dir.file("daemon.log"));
     httplib::Client client("127.0.0.1", daemon.port());
     auto r = client.Get("/");
     ASSERT_TRUE(r);
@@ -304,9 +368,9 @@ TEST(HostileStart, Item7WebRootKeepsItsFilesAndItsPath) {
     EXPECT_EQ(r->body.find(dir.path().string()), std::string::npos) << r->body;
   }
   std::ofstream(web / "index.html") << "<!doctype html><title>t</title>";
-  Daemon daemon({"--db", dir.file("index.db"), "--listen", "127.0.0.1:0", "--web-root",
-                 web.string()},
-                dir.file("daemon.log"));
+  Daemon daemon(
+      {"--db", dir.file("index.db"), "--listen", "127.0.0.1:0", "--web-root", web.string()},
+      dir.file("daemon.log"));
   httplib::Client client("127.0.0.1", daemon.port());
   EXPECT_EQ(client.Get("/")->status, 200);
   auto linked = client.Get("/web/app.js");

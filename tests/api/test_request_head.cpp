@@ -1,11 +1,11 @@
 // The request head as the daemon judges it before cpp-httplib reads it (issue 10, items 3, 4 and
 // 7): its bounds, unambiguous body framing, methods and versions served, NUL in paths, and the
 // Range fields taken out of what is handed on.
-#include "api/request_head.h"
-
 #include <gtest/gtest.h>
 
 #include <string>
+
+#include "api/request_head.h"
 
 namespace reebdex {
 namespace {
@@ -48,9 +48,9 @@ TEST(RequestHead, TooManyFieldsOrBytesAre431) {
   EXPECT_EQ(refusal(head("GET / HTTP/1.1", fields + "X-last: v\r\n")), "headers_too_large");
   HeadLimits small;
   small.max_bytes = 64;
-  EXPECT_EQ(refusal(head("GET / HTTP/1.1", "Host: h\r\nCookie: " + std::string(40, 'c') + "\r\n"),
-                    small),
-            "headers_too_large");
+  EXPECT_EQ(
+      refusal(head("GET / HTTP/1.1", "Host: h\r\nCookie: " + std::string(40, 'c') + "\r\n"), small),
+      "headers_too_large");
 }
 
 // Item 3: the daemon never answers ranges; Range and If-Range are not handed on.
@@ -70,10 +70,10 @@ TEST(RequestHead, AmbiguousBodyFramingIs400) {
             "bad_request");
   EXPECT_EQ(refusal(head(line, "Host: h\r\nContent-Length: 5, 5\r\n")), "bad_request");
   EXPECT_EQ(refusal(head(line, "Host: h\r\nContent-Length: +5\r\n")), "bad_request");
-  EXPECT_EQ(refusal(head(line, "Host: h\r\nTransfer-Encoding: chunked, gzip\r\n")),
-            "bad_request");
-  EXPECT_EQ(refusal(head(line, "Host: h\r\nTransfer-Encoding: chunked\r\nTransfer-Encoding: "
-                               "chunked\r\n")),
+  EXPECT_EQ(refusal(head(line, "Host: h\r\nTransfer-Encoding: chunked, gzip\r\n")), "bad_request");
+  EXPECT_EQ(refusal(head(line,
+                         "Host: h\r\nTransfer-Encoding: chunked\r\nTransfer-Encoding: "
+                         "chunked\r\n")),
             "bad_request");
   EXPECT_EQ(refusal(head("POST / HTTP/1.0", "Transfer-Encoding: chunked\r\n")), "bad_request");
   // Equal repeated lengths are one length, handed on once.
@@ -88,9 +88,10 @@ TEST(RequestHead, AmbiguousBodyFramingIs400) {
 TEST(RequestHead, CodingsOtherThanChunkedAre501) {
   EXPECT_EQ(refusal(head("POST / HTTP/1.1", "Host: h\r\nTransfer-Encoding: gzip, chunked\r\n")),
             "transfer_encoding_unsupported");
+  // Two fields are refused whatever they say (cpp-httplib would look at the first only).
   EXPECT_EQ(refusal(head("POST / HTTP/1.1",
                          "Host: h\r\nTransfer-Encoding: gzip\r\nTransfer-Encoding: chunked\r\n")),
-            "transfer_encoding_unsupported");
+            "bad_request");
 }
 
 // Item 7: TRACE and a lower-case "get" were 400 "malformed"; they are methods not served.
@@ -118,10 +119,78 @@ TEST(RequestHead, TargetsMustBeVisibleAsciiWithoutNulInThePath) {
   EXPECT_EQ(refusal(head("GET /a\x7f HTTP/1.1")), "invalid_path");
   EXPECT_EQ(refusal(head("GET http://h/ HTTP/1.1")), "bad_request");
   EXPECT_EQ(refusal(head("OPTIONS * HTTP/1.1")), "ok");
+  // The whole request line counts, as cpp-httplib counts it: a target of 8,192 bytes used to
+  // pass here and get cpp-httplib's own 414, its body then read as the next request.
   HeadLimits limits;
-  limits.max_target = 16;
-  EXPECT_EQ(refusal(head("GET /" + std::string(16, 'a') + " HTTP/1.1"), limits), "uri_too_long");
-  EXPECT_EQ(refusal(head("GET /" + std::string(15, 'a') + " HTTP/1.1"), limits), "ok");
+  limits.max_line = 32;
+  EXPECT_EQ(refusal(head("GET /" + std::string(17, 'a') + " HTTP/1.1"), limits), "uri_too_long");
+  EXPECT_EQ(refusal(head("GET /" + std::string(16, 'a') + " HTTP/1.1"), limits), "ok");
+  EXPECT_EQ(refusal(head("GET /" + std::string(8180, 'a') + " HTTP/1.1")), "uri_too_long");
+}
+
+// Review of issue 10: a field line longer than cpp-httplib takes is refused here, not there.
+TEST(RequestHead, LongFieldLinesAre431) {
+  EXPECT_EQ(
+      refusal(head("GET / HTTP/1.1", "Host: h\r\nX-Long: " + std::string(8190, 'v') + "\r\n")),
+      "headers_too_large");
+  EXPECT_EQ(
+      refusal(head("GET / HTTP/1.1", "Host: h\r\nX-Long: " + std::string(8000, 'v') + "\r\n")),
+      "ok");
+}
+
+// Review of issue 10: cpp-httplib reads no body on GET, HEAD or OPTIONS, so a body there would
+// be served as the next request on the connection.
+TEST(RequestHead, BodiesOnGetHeadOrOptionsAre400) {
+  for (const char* method : {"GET", "HEAD", "OPTIONS"}) {
+    EXPECT_EQ(
+        refusal(head(std::string(method) + " / HTTP/1.1", "Host: h\r\nContent-Length: 5\r\n")),
+        "bad_request")
+        << method;
+    EXPECT_EQ(refusal(head(std::string(method) + " / HTTP/1.1",
+                           "Host: h\r\nTransfer-Encoding: chunked\r\n")),
+              "bad_request")
+        << method;
+    EXPECT_EQ(
+        refusal(head(std::string(method) + " / HTTP/1.1", "Host: h\r\nContent-Length: 0\r\n")),
+        "ok")
+        << method;
+  }
+  const HeadCheck post =
+      check_request_head(head("POST / HTTP/1.1", "Host: h\r\nContent-Length: 42\r\n"));
+  EXPECT_EQ(post.head.content_length, 42u);
+  EXPECT_FALSE(post.head.chunked);
+  const HeadCheck chunked =
+      check_request_head(head("PUT / HTTP/1.1", "Host: h\r\ntransfer-encoding: CHUNKED\r\n"));
+  ASSERT_FALSE(chunked.refusal);
+  EXPECT_TRUE(chunked.head.chunked);
+  // Handed on as cpp-httplib compares it.
+  EXPECT_EQ(chunked.head.forwarded,
+            "PUT / HTTP/1.1\r\nHost: h\r\nTransfer-Encoding: chunked\r\n\r\n");
+}
+
+// Review of issue 10: empty items let "chunked," pass here while cpp-httplib, comparing the
+// field with "chunked", read the body to the end of the connection.
+TEST(RequestHead, TransferEncodingListsHaveNoEmptyItems) {
+  for (const char* value : {"chunked,", ", chunked", "chunked, ", ","})
+    EXPECT_EQ(refusal(head("POST / HTTP/1.1",
+                           "Host: h\r\nTransfer-Encoding: " + std::string(value) + "\r\n")),
+              "bad_request")
+        << value;
+  EXPECT_EQ(refusal(head("POST / HTTP/1.1",
+                         "Host: h\r\nTransfer-Encoding: ,\r\nTransfer-Encoding: chunked\r\n")),
+            "bad_request");
+}
+
+// Review of issue 10: cpp-httplib percent-decodes field values, so "localhost%00.evil" would be
+// judged one way by the Host rule and mean another; and which of two Origins would count?
+TEST(RequestHead, HostAndOriginAreSingleAndLiteral) {
+  EXPECT_EQ(refusal(head("GET / HTTP/1.1", "Host: localhost%00.evil\r\n")), "bad_request");
+  EXPECT_EQ(refusal(head("GET / HTTP/1.1", "Host: h\r\nOrigin: http://127.0.0.1%3a8080\r\n")),
+            "bad_request");
+  EXPECT_EQ(refusal(head("GET / HTTP/1.1", "Host: h\r\nOrigin: http://a\r\nOrigin: http://b\r\n")),
+            "bad_request");
+  EXPECT_EQ(refusal(head("GET / HTTP/1.1", "Host: [::1]:8080\r\nOrigin: http://[::1]:8080\r\n")),
+            "ok");
 }
 
 TEST(RequestHead, MalformedFieldsAre400) {
