@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <string>
@@ -30,8 +31,8 @@ class Partitioner {
                                std::span<const int> chart_of, std::span<const ChartEnds> ends);
 
  private:
-  void make_levels(std::span<const int> node_vertices);
-  void make_pieces();
+  Result<bool> make_levels(std::span<const int> node_vertices);
+  Result<bool> make_pieces();
   void mark_fibre(int level);
   void unite_pieces(DisjointSets& sets) const;
   void label_charts(DisjointSets& sets);
@@ -69,7 +70,12 @@ class Partitioner {
   ChartPartition out_;
 };
 
-void Partitioner::make_levels(std::span<const int> node_vertices) {
+// The slab and piece numbers below index arrays: they are only sound for a finite f.
+Result<bool> Partitioner::make_levels(std::span<const int> node_vertices) {
+  for (std::size_t v = 0; v < f_.size(); ++v)
+    if (!std::isfinite(f_[v]))
+      return make_error("reeb_graph_inconsistent",
+                        "the Morse function is not finite at vertex " + std::to_string(v));
   node_vertices_.assign(node_vertices.begin(), node_vertices.end());
   std::vector<int> order(node_vertices.size());
   std::iota(order.begin(), order.end(), 0);
@@ -95,9 +101,11 @@ void Partitioner::make_levels(std::span<const int> node_vertices) {
     const bool on_level = slab_below_[v] < int(levels.size()) && levels[slab_below_[v]] == f_[v];
     slab_above_[v] = slab_below_[v] + on_level;
   }
+  return true;
 }
 
-void Partitioner::make_pieces() {
+// A triangle whose corners share one node's level (f not strictly ordered) would get no piece.
+Result<bool> Partitioner::make_pieces() {
   const int nt = mesh_.triangle_count();
   ranges_.resize(nt);
   out_.piece_offsets.assign(nt + 1, 0);
@@ -109,10 +117,14 @@ void Partitioner::make_pieces() {
     r.low = f_[r.sorted[0]];
     r.high = f_[r.sorted[2]];
     out_.first_level[t] = slab_above(r.sorted[0]);
-    out_.piece_offsets[t + 1] =
-        out_.piece_offsets[t] + slab_below(r.sorted[2]) - out_.first_level[t] + 1;
+    const int pieces = slab_below(r.sorted[2]) - out_.first_level[t] + 1;
+    if (pieces < 1)
+      return make_error("reeb_graph_inconsistent",
+                        "triangle " + std::to_string(t) + " has all three corners at one level");
+    out_.piece_offsets[t + 1] = out_.piece_offsets[t] + pieces;
   }
   fibre_node_.assign(out_.piece_offsets[nt], -1);
+  return true;
 }
 
 // Follows the level curve through the node of `level` from triangle to triangle, marking the
@@ -326,8 +338,8 @@ void Partitioner::count_cells() {
 }
 
 Result<ChartPartition> Partitioner::run(std::span<const int> node_vertices) {
-  make_levels(node_vertices);
-  make_pieces();
+  if (auto ok = make_levels(node_vertices); !ok) return ok.error();
+  if (auto ok = make_pieces(); !ok) return ok.error();
   for (int level = 0; level < int(out_.levels.size()); ++level) mark_fibre(level);
   DisjointSets sets(out_.piece_offsets.back());
   unite_pieces(sets);
@@ -342,8 +354,8 @@ Result<ChartPartition> Partitioner::run(std::span<const int> node_vertices) {
 Result<ChartPartition> Partitioner::merge(std::span<const int> node_vertices,
                                           const ChartPartition& cut, std::span<const int> chart_of,
                                           std::span<const ChartEnds> ends) {
-  make_levels(node_vertices);
-  make_pieces();
+  if (auto ok = make_levels(node_vertices); !ok) return ok.error();
+  if (auto ok = make_pieces(); !ok) return ok.error();
   fibre_node_ = cut.boundary_node;
   int charts = 0;
   out_.piece_chart.resize(cut.piece_chart.size());
