@@ -2,7 +2,9 @@
 // mesh_cleaning.cpp. Each step records a Repair when it changed something, or fails with an Error.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <utility>
@@ -23,6 +25,12 @@ struct CleaningState {
   // empty if merging changed nothing.
   std::vector<Triangle> sources;
   std::vector<Repair> repairs;
+  // Positions are multiplied by 2^scale_exponent once outliers are gone (power_of_two_scale.h);
+  // lengths and areas in messages are given back in the file's units.
+  int scale_exponent = 0;
+
+  double file_length(double length) const { return std::ldexp(length, -scale_exponent); }
+  double file_area(double area) const { return std::ldexp(area, -2 * scale_exponent); }
 
   void record(const char* kind, int count, std::string message) {
     if (count > 0) repairs.push_back(Repair{kind, count, std::move(message)});
@@ -42,6 +50,13 @@ struct CleaningState {
     if (!sources.empty()) sources.resize(kept);
   }
 };
+
+// Numbers in repair and error messages: four significant digits.
+inline std::string format_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
 
 // soup_repairs.cpp: from polygons to distinct, non-degenerate triangles over merged vertices.
 void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state);

@@ -2,7 +2,6 @@
 // the loop's centroid, oriented like its neighbours. A loop too large for a cap to be a plausible
 // repair (its disk-area estimate perimeter^2 / (4 pi) above a fraction of the surface area) means
 // the mesh is open, not damaged, and is refused.
-#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -19,12 +18,6 @@ struct BoundaryLoop {
 
 double cap_area_estimate(double perimeter) {
   return perimeter * perimeter / (4 * std::numbers::pi);
-}
-
-std::string format_number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
 }
 
 // The loops in the order of their first boundary edge. After vertex splitting every vertex has at
@@ -89,18 +82,19 @@ std::optional<Error> fill_holes(CleaningState& state, const EdgeTable& edges,
   }
   const double estimate = cap_area_estimate(largest->perimeter);
   if (!(estimate <= max_hole_area_fraction * area))
-    return make_error(
-        "mesh_open",
-        "the mesh is open: a boundary loop of " + std::to_string(largest->vertices.size()) +
-            " edges and perimeter " + format_number(largest->perimeter) +
-            " would need a cap of about " + format_number(estimate) + ", more than " +
-            format_number(100 * max_hole_area_fraction) + "% of the surface area " +
-            format_number(area) + " (" + std::to_string(loops->size()) + " boundary loops)");
+    return make_error("mesh_open",
+                      "the mesh is open: a boundary loop of " +
+                          std::to_string(largest->vertices.size()) + " edges and perimeter " +
+                          format_number(state.file_length(largest->perimeter)) +
+                          " would need a cap of about " + format_number(state.file_area(estimate)) +
+                          ", more than " + format_number(100 * max_hole_area_fraction) +
+                          "% of the surface area " + format_number(state.file_area(area)) + " (" +
+                          std::to_string(loops->size()) + " boundary loops)");
   for (const BoundaryLoop& loop : *loops) cap(loop, state);
   state.record("filled_holes", static_cast<int>(loops->size()),
                "filled " + std::to_string(loops->size()) + " holes with " +
                    std::to_string(boundary_edges) + " boundary edges in all (largest perimeter " +
-                   format_number(largest->perimeter) + ")");
+                   format_number(state.file_length(largest->perimeter)) + ")");
   return std::nullopt;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/mesh_writing.h"
+#include "core/power_of_two_scale.h"
 
 namespace reebdex {
 namespace {
@@ -43,11 +44,19 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
   auto clean = clean_mesh(*soup, clean_options);
   if (!clean) return clean.error();
   out.clean = std::move(*clean);
+  // Analysed with the largest side of the box in [0.5, 1), a power-of-two scaling: bit for bit the
+  // same charts as in the file's units for ordinary meshes, and no overflow or underflow (nor
+  // float edge lengths out of range) for coordinates of 1e-300 or 1e300. Given back in file units.
+  TriangleMesh& mesh = out.clean.mesh;
+  const int exponent = normalising_exponent(mesh.positions, mesh.triangles);
+  scale_positions(mesh.positions, exponent);
   refine_coarse_mesh(out.clean, options.min_vertices);
   out.clean_ms = elapsed_ms(start);
-  auto signature = compute_shape_signature(out.clean.mesh, out.clean.genus, options.signature);
+  auto signature = compute_shape_signature(mesh, out.clean.genus, options.signature);
+  scale_positions(mesh.positions, -exponent);
   if (!signature) return signature.error();
   out.signature = std::move(*signature);
+  scale_lengths(out.signature, -exponent);
   return out;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/cleaning_steps.h"
 #include "core/edge_table.h"
+#include "core/power_of_two_scale.h"
 #include "core/soup_validation.h"
 
 namespace reebdex {
@@ -90,6 +91,9 @@ void sort_repairs(std::vector<Repair>& repairs) {
 Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options) {
   CleaningState state;
   merge_and_triangulate(soup, state);
+  // From here on the largest side of the box is in [0.5, 1): exact, and nothing overflows.
+  state.scale_exponent = normalising_exponent(state.positions, state.triangles);
+  scale_positions(state.positions, state.scale_exponent);
   drop_degenerate_faces(state);
   drop_duplicate_faces(state);
   if (auto error = no_area_error(state, soup.faces.size())) return *error;
@@ -108,6 +112,7 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
 
   CleanMesh result;
   result.mesh = compact(state);
+  scale_positions(result.mesh.positions, -state.scale_exponent);
   sort_repairs(state.repairs);
   result.repairs = std::move(state.repairs);
   result.euler_characteristic =

@@ -40,6 +40,7 @@ struct CleanMesh {
   int euler_characteristic = 0;
 };
 
+// Positions come back in the soup's units (cleaning itself works on them scaled by a power of two).
 // Deterministic: the same soup always gives the same mesh, vertex order and repairs. Surviving
 // vertices keep their relative order; vertices added by repairs come after them.
 Result<CleanMesh> clean_mesh(const PolygonSoup& soup, const CleanOptions& options = {});

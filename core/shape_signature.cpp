@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "core/fast_marching.h"
+#include "core/power_of_two_scale.h"
 
 namespace reebdex {
 namespace {
@@ -141,7 +143,14 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   s.feature_points = feature_points(mesh, *connectivity, solver, options.feature_points);
   s.timings_ms.feature_points = clock.lap();
 
-  s.f = strictly_ordered(solver.distances(s.feature_points.vertices));
+  std::vector<double> distances = solver.distances(s.feature_points.vertices);
+  // Overflowed lengths would make f infinite, and an f without a strict order would cut triangles
+  // into no pieces at all.
+  for (std::size_t v = 0; v < distances.size(); ++v)
+    if (!std::isfinite(distances[v]))
+      return make_error("reeb_graph_inconsistent",
+                        "the geodesic distance to vertex " + std::to_string(v) + " is not finite");
+  s.f = strictly_ordered(distances);
   const double max_f = *std::max_element(s.f.begin(), s.f.end());
   s.timings_ms.morse_function = clock.lap();
 
@@ -180,6 +189,24 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   for (ReebChart& chart : s.charts) chart.signature = signatures[chart.id];
   s.timings_ms.signatures = clock.lap();
   return s;
+}
+
+void scale_lengths(ShapeSignature& s, int exponent) {
+  auto length = [exponent](double& x) { x = saturating_ldexp(x, exponent); };
+  auto area = [exponent](double& x) { x = saturating_ldexp(x, 2 * exponent); };
+  area(s.surface_area);
+  length(s.feature_points.diameter);
+  for (double& x : s.f) length(x);
+  for (ReebNode& node : s.reeb_graph.nodes) length(node.f);
+  for (double& x : s.partition.levels) length(x);
+  for (PartitionChart& c : s.partition.charts) {
+    area(c.area);
+    length(c.lower_perimeter);
+    length(c.upper_perimeter);
+  }
+  for (ChartContact& c : s.partition.contacts) length(c.length);
+  for (ReebChart& c : s.charts)
+    for (double& x : c.boundary_perimeters) length(x);
 }
 
 }  // namespace reebdex

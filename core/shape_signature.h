@@ -64,7 +64,14 @@ struct ShapeSignature {
 
 // `mesh` must be a closed oriented manifold of the given genus (as clean_mesh returns). Fails with
 // "reeb_graph_inconsistent" or "reeb_loops_mismatch" if the construction's checks fail.
+// Fails with "reeb_graph_inconsistent" too if the geodesic distances are not finite (coordinates
+// so large that lengths overflow: analyse_mesh_* scale the mesh first).
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
                                                const SignatureOptions& options = {});
+
+// Every length (f, perimeters, the diameter) multiplied by 2^exponent and every area by
+// 2^(2 × exponent), exactly: the signature of the mesh scaled by 2^exponent (saturating at the
+// ends of the double range, see saturating_ldexp).
+void scale_lengths(ShapeSignature& s, int exponent);
 
 }  // namespace reebdex

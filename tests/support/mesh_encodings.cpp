@@ -90,4 +90,11 @@ std::string stl_binary(const TriangleMesh& mesh) {
   return out;
 }
 
+PolygonSoup soup_of(const TriangleMesh& mesh) {
+  PolygonSoup soup;
+  soup.positions = mesh.positions;
+  for (const Triangle& t : mesh.triangles) soup.faces.push_back({t[0], t[1], t[2]});
+  return soup;
+}
+
 }  // namespace reebdex::testing

@@ -15,5 +15,7 @@ std::string ply_binary(const TriangleMesh& mesh);
 std::string stl_ascii(const TriangleMesh& mesh);
 // An 80-byte header, the triangle count, then 50 bytes a triangle (normal, 3 corners, 0).
 std::string stl_binary(const TriangleMesh& mesh);
+// As a reader would give it back: the same positions, one polygon per triangle.
+PolygonSoup soup_of(const TriangleMesh& mesh);
 
 }  // namespace reebdex::testing

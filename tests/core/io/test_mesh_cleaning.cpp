@@ -11,19 +11,13 @@
 #include "core/io/io_test_meshes.h"
 #include "core/mesh_cleaning.h"
 #include "core/mesh_reader.h"
+#include "support/mesh_encodings.h"
 #include "support/shapes.h"
 
 namespace reebdex {
 namespace {
 
 using namespace io_test;
-
-PolygonSoup soup_from(const TriangleMesh& mesh) {
-  PolygonSoup soup;
-  soup.positions = mesh.positions;
-  for (const Triangle& t : mesh.triangles) soup.faces.push_back({t[0], t[1], t[2]});
-  return soup;
-}
 
 CleanMesh clean_ok(const PolygonSoup& soup, const CleanOptions& options = {}) {
   Result<CleanMesh> clean = clean_mesh(soup, options);
@@ -98,7 +92,7 @@ SampleMesh joined(const SampleMesh& a, const SampleMesh& b) {
 
 TEST(mesh_cleaning, ClosedTriangleMeshesPassUnchanged) {
   std::vector<PolygonSoup> soups = {soup_of(tetrahedron()), soup_of(octahedron()),
-                                    soup_from(shapes::icosphere(2))};
+                                    testing::soup_of(shapes::icosphere(2))};
   for (const PolygonSoup& soup : soups) {
     CleanMesh clean = clean_ok(soup);
     EXPECT_TRUE(clean.repairs.empty()) << repair_list(clean);
@@ -231,7 +225,7 @@ TEST(mesh_cleaning, FlippedFacesAreReorientedKeepingTheMajority) {
 }
 
 TEST(mesh_cleaning, TorusHasGenusOne) {
-  CleanMesh clean = clean_ok(soup_from(shapes::uv_torus(24, 12, 2.0, 0.5)));
+  CleanMesh clean = clean_ok(testing::soup_of(shapes::uv_torus(24, 12, 2.0, 0.5)));
   EXPECT_TRUE(clean.repairs.empty()) << repair_list(clean);
   EXPECT_EQ(clean.genus, 1);
   EXPECT_EQ(clean.euler_characteristic, 0);
@@ -314,7 +308,7 @@ TEST(mesh_cleaning, SoupIsValidatedWithTheReadersCodes) {
 
 // Two far-apart vertices of a sphere glued into one: a vertex with two fans of faces.
 TEST(mesh_cleaning, PinchedVertexIsSplit) {
-  PolygonSoup soup = soup_from(shapes::icosphere(1));
+  PolygonSoup soup = testing::soup_of(shapes::icosphere(1));
   const std::int64_t a = 0, b = 3;  // opposite vertices of the icosahedron
   ASSERT_LT(norm(soup.positions[a] + soup.positions[b]), 1e-9);
   for (auto& face : soup.faces)
@@ -333,7 +327,7 @@ TEST(mesh_cleaning, PinchedVertexIsSplit) {
 // Coincident but distinct vertices whose fans merging would only pinch together (as in CGAL's
 // cow) stay apart, and the mesh passes unchanged.
 TEST(mesh_cleaning, CoincidentVerticesThatOnlyTouchStayApart) {
-  PolygonSoup soup = soup_from(shapes::icosphere(1));
+  PolygonSoup soup = testing::soup_of(shapes::icosphere(1));
   soup.positions[3] = soup.positions[0];
   CleanMesh clean = clean_ok(soup);
   EXPECT_TRUE(clean.repairs.empty()) << repair_list(clean);
