@@ -63,6 +63,10 @@ void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state);
 void drop_degenerate_faces(CleaningState& state);
 void drop_duplicate_faces(CleaningState& state);
 
+// outlier_vertices.cpp: drops vertices far outside the rest of the mesh with their faces (in the
+// file's units, before scaling; run before anything is judged against the mesh's size).
+void remove_outlier_vertices(CleaningState& state);
+
 // manifold_repairs.cpp
 std::optional<Error> check_manifold_edges(const CleaningState& state, const EdgeTable& edges);
 // Keeps the largest edge-connected component, consistently oriented; `changed` tells whether any

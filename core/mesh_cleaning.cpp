@@ -75,6 +75,7 @@ void sort_repairs(std::vector<Repair>& repairs) {
   static constexpr std::string_view kOrder[] = {"dropped_unreferenced_vertices",
                                                 "merged_duplicate_vertices",
                                                 "triangulated_polygons",
+                                                "removed_outlier_vertices",
                                                 "dropped_degenerate_faces",
                                                 "dropped_duplicate_faces",
                                                 "dropped_components",
@@ -91,6 +92,7 @@ void sort_repairs(std::vector<Repair>& repairs) {
 Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options) {
   CleaningState state;
   merge_and_triangulate(soup, state);
+  remove_outlier_vertices(state);
   // From here on the largest side of the box is in [0.5, 1): exact, and nothing overflows.
   state.scale_exponent = normalising_exponent(state.positions, state.triangles);
   scale_positions(state.positions, state.scale_exponent);

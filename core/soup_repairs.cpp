@@ -60,16 +60,11 @@ bool representative_changes(const std::vector<int>& representative) {
   return false;
 }
 
-double bounding_box_diagonal(const CleaningState& state) {
-  if (state.triangles.empty()) return 0;
-  Vec3 lo = state.positions[state.triangles[0][0]], hi = lo;
-  for (const Triangle& t : state.triangles)
-    for (int v : t) {
-      const Vec3& p = state.positions[v];
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-  return norm(hi - lo);
+// Within rounding of zero: the cross product of two edges is exact to a few units of 1e-16 of
+// their lengths' product, so an area below 1e-14 × the longest edge squared is noise.
+bool has_no_area(Vec3 a, Vec3 b, Vec3 c) {
+  const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+  return !(triangle_area(a, b, c) > 1e-14 * longest * longest);
 }
 
 }  // namespace
@@ -101,16 +96,14 @@ void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state) {
                "dropped " + std::to_string(too_small) + " faces with fewer than 3 vertices");
 }
 
-// A repeated vertex or an area within rounding of zero, relative to the size of the whole mesh.
+// A repeated vertex or an area within rounding of zero, judged on the face alone: against the
+// whole mesh's size, one far vertex would make every other face "degenerate".
 void drop_degenerate_faces(CleaningState& state) {
-  const double diagonal = bounding_box_diagonal(state);
-  const double min_area = 1e-14 * diagonal * diagonal;
   std::size_t before = state.triangles.size();
   state.keep_triangles([&](std::size_t i) {
     const Triangle& t = state.triangles[i];
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) return false;
-    return triangle_area(state.positions[t[0]], state.positions[t[1]], state.positions[t[2]]) >
-           min_area;
+    return !has_no_area(state.positions[t[0]], state.positions[t[1]], state.positions[t[2]]);
   });
   int dropped = static_cast<int>(before - state.triangles.size());
   // One repair for both kinds of degeneracy (faces with < 3 vertices were counted before).

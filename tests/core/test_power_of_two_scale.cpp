@@ -141,6 +141,13 @@ TEST(power_of_two_scale, Issue10Item1_MixedMagnitudesNeverCrash) {
     auto a = analyse_polygon_soup(scaled(cat(), x, y, z));
     if (!a.ok()) expect_mesh_error(a.error());
   }
+  // A sphere of 1e-300 with one vertex at 1e300: the vertex goes, the sphere is analysed.
+  TriangleMesh sphere = shapes::icosphere(3, 1e-300);
+  sphere.positions[5] = {1e300, 1e300, -1e300};
+  auto a = analyse_polygon_soup(testing::soup_of(sphere));
+  ASSERT_TRUE(a.ok()) << a.error().code << ": " << a.error().message;
+  EXPECT_NEAR(a->signature.feature_points.diameter / 1e-300, std::numbers::pi, 0.1);
+  EXPECT_EQ(a->signature.surface_area, std::numeric_limits<double>::denorm_min());
 }
 
 TEST(power_of_two_scale, Issue10Item1_FarFromTheOriginIsAnalysedOrHasNoArea) {
