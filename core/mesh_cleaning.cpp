@@ -63,8 +63,10 @@ TriangleMesh compact(const CleaningState& state) {
 
 std::optional<Error> no_area_error(const CleaningState& state, std::size_t input_faces) {
   if (state.triangles.empty())
-    return make_error("mesh_no_area", "none of the " + std::to_string(input_faces) +
-                                          " faces has an area (all degenerate or none given)");
+    return make_error("mesh_no_area",
+                      "none of the " + std::to_string(input_faces) +
+                          " faces has an area (fewer than 3 distinct vertices, or flat within "
+                          "rounding: an area below 1e-14 of its longest edge squared)");
   if (!(total_area(state) > 0)) return make_error("mesh_no_area", "the surface area is zero");
   return std::nullopt;
 }
