@@ -46,9 +46,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_analysis(*analysis);
   } else {
     const std::string_view code = analysis.error().code;
-    // A mesh, however broken, is the client's problem (4xx), never an internal error.
-    fuzz_require(code.starts_with("mesh_") || code.starts_with("reeb_") || code == "out_of_memory",
-                 "a mesh fails only with a mesh_ or reeb_ code");
+    // A mesh, however broken, is the client's problem (4xx), never an internal error: the reeb_
+    // codes are the construction's own checks failing.
+    fuzz_require(code.starts_with("mesh_") || code == "out_of_memory",
+                 "a mesh fails only with a mesh_ code");
   }
   return 0;
 }
