@@ -11,6 +11,7 @@
 
 #include "core/cleaning_steps.h"
 #include "core/edge_table.h"
+#include "core/power_of_two_scale.h"
 #include "core/soup_validation.h"
 
 namespace reebdex {
@@ -62,8 +63,10 @@ TriangleMesh compact(const CleaningState& state) {
 
 std::optional<Error> no_area_error(const CleaningState& state, std::size_t input_faces) {
   if (state.triangles.empty())
-    return make_error("mesh_no_area", "none of the " + std::to_string(input_faces) +
-                                          " faces has an area (all degenerate or none given)");
+    return make_error("mesh_no_area",
+                      "none of the " + std::to_string(input_faces) +
+                          " faces has an area (fewer than 3 distinct vertices, or flat within "
+                          "rounding: an area below 1e-14 of its longest edge squared)");
   if (!(total_area(state) > 0)) return make_error("mesh_no_area", "the surface area is zero");
   return std::nullopt;
 }
@@ -74,6 +77,7 @@ void sort_repairs(std::vector<Repair>& repairs) {
   static constexpr std::string_view kOrder[] = {"dropped_unreferenced_vertices",
                                                 "merged_duplicate_vertices",
                                                 "triangulated_polygons",
+                                                "removed_outlier_vertices",
                                                 "dropped_degenerate_faces",
                                                 "dropped_duplicate_faces",
                                                 "dropped_components",
@@ -90,6 +94,10 @@ void sort_repairs(std::vector<Repair>& repairs) {
 Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options) {
   CleaningState state;
   merge_and_triangulate(soup, state);
+  remove_outlier_vertices(state);
+  // From here on the largest side of the box is in [0.5, 1): exact, and nothing overflows.
+  state.scale_exponent = normalising_exponent(state.positions, state.triangles);
+  scale_positions(state.positions, state.scale_exponent);
   drop_degenerate_faces(state);
   drop_duplicate_faces(state);
   if (auto error = no_area_error(state, soup.faces.size())) return *error;
@@ -108,6 +116,7 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
 
   CleanMesh result;
   result.mesh = compact(state);
+  scale_positions(result.mesh.positions, -state.scale_exponent);
   sort_repairs(state.repairs);
   result.repairs = std::move(state.repairs);
   result.euler_characteristic =
