@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/analysis_deadline.h"
 #include "core/edge_table.h"
 #include "core/mesh.h"
 #include "core/mesh_cleaning.h"
@@ -44,7 +45,10 @@ struct CleaningState {
 };
 
 // soup_repairs.cpp: from polygons to distinct, non-degenerate triangles over merged vertices.
-void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state);
+// Stops between the two halves (each about half a second on 2M vertices) once the deadline is
+// reached, leaving the state incomplete: the caller checks the deadline.
+void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state,
+                           const AnalysisDeadline& deadline);
 void drop_degenerate_faces(CleaningState& state);
 void drop_duplicate_faces(CleaningState& state);
 

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/analysis_deadline.h"
 #include "core/fast_marching.h"
 #include "core/mesh.h"
 #include "core/mesh_connectivity.h"
@@ -22,7 +23,9 @@ struct FeaturePoints {
   double diameter = 0;
 };
 
+// Returns early, with points that mean nothing, once the deadline is reached: check it after.
 FeaturePoints feature_points(const TriangleMesh& mesh, const MeshConnectivity& connectivity,
-                             const FastMarchingSolver& solver, const FeaturePointOptions& options);
+                             const FastMarchingSolver& solver, const FeaturePointOptions& options,
+                             const AnalysisDeadline& deadline = {});
 
 }  // namespace reebdex

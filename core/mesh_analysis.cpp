@@ -35,17 +35,22 @@ void refine_coarse_mesh(CleanMesh& clean, int min_vertices) {
 Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
                                   const AnalysisOptions& options) {
   if (!soup) return soup.error();
+  if (auto stop = options.deadline.reached()) return *stop;
   MeshAnalysis out;
   out.read_ms = read_ms;
   const auto start = std::chrono::steady_clock::now();
   CleanOptions clean_options = options.clean;
   clean_options.max_vertices = std::min(clean_options.max_vertices, options.read.max_vertices);
-  auto clean = clean_mesh(*soup, clean_options);
+  auto clean = clean_mesh(*soup, clean_options, options.deadline);
+  // The soup (a vector per face: 56 bytes a triangle) is not needed past cleaning; freed here
+  // it is not part of the signature's peak (270 MB of a 2M-vertex mesh's).
+  soup = PolygonSoup{};
   if (!clean) return clean.error();
   out.clean = std::move(*clean);
   refine_coarse_mesh(out.clean, options.min_vertices);
   out.clean_ms = elapsed_ms(start);
-  auto signature = compute_shape_signature(out.clean.mesh, out.clean.genus, options.signature);
+  auto signature =
+      compute_shape_signature(out.clean.mesh, out.clean.genus, options.signature, options.deadline);
   if (!signature) return signature.error();
   out.signature = std::move(*signature);
   return out;
@@ -55,19 +60,23 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
 
 Result<MeshAnalysis> analyse_mesh_file(const std::string& path, const AnalysisOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  auto soup = read_mesh_file(path, options.read);
+  ReadOptions read = options.read;
+  read.deadline = &options.deadline;
+  auto soup = read_mesh_file(path, read);
   return analyse_read(std::move(soup), elapsed_ms(start), options);
 }
 
 Result<MeshAnalysis> analyse_mesh_bytes(std::string_view bytes, MeshFormat format,
                                         const AnalysisOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  auto soup = read_mesh(bytes, format, options.read);
+  ReadOptions read = options.read;
+  read.deadline = &options.deadline;
+  auto soup = read_mesh(bytes, format, read);
   return analyse_read(std::move(soup), elapsed_ms(start), options);
 }
 
 Result<MeshAnalysis> analyse_polygon_soup(const PolygonSoup& soup, const AnalysisOptions& options) {
-  return analyse_read(soup, 0, options);
+  return analyse_read(PolygonSoup(soup), 0, options);
 }
 
 }  // namespace reebdex

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/analysis_deadline.h"
 #include "core/mesh_cleaning.h"
 #include "core/mesh_format.h"
 #include "core/mesh_reader.h"
@@ -18,6 +19,9 @@ struct AnalysisOptions {
   SignatureOptions signature;
   // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
   int min_vertices = 500;
+  // Checked after reading (bounded by the body and vertex caps) and throughout cleaning and the
+  // signature; when reached, the analysis returns its error (analysis_timeout, _cancelled).
+  AnalysisDeadline deadline;
 };
 
 struct MeshAnalysis {

@@ -87,24 +87,32 @@ void sort_repairs(std::vector<Repair>& repairs) {
                    [&](const Repair& a, const Repair& b) { return rank(a) < rank(b); });
 }
 
-Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options) {
+Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options,
+                            const AnalysisDeadline& deadline) {
   CleaningState state;
-  merge_and_triangulate(soup, state);
+  merge_and_triangulate(soup, state, deadline);
+  if (auto stop = deadline.reached()) return *stop;
   drop_degenerate_faces(state);
+  if (auto stop = deadline.reached()) return *stop;
   drop_duplicate_faces(state);
   if (auto error = no_area_error(state, soup.faces.size())) return *error;
+  if (auto stop = deadline.reached()) return *stop;
   // One edge table, rebuilt only when a step changed the triangles' indices or corner order.
   EdgeTable edges(state.triangles, vertex_count(state));
   if (auto error = check_manifold_edges(state, edges)) return *error;
+  if (auto stop = deadline.reached()) return *stop;
   bool changed = false;
   if (auto error = keep_largest_component_oriented(state, edges, changed)) return *error;
   if (changed) edges.rebuild(state.triangles, vertex_count(state));
+  if (auto stop = deadline.reached()) return *stop;
   split_nonmanifold_vertices(state, edges);
+  if (auto stop = deadline.reached()) return *stop;
   const std::size_t before_filling = state.triangles.size();
   if (auto error = fill_holes(state, edges, options.max_hole_area_fraction)) return *error;
   if (state.triangles.size() != before_filling) edges.rebuild(state.triangles, vertex_count(state));
   if (auto error = no_area_error(state, soup.faces.size())) return *error;
   if (auto error = check_closed(state, edges)) return *error;
+  if (auto stop = deadline.reached()) return *stop;
 
   CleanMesh result;
   result.mesh = compact(state);
@@ -118,8 +126,10 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
 
 }  // namespace
 
-Result<CleanMesh> clean_mesh(const PolygonSoup& soup, const CleanOptions& options) {
+Result<CleanMesh> clean_mesh(const PolygonSoup& soup, const CleanOptions& options,
+                             const AnalysisDeadline& deadline) {
   if (auto error = validate_soup(soup, options.max_vertices)) return *error;
+  if (auto stop = deadline.reached()) return *stop;
   // Triangle corners are numbered with int; polygons become size - 2 triangles.
   std::size_t triangles = 0;
   for (const auto& face : soup.faces) triangles += face.size() > 2 ? face.size() - 2 : 0;
@@ -128,7 +138,7 @@ Result<CleanMesh> clean_mesh(const PolygonSoup& soup, const CleanOptions& option
     return make_error("mesh_too_many_faces", "the mesh is too large to index: " +
                                                  std::to_string(triangles) + " triangles");
   try {
-    return run_steps(soup, options);
+    return run_steps(soup, options, deadline);
   } catch (const std::bad_alloc&) {
     return make_error("out_of_memory", "not enough memory to clean the mesh");
   }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis_deadline.h"
 #include "core/mesh.h"
 #include "core/result.h"
 
@@ -42,6 +43,8 @@ struct CleanMesh {
 
 // Deterministic: the same soup always gives the same mesh, vertex order and repairs. Surviving
 // vertices keep their relative order; vertices added by repairs come after them.
-Result<CleanMesh> clean_mesh(const PolygonSoup& soup, const CleanOptions& options = {});
+// The deadline is checked between the repair steps (each under half a second on 2M vertices).
+Result<CleanMesh> clean_mesh(const PolygonSoup& soup, const CleanOptions& options = {},
+                             const AnalysisDeadline& deadline = {});
 
 }  // namespace reebdex

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/analysis_deadline.h"
 #include "core/mesh.h"
 #include "core/mesh_format.h"
 #include "core/result.h"
@@ -19,6 +20,9 @@ namespace reebdex {
 struct ReadOptions {
   std::size_t max_vertices = 2'000'000;
   std::size_t max_faces = 8'000'000;
+  // Checked every few thousand vertices and faces (reading 64 MiB takes most of a second);
+  // when reached, the read fails with its error. Not owned.
+  const AnalysisDeadline* deadline = nullptr;
 };
 
 // Parses bytes in the given format; MeshFormat::unknown means "recognise it from the content".

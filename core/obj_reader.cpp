@@ -19,7 +19,8 @@ class ObjReader {
 
   Result<PolygonSoup> read() {
     for (std::string_view keyword = s_.next_token(); !keyword.empty(); keyword = s_.next_token()) {
-      std::optional<Error> error;
+      std::optional<Error> error = deadline_error_at(options_.deadline, ++steps_);
+      if (error) return *error;
       if (keyword == "v") {
         error = read_vertex();
       } else if (keyword == "f") {
@@ -82,6 +83,7 @@ class ObjReader {
 
   TextScanner s_;
   const ReadOptions& options_;
+  std::uint64_t steps_ = 0;  // lines read, for the deadline checks
   PolygonSoup soup_;
 };
 

@@ -74,10 +74,14 @@ class TextOffReader {
     PolygonSoup soup;
     soup.positions.resize(vertices);
     soup.faces.resize(faces);
-    for (std::int64_t i = 0; i < vertices; ++i)
+    for (std::int64_t i = 0; i < vertices; ++i) {
+      if (auto stop = deadline_error_at(options_.deadline, i)) return *stop;
       if (auto error = read_vertex(i, vertices, soup.positions[i])) return *error;
-    for (std::int64_t i = 0; i < faces; ++i)
+    }
+    for (std::int64_t i = 0; i < faces; ++i) {
+      if (auto stop = deadline_error_at(options_.deadline, i)) return *stop;
       if (auto error = read_face(i, faces, soup.faces[i])) return *error;
+    }
     return soup;
   }
 
@@ -151,7 +155,9 @@ Result<PolygonSoup> read_binary_off(std::string_view bytes, std::size_t start,
     p = {c[0], c[1], c[2]};
   }
   soup.faces.resize(faces);
+  std::uint64_t read_faces = 0;
   for (std::vector<std::int64_t>& face : soup.faces) {
+    if (auto stop = deadline_error_at(options.deadline, read_faces++)) return *stop;
     std::int32_t size = 0, colours = 0;
     if (!r.read(size)) return truncated_error("the binary OFF faces are incomplete");
     if (size < 0 || !can_hold(r.remaining(), size, 4))

@@ -172,6 +172,7 @@ class BodyReader {
       return make_error("mesh_parse_error", "the PLY vertex element lacks x, y or z");
     soup_.positions.resize(element.count);
     for (std::uint64_t v = 0; v < element.count; ++v) {
+      if (auto stop = deadline_error_at(options_.deadline, v)) return stop;
       double* coords[3] = {&soup_.positions[v].x, &soup_.positions[v].y, &soup_.positions[v].z};
       for (int k = 0; k < static_cast<int>(element.properties.size()); ++k) {
         const PlyProperty& p = element.properties[k];
@@ -192,6 +193,7 @@ class BodyReader {
       return make_error("mesh_parse_error", "the PLY face element has no vertex_indices list");
     soup_.faces.resize(element.count);
     for (std::uint64_t f = 0; f < element.count; ++f) {
+      if (auto stop = deadline_error_at(options_.deadline, f)) return stop;
       std::string context = "face " + std::to_string(f) + " of " + std::to_string(element.count);
       for (int k = 0; k < static_cast<int>(element.properties.size()); ++k) {
         const PlyProperty& p = element.properties[k];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <string>
 
 #include "core/fast_marching.h"
@@ -127,21 +128,28 @@ Result<bool> check_chart_topology(const std::vector<ReebChart>& charts, const Re
 }  // namespace
 
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
-                                               const SignatureOptions& options) {
+                                               const SignatureOptions& options,
+                                               const AnalysisDeadline& deadline) {
   ShapeSignature s;
   s.genus = genus;
   StageClock clock;
+  if (auto stop = deadline.reached()) return *stop;
   auto connectivity = MeshConnectivity::build(mesh);
   if (!connectivity) return connectivity.error();
   s.surface_area = surface_area(mesh);
   s.timings_ms.connectivity = clock.lap();
-  const FastMarchingSolver solver(mesh);
+  if (auto stop = deadline.reached()) return *stop;
+  const FastMarchingSolver solver(mesh, deadline);
+  if (auto stop = deadline.reached()) return *stop;  // a solver cut short is empty
   s.timings_ms.geodesic_setup = clock.lap();
 
-  s.feature_points = feature_points(mesh, *connectivity, solver, options.feature_points);
+  s.feature_points = feature_points(mesh, *connectivity, solver, options.feature_points, deadline);
+  if (auto stop = deadline.reached()) return *stop;  // the points of cut-short runs mean nothing
   s.timings_ms.feature_points = clock.lap();
 
-  s.f = strictly_ordered(solver.distances(s.feature_points.vertices));
+  s.f = strictly_ordered(solver.distances(s.feature_points.vertices,
+                                          std::numeric_limits<double>::infinity(), deadline));
+  if (auto stop = deadline.reached()) return *stop;
   const double max_f = *std::max_element(s.f.begin(), s.f.end());
   s.timings_ms.morse_function = clock.lap();
 
@@ -153,6 +161,7 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   }
   s.unsimplified_nodes = int(nodes.size());
   s.timings_ms.critical_points = clock.lap();
+  if (auto stop = deadline.reached()) return *stop;
 
   // Full Reeb graph, checked; simplified by persistence; its charts merged accordingly.
   auto cut = partition_into_charts(mesh, *connectivity, s.f, node_vertices, PartitionDetail::graph);
@@ -162,6 +171,7 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   const Simplification simplified =
       simplify_by_persistence(*full_graph, options.persistence_fraction * max_f, cut->contacts);
   s.timings_ms.reeb_graph = clock.lap();
+  if (auto stop = deadline.reached()) return *stop;
 
   auto partition = merge_charts(mesh, *connectivity, s.f, node_vertices, *cut, simplified.arc_of,
                                 simplified.arcs);
@@ -174,6 +184,7 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   auto topology = check_chart_topology(s.charts, s.reeb_graph);
   if (!topology) return topology.error();
   s.timings_ms.charts = clock.lap();
+  if (auto stop = deadline.reached()) return *stop;
 
   const std::vector<ChartFrame> frames = chart_frames(s, options.span_floor_fraction * max_f);
   const std::vector<Signature> signatures = stretching_signatures(mesh, s.f, s.partition, frames);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis_deadline.h"
 #include "core/chart_partition.h"
 #include "core/feature_points.h"
 #include "core/mesh.h"
@@ -63,8 +64,10 @@ struct ShapeSignature {
 };
 
 // `mesh` must be a closed oriented manifold of the given genus (as clean_mesh returns). Fails with
-// "reeb_graph_inconsistent" or "reeb_loops_mismatch" if the construction's checks fail.
+// "reeb_graph_inconsistent" or "reeb_loops_mismatch" if the construction's checks fail, and with
+// the deadline's error once it is reached (checked at every stage and inside the geodesic ones).
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
-                                               const SignatureOptions& options = {});
+                                               const SignatureOptions& options = {},
+                                               const AnalysisDeadline& deadline = {});
 
 }  // namespace reebdex

@@ -74,9 +74,11 @@ double bounding_box_diagonal(const CleaningState& state) {
 
 }  // namespace
 
-void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state) {
+void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state,
+                           const AnalysisDeadline& deadline) {
   state.positions = soup.positions;
   std::vector<int> representative = merge_vertices(soup, state);
+  if (deadline.passed()) return;
   int polygons = 0, too_small = 0;
   const bool merged = representative_changes(representative);
   state.triangles.reserve(soup.faces.size());

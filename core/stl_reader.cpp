@@ -57,6 +57,7 @@ Result<PolygonSoup> read_binary_stl(std::string_view bytes, const ReadOptions& o
   soup.faces.resize(count);
   ByteReader r(bytes, kHeaderBytes, /*big_endian=*/false);
   for (std::uint64_t t = 0; t < count; ++t) {
+    if (auto stop = deadline_error_at(options.deadline, t)) return *stop;
     r.skip(12);  // the normal, recomputed from the vertices when needed
     for (std::uint64_t k = 0; k < 3; ++k) {
       float c[3] = {0, 0, 0};
@@ -77,7 +78,8 @@ class AsciiStlReader {
 
   Result<PolygonSoup> read() {
     for (std::string_view token = s_.next_token(); !token.empty(); token = s_.next_token()) {
-      std::optional<Error> error;
+      std::optional<Error> error = deadline_error_at(options_.deadline, ++steps_);
+      if (error) return *error;
       if (equals_keyword(token, "solid") || equals_keyword(token, "endsolid")) {
         s_.skip_line();  // the solid's name
       } else if (equals_keyword(token, "facet")) {
@@ -150,6 +152,7 @@ class AsciiStlReader {
 
   TextScanner s_;
   const ReadOptions& options_;
+  std::uint64_t steps_ = 0;  // tokens read, for the deadline checks
   PolygonSoup soup_;
 };
 
