@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <iterator>
 #include <utility>
 
 namespace reebdex {
@@ -33,12 +34,6 @@ inline double cross2(Vec2 a, Vec2 b) {
 }
 inline double norm2(Vec2 a) {
   return std::sqrt(dot2(a, a));
-}
-
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
 }
 
 // The planar upwind update (Kimmel-Sethian): a plane wave through the support vertices S (value
@@ -135,11 +130,18 @@ class MinHeap {
   std::vector<HeapEntry>& h_;
 };
 
+// Scratch space sized for meshes up to this many vertices is kept by a thread between solvers;
+// larger (about 40 bytes a vertex with the heap) is given back when its solver goes.
+constexpr std::size_t kKeptScratchVertices = 200'000;
+
 struct Scratch {
   std::vector<HeapEntry> heap;
   std::vector<std::uint8_t> accepted;
   std::vector<double> value;
   std::vector<int> front;
+  void release_if_over(std::size_t vertices) {
+    if (accepted.size() > vertices) *this = Scratch{};
+  }
 };
 
 Scratch& thread_scratch() {
@@ -149,130 +151,59 @@ Scratch& thread_scratch() {
 
 }  // namespace
 
-FastMarchingSolver::FastMarchingSolver(const TriangleMesh& mesh)
+FastMarchingSolver::FastMarchingSolver(const TriangleMesh& mesh, const AnalysisDeadline& deadline)
     : vertex_count_(mesh.vertex_count()) {
   const std::vector<Vec3>& p = mesh.positions;
-  // Valid triangles only.
-  std::vector<Triangle> tris;
-  tris.reserve(mesh.triangles.size());
-  for (const Triangle& t : mesh.triangles) {
+  // Valid triangles only (a clean mesh's are all valid: no copy then).
+  std::vector<Triangle> valid;
+  const std::vector<Triangle>* triangles = &mesh.triangles;
+  auto is_valid = [&](const Triangle& t) {
     bool ok = t[0] != t[1] && t[1] != t[2] && t[2] != t[0];
     for (int v : t) ok = ok && v >= 0 && v < vertex_count_;
-    if (ok) tris.push_back(t);
+    return ok;
+  };
+  if (!std::all_of(mesh.triangles.begin(), mesh.triangles.end(), is_valid)) {
+    std::copy_if(mesh.triangles.begin(), mesh.triangles.end(), std::back_inserter(valid), is_valid);
+    triangles = &valid;
   }
+  const std::vector<Triangle>& tris = *triangles;
   const int nt = static_cast<int>(tris.size());
+  DeadlineTicker ticker(deadline);
+  // Cut short: an empty solver, which the caller, checking its deadline, never uses.
+  auto give_up = [&] { *this = FastMarchingSolver(TriangleMesh{}); };
 
   // Triangle across each edge (t[k], t[k+1]); -1 on the boundary or at a non-manifold edge.
+  // Half-edges are bucketed by their smaller vertex and matched within their bucket: linear, and
+  // a quarter of the memory of sorting (edge key, half-edge) pairs.
   std::vector<std::array<int, 3>> across(nt, {-1, -1, -1});
   {
-    std::vector<std::pair<std::uint64_t, int>> half;  // (edge key, 3 * triangle + k)
-    half.reserve(3 * static_cast<std::size_t>(nt));
-    for (int t = 0; t < nt; ++t)
-      for (int k = 0; k < 3; ++k)
-        half.push_back({edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * t + k});
-    std::sort(half.begin(), half.end());
-    for (std::size_t i = 0; i < half.size();) {
-      std::size_t j = i;
-      while (j < half.size() && half[j].first == half[i].first) ++j;
-      if (j - i == 2) {
-        const int h0 = half[i].second, h1 = half[i + 1].second;
-        across[h0 / 3][h0 % 3] = h1 / 3;
-        across[h1 / 3][h1 % 3] = h0 / 3;
-      }
-      i = j;
+    auto low = [&](int h) { return std::min(tris[h / 3][h % 3], tris[h / 3][(h + 1) % 3]); };
+    auto high = [&](int h) { return std::max(tris[h / 3][h % 3], tris[h / 3][(h + 1) % 3]); };
+    std::vector<int> start(static_cast<std::size_t>(vertex_count_) + 1, 0);
+    for (int h = 0; h < 3 * nt; ++h) ++start[low(h) + 1];
+    for (int v = 0; v < vertex_count_; ++v) start[v + 1] += start[v];
+    std::vector<int> bucketed(3 * static_cast<std::size_t>(nt));
+    {
+      std::vector<int> fill(start.begin(), start.end() - 1);
+      for (int h = 0; h < 3 * nt; ++h) bucketed[fill[low(h)]++] = h;
     }
-  }
-
-  // Triangle updates, gathered per target corner, then bucketed by support vertex.
-  struct Pending {
-    int support;
-    Update update;
-  };
-  std::vector<Pending> pending;
-  pending.reserve(6 * static_cast<std::size_t>(nt));
-  auto add_triangle = [&](int target, int s, int o, double ls, double lo, double c) {
-    const float fs = static_cast<float>(ls), fo = static_cast<float>(lo);
-    const float fc = static_cast<float>(c);
-    pending.push_back({s, {target, o, fs, fo, fc}});
-    pending.push_back({o, {target, s, fo, fs, fc}});
-  };
-  auto add_edge = [&](int target, int s, double ls) {
-    pending.push_back({s, {target, -1, static_cast<float>(ls), 0.0f, 0.0f}});
-  };
-
-  for (int t = 0; t < nt; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int c = tris[t][k], a = tris[t][(k + 1) % 3], b = tris[t][(k + 2) % 3];
-      const Vec3 ca = p[a] - p[c], cb = p[b] - p[c];
-      const double la = norm(ca), lb = norm(cb);
-      const double area2 = norm(cross(ca, cb));  // twice the area
-      if (!(la > 0) || !(lb > 0) || !(area2 > 1e-12 * la * lb)) {
-        ++stats_.degenerate_corners;
-        add_edge(c, a, la);
-        add_edge(c, b, lb);
-        continue;
+    for (int v = 0; v < vertex_count_; ++v) {
+      if (ticker.tick()) {
+        give_up();
+        return;
       }
-      const double cosc = std::clamp(dot(ca, cb) / (la * lb), -1.0, 1.0);
-      if (cosc >= 0) {
-        add_triangle(c, a, b, la, lb, cosc);
-        continue;
-      }
-      // Obtuse angle at c: unfold the triangles beyond the opposite edge along the angle's
-      // bisector until a vertex d lies in the section of directions making acute angles with both
-      // sides; then (c, a, d) and (c, d, b) are acute virtual triangles and c-d a virtual edge.
-      ++stats_.obtuse_corners;
-      const Vec2 a2{la, 0.0};
-      const Vec2 b2{lb * cosc, lb * std::sqrt(std::max(0.0, 1 - cosc * cosc))};
-      const Vec2 bisector = a2 * (1 / la) + b2 * (1 / lb);
-      int pi = a, qi = b, cur = t, edge_k = (k + 1) % 3;  // edge (pi, qi) is tris[cur][edge_k..]
-      Vec2 p2 = a2, q2 = b2;
-      bool found = false;
-      for (int step = 0; step < kMaxUnfoldSteps; ++step) {
-        const int next = across[cur][edge_k];
-        if (next < 0) break;
-        // Third vertex of `next` and its position unfolded across (pi, qi), away from c.
-        int m = 0;
-        while (m < 3 && (tris[next][m] == pi || tris[next][m] == qi)) ++m;
-        if (m == 3) break;
-        const int d = tris[next][m];
-        if (d == c || d == a || d == b) break;
-        const Vec2 e = q2 - p2;
-        const double le = norm2(e);
-        if (!(le > 0)) break;
-        const double rp = norm(p[d] - p[pi]), rq = norm(p[d] - p[qi]);
-        const double x = (rp * rp - rq * rq + le * le) / (2 * le);
-        const double y = std::sqrt(std::max(0.0, rp * rp - x * x));
-        Vec2 n{-e.y / le, e.x / le};
-        if (dot2(n, p2) < 0) n = n * -1.0;  // c (the origin) is on the other side
-        const Vec2 d2 = p2 + e * (x / le) + n * y;
-        const double ld = norm2(d2);
-        const double cad = dot2(d2, a2) / (ld * la), cdb = dot2(d2, b2) / (ld * lb);
-        if (cad > 1e-9 && cdb > 1e-9) {
-          add_triangle(c, a, d, la, ld, std::min(cad, 1.0));
-          add_triangle(c, d, b, ld, lb, std::min(cdb, 1.0));
-          ++stats_.virtual_edges;
-          found = true;
-          break;
+      int* first = bucketed.data() + start[v];
+      int* last = bucketed.data() + start[v + 1];
+      std::sort(first, last, [&](int a, int b) { return high(a) < high(b); });
+      for (int* i = first; i < last;) {
+        int* j = i;
+        while (j < last && high(*j) == high(*i)) ++j;
+        if (j - i == 2) {
+          const int h0 = i[0], h1 = i[1];
+          across[h0 / 3][h0 % 3] = h1 / 3;
+          across[h1 / 3][h1 % 3] = h0 / 3;
         }
-        // Continue through the edge of `next` that the bisector crosses.
-        int np, nq;
-        Vec2 np2, nq2;
-        if (cross2(bisector, d2) < 0) {  // d on a's side of the bisector: cross (d, qi)
-          np = d, nq = qi, np2 = d2, nq2 = q2;
-        } else {
-          np = pi, nq = d, np2 = p2, nq2 = d2;
-        }
-        int nk = -1;
-        for (int j = 0; j < 3; ++j) {
-          const int u = tris[next][j], v = tris[next][(j + 1) % 3];
-          if ((u == np && v == nq) || (u == nq && v == np)) nk = j;
-        }
-        if (nk < 0) break;
-        pi = np, qi = nq, p2 = np2, q2 = nq2, cur = next, edge_k = nk;
-      }
-      if (!found) {
-        add_edge(c, a, la);
-        add_edge(c, b, lb);
+        i = j;
       }
     }
   }
@@ -317,25 +248,162 @@ FastMarchingSolver::FastMarchingSolver(const TriangleMesh& mesh)
       internal_of_[keys[i].second] = i;
     }
   }
+  if (ticker.tick()) {
+    give_up();
+    return;
+  }
+
+  // Obtuse corners first: unfold the triangles beyond the opposite edge along the angle's
+  // bisector until a vertex d lies in the section of directions making acute angles with both
+  // sides; then (c, a, d) and (c, d, b) are acute virtual triangles and c-d a virtual edge.
+  // One entry per obtuse corner, in corner order (d = -1: none found, edge updates only).
+  struct Split {
+    int d;
+    float ld, cos_ad, cos_db;
+  };
+  std::vector<Split> splits;
+  for (int t = 0; t < nt; ++t) {
+    if (ticker.tick()) {
+      give_up();
+      return;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int c = tris[t][k], a = tris[t][(k + 1) % 3], b = tris[t][(k + 2) % 3];
+      const Vec3 ca = p[a] - p[c], cb = p[b] - p[c];
+      const double la = norm(ca), lb = norm(cb);
+      const double area2 = norm(cross(ca, cb));  // twice the area
+      if (!(la > 0) || !(lb > 0) || !(area2 > 1e-12 * la * lb)) {
+        ++stats_.degenerate_corners;
+        continue;
+      }
+      const double cosc = std::clamp(dot(ca, cb) / (la * lb), -1.0, 1.0);
+      if (cosc >= 0) continue;
+      ++stats_.obtuse_corners;
+      const Vec2 a2{la, 0.0};
+      const Vec2 b2{lb * cosc, lb * std::sqrt(std::max(0.0, 1 - cosc * cosc))};
+      const Vec2 bisector = a2 * (1 / la) + b2 * (1 / lb);
+      int pi = a, qi = b, cur = t, edge_k = (k + 1) % 3;  // edge (pi, qi) is tris[cur][edge_k..]
+      Vec2 p2 = a2, q2 = b2;
+      Split split{-1, 0, 0, 0};
+      for (int step = 0; step < kMaxUnfoldSteps; ++step) {
+        const int next = across[cur][edge_k];
+        if (next < 0) break;
+        // Third vertex of `next` and its position unfolded across (pi, qi), away from c.
+        int m = 0;
+        while (m < 3 && (tris[next][m] == pi || tris[next][m] == qi)) ++m;
+        if (m == 3) break;
+        const int d = tris[next][m];
+        if (d == c || d == a || d == b) break;
+        const Vec2 e = q2 - p2;
+        const double le = norm2(e);
+        if (!(le > 0)) break;
+        const double rp = norm(p[d] - p[pi]), rq = norm(p[d] - p[qi]);
+        const double x = (rp * rp - rq * rq + le * le) / (2 * le);
+        const double y = std::sqrt(std::max(0.0, rp * rp - x * x));
+        Vec2 n{-e.y / le, e.x / le};
+        if (dot2(n, p2) < 0) n = n * -1.0;  // c (the origin) is on the other side
+        const Vec2 d2 = p2 + e * (x / le) + n * y;
+        const double ld = norm2(d2);
+        const double cad = dot2(d2, a2) / (ld * la), cdb = dot2(d2, b2) / (ld * lb);
+        if (cad > 1e-9 && cdb > 1e-9) {
+          split = {d, static_cast<float>(ld), static_cast<float>(std::min(cad, 1.0)),
+                   static_cast<float>(std::min(cdb, 1.0))};
+          ++stats_.virtual_edges;
+          break;
+        }
+        // Continue through the edge of `next` that the bisector crosses.
+        int np, nq;
+        Vec2 np2, nq2;
+        if (cross2(bisector, d2) < 0) {  // d on a's side of the bisector: cross (d, qi)
+          np = d, nq = qi, np2 = d2, nq2 = q2;
+        } else {
+          np = pi, nq = d, np2 = p2, nq2 = d2;
+        }
+        int nk = -1;
+        for (int j = 0; j < 3; ++j) {
+          const int u = tris[next][j], v = tris[next][(j + 1) % 3];
+          if ((u == np && v == nq) || (u == nq && v == np)) nk = j;
+        }
+        if (nk < 0) break;
+        pi = np, qi = nq, p2 = np2, q2 = nq2, cur = next, edge_k = nk;
+      }
+      splits.push_back(split);
+    }
+  }
+  across = {};
+
+  // The triangle updates of every corner, in corner order, handed to emit(support, update):
+  // once to count them per support vertex, once to write them into their buckets (so that no
+  // list of all of them, as large again as updates_, is ever held).
+  auto for_each_update = [&](auto&& emit) {
+    std::size_t next_split = 0;
+    auto triangle = [&](int target, int s, int o, float ls, float lo, float cosine) {
+      emit(s, Update{target, o, ls, lo, cosine});
+      emit(o, Update{target, s, lo, ls, cosine});
+    };
+    auto edge = [&](int target, int s, double ls) {
+      emit(s, Update{target, -1, static_cast<float>(ls), 0.0f, 0.0f});
+    };
+    for (int t = 0; t < nt; ++t) {
+      if (ticker.tick()) return false;
+      for (int k = 0; k < 3; ++k) {
+        const int c = tris[t][k], a = tris[t][(k + 1) % 3], b = tris[t][(k + 2) % 3];
+        const Vec3 ca = p[a] - p[c], cb = p[b] - p[c];
+        const double la = norm(ca), lb = norm(cb);
+        const double area2 = norm(cross(ca, cb));
+        if (!(la > 0) || !(lb > 0) || !(area2 > 1e-12 * la * lb)) {
+          edge(c, a, la);
+          edge(c, b, lb);
+          continue;
+        }
+        const double cosc = std::clamp(dot(ca, cb) / (la * lb), -1.0, 1.0);
+        const float fa = static_cast<float>(la), fb = static_cast<float>(lb);
+        if (cosc >= 0) {
+          triangle(c, a, b, fa, fb, static_cast<float>(cosc));
+          continue;
+        }
+        const Split& split = splits[next_split++];
+        if (split.d >= 0) {
+          triangle(c, a, split.d, fa, split.ld, split.cos_ad);
+          triangle(c, split.d, b, split.ld, fb, split.cos_db);
+        } else {
+          edge(c, a, la);
+          edge(c, b, lb);
+        }
+      }
+    }
+    return true;
+  };
 
   offsets_.assign(static_cast<std::size_t>(vertex_count_) + 1, 0);
-  for (const Pending& e : pending) ++offsets_[internal_of_[e.support] + 1];
+  if (!for_each_update(
+          [&](int support, const Update&) { ++offsets_[internal_of_[support] + 1]; })) {
+    give_up();
+    return;
+  }
   for (int v = 0; v < vertex_count_; ++v) offsets_[v + 1] += offsets_[v];
-  updates_.resize(pending.size());
+  updates_.reset(new Update[offsets_.back()]);  // uninitialised: every entry is written below
   std::vector<int> fill(offsets_.begin(), offsets_.end() - 1);
-  for (const Pending& e : pending) {
-    Update u = e.update;
+  const bool written = for_each_update([&](int support, Update u) {
     u.target = internal_of_[u.target];
     if (u.other >= 0) u.other = internal_of_[u.other];
-    updates_[fill[internal_of_[e.support]]++] = u;
+    updates_[fill[internal_of_[support]]++] = u;
+  });
+  if (!written) {
+    give_up();
+    return;
   }
 }
 
-std::vector<double> FastMarchingSolver::distances(std::span<const int> sources,
-                                                  double max_distance) const {
+std::vector<double> FastMarchingSolver::distances(std::span<const int> sources, double max_distance,
+                                                  const AnalysisDeadline& deadline) const {
   std::vector<double> out;
-  distances(sources, out, max_distance);
+  distances(sources, out, max_distance, deadline);
   return out;
+}
+
+FastMarchingSolver::~FastMarchingSolver() {
+  thread_scratch().release_if_over(kKeptScratchVertices);
 }
 
 namespace {
@@ -347,8 +415,10 @@ namespace {
 // 1.7 %). Edge updates are always taken.
 template <bool kMulti, class UpdateT>
 void march(const UpdateT* updates, const int* offsets, double* T, std::uint8_t* accepted,
-           int* front, MinHeap& heap, double max_distance) {
+           int* front, MinHeap& heap, double max_distance, const AnalysisDeadline& deadline) {
+  DeadlineTicker ticker(deadline);
   while (!heap.empty()) {
+    if (ticker.tick()) break;
     const HeapEntry top = heap.pop();
     const int v = top.vertex;
     if (accepted[v] || top.key > T[v]) continue;  // stale entry
@@ -386,7 +456,7 @@ void march(const UpdateT* updates, const int* offsets, double* T, std::uint8_t* 
 }  // namespace
 
 void FastMarchingSolver::distances(std::span<const int> sources, std::vector<double>& out,
-                                   double max_distance) const {
+                                   double max_distance, const AnalysisDeadline& deadline) const {
   const int n = vertex_count_;
   out.assign(static_cast<std::size_t>(n), kInf);
   if (n == 0) return;
@@ -414,9 +484,9 @@ void FastMarchingSolver::distances(std::span<const int> sources, std::vector<dou
     ++distinct;
   }
   if (distinct > 1)
-    march<true>(updates_.data(), offsets_.data(), T, accepted, front, heap, max_distance);
+    march<true>(updates_.get(), offsets_.data(), T, accepted, front, heap, max_distance, deadline);
   else
-    march<false>(updates_.data(), offsets_.data(), T, accepted, front, heap, max_distance);
+    march<false>(updates_.get(), offsets_.data(), T, accepted, front, heap, max_distance, deadline);
 
   // Only accepted vertices have final values; with an early stop the rest stay +infinity.
   const int* original = original_of_.data();

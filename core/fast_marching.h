@@ -28,9 +28,11 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
+#include "core/analysis_deadline.h"
 #include "core/mesh.h"
 
 namespace reebdex {
@@ -39,17 +41,25 @@ class FastMarchingSolver {
  public:
   // Precomputes, per vertex, the triangle updates it takes part in as a support vertex (edge
   // lengths and angle of the target corner), with obtuse corners replaced by two acute virtual
-  // triangles. Copies nothing of the mesh itself.
-  explicit FastMarchingSolver(const TriangleMesh& mesh);
+  // triangles. Copies nothing of the mesh itself. Once the deadline is reached it stops and is
+  // left empty (vertex_count() 0): check the deadline before using it.
+  explicit FastMarchingSolver(const TriangleMesh& mesh, const AnalysisDeadline& deadline = {});
+  // Gives back this thread's scratch space if it was sized for a large mesh, so that a worker
+  // thread does not keep tens of megabytes after one large analysis.
+  ~FastMarchingSolver();
+  FastMarchingSolver(FastMarchingSolver&&) = default;
+  FastMarchingSolver& operator=(FastMarchingSolver&&) = default;
 
   // Distance from the nearest source (out-of-range source indices are ignored). Vertices farther
   // than max_distance are not computed and keep +infinity (early stop); those within are exactly
-  // the values of the full run.
-  std::vector<double> distances(std::span<const int> sources, double max_distance = INFINITY) const;
+  // the values of the full run. Once the deadline is reached the run stops where it is (the
+  // vertices not reached yet stay +infinity): check the deadline before using the result.
+  std::vector<double> distances(std::span<const int> sources, double max_distance = INFINITY,
+                                const AnalysisDeadline& deadline = {}) const;
   // The same, writing into `out` (resized to the vertex count), so that repeated calls do not
   // allocate. Concurrent calls on one const solver are safe (the scratch space is per thread).
   void distances(std::span<const int> sources, std::vector<double>& out,
-                 double max_distance = INFINITY) const;
+                 double max_distance = INFINITY, const AnalysisDeadline& deadline = {}) const;
 
   int vertex_count() const { return vertex_count_; }
 
@@ -80,7 +90,9 @@ class FastMarchingSolver {
   std::vector<int> internal_of_;  // input vertex -> internal (spatially sorted) index
   std::vector<int> original_of_;  // internal index -> input vertex
   std::vector<int> offsets_;      // CSR over support vertices into updates_
-  std::vector<Update> updates_;
+  // Not a vector: its resize() would zero hundreds of megabytes (and fault their pages in) in one
+  // go that no deadline check can interrupt; these are written once, in a checked loop.
+  std::unique_ptr<Update[]> updates_;
   Stats stats_;
 };
 
