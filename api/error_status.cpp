@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 45> kTable{{
+constexpr std::array<CodeStatus, 48> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -56,12 +56,17 @@ constexpr std::array<CodeStatus, 45> kTable{{
     {"reeb_graph_inconsistent", 422},
     {"reeb_loops_mismatch", 422},
     {"reeb_chart_topology", 422},
+    {"geometry_too_large", 422},
+    // The client closed its connection during the analysis: no one reads this answer; nginx's
+    // 499 keeps it out of the 5xx that mean trouble on the server's side.
+    {"analysis_cancelled", 499},
     // The server's side.
     {"internal_error", 500},
     {"io_error", 500},
     {"storage_error", 500},
     {"storage_corrupt", 500},
     {"out_of_memory", 503},
+    {"analysis_timeout", 503},
     {"not_ready", 503},
     {"storage_busy", 503},
     {"storage_full", 507},

@@ -1,5 +1,6 @@
 #include "api/geometry_json.h"
 
+#include <string>
 #include <vector>
 
 #include "core/face_charts.h"
@@ -22,6 +23,18 @@ nlohmann::json geometry_to_json(const MeshAnalysis& analysis) {
           {"triangles", triangles},
           {"face_charts", face_charts(mesh, s.f, s.partition)},
           {"chart_types", types}};
+}
+
+std::optional<Error> add_geometry(nlohmann::json& out, const MeshAnalysis& analysis,
+                                  std::size_t max_triangles) {
+  const std::size_t triangles = analysis.clean.mesh.triangles.size();
+  if (triangles > max_triangles)
+    return make_error("geometry_too_large",
+                      "the analysed mesh has " + std::to_string(triangles) +
+                          " triangles, more than the " + std::to_string(max_triangles) +
+                          " that ?geometry=1 sends; retry without geometry=1");
+  out["geometry"] = geometry_to_json(analysis);
+  return std::nullopt;
 }
 
 }  // namespace reebdex

@@ -90,6 +90,11 @@ void Metrics::record_signature(double seconds) {
   signature_seconds_.observe(seconds);
 }
 
+void Metrics::record_analysis_stopped(std::string_view reason) {
+  std::lock_guard lock(mutex_);
+  ++stopped_analyses_[std::string(reason)];
+}
+
 std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const {
   std::string out;
   {
@@ -110,6 +115,12 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const
     header(out, "reebdex_signature_seconds", "histogram",
            "time to read, clean and analyse one uploaded mesh");
     signature_seconds_.render(out, "reebdex_signature_seconds", "");
+    header(
+        out, "reebdex_analyses_stopped_total", "counter",
+        "analyses cut short, by reason: timeout (--max-analysis-seconds), cancelled (client gone)");
+    for (const auto& [reason, n] : stopped_analyses_)
+      out += "reebdex_analyses_stopped_total{reason=\"" + prometheus_label_value(reason) + "\"} " +
+             std::to_string(n) + "\n";
   }
   header(out, "reebdex_ready", "gauge", "1 once the index is loaded and the daemon serves");
   out += std::string("reebdex_ready ") + (ready ? "1" : "0") + "\n";

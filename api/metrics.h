@@ -3,6 +3,7 @@
 //   reebdex_request_duration_seconds{route}         histogram
 //   reebdex_errors_total{code}                      counter, every error answered, by code
 //   reebdex_signature_seconds                       histogram, one mesh's read + clean + analysis
+//   reebdex_analyses_stopped_total{reason}          counter, analyses cut short: timeout, cancelled
 //   reebdex_models{collection}, reebdex_charts{collection}, reebdex_collections   gauges (snapshot)
 //   reebdex_ready                                   gauge, 1 once the index is loaded
 // `route` is the route's template (api/route_table.h), "unmatched" for anything else, so that
@@ -41,6 +42,9 @@ class Metrics {
   void record_request(std::string_view route, int status, double seconds);
   void record_error(std::string_view code);
   void record_signature(double seconds);
+  // An analysis cut short: by its time limit ("timeout") or because its client had gone
+  // ("cancelled").
+  void record_analysis_stopped(std::string_view reason);
   std::string prometheus(const IndexSnapshot& snapshot, bool ready) const;
 
  private:
@@ -48,6 +52,7 @@ class Metrics {
   std::map<std::pair<std::string, int>, std::uint64_t> requests_;
   std::map<std::string, Histogram> durations_;
   std::map<std::string, std::uint64_t> errors_;
+  std::map<std::string, std::uint64_t> stopped_analyses_{{"cancelled", 0}, {"timeout", 0}};
   Histogram signature_seconds_{{0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 30}};
 };
 

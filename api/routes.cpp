@@ -19,6 +19,7 @@
 #include "api/error_status.h"
 #include "api/geometry_json.h"
 #include "api/model_json.h"
+#include "api/request_analysis.h"
 #include "api/route_table.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
@@ -196,23 +197,8 @@ Result<Upload> read_upload(Call& call) {
   return upload;
 }
 
-Result<MeshAnalysis> analyse(Call& call, std::string_view bytes, MeshFormat format, double* ms) {
-  const AdmissionQueue::Place slot(*call.ctx.analysis_slots);
-  const auto start = Clock::now();
-  Result<MeshAnalysis> analysis = [&]() -> Result<MeshAnalysis> {
-    try {
-      return analyse_mesh_bytes(bytes, format, call.ctx.analysis);
-    } catch (const std::bad_alloc&) {
-      return make_error("out_of_memory", "not enough memory to analyse this mesh");
-    }
-  }();
-  *ms = ms_since(start);
-  if (analysis) call.ctx.metrics.record_signature(*ms / 1000);
-  return analysis;
-}
-
 Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms) {
-  return analyse(call, upload.body.bytes, upload.format, ms);
+  return analyse_for_request(call.ctx, upload.body.bytes, upload.format, ms);
 }
 
 // ?geometry=1 (or true): the answer also holds the analysed mesh with its per-face charts.
@@ -386,12 +372,13 @@ Result<Reply> get_model_charts(Call& call) {
   auto mesh = call.ctx.index.mesh(collection, id);
   if (!mesh) return mesh.error();
   double analysis_ms = 0;
-  Result<MeshAnalysis> analysis = analyse(call, mesh->bytes, mesh->format, &analysis_ms);
+  auto analysis = analyse_for_request(call.ctx, mesh->bytes, mesh->format, &analysis_ms);
   if (!analysis) return analysis.error();
   json out = analysis_to_json(*analysis);
   out["id"] = id;
   out["label"] = summary->label;
-  out["geometry"] = geometry_to_json(*analysis);
+  if (auto refused = add_geometry(out, *analysis, call.ctx.limits.max_geometry_triangles))
+    return *refused;
   out["matches_index"] = int(analysis->signature.charts.size()) == summary->charts;
   return ok(out);
 }
@@ -443,7 +430,9 @@ Result<Reply> search(Call& call) {
   const double ranking_ms = ms_since(ranking_start);
   json query_json = query_to_json(*analysis, query);
   query_json["format"] = mesh_format_name(upload->format);
-  if (wants_geometry(call)) query_json["geometry"] = geometry_to_json(*analysis);
+  if (wants_geometry(call))
+    if (auto refused = add_geometry(query_json, *analysis, call.ctx.limits.max_geometry_triangles))
+      return *refused;
   return ok({{"results", ranked_to_json(ranked, **collection)},
              {"query", query_json},
              {"timings_ms",
@@ -458,7 +447,9 @@ Result<Reply> signatures(Call& call) {
   if (!analysis) return analysis.error();
   json out = analysis_to_json(*analysis);
   out["format"] = mesh_format_name(upload->format);
-  if (wants_geometry(call)) out["geometry"] = geometry_to_json(*analysis);
+  if (wants_geometry(call))
+    if (auto refused = add_geometry(out, *analysis, call.ctx.limits.max_geometry_triangles))
+      return *refused;
   return ok(out);
 }
 
@@ -782,6 +773,7 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
     ctx.metrics.record_request(route, res.status, ms / 1000);
     if (ctx.log) ctx.log(log_line(req, res.status, ms));
     t_request = RequestState{};
+    return_memory_after_request();
   });
 }
 

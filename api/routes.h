@@ -25,13 +25,16 @@ struct ApiLimits {
   BodyLimits body;  // max_bytes: 64 MiB by default
   int default_k = 10, max_k = 1000;
   std::int64_t default_page = 100, max_page = 1000;
+  // ?geometry=1 is refused (422 geometry_too_large) past this many triangles: about 50 bytes of
+  // JSON each, so 50 MB at most, where a 2M-vertex mesh made 214 MB (see README).
+  std::size_t max_geometry_triangles = 1'000'000;
 };
 
 struct ApiContext {
   ApiContext(ModelIndex& index, std::string db_path, int concurrent_analyses = 0);
 
   ModelIndex& index;
-  std::string db_path;  // POST /v1/snapshot writes its copy next to it, then removes it
+  std::string db_path;   // POST /v1/snapshot writes its copy next to it, then removes it
   std::string web_root;  // the built web page (index.html and its scripts), served at / and /web/
   AnalysisOptions analysis;
   ModelDistanceOptions distance;
@@ -46,6 +49,11 @@ struct ApiContext {
   // Mesh analyses running at once (each takes a core and memory in proportion to the mesh);
   // further requests wait their turn, first come first served.
   std::unique_ptr<AdmissionQueue> analysis_slots;
+  // An analysis running longer is stopped and answered 503 analysis_timeout; 0: no limit.
+  double max_analysis_seconds = 0;
+  // Whether the client of the request this thread serves has closed its connection: the
+  // analysis is then abandoned (checked about every millisecond of its work, so it must be cheap).
+  std::function<bool()> client_gone = [] { return false; };
 };
 
 // Registers every route of kRoutes, and the pre-routing, Expect: 100-continue, error, exception

@@ -35,6 +35,14 @@ TEST(ErrorStatus, EveryFamilyHasItsStatus) {
   EXPECT_EQ(http_status_for("storage_full"), 507);
 }
 
+// Issue 10: an analysis over --max-analysis-seconds is "try later" (503), like out_of_memory; a
+// geometry over the bound is the request's (422); a client that left gets nginx's 499, not a 5xx.
+TEST(ErrorStatus, AnalysisLimitsHaveTheirStatuses) {
+  EXPECT_EQ(http_status_for("analysis_timeout"), 503);
+  EXPECT_EQ(http_status_for("geometry_too_large"), 422);
+  EXPECT_EQ(http_status_for("analysis_cancelled"), 499);
+}
+
 TEST(ErrorStatus, UnknownCodesFallBackByFamily) {
   EXPECT_EQ(http_status_for("mesh_something_new"), 422);
   EXPECT_EQ(http_status_for("reeb_something_new"), 422);
