@@ -34,13 +34,15 @@ const char* kServeUsage =
     "                     [--admin-key-file F] [--search-key-file F]\n"
     "                     [--max-body BYTES[k|m|g]] [--read-timeout S] [--write-timeout S]\n"
     "                     [--keep-alive-requests N] [--keep-alive-timeout S]\n"
-    "                     [--max-analyses N] [--ranking-threads N] [--max-vertices N]\n"
+    "                     [--max-analyses N] [--max-analysis-seconds S] [--ranking-threads N]\n"
+    "                     [--max-vertices N]"
     "                     [--persistence F] [--feature-radius F] [matching options]\n"
     "                     [--web-root DIR]\n"
     "  --listen defaults to 127.0.0.1:8080; port 0 picks a free port. Keys also come from\n"
     "  REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is open and the\n"
     "  daemon only listens on a loopback address. --threads (default 128) is how many\n"
-    "  connections are served at once; analyses are capped by --max-analyses (default: cores).\n"
+    "  connections are served at once; analyses are capped by --max-analyses (default: cores)\n"
+    "  and each stopped after --max-analysis-seconds (default 60; 0: never) with a 503.\n"
     "  --web-root is the built web page served at / (default: the folder web/ beside the\n"
     "  executable, where scripts/build puts it).\n";
 
@@ -50,6 +52,11 @@ struct ListenAddress {
 };
 
 constexpr unsigned kDefaultWorkers = 128;
+
+// The largest mesh the caps let in (2M vertices) takes 15-20 s alone on this project's 2-core
+// VM and about twice that with another analysis beside it: 60 s lets every mesh under the caps
+// finish on a busy machine, and still frees a core held by one that never would (README).
+constexpr long kDefaultMaxAnalysisSeconds = 60;
 
 // The folder web/ beside the running executable (build/web for build/reebdex).
 std::string default_web_root() {
@@ -119,6 +126,16 @@ std::optional<long> positive_integer(const CommandLine& line, const std::string&
   return std::stol(*v);
 }
 
+// Like positive_integer, with 0 allowed (no limit).
+std::optional<long> non_negative_integer(const CommandLine& line, const std::string& flag,
+                                         long fallback, std::string* problem) {
+  const auto v = line.value(flag);
+  if (v && *v == "0") return 0;
+  const auto value = positive_integer(line, flag, fallback, problem);
+  if (!value) *problem = "--" + flag + " must be a whole number of seconds (0: no limit)";
+  return value;
+}
+
 // A key from its file flag, or else from the environment; empty when neither is set.
 Result<std::string> key_from(const CommandLine& line, const char* flag, const char* variable) {
   if (auto file = line.value(flag)) return read_key_file(*file);
@@ -163,6 +180,8 @@ int run_serve_command(int argc, char** argv) {
   const auto keep_alive_timeout = positive_integer(line, "keep-alive-timeout", 2, &problem);
   const auto max_analyses = positive_integer(line, "max-analyses", cores, &problem);
   const auto ranking_threads = positive_integer(line, "ranking-threads", cores, &problem);
+  const auto max_analysis_seconds =
+      non_negative_integer(line, "max-analysis-seconds", kDefaultMaxAnalysisSeconds, &problem);
   if (!problem.empty()) return usage_error(problem);
   std::optional<std::size_t> max_body = std::size_t(64) << 20;
   if (auto text = line.value("max-body")) max_body = parse_bytes(*text);
@@ -209,6 +228,7 @@ int run_serve_command(int argc, char** argv) {
   context.analysis = analysis_options(line);
   context.distance = *distance;
   context.ranking_threads = int(*ranking_threads);
+  context.max_analysis_seconds = double(*max_analysis_seconds);
   context.limits.body.max_bytes = *max_body;
   context.keys = keys;
   context.log = log_line;
