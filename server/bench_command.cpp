@@ -1,6 +1,9 @@
 // `reebdex bench`: the per-stage cost of the signature pipeline on real meshes, as a Markdown
 // table of medians over several runs (single thread), and the growth exponent between sizes.
+// With --check-gaps, also the longest time between two checks of the analysis's deadline (how
+// late a timeout or a gone client can be noticed).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -36,14 +39,30 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int run_bench_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
+  const CommandLine line(argc, argv, 2, {"check-gaps"});
   if (!line.problem().empty() || line.positional().empty()) {
-    std::fprintf(stderr, "usage: reebdex bench [--runs N] [--subdivide K] MESH...\n");
+    std::fprintf(stderr,
+                 "usage: reebdex bench [--runs N] [--subdivide K] [--check-gaps] MESH...\n");
     return 2;
   }
   const int runs = std::max(1, int(line.number("runs", 11)));
   const int subdivide = int(line.number("subdivide", 0));
-  const AnalysisOptions options = analysis_options(line);
+  AnalysisOptions options = analysis_options(line);
+  // Longest interval between deadline checks, and when (ms from the start of the run) it ended.
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point run_start, last_check;
+  double longest_gap_ms = 0, gap_end_ms = 0;
+  if (line.has("check-gaps"))
+    options.deadline = AnalysisDeadline::after(0, [&] {
+      const Clock::time_point now = Clock::now();
+      const double gap = std::chrono::duration<double, std::milli>(now - last_check).count();
+      if (gap > longest_gap_ms) {
+        longest_gap_ms = gap;
+        gap_end_ms = std::chrono::duration<double, std::milli>(now - run_start).count();
+      }
+      last_check = now;
+      return false;
+    });
 
   std::printf("| mesh | vertices |");
   for (const char* name : kStageNames) std::printf(" %s |", name);
@@ -70,6 +89,7 @@ int run_bench_command(int argc, char** argv) {
     std::vector<std::vector<double>> samples(kStages);
     int vertices = 0;
     for (int run = 0; run < runs; ++run) {
+      run_start = last_check = Clock::now();
       auto a = analyse_mesh_bytes(bytes, format, options);
       if (!a) {
         std::fprintf(stderr, "%s: %s\n", path.c_str(), a.error().message.c_str());
@@ -85,6 +105,11 @@ int run_bench_command(int argc, char** argv) {
     for (int i = 0; i < kStages; ++i) std::printf(" %.2f |", median(samples[i]));
     std::printf("\n");
     sizes.emplace_back(vertices, median(samples[kStages - 1]));
+    if (line.has("check-gaps")) {
+      std::printf("longest gap between deadline checks: %.1f ms, ending %.0f ms into a run\n",
+                  longest_gap_ms, gap_end_ms);
+      longest_gap_ms = 0;
+    }
     std::fflush(stdout);
   }
   for (std::size_t i = 1; i < sizes.size(); ++i)
