@@ -50,7 +50,8 @@ struct CleaningState {
 void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state,
                            const AnalysisDeadline& deadline);
 void drop_degenerate_faces(CleaningState& state);
-void drop_duplicate_faces(CleaningState& state);
+// Stops, changing nothing, once the deadline is reached.
+void drop_duplicate_faces(CleaningState& state, const AnalysisDeadline& deadline);
 
 // manifold_repairs.cpp
 std::optional<Error> check_manifold_edges(const CleaningState& state, const EdgeTable& edges);

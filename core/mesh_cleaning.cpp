@@ -94,7 +94,7 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
   if (auto stop = deadline.reached()) return *stop;
   drop_degenerate_faces(state);
   if (auto stop = deadline.reached()) return *stop;
-  drop_duplicate_faces(state);
+  drop_duplicate_faces(state, deadline);
   if (auto error = no_area_error(state, soup.faces.size())) return *error;
   if (auto stop = deadline.reached()) return *stop;
   // One edge table, rebuilt only when a step changed the triangles' indices or corner order.

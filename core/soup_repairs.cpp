@@ -30,7 +30,8 @@ Triangle sorted(Triangle t) {
 
 // For every vertex the lowest-numbered referenced vertex at the same position (itself if none).
 // Whether a merge stays is decided by vertex splitting, which also records it.
-std::vector<int> merge_vertices(const PolygonSoup& soup, CleaningState& state) {
+std::vector<int> merge_vertices(const PolygonSoup& soup, CleaningState& state,
+                                const AnalysisDeadline& deadline) {
   const int n = static_cast<int>(soup.positions.size());
   std::vector<char> referenced(n, 0);
   for (const auto& face : soup.faces)
@@ -41,7 +42,9 @@ std::vector<int> merge_vertices(const PolygonSoup& soup, CleaningState& state) {
       n, [&](int v) { return position_hash(p[v]); },
       [&](int a, int b) { return p[a].x == p[b].x && p[a].y == p[b].y && p[a].z == p[b].z; });
   int unreferenced = 0;
+  DeadlineTicker ticker(deadline);
   for (int v = 0; v < n; ++v) {
+    if (ticker.tick()) break;  // the caller checks the deadline
     representative[v] = v;
     if (!referenced[v]) {
       ++unreferenced;
@@ -77,7 +80,7 @@ double bounding_box_diagonal(const CleaningState& state) {
 void merge_and_triangulate(const PolygonSoup& soup, CleaningState& state,
                            const AnalysisDeadline& deadline) {
   state.positions = soup.positions;
-  std::vector<int> representative = merge_vertices(soup, state);
+  std::vector<int> representative = merge_vertices(soup, state, deadline);
   if (deadline.passed()) return;
   int polygons = 0, too_small = 0;
   const bool merged = representative_changes(representative);
@@ -131,7 +134,7 @@ void drop_degenerate_faces(CleaningState& state) {
 }
 
 // Same vertex set as an earlier triangle, whatever the orientation: the first one stays.
-void drop_duplicate_faces(CleaningState& state) {
+void drop_duplicate_faces(CleaningState& state, const AnalysisDeadline& deadline) {
   const std::vector<Triangle>& triangles = state.triangles;
   IndexDeduplicator first_with(
       triangles.size(),
@@ -143,8 +146,11 @@ void drop_duplicate_faces(CleaningState& state) {
       [&](int a, int b) { return sorted(triangles[a]) == sorted(triangles[b]); });
   // Decided before anything moves: the table refers to triangles by index.
   std::vector<char> first(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t)
+  DeadlineTicker ticker(deadline);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (ticker.tick()) return;  // the caller checks the deadline
     first[t] = first_with.find_or_insert(static_cast<int>(t)) == static_cast<int>(t);
+  }
   const std::size_t before = triangles.size();
   state.keep_triangles([&](std::size_t t) { return first[t] != 0; });
   int dropped = static_cast<int>(before - state.triangles.size());
