@@ -1,8 +1,9 @@
 // Analyses are cut short (issue 10), on the real daemon: one over --max-analysis-seconds is
 // answered 503 analysis_timeout, frees its place and leaves the index as it was; ?geometry=1 is
-// refused past its bound with 422 geometry_too_large; and one whose client has gone is abandoned
-// within two seconds (this last one needs the connection check that serve_command wires into
-// ApiContext::client_gone, `serving_client_gone` of api/http_server.h: it fails without it).
+// refused past its bound with 422 geometry_too_large, and a large analysis's memory is given
+// back once it is answered; one whose client has gone is abandoned within two seconds (this
+// last one needs the connection check that serve_command wires into ApiContext::client_gone,
+// `serving_client_gone` of api/http_server.h on the main branch: it fails without it).
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <sys/socket.h>
@@ -106,6 +107,9 @@ TEST(AnalysisLimits, GeometryOverTheBoundIsRefusedWith422) {
   const std::string message = body_json(refused)["error"]["message"];
   EXPECT_NE(message.find("1000000"), std::string::npos) << message;
   EXPECT_NE(message.find("without geometry=1"), std::string::npos) << message;
+  // The analysis behind the refusal allocated about 1 GB; once answered it is given back (the
+  // daemon used to keep it: 800 MB after one 1M-vertex request).
+  EXPECT_LT(metric(daemon.port(), "process_resident_memory_bytes"), 150e6);
   // Under the bound the geometry comes as before.
   auto small = client.Post("/v1/signatures?geometry=1&format=off", tosca_mesh("cat1"),
                            "application/octet-stream");
