@@ -226,6 +226,7 @@ paths:
         "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}:
     parameters:
@@ -277,6 +278,7 @@ paths:
         "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
     delete:
       tags: [models]
       summary: delete a model (admin key)
@@ -428,6 +430,7 @@ paths:
         "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
 
   /v1/signatures:
     post:
@@ -454,6 +457,7 @@ paths:
         "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
 
   /v1/snapshot:
     post:
@@ -539,7 +543,9 @@ components:
     geometry:
       name: geometry
       in: query
-      description: 1 or true adds "geometry", the analysed mesh with each triangle's chart
+      description: |
+        1 or true adds "geometry", the analysed mesh with each triangle's chart; refused with
+        422 geometry_too_large for a mesh of more than 1,000,000 triangles
       schema: {type: string, enum: ["0", "1", "true", "false"]}
   requestBodies:
     Mesh:
@@ -567,8 +573,11 @@ components:
         413 body_too_large; 414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
-        reeb_chart_topology; 500 internal_error, io_error, storage_error, storage_corrupt;
-        503 out_of_memory, not_ready, storage_busy; 507 storage_full.
+        reeb_chart_topology, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
+        triangles); 500 internal_error, io_error, storage_error, storage_corrupt;
+        503 out_of_memory, not_ready, storage_busy, analysis_timeout (the analysis ran longer
+        than --max-analysis-seconds); 507 storage_full. (An analysis whose client has gone ends
+        with analysis_cancelled, 499, which no client receives.)
       content:
         application/json:
           schema: {$ref: "#/components/schemas/Error"}
