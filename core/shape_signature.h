@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis_deadline.h"
 #include "core/chart_partition.h"
 #include "core/feature_points.h"
 #include "core/mesh.h"
@@ -63,11 +64,13 @@ struct ShapeSignature {
 };
 
 // `mesh` must be a closed oriented manifold of the given genus (as clean_mesh returns). Fails with
-// "reeb_graph_inconsistent" or "reeb_loops_mismatch" if the construction's checks fail.
+// "reeb_graph_inconsistent" or "reeb_loops_mismatch" if the construction's checks fail, and with
+// the deadline's error once it is reached (checked at every stage and inside the geodesic ones).
 // Fails with "reeb_graph_inconsistent" too if the geodesic distances are not finite (coordinates
 // so large that lengths overflow: analyse_mesh_* scale the mesh first).
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
-                                               const SignatureOptions& options = {});
+                                               const SignatureOptions& options = {},
+                                               const AnalysisDeadline& deadline = {});
 
 // Every length (f, perimeters, the diameter) multiplied by 2^exponent and every area by
 // 2^(2 × exponent), exactly: the signature of the mesh scaled by 2^exponent (saturating at the
