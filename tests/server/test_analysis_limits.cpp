@@ -119,7 +119,7 @@ TEST(AnalysisLimits, GeometryOverTheBoundIsRefusedWith422) {
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
 }
 
-// Needs the main branch's serving_client_gone (api/http_server.h) wired in serve_command.cpp.
+// The connection loop (api/http_server.h, serving_client_gone) tells the analysis its client left.
 TEST(AnalysisLimits, AnAnalysisWhoseClientHasGoneIsAbandonedWithinTwoSeconds) {
   TempDir dir("reebdex-limits");
   const std::string db = index_with_two_models(dir);
@@ -132,7 +132,7 @@ TEST(AnalysisLimits, AnAnalysisWhoseClientHasGoneIsAbandonedWithinTwoSeconds) {
   const int fd = connect_to(daemon.port());
   ASSERT_GE(fd, 0);
   const std::string request =
-      "POST /v1/signatures?format=ply HTTP/1.1\r\nHost: x\r\nContent-Type: "
+      "POST /v1/signatures?format=ply HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: "
       "application/octet-stream\r\nContent-Length: " +
       std::to_string(large_mesh().size()) + "\r\n\r\n" + large_mesh();
   std::size_t sent = 0;
