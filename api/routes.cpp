@@ -19,6 +19,7 @@
 #include "api/geometry_json.h"
 #include "api/model_json.h"
 #include "api/request_analysis.h"
+#include "api/request_guards.h"
 #include "api/request_log.h"
 #include "api/route_table.h"
 #include "api/signature_json.h"
@@ -558,15 +559,6 @@ Handler handler_for(RouteId id) {
 
 // ---- the common path of every routed request ----
 
-// The first query parameter given twice (?k=1&k=5: which one was meant?), if any.
-std::optional<std::string> repeated_parameter(const httplib::Request& req) {
-  for (auto it = req.params.begin(); it != req.params.end(); ++it) {
-    const auto next = std::next(it);
-    if (next != req.params.end() && next->first == it->first) return it->first;
-  }
-  return std::nullopt;
-}
-
 void run(ApiContext& ctx, const RouteSpec& spec, Handler handler, const httplib::Request& req,
          httplib::Response& res, const httplib::ContentReader* reader) {
   begin_request();
@@ -645,42 +637,6 @@ void answer_unrouted(ApiContext& ctx, const httplib::Request& req, httplib::Resp
   ctx.metrics.record_error(error.code);
 }
 
-std::optional<std::string_view> header(const httplib::Request& req, const char* name) {
-  if (!req.has_header(name)) return std::nullopt;
-  const auto it = req.headers.find(name);
-  return std::string_view(it->second);
-}
-
-// The Host and Origin rules of api/origin_policy.h; a request from a --cors-origin page gets
-// that origin's Access-Control-Allow-Origin on whatever it is answered.
-std::optional<Error> refused_origin(ApiContext& ctx, const httplib::Request& req,
-                                    httplib::Response& res) {
-  const auto origin = header(req, "Origin");
-  if (origin && is_cors_origin(ctx.origins, *origin) &&
-      !res.has_header("Access-Control-Allow-Origin")) {
-    res.set_header("Access-Control-Allow-Origin", std::string(*origin));
-    res.set_header("Vary", "Origin");
-  }
-  return check_request_origin(ctx.origins, req.method, req.get_header_value("Host"), origin);
-}
-
-// OPTIONS: a CORS preflight from a --cors-origin page gets 204 with what it may send; any other
-// OPTIONS gets the path's methods (405 for the method itself, as for any unserved method).
-void answer_options(ApiContext& ctx, const httplib::Request& req, httplib::Response& res) {
-  std::string allow;
-  const bool routed = path_has_other_methods(req.path, &allow);
-  const auto origin = header(req, "Origin");
-  if (routed && origin && is_cors_origin(ctx.origins, *origin) &&
-      req.has_header("Access-Control-Request-Method")) {
-    res.status = 204;
-    res.set_header("Access-Control-Allow-Methods", allow);
-    res.set_header("Access-Control-Allow-Headers", "Authorization, Content-Type, Content-Encoding");
-    res.set_header("Access-Control-Max-Age", "600");
-    return;
-  }
-  answer_unrouted(ctx, req, res, 404);
-}
-
 }  // namespace
 
 ApiContext::ApiContext(ModelIndex& index_, std::string db_path_, int concurrent_analyses)
@@ -719,14 +675,15 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
   server.set_pre_routing_handler([&ctx](const httplib::Request& req, httplib::Response& res) {
     begin_request_at_pre_routing();
     using R = httplib::Server::HandlerResponse;
-    if (auto refused = refused_origin(ctx, req, res)) {
+    if (auto refused = refused_origin(ctx.origins, req, res)) {
       t_request.route = find_route(req.method, req.path);
       send_error(ctx, res, *refused);
       res.set_header("Connection", "close");
       return R::Handled;
     }
+    // OPTIONS: a CORS preflight, or else the path's methods (405 for OPTIONS itself).
     if (req.method == "OPTIONS") {
-      answer_options(ctx, req, res);
+      if (!answer_cors_preflight(ctx.origins, req, res)) answer_unrouted(ctx, req, res, 404);
       return R::Handled;
     }
     if (auto unreadable = body_header_error(req)) {
@@ -772,7 +729,7 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
   server.set_expect_100_continue_handler(
       [&ctx](const httplib::Request& req, httplib::Response& res) {
         begin_request_at_expect();
-        if (auto refused = refused_origin(ctx, req, res)) {
+        if (auto refused = refused_origin(ctx.origins, req, res)) {
           t_request.route = find_route(req.method, req.path);
           send_error(ctx, res, *refused);
           res.set_header("Connection", "close");

@@ -108,8 +108,15 @@ TEST(AnalysisLimits, GeometryOverTheBoundIsRefusedWith422) {
   EXPECT_NE(message.find("1000000"), std::string::npos) << message;
   EXPECT_NE(message.find("without geometry=1"), std::string::npos) << message;
   // The analysis behind the refusal allocated about 1 GB; once answered it is given back (the
-  // daemon used to keep it: 800 MB after one 1M-vertex request).
-  EXPECT_LT(metric(daemon.port(), "process_resident_memory_bytes"), 150e6);
+  // daemon used to keep it: 800 MB after one 1M-vertex request). It is given back after the
+  // answer is sent, so the client may ask before that is done: allow it a few seconds.
+  const auto answered = Clock::now();
+  double resident = metric(daemon.port(), "process_resident_memory_bytes");
+  while (resident >= 150e6 && seconds_since(answered) < 5) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    resident = metric(daemon.port(), "process_resident_memory_bytes");
+  }
+  EXPECT_LT(resident, 150e6);
   // Under the bound the geometry comes as before.
   auto small = client.Post("/v1/signatures?geometry=1&format=off", tosca_mesh("cat1"),
                            "application/octet-stream");
