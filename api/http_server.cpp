@@ -223,8 +223,10 @@ std::string path_of(const std::string& target) {
 
 thread_local const ConnectionStream* t_serving = nullptr;
 
+// Milliseconds for poll(), clamped: a timeout of years is as good as none, and must not wrap.
 int timeout_ms(time_t sec, time_t usec) {
-  return int(sec * 1000 + usec / 1000);
+  constexpr time_t kMaxSeconds = 1 << 20;
+  return int(std::min(sec, kMaxSeconds) * 1000 + usec / 1000);
 }
 
 }  // namespace
@@ -245,7 +247,7 @@ bool HttpServer::process_and_close_socket(socket_t sock) {
                           timeout_ms(write_timeout_sec_, write_timeout_usec_));
   bool served = false;
   for (std::size_t left = keep_alive_max_count_; left > 0; --left) {
-    if (!stream.wait_for_request(int(keep_alive_timeout_sec_ * 1000), svr_sock_)) break;
+    if (!stream.wait_for_request(timeout_ms(keep_alive_timeout_sec_, 0), svr_sock_)) break;
     HeadCheck check;
     const auto head =
         stream.read_head(head_limits, timeout_ms(read_timeout_sec_, read_timeout_usec_), check);

@@ -87,7 +87,7 @@ std::optional<Error> check_request_line(std::string_view line, RequestHead& head
 }
 
 // One header field line into `head.fields`, or why it is refused.
-std::optional<Error> add_field(std::string_view line, RequestHead& head) {
+std::optional<Error> add_field(std::string_view line, RequestHead& head, const HeadLimits& limits) {
   if (line.front() == ' ' || line.front() == '\t')
     return bad_request("obsolete line folding (a header line starting with whitespace)");
   const std::size_t colon = line.find(':');
@@ -95,6 +95,10 @@ std::optional<Error> add_field(std::string_view line, RequestHead& head) {
   const std::string_view name = line.substr(0, colon);
   if (!is_token(name)) return bad_request("a header name must be a token directly followed by ':'");
   const std::string_view value = trim(line.substr(colon + 1));
+  // Handed on as "name: value": a line sent as "name:value" grows by a byte.
+  if (name.size() + 2 + value.size() + 2 > limits.max_line)
+    return make_error("headers_too_large",
+                      "a header line is longer than " + std::to_string(limits.max_line) + " bytes");
   for (unsigned char c : value)
     if ((c < 0x20 && c != '\t') || c == 0x7f)
       return bad_request("the header " + std::string(name) + " holds a control character");
@@ -252,7 +256,7 @@ HeadCheck check_request_head(std::string_view bytes, const HeadLimits& limits) {
       return refuse(make_error(
           "headers_too_large",
           "the request has more than " + std::to_string(limits.max_fields) + " header fields"));
-    if (auto problem = add_field(line, check.head)) return refuse(std::move(*problem));
+    if (auto problem = add_field(line, check.head, limits)) return refuse(std::move(*problem));
   }
   if (first) return refuse(bad_request("the request has no request line"));
   if (auto problem = check_framing(check.head)) return refuse(std::move(*problem));

@@ -17,8 +17,10 @@
 namespace reebdex {
 
 // Version of the algorithm that produced a signature; stored with every indexed model so that a
-// change of method is detected and the index rebuilt.
-constexpr int kSignatureVersion = 1;
+// change of method is detected and the index rebuilt. 2: degeneracy judged per face and far
+// outlier vertices removed (cleaning can keep more of a mesh than version 1 did; ordinary meshes
+// give the same charts bit for bit).
+constexpr int kSignatureVersion = 2;
 
 struct SignatureOptions {
   FeaturePointOptions feature_points;

@@ -209,15 +209,16 @@ int run_serve_command(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
 
-  if (const std::size_t stale = remove_stale_snapshot_copies(*db))
-    std::fprintf(stderr, "reebdex serve: removed %zu snapshot copies left by a daemon that died\n",
-                 stale);
   auto index = ModelIndex::open(*db);
   if (!index) {
     std::fprintf(stderr, "reebdex serve: cannot open %s: %s (%s)\n", db->c_str(),
                  index.error().message.c_str(), index.error().code.c_str());
     return 1;
   }
+  // Only now, with the index's lock held: no other daemon can be writing a copy of it.
+  if (const std::size_t stale = remove_stale_snapshot_copies(*db))
+    std::fprintf(stderr, "reebdex serve: removed %zu snapshot copies left by a daemon that died\n",
+                 stale);
 
   ApiContext context(**index, *db, int(*max_analyses));
   context.analysis = analysis_options(line);

@@ -3,6 +3,7 @@
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/model_table.h"
+#include "storage/name_validation.h"
 #include "storage/snapshot_edits.h"
 #include "storage/utc_timestamp.h"
 
@@ -77,6 +78,10 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
   if (!existing) return existing.error();
   if (*existing && !replace)
     return make_error("model_exists", "collection " + collection + " already has a model " + id);
+  if (!*existing) {
+    if (auto error = check_name(id, "model id")) return *error;
+    if (auto error = check_label(model.row.summary.label)) return *error;
+  }
   Result<std::string> created_at = write_model_rows(connection, owner->row, *existing, model);
   if (!created_at) return created_at.error();
 

@@ -48,9 +48,11 @@ struct ModelIndex::State {
 namespace {
 
 // Reads refuse what no write could have stored, with the same "invalid_name" as writes.
+// Names that may already be stored (storage/name_validation.h): new ones are checked where they
+// are created (a collection here, a model inside its write).
 std::optional<Error> check_names(const std::string& collection, const std::string* id) {
-  if (auto error = check_name(collection, "collection name")) return error;
-  if (id) return check_name(*id, "model id");
+  if (auto error = check_existing_name(collection, "collection name")) return error;
+  if (id) return check_existing_name(*id, "model id");
   return std::nullopt;
 }
 
@@ -82,7 +84,7 @@ std::shared_ptr<const IndexSnapshot> ModelIndex::snapshot() const {
 
 Result<CollectionInfo> ModelIndex::create_collection(const std::string& name) {
   return without_exceptions([&]() -> Result<CollectionInfo> {
-    if (auto error = check_names(name, nullptr)) return *error;
+    if (auto error = check_name(name, "collection name")) return *error;
     return state_->write<CollectionInfo>([&](SqliteConnection& c, const IndexSnapshot& current) {
       return insert_collection_write(c, current, name);
     });

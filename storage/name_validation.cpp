@@ -72,11 +72,30 @@ bool is_printable_utf8(std::string_view text) {
   return true;
 }
 
-std::optional<Error> check_name(std::string_view name, std::string_view what) {
+namespace {
+
+std::optional<Error> check_length(std::string_view name, std::string_view what) {
   if (name.empty()) return invalid(what, "is empty");
   if (name.size() > kMaxNameBytes)
     return invalid(what, "is " + std::to_string(name.size()) + " bytes long; at most " +
                              std::to_string(kMaxNameBytes) + " are allowed");
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Error> check_existing_name(std::string_view name, std::string_view what) {
+  if (auto error = check_length(name, what)) return error;
+  for (std::size_t i = 0; i < name.size();) {
+    const std::optional<std::uint32_t> code_point = next_code_point(name, i);
+    if (!code_point || is_control(*code_point))
+      return invalid(what, "is not UTF-8 text without control characters");
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> check_name(std::string_view name, std::string_view what) {
+  if (auto error = check_length(name, what)) return error;
   if (!is_printable_utf8(name))
     return invalid(what,
                    "is not UTF-8 text without control characters, bidirectional controls, line "
@@ -87,6 +106,11 @@ std::optional<Error> check_name(std::string_view name, std::string_view what) {
 std::optional<Error> check_label(std::string_view label) {
   if (label.empty()) return std::nullopt;
   return check_name(label, "label");
+}
+
+std::optional<Error> check_existing_label(std::string_view label) {
+  if (label.empty()) return std::nullopt;
+  return check_existing_name(label, "label");
 }
 
 }  // namespace reebdex

@@ -27,4 +27,11 @@ std::optional<Error> check_name(std::string_view name, std::string_view what);
 // Labels may be empty; otherwise as names, "invalid_name".
 std::optional<Error> check_label(std::string_view label);
 
+// The rule names and labels had before the disguising characters were refused (well-formed
+// UTF-8 without control characters, 1..kMaxNameBytes bytes): for what may already be stored, so
+// that such a collection or model can still be read, deleted, replaced and reindexed; anything
+// new is held to check_name and check_label.
+std::optional<Error> check_existing_name(std::string_view name, std::string_view what);
+std::optional<Error> check_existing_label(std::string_view label);
+
 }  // namespace reebdex

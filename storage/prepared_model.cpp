@@ -7,8 +7,10 @@
 namespace reebdex {
 
 Result<PreparedModel> prepare_model(const ModelToStore& model) {
-  if (auto error = check_name(model.id, "model id")) return *error;
-  if (auto error = check_label(model.label)) return *error;
+  // A new model's id and label are held to the stricter rules inside its write, once it is known
+  // that no model of that id is there.
+  if (auto error = check_existing_name(model.id, "model id")) return *error;
+  if (auto error = check_existing_label(model.label)) return *error;
   if (model.analysis == nullptr)
     return make_error("storage_error", "model " + model.id + " has no analysis to store");
   Result<std::string> compressed = compress_mesh(model.mesh_bytes);

@@ -326,7 +326,9 @@ TEST_F(HostileRequests, Item7RepeatedFieldsAre400) {
 }
 
 // Item 7: a daemon killed during POST /v1/snapshot left .reebdex-snapshot-* beside the index
-// for ever. Copies of processes that no longer run are removed at start; a live one's are not.
+// for ever. The next daemon removes its index's copies once it holds the index's lock (whatever
+// their pid: in a container the daemon is pid 1 each time), and the old-style copies of processes
+// that no longer run; another index's copies and a live process's old-style ones are kept.
 TEST(HostileStart, Item7StaleSnapshotCopiesAreRemovedAtStart) {
   TempDir dir;
   pid_t dead = ::fork();
@@ -334,18 +336,28 @@ TEST(HostileStart, Item7StaleSnapshotCopiesAreRemovedAtStart) {
   ::waitpid(dead, nullptr, 0);
   const std::string live = std::to_string(::getpid());
   const std::vector<std::string> stale = {
+      ".reebdex-snapshot-index.db.1-0.sqlite3", ".reebdex-snapshot-index.db." + live + "-7.sqlite3",
+      ".reebdex-snapshot-index.db.1-0.sqlite3-journal",
       ".reebdex-snapshot-" + std::to_string(dead) + "-0.sqlite3",
       ".reebdex-snapshot-" + std::to_string(dead) + "-0.sqlite3-journal"};
-  const std::string kept = ".reebdex-snapshot-" + live + "-3.sqlite3";
-  for (const std::string& name : stale) std::ofstream(dir.file(name)) << "partial";
-  std::ofstream(dir.file(kept)) << "being written";
-  std::ofstream(dir.file(".reebdex-snapshot-notes.txt")) << "not ours";
+  const std::vector<std::string> kept = {".reebdex-snapshot-" + live + "-3.sqlite3",
+                                         ".reebdex-snapshot-other.db.1-0.sqlite3",
+                                         ".reebdex-snapshot-notes.txt"};
+  for (const auto* names : {&stale, &kept})
+    for (const std::string& name : *names) std::ofstream(dir.file(name)) << "partial";
   Daemon daemon({"--db", dir.file("index.db"), "--listen", "127.0.0.1:0"}, dir.file("daemon.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
   for (const std::string& name : stale) EXPECT_FALSE(fs::exists(dir.file(name))) << name;
-  EXPECT_TRUE(fs::exists(dir.file(kept)));
-  EXPECT_TRUE(fs::exists(dir.file(".reebdex-snapshot-notes.txt")));
-  EXPECT_NE(daemon.log().find("removed 2 snapshot copies"), std::string::npos) << daemon.log();
+  for (const std::string& name : kept) EXPECT_TRUE(fs::exists(dir.file(name))) << name;
+  EXPECT_NE(daemon.log().find("removed 5 snapshot copies"), std::string::npos) << daemon.log();
+  // The copies it writes itself are named after its index, and none is left after a snapshot.
+  httplib::Client client("127.0.0.1", daemon.port());
+  auto copy = client.Post("/v1/snapshot");
+  ASSERT_TRUE(copy);
+  EXPECT_EQ(copy->status, 200);
+  for (const auto& entry : fs::directory_iterator(dir.path()))
+    EXPECT_FALSE(entry.path().filename().string().starts_with(".reebdex-snapshot-index.db."))
+        << entry.path();
 }
 
 // Item 7: a symbolic link in the web root was followed out of it, and the not-built error named

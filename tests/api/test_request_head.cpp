@@ -136,6 +136,9 @@ TEST(RequestHead, LongFieldLinesAre431) {
   EXPECT_EQ(
       refusal(head("GET / HTTP/1.1", "Host: h\r\nX-Long: " + std::string(8000, 'v') + "\r\n")),
       "ok");
+  // 8,192 bytes as sent, 8,193 as handed on ("X:v" becomes "X: v"): refused here too.
+  EXPECT_EQ(refusal(head("GET / HTTP/1.1", "Host: h\r\nX:" + std::string(8188, 'v') + "\r\n")),
+            "headers_too_large");
 }
 
 // Review of issue 10: cpp-httplib reads no body on GET, HEAD or OPTIONS, so a body there would
@@ -199,7 +202,7 @@ TEST(RequestHead, MalformedFieldsAre400) {
   EXPECT_EQ(refusal(head(line, "Host: h\r\nX-A : v\r\n")), "bad_request");
   EXPECT_EQ(refusal(head(line, "Host: h\r\nno colon\r\n")), "bad_request");
   EXPECT_EQ(refusal(head(line, "Host: h\r\n: v\r\n")), "bad_request");
-  EXPECT_EQ(refusal(head(line, std::string("Host: h\r\nX-A: a\0b\r\n", 20))), "bad_request");
+  EXPECT_EQ(refusal(head(line, std::string("Host: h\r\nX-A: a\0b\r\n", 19))), "bad_request");
   EXPECT_EQ(refusal(head(line, "Host: h\r\nX-A: caf\xc3\xa9\r\n")), "ok");  // obs-text
   EXPECT_EQ(refusal(head(line, "Host: h\r\nX-A: a\rb\r\n")), "bad_request");
   EXPECT_EQ(refusal("\r\n\r\n"), "bad_request");

@@ -3,6 +3,7 @@
 // with no deadline nothing changes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -64,25 +65,26 @@ TEST(AnalysisDeadline, ATimeLimitStopsALargeAnalysisWithItsError) {
   EXPECT_LT(seconds, 0.2 + 1.0);
 }
 
-// Wherever the stop comes (the n-th check of the hook, for n = 1, 2, 4, ... until one analysis
-// runs through), the analysis returns the cancellation: no stage goes on with a cut-short result.
+// Wherever the stop comes (the n-th check of the hook: each of the first 32, then about 100 more
+// spread evenly over every check an analysis makes), the analysis returns the cancellation: no
+// stage goes on with a cut-short result.
 TEST(AnalysisDeadline, AStopAtAnyCheckReturnsTheCancellation) {
   const PolygonSoup soup = soup_of(shapes::body_with_limbs(4, 12));
-  int stopped = 0;
-  for (int n = 1;; n *= 2) {
+  int checks = 0;
+  AnalysisOptions counting;
+  counting.deadline = AnalysisDeadline::after(0, [&] { return ++checks < 0; });
+  ASSERT_TRUE(analyse_polygon_soup(soup, counting));
+  ASSERT_GE(checks, 5) << "too few checks to stop at";
+  const int stride = std::max(1, checks / 100);
+  for (int n = 1; n <= checks; n += n < 32 ? 1 : stride) {
     int calls = 0;
     AnalysisOptions options;
     options.deadline = AnalysisDeadline::after(0, [&] { return ++calls >= n; });
     const Result<MeshAnalysis> analysis = analyse_polygon_soup(soup, options);
-    if (analysis) {
-      EXPECT_LT(calls, n) << "the hook said stop, and the analysis went on";
-      break;
-    }
+    ASSERT_FALSE(analysis) << "the hook said stop at check " << n << " of " << checks
+                           << ", and the analysis went on";
     EXPECT_EQ(analysis.error().code, "analysis_cancelled") << "stopped at check " << n;
-    ++stopped;
-    ASSERT_LT(n, 1 << 20);
   }
-  EXPECT_GE(stopped, 5) << "too few checks to stop at";
 }
 
 TEST(AnalysisDeadline, WithoutALimitOrHookNothingChanges) {

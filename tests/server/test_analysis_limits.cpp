@@ -148,7 +148,10 @@ TEST(AnalysisLimits, AnAnalysisWhoseClientHasGoneIsAbandonedWithinTwoSeconds) {
     ASSERT_GT(n, 0);
     sent += std::size_t(n);
   }
-  ::close(fd);  // at once: the analysis has just begun
+  // The body is read and the analysis under way (it takes seconds) before the client leaves.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  ASSERT_EQ(metric(daemon.port(), cancelled), 0) << "cancelled before the client left";
+  ::close(fd);
   const auto closed = Clock::now();
   while (metric(daemon.port(), cancelled) < 1 && seconds_since(closed) < 15)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
