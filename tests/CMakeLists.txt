@@ -21,6 +21,10 @@ set(REEBDEX_CGAL_MESHES_DIR "${CMAKE_BINARY_DIR}/cgal-data/meshes" CACHE PATH
 
 # One executable per test file, so that each file builds and runs on its own.
 file(GLOB_RECURSE REEBDEX_TEST_FILES CONFIGURE_DEPENDS core/test_*.cpp storage/test_*.cpp api/test_*.cpp server/test_*.cpp)
+# GoogleTest, nlohmann::json and cpp-httplib's header are most of each test file's compile
+# time: they are compiled once, into the first test's precompiled header, which the others reuse
+# (they share its flags and definitions).
+set(REEBDEX_TEST_PCH_OWNER "")
 foreach(test_file ${REEBDEX_TEST_FILES})
   get_filename_component(test_name ${test_file} NAME_WE)
   add_executable(${test_name} ${test_file})
@@ -32,6 +36,13 @@ foreach(test_file ${REEBDEX_TEST_FILES})
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>"
       REEBDEX_IO_FAULT_PRELOAD="$<TARGET_FILE:reebdex_io_fault_preload>"
       REEBDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(NOT REEBDEX_TEST_PCH_OWNER)
+    target_precompile_headers(${test_name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>
+                              <httplib.h> <string> <vector> <map> <filesystem>)
+    set(REEBDEX_TEST_PCH_OWNER ${test_name})
+  else()
+    target_precompile_headers(${test_name} REUSE_FROM ${REEBDEX_TEST_PCH_OWNER})
+  endif()
   if(test_file MATCHES "/server/|/api/test_(http_api|bad_input|access_table|web_routes|hostile_requests|cross_site)")
     add_dependencies(${test_name} reebdex reebdex_io_fault_preload)  # runs the real executable
   endif()
