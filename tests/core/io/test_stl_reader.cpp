@@ -36,9 +36,8 @@ std::string to_ascii_stl(const SampleMesh& mesh) {
 }
 
 std::string to_binary_stl(const SampleMesh& mesh, const std::string& header_text = "binary") {
-  std::string header(80, '\0');
-  header.replace(0, header_text.size(), header_text);
-  std::string out = header;
+  std::string out = header_text;  // the 80-byte header, padded with NULs
+  if (out.size() < 80) out.resize(80, '\0');
   auto triangles = triangles_of(mesh);
   put<std::uint32_t>(out, static_cast<std::uint32_t>(triangles.size()));
   for (const auto& t : triangles) {
@@ -81,7 +80,7 @@ TEST(stl_reader, ReadsAsciiAndBinary) {
 TEST(stl_reader, BinaryWhoseHeaderStartsWithSolid) {
   std::string bytes = to_binary_stl(octahedron(), "solid octahedron exported as binary");
   expect_triangle_soup(read_stl_bytes(bytes), octahedron());
-  std::string spaces = to_binary_stl(tetrahedron(), "solid" + std::string(75, ' '));
+  std::string spaces = to_binary_stl(tetrahedron(), std::string("solid").append(75, ' '));
   expect_triangle_soup(read_stl_bytes(spaces), tetrahedron());
   expect_triangle_soup(read_mesh_file(write_temp_file("octa_solid.stl", bytes)), octahedron());
   expect_triangle_soup(read_mesh_file(write_temp_file("octa_solid.bin", bytes)), octahedron());
