@@ -1,0 +1,202 @@
+// The routes of models: list, add, replace, read, delete, the stored mesh and its charts, and
+// the searches (by a stored model, by an upload) and the signatures of an upload.
+#include <filesystem>
+
+#include "api/geometry_json.h"
+#include "api/model_json.h"
+#include "api/request_analysis.h"
+#include "api/route_call.h"
+#include "api/route_handlers.h"
+#include "api/signature_json.h"
+#include "api/url_text.h"
+#include "core/chart_set.h"
+#include "core/ranking.h"
+#include "storage/name_validation.h"
+
+namespace reebdex {
+
+using nlohmann::json;
+
+Result<Reply> list_models(Call& call) {
+  const auto offset = int_param(call, "offset", 0, 0, std::numeric_limits<std::int64_t>::max());
+  if (!offset) return offset.error();
+  const auto limit =
+      int_param(call, "limit", call.ctx.limits.default_page, 1, call.ctx.limits.max_page);
+  if (!limit) return limit.error();
+  std::int64_t total = 0;
+  auto models = call.ctx.index.models(call.segment(1), *offset, *limit, &total);
+  if (!models) return models.error();
+  json results = json::array();
+  for (const ModelSummary& m : *models) results.push_back(model_summary_to_json(m));
+  return ok({{"results", results}, {"offset", *offset}, {"limit", *limit}, {"total", total}});
+}
+
+namespace {
+
+// POST .../models (id from ?id=, the multipart field "id", the file name, or the content hash)
+// and PUT .../models/{id}.
+Result<Reply> store_model(Call& call, bool replace) {
+  const std::string collection = call.segment(1);
+  auto existing = snapshot_collection(call, collection);
+  if (!existing) return existing.error();
+  Result<Upload> upload = read_upload(call);
+  if (!upload) return upload.error();
+  std::string id = replace ? call.segment(2) : field_or_query(call, upload->body, "id");
+  if (id.empty()) id = std::filesystem::path(upload->body.filename).stem().string();
+  if (id.empty() && !upload->body.bytes.empty()) id = sha256_hex(upload->body.bytes).substr(0, 16);
+  if (auto problem = invalid_id_reason(id)) return make_error("invalid_id", *problem);
+  const std::string label = field_or_query(call, upload->body, "label");
+  if (auto problem = check_label(label)) return *problem;
+
+  double analysis_ms = 0;
+  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
+  if (!analysis) return analysis.error();
+  ModelToStore model{id, label, std::move(upload->body.bytes), upload->format, &*analysis};
+  auto summary = call.ctx.index.put_model(collection, model, replace);
+  if (!summary) return summary.error();
+
+  const json full = analysis_to_json(*analysis);
+  json out = model_summary_to_json(*summary);
+  out["format"] = mesh_format_name(upload->format);
+  out["repairs"] = full["repairs"];
+  out["charts"] = full["charts"];
+  out["timings_ms"] = full["timings_ms"];
+  call.res.set_header("Location", model_location(collection, id));
+  return ok(out, summary->replaced ? 200 : 201);
+}
+
+}  // namespace
+
+Result<Reply> add_model(Call& call) {
+  return store_model(call, false);
+}
+Result<Reply> put_model(Call& call) {
+  return store_model(call, true);
+}
+
+Result<Reply> get_model(Call& call) {
+  const std::string collection = call.segment(1), id = call.segment(2);
+  auto summary = call.ctx.index.model(collection, id);
+  if (!summary) return summary.error();
+  json out = model_summary_to_json(*summary);
+  if (const auto c = call.ctx.index.snapshot()->find(collection)) {
+    const int at = snapshot_position(*c, id);
+    if (at >= 0) out["charts"] = chart_set_to_json(c->charts[at]);
+  }
+  return ok(out);
+}
+
+Result<Reply> delete_model(Call& call) {
+  auto done = call.ctx.index.delete_model(call.segment(1), call.segment(2));
+  if (!done) return done.error();
+  return no_content();
+}
+
+Result<Reply> get_model_mesh(Call& call) {
+  const std::string id = call.segment(2);
+  auto mesh = call.ctx.index.mesh(call.segment(1), id);
+  if (!mesh) return mesh.error();
+  const char* extension = mesh_format_name(mesh->format);
+  const char* type = mesh->format == MeshFormat::stl   ? "model/stl"
+                     : mesh->format == MeshFormat::obj ? "model/obj"
+                                                       : "application/octet-stream";
+  call.res.status = 200;
+  call.res.set_header("Content-Disposition", "attachment; filename*=UTF-8''" +
+                                                 percent_encode_segment(id) + "." + extension);
+  call.res.set_header("X-Mesh-Format", extension);
+  call.res.set_content(std::move(mesh->bytes), type);
+  return Reply{200, json(), true};
+}
+
+// The stored mesh analysed again, as the page draws it: the cleaned mesh with each triangle's
+// chart, the Reeb graph and every chart's signature. `matches_index` says whether the charts are
+// the ones the index holds (the same count); they are unless the analysis options changed.
+Result<Reply> get_model_charts(Call& call) {
+  const std::string collection = call.segment(1), id = call.segment(2);
+  auto summary = call.ctx.index.model(collection, id);
+  if (!summary) return summary.error();
+  auto mesh = call.ctx.index.mesh(collection, id);
+  if (!mesh) return mesh.error();
+  double analysis_ms = 0;
+  auto analysis = analyse_for_request(call.ctx, mesh->bytes, mesh->format, &analysis_ms);
+  if (!analysis) return analysis.error();
+  json out = analysis_to_json(*analysis);
+  out["id"] = id;
+  out["label"] = summary->label;
+  if (auto refused = add_geometry(out, *analysis, call.ctx.limits.max_geometry_triangles))
+    return *refused;
+  out["matches_index"] = int(analysis->signature.charts.size()) == summary->charts;
+  return ok(out);
+}
+
+Result<Reply> similar_models(Call& call) {
+  const auto start = Clock::now();
+  const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
+  if (!k) return k.error();
+  const std::string id = call.segment(2);
+  auto collection = snapshot_collection(call, call.segment(1));
+  if (!collection) return collection.error();
+  const CollectionSnapshot& c = **collection;
+  const int at = snapshot_position(c, id);
+  if (at < 0) return make_error("model_not_found", "no model '" + id + "' in '" + c.name + "'");
+  const auto ranking_start = Clock::now();
+  std::vector<RankedModel> ranked =
+      rank_models(c.charts[at], c.charts, int(*k) + 1, call.ctx.distance, call.ctx.ranking_threads);
+  std::erase_if(ranked, [at](const RankedModel& r) { return r.index == at; });
+  if (ranked.size() > std::size_t(*k)) ranked.resize(*k);
+  const double ranking_ms = ms_since(ranking_start);
+  return ok({{"results", ranked_to_json(ranked, c)},
+             {"query",
+              {{"id", id},
+               {"label", c.labels[at]},
+               {"charts", c.charts[at].size()},
+               {"disks", c.charts[at].disks.size()},
+               {"annuli", c.charts[at].annuli.size()}}},
+             {"timings_ms", {{"ranking", ranking_ms}, {"total", ms_since(start)}}}});
+}
+
+Result<Reply> search(Call& call) {
+  const auto start = Clock::now();
+  const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
+  if (!k) return k.error();
+  if (auto collection = snapshot_collection(call, call.segment(1)); !collection)
+    return collection.error();
+  Result<Upload> upload = read_upload(call);
+  if (!upload) return upload.error();
+  double analysis_ms = 0;
+  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
+  if (!analysis) return analysis.error();
+  const ChartSet query = chart_set(analysis->signature);
+  // The snapshot at ranking time: a write during the analysis is seen, never half of one.
+  auto collection = snapshot_collection(call, call.segment(1));
+  if (!collection) return collection.error();
+  const auto ranking_start = Clock::now();
+  const std::vector<RankedModel> ranked = rank_models(query, (*collection)->charts, int(*k),
+                                                      call.ctx.distance, call.ctx.ranking_threads);
+  const double ranking_ms = ms_since(ranking_start);
+  json query_json = query_to_json(*analysis, query);
+  query_json["format"] = mesh_format_name(upload->format);
+  if (wants_geometry(call))
+    if (auto refused = add_geometry(query_json, *analysis, call.ctx.limits.max_geometry_triangles))
+      return *refused;
+  return ok({{"results", ranked_to_json(ranked, **collection)},
+             {"query", query_json},
+             {"timings_ms",
+              {{"analysis", analysis_ms}, {"ranking", ranking_ms}, {"total", ms_since(start)}}}});
+}
+
+Result<Reply> signatures(Call& call) {
+  Result<Upload> upload = read_upload(call);
+  if (!upload) return upload.error();
+  double analysis_ms = 0;
+  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
+  if (!analysis) return analysis.error();
+  json out = analysis_to_json(*analysis);
+  out["format"] = mesh_format_name(upload->format);
+  if (wants_geometry(call))
+    if (auto refused = add_geometry(out, *analysis, call.ctx.limits.max_geometry_triangles))
+      return *refused;
+  return ok(out);
+}
+
+}  // namespace reebdex

@@ -1,0 +1,85 @@
+// What every route handler works with: the request as a Call, its Reply, JSON answers and errors,
+// and the steps that several routes share (query integers, the collection of the snapshot, an
+// uploaded mesh and its analysis). The handlers themselves are in api/collection_routes.cpp and
+// api/model_routes.cpp, bound to their routes in api/routes.cpp.
+#pragma once
+
+#include <httplib.h>
+
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "api/routes.h"
+#include "core/mesh_analysis.h"
+#include "core/result.h"
+#include "storage/model_index.h"
+
+namespace reebdex {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start);
+
+// One request as a handler sees it.
+struct Call {
+  ApiContext& ctx;
+  const httplib::Request& req;
+  httplib::Response& res;
+  const httplib::ContentReader* reader;
+  bool body_read = false;
+
+  std::string segment(int i) const { return req.matches[i].str(); }
+  std::string query(const char* name) const {
+    return req.has_param(name) ? req.get_param_value(name) : std::string();
+  }
+  Result<RequestBody> body() {
+    body_read = true;
+    if (!reader) return RequestBody{};
+    return read_request_body(req, res, *reader, ctx.limits.body);
+  }
+};
+
+struct Reply {
+  int status = 200;
+  nlohmann::json body;
+  bool streamed = false;  // the handler has set the response's content itself
+};
+
+using Handler = Result<Reply> (*)(Call&);
+
+Reply ok(nlohmann::json body, int status = 200);
+Reply no_content();
+
+// A body with a Content-Length that cpp-httplib sends as is: it compresses only set_content()
+// bodies and chunked providers.
+void set_uncompressed_content(httplib::Response& res, std::string body, const char* type);
+// JSON, uncompressed from 64 KiB on (brotli at quality 11 takes seconds on large answers).
+void send_json(httplib::Response& res, int status, const nlohmann::json& body);
+// The error's JSON body with its status (and WWW-Authenticate for 401), counted in the metrics.
+void send_error(ApiContext& ctx, httplib::Response& res, const Error& error);
+Error encoded_slash_error();
+
+// ?name= as an integer in [min, max], `fallback` when absent; invalid_parameter otherwise.
+Result<long long> int_param(const Call& call, const char* name, long long fallback, long long min,
+                            long long max);
+Result<std::shared_ptr<const CollectionSnapshot>> snapshot_collection(const Call& call,
+                                                                      const std::string& name);
+// The model's position in the collection's snapshot, or -1.
+int snapshot_position(const CollectionSnapshot& collection, const std::string& id);
+std::string model_location(const std::string& collection, const std::string& id);
+
+struct Upload {
+  RequestBody body;
+  MeshFormat format = MeshFormat::unknown;
+};
+
+// A query parameter, else the multipart field of that name, else "".
+std::string field_or_query(const Call& call, const RequestBody& body, const char* name);
+Result<Upload> read_upload(Call& call);
+Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms);
+// ?geometry=1 (or true): the answer also holds the analysed mesh with its per-face charts.
+bool wants_geometry(const Call& call);
+
+}  // namespace reebdex
