@@ -135,7 +135,8 @@ class ConnectionStream final : public httplib::Stream {
   Head read_head(const HeadLimits& limits, int timeout_ms, HeadCheck& check) {
     const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
     std::size_t end;
-    while ((end = request_head_end(pending())) == std::string_view::npos) {
+    HeadScan scan;
+    while ((end = request_head_end(pending(), &scan)) == std::string_view::npos) {
       if (pending().size() > limits.max_bytes) {
         check.refusal =
             make_error("headers_too_large", "the request head is larger than " +

@@ -208,17 +208,22 @@ bool is_served_method(std::string_view method) {
   return std::find(kServed.begin(), kServed.end(), method) != kServed.end();
 }
 
-std::size_t request_head_end(std::string_view bytes) {
-  std::size_t at = 0;
+std::size_t request_head_end(std::string_view bytes, HeadScan* scan) {
+  HeadScan local;
+  HeadScan& state = scan ? *scan : local;
   // RFC 9112 §2.2: empty lines before the request line (left over from a previous body) are
   // ignored.
-  while (bytes.substr(at).starts_with(kCrlf)) at += 2;
-  while (at < bytes.size()) {
-    const std::size_t newline = bytes.find('\n', at);
+  if (state.leading) {
+    while (bytes.substr(state.at).starts_with(kCrlf)) state.at += 2;
+    if (bytes.size() - state.at < 2) return std::string_view::npos;  // more may be CRLF
+    state.leading = false;
+  }
+  while (state.at < bytes.size()) {
+    const std::size_t newline = bytes.find('\n', state.at);
     if (newline == std::string_view::npos) return std::string_view::npos;
-    const std::string_view line = bytes.substr(at, newline - at);
-    at = newline + 1;
-    if (line.empty() || line == "\r") return at;
+    const std::string_view line = bytes.substr(state.at, newline - state.at);
+    state.at = newline + 1;
+    if (line.empty() || line == "\r") return state.at;
   }
   return std::string_view::npos;
 }

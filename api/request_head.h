@@ -42,9 +42,17 @@ struct HeadCheck {
   std::optional<Error> refusal;
 };
 
+// How far a head arriving in pieces has been searched, so that each piece is scanned once (a
+// head sent a byte at a time would otherwise be scanned again from its start for every byte).
+struct HeadScan {
+  std::size_t at = 0;   // the start of the first line not yet complete
+  bool leading = true;  // still in the empty lines before the request line
+};
+
 // The offset just past the blank line that ends a head starting at bytes[0], or npos while the
-// head has not ended.
-std::size_t request_head_end(std::string_view bytes);
+// head has not ended. With `scan`, the search resumes where the last call on the same (grown)
+// bytes left it.
+std::size_t request_head_end(std::string_view bytes, HeadScan* scan = nullptr);
 
 // Judges a whole head (as request_head_end delimits it). Refusal codes: headers_too_large (431:
 // too many fields, too many bytes, a field line over max_line), uri_too_long (414: a request

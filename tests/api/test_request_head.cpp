@@ -30,6 +30,22 @@ TEST(RequestHead, EndIsTheFirstBlankLine) {
   EXPECT_EQ(refusal("GET / HTTP/1.1\nHost: h\n\n"), "bad_request");
 }
 
+// A head that arrives a byte at a time is searched piece by piece, and ends where a single search
+// of the whole would end it, leading empty lines included.
+TEST(RequestHead, EndFoundPieceByPieceAsInOneSearch) {
+  for (const std::string& whole :
+       {std::string("GET / HTTP/1.1\r\nHost: h\r\n\r\nbody"),
+        std::string("\r\n\r\nGET / HTTP/1.1\r\n\r\n"), std::string("\r\n"),
+        std::string("\r\nGET / HTTP/1.1\nHost: h\n\nX")}) {
+    HeadScan scan;
+    std::size_t end = std::string::npos;
+    std::size_t length = 0;
+    while (end == std::string::npos && length < whole.size())
+      end = request_head_end(std::string_view(whole).substr(0, ++length), &scan);
+    EXPECT_EQ(end, request_head_end(whole)) << whole;
+  }
+}
+
 TEST(RequestHead, AnOrdinaryRequestIsHandedOnAsSent) {
   const HeadCheck check = check_request_head(
       head("POST /v1/signatures?format=off HTTP/1.1", "Host: h\r\nContent-Length:  12 \r\n"));
