@@ -19,7 +19,7 @@
 #include <string_view>
 
 #include "api/route_table.h"
-#include "core/result.h"
+#include "core/base/result.h"
 
 namespace reebdex {
 

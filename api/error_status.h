@@ -1,10 +1,10 @@
 // The one place where error codes become HTTP statuses. Core, storage and the API itself report
-// errors as values with stable codes (core/result.h); every response path maps them here.
+// errors as values with stable codes (core/base/result.h); every response path maps them here.
 #pragma once
 
 #include <string_view>
 
-#include "core/result.h"
+#include "core/base/result.h"
 
 namespace reebdex {
 

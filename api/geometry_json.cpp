@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "core/face_charts.h"
+#include "core/reeb/face_charts.h"
 
 namespace reebdex {
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "core/mesh_analysis.h"
+#include "core/pipeline/mesh_analysis.h"
 
 namespace reebdex {
 

@@ -5,9 +5,9 @@
 #include <span>
 #include <string>
 
-#include "core/chart_set.h"
-#include "core/mesh_analysis.h"
-#include "core/ranking.h"
+#include "core/matching/chart_set.h"
+#include "core/matching/ranking.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "storage/model_index.h"
 
 namespace reebdex {

@@ -9,8 +9,8 @@
 #include "api/route_handlers.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
-#include "core/chart_set.h"
-#include "core/ranking.h"
+#include "core/matching/chart_set.h"
+#include "core/matching/ranking.h"
 #include "storage/name_validation.h"
 
 namespace reebdex {

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "api/routes.h"
-#include "core/mesh_analysis.h"
+#include "core/pipeline/mesh_analysis.h"
 
 namespace reebdex {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/mesh_format.h"
-#include "core/result.h"
+#include "core/base/result.h"
+#include "core/reading/mesh_format.h"
 
 namespace reebdex {
 

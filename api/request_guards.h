@@ -8,7 +8,7 @@
 #include <string>
 
 #include "api/origin_policy.h"
-#include "core/result.h"
+#include "core/base/result.h"
 
 namespace reebdex {
 

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "api/routes.h"
-#include "core/mesh_analysis.h"
-#include "core/result.h"
+#include "core/base/result.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "storage/model_index.h"
 
 namespace reebdex {

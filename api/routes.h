@@ -17,8 +17,8 @@
 #include "api/metrics.h"
 #include "api/origin_policy.h"
 #include "api/request_body.h"
-#include "core/mesh_analysis.h"
-#include "core/model_distance.h"
+#include "core/matching/model_distance.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "storage/model_index.h"
 
 namespace reebdex {

@@ -3,8 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/mesh_analysis.h"
-#include "core/result.h"
+#include "core/base/result.h"
+#include "core/pipeline/mesh_analysis.h"
 
 namespace reebdex {
 

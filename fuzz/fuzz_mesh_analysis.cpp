@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/mesh_analysis.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "fuzz/fuzz_contract.h"
 
 namespace reebdex {

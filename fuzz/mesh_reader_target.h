@@ -1,5 +1,5 @@
 // The body shared by the per-format reader targets: bytes through read_mesh in one format, then
-// read_mesh's promises (core/mesh_reader.h) checked on whatever it returns.
+// read_mesh's promises (core/reading/mesh_reader.h) checked on whatever it returns.
 #pragma once
 
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/mesh_reader.h"
+#include "core/reading/mesh_reader.h"
 #include "fuzz/fuzz_contract.h"
 
 namespace reebdex {

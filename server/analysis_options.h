@@ -1,7 +1,7 @@
 // Pipeline options shared by the subcommands that compute signatures.
 #pragma once
 
-#include "core/mesh_analysis.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "server/command_line.h"
 
 namespace reebdex {

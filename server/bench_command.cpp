@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh_analysis.h"
-#include "core/mesh_writing.h"
+#include "core/mesh/mesh_writing.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"

@@ -8,10 +8,10 @@
 #include <optional>
 #include <random>
 
-#include "core/chart_set.h"
-#include "core/mesh_analysis.h"
-#include "core/parallel_for.h"
-#include "core/ranking.h"
+#include "core/base/parallel_for.h"
+#include "core/matching/chart_set.h"
+#include "core/matching/ranking.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"

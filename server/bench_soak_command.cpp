@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "core/mesh_format.h"
+#include "core/reading/mesh_format.h"
 #include "server/command_line.h"
 #include "server/commands.h"
 #include "server/latency_percentile.h"

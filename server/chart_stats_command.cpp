@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "core/mesh_analysis.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"

@@ -10,13 +10,13 @@
 #include <optional>
 #include <sstream>
 
-#include "core/chart_set.h"
-#include "core/d2_distribution.h"
-#include "core/mesh_analysis.h"
-#include "core/parallel_for.h"
-#include "core/precision_recall_svg.h"
-#include "core/ranking.h"
-#include "core/retrieval_metrics.h"
+#include "core/base/parallel_for.h"
+#include "core/drawing/precision_recall_svg.h"
+#include "core/evaluation/retrieval_metrics.h"
+#include "core/matching/chart_set.h"
+#include "core/matching/ranking.h"
+#include "core/pipeline/mesh_analysis.h"
+#include "core/signatures/d2_distribution.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"

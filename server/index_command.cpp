@@ -9,7 +9,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "core/parallel_for.h"
+#include "core/base/parallel_for.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"
@@ -43,7 +43,8 @@ void index_one(ModelIndex& index, const std::string& collection, const MeshFile&
   }
   const MeshFormat format = mesh_format_from_name(file.path);
   auto analysis = analyse_mesh_bytes(*bytes, format, options);
-  if (!analysis) return tally.fail(analysis.error().code, file.path + ": " + analysis.error().message);
+  if (!analysis)
+    return tally.fail(analysis.error().code, file.path + ": " + analysis.error().message);
   auto put = index.put_model(collection, {file.id, label, *bytes, format, &*analysis}, true);
   if (!put) return tally.fail(put.error().code, file.path + ": " + put.error().message);
   ++tally.added;
@@ -68,8 +69,9 @@ int run_index_command(int argc, char** argv) {
   const CommandLine line(argc, argv, 2, {});
   const auto db = line.value("db"), collection = line.value("collection");
   if (!line.problem().empty() || !db || !collection || line.positional().empty()) {
-    std::fprintf(stderr,
-                 "usage: reebdex index --db FILE --collection NAME [--labels CSV] [--threads N] PATH...\n");
+    std::fprintf(
+        stderr,
+        "usage: reebdex index --db FILE --collection NAME [--labels CSV] [--threads N] PATH...\n");
     return 2;
   }
   std::map<std::string, std::string> labels;
@@ -104,7 +106,8 @@ int run_index_command(int argc, char** argv) {
   parallel_for(files.size(), int(line.number("threads", 0)), [&](std::size_t i) {
     const std::string name = std::filesystem::path(files[i].path).filename().string();
     const auto label = labels.find(name);
-    index_one(**index, *collection, files[i], label == labels.end() ? "" : label->second, options, tally);
+    index_one(**index, *collection, files[i], label == labels.end() ? "" : label->second, options,
+              tally);
     std::lock_guard<std::mutex> lock(progress_mutex);
     progress.advance(++done);
   });

@@ -1,8 +1,8 @@
 // Command-line choice of the model distance's open parameters (DESIGN §3).
 #pragma once
 
-#include "core/model_distance.h"
-#include "core/result.h"
+#include "core/base/result.h"
+#include "core/matching/model_distance.h"
 #include "server/command_line.h"
 
 namespace reebdex {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/mesh_format.h"
+#include "core/reading/mesh_format.h"
 
 namespace reebdex {
 
@@ -29,7 +29,8 @@ std::vector<MeshFile> find_mesh_files(const std::vector<std::string>& paths,
       missing.push_back(given);
     }
   }
-  std::sort(files.begin(), files.end(), [](const MeshFile& a, const MeshFile& b) { return a.id < b.id; });
+  std::sort(files.begin(), files.end(),
+            [](const MeshFile& a, const MeshFile& b) { return a.id < b.id; });
   return files;
 }
 

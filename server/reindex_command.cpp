@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <mutex>
 
-#include "core/parallel_for.h"
+#include "core/base/parallel_for.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"
@@ -44,9 +44,9 @@ int run_reindex_command(int argc, char** argv) {
       failure = mesh.error().message;
     } else if (auto analysis = analyse_mesh_bytes(mesh->bytes, mesh->format, options); !analysis) {
       failure = analysis.error().code + ": " + analysis.error().message;
-    } else if (auto put = (*index)->put_model(job.collection,
-                                             {job.id, mesh->label, mesh->bytes, mesh->format, &*analysis},
-                                             true);
+    } else if (auto put = (*index)->put_model(
+                   job.collection, {job.id, mesh->label, mesh->bytes, mesh->format, &*analysis},
+                   true);
                !put) {
       failure = put.error().message;
     }
@@ -55,7 +55,8 @@ int run_reindex_command(int argc, char** argv) {
     progress.advance(++done);
   });
   progress.finish();
-  std::fprintf(stderr, "%zu models reindexed, %zu failed\n", jobs.size() - failures.size(), failures.size());
+  std::fprintf(stderr, "%zu models reindexed, %zu failed\n", jobs.size() - failures.size(),
+               failures.size());
   for (const auto& f : failures) std::fprintf(stderr, "  %s\n", f.c_str());
   return failures.empty() ? 0 : 1;
 }

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "api/model_json.h"
-#include "core/ranking.h"
+#include "core/matching/ranking.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"

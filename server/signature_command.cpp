@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "api/signature_json.h"
-#include "core/mesh_analysis.h"
-#include "core/segmentation_ply.h"
-#include "core/segmentation_svg.h"
-#include "core/signature_curves_svg.h"
+#include "core/drawing/segmentation_ply.h"
+#include "core/drawing/segmentation_svg.h"
+#include "core/drawing/signature_curves_svg.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "server/analysis_options.h"
 #include "server/command_line.h"
 #include "server/commands.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/result.h"
-#include "core/stretching_signature.h"
+#include "core/base/result.h"
+#include "core/signatures/stretching_signature.h"
 
 namespace reebdex {
 

@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "storage/sqlite_connection.h"
 #include "storage/stored_chart.h"
 

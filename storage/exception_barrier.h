@@ -5,7 +5,7 @@
 #include <exception>
 #include <new>
 
-#include "core/result.h"
+#include "core/base/result.h"
 
 namespace reebdex {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "storage/sqlite_connection.h"
 
 namespace reebdex {

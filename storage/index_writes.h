@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "storage/model_index.h"
 #include "storage/prepared_model.h"
 #include "storage/sqlite_connection.h"

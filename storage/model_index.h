@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "core/chart_set.h"
-#include "core/mesh_analysis.h"
-#include "core/result.h"
+#include "core/base/result.h"
+#include "core/matching/chart_set.h"
+#include "core/pipeline/mesh_analysis.h"
 
 namespace reebdex {
 

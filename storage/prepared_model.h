@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "core/chart_set.h"
-#include "core/result.h"
+#include "core/base/result.h"
+#include "core/matching/chart_set.h"
 #include "storage/model_index.h"
 #include "storage/model_table.h"
 #include "storage/stored_chart.h"

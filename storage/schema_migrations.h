@@ -5,7 +5,7 @@
 #include <span>
 #include <string>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "storage/sqlite_connection.h"
 
 namespace reebdex {

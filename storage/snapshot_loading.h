@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "storage/model_index.h"
 #include "storage/sqlite_connection.h"
 

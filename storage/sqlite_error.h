@@ -7,7 +7,7 @@
 
 #include <string_view>
 
-#include "core/result.h"
+#include "core/base/result.h"
 
 struct sqlite3;
 

@@ -2,7 +2,7 @@
 // an error leaves the database as it was.
 #pragma once
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "storage/sqlite_connection.h"
 
 namespace reebdex {

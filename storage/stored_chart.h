@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "core/chart_set.h"
-#include "core/shape_signature.h"
+#include "core/matching/chart_set.h"
+#include "core/signatures/shape_signature.h"
 
 namespace reebdex {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "api/route_table.h"
-#include "core/mesh_writing.h"
+#include "core/mesh/mesh_writing.h"
 #include "support/daemon_process.h"
 #include "support/index_fingerprint.h"
 #include "support/raw_http.h"

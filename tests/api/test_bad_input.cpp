@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "api/url_text.h"
-#include "core/mesh_writing.h"
+#include "core/mesh/mesh_writing.h"
 #include "support/daemon_process.h"
 #include "support/index_fingerprint.h"
 #include "support/mesh_encodings.h"

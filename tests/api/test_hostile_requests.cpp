@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/mesh_writing.h"
+#include "core/mesh/mesh_writing.h"
 #include "support/http_testing.h"
 #include "support/index_fingerprint.h"
 #include "support/raw_http.h"

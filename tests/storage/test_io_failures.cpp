@@ -15,7 +15,7 @@
 #include <functional>
 #include <set>
 
-#include "core/mesh_writing.h"
+#include "core/mesh/mesh_writing.h"
 #include "storage/model_index.h"
 #include "support/faulty_vfs.h"
 #include "support/index_audit.h"

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "core/mesh_analysis.h"
-#include "core/mesh_writing.h"
+#include "core/mesh/mesh_writing.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "storage/model_index.h"
 #include "support/shapes.h"
 

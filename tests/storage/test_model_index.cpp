@@ -21,8 +21,8 @@
 #include <sstream>
 #include <thread>
 
-#include "core/mesh_writing.h"
-#include "core/ranking.h"
+#include "core/matching/ranking.h"
+#include "core/mesh/mesh_writing.h"
 #include "storage/model_index.h"
 #include "storage/schema_migrations.h"
 #include "support/shapes.h"

@@ -7,8 +7,8 @@
 
 #include <cstring>
 
-#include "core/mesh_analysis.h"
-#include "core/mesh_writing.h"
+#include "core/mesh/mesh_writing.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "storage/stored_chart.h"
 #include "support/shapes.h"
 

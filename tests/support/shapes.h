@@ -10,7 +10,7 @@
 #include <array>
 #include <vector>
 
-#include "core/mesh.h"
+#include "core/mesh/mesh.h"
 
 namespace reebdex::shapes {
 

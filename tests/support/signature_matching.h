@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/shape_signature.h"
+#include "core/signatures/shape_signature.h"
 
 namespace reebdex::testing {
 

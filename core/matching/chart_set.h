@@ -1,0 +1,36 @@
+// What ranking keeps of a shape: its charts' types, attributes and signatures, split by type
+// because disks are only ever matched with disks and annuli with annuli. Compact (one chart is
+// 524 bytes) so that tens of thousands of models stay in memory.
+#pragma once
+
+#include <vector>
+
+#include "core/signatures/shape_signature.h"
+
+namespace reebdex {
+
+struct ChartDescriptor {
+  int chart_id = 0;  // id in the shape's own chart list, for reporting matches
+  float area_ratio = 0;
+  float f_span_ratio = 0;
+  Signature signature{};
+  Signature log_signature{};  // log(max(lambda, 1e-3)), computed once: ranking calls no log
+};
+
+// Vanishing charts (a band between saddles at tied levels) have lambda near 0; the floor keeps
+// their logarithm finite and treats every lambda below it as the same.
+constexpr float kLogSignatureFloor = 1e-3f;
+
+void compute_log_signature(ChartDescriptor& chart);
+
+struct ChartSet {
+  std::vector<ChartDescriptor> disks;  // those around minima of f (feature points) first
+  std::vector<ChartDescriptor> annuli;
+  std::size_t minimum_disks = 0;  // disks[0, minimum_disks) hold a minimum, the rest a maximum
+
+  std::size_t size() const { return disks.size() + annuli.size(); }
+};
+
+ChartSet chart_set(const ShapeSignature& shape);
+
+}  // namespace reebdex

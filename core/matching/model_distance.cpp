@@ -1,0 +1,113 @@
+#include "core/matching/model_distance.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace reebdex {
+namespace {
+
+// Mean absolute difference of the 64 samples, in float so that it vectorises: this is the
+// innermost loop of ranking.
+double mean_absolute_difference(const Signature& a, const Signature& b) {
+  float sum = 0;
+  for (int k = 0; k < kSignatureSamples; ++k) sum += std::abs(a[k] - b[k]);
+  return double(sum) / kSignatureSamples;
+}
+
+// lambda = 0 everywhere, no area, no span.
+ChartDescriptor vanishing_chart() {
+  ChartDescriptor c;
+  compute_log_signature(c);
+  return c;
+}
+
+}  // namespace
+
+double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartMetric metric) {
+  switch (metric) {
+    case ChartMetric::signature_l1:
+      return mean_absolute_difference(a.signature, b.signature);
+    case ChartMetric::signature_log_l1:
+      return mean_absolute_difference(a.log_signature, b.log_signature);
+    case ChartMetric::attributes_l1:
+      return std::abs(double(a.area_ratio) - b.area_ratio) +
+             std::abs(double(a.f_span_ratio) - b.f_span_ratio);
+  }
+  return 0;
+}
+
+double ModelMatcher::unmatched_cost(const ChartDescriptor& c) const {
+  double cost = 0;
+  switch (options_.unmatched) {
+    case UnmatchedCost::free:
+      return 0;
+    case UnmatchedCost::constant:
+      cost = options_.unmatched_price;
+      break;
+    case UnmatchedCost::neutral:
+      cost = chart_distance(c, vanishing_chart(), options_.metric) +
+             options_.attribute_weight *
+                 chart_distance(c, ChartDescriptor{}, ChartMetric::attributes_l1);
+      break;
+  }
+  return options_.area_weighted ? cost * c.area_ratio : cost;
+}
+
+double ModelMatcher::match_type(std::span<const ChartDescriptor> a,
+                                std::span<const ChartDescriptor> b,
+                                std::vector<ChartMatch>* matches) {
+  const int rows = int(a.size()), cols = int(b.size());
+  costs_.resize(std::size_t(rows) * cols);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      double d = chart_distance(a[i], b[j], options_.metric);
+      if (options_.attribute_weight > 0)
+        d += options_.attribute_weight * chart_distance(a[i], b[j], ChartMetric::attributes_l1);
+      if (options_.area_weighted) d *= 0.5 * (double(a[i].area_ratio) + b[j].area_ratio);
+      costs_[std::size_t(i) * cols + j] = d;
+    }
+  double total = solver_.solve(costs_, rows, cols, &pairs_);
+  used_a_.assign(rows, 0);
+  used_b_.assign(cols, 0);
+  for (const auto& [i, j] : pairs_) {
+    used_a_[i] = used_b_[j] = 1;
+    if (matches)
+      matches->push_back({a[i].chart_id, b[j].chart_id, costs_[std::size_t(i) * cols + j]});
+  }
+  for (int i = 0; i < rows; ++i)
+    if (!used_a_[i]) total += unmatched_cost(a[i]);
+  for (int j = 0; j < cols; ++j)
+    if (!used_b_[j]) total += unmatched_cost(b[j]);
+  return total;
+}
+
+double ModelMatcher::total(const ChartSet& query, const ChartSet& model,
+                           std::vector<ChartMatch>* matches) {
+  double sum = match_type(query.annuli, model.annuli, matches);
+  if (options_.split_disks_by_extremum) {
+    const std::span<const ChartDescriptor> a(query.disks), b(model.disks);
+    sum += match_type(a.first(query.minimum_disks), b.first(model.minimum_disks), matches) +
+           match_type(a.subspan(query.minimum_disks), b.subspan(model.minimum_disks), matches);
+  } else {
+    sum += match_type(query.disks, model.disks, matches);
+  }
+  const double charts = double(std::max(query.size(), model.size()));
+  return options_.normalise_by_charts && charts > 0 ? sum / charts : sum;
+}
+
+double ModelMatcher::distance(const ChartSet& query, const ChartSet& model) {
+  return total(query, model, nullptr);
+}
+
+ModelDistance ModelMatcher::distance_with_matches(const ChartSet& query, const ChartSet& model) {
+  ModelDistance out;
+  out.distance = total(query, model, &out.matches);
+  return out;
+}
+
+ModelDistance model_distance(const ChartSet& query, const ChartSet& model,
+                             const ModelDistanceOptions& options) {
+  return ModelMatcher(options).distance_with_matches(query, model);
+}
+
+}  // namespace reebdex

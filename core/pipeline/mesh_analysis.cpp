@@ -1,0 +1,91 @@
+#include "core/pipeline/mesh_analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "core/cleaning/power_of_two_scale.h"
+#include "core/mesh/mesh_writing.h"
+
+namespace reebdex {
+namespace {
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+// A mesh of a few hundred vertices cannot resolve the level sets of f (on a tetrahedron the two
+// diameter ends are neighbours and the Reeb graph collapses to one arc): refine it first.
+void refine_coarse_mesh(CleanMesh& clean, int min_vertices) {
+  const int before = clean.mesh.vertex_count();
+  if (before >= min_vertices) return;
+  int rounds = 0;
+  while (clean.mesh.vertex_count() < min_vertices) {
+    clean.mesh = midpoint_subdivision(clean.mesh);
+    ++rounds;
+  }
+  clean.repairs.push_back({"subdivided_coarse_mesh", rounds,
+                           "subdivided " + std::to_string(rounds) +
+                               " times (midpoint, shape "
+                               "unchanged) from " +
+                               std::to_string(before) + " to " +
+                               std::to_string(clean.mesh.vertex_count()) + " vertices"});
+}
+
+Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
+                                  const AnalysisOptions& options) {
+  if (!soup) return soup.error();
+  if (auto stop = options.deadline.reached()) return *stop;
+  MeshAnalysis out;
+  out.read_ms = read_ms;
+  const auto start = std::chrono::steady_clock::now();
+  CleanOptions clean_options = options.clean;
+  clean_options.max_vertices = std::min(clean_options.max_vertices, options.read.max_vertices);
+  auto clean = clean_mesh(*soup, clean_options, options.deadline);
+  // The soup (a vector per face: 56 bytes a triangle) is not needed past cleaning; freed here
+  // it is not part of the signature's peak (270 MB of a 2M-vertex mesh's).
+  soup = PolygonSoup{};
+  if (!clean) return clean.error();
+  out.clean = std::move(*clean);
+  // Analysed with the largest side of the box in [0.5, 1), a power-of-two scaling: bit for bit the
+  // same charts as in the file's units for ordinary meshes, and no overflow or underflow (nor
+  // float edge lengths out of range) for coordinates of 1e-300 or 1e300. Given back in file units.
+  TriangleMesh& mesh = out.clean.mesh;
+  const int exponent = normalising_exponent(mesh.positions, mesh.triangles);
+  scale_positions(mesh.positions, exponent);
+  refine_coarse_mesh(out.clean, options.min_vertices);
+  out.clean_ms = elapsed_ms(start);
+  auto signature =
+      compute_shape_signature(mesh, out.clean.genus, options.signature, options.deadline);
+  scale_positions(mesh.positions, -exponent);
+  if (!signature) return signature.error();
+  out.signature = std::move(*signature);
+  scale_lengths(out.signature, -exponent);
+  return out;
+}
+
+}  // namespace
+
+Result<MeshAnalysis> analyse_mesh_file(const std::string& path, const AnalysisOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ReadOptions read = options.read;
+  read.deadline = &options.deadline;
+  auto soup = read_mesh_file(path, read);
+  return analyse_read(std::move(soup), elapsed_ms(start), options);
+}
+
+Result<MeshAnalysis> analyse_mesh_bytes(std::string_view bytes, MeshFormat format,
+                                        const AnalysisOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ReadOptions read = options.read;
+  read.deadline = &options.deadline;
+  auto soup = read_mesh(bytes, format, read);
+  return analyse_read(std::move(soup), elapsed_ms(start), options);
+}
+
+Result<MeshAnalysis> analyse_polygon_soup(const PolygonSoup& soup, const AnalysisOptions& options) {
+  return analyse_read(PolygonSoup(soup), 0, options);
+}
+
+}  // namespace reebdex

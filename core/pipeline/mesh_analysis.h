@@ -1,0 +1,42 @@
+// From a mesh file or its bytes to its Reeb charts: read, clean (with repairs reported), analyse.
+// The one entry point that the CLI, the indexer and the HTTP API share.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "core/base/analysis_deadline.h"
+#include "core/cleaning/mesh_cleaning.h"
+#include "core/reading/mesh_format.h"
+#include "core/reading/mesh_reader.h"
+#include "core/signatures/shape_signature.h"
+
+namespace reebdex {
+
+struct AnalysisOptions {
+  ReadOptions read;
+  CleanOptions clean;
+  SignatureOptions signature;
+  // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
+  int min_vertices = 500;
+  // Checked after reading (bounded by the body and vertex caps) and throughout cleaning and the
+  // signature; when reached, the analysis returns its error (analysis_timeout, _cancelled).
+  AnalysisDeadline deadline;
+};
+
+struct MeshAnalysis {
+  CleanMesh clean;
+  ShapeSignature signature;
+  double read_ms = 0, clean_ms = 0;
+  double total_ms() const { return read_ms + clean_ms + signature.timings_ms.total(); }
+};
+
+Result<MeshAnalysis> analyse_mesh_file(const std::string& path,
+                                       const AnalysisOptions& options = {});
+Result<MeshAnalysis> analyse_mesh_bytes(std::string_view bytes, MeshFormat format,
+                                        const AnalysisOptions& options = {});
+// For meshes built in memory (tests, benchmarks): cleaned and analysed like a file's.
+Result<MeshAnalysis> analyse_polygon_soup(const PolygonSoup& soup,
+                                          const AnalysisOptions& options = {});
+
+}  // namespace reebdex

@@ -1,0 +1,115 @@
+// The model distance: chart sets matched disks with disks and annuli with annuli by an optimal
+// assignment, left-over charts priced, totals normalised by the larger chart count.
+#include <gtest/gtest.h>
+
+#include "core/matching/model_distance.h"
+
+namespace reebdex {
+namespace {
+
+ChartDescriptor chart(int id, float lambda, float area = 0.1f, float span = 0.2f) {
+  ChartDescriptor c;
+  c.chart_id = id;
+  c.area_ratio = area;
+  c.f_span_ratio = span;
+  c.signature.fill(lambda);
+  compute_log_signature(c);
+  return c;
+}
+
+ModelDistanceOptions plain_l1(double price = 1.0) {
+  ModelDistanceOptions o;
+  o.metric = ChartMetric::signature_l1;
+  o.unmatched = UnmatchedCost::constant;
+  o.unmatched_price = price;
+  o.normalise_by_charts = false;
+  o.area_weighted = false;
+  return o;
+}
+
+TEST(ModelDistance, IdenticalSetsAreAtZero) {
+  ChartSet a{{chart(0, 0.5f), chart(1, 0.8f)}, {chart(2, 3.0f)}};
+  for (ChartMetric m :
+       {ChartMetric::signature_l1, ChartMetric::signature_log_l1, ChartMetric::attributes_l1}) {
+    ModelDistanceOptions o;
+    o.metric = m;
+    EXPECT_DOUBLE_EQ(model_distance(a, a, o).distance, 0);
+  }
+}
+
+TEST(ModelDistance, OptimalAssignmentNotGreedy) {
+  // Greedy would pair 0.5-0.55 (0.05) then 0.9-0.4 (0.5): 0.55. Optimal: 0.5-0.4 and 0.9-0.55:
+  // 0.1 + 0.35 = 0.45.
+  ChartSet a{{chart(0, 0.5f), chart(1, 0.9f)}, {}};
+  ChartSet b{{chart(0, 0.55f), chart(1, 0.4f)}, {}};
+  const ModelDistance d = model_distance(a, b, plain_l1());
+  EXPECT_NEAR(d.distance, 0.45, 1e-6);
+  ASSERT_EQ(d.matches.size(), 2u);
+}
+
+TEST(ModelDistance, DisksNeverMatchAnnuli) {
+  // a's disk looks exactly like b's annulus, but types must not mix: the disk is matched with
+  // b's disk (cost 1.0) and nothing is left over.
+  ChartSet a{{chart(0, 2.0f)}, {chart(1, 1.0f)}};
+  ChartSet b{{chart(5, 1.0f)}, {chart(6, 2.0f)}};
+  const ModelDistance d = model_distance(a, b, plain_l1());
+  EXPECT_NEAR(d.distance, 2.0, 1e-6);
+  for (const ChartMatch& m : d.matches)
+    EXPECT_TRUE((m.query_chart == 0 && m.model_chart == 5) ||
+                (m.query_chart == 1 && m.model_chart == 6));
+}
+
+TEST(ModelDistance, LeftOverChartsPayThePrice) {
+  ChartSet a{{chart(0, 0.5f), chart(1, 0.7f)}, {}};
+  ChartSet b{{chart(0, 0.5f), chart(1, 0.7f), chart(2, 0.9f)}, {chart(3, 4.0f)}};
+  EXPECT_NEAR(model_distance(a, b, plain_l1(0.25)).distance, 2 * 0.25, 1e-6);
+  ModelDistanceOptions free = plain_l1();
+  free.unmatched = UnmatchedCost::free;
+  EXPECT_NEAR(model_distance(a, b, free).distance, 0, 1e-9);
+  ModelDistanceOptions normalised = plain_l1(0.25);
+  normalised.normalise_by_charts = true;  // by max(2, 4) charts
+  EXPECT_NEAR(model_distance(a, b, normalised).distance, 0.5 / 4, 1e-6);
+}
+
+TEST(ModelDistance, NeutralPriceIsTheDistanceToAVanishingChart) {
+  ChartSet a{{chart(0, 0.5f)}, {}};
+  ChartSet b{{chart(0, 0.5f), chart(1, 0.8f)}, {}};
+  ModelDistanceOptions o = plain_l1();
+  o.unmatched = UnmatchedCost::neutral;
+  EXPECT_NEAR(model_distance(a, b, o).distance, 0.8, 1e-6);
+}
+
+TEST(ModelDistance, AreaWeightingScalesByMeanArea) {
+  ChartSet a{{chart(0, 0.5f, 0.2f)}, {}};
+  ChartSet b{{chart(0, 0.7f, 0.4f)}, {}};
+  ModelDistanceOptions o = plain_l1();
+  o.area_weighted = true;
+  EXPECT_NEAR(model_distance(a, b, o).distance, 0.2 * 0.3, 1e-6);
+}
+
+TEST(ModelDistance, LogMetricCountsRatiosEqually) {
+  // lambda 1 -> 2 and 100 -> 200 are the same ratio: equal log distances, very unequal L1.
+  ChartDescriptor one = chart(0, 1), two = chart(0, 2), hundred = chart(0, 100),
+                  two_hundred = chart(0, 200);
+  EXPECT_NEAR(chart_distance(one, two, ChartMetric::signature_log_l1),
+              chart_distance(hundred, two_hundred, ChartMetric::signature_log_l1), 1e-6);
+  EXPECT_NEAR(chart_distance(hundred, two_hundred, ChartMetric::signature_l1), 100, 1e-4);
+}
+
+TEST(ModelDistance, AttributesMetricIsTheHbaBaseline) {
+  ChartDescriptor a = chart(0, 1, 0.1f, 0.3f), b = chart(0, 5, 0.25f, 0.2f);
+  EXPECT_NEAR(chart_distance(a, b, ChartMetric::attributes_l1), 0.15 + 0.1, 1e-6);
+}
+
+TEST(ModelDistance, MatcherReuseGivesTheSameAnswers) {
+  ChartSet a{{chart(0, 0.5f), chart(1, 0.9f), chart(2, 0.1f)}, {chart(3, 2.0f)}};
+  ChartSet b{{chart(0, 0.55f), chart(1, 0.4f)}, {chart(2, 2.5f), chart(3, 1.0f)}};
+  ModelMatcher matcher(plain_l1());
+  const double first = matcher.distance(a, b);
+  matcher.distance(b, a);
+  EXPECT_DOUBLE_EQ(matcher.distance(a, b), first);
+  EXPECT_DOUBLE_EQ(model_distance(a, b, plain_l1()).distance, first);
+}
+
+}  // namespace
+}  // namespace reebdex
