@@ -8,9 +8,7 @@ StoredChart stored_chart(const ShapeSignature& shape, const ReebChart& chart, in
   stored.chart_index = index;
   stored.chart_id = chart.id;
   stored.type = chart.type;
-  // The same test chart_set() makes to put a disk among the minima.
-  stored.at_minimum = chart.type == ChartType::disk &&
-                      shape.reeb_graph.nodes[chart.lower_node].kind == CriticalKind::minimum;
+  stored.at_minimum = chart_group(shape, chart) == ChartGroup::minimum_disk;
   stored.area_ratio = chart.area_ratio;
   stored.f_span_ratio = chart.f_span_ratio;
   const std::vector<double>& perimeters = chart.boundary_perimeters;
@@ -19,13 +17,6 @@ StoredChart stored_chart(const ShapeSignature& shape, const ReebChart& chart, in
   stored.face_count = chart.face_count;
   stored.samples = chart.signature;
   return stored;
-}
-
-ChartDescriptor descriptor(const StoredChart& chart) {
-  ChartDescriptor d{
-      chart.chart_id, float(chart.area_ratio), float(chart.f_span_ratio), chart.samples, {}};
-  compute_log_signature(d);
-  return d;
 }
 
 }  // namespace
@@ -39,20 +30,16 @@ std::vector<StoredChart> stored_charts(const ShapeSignature& shape) {
 }
 
 ChartSet chart_set_from_stored(std::span<const StoredChart> charts) {
-  ChartSet set;
-  std::vector<ChartDescriptor> maximum_disks;
-  for (const StoredChart& chart : charts) {
-    if (chart.type == ChartType::annulus) {
-      set.annuli.push_back(descriptor(chart));
-    } else if (chart.at_minimum) {
-      set.disks.push_back(descriptor(chart));
-    } else {
-      maximum_disks.push_back(descriptor(chart));
-    }
+  std::vector<GroupedChart> grouped;
+  grouped.reserve(charts.size());
+  for (const StoredChart& c : charts) {
+    const ChartGroup group = c.type == ChartType::annulus ? ChartGroup::annulus
+                             : c.at_minimum               ? ChartGroup::minimum_disk
+                                                          : ChartGroup::maximum_disk;
+    grouped.push_back(
+        {group, chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, c.samples)});
   }
-  set.minimum_disks = set.disks.size();
-  set.disks.insert(set.disks.end(), maximum_disks.begin(), maximum_disks.end());
-  return set;
+  return chart_set(grouped);
 }
 
 }  // namespace reebdex

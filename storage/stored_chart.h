@@ -1,6 +1,6 @@
 // A Reeb chart as the charts table keeps it: what ranking needs (type, which end of f a disk
 // holds, attributes, samples) plus what listings show (perimeters, face count), and the way
-// back from stored rows to the ChartSet that core's chart_set() builds.
+// back from stored rows to the ChartSet that core's one builder makes.
 #pragma once
 
 #include <optional>
@@ -28,8 +28,7 @@ struct StoredChart {
 std::vector<StoredChart> stored_charts(const ShapeSignature& shape);
 
 // The ChartSet chart_set(shape) gives, bit for bit, from stored_charts(shape) in chart_index
-// order: disks at minima, then disks at maxima, then annuli, each group in chart order, with
-// attributes narrowed to float as chart_set() narrows them and the log signature recomputed.
+// order: each chart's group and descriptor passed to core's one ChartSet builder.
 ChartSet chart_set_from_stored(std::span<const StoredChart> charts);
 
 }  // namespace reebdex

@@ -10,23 +10,43 @@ void compute_log_signature(ChartDescriptor& chart) {
     chart.log_signature[k] = std::log(std::max(chart.signature[k], kLogSignatureFloor));
 }
 
-ChartSet chart_set(const ShapeSignature& shape) {
+ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
+                                 const Signature& signature) {
+  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}};
+  compute_log_signature(d);
+  return d;
+}
+
+ChartSet chart_set(std::span<const GroupedChart> charts) {
   ChartSet set;
   std::vector<ChartDescriptor> maximum_disks;
-  for (const ReebChart& c : shape.charts) {
-    ChartDescriptor d{c.id, float(c.area_ratio), float(c.f_span_ratio), c.signature, {}};
-    compute_log_signature(d);
-    if (c.type == ChartType::annulus) {
-      set.annuli.push_back(d);
-    } else if (shape.reeb_graph.nodes[c.lower_node].kind == CriticalKind::minimum) {
-      set.disks.push_back(d);
-    } else {
-      maximum_disks.push_back(d);
-    }
+  for (const GroupedChart& c : charts) {
+    if (c.group == ChartGroup::annulus)
+      set.annuli.push_back(c.descriptor);
+    else if (c.group == ChartGroup::minimum_disk)
+      set.disks.push_back(c.descriptor);
+    else
+      maximum_disks.push_back(c.descriptor);
   }
   set.minimum_disks = set.disks.size();
   set.disks.insert(set.disks.end(), maximum_disks.begin(), maximum_disks.end());
   return set;
+}
+
+ChartGroup chart_group(const ShapeSignature& shape, const ReebChart& chart) {
+  if (chart.type == ChartType::annulus) return ChartGroup::annulus;
+  return shape.reeb_graph.nodes[chart.lower_node].kind == CriticalKind::minimum
+             ? ChartGroup::minimum_disk
+             : ChartGroup::maximum_disk;
+}
+
+ChartSet chart_set(const ShapeSignature& shape) {
+  std::vector<GroupedChart> charts;
+  charts.reserve(shape.charts.size());
+  for (const ReebChart& c : shape.charts)
+    charts.push_back(
+        {chart_group(shape, c), chart_descriptor(c.id, c.area_ratio, c.f_span_ratio, c.signature)});
+  return chart_set(charts);
 }
 
 }  // namespace reebdex

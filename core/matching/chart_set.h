@@ -3,6 +3,7 @@
 // 524 bytes) so that tens of thousands of models stay in memory.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "core/signatures/shape_signature.h"
@@ -22,6 +23,9 @@ struct ChartDescriptor {
 constexpr float kLogSignatureFloor = 1e-3f;
 
 void compute_log_signature(ChartDescriptor& chart);
+// A chart's descriptor: attributes narrowed to float, the log signature computed.
+ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
+                                 const Signature& signature);
 
 struct ChartSet {
   std::vector<ChartDescriptor> disks;  // those around minima of f (feature points) first
@@ -31,6 +35,19 @@ struct ChartSet {
   std::size_t size() const { return disks.size() + annuli.size(); }
 };
 
+// Which part of a ChartSet a chart goes to.
+enum class ChartGroup { minimum_disk, maximum_disk, annulus };
+
+struct GroupedChart {
+  ChartGroup group;
+  ChartDescriptor descriptor;
+};
+
+// The one builder of ChartSets, for queries and stored models alike: disks at minima, then disks
+// at maxima, then annuli, each group in the order given.
+ChartSet chart_set(std::span<const GroupedChart> charts);
+// A disk whose lower node is a minimum of f holds a feature point: a minimum disk.
+ChartGroup chart_group(const ShapeSignature& shape, const ReebChart& chart);
 ChartSet chart_set(const ShapeSignature& shape);
 
 }  // namespace reebdex
