@@ -39,16 +39,22 @@ file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)
 add_library(reebdex_storage STATIC ${REEBDEX_STORAGE_SOURCES})
 target_link_libraries(reebdex_storage PUBLIC reebdex_core SQLite::SQLite3 ZLIB::ZLIB)
 
-# api/: routes, JSON codecs, auth, limits. Thin: parse, call core and storage, serialise.
+# catalog/: the use cases (collections, models, searches, reindexing), one call each for the
+# API and the command line. No HTTP.
+file(GLOB_RECURSE REEBDEX_CATALOG_SOURCES CONFIGURE_DEPENDS catalog/*.cpp)
+add_library(reebdex_catalog STATIC ${REEBDEX_CATALOG_SOURCES})
+target_link_libraries(reebdex_catalog PUBLIC reebdex_core reebdex_storage)
+
+# api/: routes, JSON codecs, auth, limits. Thin: parse, call the catalog, serialise.
 file(GLOB_RECURSE REEBDEX_API_SOURCES CONFIGURE_DEPENDS api/*.cpp)
 add_library(reebdex_api STATIC ${REEBDEX_API_SOURCES})
-target_link_libraries(reebdex_api PUBLIC reebdex_core reebdex_storage nlohmann_json::nlohmann_json
-                      PkgConfig::HTTPLIB)
+target_link_libraries(reebdex_api PUBLIC reebdex_catalog reebdex_core reebdex_storage
+                      nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 
 # server/: the `reebdex` executable (CLI subcommands).
 file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
-target_link_libraries(reebdex PRIVATE reebdex_api reebdex_storage)
+target_link_libraries(reebdex PRIVATE reebdex_api reebdex_catalog reebdex_storage)
 
 if(REEBDEX_FUZZ)
   add_subdirectory(fuzz)

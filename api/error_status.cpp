@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 54> kTable{{
+constexpr std::array<CodeStatus, 60> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -20,6 +20,7 @@ constexpr std::array<CodeStatus, 54> kTable{{
     {"invalid_name", 400},
     {"invalid_id", 400},
     {"invalid_path", 400},
+    {"invalid_setting", 400},
     {"mesh_missing", 400},
     {"mesh_empty", 400},
     {"mesh_parse_error", 400},
@@ -42,6 +43,10 @@ constexpr std::array<CodeStatus, 54> kTable{{
     // Already there.
     {"collection_exists", 409},
     {"model_exists", 409},
+    // The collection's settings: changed under a write, being changed, or other than asked.
+    {"settings_changed", 409},
+    {"reindex_running", 409},
+    {"settings_differ", 409},
     // Body limits.
     {"length_required", 411},
     {"body_too_large", 413},
@@ -61,6 +66,7 @@ constexpr std::array<CodeStatus, 54> kTable{{
     {"reeb_loops_mismatch", 422},
     {"reeb_chart_topology", 422},
     {"geometry_too_large", 422},
+    {"reindex_failed", 422},
     // The client closed its connection during the analysis: no one reads this answer; nginx's
     // 499 keeps it out of the 5xx that mean trouble on the server's side.
     {"analysis_cancelled", 499},
@@ -74,6 +80,7 @@ constexpr std::array<CodeStatus, 54> kTable{{
     {"analysis_timeout", 503},
     {"not_ready", 503},
     {"storage_busy", 503},
+    {"reindex_contended", 503},
     {"http_version_not_supported", 505},
     {"storage_full", 507},
 }};

@@ -1,11 +1,14 @@
 #include "storage/collection_table.h"
 
+#include "storage/settings_table.h"
+
 namespace reebdex {
 namespace {
 
 constexpr const char* kSelectCollections =
     "SELECT c.id, c.name, c.created_at, "
-    "(SELECT COUNT(*) FROM models m WHERE m.collection_id = c.id) FROM collections c ";
+    "(SELECT COUNT(*) FROM models m WHERE m.collection_id = c.id), c.settings_generation "
+    "FROM collections c ";
 
 CollectionRow read_collection(const SqliteStatement& row) {
   CollectionRow collection;
@@ -13,7 +16,18 @@ CollectionRow read_collection(const SqliteStatement& row) {
   collection.info.name = row.column_text(1);
   collection.info.created_at = row.column_text(2);
   collection.info.models = row.column_int64(3);
+  collection.info.settings_generation = row.column_int64(4);
   return collection;
+}
+
+Result<CollectionRow> with_settings(SqliteConnection& connection, CollectionRow row) {
+  Result<CollectionSettings> settings = read_settings(connection, row.row);
+  if (!settings) {
+    return make_error(settings.error().code,
+                      "collection " + row.info.name + ": " + settings.error().message);
+  }
+  row.info.settings = std::move(*settings);
+  return row;
 }
 
 }  // namespace
@@ -26,7 +40,9 @@ Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connectio
   Result<bool> row = select->bind_text(1, name).step();
   if (!row) return row.error();
   if (!*row) return std::optional<CollectionRow>();
-  return std::optional<CollectionRow>(read_collection(*select));
+  Result<CollectionRow> found = with_settings(connection, read_collection(*select));
+  if (!found) return found.error();
+  return std::optional<CollectionRow>(std::move(*found));
 }
 
 Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name) {
@@ -44,19 +60,29 @@ Result<std::vector<CollectionRow>> all_collections(SqliteConnection& connection)
   for (;;) {
     Result<bool> row = select->step();
     if (!row) return row.error();
-    if (!*row) return collections;
+    if (!*row) break;
     collections.push_back(read_collection(*select));
   }
+  for (CollectionRow& c : collections) {
+    Result<CollectionRow> found = with_settings(connection, std::move(c));
+    if (!found) return found.error();
+    c = std::move(*found);
+  }
+  return collections;
 }
 
 Result<std::int64_t> insert_collection(SqliteConnection& connection, const std::string& name,
-                                       const std::string& created_at) {
+                                       const std::string& created_at,
+                                       const CollectionSettings& settings) {
   Result<SqliteStatement> insert =
       connection.prepare("INSERT INTO collections (name, created_at) VALUES (?1, ?2)");
   if (!insert) return insert.error();
   Result<bool> done = insert->bind_text(1, name).bind_text(2, created_at).run();
   if (!done) return done.error();
-  return connection.last_insert_rowid();
+  const std::int64_t row = connection.last_insert_rowid();
+  Result<bool> written = write_settings(connection, row, settings);
+  if (!written) return written.error();
+  return row;
 }
 
 Result<bool> delete_collection_row(SqliteConnection& connection, std::int64_t row) {

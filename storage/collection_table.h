@@ -14,7 +14,7 @@ namespace reebdex {
 
 struct CollectionRow {
   std::int64_t row = 0;  // collections.id
-  CollectionInfo info;   // with its model count
+  CollectionInfo info;   // with its model count, settings and their generation
 };
 
 Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connection,
@@ -23,8 +23,10 @@ Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connectio
 Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name);
 // By name, as the snapshot sorts them.
 Result<std::vector<CollectionRow>> all_collections(SqliteConnection& connection);
+// With its settings (generation 1).
 Result<std::int64_t> insert_collection(SqliteConnection& connection, const std::string& name,
-                                       const std::string& created_at);
+                                       const std::string& created_at,
+                                       const CollectionSettings& settings);
 // Its models and their charts go with it (ON DELETE CASCADE).
 Result<bool> delete_collection_row(SqliteConnection& connection, std::int64_t row);
 

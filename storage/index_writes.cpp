@@ -1,9 +1,12 @@
 #include "storage/index_writes.h"
 
+#include <map>
+
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/model_table.h"
 #include "storage/name_validation.h"
+#include "storage/settings_table.h"
 #include "storage/snapshot_edits.h"
 #include "storage/utc_timestamp.h"
 
@@ -41,19 +44,26 @@ Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t 
   return existing ? existing->summary.created_at : model.row.summary.created_at;
 }
 
+Error settings_changed(const std::string& collection) {
+  return make_error("settings_changed", "the settings of collection " + collection +
+                                            " changed while the mesh was analysed");
+}
+
 }  // namespace
 
 Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& connection,
                                                              const IndexSnapshot& current,
-                                                             const std::string& name) {
+                                                             const std::string& name,
+                                                             const CollectionSettings& settings) {
   Result<std::optional<CollectionRow>> found = find_collection(connection, name);
   if (!found) return found.error();
   if (*found) return make_error("collection_exists", "a collection named " + name + " exists");
-  CollectionInfo info{name, 0, iso8601_utc_now()};
-  Result<std::int64_t> inserted = insert_collection(connection, name, info.created_at);
+  CollectionInfo info{name, 0, iso8601_utc_now(), settings, 1};
+  Result<std::int64_t> inserted = insert_collection(connection, name, info.created_at, settings);
   if (!inserted) return inserted.error();
   auto empty = std::make_shared<CollectionSnapshot>();
   empty->name = name;
+  empty->settings = settings;
   return WriteOutcome<CollectionInfo>{std::move(info), index_with_collection(current, empty)};
 }
 
@@ -73,6 +83,8 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
                                                    PreparedModel& model, bool replace) {
   Result<CollectionRow> owner = existing_collection(connection, collection);
   if (!owner) return owner.error();
+  if (model.settings_generation && *model.settings_generation != owner->info.settings_generation)
+    return settings_changed(collection);
   const std::string& id = model.row.summary.id;
   Result<std::optional<FoundModel>> existing = find_model(connection, owner->row, id);
   if (!existing) return existing.error();
@@ -91,6 +103,69 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
   auto changed = collection_with_model(*published_collection(current, collection), id,
                                        summary.label, std::move(model.chart_set));
   return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};
+}
+
+namespace {
+
+// The models whose rebuilt charts are missing or were made from other bytes than those stored.
+std::vector<std::string> changed_models(
+    const std::vector<ModelContent>& stored,
+    const std::map<std::string, const RebuiltCharts*>& rebuilt) {
+  std::vector<std::string> changed;
+  for (const ModelContent& m : stored) {
+    const auto it = rebuilt.find(m.id);
+    if (it == rebuilt.end() || it->second->content_hash != m.content_hash) changed.push_back(m.id);
+  }
+  return changed;
+}
+
+}  // namespace
+
+Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
+    SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
+    const CollectionSettings& settings, std::int64_t generation,
+    const std::vector<RebuiltCharts>& rebuilt) {
+  Result<CollectionRow> owner = existing_collection(connection, collection);
+  if (!owner) return owner.error();
+  if (owner->info.settings_generation != generation) return settings_changed(collection);
+  Result<std::vector<ModelContent>> stored = model_contents(connection, owner->row);
+  if (!stored) return stored.error();
+  std::map<std::string, const RebuiltCharts*> by_id;
+  for (const RebuiltCharts& r : rebuilt) by_id[r.id] = &r;
+  ReplaceOutcome outcome;
+  outcome.changed_ids = changed_models(*stored, by_id);
+  // Nothing written yet: the caller rebuilds the changed models and tries again.
+  if (!outcome.changed_ids.empty())
+    return WriteOutcome<ReplaceOutcome>{std::move(outcome),
+                                        std::make_shared<IndexSnapshot>(current)};
+
+  auto changed = std::make_shared<CollectionSnapshot>(*published_collection(current, collection));
+  for (const ModelContent& m : *stored) {
+    const RebuiltCharts& r = *by_id.at(m.id);
+    Result<bool> done = update_model_analysis(connection, m.row, r);
+    if (done) done = delete_charts(connection, m.row);
+    if (done) done = insert_charts(connection, m.row, r.charts);
+    if (!done) return done.error();
+  }
+  if (Result<bool> done = write_settings(connection, owner->row, settings); !done)
+    return done.error();
+  if (Result<bool> done = write_settings_generation(connection, owner->row, generation + 1); !done)
+    return done.error();
+  // The snapshot is in step with the rows (both change only under the writer's lock), so its
+  // models are the stored ones, in the same order.
+  for (std::size_t i = 0; i < changed->ids.size(); ++i) {
+    const auto it = by_id.find(changed->ids[i]);
+    if (it == by_id.end())
+      return make_error("storage_error", "the snapshot of " + collection + " is out of step");
+    changed->charts[i] = it->second->chart_set;
+  }
+  changed->settings = settings;
+  changed->settings_generation = generation + 1;
+  outcome.replaced = true;
+  outcome.info = owner->info;
+  outcome.info.settings = settings;
+  outcome.info.settings_generation = generation + 1;
+  return WriteOutcome<ReplaceOutcome>{std::move(outcome), index_with_collection(current, changed)};
 }
 
 Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,

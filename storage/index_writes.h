@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/base/result.h"
 #include "storage/model_index.h"
@@ -21,15 +22,22 @@ struct WriteOutcome {
 
 Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& connection,
                                                              const IndexSnapshot& current,
-                                                             const std::string& name);
+                                                             const std::string& name,
+                                                             const CollectionSettings& settings);
 Result<WriteOutcome<bool>> delete_collection_write(SqliteConnection& connection,
                                                    const IndexSnapshot& current,
                                                    const std::string& name);
-// Replacing keeps the model's row (and its created_at) and replaces all of its charts.
+// "settings_changed" when the model carries a settings generation that is no longer the
+// collection's. Replacing keeps the model's row (and its created_at) and replaces all of its
+// charts.
 Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
                                                    const IndexSnapshot& current,
                                                    const std::string& collection,
                                                    PreparedModel& model, bool replace);
+Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
+    SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
+    const CollectionSettings& settings, std::int64_t generation,
+    const std::vector<RebuiltCharts>& rebuilt);
 Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,
                                               const IndexSnapshot& current,
                                               const std::string& collection, const std::string& id);

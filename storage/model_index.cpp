@@ -82,11 +82,12 @@ std::shared_ptr<const IndexSnapshot> ModelIndex::snapshot() const {
   return state_->published.load();
 }
 
-Result<CollectionInfo> ModelIndex::create_collection(const std::string& name) {
+Result<CollectionInfo> ModelIndex::create_collection(const std::string& name,
+                                                     const CollectionSettings& settings) {
   return without_exceptions([&]() -> Result<CollectionInfo> {
     if (auto error = check_name(name, "collection name")) return *error;
     return state_->write<CollectionInfo>([&](SqliteConnection& c, const IndexSnapshot& current) {
-      return insert_collection_write(c, current, name);
+      return insert_collection_write(c, current, name, settings);
     });
   });
 }
@@ -108,6 +109,18 @@ Result<ModelSummary> ModelIndex::put_model(const std::string& collection, const 
     if (!prepared) return prepared.error();
     return state_->write<ModelSummary>([&](SqliteConnection& c, const IndexSnapshot& current) {
       return put_model_write(c, current, collection, *prepared, replace);
+    });
+  });
+}
+
+Result<ReplaceOutcome> ModelIndex::replace_charts(const std::string& collection,
+                                                  const CollectionSettings& settings,
+                                                  std::int64_t generation,
+                                                  const std::vector<RebuiltCharts>& rebuilt) {
+  return without_exceptions([&]() -> Result<ReplaceOutcome> {
+    if (auto error = check_names(collection, nullptr)) return *error;
+    return state_->write<ReplaceOutcome>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return replace_charts_write(c, current, collection, settings, generation, rebuilt);
     });
   });
 }

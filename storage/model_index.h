@@ -13,13 +13,17 @@
 
 #include "core/base/result.h"
 #include "core/matching/chart_set.h"
+#include "core/pipeline/collection_settings.h"
 #include "core/pipeline/mesh_analysis.h"
+#include "storage/stored_chart.h"
 
 namespace reebdex {
 
 // One collection as searches see it: parallel arrays, immutable once published.
 struct CollectionSnapshot {
   std::string name;
+  CollectionSettings settings;  // what every chart of it was made with, and queries must be
+  std::int64_t settings_generation = 1;
   std::vector<std::string> ids;
   std::vector<std::string> labels;
   std::vector<ChartSet> charts;
@@ -35,6 +39,8 @@ struct CollectionInfo {
   std::string name;
   std::int64_t models = 0;
   std::string created_at;  // ISO 8601, UTC
+  CollectionSettings settings;
+  std::int64_t settings_generation = 1;  // bumped by every change of the settings
 };
 
 struct ModelSummary {
@@ -55,6 +61,30 @@ struct ModelToStore {
   std::string mesh_bytes;  // as uploaded
   MeshFormat format = MeshFormat::unknown;
   const MeshAnalysis* analysis = nullptr;
+  // The collection's settings generation the analysis was made under: the write is refused
+  // ("settings_changed") if the settings have changed since. Unset: not checked.
+  std::optional<std::int64_t> settings_generation;
+};
+
+// A stored model's charts made again under new settings (replace_charts): what the index keeps
+// of its analysis, small enough to hold for a whole collection.
+struct RebuiltCharts {
+  std::string id;
+  std::string content_hash;  // of the stored mesh the analysis was made from
+  int vertices = 0, faces = 0, genus = 0;
+  double surface_area = 0;
+  std::vector<StoredChart> charts;
+  ChartSet chart_set;
+};
+RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
+                             const MeshAnalysis& analysis);
+
+struct ReplaceOutcome {
+  bool replaced = false;
+  // When not replaced: the models added, replaced or deleted since their charts were rebuilt
+  // (their content hash differs, or no rebuilt charts were given for them); rebuild those first.
+  std::vector<std::string> changed_ids;
+  CollectionInfo info;  // when replaced: the collection with its new settings
 };
 
 struct StoredMesh {
@@ -63,7 +93,8 @@ struct StoredMesh {
   std::string label;
 };
 
-// Error codes: "storage_error" (SQLite failed; message has its text), "storage_full" (no
+// Error codes: "settings_changed" (a write analysed under settings a reindex has replaced),
+// "storage_error" (SQLite failed; message has its text), "storage_full" (no
 // space left for a write), "storage_corrupt"
 // (a chart BLOB of the wrong length, an unknown schema version), "collection_not_found",
 // "collection_exists", "model_not_found", "model_exists", "invalid_name".
@@ -80,12 +111,19 @@ class ModelIndex {
   std::shared_ptr<const IndexSnapshot> snapshot() const;
 
   // Writes (serialised internally on the one writer connection). Each publishes a new snapshot.
-  Result<CollectionInfo> create_collection(const std::string& name);
+  Result<CollectionInfo> create_collection(const std::string& name,
+                                           const CollectionSettings& settings = {});
   Result<bool> delete_collection(const std::string& name);
   // A model and its charts in one transaction; "model_exists" unless replace is true.
   Result<ModelSummary> put_model(const std::string& collection, const ModelToStore& model,
                                  bool replace);
   Result<bool> delete_model(const std::string& collection, const std::string& id);
+  // In one transaction: every model's charts replaced by `rebuilt`, the settings written and
+  // the generation bumped; or nothing at all when a model changed since (see ReplaceOutcome).
+  // "settings_changed" if the generation is no longer `generation`.
+  Result<ReplaceOutcome> replace_charts(const std::string& collection,
+                                        const CollectionSettings& settings, std::int64_t generation,
+                                        const std::vector<RebuiltCharts>& rebuilt);
 
   // Reads (from the writer connection, under its lock; they are rare and small).
   Result<std::vector<CollectionInfo>> collections();

@@ -85,6 +85,22 @@ Result<std::vector<ModelKey>> model_keys(SqliteConnection& connection,
   }
 }
 
+Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
+                                                 std::int64_t collection_row) {
+  Result<SqliteStatement> select = connection.prepare(
+      "SELECT id, external_id, content_hash FROM models WHERE collection_id = ?1 "
+      "ORDER BY external_id");
+  if (!select) return select.error();
+  select->bind_int64(1, collection_row);
+  std::vector<ModelContent> contents;
+  for (;;) {
+    Result<bool> row = select->step();
+    if (!row) return row.error();
+    if (!*row) return contents;
+    contents.push_back({select->column_int64(0), select->column_text(1), select->column_text(2)});
+  }
+}
+
 Result<std::optional<CompressedMesh>> find_mesh(SqliteConnection& connection,
                                                 std::int64_t collection_row,
                                                 const std::string& id) {
@@ -125,6 +141,21 @@ Result<bool> update_model(SqliteConnection& connection, std::int64_t model_row,
   update->bind_int64(1, model_row);
   bind_written_columns(*update, model);
   return update->run();
+}
+
+Result<bool> update_model_analysis(SqliteConnection& connection, std::int64_t model_row,
+                                   const RebuiltCharts& rebuilt) {
+  Result<SqliteStatement> update = connection.prepare(
+      "UPDATE models SET vertices = ?2, faces = ?3, genus = ?4, surface_area = ?5, "
+      "signature_version = ?6 WHERE id = ?1");
+  if (!update) return update.error();
+  return update->bind_int64(1, model_row)
+      .bind_int64(2, rebuilt.vertices)
+      .bind_int64(3, rebuilt.faces)
+      .bind_int64(4, rebuilt.genus)
+      .bind_double(5, rebuilt.surface_area)
+      .bind_int64(6, kSignatureVersion)
+      .run();
 }
 
 Result<bool> delete_model_row(SqliteConnection& connection, std::int64_t model_row) {

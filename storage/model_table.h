@@ -49,11 +49,22 @@ Result<std::vector<ModelKey>> model_keys(SqliteConnection& connection, std::int6
 Result<std::optional<CompressedMesh>> find_mesh(SqliteConnection& connection,
                                                 std::int64_t collection_row, const std::string& id);
 
+struct ModelContent {
+  std::int64_t row = 0;
+  std::string id, content_hash;
+};
+// In external-id order.
+Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
+                                                 std::int64_t collection_row);
+
 Result<std::int64_t> insert_model(SqliteConnection& connection, std::int64_t collection_row,
                                   const ModelRow& model);
 // Everything but the external id and created_at, which stay those of the first write.
 Result<bool> update_model(SqliteConnection& connection, std::int64_t model_row,
                           const ModelRow& model);
+// The columns an analysis sets, from charts made again (the signature version is this build's).
+Result<bool> update_model_analysis(SqliteConnection& connection, std::int64_t model_row,
+                                   const RebuiltCharts& rebuilt);
 // Its charts go with it (ON DELETE CASCADE).
 Result<bool> delete_model_row(SqliteConnection& connection, std::int64_t model_row);
 

@@ -34,7 +34,22 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   prepared.row.compressed_mesh = std::move(*compressed);
   prepared.charts = stored_charts(analysis.signature);
   prepared.chart_set = chart_set_from_stored(prepared.charts);
+  prepared.settings_generation = model.settings_generation;
   return prepared;
+}
+
+RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
+                             const MeshAnalysis& analysis) {
+  RebuiltCharts rebuilt;
+  rebuilt.id = std::move(id);
+  rebuilt.content_hash = std::move(content_hash);
+  rebuilt.vertices = analysis.clean.mesh.vertex_count();
+  rebuilt.faces = analysis.clean.mesh.triangle_count();
+  rebuilt.genus = analysis.signature.genus;
+  rebuilt.surface_area = analysis.signature.surface_area;
+  rebuilt.charts = stored_charts(analysis.signature);
+  rebuilt.chart_set = chart_set_from_stored(rebuilt.charts);
+  return rebuilt;
 }
 
 }  // namespace reebdex

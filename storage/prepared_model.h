@@ -2,6 +2,7 @@
 // compressing a mesh takes milliseconds that other writers need not wait for).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/base/result.h"
@@ -16,6 +17,7 @@ struct PreparedModel {
   ModelRow row;
   std::vector<StoredChart> charts;
   ChartSet chart_set;  // what the snapshot will hold, as a load would rebuild it
+  std::optional<std::int64_t> settings_generation;  // ModelToStore's
 };
 
 // "invalid_name" for a bad id or label, "mesh_too_large", "storage_error" without an analysis.

@@ -53,6 +53,42 @@ CREATE TABLE charts (
 ) WITHOUT ROWID;
 )sql";
 
+// Version 2. Each collection keeps the settings its charts were made with (one row a setting, as
+// the text of core/pipeline/collection_settings), and a generation that every reindex bumps, so a
+// write analysed under older settings can tell. Existing collections get the defaults of the
+// code that wrote version 1 files (spelled out here: later defaults must not rewrite history),
+// and the oldest signature version among their models.
+const char* const kVersion2 = R"sql(
+CREATE TABLE collection_settings (
+  collection_id INTEGER NOT NULL REFERENCES collections(id) ON DELETE CASCADE,
+  key TEXT NOT NULL,
+  value TEXT NOT NULL,
+  PRIMARY KEY (collection_id, key)
+) WITHOUT ROWID;
+ALTER TABLE collections ADD COLUMN settings_generation INTEGER NOT NULL DEFAULT 1;
+INSERT INTO collection_settings (collection_id, key, value)
+  SELECT c.id, d.key, d.value FROM collections c, (
+    SELECT 'persistence' AS key, '0.07' AS value UNION ALL
+    SELECT 'feature_radius', '0.1' UNION ALL
+    SELECT 'span_floor', '0.02' UNION ALL
+    SELECT 'max_vertices', '2000000' UNION ALL
+    SELECT 'max_faces', '8000000' UNION ALL
+    SELECT 'min_vertices', '500' UNION ALL
+    SELECT 'max_hole_area', '0.3' UNION ALL
+    SELECT 'chart_metric', 'log' UNION ALL
+    SELECT 'unmatched', 'constant' UNION ALL
+    SELECT 'unmatched_price', '1' UNION ALL
+    SELECT 'area_weight', 'true' UNION ALL
+    SELECT 'attribute_weight', '0' UNION ALL
+    SELECT 'normalise', 'false' UNION ALL
+    SELECT 'split_disks', 'false') d;
+INSERT INTO collection_settings (collection_id, key, value)
+  SELECT c.id, 'signature_version',
+         CAST(COALESCE((SELECT MIN(m.signature_version) FROM models m WHERE m.collection_id = c.id),
+                       2) AS TEXT)
+  FROM collections c;
+)sql";
+
 Result<int> user_version(SqliteConnection& connection) {
   Result<SqliteStatement> statement = connection.prepare("PRAGMA user_version");
   if (!statement) return statement.error();
@@ -82,6 +118,7 @@ Result<bool> apply(SqliteConnection& connection, const SchemaMigration& migratio
 std::span<const SchemaMigration> schema_migrations() {
   static const SchemaMigration kMigrations[] = {
       {"collections, models and charts", kVersion1},
+      {"the settings of each collection", kVersion2},
   };
   return kMigrations;
 }

@@ -47,6 +47,8 @@ std::shared_ptr<const CollectionSnapshot> collection_with_model(const Collection
   const bool replace = at < before.ids.size() && before.ids[at] == id;
   auto after = std::make_shared<CollectionSnapshot>();
   after->name = before.name;
+  after->settings = before.settings;
+  after->settings_generation = before.settings_generation;
   after->ids = copy_with(before.ids, at, replace, id);
   after->labels = copy_with(before.labels, at, replace, label);
   after->charts = copy_with(before.charts, at, replace, std::move(charts));
@@ -60,6 +62,8 @@ std::shared_ptr<const CollectionSnapshot> collection_without_model(const Collect
     return std::make_shared<CollectionSnapshot>(before);
   auto after = std::make_shared<CollectionSnapshot>();
   after->name = before.name;
+  after->settings = before.settings;
+  after->settings_generation = before.settings_generation;
   after->ids = copy_without(before.ids, at);
   after->labels = copy_without(before.labels, at);
   after->charts = copy_without(before.charts, at);

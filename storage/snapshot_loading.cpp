@@ -15,6 +15,8 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
   if (!keys) return keys.error();
   auto collection = std::make_shared<CollectionSnapshot>();
   collection->name = row.info.name;
+  collection->settings = row.info.settings;
+  collection->settings_generation = row.info.settings_generation;
   collection->ids.reserve(keys->size());
   collection->labels.reserve(keys->size());
   collection->charts.reserve(keys->size());

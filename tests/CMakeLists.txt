@@ -20,7 +20,7 @@ set(REEBDEX_CGAL_MESHES_DIR "${CMAKE_BINARY_DIR}/cgal-data/meshes" CACHE PATH
     "data/meshes of Debian's libcgal-demo, unpacked by scripts/fetch-test-data")
 
 # One executable per test file, so that each file builds and runs on its own.
-file(GLOB_RECURSE REEBDEX_TEST_FILES CONFIGURE_DEPENDS core/test_*.cpp storage/test_*.cpp api/test_*.cpp server/test_*.cpp)
+file(GLOB_RECURSE REEBDEX_TEST_FILES CONFIGURE_DEPENDS core/test_*.cpp storage/test_*.cpp catalog/test_*.cpp api/test_*.cpp server/test_*.cpp)
 # GoogleTest, nlohmann::json and cpp-httplib's header are most of each test file's compile
 # time: they are compiled once, into the first test's precompiled header, which the others reuse
 # (they share its flags and definitions).

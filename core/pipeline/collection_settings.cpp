@@ -265,11 +265,14 @@ std::optional<Error> set_setting(CollectionSettings& settings, std::string_view 
     return make_error("invalid_setting", "unknown setting '" + std::string(name.substr(0, 64)) +
                                              "' (settings: " + known + ")");
   }
-  if (!f->spec.user_settable && !internal)
-    return make_error("invalid_setting",
-                      std::string(f->spec.name) + " is set by reebdex, not by a request");
   Result<double> value = parse_value(*f, text);
   if (!value) return value.error();
+  // Settings read back from a collection may be given again (a copy of one collection's
+  // settings for another): reebdex's own only with the value it would set itself.
+  if (!f->spec.user_settable && !internal && *value != f->get(CollectionSettings{}))
+    return make_error("invalid_setting", std::string(f->spec.name) + " is set by reebdex (" +
+                                             field_text(*f, CollectionSettings{}) +
+                                             "), not by a request");
   f->set(settings, *value);
   return std::nullopt;
 }

@@ -47,8 +47,8 @@ SettingTexts setting_texts(const CollectionSettings& settings);
 std::string setting_text(const CollectionSettings& settings, std::string_view name);
 
 // Sets one setting from its text. "invalid_setting" naming the setting for an unknown name, a
-// value that does not parse or is out of range, and a setting reebdex keeps for itself (unless
-// `internal`, for reading stored settings back).
+// value that does not parse or is out of range, and a setting reebdex keeps for itself set to
+// another value than reebdex's own (unless `internal`, for reading stored settings back).
 std::optional<Error> set_setting(CollectionSettings& settings, std::string_view name,
                                  std::string_view text, bool internal = false);
 // Every pair in order; the first refusal stops.

@@ -96,6 +96,9 @@ TEST(CollectionSettings, TheVersionIsSetOnlyInternally) {
   EXPECT_FALSE(set_setting(s, "signature_version", "1", true));
   EXPECT_EQ(s.signature_version, 1);
   EXPECT_FALSE(find_setting("signature_version")->user_settable);
+  // Given with reebdex's own value (settings copied from another collection), it is a no-op.
+  CollectionSettings copy;
+  EXPECT_FALSE(set_settings(copy, setting_texts(CollectionSettings{})));
   EXPECT_TRUE(find_setting("persistence")->user_settable);
   EXPECT_EQ(find_setting("nope"), nullptr);
 }

@@ -1,0 +1,166 @@
+// The use cases of reebdex, one call each, for the HTTP API and the command line alike: the
+// collections and their settings, the models, the searches, reindexing and the index copy.
+// Between api/ + server/ above (which parse, call one of these and serialise) and storage/ +
+// core/ below. Knows nothing of HTTP. See docs/api.md (layers) and docs/storage.md (settings).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <mutex>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "catalog/write_gate.h"
+#include "core/base/result.h"
+#include "core/matching/ranking.h"
+#include "core/pipeline/collection_settings.h"
+#include "core/pipeline/mesh_analysis.h"
+#include "storage/model_index.h"
+
+namespace reebdex {
+
+// How a mesh is analysed: the daemon queues each analysis for a slot and stops it at its time
+// limit; the command line runs it at once. `ms` gets the analysis's own time.
+using MeshAnalyser = std::function<Result<MeshAnalysis>(
+    std::string_view bytes, MeshFormat format, const AnalysisOptions& options, double* ms)>;
+Result<MeshAnalysis> analyse_at_once(std::string_view bytes, MeshFormat format,
+                                     const AnalysisOptions& options, double* ms);
+
+struct CatalogOptions {
+  CollectionSettings defaults;  // of new collections, and of signatures() (no collection)
+  int ranking_threads = 0;      // rank_models(): 0 = the machine's cores
+  int reindex_threads = 0;      // analyses at once during a reindex: 0 = the machine's cores
+};
+
+struct CollectionView {
+  CollectionInfo info;
+  std::size_t disks = 0, annuli = 0;
+};
+
+struct ModelUpload {
+  std::string id, label;
+  std::string bytes;
+  MeshFormat format = MeshFormat::unknown;
+};
+
+struct StoredModel {
+  ModelSummary summary;
+  MeshAnalysis analysis;
+};
+
+struct ModelPage {
+  std::vector<ModelSummary> models;
+  std::int64_t total = 0;
+};
+
+struct ModelView {
+  ModelSummary summary;
+  std::optional<ChartSet> charts;  // as ranking holds them (absent only mid-delete)
+};
+
+// A stored model analysed again with its collection's settings: the charts the index holds.
+struct ChartsView {
+  ModelSummary summary;
+  MeshAnalysis analysis;
+};
+
+struct SearchAnswer {
+  MeshAnalysis analysis;
+  ChartSet query;
+  std::vector<RankedModel> ranked;
+  std::shared_ptr<const CollectionSnapshot> collection;  // what `ranked` indexes into
+  double analysis_ms = 0, ranking_ms = 0;
+};
+
+struct SimilarAnswer {
+  std::shared_ptr<const CollectionSnapshot> collection;
+  int query = 0;  // the stored model's position in `collection`
+  std::vector<RankedModel> ranked;
+  double ranking_ms = 0;
+};
+
+struct ReindexReport {
+  CollectionInfo info;  // with the new settings
+  std::size_t models = 0;
+  std::size_t analyses = 0;  // more than models when models changed during the reindex
+  std::vector<std::string> changed_settings;
+  double seconds = 0;
+};
+
+// Called from the reindex's threads, under its lock: models analysed so far, models to analyse.
+using ReindexProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+class Catalog {
+ public:
+  Catalog(ModelIndex& index, CatalogOptions options, MeshAnalyser analyser);
+
+  // Set before serving; read by every call.
+  CatalogOptions options;
+
+  ModelIndex& index() { return index_; }
+
+  // ---- collections (catalog/collection_cases.cpp) ----
+  // The defaults with `settings` applied ("invalid_setting" names a bad one).
+  Result<CollectionInfo> create_collection(const std::string& name, const SettingTexts& settings);
+  // The collection, created with `settings` if absent; "settings_differ" if it exists and a
+  // setting given differs from its own (those change only by reindex).
+  Result<CollectionInfo> open_or_create_collection(const std::string& name,
+                                                   const SettingTexts& settings);
+  Result<std::vector<CollectionInfo>> collections();
+  Result<CollectionView> collection(const std::string& name);
+  Result<bool> delete_collection(const std::string& name);
+  // "collection_not_found" unless the collection exists (cheap: the published snapshot).
+  std::optional<Error> check_collection(const std::string& name) const;
+
+  // ---- models (catalog/model_cases.cpp) ----
+  // Analysed with the collection's settings; "model_exists" unless replace.
+  Result<StoredModel> put_model(const std::string& collection, ModelUpload upload, bool replace);
+  // As put_model(replace), unless the stored model of that id has the same bytes: then nothing
+  // is analysed and the answer is false.
+  Result<bool> put_model_if_changed(const std::string& collection, ModelUpload upload);
+  Result<ModelPage> models(const std::string& collection, std::int64_t offset, std::int64_t limit);
+  Result<ModelView> model(const std::string& collection, const std::string& id);
+  Result<bool> delete_model(const std::string& collection, const std::string& id);
+  Result<StoredMesh> mesh(const std::string& collection, const std::string& id);
+  Result<ChartsView> charts_view(const std::string& collection, const std::string& id);
+
+  // ---- searches (catalog/search_cases.cpp) ----
+  // The upload analysed and ranked with the collection's settings, against its charts of those
+  // settings even when a reindex swaps them meanwhile.
+  Result<SearchAnswer> search(const std::string& collection, std::string_view bytes,
+                              MeshFormat format, int k);
+  Result<SimilarAnswer> similar(const std::string& collection, const std::string& id, int k);
+  // Charts and signatures with the default settings; nothing stored.
+  Result<MeshAnalysis> signatures(std::string_view bytes, MeshFormat format, double* ms);
+
+  // ---- reindexing (catalog/reindex.cpp) ----
+  // Every stored mesh analysed again with the collection's settings changed by `changes` (none:
+  // the same settings, e.g. after a change of the signature code) while searches go on with the
+  // old charts; then all swapped in one transaction. Any model failing its analysis leaves the
+  // collection as it was ("reindex_failed"); one reindex of a collection at a time
+  // ("reindex_running").
+  Result<ReindexReport> reindex(const std::string& collection, const SettingTexts& changes,
+                                const ReindexProgress& progress = {});
+
+  // ---- the index as a whole (catalog/catalog.cpp) ----
+  Result<bool> write_copy(const std::string& path);
+
+ private:
+  Result<MeshAnalysis> analyse(std::string_view bytes, MeshFormat format,
+                               const AnalysisOptions& options, double* ms = nullptr) const;
+
+  ModelIndex& index_;
+  MeshAnalyser analyser_;
+  WriteGate write_gate_;  // closed by a reindex for its last catch-up
+  std::mutex reindexing_mutex_;
+  std::set<std::string> reindexing_;  // collections being reindexed
+};
+
+// The id of an upload given none: its file name's stem, else the start of its content hash.
+std::string default_model_id(const std::string& filename, std::string_view bytes);
+
+}  // namespace reebdex

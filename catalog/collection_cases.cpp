@@ -1,0 +1,72 @@
+// The collection use cases: create (with settings), open-or-create (the command line's index),
+// list, read with chart counts, delete.
+#include "catalog/catalog.h"
+
+namespace reebdex {
+namespace {
+
+Result<CollectionSettings> settings_with(const CollectionSettings& base,
+                                         const SettingTexts& changes) {
+  CollectionSettings settings = base;
+  if (auto refused = set_settings(settings, changes)) return *refused;
+  settings.signature_version = kSignatureVersion;
+  return settings;
+}
+
+}  // namespace
+
+Result<CollectionInfo> Catalog::create_collection(const std::string& name,
+                                                  const SettingTexts& settings) {
+  Result<CollectionSettings> chosen = settings_with(options.defaults, settings);
+  if (!chosen) return chosen.error();
+  return index_.create_collection(name, *chosen);
+}
+
+Result<CollectionInfo> Catalog::open_or_create_collection(const std::string& name,
+                                                          const SettingTexts& settings) {
+  Result<CollectionInfo> existing = index_.collection(name);
+  if (!existing) {
+    if (existing.error().code != "collection_not_found") return existing.error();
+    return create_collection(name, settings);
+  }
+  Result<CollectionSettings> wanted = settings_with(existing->settings, settings);
+  if (!wanted) return wanted.error();
+  for (const std::string& differing : differing_settings(*wanted, existing->settings)) {
+    if (differing == "signature_version") continue;
+    return make_error("settings_differ",
+                      "collection " + name + " has " + differing + " = " +
+                          setting_text(existing->settings, differing) +
+                          "; a collection's settings change only by reindexing it (reebdex "
+                          "reindex --collection " +
+                          name + " --set " + differing + "=VALUE)");
+  }
+  return existing;
+}
+
+Result<std::vector<CollectionInfo>> Catalog::collections() {
+  return index_.collections();
+}
+
+Result<CollectionView> Catalog::collection(const std::string& name) {
+  Result<CollectionInfo> info = index_.collection(name);
+  if (!info) return info.error();
+  CollectionView view{std::move(*info)};
+  if (const auto c = index_.snapshot()->find(name)) {
+    for (const ChartSet& s : c->charts) {
+      view.disks += s.disks.size();
+      view.annuli += s.annuli.size();
+    }
+  }
+  return view;
+}
+
+Result<bool> Catalog::delete_collection(const std::string& name) {
+  return index_.delete_collection(name);
+}
+
+std::optional<Error> Catalog::check_collection(const std::string& name) const {
+  if (index_.snapshot()->find(name)) return std::nullopt;
+  return make_error("collection_not_found", "no collection '" + name + "'");
+}
+
+}  // namespace reebdex

@@ -1,0 +1,83 @@
+// The model use cases: store (analysed with the collection's settings), list, read, delete, the
+// stored mesh, and the stored mesh analysed again for drawing.
+#include <algorithm>
+
+#include "catalog/catalog.h"
+
+namespace reebdex {
+namespace {
+
+// A write analysed under settings that a reindex replaced before it committed is analysed again
+// with the new ones; more than this many reindexes during one write is not worth waiting out.
+constexpr int kWriteAttempts = 3;
+
+}  // namespace
+
+Result<StoredModel> Catalog::put_model(const std::string& collection, ModelUpload upload,
+                                       bool replace) {
+  const WriteGate::Passage passage(write_gate_);
+  for (int attempt = 0;; ++attempt) {
+    const auto snapshot = index_.snapshot()->find(collection);
+    if (!snapshot) return make_error("collection_not_found", "no collection '" + collection + "'");
+    Result<MeshAnalysis> analysis =
+        analyse(upload.bytes, upload.format, snapshot->settings.analysis);
+    if (!analysis) return analysis.error();
+    const ModelToStore model{upload.id,     upload.label, upload.bytes,
+                             upload.format, &*analysis,   snapshot->settings_generation};
+    Result<ModelSummary> summary = index_.put_model(collection, model, replace);
+    if (summary) return StoredModel{std::move(*summary), std::move(*analysis)};
+    if (summary.error().code != "settings_changed" || attempt + 1 == kWriteAttempts)
+      return summary.error();
+  }
+}
+
+Result<bool> Catalog::put_model_if_changed(const std::string& collection, ModelUpload upload) {
+  Result<std::optional<std::string>> stored = index_.content_hash(collection, upload.id);
+  if (!stored) return stored.error();
+  if (stored->has_value() && **stored == sha256_hex(upload.bytes)) return false;
+  Result<StoredModel> put = put_model(collection, std::move(upload), true);
+  if (!put) return put.error();
+  return true;
+}
+
+Result<ModelPage> Catalog::models(const std::string& collection, std::int64_t offset,
+                                  std::int64_t limit) {
+  ModelPage page;
+  Result<std::vector<ModelSummary>> models = index_.models(collection, offset, limit, &page.total);
+  if (!models) return models.error();
+  page.models = std::move(*models);
+  return page;
+}
+
+Result<ModelView> Catalog::model(const std::string& collection, const std::string& id) {
+  Result<ModelSummary> summary = index_.model(collection, id);
+  if (!summary) return summary.error();
+  ModelView view{std::move(*summary), std::nullopt};
+  if (const auto c = index_.snapshot()->find(collection)) {
+    const auto at = std::find(c->ids.begin(), c->ids.end(), id);
+    if (at != c->ids.end()) view.charts = c->charts[std::size_t(at - c->ids.begin())];
+  }
+  return view;
+}
+
+Result<bool> Catalog::delete_model(const std::string& collection, const std::string& id) {
+  return index_.delete_model(collection, id);
+}
+
+Result<StoredMesh> Catalog::mesh(const std::string& collection, const std::string& id) {
+  return index_.mesh(collection, id);
+}
+
+Result<ChartsView> Catalog::charts_view(const std::string& collection, const std::string& id) {
+  const auto snapshot = index_.snapshot()->find(collection);
+  if (!snapshot) return make_error("collection_not_found", "no collection '" + collection + "'");
+  Result<ModelSummary> summary = index_.model(collection, id);
+  if (!summary) return summary.error();
+  Result<StoredMesh> mesh = index_.mesh(collection, id);
+  if (!mesh) return mesh.error();
+  Result<MeshAnalysis> analysis = analyse(mesh->bytes, mesh->format, snapshot->settings.analysis);
+  if (!analysis) return analysis.error();
+  return ChartsView{std::move(*summary), std::move(*analysis)};
+}
+
+}  // namespace reebdex

@@ -1,0 +1,138 @@
+// Migration 2 on an index file as version 1 wrote it (schema 1, rows written by the same
+// statements version 1 used): every collection gets every setting with version 1's defaults
+// and its models' oldest signature version, generation 1; models, charts and meshes are kept;
+// the migrated index searches and reindexes. And settings written by this version survive a
+// reopen exactly, and a damaged settings row is refused at open.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "catalog/catalog.h"
+#include "storage/chart_table.h"
+#include "storage/model_table.h"
+#include "storage/prepared_model.h"
+#include "storage/schema_migrations.h"
+#include "support/tosca_samples.h"
+
+namespace reebdex {
+namespace {
+
+using testing::tosca_mesh;
+
+class SettingsMigration : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = ::testing::TempDir() + "reebdex_settings_migration_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".db";
+    remove_files();
+  }
+  void TearDown() override { remove_files(); }
+  void remove_files() {
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path_ + suffix);
+  }
+
+  // A version 1 file: collection "old" with two models stored as version 1 stored them, one of
+  // them with signature version 1, and an empty collection "empty".
+  void write_version_1_file() {
+    Result<SqliteConnection> c = SqliteConnection::open(path_);
+    ASSERT_TRUE(c) << c.error().message;
+    ASSERT_TRUE(migrate_schema(*c, schema_migrations().first(1)));
+    ASSERT_EQ(c->query_text("PRAGMA user_version").value(), "1");
+    ASSERT_TRUE(c->execute(
+        "INSERT INTO collections (name, created_at) VALUES ('old', '2026-11-01T00:00:00Z'), "
+        "('empty', '2026-11-02T00:00:00Z')"));
+    const std::int64_t collection = 1;
+    for (const char* name : {"cat0", "dog0"}) {
+      const auto mesh = tosca_mesh(name);
+      auto a = analyse_mesh_bytes(mesh.bytes, MeshFormat::off);
+      ASSERT_TRUE(a) << a.error().message;
+      auto prepared = prepare_model({name, "animal", mesh.bytes, MeshFormat::off, &*a, {}});
+      ASSERT_TRUE(prepared) << prepared.error().message;
+      auto row = insert_model(*c, collection, prepared->row);
+      ASSERT_TRUE(row) << row.error().message;
+      ASSERT_TRUE(insert_charts(*c, *row, prepared->charts));
+    }
+    ASSERT_TRUE(c->execute("UPDATE models SET signature_version = 1 WHERE external_id = 'dog0'"));
+  }
+
+  std::string path_;
+};
+
+TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
+  write_version_1_file();
+  auto index = ModelIndex::open(path_);
+  ASSERT_TRUE(index) << index.error().message;
+  auto old = (*index)->collection("old");
+  ASSERT_TRUE(old) << old.error().message;
+  // Version 1's defaults are today's, but for the version of the oldest model.
+  CollectionSettings expected;
+  expected.signature_version = 1;
+  EXPECT_EQ(setting_texts(old->settings), setting_texts(expected));
+  EXPECT_EQ(old->settings_generation, 1);
+  EXPECT_EQ(old->models, 2);
+  auto empty = (*index)->collection("empty");
+  ASSERT_TRUE(empty);
+  EXPECT_EQ(empty->settings.signature_version, kSignatureVersion);
+  EXPECT_EQ(setting_text(empty->settings, "persistence"), "0.07");
+
+  // The migrated index serves: the stored cat0 finds itself, a reindex brings the version on.
+  Catalog catalog(**index, {}, {});
+  auto answer = catalog.search("old", tosca_mesh("cat0").bytes, MeshFormat::off, 2);
+  ASSERT_TRUE(answer) << answer.error().message;
+  EXPECT_EQ(answer->collection->ids[answer->ranked[0].index], "cat0");
+  EXPECT_EQ(answer->ranked[0].distance, 0.0);
+  auto mesh = catalog.mesh("old", "dog0");
+  ASSERT_TRUE(mesh);
+  EXPECT_EQ(mesh->bytes, tosca_mesh("dog0").bytes);
+  auto report = catalog.reindex("old", {});
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_EQ(report->changed_settings, std::vector<std::string>{"signature_version"});
+  EXPECT_EQ(catalog.model("old", "dog0")->summary.signature_version, kSignatureVersion);
+  EXPECT_EQ((*index)->collection("old")->settings.signature_version, kSignatureVersion);
+}
+
+TEST_F(SettingsMigration, SettingsSurviveAReopenExactly) {
+  CollectionSettings settings;
+  ASSERT_FALSE(set_settings(settings, {{"persistence", "0.123456789012345"},
+                                       {"unmatched", "neutral"},
+                                       {"normalise", "true"},
+                                       {"max_vertices", "12345"}}));
+  {
+    auto index = ModelIndex::open(path_);
+    ASSERT_TRUE(index);
+    ASSERT_TRUE((*index)->create_collection("c", settings));
+  }
+  auto index = ModelIndex::open(path_);
+  ASSERT_TRUE(index);
+  EXPECT_EQ(setting_texts((*index)->collection("c")->settings), setting_texts(settings));
+  EXPECT_EQ(setting_texts((*index)->snapshot()->find("c")->settings), setting_texts(settings));
+  EXPECT_EQ((*index)->snapshot()->find("c")->settings.analysis.signature.persistence_fraction,
+            0.123456789012345);
+}
+
+TEST_F(SettingsMigration, ADamagedSettingIsRefusedAtOpen) {
+  for (const char* damage : {"UPDATE collection_settings SET value = 'x' WHERE key = 'persistence'",
+                             "DELETE FROM collection_settings WHERE key = 'unmatched'",
+                             "INSERT INTO collection_settings VALUES (1, 'colour', 'red')"}) {
+    remove_files();
+    {
+      auto index = ModelIndex::open(path_);
+      ASSERT_TRUE(index);
+      ASSERT_TRUE((*index)->create_collection("c"));
+    }
+    {
+      Result<SqliteConnection> c = SqliteConnection::open(path_);
+      ASSERT_TRUE(c);
+      ASSERT_TRUE(c->execute(damage));
+    }
+    auto index = ModelIndex::open(path_);
+    ASSERT_FALSE(index) << damage;
+    EXPECT_EQ(index.error().code, "storage_corrupt") << damage;
+    EXPECT_NE(index.error().message.find("collection c"), std::string::npos)
+        << index.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace reebdex
