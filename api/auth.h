@@ -1,5 +1,5 @@
-// API keys (DESIGN §6): an admin key for writes and a search key for reads, sent as
-// `Authorization: Bearer KEY`. Only SHA-256 digests of the keys are kept (of a fixed-size block
+// API keys (docs/api.md, Keys and access): an admin key for writes and a search key for reads, sent
+// as `Authorization: Bearer KEY`. Only SHA-256 digests of the keys are kept (of a fixed-size block
 // holding the key, so hashing takes the same time for every presented key), and presented keys
 // are compared digest to digest in constant time, so neither a key's bytes nor its length leak
 // through timing.

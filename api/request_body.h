@@ -1,7 +1,8 @@
-// Reading request bodies within limits (DESIGN §1: cpp-httplib 0.11 enforces its payload limit
-// only for bodies with a Content-Length). Every body is read through a content reader that counts
-// the bytes it is handed, after chunked decoding and after gzip/deflate/brotli decompression, so
-// that a chunked upload or a compression bomb stops at the same limit as a plain one.
+// Reading request bodies within limits (docs/api.md, Bodies: cpp-httplib 0.11 enforces its payload
+// limit only for bodies with a Content-Length). Every body is read through a content reader that
+// counts the bytes it is handed, after chunked decoding and after gzip/deflate/brotli
+// decompression, so that a chunked upload or a compression bomb stops at the same limit as a plain
+// one.
 #pragma once
 
 #include <httplib.h>

@@ -1,5 +1,6 @@
-// Every route of the HTTP API (DESIGN §6) in one table: install_routes() registers exactly these,
-// the OpenAPI test checks each against api/openapi.yaml, metrics label requests by `path`.
+// Every route of the HTTP API (docs/api.md, Routes) in one table: install_routes() registers
+// exactly these, the OpenAPI test checks each against api/openapi.yaml, metrics label requests by
+// `path`.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The HTTP API of DESIGN §6 on a cpp-httplib server: the routes of api/route_table.h, keys,
+// The HTTP API (docs/api.md) on a cpp-httplib server: the routes of api/route_table.h, keys,
 // body limits, JSON errors on every path (unknown routes and exceptions included), metrics and
 // one log line per request. Thin: parse, call core and storage, serialise.
 #pragma once

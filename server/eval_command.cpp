@@ -1,5 +1,6 @@
-// `reebdex eval DIR --labels labels.csv`: leave-one-out retrieval quality (DESIGN §4) of the
-// method and of the paper's baselines on a labelled set, in the paper's table format.
+// `reebdex eval DIR --labels labels.csv`: leave-one-out retrieval quality (docs/matching.md,
+// Retrieval metrics) of the method and of the paper's baselines (docs/matching.md, Baselines) on a
+// labelled set, in the paper's table format.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>

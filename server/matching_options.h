@@ -1,4 +1,4 @@
-// Command-line choice of the model distance's open parameters (DESIGN §3).
+// Command-line choice of the model distance's open parameters (docs/matching.md, Model distance).
 #pragma once
 
 #include "core/base/result.h"

@@ -1,7 +1,7 @@
-// The index's one connection (DESIGN §1: SQLite 3.40 can corrupt a WAL database that two
-// connections write or checkpoint at once). It holds the database file's lock exclusively for
-// as long as it is open, so a second reebdex (a CLI run against the daemon's file, say) is
-// refused with "storage_busy" instead of becoming a second writer.
+// The index's one connection (docs/storage.md, One connection: SQLite 3.40 can corrupt a WAL
+// database that two connections write or checkpoint at once). It holds the database file's lock
+// exclusively for as long as it is open, so a second reebdex (a CLI run against the daemon's file,
+// say) is refused with "storage_busy" instead of becoming a second writer.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
-// The SQLite index of DESIGN §5: collections, models (with the uploaded mesh, compressed, so the
-// index can be rebuilt) and their charts, behind one writer connection; and the in-memory
+// The SQLite index (docs/storage.md): collections, models (with the uploaded mesh, compressed, so
+// the index can be rebuilt) and their charts, behind one writer connection; and the in-memory
 // snapshot that searches rank against, replaced atomically after every write. Knows nothing of
 // HTTP.
 #pragma once

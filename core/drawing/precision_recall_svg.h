@@ -1,5 +1,6 @@
 // A precision-recall plot as a self-contained SVG document (no scripts, no external fonts: the
-// generic "sans-serif" family), for comparing retrieval methods (DESIGN §4).
+// generic "sans-serif" family), for comparing retrieval methods (docs/matching.md, Retrieval
+// metrics).
 #pragma once
 
 #include <string>

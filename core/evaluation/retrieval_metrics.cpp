@@ -30,7 +30,7 @@ RetrievalScores score_ranking(const std::vector<char>& hits, int relevant) {
   s.first_tier = double(hits_in_first(relevant)) / relevant;
   s.second_tier = double(hits_in_first(2 * relevant)) / relevant;
 
-  // With fewer than 32 results P is still hits / 32, as DESIGN §4 defines it.
+  // With fewer than 32 results P is still hits / 32 (docs/matching.md, Retrieval metrics).
   const int e_hits = hits_in_first(kEMeasureResults);
   if (e_hits > 0) {
     const double p = double(e_hits) / kEMeasureResults, r = double(e_hits) / relevant;

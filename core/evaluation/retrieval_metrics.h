@@ -1,6 +1,7 @@
-// Retrieval quality of a distance matrix over a labelled set (DESIGN §4): leave-one-out, every
-// model is a query against all the others; nearest neighbour, first and second tier, E-measure,
-// DCG and the interpolated precision-recall curve, as in the Princeton Shape Benchmark.
+// Retrieval quality of a distance matrix over a labelled set (docs/matching.md, Retrieval
+// metrics): leave-one-out, every model is a query against all the others; nearest neighbour, first
+// and second tier, E-measure, DCG and the interpolated precision-recall curve, as in the Princeton
+// Shape Benchmark.
 #pragma once
 
 #include <span>

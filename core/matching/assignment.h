@@ -1,5 +1,5 @@
 // Minimum-cost assignment (the linear sum assignment problem) on small dense rectangular cost
-// matrices, for matching the charts of two shapes (DESIGN.md §3, model distance).
+// matrices, for matching the charts of two shapes (docs/matching.md, Model distance).
 //
 // The solver is the shortest augmenting path method with dual potentials (Jonker & Volgenant
 // 1987; the rectangular form as described by Crouse 2016, "On implementing 2D rectangular

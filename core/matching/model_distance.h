@@ -1,6 +1,6 @@
-// The distance between two shapes (DESIGN §3): an optimal one-to-one assignment between their
-// charts, disks with disks and annuli with annuli, minimising the sum of chart distances; charts
-// left over (the larger set's surplus) cost a price of their own.
+// The distance between two shapes (docs/matching.md, Model distance): an optimal one-to-one
+// assignment between their charts, disks with disks and annuli with annuli, minimising the sum of
+// chart distances; charts left over (the larger set's surplus) cost a price of their own.
 #pragma once
 
 #include <span>

@@ -1,5 +1,5 @@
-// Ranking a query's charts against a collection (DESIGN §3): an exact scan, spread over threads,
-// deterministic on ties (equal distances rank by collection index).
+// Ranking a query's charts against a collection (docs/matching.md, Ranking): an exact scan,
+// spread over threads, deterministic on ties (equal distances rank by collection index).
 #pragma once
 
 #include <span>

@@ -1,10 +1,10 @@
 // The D2 shape distribution of Osada, Funkhouser, Chazelle and Dobkin, "Shape distributions"
 // (ACM TOG 2002): the histogram of Euclidean distances between random pairs of points uniformly
-// distributed on the surface. It is the global baseline of DESIGN.md §3: invariant to rigid
-// motions and (after dividing by the mean distance) to uniform scaling, but NOT pose invariant:
-// bending a limb changes the distances between its points and the rest of the surface, so the same
-// articulated shape in two poses gets two different histograms (the test NotPoseInvariant shows a
-// straight and a bent capsule apart by far more than the sampling noise).
+// distributed on the surface. It is the global baseline of docs/matching.md (Baselines): invariant
+// to rigid motions and (after dividing by the mean distance) to uniform scaling, but NOT pose
+// invariant: bending a limb changes the distances between its points and the rest of the surface,
+// so the same articulated shape in two poses gets two different histograms (the test
+// NotPoseInvariant shows a straight and a bent capsule apart by far more than the sampling noise).
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
-// The whole of DESIGN §2.2–2.7 on a clean closed mesh: geodesics, feature points, the Morse
-// function, critical points, the Reeb graph simplified by persistence, Reeb charts with exact
-// level-curve boundaries, and one stretching signature per chart.
+// The analysis of a clean closed mesh (docs/pipeline.md, The whole analysis): geodesics, feature
+// points, the Morse function, critical points, the Reeb graph simplified by persistence, Reeb
+// charts with exact level-curve boundaries, and one stretching signature per chart.
 #pragma once
 
 #include <string>

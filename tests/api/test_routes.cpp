@@ -1,7 +1,7 @@
 // install_routes() on an in-process cpp-httplib server over a temporary index: the route table
 // against api/openapi.yaml, every route registered, and the edges of HTTP that the library leaves
-// open (DESIGN §1): chunked and gzip bodies over the limit, Expect: 100-continue, requests without
-// a length, encoded slashes, JSON bodies on every error.
+// open (docs/api.md, Bodies): chunked and gzip bodies over the limit, Expect: 100-continue,
+// requests without a length, encoded slashes, JSON bodies on every error.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <httplib.h>

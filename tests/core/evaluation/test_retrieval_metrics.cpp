@@ -1,6 +1,7 @@
-// Retrieval metrics of DESIGN §4 on small hand-made distance matrices whose scores are worked out
-// by hand in the comments. Notation: for a query of class C, n = |C| (itself included), m = n - 1
-// relevant results; "hits at ranks a, b" are the 1-based ranks of the members of C in its list.
+// Retrieval metrics (docs/matching.md) on small hand-made distance matrices, their scores worked
+// out by hand in the comments. Notation: for a query of class C, n = |C| (itself included),
+// m = n - 1 relevant results; "hits at ranks a, b" are the 1-based ranks of the members of C in its
+// list.
 // Closed forms used throughout, with lists shorter than 32 (so every hit is within the first 32):
 //   E with m = 1 (one hit): P = 1/32, R = 1, E = 2PR/(P+R) = (2/32)/(33/32) = 2/33;
 //   E with m = 2 (two hits): P = 2/32, R = 1, E = (4/32)/(34/32) = 2/17;
@@ -282,7 +283,7 @@ TEST(RetrievalMetrics, EMeasureCountsOnlyTheFirst32AndDividesBy32) {
 TEST(RetrievalMetrics, DcgOfASingleHitAtRankTwoIsOne) {
   // 3 models A, A, B; query 0 ranks 2 (B) first, then 1 (A): m = 1, hit at rank 2 only:
   //   DCG = G_2 / log2(2) = 1 / 1 = 1, ideal = 1 (a single relevant result) -> 1, though NN = 0:
-  //   with the formula of DESIGN §4 ranks 1 and 2 weigh the same.
+  //   with the formula of docs/matching.md ranks 1 and 2 weigh the same.
   //   query 1 ranks 0 first: DCG 1. Query 2 (B) is skipped.
   const std::vector<double> d = {
       0, 2, 1,  //

@@ -211,10 +211,10 @@ TEST(D2Distribution, SamplesByAreaNotByTriangle) {
             kSamplingNoise);
 }
 
-// D2 is global and NOT pose invariant (DESIGN.md §3): bending a capsule into an L shortens the
-// distances between its two halves. Measured: straight vs 90 degrees 0.20, five times the noise
-// (limb(0) against itself with other seeds: <= 0.039). A gentle 30 degree bend (0.030) is within
-// the noise, so this documents the baseline's weakness rather than a sharp threshold.
+// D2 is global and NOT pose invariant (docs/matching.md, Baselines): bending a capsule into an L
+// shortens the distances between its two halves. Measured: straight vs 90 degrees 0.20, five times
+// the noise (limb(0) against itself with other seeds: <= 0.039). A gentle 30 degree bend (0.030) is
+// within the noise, so this documents the baseline's weakness rather than a sharp threshold.
 TEST(D2Distribution, NotPoseInvariant) {
   const D2Histogram straight = d2_distribution(shapes::limb(0, 32));
   const D2Histogram bent = d2_distribution(shapes::limb(90, 32));
