@@ -1,7 +1,7 @@
 // What every route handler works with: the request as a Call, its Reply, JSON answers and errors,
 // and the steps that several routes share (query integers, the collection of the snapshot, an
-// uploaded mesh and its analysis). The handlers themselves are in api/collection_routes.cpp and
-// api/model_routes.cpp, bound to their routes in api/routes.cpp.
+// uploaded mesh and its analysis). The handlers themselves are in api/routes/, each resource's
+// beside its entries of the route table (api/route_table.h).
 #pragma once
 
 #include <httplib.h>
@@ -46,8 +46,6 @@ struct Reply {
   nlohmann::json body;
   bool streamed = false;  // the handler has set the response's content itself
 };
-
-using Handler = Result<Reply> (*)(Call&);
 
 Reply ok(nlohmann::json body, int status = 200);
 Reply no_content();

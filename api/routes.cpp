@@ -10,7 +10,6 @@
 #include "api/request_guards.h"
 #include "api/request_log.h"
 #include "api/route_call.h"
-#include "api/route_handlers.h"
 #include "api/route_table.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
@@ -45,55 +44,9 @@ void begin_request_at_pre_routing() {
   t_request.after_expect = false;
 }
 
-Handler handler_for(RouteId id) {
-  switch (id) {
-    case RouteId::health:
-      return health;
-    case RouteId::ready:
-      return ready;
-    case RouteId::metrics:
-      return metrics;
-    case RouteId::list_collections:
-      return list_collections;
-    case RouteId::create_collection:
-      return create_collection;
-    case RouteId::get_collection:
-      return get_collection;
-    case RouteId::delete_collection:
-      return delete_collection;
-    case RouteId::list_models:
-      return list_models;
-    case RouteId::add_model:
-      return add_model;
-    case RouteId::get_model:
-      return get_model;
-    case RouteId::put_model:
-      return put_model;
-    case RouteId::delete_model:
-      return delete_model;
-    case RouteId::get_model_mesh:
-      return get_model_mesh;
-    case RouteId::get_model_charts:
-      return get_model_charts;
-    case RouteId::similar_models:
-      return similar_models;
-    case RouteId::search:
-      return search;
-    case RouteId::signatures:
-      return signatures;
-    case RouteId::snapshot:
-      return snapshot;
-    case RouteId::web_page:
-      return web_page;
-    case RouteId::web_file:
-      return web_file;
-  }
-  return nullptr;
-}
-
 // ---- the common path of every routed request ----
 
-void run(ApiContext& ctx, const RouteSpec& spec, Handler handler, const httplib::Request& req,
+void run(ApiContext& ctx, const RouteSpec& spec, const httplib::Request& req,
          httplib::Response& res, const httplib::ContentReader* reader) {
   begin_request();
   t_request.route = &spec;
@@ -106,7 +59,7 @@ void run(ApiContext& ctx, const RouteSpec& spec, Handler handler, const httplib:
       return make_error("invalid_parameter",
                         "the query parameter " + *repeated + " is given more than once");
     try {
-      return handler(call);
+      return spec.handler(call);
     } catch (const std::bad_alloc&) {
       return make_error("out_of_memory", "not enough memory for this request");
     } catch (const std::exception& e) {
@@ -181,24 +134,25 @@ ApiContext::ApiContext(ModelIndex& index_, std::string db_path_, int concurrent_
 }
 
 void install_routes(httplib::Server& server, ApiContext& ctx) {
-  for (const RouteSpec& spec : kRoutes) {
+  for (const RouteSpec& spec : route_table()) {
     const std::string pattern = route_regex(spec.path);
-    const Handler handler = handler_for(spec.id);
     const RouteSpec* s = &spec;
     if (spec.method == "GET") {
-      server.Get(pattern, [&ctx, s, handler](const httplib::Request& req, httplib::Response& res) {
-        run(ctx, *s, handler, req, res, nullptr);
+      server.Get(pattern, [&ctx, s](const httplib::Request& req, httplib::Response& res) {
+        run(ctx, *s, req, res, nullptr);
       });
       continue;
     }
-    auto with_body = [&ctx, s, handler](const httplib::Request& req, httplib::Response& res,
-                                        const httplib::ContentReader& reader) {
-      run(ctx, *s, handler, req, res, &reader);
+    auto with_body = [&ctx, s](const httplib::Request& req, httplib::Response& res,
+                               const httplib::ContentReader& reader) {
+      run(ctx, *s, req, res, &reader);
     };
     if (spec.method == "POST")
       server.Post(pattern, with_body);
     else if (spec.method == "PUT")
       server.Put(pattern, with_body);
+    else if (spec.method == "PATCH")
+      server.Patch(pattern, with_body);
     else if (spec.method == "DELETE")
       server.Delete(pattern, with_body);
   }

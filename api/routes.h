@@ -59,9 +59,9 @@ struct ApiContext {
   std::function<bool()> client_gone = [] { return false; };
 };
 
-// Registers every route of kRoutes, and the pre-routing, Expect: 100-continue, error, exception
-// and logging handlers, and the Content-Length payload limit. `context` must outlive `server`'s
-// serving.
+// Registers every route of route_table(), and the pre-routing, Expect: 100-continue, error,
+// exception and logging handlers, and the Content-Length payload limit. `context` must outlive
+// `server`'s serving.
 void install_routes(httplib::Server& server, ApiContext& context);
 
 // The daemon's head checks on `server` (api/request_head.h), with 405's Allow from the route

@@ -26,7 +26,6 @@ namespace {
 
 using nlohmann::json;
 using reebdex::Access;
-using reebdex::kRoutes;
 using reebdex::RouteSpec;
 using reebdex::testing::Daemon;
 namespace fs = std::filesystem;
@@ -116,11 +115,11 @@ httplib::Result send(httplib::Client& c, const RouteSpec& route, const httplib::
   if (route.method == "GET") return c.Get(path, headers);
   if (route.method == "DELETE") return c.Delete(path, headers);
   std::string body = small_mesh(), type = "application/octet-stream", query = "?format=off";
-  if (route.id == reebdex::RouteId::create_collection) {
+  if (route.method == "POST" && route.path == "/v1/collections") {
     body = json{{"name", "made-" + std::to_string(serial)}}.dump();
     type = "application/json";
     query.clear();
-  } else if (route.id == reebdex::RouteId::add_model) {
+  } else if (route.method == "POST" && route.path == "/v1/collections/{collection}/models") {
     query += "&id=added-" + std::to_string(serial);
   } else if (!route.body) {
     body.clear();
@@ -199,7 +198,7 @@ TEST_F(AccessTable, EveryRouteAndKeyUnderEveryConfiguration) {
     auto daemon = start(config, db);
     httplib::Client c("127.0.0.1", daemon->port());
     c.set_read_timeout(60, 0);
-    for (const RouteSpec& route : kRoutes) {
+    for (const RouteSpec& route : reebdex::route_table()) {
       for (const Key key : kKeys) {
         SCOPED_TRACE(std::string(route.method) + " " + std::string(route.path) + " with the " +
                      key_name(key));
@@ -241,7 +240,7 @@ TEST_F(AccessTable, KeysAreNeverLoggedWhereverTheyAreSent) {
   fill("index");
   auto daemon = start(both, "index");
   httplib::Client c("127.0.0.1", daemon->port());
-  for (const RouteSpec& route : kRoutes)
+  for (const RouteSpec& route : reebdex::route_table())
     for (const Key key : kKeys) ASSERT_TRUE(send(c, route, authorization(key), 0));
   // Keys where they do not belong: the query string, other headers, another scheme, the body.
   for (const std::string& key : {kAdminKey, kSearchKey, kWrongKey}) {

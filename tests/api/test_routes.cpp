@@ -36,7 +36,7 @@ using reebdex::testing::read_response;
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-using reebdex::kRoutes;
+using reebdex::route_table;
 
 const std::string kMeshes = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/";
 
@@ -82,12 +82,12 @@ TEST(OpenApi, DocumentsEveryRouteAndNoOther) {
   ASSERT_FALSE(yaml.empty()) << spec;
   const auto documented = openapi_operations(yaml);
   std::set<std::pair<std::string, std::string>> served;
-  for (const auto& r : kRoutes) served.emplace(std::string(r.method), std::string(r.path));
+  for (const auto& r : route_table()) served.emplace(std::string(r.method), std::string(r.path));
   for (const auto& op : served)
     EXPECT_TRUE(documented.count(op)) << op.first << " " << op.second << " is not in openapi.yaml";
   for (const auto& op : documented)
     EXPECT_TRUE(served.count(op)) << op.first << " " << op.second << " is documented, not served";
-  EXPECT_EQ(documented.size(), kRoutes.size());
+  EXPECT_EQ(documented.size(), route_table().size());
 }
 
 TEST(RouteTable, RegexesMatchOneSegmentPerParameter) {
@@ -95,7 +95,7 @@ TEST(RouteTable, RegexesMatchOneSegmentPerParameter) {
             "/v1/collections/([^/]+)/models/([^/]+)");
   const auto* similar = reebdex::find_route("GET", "/v1/collections/c/models/m/similar");
   ASSERT_NE(similar, nullptr);
-  EXPECT_EQ(similar->id, reebdex::RouteId::similar_models);
+  EXPECT_EQ(similar->path, "/v1/collections/{collection}/models/{id}/similar");
   EXPECT_EQ(reebdex::find_route("GET", "/v1/collections/c/models/m/x"), nullptr);
   EXPECT_EQ(reebdex::find_route("GET", "/v1/collections//models"), nullptr);
   std::string allow;
@@ -103,7 +103,10 @@ TEST(RouteTable, RegexesMatchOneSegmentPerParameter) {
   EXPECT_EQ(allow, "GET, PUT, DELETE");
   // Every (method, path) pair once.
   std::set<std::pair<std::string_view, std::string_view>> unique;
-  for (const auto& r : kRoutes) EXPECT_TRUE(unique.emplace(r.method, r.path).second) << r.path;
+  for (const auto& r : route_table()) {
+    EXPECT_TRUE(unique.emplace(r.method, r.path).second) << r.path;
+    EXPECT_TRUE(r.handler != nullptr) << r.path;
+  }
 }
 
 std::string code_of(const std::string& body) {
@@ -185,7 +188,7 @@ class Routes : public ::testing::Test {
 TEST_F(Routes, EveryTableRouteIsRegistered) {
   start();
   auto c = client();
-  for (const auto& route : kRoutes) {
+  for (const auto& route : route_table()) {
     std::string path(route.path);
     for (const auto& [from, to] :
          {std::pair<std::string, std::string>{"{collection}", "c"}, {"{id}", "m"}})
@@ -198,6 +201,8 @@ TEST_F(Routes, EveryTableRouteIsRegistered) {
       r = c.Post(path, "", "application/octet-stream");
     else if (route.method == "PUT")
       r = c.Put(path, "", "application/octet-stream");
+    else if (route.method == "PATCH")
+      r = c.Patch(path, "", "application/octet-stream");
     else if (route.method == "DELETE")
       r = c.Delete(path);
     ASSERT_TRUE(r) << route.method << " " << path;

@@ -1,19 +1,17 @@
-// The routes of models: list, add, replace, read, delete, the stored mesh and its charts, and
-// the searches (by a stored model, by an upload) and the signatures of an upload.
+// The routes of models: list, add, replace, read, delete, the stored mesh and its charts.
 #include <filesystem>
 
 #include "api/geometry_json.h"
 #include "api/model_json.h"
 #include "api/request_analysis.h"
 #include "api/route_call.h"
-#include "api/route_handlers.h"
+#include "api/routes/route_groups.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
-#include "core/matching/chart_set.h"
-#include "core/matching/ranking.h"
 #include "storage/name_validation.h"
 
 namespace reebdex {
+namespace {
 
 using nlohmann::json;
 
@@ -30,8 +28,6 @@ Result<Reply> list_models(Call& call) {
   for (const ModelSummary& m : *models) results.push_back(model_summary_to_json(m));
   return ok({{"results", results}, {"offset", *offset}, {"limit", *limit}, {"total", total}});
 }
-
-namespace {
 
 // POST .../models (id from ?id=, the multipart field "id", the file name, or the content hash)
 // and PUT .../models/{id}.
@@ -64,8 +60,6 @@ Result<Reply> store_model(Call& call, bool replace) {
   call.res.set_header("Location", model_location(collection, id));
   return ok(out, summary->replaced ? 200 : 201);
 }
-
-}  // namespace
 
 Result<Reply> add_model(Call& call) {
   return store_model(call, false);
@@ -129,74 +123,57 @@ Result<Reply> get_model_charts(Call& call) {
   return ok(out);
 }
 
-Result<Reply> similar_models(Call& call) {
-  const auto start = Clock::now();
-  const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
-  if (!k) return k.error();
-  const std::string id = call.segment(2);
-  auto collection = snapshot_collection(call, call.segment(1));
-  if (!collection) return collection.error();
-  const CollectionSnapshot& c = **collection;
-  const int at = snapshot_position(c, id);
-  if (at < 0) return make_error("model_not_found", "no model '" + id + "' in '" + c.name + "'");
-  const auto ranking_start = Clock::now();
-  std::vector<RankedModel> ranked =
-      rank_models(c.charts[at], c.charts, int(*k) + 1, call.ctx.distance, call.ctx.ranking_threads);
-  std::erase_if(ranked, [at](const RankedModel& r) { return r.index == at; });
-  if (ranked.size() > std::size_t(*k)) ranked.resize(*k);
-  const double ranking_ms = ms_since(ranking_start);
-  return ok({{"results", ranked_to_json(ranked, c)},
-             {"query",
-              {{"id", id},
-               {"label", c.labels[at]},
-               {"charts", c.charts[at].size()},
-               {"disks", c.charts[at].disks.size()},
-               {"annuli", c.charts[at].annuli.size()}}},
-             {"timings_ms", {{"ranking", ranking_ms}, {"total", ms_since(start)}}}});
-}
+constexpr std::string_view kPage[] = {"offset", "limit"};
+constexpr std::string_view kAddParameters[] = {"id", "label", "format", "filename"};
+constexpr std::string_view kPutParameters[] = {"label", "format", "filename"};
 
-Result<Reply> search(Call& call) {
-  const auto start = Clock::now();
-  const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
-  if (!k) return k.error();
-  if (auto collection = snapshot_collection(call, call.segment(1)); !collection)
-    return collection.error();
-  Result<Upload> upload = read_upload(call);
-  if (!upload) return upload.error();
-  double analysis_ms = 0;
-  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
-  if (!analysis) return analysis.error();
-  const ChartSet query = chart_set(analysis->signature);
-  // The snapshot at ranking time: a write during the analysis is seen, never half of one.
-  auto collection = snapshot_collection(call, call.segment(1));
-  if (!collection) return collection.error();
-  const auto ranking_start = Clock::now();
-  const std::vector<RankedModel> ranked = rank_models(query, (*collection)->charts, int(*k),
-                                                      call.ctx.distance, call.ctx.ranking_threads);
-  const double ranking_ms = ms_since(ranking_start);
-  json query_json = query_to_json(*analysis, query);
-  query_json["format"] = mesh_format_name(upload->format);
-  if (wants_geometry(call))
-    if (auto refused = add_geometry(query_json, *analysis, call.ctx.limits.max_geometry_triangles))
-      return *refused;
-  return ok({{"results", ranked_to_json(ranked, **collection)},
-             {"query", query_json},
-             {"timings_ms",
-              {{"analysis", analysis_ms}, {"ranking", ranking_ms}, {"total", ms_since(start)}}}});
-}
+constexpr RouteSpec kModelRoutes[] = {
+    {.method = "GET",
+     .path = "/v1/collections/{collection}/models",
+     .access = Access::read,
+     .query = kPage,
+     .handler = list_models,
+     .summary = "list models, paged"},
+    {.method = "POST",
+     .path = "/v1/collections/{collection}/models",
+     .access = Access::write,
+     .body = true,
+     .query = kAddParameters,
+     .handler = add_model,
+     .summary = "add a mesh"},
+    {.method = "GET",
+     .path = "/v1/collections/{collection}/models/{id}",
+     .access = Access::read,
+     .handler = get_model,
+     .summary = "a model's summary and charts"},
+    {.method = "PUT",
+     .path = "/v1/collections/{collection}/models/{id}",
+     .access = Access::write,
+     .body = true,
+     .query = kPutParameters,
+     .handler = put_model,
+     .summary = "add or replace a mesh"},
+    {.method = "DELETE",
+     .path = "/v1/collections/{collection}/models/{id}",
+     .access = Access::write,
+     .handler = delete_model,
+     .summary = "delete a model"},
+    {.method = "GET",
+     .path = "/v1/collections/{collection}/models/{id}/mesh",
+     .access = Access::read,
+     .handler = get_model_mesh,
+     .summary = "the stored mesh, as uploaded"},
+    {.method = "GET",
+     .path = "/v1/collections/{collection}/models/{id}/charts",
+     .access = Access::read,
+     .handler = get_model_charts,
+     .summary = "a stored model's analysed mesh, per-face charts, Reeb graph, signatures"},
+};
 
-Result<Reply> signatures(Call& call) {
-  Result<Upload> upload = read_upload(call);
-  if (!upload) return upload.error();
-  double analysis_ms = 0;
-  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
-  if (!analysis) return analysis.error();
-  json out = analysis_to_json(*analysis);
-  out["format"] = mesh_format_name(upload->format);
-  if (wants_geometry(call))
-    if (auto refused = add_geometry(out, *analysis, call.ctx.limits.max_geometry_triangles))
-      return *refused;
-  return ok(out);
+}  // namespace
+
+std::span<const RouteSpec> model_routes() {
+  return kModelRoutes;
 }
 
 }  // namespace reebdex
