@@ -2,22 +2,48 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/settings_json.h"
 #include "api/url_text.h"
 
 namespace reebdex {
 
-Result<CollectionRequest> parse_collection_request(std::string_view body) {
-  using nlohmann::json;
-  const json request = json::parse(body, nullptr, /*allow_exceptions=*/false);
+using nlohmann::json;
+
+namespace {
+
+Result<json> json_object(std::string_view body, const char* shape) {
+  json request = json::parse(body, nullptr, /*allow_exceptions=*/false);
   if (request.is_discarded() || !request.is_object())
-    return make_error("invalid_json", "the body must be a JSON object: {\"name\": \"...\"}");
-  const auto name = request.find("name");
-  if (name == request.end() || !name->is_string())
+    return make_error("invalid_json", std::string("the body must be a JSON object: ") + shape);
+  return request;
+}
+
+}  // namespace
+
+Result<CollectionRequest> parse_collection_request(std::string_view body) {
+  Result<json> request = json_object(body, "{\"name\": \"...\", \"settings\": {...}}");
+  if (!request) return request.error();
+  const auto name = request->find("name");
+  if (name == request->end() || !name->is_string())
     return make_error("invalid_name", "\"name\" must be a string");
-  CollectionRequest out{name->get<std::string>()};
+  CollectionRequest out{name->get<std::string>(), {}};
   if (auto problem = invalid_segment_reason(out.name, "a collection name"))
     return make_error("invalid_name", *problem);
+  if (const auto settings = request->find("settings"); settings != request->end()) {
+    Result<SettingTexts> texts = settings_from_json(*settings);
+    if (!texts) return texts.error();
+    out.settings = std::move(*texts);
+  }
   return out;
+}
+
+Result<SettingTexts> parse_settings_request(std::string_view body) {
+  Result<json> request = json_object(body, "{\"settings\": {...}}");
+  if (!request) return request.error();
+  const auto settings = request->find("settings");
+  if (settings == request->end())
+    return make_error("invalid_setting", "the body must have \"settings\": {...}");
+  return settings_from_json(*settings);
 }
 
 }  // namespace reebdex

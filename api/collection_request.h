@@ -1,20 +1,27 @@
-// The JSON body of POST /v1/collections, {"name": "..."}, parsed into what the route needs.
-// Members other than "name" are ignored. Never throws, whatever the bytes.
+// The JSON bodies of POST /v1/collections, {"name": "...", "settings": {...}}, and of
+// PATCH /v1/collections/{c}, {"settings": {...}}, parsed into what the routes need. Other
+// members are ignored. Never throws, whatever the bytes.
 #pragma once
 
 #include <string>
 #include <string_view>
 
 #include "core/base/result.h"
+#include "core/pipeline/collection_settings.h"
 
 namespace reebdex {
 
 struct CollectionRequest {
   std::string name;
+  SettingTexts settings;  // as given; the defaults fill in the rest
 };
 
 // Errors: "invalid_json" (not a JSON object), "invalid_name" ("name" missing, not a string, or
-// holding a '/'). Storage checks the rest of the name (printable UTF-8, length).
+// holding a '/'), "invalid_setting" ("settings" not an object, an unknown setting, a value of
+// the wrong type). Storage checks the rest of the name (printable UTF-8, length), the catalog
+// the settings' values.
 Result<CollectionRequest> parse_collection_request(std::string_view body);
+// "settings" required.
+Result<SettingTexts> parse_settings_request(std::string_view body);
 
 }  // namespace reebdex

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <vector>
 
+#include "api/settings_json.h"
 #include "api/signature_json.h"
 
 namespace reebdex {
 
 nlohmann::json collection_to_json(const CollectionInfo& info) {
-  return {{"name", info.name}, {"models", info.models}, {"created_at", info.created_at}};
+  return {{"name", info.name},
+          {"models", info.models},
+          {"created_at", info.created_at},
+          {"settings", settings_to_json(info.settings)}};
 }
 
 nlohmann::json model_summary_to_json(const ModelSummary& m) {

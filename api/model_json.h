@@ -12,7 +12,7 @@
 
 namespace reebdex {
 
-// {"name", "models", "created_at"}
+// {"name", "models", "created_at", "settings": {...}}
 nlohmann::json collection_to_json(const CollectionInfo& info);
 // {"id", "label", "vertices", "faces", "genus", "chart_count", "surface_area", "content_hash",
 //  "signature_version", "created_at"}

@@ -18,10 +18,10 @@ thread_local bool t_analysed_large_mesh = false;
 }  // namespace
 
 Result<MeshAnalysis> analyse_for_request(ApiContext& ctx, std::string_view bytes, MeshFormat format,
-                                         double* ms) {
+                                         const AnalysisOptions& given, double* ms) {
   const AdmissionQueue::Place slot(*ctx.analysis_slots);
   const auto start = std::chrono::steady_clock::now();
-  AnalysisOptions options = ctx.analysis;
+  AnalysisOptions options = given;
   // From admission on: the time limit is the analysis's, not the queue's.
   options.deadline = AnalysisDeadline::after(ctx.max_analysis_seconds, ctx.client_gone);
   Result<MeshAnalysis> analysis = [&]() -> Result<MeshAnalysis> {

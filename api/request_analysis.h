@@ -10,9 +10,10 @@
 
 namespace reebdex {
 
-// `ms` gets the analysis's own time (not the wait for a place).
+// `ms` gets the analysis's own time (not the wait for a place). The options' deadline is the
+// daemon's own.
 Result<MeshAnalysis> analyse_for_request(ApiContext& ctx, std::string_view bytes, MeshFormat format,
-                                         double* ms);
+                                         const AnalysisOptions& options, double* ms);
 
 // Called once the response is sent: if this thread's request analysed a large mesh, hands the
 // heap's free memory back to the system (main() has glibc keep up to 1 GiB of it, for speed).

@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "api/error_status.h"
-#include "api/request_analysis.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
 
@@ -81,18 +80,6 @@ Result<long long> int_param(const Call& call, const char* name, long long fallba
   return value;
 }
 
-Result<std::shared_ptr<const CollectionSnapshot>> snapshot_collection(const Call& call,
-                                                                      const std::string& name) {
-  auto collection = call.ctx.index.snapshot()->find(name);
-  if (!collection) return make_error("collection_not_found", "no collection '" + name + "'");
-  return collection;
-}
-
-int snapshot_position(const CollectionSnapshot& collection, const std::string& id) {
-  const auto it = std::find(collection.ids.begin(), collection.ids.end(), id);
-  return it == collection.ids.end() ? -1 : int(it - collection.ids.begin());
-}
-
 std::string model_location(const std::string& collection, const std::string& id) {
   return "/v1/collections/" + percent_encode_segment(collection) + "/models/" +
          percent_encode_segment(id);
@@ -119,10 +106,6 @@ Result<Upload> read_upload(Call& call) {
   upload.format = *format;
   if (upload.body.filename.empty()) upload.body.filename = filename;
   return upload;
-}
-
-Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms) {
-  return analyse_for_request(call.ctx, upload.body.bytes, upload.format, ms);
 }
 
 // ?geometry=1 (or true): the answer also holds the analysed mesh with its per-face charts.

@@ -1,7 +1,7 @@
 // What every route handler works with: the request as a Call, its Reply, JSON answers and errors,
-// and the steps that several routes share (query integers, the collection of the snapshot, an
-// uploaded mesh and its analysis). The handlers themselves are in api/routes/, each resource's
-// beside its entries of the route table (api/route_table.h).
+// and the steps that several routes share (query integers, an uploaded mesh and its format). The
+// handlers themselves are in api/routes/, each resource's beside its entries of the route table
+// (api/route_table.h); each parses, makes one call to the catalog and serialises.
 #pragma once
 
 #include <httplib.h>
@@ -62,10 +62,6 @@ Error encoded_slash_error();
 // ?name= as an integer in [min, max], `fallback` when absent; invalid_parameter otherwise.
 Result<long long> int_param(const Call& call, const char* name, long long fallback, long long min,
                             long long max);
-Result<std::shared_ptr<const CollectionSnapshot>> snapshot_collection(const Call& call,
-                                                                      const std::string& name);
-// The model's position in the collection's snapshot, or -1.
-int snapshot_position(const CollectionSnapshot& collection, const std::string& id);
 std::string model_location(const std::string& collection, const std::string& id);
 
 struct Upload {
@@ -76,7 +72,6 @@ struct Upload {
 // A query parameter, else the multipart field of that name, else "".
 std::string field_or_query(const Call& call, const RequestBody& body, const char* name);
 Result<Upload> read_upload(Call& call);
-Result<MeshAnalysis> analyse(Call& call, const Upload& upload, double* ms);
 // ?geometry=1 (or true): the answer also holds the analysed mesh with its per-face charts.
 bool wants_geometry(const Call& call);
 

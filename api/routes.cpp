@@ -127,7 +127,12 @@ void answer_unrouted(ApiContext& ctx, const httplib::Request& req, httplib::Resp
 }  // namespace
 
 ApiContext::ApiContext(ModelIndex& index_, std::string db_path_, int concurrent_analyses)
-    : index(index_), db_path(std::move(db_path_)) {
+    : index(index_),
+      catalog(
+          index_, CatalogOptions{},
+          [this](std::string_view bytes, MeshFormat format, const AnalysisOptions& options,
+                 double* ms) { return analyse_for_request(*this, bytes, format, options, ms); }),
+      db_path(std::move(db_path_)) {
   if (concurrent_analyses <= 0)
     concurrent_analyses = int(std::max(1u, std::thread::hardware_concurrency()));
   analysis_slots = std::make_unique<AdmissionQueue>(concurrent_analyses);

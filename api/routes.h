@@ -17,8 +17,7 @@
 #include "api/metrics.h"
 #include "api/origin_policy.h"
 #include "api/request_body.h"
-#include "core/matching/model_distance.h"
-#include "core/pipeline/mesh_analysis.h"
+#include "catalog/catalog.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
@@ -36,11 +35,11 @@ struct ApiContext {
   ApiContext(ModelIndex& index, std::string db_path, int concurrent_analyses = 0);
 
   ModelIndex& index;
+  // Every use case the routes serve, analysing through analyse_for_request (its options: the
+  // defaults of new collections, ranking and reindex threads, set before serving).
+  Catalog catalog;
   std::string db_path;   // POST /v1/snapshot writes its copy next to it, then removes it
   std::string web_root;  // the built web page (index.html and its scripts), served at / and /web/
-  AnalysisOptions analysis;
-  ModelDistanceOptions distance;
-  int ranking_threads = 0;  // rank_models(): 0 = the machine's cores (only for large collections)
   ApiLimits limits;
   ApiKeys keys;
   OriginPolicy origins;  // Host and Origin rules, CORS (api/origin_policy.h)

@@ -221,9 +221,10 @@ int run_serve_command(int argc, char** argv) {
                  stale);
 
   ApiContext context(**index, *db, int(*max_analyses));
-  context.analysis = analysis_options(line);
-  context.distance = *distance;
-  context.ranking_threads = int(*ranking_threads);
+  context.catalog.options.defaults.analysis = analysis_options(line);
+  context.catalog.options.defaults.distance = *distance;
+  context.catalog.options.ranking_threads = int(*ranking_threads);
+  context.catalog.options.reindex_threads = int(*max_analyses);
   context.max_analysis_seconds = double(*max_analysis_seconds);
   context.limits.body.max_bytes = *max_body;
   context.keys = keys;

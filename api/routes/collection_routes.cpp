@@ -1,4 +1,5 @@
-// The routes of collections: list, create, a collection's statistics, delete.
+// The routes of collections: list, create (with settings), a collection's statistics and
+// settings, a change of settings (a reindex), delete.
 #include "api/collection_request.h"
 #include "api/model_json.h"
 #include "api/route_call.h"
@@ -11,45 +12,53 @@ namespace {
 using nlohmann::json;
 
 Result<Reply> list_collections(Call& call) {
-  auto list = call.ctx.index.collections();
+  auto list = call.ctx.catalog.collections();
   if (!list) return list.error();
   json out = json::array();
   for (const CollectionInfo& c : *list) out.push_back(collection_to_json(c));
   return ok({{"collections", out}});
 }
 
+// {"name", "settings": {...}}: omitted settings take the daemon's defaults.
 Result<Reply> create_collection(Call& call) {
   Result<RequestBody> body = call.body();
   if (!body) return body.error();
   Result<CollectionRequest> request = parse_collection_request(body->bytes);
   if (!request) return request.error();
-  const std::string& name = request->name;
-  auto info = call.ctx.index.create_collection(name);
+  auto info = call.ctx.catalog.create_collection(request->name, request->settings);
   if (!info) return info.error();
-  call.res.set_header("Location", "/v1/collections/" + percent_encode_segment(name));
+  call.res.set_header("Location", "/v1/collections/" + percent_encode_segment(request->name));
   return ok(collection_to_json(*info), 201);
 }
 
 Result<Reply> get_collection(Call& call) {
-  const std::string name = call.segment(1);
-  auto info = call.ctx.index.collection(name);
-  if (!info) return info.error();
-  json out = collection_to_json(*info);
-  std::size_t disks = 0, annuli = 0;
-  if (const auto c = call.ctx.index.snapshot()->find(name)) {
-    for (const ChartSet& s : c->charts) {
-      disks += s.disks.size();
-      annuli += s.annuli.size();
-    }
-  }
-  out["charts"] = disks + annuli;
-  out["disks"] = disks;
-  out["annuli"] = annuli;
+  auto view = call.ctx.catalog.collection(call.segment(1));
+  if (!view) return view.error();
+  json out = collection_to_json(view->info);
+  out["charts"] = view->disks + view->annuli;
+  out["disks"] = view->disks;
+  out["annuli"] = view->annuli;
+  return ok(out);
+}
+
+// {"settings": {...}}: the collection reindexed with these changed (searches go on meanwhile).
+Result<Reply> update_collection(Call& call) {
+  Result<RequestBody> body = call.body();
+  if (!body) return body.error();
+  Result<SettingTexts> changes = parse_settings_request(body->bytes);
+  if (!changes) return changes.error();
+  auto report = call.ctx.catalog.reindex(call.segment(1), *changes);
+  if (!report) return report.error();
+  json out = collection_to_json(report->info);
+  out["reindex"] = {{"models", report->models},
+                    {"analyses", report->analyses},
+                    {"changed_settings", report->changed_settings},
+                    {"seconds", report->seconds}};
   return ok(out);
 }
 
 Result<Reply> delete_collection(Call& call) {
-  auto done = call.ctx.index.delete_collection(call.segment(1));
+  auto done = call.ctx.catalog.delete_collection(call.segment(1));
   if (!done) return done.error();
   return no_content();
 }
@@ -71,6 +80,12 @@ constexpr RouteSpec kCollectionRoutes[] = {
      .access = Access::read,
      .handler = get_collection,
      .summary = "a collection's statistics"},
+    {.method = "PATCH",
+     .path = "/v1/collections/{collection}",
+     .access = Access::write,
+     .body = true,
+     .handler = update_collection,
+     .summary = "change a collection's settings: every model reindexed"},
     {.method = "DELETE",
      .path = "/v1/collections/{collection}",
      .access = Access::write,

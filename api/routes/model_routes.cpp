@@ -1,9 +1,6 @@
 // The routes of models: list, add, replace, read, delete, the stored mesh and its charts.
-#include <filesystem>
-
 #include "api/geometry_json.h"
 #include "api/model_json.h"
-#include "api/request_analysis.h"
 #include "api/route_call.h"
 #include "api/routes/route_groups.h"
 #include "api/signature_json.h"
@@ -21,44 +18,46 @@ Result<Reply> list_models(Call& call) {
   const auto limit =
       int_param(call, "limit", call.ctx.limits.default_page, 1, call.ctx.limits.max_page);
   if (!limit) return limit.error();
-  std::int64_t total = 0;
-  auto models = call.ctx.index.models(call.segment(1), *offset, *limit, &total);
-  if (!models) return models.error();
+  auto page = call.ctx.catalog.models(call.segment(1), *offset, *limit);
+  if (!page) return page.error();
   json results = json::array();
-  for (const ModelSummary& m : *models) results.push_back(model_summary_to_json(m));
-  return ok({{"results", results}, {"offset", *offset}, {"limit", *limit}, {"total", total}});
+  for (const ModelSummary& m : page->models) results.push_back(model_summary_to_json(m));
+  return ok({{"results", results}, {"offset", *offset}, {"limit", *limit}, {"total", page->total}});
 }
 
-// POST .../models (id from ?id=, the multipart field "id", the file name, or the content hash)
-// and PUT .../models/{id}.
-Result<Reply> store_model(Call& call, bool replace) {
-  const std::string collection = call.segment(1);
-  auto existing = snapshot_collection(call, collection);
-  if (!existing) return existing.error();
+// The upload of POST .../models (id from ?id=, the multipart field "id", the file name, or the
+// content hash) and PUT .../models/{id}, with its id and label checked.
+Result<ModelUpload> model_upload(Call& call, bool replace) {
   Result<Upload> upload = read_upload(call);
   if (!upload) return upload.error();
   std::string id = replace ? call.segment(2) : field_or_query(call, upload->body, "id");
-  if (id.empty()) id = std::filesystem::path(upload->body.filename).stem().string();
-  if (id.empty() && !upload->body.bytes.empty()) id = sha256_hex(upload->body.bytes).substr(0, 16);
+  if (id.empty()) id = default_model_id(upload->body.filename, upload->body.bytes);
   if (auto problem = invalid_id_reason(id)) return make_error("invalid_id", *problem);
-  const std::string label = field_or_query(call, upload->body, "label");
+  std::string label = field_or_query(call, upload->body, "label");
   if (auto problem = check_label(label)) return *problem;
+  return ModelUpload{std::move(id), std::move(label), std::move(upload->body.bytes),
+                     upload->format};
+}
 
-  double analysis_ms = 0;
-  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
-  if (!analysis) return analysis.error();
-  ModelToStore model{id, label, std::move(upload->body.bytes), upload->format, &*analysis};
-  auto summary = call.ctx.index.put_model(collection, model, replace);
-  if (!summary) return summary.error();
+Result<Reply> store_model(Call& call, bool replace) {
+  const std::string collection = call.segment(1);
+  // Before the body is read: a missing collection costs no upload.
+  if (auto missing = call.ctx.catalog.check_collection(collection)) return *missing;
+  Result<ModelUpload> upload = model_upload(call, replace);
+  if (!upload) return upload.error();
+  const std::string id = upload->id;
+  const MeshFormat format = upload->format;
+  auto stored = call.ctx.catalog.put_model(collection, std::move(*upload), replace);
+  if (!stored) return stored.error();
 
-  const json full = analysis_to_json(*analysis);
-  json out = model_summary_to_json(*summary);
-  out["format"] = mesh_format_name(upload->format);
+  const json full = analysis_to_json(stored->analysis);
+  json out = model_summary_to_json(stored->summary);
+  out["format"] = mesh_format_name(format);
   out["repairs"] = full["repairs"];
   out["charts"] = full["charts"];
   out["timings_ms"] = full["timings_ms"];
   call.res.set_header("Location", model_location(collection, id));
-  return ok(out, summary->replaced ? 200 : 201);
+  return ok(out, stored->summary.replaced ? 200 : 201);
 }
 
 Result<Reply> add_model(Call& call) {
@@ -69,26 +68,22 @@ Result<Reply> put_model(Call& call) {
 }
 
 Result<Reply> get_model(Call& call) {
-  const std::string collection = call.segment(1), id = call.segment(2);
-  auto summary = call.ctx.index.model(collection, id);
-  if (!summary) return summary.error();
-  json out = model_summary_to_json(*summary);
-  if (const auto c = call.ctx.index.snapshot()->find(collection)) {
-    const int at = snapshot_position(*c, id);
-    if (at >= 0) out["charts"] = chart_set_to_json(c->charts[at]);
-  }
+  auto view = call.ctx.catalog.model(call.segment(1), call.segment(2));
+  if (!view) return view.error();
+  json out = model_summary_to_json(view->summary);
+  if (view->charts) out["charts"] = chart_set_to_json(*view->charts);
   return ok(out);
 }
 
 Result<Reply> delete_model(Call& call) {
-  auto done = call.ctx.index.delete_model(call.segment(1), call.segment(2));
+  auto done = call.ctx.catalog.delete_model(call.segment(1), call.segment(2));
   if (!done) return done.error();
   return no_content();
 }
 
 Result<Reply> get_model_mesh(Call& call) {
   const std::string id = call.segment(2);
-  auto mesh = call.ctx.index.mesh(call.segment(1), id);
+  auto mesh = call.ctx.catalog.mesh(call.segment(1), id);
   if (!mesh) return mesh.error();
   const char* extension = mesh_format_name(mesh->format);
   const char* type = mesh->format == MeshFormat::stl   ? "model/stl"
@@ -102,24 +97,17 @@ Result<Reply> get_model_mesh(Call& call) {
   return Reply{200, json(), true};
 }
 
-// The stored mesh analysed again, as the page draws it: the cleaned mesh with each triangle's
-// chart, the Reeb graph and every chart's signature. `matches_index` says whether the charts are
-// the ones the index holds (the same count); they are unless the analysis options changed.
+// The stored mesh analysed again with its collection's settings, as the page draws it: the
+// cleaned mesh with each triangle's chart, the Reeb graph and every chart's signature; the
+// charts are those the index holds.
 Result<Reply> get_model_charts(Call& call) {
-  const std::string collection = call.segment(1), id = call.segment(2);
-  auto summary = call.ctx.index.model(collection, id);
-  if (!summary) return summary.error();
-  auto mesh = call.ctx.index.mesh(collection, id);
-  if (!mesh) return mesh.error();
-  double analysis_ms = 0;
-  auto analysis = analyse_for_request(call.ctx, mesh->bytes, mesh->format, &analysis_ms);
-  if (!analysis) return analysis.error();
-  json out = analysis_to_json(*analysis);
-  out["id"] = id;
-  out["label"] = summary->label;
-  if (auto refused = add_geometry(out, *analysis, call.ctx.limits.max_geometry_triangles))
+  auto view = call.ctx.catalog.charts_view(call.segment(1), call.segment(2));
+  if (!view) return view.error();
+  json out = analysis_to_json(view->analysis);
+  out["id"] = view->summary.id;
+  out["label"] = view->summary.label;
+  if (auto refused = add_geometry(out, view->analysis, call.ctx.limits.max_geometry_triangles))
     return *refused;
-  out["matches_index"] = int(analysis->signature.charts.size()) == summary->charts;
   return ok(out);
 }
 

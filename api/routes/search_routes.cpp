@@ -5,8 +5,6 @@
 #include "api/route_call.h"
 #include "api/routes/route_groups.h"
 #include "api/signature_json.h"
-#include "core/matching/chart_set.h"
-#include "core/matching/ranking.h"
 
 namespace reebdex {
 namespace {
@@ -17,63 +15,51 @@ Result<Reply> similar_models(Call& call) {
   const auto start = Clock::now();
   const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
   if (!k) return k.error();
-  const std::string id = call.segment(2);
-  auto collection = snapshot_collection(call, call.segment(1));
-  if (!collection) return collection.error();
-  const CollectionSnapshot& c = **collection;
-  const int at = snapshot_position(c, id);
-  if (at < 0) return make_error("model_not_found", "no model '" + id + "' in '" + c.name + "'");
-  const auto ranking_start = Clock::now();
-  std::vector<RankedModel> ranked =
-      rank_models(c.charts[at], c.charts, int(*k) + 1, call.ctx.distance, call.ctx.ranking_threads);
-  std::erase_if(ranked, [at](const RankedModel& r) { return r.index == at; });
-  if (ranked.size() > std::size_t(*k)) ranked.resize(*k);
-  const double ranking_ms = ms_since(ranking_start);
-  return ok({{"results", ranked_to_json(ranked, c)},
+  auto answer = call.ctx.catalog.similar(call.segment(1), call.segment(2), int(*k));
+  if (!answer) return answer.error();
+  const CollectionSnapshot& c = *answer->collection;
+  const std::size_t at = std::size_t(answer->query);
+  return ok({{"results", ranked_to_json(answer->ranked, c)},
              {"query",
-              {{"id", id},
+              {{"id", c.ids[at]},
                {"label", c.labels[at]},
                {"charts", c.charts[at].size()},
                {"disks", c.charts[at].disks.size()},
                {"annuli", c.charts[at].annuli.size()}}},
-             {"timings_ms", {{"ranking", ranking_ms}, {"total", ms_since(start)}}}});
+             {"timings_ms", {{"ranking", answer->ranking_ms}, {"total", ms_since(start)}}}});
 }
 
 Result<Reply> search(Call& call) {
   const auto start = Clock::now();
   const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
   if (!k) return k.error();
-  if (auto collection = snapshot_collection(call, call.segment(1)); !collection)
-    return collection.error();
+  // Before the body is read: a missing collection costs no upload.
+  if (auto missing = call.ctx.catalog.check_collection(call.segment(1))) return *missing;
   Result<Upload> upload = read_upload(call);
   if (!upload) return upload.error();
-  double analysis_ms = 0;
-  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
-  if (!analysis) return analysis.error();
-  const ChartSet query = chart_set(analysis->signature);
-  // The snapshot at ranking time: a write during the analysis is seen, never half of one.
-  auto collection = snapshot_collection(call, call.segment(1));
-  if (!collection) return collection.error();
-  const auto ranking_start = Clock::now();
-  const std::vector<RankedModel> ranked = rank_models(query, (*collection)->charts, int(*k),
-                                                      call.ctx.distance, call.ctx.ranking_threads);
-  const double ranking_ms = ms_since(ranking_start);
-  json query_json = query_to_json(*analysis, query);
+  auto answer =
+      call.ctx.catalog.search(call.segment(1), upload->body.bytes, upload->format, int(*k));
+  if (!answer) return answer.error();
+  json query_json = query_to_json(answer->analysis, answer->query);
   query_json["format"] = mesh_format_name(upload->format);
   if (wants_geometry(call))
-    if (auto refused = add_geometry(query_json, *analysis, call.ctx.limits.max_geometry_triangles))
+    if (auto refused =
+            add_geometry(query_json, answer->analysis, call.ctx.limits.max_geometry_triangles))
       return *refused;
-  return ok({{"results", ranked_to_json(ranked, **collection)},
+  return ok({{"results", ranked_to_json(answer->ranked, *answer->collection)},
              {"query", query_json},
              {"timings_ms",
-              {{"analysis", analysis_ms}, {"ranking", ranking_ms}, {"total", ms_since(start)}}}});
+              {{"analysis", answer->analysis_ms},
+               {"ranking", answer->ranking_ms},
+               {"total", ms_since(start)}}}});
 }
 
 Result<Reply> signatures(Call& call) {
   Result<Upload> upload = read_upload(call);
   if (!upload) return upload.error();
   double analysis_ms = 0;
-  Result<MeshAnalysis> analysis = analyse(call, *upload, &analysis_ms);
+  Result<MeshAnalysis> analysis =
+      call.ctx.catalog.signatures(upload->body.bytes, upload->format, &analysis_ms);
   if (!analysis) return analysis.error();
   json out = analysis_to_json(*analysis);
   out["format"] = mesh_format_name(upload->format);

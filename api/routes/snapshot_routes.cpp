@@ -30,7 +30,7 @@ Result<Reply> snapshot(Call& call) {
   const std::filesystem::path copy = snapshot_copy_path(call.ctx.db_path, counter.fetch_add(1));
   std::error_code ignored;
   std::filesystem::remove(copy, ignored);
-  auto written = call.ctx.index.write_copy(copy.string());
+  auto written = call.ctx.catalog.write_copy(copy.string());
   if (!written) {
     std::filesystem::remove(copy, ignored);
     return written.error();

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "api/collection_request.h"
 
@@ -32,6 +34,43 @@ TEST(CollectionRequest, NameMissingNotAStringOrWithASlashIsInvalidName) {
   for (const char* body : {"{}", R"({"Name": "a"})", R"({"name": 5})", R"({"name": null})",
                            R"({"name": ["a"]})", R"({"name": "a/b"})"})
     EXPECT_EQ(code_of(body), "invalid_name") << body;
+}
+
+TEST(CollectionRequest, ReadsSettingsAsTheirTexts) {
+  const Result<CollectionRequest> request = parse_collection_request(
+      R"({"name": "c", "settings": {"persistence": 0.1, "max_vertices": 5000,
+          "min_vertices": 1e3, "area_weight": false, "chart_metric": "l1"}})");
+  ASSERT_TRUE(request) << request.error().message;
+  const SettingTexts expected = {{"persistence", "0.1"},
+                                 {"max_vertices", "5000"},
+                                 {"min_vertices", "1000"},
+                                 {"area_weight", "false"},
+                                 {"chart_metric", "l1"}};
+  EXPECT_EQ(request->settings, expected);
+  // Applied to the defaults, they give exactly these values.
+  CollectionSettings s;
+  ASSERT_FALSE(set_settings(s, request->settings));
+  EXPECT_EQ(s.analysis.signature.persistence_fraction, 0.1);
+  EXPECT_EQ(s.analysis.min_vertices, 1000);
+  EXPECT_FALSE(s.distance.area_weighted);
+}
+
+TEST(CollectionRequest, ABadSettingIsInvalidSettingNamingIt) {
+  for (const auto& [body, named] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"name": "c", "settings": {"persistance": 0.1}})", "persistance"},
+           {R"({"name": "c", "settings": {"persistence": "0.1"}})", "persistence"},
+           {R"({"name": "c", "settings": {"max_vertices": 1.5}})", "max_vertices"},
+           {R"({"name": "c", "settings": {"area_weight": 1}})", "area_weight"},
+           {R"({"name": "c", "settings": {"chart_metric": 1}})", "chart_metric"},
+           {R"({"name": "c", "settings": [1]})", "settings"}}) {
+    const Result<CollectionRequest> request = parse_collection_request(body);
+    ASSERT_FALSE(request) << body;
+    EXPECT_EQ(request.error().code, "invalid_setting") << body;
+    EXPECT_NE(request.error().message.find(named), std::string::npos) << request.error().message;
+  }
+  EXPECT_FALSE(parse_settings_request(R"({"name": "c"})"));
+  EXPECT_EQ(parse_settings_request(R"({"settings": {"normalise": true}})").value(),
+            (SettingTexts{{"normalise", "true"}}));
 }
 
 TEST(CollectionRequest, DeepNestingIsAnErrorNotACrash) {
