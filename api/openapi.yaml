@@ -7,8 +7,14 @@ info:
     Vandeborre, Daoudi 2007) kept in a SQLite index, queries ranked against an in-memory snapshot
     by an optimal chart matching.
 
-    Every route is listed in api/route_table.h; tests/api/test_openapi.cpp checks that this file
-    and that table agree, route for route and method for method.
+    Every route is in the route table (api/route_table.h, api/routes/); tests/api/test_routes.cpp
+    checks that this file and that table agree, route for route, method for method and query
+    parameter for query parameter.
+
+    An operation takes only the query parameters it lists: any other (a typo such as `?lable=`,
+    or `?k=` where the route has none) is refused with 400 `invalid_parameter` naming it and the
+    ones the route takes, once the key has been checked and before the body is read (with
+    `Expect: 100-continue`, before it is sent). So is a parameter given twice (`?k=1&k=5`).
 
     Path segments are percent-decoded. Collection names and model ids may hold any printable
     UTF-8 (at most 128 bytes) except '/': an encoded slash (%2F) in a path is refused with

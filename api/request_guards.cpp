@@ -1,8 +1,9 @@
 #include "api/request_guards.h"
 
+#include <algorithm>
 #include <string_view>
 
-#include "api/route_table.h"
+#include "api/url_text.h"
 
 namespace reebdex {
 namespace {
@@ -37,6 +38,21 @@ bool answer_cors_preflight(const OriginPolicy& policy, const httplib::Request& r
   res.set_header("Access-Control-Allow-Headers", "Authorization, Content-Type, Content-Encoding");
   res.set_header("Access-Control-Max-Age", "600");
   return true;
+}
+
+std::optional<Error> unknown_parameter(const RouteSpec& route, const httplib::Request& req) {
+  for (const auto& [name, value] : req.params) {
+    if (std::find(route.query.begin(), route.query.end(), name) != route.query.end()) continue;
+    std::string accepted;
+    for (const std::string_view taken : route.query)
+      accepted += (accepted.empty() ? "" : ", ") + std::string(taken);
+    return make_error(
+        "invalid_parameter",
+        "unknown query parameter '" + printable(name, 64) + "' for " + std::string(route.method) +
+            " " + std::string(route.path) +
+            (accepted.empty() ? " (it takes none)" : " (accepted: " + accepted + ")"));
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> repeated_parameter(const httplib::Request& req) {

@@ -55,6 +55,8 @@ void run(ApiContext& ctx, const RouteSpec& spec, const httplib::Request& req,
     if (auto refused = ctx.keys.check(spec.access, req.get_header_value("Authorization")))
       return *refused;
     if (target_has_encoded_slash(req.target)) return encoded_slash_error();
+    // Before the handler, so before any body is read.
+    if (auto unknown = unknown_parameter(spec, req)) return *unknown;
     if (auto repeated = repeated_parameter(req))
       return make_error("invalid_parameter",
                         "the query parameter " + *repeated + " is given more than once");
@@ -213,7 +215,8 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
     return R::Unhandled;
   });
 
-  // "Expect: 100-continue": refuse a missing key or a too large body before the client sends it.
+  // "Expect: 100-continue": refuse a missing key, an unknown query parameter or a too large body
+  // before the client sends it.
   server.set_expect_100_continue_handler(
       [&ctx](const httplib::Request& req, httplib::Response& res) {
         begin_request_at_expect();
@@ -225,7 +228,10 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
         }
         if (const RouteSpec* spec = find_route(req.method, req.path)) {
           t_request.route = spec;
-          if (auto refused = ctx.keys.check(spec->access, req.get_header_value("Authorization"))) {
+          std::optional<Error> refused =
+              ctx.keys.check(spec->access, req.get_header_value("Authorization"));
+          if (!refused) refused = unknown_parameter(*spec, req);
+          if (refused) {
             send_error(ctx, res, *refused);
             res.set_header("Connection", "close");
             return res.status;

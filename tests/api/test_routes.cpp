@@ -15,12 +15,15 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -47,30 +50,97 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-// (method, path) pairs under `paths:` in the OpenAPI file: two-space keys are paths, four-space
-// get/post/put/delete keys their operations.
-std::set<std::pair<std::string, std::string>> openapi_operations(const std::string& yaml) {
-  std::set<std::pair<std::string, std::string>> out;
-  std::istringstream lines(yaml);
-  std::string line, path;
-  bool in_paths = false;
-  while (std::getline(lines, line)) {
-    if (!line.empty() && line[0] != ' ' && line[0] != '#') {
-      in_paths = line == "paths:";
-      continue;
+std::size_t indent_of(const std::string& line) {
+  return line.find_first_not_of(' ');
+}
+
+// The value of `key: value` in one YAML parameter's text (block or {flow} style), or "".
+std::string yaml_field(const std::string& text, const std::string& key) {
+  const std::regex pattern("(^|[\\s{,-])" + key + ": *\"?([^,}\"\\s]+)");
+  std::smatch m;
+  return std::regex_search(text, m, pattern) ? m[2].str() : std::string();
+}
+
+// The query parameters of the OpenAPI file's operations, by (method, path): two-space keys under
+// `paths:` are paths, four-space get/post/put/patch/delete keys their operations. A
+// `parameters:` list, of a path (for all its operations) or of an operation, holds parameters
+// written out or $refs to `components: parameters:`; only those `in: query` are kept.
+using Operations = std::map<std::pair<std::string, std::string>, std::set<std::string>>;
+Operations openapi_operations(const std::string& yaml) {
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(yaml);
+    for (std::string line; std::getline(in, line);)
+      if (line.find_first_not_of(' ') != std::string::npos) lines.push_back(line);
+  }
+  // The items of the `parameters:` list at lines[at], each as its text; `at` ends past the list.
+  auto list_items = [&](std::size_t& at) {
+    const std::size_t list_indent = indent_of(lines[at++]);
+    std::vector<std::string> items;
+    for (; at < lines.size() && indent_of(lines[at]) > list_indent; ++at) {
+      if (lines[at].compare(indent_of(lines[at]), 2, "- ") == 0) items.emplace_back();
+      if (!items.empty()) items.back() += lines[at] + "\n";
     }
-    if (!in_paths) continue;
-    if (line.rfind("  /", 0) == 0 && line.back() == ':') {
-      path = line.substr(2, line.size() - 3);
-      continue;
+    return items;
+  };
+  // components: parameters: NAME: {name, in}
+  std::map<std::string, std::pair<std::string, std::string>> components;
+  std::string top;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i][0] != ' ') top = lines[i];
+    if (top != "components:" || lines[i] != "  parameters:") continue;
+    for (++i; i < lines.size() && indent_of(lines[i]) > 2;) {
+      const std::string key = lines[i].substr(4, lines[i].size() - 5);
+      std::string text;
+      for (++i; i < lines.size() && indent_of(lines[i]) > 4; ++i) text += lines[i] + "\n";
+      components[key] = {yaml_field(text, "name"), yaml_field(text, "in")};
     }
-    for (const char* method : {"get", "post", "put", "delete", "patch"}) {
-      if (line == std::string("    ") + method + ":") {
-        std::string upper = method;
-        for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
-        out.emplace(upper, path);
+    break;
+  }
+  auto query_names = [&](const std::vector<std::string>& items) {
+    std::set<std::string> out;
+    for (const std::string& item : items) {
+      std::string name = yaml_field(item, "name"), in = yaml_field(item, "in");
+      const std::string ref = yaml_field(item, "\\$ref");
+      if (const auto slash = ref.rfind('/'); !ref.empty()) {
+        const auto it = components.find(ref.substr(slash + 1));
+        EXPECT_NE(it, components.end()) << ref;
+        if (it != components.end()) std::tie(name, in) = it->second;
       }
+      if (in == "query") out.insert(name);
     }
+    return out;
+  };
+  Operations out;
+  std::string path;
+  std::set<std::string> path_query;  // the path's own parameters, for each of its operations
+  std::vector<std::pair<std::string, std::string>> path_operations;
+  for (std::size_t i = 0; i < lines.size();) {
+    const std::string& line = lines[i];
+    if (line[0] != ' ') top = line;
+    if (top != "paths:" || line[0] != ' ') {
+      ++i;
+      continue;
+    }
+    if (indent_of(line) == 2) {
+      path = line.substr(2, line.size() - 3);
+      path_query.clear();
+      path_operations.clear();
+    } else if (line == "    parameters:") {
+      path_query = query_names(list_items(i));
+      for (const auto& op : path_operations) out[op].insert(path_query.begin(), path_query.end());
+      continue;
+    } else if (std::regex_match(line, std::regex("    (get|post|put|patch|delete):"))) {
+      std::string method = line.substr(4, line.size() - 5);
+      for (char& c : method) c = char(std::toupper(static_cast<unsigned char>(c)));
+      path_operations.emplace_back(method, path);
+      out[{method, path}] = path_query;
+    } else if (line == "      parameters:" && !path_operations.empty()) {
+      const auto names = query_names(list_items(i));
+      out[path_operations.back()].insert(names.begin(), names.end());
+      continue;
+    }
+    ++i;
   }
   return out;
 }
@@ -80,14 +150,35 @@ TEST(OpenApi, DocumentsEveryRouteAndNoOther) {
       fs::path(__FILE__).parent_path().parent_path().parent_path() / "api" / "openapi.yaml";
   const std::string yaml = read_file(spec.string());
   ASSERT_FALSE(yaml.empty()) << spec;
-  const auto documented = openapi_operations(yaml);
+  const Operations documented = openapi_operations(yaml);
   std::set<std::pair<std::string, std::string>> served;
   for (const auto& r : route_table()) served.emplace(std::string(r.method), std::string(r.path));
   for (const auto& op : served)
     EXPECT_TRUE(documented.count(op)) << op.first << " " << op.second << " is not in openapi.yaml";
-  for (const auto& op : documented)
+  for (const auto& [op, query] : documented)
     EXPECT_TRUE(served.count(op)) << op.first << " " << op.second << " is documented, not served";
   EXPECT_EQ(documented.size(), route_table().size());
+}
+
+// The query parameters a route takes (all others are refused) are those its operation lists.
+TEST(OpenApi, DocumentsEachRoutesQueryParameters) {
+  const fs::path spec =
+      fs::path(__FILE__).parent_path().parent_path().parent_path() / "api" / "openapi.yaml";
+  const Operations documented = openapi_operations(read_file(spec.string()));
+  // The reader itself: a parameter written out, $refs, and a path-level parameter (not query).
+  EXPECT_EQ(documented.at({"GET", "/v1/collections/{collection}/models"}),
+            (std::set<std::string>{"offset", "limit"}));
+  EXPECT_EQ(documented.at({"POST", "/v1/signatures"}),
+            (std::set<std::string>{"format", "filename", "geometry"}));
+  EXPECT_EQ(documented.at({"GET", "/web/{file}"}), std::set<std::string>{});
+  for (const auto& r : route_table()) {
+    const auto it = documented.find({std::string(r.method), std::string(r.path)});
+    if (it == documented.end()) continue;  // reported by DocumentsEveryRouteAndNoOther
+    const std::set<std::string> taken(r.query.begin(), r.query.end());
+    EXPECT_EQ(taken.size(), r.query.size()) << r.method << " " << r.path << " lists one twice";
+    EXPECT_EQ(taken, it->second) << r.method << " " << r.path
+                                 << ": the route table's query parameters, then openapi.yaml's";
+  }
 }
 
 TEST(RouteTable, RegexesMatchOneSegmentPerParameter) {
