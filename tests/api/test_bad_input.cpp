@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <cstring>
 #include <filesystem>
@@ -24,6 +23,8 @@
 #include "api/url_text.h"
 #include "core/mesh/mesh_writing.h"
 #include "support/daemon_process.h"
+#include "support/damaged_meshes.h"
+#include "support/hostile_bodies.h"
 #include "support/index_fingerprint.h"
 #include "support/mesh_encodings.h"
 #include "support/raw_http.h"
@@ -104,71 +105,6 @@ std::string error_code(const std::string& body) {
   return j["error"]["code"];
 }
 
-// ---- meshes: a small capsule, and what can go wrong with it ----
-
-TriangleMesh capsule() {
-  return reebdex::shapes::limb(0, 16);  // 530 vertices, closed, genus 0
-}
-
-// The capsule and a sphere beside it: two components.
-TriangleMesh two_components() {
-  TriangleMesh mesh = capsule();
-  const TriangleMesh ball = reebdex::shapes::icosphere(1, 0.4);
-  const int offset = mesh.vertex_count();
-  for (reebdex::Vec3 p : ball.positions) mesh.positions.push_back(p + reebdex::Vec3{0, 3, 0});
-  for (reebdex::Triangle t : ball.triangles)
-    mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-  return mesh;
-}
-
-TriangleMesh with_duplicate_faces() {
-  TriangleMesh mesh = capsule();
-  for (int i = 0; i < 5; ++i) mesh.triangles.push_back(mesh.triangles[std::size_t(i * 40)]);
-  return mesh;
-}
-
-// One triangle less: a small hole, capped by cleaning.
-TriangleMesh with_small_hole() {
-  TriangleMesh mesh = capsule();
-  mesh.triangles.erase(mesh.triangles.begin() + 100);
-  return mesh;
-}
-
-// Half the triangles gone: an opening far too large to cap.
-TriangleMesh cut_in_half() {
-  TriangleMesh mesh = capsule();
-  mesh.triangles.resize(mesh.triangles.size() / 2);
-  return mesh;
-}
-
-// A fin: one more triangle on an existing edge, which then has three faces.
-TriangleMesh with_fin() {
-  TriangleMesh mesh = capsule();
-  const reebdex::Triangle t = mesh.triangles[0];
-  mesh.positions.push_back(mesh.positions[std::size_t(t[0])] + reebdex::Vec3{0, 0, 2});
-  mesh.triangles.push_back({t[0], t[1], mesh.vertex_count() - 1});
-  return mesh;
-}
-
-// Bytes that are no mesh format: every byte value, in a fixed scrambled order.
-std::string binary_junk(std::size_t n) {
-  std::string out(n, '\0');
-  for (std::size_t i = 0; i < n; ++i) out[i] = char((i * 37 + 11) % 256);
-  return out;
-}
-
-// The first `share` of the bytes.
-std::string truncated(const std::string& bytes, double share) {
-  return bytes.substr(0, std::size_t(double(bytes.size()) * share));
-}
-
-// `text` with its line `n` (from 0) replaced by `line`.
-std::string with_line(const std::string& text, int n, const std::string& line) {
-  std::size_t start = 0;
-  for (int i = 0; i < n; ++i) start = text.find('\n', start) + 1;
-  return text.substr(0, start) + line + text.substr(text.find('\n', start));
-}
-
 // `bytes` with the first occurrence of `from` after `after` replaced by `to`.
 std::string garbled(std::string bytes, const std::string& from, const std::string& to,
                     std::size_t after = 0) {
@@ -176,60 +112,6 @@ std::string garbled(std::string bytes, const std::string& from, const std::strin
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) bytes.replace(at, from.size(), to);
   return bytes;
-}
-
-std::string gzip(const std::string& bytes) {
-  z_stream z{};
-  deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY);
-  std::string out(deflateBound(&z, uLong(bytes.size())), '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
-  z.avail_in = uInt(bytes.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = uInt(out.size());
-  deflate(&z, Z_FINISH);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
-}
-
-// `megabytes` MiB of zeros, gzip-compressed a MiB at a time (about 1 KiB per MiB).
-std::string gzip_bomb(int megabytes) {
-  z_stream z{};
-  deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY);
-  const std::string zeros(1 << 20, '\0');
-  std::string out;
-  char buffer[1 << 16];
-  for (int i = 0; i < megabytes; ++i) {
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(zeros.data()));
-    z.avail_in = uInt(zeros.size());
-    const int flush = i + 1 == megabytes ? Z_FINISH : Z_NO_FLUSH;
-    do {
-      z.next_out = reinterpret_cast<Bytef*>(buffer);
-      z.avail_out = sizeof buffer;
-      deflate(&z, flush);
-      out.append(buffer, sizeof buffer - z.avail_out);
-    } while (z.avail_out == 0);
-  }
-  deflateEnd(&z);
-  return out;
-}
-
-std::string ply_header_only(const std::string& format, long vertices, long faces) {
-  return "ply\nformat " + format + " 1.0\nelement vertex " + std::to_string(vertices) +
-         "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
-}
-
-// A binary STL header announcing `triangles` and holding none.
-std::string stl_header_only(std::uint32_t triangles) {
-  std::string out(80, ' ');
-  out.append(reinterpret_cast<const char*>(&triangles), 4);
-  return out;
-}
-
-std::string nested_json(int depth) {
-  return R"({"name": )" + std::string(std::size_t(depth), '[') +
-         std::string(std::size_t(depth), ']') + "}";
 }
 
 // ---- the tables ----
