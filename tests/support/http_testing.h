@@ -14,7 +14,9 @@
 
 namespace reebdex::testing {
 
-inline std::string read_file(const std::string& path) { return daemon_read_file(path); }
+inline std::string read_file(const std::string& path) {
+  return daemon_read_file(path);
+}
 
 // A TOSCA mesh's bytes (OFF), from ../shared.
 inline std::string tosca_mesh(const std::string& name) {
@@ -52,10 +54,12 @@ inline nlohmann::json body_json(const httplib::Result& r) {
   return nlohmann::json::parse(r->body, nullptr, false);
 }
 
-// The stable code of a JSON error response, or a description of what came instead.
+// The stable code of a JSON error response (which always has a message too), or a description
+// of what came instead.
 inline std::string error_code(const httplib::Result& r) {
   const nlohmann::json j = body_json(r);
-  if (!j.is_object() || !j.contains("error") || !j["error"].contains("code"))
+  if (!j.is_object() || !j.contains("error") || !j["error"].contains("code") ||
+      !j["error"].contains("message"))
     return "(no JSON error: " + (r ? r->body : std::string("no response")) + ")";
   return j["error"]["code"];
 }
