@@ -6,7 +6,6 @@
 // are exactly what put_model writes.
 #include <gtest/gtest.h>
 #include <malloc.h>
-#include <sqlite3.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,11 +17,13 @@
 
 #include "storage/mesh_compression.h"
 #include "storage/model_index.h"
+#include "support/raw_sql.h"
 
 namespace reebdex {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::sql_run;
 using Clock = std::chrono::steady_clock;
 
 const std::string kTosca = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes";
@@ -46,16 +47,6 @@ std::size_t resident_bytes() {
   std::size_t pages = 0, resident = 0;
   statm >> pages >> resident;
   return resident * std::size_t(sysconf(_SC_PAGESIZE));
-}
-
-void sql_run(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
-  char* message = nullptr;
-  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message), SQLITE_OK)
-      << (message ? message : "");
-  sqlite3_free(message);
-  sqlite3_close(db);
 }
 
 class ModelIndexScale : public ::testing::Test {
