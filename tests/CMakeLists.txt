@@ -60,3 +60,14 @@ add_test(NAME web_page_in_chromium
          COMMAND node --test ${CMAKE_SOURCE_DIR}/web/tests/page.test.mjs)
 set_tests_properties(web_page_in_chromium PROPERTIES TIMEOUT 300 PROCESSORS 2 ENVIRONMENT
     "REEBDEX_BINARY=$<TARGET_FILE:reebdex>;REEBDEX_WEB_ROOT=${CMAKE_BINARY_DIR}/web;REEBDEX_SHARED_DIR=${REEBDEX_SHARED_DIR};REEBDEX_WEB_ARTEFACTS=${CMAKE_BINARY_DIR}/web-test-artefacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
+
+# The layout rules (scripts/check-layout), one test each: file lengths, what each layer
+# includes, no citations of the old design document, tests/core mirroring core/. And the check
+# on a tree of its own, that it catches each kind of violation.
+foreach(rule lengths includes citations mirror)
+  add_test(NAME layout.${rule}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-layout --root ${CMAKE_SOURCE_DIR} ${rule})
+endforeach()
+add_test(NAME layout.check_catches_each_violation
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_layout.sh)
+set_tests_properties(layout.check_catches_each_violation PROPERTIES TIMEOUT 300)
