@@ -133,6 +133,7 @@ paths:
               required: [name]
               properties:
                 name: {type: string, description: "printable UTF-8 without '/', at most 128 bytes"}
+                settings: {$ref: "#/components/schemas/Settings"}
       responses:
         "201":
           description: created; Location gives its path
@@ -168,6 +169,48 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+    patch:
+      tags: [collections]
+      summary: change a collection's settings (admin key)
+      description: |
+        Every stored mesh is analysed again with the settings changed as given, while searches
+        are answered from the old charts; then all charts, the settings and their generation are
+        swapped in one transaction. Answers once the swap is done. 400 invalid_setting (unknown
+        setting, bad value), 409 reindex_running, 422 reindex_failed (a model the new settings
+        refuse: nothing changed), 503 reindex_contended.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [settings]
+              properties:
+                settings: {$ref: "#/components/schemas/Settings"}
+      responses:
+        "200":
+          description: the collection with its new settings, and what the reindex did
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: "#/components/schemas/Collection"
+                  - type: object
+                    properties:
+                      reindex:
+                        type: object
+                        properties:
+                          models: {type: integer}
+                          analyses: {type: integer}
+                          changed_settings: {type: array, items: {type: string}}
+                          seconds: {type: number}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
     delete:
       tags: [collections]
       summary: delete a collection and all its models (admin key)
@@ -357,12 +400,11 @@ paths:
       tags: [models]
       summary: a stored model analysed again, as the web page draws it
       description: |
-        The stored mesh is read back and analysed with the daemon's options (one analysis, like
-        a search's): the analysis of POST /v1/signatures, plus "id", "label", "geometry" (the
-        cleaned mesh the charts refer to, which is not the uploaded one: cleaning merges, drops
-        and reorders), and "matches_index" (whether the chart count equals the index's, which
-        it does unless the daemon's analysis options differ from those the model was indexed
-        with; chart ids are then those of search matches' "model_chart").
+        The stored mesh is read back and analysed with its collection's settings (one analysis,
+        like a search's), so its charts are those the index holds and their ids those of search
+        matches' "model_chart": the analysis of POST /v1/signatures, plus "id", "label" and
+        "geometry" (the cleaned mesh the charts refer to, which is not the uploaded one:
+        cleaning merges, drops and reorders).
       responses:
         "200":
           description: the analysis with its geometry
@@ -375,7 +417,6 @@ paths:
                     properties:
                       id: {type: string}
                       label: {type: string}
-                      matches_index: {type: boolean}
                       geometry: {$ref: "#/components/schemas/Geometry"}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
@@ -572,18 +613,18 @@ components:
     Error:
       description: |
         An error. Codes and statuses (api/error_status.cpp): 400 bad_request, invalid_json,
-        invalid_parameter, invalid_name, invalid_id, invalid_path, mesh_missing, mesh_empty,
+        invalid_parameter, invalid_name, invalid_id, invalid_path, invalid_setting, mesh_missing, mesh_empty,
         mesh_parse_error, mesh_truncated, mesh_coordinates_not_finite, mesh_index_out_of_range;
         401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed; 404 not_found,
         collection_not_found, model_not_found; 405 method_not_allowed; 408 request_timeout;
-        409 collection_exists, model_exists; 411 length_required; 413 body_too_large;
+        409 collection_exists, model_exists, settings_changed, reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
         431 headers_too_large;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
-        reeb_chart_topology, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
+        reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
         triangles); 500 internal_error, io_error, storage_error, storage_corrupt;
-        501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy,
+        501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, reindex_contended,
         analysis_timeout (the analysis ran longer than --max-analysis-seconds);
         505 http_version_not_supported; 507 storage_full. (An analysis whose client has gone
         ends with analysis_cancelled, 499, which no client receives.) Range and If-Range are
@@ -608,6 +649,31 @@ components:
         name: {type: string}
         models: {type: integer}
         created_at: {type: string, format: date-time}
+        settings: {$ref: "#/components/schemas/Settings"}
+    Settings:
+      type: object
+      description: |
+        What a collection's charts and distances are made with (docs/storage.md, Collection
+        settings). In a request, omitted settings keep their value (the daemon's default at
+        creation); an unknown setting or a bad value is 400 invalid_setting naming it.
+        signature_version is reebdex's own (it may be given only with the current value).
+      additionalProperties: false
+      properties:
+        persistence: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.07}
+        feature_radius: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1}
+        span_floor: {type: number, minimum: 0, maximum: 1, default: 0.02}
+        max_vertices: {type: integer, minimum: 4, default: 2000000}
+        max_faces: {type: integer, minimum: 4, default: 8000000}
+        min_vertices: {type: integer, minimum: 0, default: 500}
+        max_hole_area: {type: number, minimum: 0, maximum: 1, default: 0.3}
+        chart_metric: {type: string, enum: [l1, log, attributes], default: log}
+        unmatched: {type: string, enum: [free, constant, neutral], default: constant}
+        unmatched_price: {type: number, minimum: 0, default: 1}
+        area_weight: {type: boolean, default: true}
+        attribute_weight: {type: number, minimum: 0, default: 0}
+        normalise: {type: boolean, default: false}
+        split_disks: {type: boolean, default: false}
+        signature_version: {type: integer}
     ModelSummary:
       type: object
       properties:

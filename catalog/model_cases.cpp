@@ -22,9 +22,9 @@ Result<StoredModel> Catalog::put_model(const std::string& collection, ModelUploa
     Result<MeshAnalysis> analysis =
         analyse(upload.bytes, upload.format, snapshot->settings.analysis);
     if (!analysis) return analysis.error();
-    const ModelToStore model{upload.id,     upload.label, upload.bytes,
-                             upload.format, &*analysis,   snapshot->settings_generation};
-    Result<ModelSummary> summary = index_.put_model(collection, model, replace);
+    const ModelToStore model{upload.id, upload.label, upload.bytes, upload.format, &*analysis};
+    Result<ModelSummary> summary =
+        index_.put_model(collection, model, replace, snapshot->settings_generation);
     if (summary) return StoredModel{std::move(*summary), std::move(*analysis)};
     if (summary.error().code != "settings_changed" || attempt + 1 == kWriteAttempts)
       return summary.error();

@@ -102,11 +102,13 @@ Result<bool> ModelIndex::delete_collection(const std::string& name) {
 }
 
 Result<ModelSummary> ModelIndex::put_model(const std::string& collection, const ModelToStore& model,
-                                           bool replace) {
+                                           bool replace,
+                                           std::optional<std::int64_t> settings_generation) {
   return without_exceptions([&]() -> Result<ModelSummary> {
     if (auto error = check_names(collection, nullptr)) return *error;
     Result<PreparedModel> prepared = prepare_model(model);
     if (!prepared) return prepared.error();
+    prepared->settings_generation = settings_generation;
     return state_->write<ModelSummary>([&](SqliteConnection& c, const IndexSnapshot& current) {
       return put_model_write(c, current, collection, *prepared, replace);
     });

@@ -61,9 +61,6 @@ struct ModelToStore {
   std::string mesh_bytes;  // as uploaded
   MeshFormat format = MeshFormat::unknown;
   const MeshAnalysis* analysis = nullptr;
-  // The collection's settings generation the analysis was made under: the write is refused
-  // ("settings_changed") if the settings have changed since. Unset: not checked.
-  std::optional<std::int64_t> settings_generation;
 };
 
 // A stored model's charts made again under new settings (replace_charts): what the index keeps
@@ -114,9 +111,12 @@ class ModelIndex {
   Result<CollectionInfo> create_collection(const std::string& name,
                                            const CollectionSettings& settings = {});
   Result<bool> delete_collection(const std::string& name);
-  // A model and its charts in one transaction; "model_exists" unless replace is true.
+  // A model and its charts in one transaction; "model_exists" unless replace is true. With a
+  // settings generation (the collection's when the mesh was analysed), "settings_changed" if the
+  // collection's settings have changed since.
   Result<ModelSummary> put_model(const std::string& collection, const ModelToStore& model,
-                                 bool replace);
+                                 bool replace,
+                                 std::optional<std::int64_t> settings_generation = std::nullopt);
   Result<bool> delete_model(const std::string& collection, const std::string& id);
   // In one transaction: every model's charts replaced by `rebuilt`, the settings written and
   // the generation bumped; or nothing at all when a model changed since (see ReplaceOutcome).

@@ -34,7 +34,6 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   prepared.row.compressed_mesh = std::move(*compressed);
   prepared.charts = stored_charts(analysis.signature);
   prepared.chart_set = chart_set_from_stored(prepared.charts);
-  prepared.settings_generation = model.settings_generation;
   return prepared;
 }
 

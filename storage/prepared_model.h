@@ -17,7 +17,7 @@ struct PreparedModel {
   ModelRow row;
   std::vector<StoredChart> charts;
   ChartSet chart_set;  // what the snapshot will hold, as a load would rebuild it
-  std::optional<std::int64_t> settings_generation;  // ModelToStore's
+  std::optional<std::int64_t> settings_generation;  // checked by the write when set
 };
 
 // "invalid_name" for a bad id or label, "mesh_too_large", "storage_error" without an analysis.

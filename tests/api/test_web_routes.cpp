@@ -89,7 +89,7 @@ TEST_F(WebRoutes, StoredModelChartsAreTheIndexedOnesWithTheirGeometry) {
   const json a = body_json(r);
   EXPECT_EQ(a["id"], "cat0");
   EXPECT_EQ(a["label"], "cat");
-  EXPECT_EQ(a["matches_index"], true);
+  EXPECT_FALSE(a.contains("matches_index")) << "the charts are always the index's now";
   const json stored =
       body_json(client_->Get("/v1/collections/tosca/models/cat0", bearer(kSearchKey)));
   ASSERT_EQ(a["charts"].size(), stored["charts"].size());

@@ -151,8 +151,7 @@ TEST_F(CatalogTest, AStaleWriteIsRefusedInsideItsTransaction) {
   auto a = analyse_mesh_bytes(mesh.bytes, MeshFormat::off);
   ASSERT_TRUE(a);
   ASSERT_TRUE(index_->replace_charts("c", CollectionSettings{}, 1, {}));  // generation 1 -> 2
-  const ModelToStore stale{"cat0", "", mesh.bytes, MeshFormat::off, &*a, 1};
-  auto refused = index_->put_model("c", stale, false);
+  auto refused = index_->put_model("c", {"cat0", "", mesh.bytes, MeshFormat::off, &*a}, false, 1);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().code, "settings_changed");
   EXPECT_EQ(catalog_->models("c", 0, 10)->total, 0);

@@ -240,7 +240,7 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   EXPECT_EQ(c->ids.size(), ids.size() - 1);
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM models"), std::int64_t(ids.size()) - 1);
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 3);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 4);
 }
 
 TEST_F(ModelIndexTest, InvalidNamesAreRefusedEverywhere) {

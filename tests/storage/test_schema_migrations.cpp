@@ -1,5 +1,5 @@
 // The schema's forward migrations keyed by PRAGMA user_version: an empty file is brought to the
-// latest version with all three tables; migrating again changes nothing; a version newer than
+// latest version with all four tables; migrating again changes nothing; a version newer than
 // this build knows is "storage_corrupt" (also through ModelIndex::open); a later migration keeps
 // the rows of earlier versions; a failing migration is rolled back whole and leaves the
 // previous version in place.
@@ -51,7 +51,8 @@ TEST_F(SchemaMigrations, EmptyFileGoesToTheLatestVersion) {
   EXPECT_EQ(*found, 0);
   EXPECT_GE(latest_schema_version(), 1);
   EXPECT_EQ(number(c, "PRAGMA user_version"), latest_schema_version());
-  for (const char* table : {"collections", "models", "charts"}) EXPECT_TRUE(has_table(c, table));
+  for (const char* table : {"collections", "models", "charts", "collection_settings"})
+    EXPECT_TRUE(has_table(c, table));
 }
 
 TEST_F(SchemaMigrations, MigratingTheLatestVersionChangesNothing) {

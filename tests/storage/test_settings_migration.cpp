@@ -47,7 +47,7 @@ class SettingsMigration : public ::testing::Test {
       const auto mesh = tosca_mesh(name);
       auto a = analyse_mesh_bytes(mesh.bytes, MeshFormat::off);
       ASSERT_TRUE(a) << a.error().message;
-      auto prepared = prepare_model({name, "animal", mesh.bytes, MeshFormat::off, &*a, {}});
+      auto prepared = prepare_model({name, "animal", mesh.bytes, MeshFormat::off, &*a});
       ASSERT_TRUE(prepared) << prepared.error().message;
       auto row = insert_model(*c, collection, prepared->row);
       ASSERT_TRUE(row) << row.error().message;
