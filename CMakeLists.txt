@@ -27,6 +27,7 @@ find_package(SQLite3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(CLI11 2.1 CONFIG REQUIRED)  # the command line of the reebdex executable
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -48,7 +49,7 @@ target_link_libraries(reebdex_api PUBLIC reebdex_core reebdex_storage nlohmann_j
 # server/: the `reebdex` executable (CLI subcommands).
 file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
-target_link_libraries(reebdex PRIVATE reebdex_api reebdex_storage)
+target_link_libraries(reebdex PRIVATE reebdex_api reebdex_storage CLI11::CLI11)
 
 if(REEBDEX_FUZZ)
   add_subdirectory(fuzz)
