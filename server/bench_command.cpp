@@ -11,13 +11,22 @@
 
 #include "core/mesh/mesh_writing.h"
 #include "core/pipeline/mesh_analysis.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/mesh_files.h"
+#include "server/setting_flags.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex bench` was asked to measure.
+struct BenchArguments {
+  std::vector<std::string> meshes;
+  int runs = 11;
+  int subdivide = 0;  // midpoint subdivisions of each cleaned mesh before timing
+  bool check_gaps = false;
+  SettingTexts settings;
+};
 
 constexpr int kStages = 11;
 const char* kStageNames[kStages] = {"read",        "clean",      "connectivity", "geodesic setup",
@@ -36,23 +45,27 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-}  // namespace
+std::optional<int> parse_bench_arguments(int argc, char** argv, BenchArguments& args) {
+  CommandApp app("bench",
+                 "Per-stage timings (median over runs, one thread) of the signature pipeline.");
+  add_required(app, "MESH", args.meshes, "", "the meshes to time");
+  add_whole_number(app, "--runs", args.runs, 1, 100000, "runs per mesh");
+  add_whole_number(app, "--subdivide", args.subdivide, 0, 8,
+                   "midpoint subdivisions of each cleaned mesh before timing");
+  app.add_flag("--check-gaps", args.check_gaps,
+               "also report the longest time between two checks of the analysis deadline");
+  add_setting_flags(app, args.settings);
+  return app.parse_line(argc, argv);
+}
 
-int run_bench_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {"check-gaps"});
-  if (!line.problem().empty() || line.positional().empty()) {
-    std::fprintf(stderr,
-                 "usage: reebdex bench [--runs N] [--subdivide K] [--check-gaps] MESH...\n");
-    return 2;
-  }
-  const int runs = std::max(1, int(line.number("runs", 11)));
-  const int subdivide = int(line.number("subdivide", 0));
-  AnalysisOptions options = analysis_options(line);
+int run_bench(const BenchArguments& args) {
+  const int runs = args.runs, subdivide = args.subdivide;
+  AnalysisOptions options = settings_with(args.settings).analysis;
   // Longest interval between deadline checks, and when (ms from the start of the run) it ended.
   using Clock = std::chrono::steady_clock;
   Clock::time_point run_start, last_check;
   double longest_gap_ms = 0, gap_end_ms = 0;
-  if (line.has("check-gaps"))
+  if (args.check_gaps)
     options.deadline = AnalysisDeadline::after(0, [&] {
       const Clock::time_point now = Clock::now();
       const double gap = std::chrono::duration<double, std::milli>(now - last_check).count();
@@ -70,7 +83,7 @@ int run_bench_command(int argc, char** argv) {
   for (int i = 0; i < kStages; ++i) std::printf("---:|");
   std::printf("\n");
   std::vector<std::pair<double, double>> sizes;  // (vertices, total ms)
-  for (const std::string& path : line.positional()) {
+  for (const std::string& path : args.meshes) {
     auto read = file_bytes(path);
     if (!read) return std::fprintf(stderr, "%s\n", read.error().message.c_str()), 1;
     std::string bytes = std::move(*read);
@@ -105,7 +118,7 @@ int run_bench_command(int argc, char** argv) {
     for (int i = 0; i < kStages; ++i) std::printf(" %.2f |", median(samples[i]));
     std::printf("\n");
     sizes.emplace_back(vertices, median(samples[kStages - 1]));
-    if (line.has("check-gaps")) {
+    if (args.check_gaps) {
       std::printf("longest gap between deadline checks: %.1f ms, ending %.0f ms into a run\n",
                   longest_gap_ms, gap_end_ms);
       longest_gap_ms = 0;
@@ -118,6 +131,14 @@ int run_bench_command(int argc, char** argv) {
                     std::log(sizes[i].first / sizes[i - 1].first));
   std::printf("medians of %d runs, milliseconds, one thread\n", runs);
   return 0;
+}
+
+}  // namespace
+
+int run_bench_command(int argc, char** argv) {
+  BenchArguments args;
+  if (auto exit_code = parse_bench_arguments(argc, argv, args)) return *exit_code;
+  return run_bench(args);
 }
 
 }  // namespace reebdex

@@ -9,37 +9,73 @@
 #include <mutex>
 #include <thread>
 
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/latency_percentile.h"
 #include "server/mesh_files.h"
+#include "server/setting_flags.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
-int run_bench_fill_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  const auto db = line.value("db"), collection = line.value("collection");
-  const auto models = std::size_t(line.number("models", 0));
-  if (!db || !collection || models == 0 || line.positional().empty()) {
-    std::fprintf(stderr, "usage: reebdex bench-fill --db FILE --collection NAME --models N MESH...\n");
-    return 2;
-  }
-  auto index = ModelIndex::open(*db);
+namespace {
+
+// What `reebdex bench-fill` was asked to build.
+struct BenchFillArguments {
+  std::string db, collection;
+  std::size_t models = 0;
+  std::vector<std::string> meshes;  // the sources, analysed once each
+  SettingTexts settings;
+};
+
+// What `reebdex bench-http` was asked to measure.
+struct BenchHttpArguments {
+  int port = 0;
+  std::string collection, mesh;
+  int clients = 1, requests = 50;
+};
+
+std::optional<int> parse_bench_fill_arguments(int argc, char** argv, BenchFillArguments& args) {
+  CommandApp app("bench-fill", "A collection of N models made of copies of real ones.");
+  add_required(app, "MESH", args.meshes, "", "the meshes copied");
+  add_required(app, "--db", args.db, "FILE", "the index file");
+  add_required(app, "--collection", args.collection, "NAME", "the collection (created if missing)");
+  add_whole_number(app, "--models", args.models, 1, 10'000'000, "models stored")
+      ->required()
+      ->default_str("");
+  add_setting_flags(app, args.settings);
+  return app.parse_line(argc, argv);
+}
+
+std::optional<int> parse_bench_http_arguments(int argc, char** argv, BenchHttpArguments& args) {
+  CommandApp app("bench-http", "End-to-end search latency against a running daemon.");
+  add_required(app, "MESH", args.mesh, "", "the query mesh");
+  add_whole_number(app, "--port", args.port, 1, 65535, "the daemon's port on 127.0.0.1")
+      ->required()
+      ->default_str("");
+  add_required(app, "--collection", args.collection, "NAME", "the collection searched");
+  add_whole_number(app, "--clients", args.clients, 1, 10000, "concurrent clients");
+  add_whole_number(app, "--requests", args.requests, 1, 100'000'000, "searches in all");
+  return app.parse_line(argc, argv);
+}
+
+int run_bench_fill(const BenchFillArguments& args) {
+  const std::size_t models = args.models;
+  auto index = ModelIndex::open(args.db);
   if (!index) return std::fprintf(stderr, "reebdex: %s\n", index.error().message.c_str()), 1;
-  if (!(*index)->collection(*collection)) (*index)->create_collection(*collection);
+  if (!(*index)->collection(args.collection)) (*index)->create_collection(args.collection);
+  const AnalysisOptions options = settings_with(args.settings).analysis;
   struct Source {
     std::string bytes;
     MeshFormat format;
     MeshAnalysis analysis;
   };
   std::vector<Source> sources;
-  for (const std::string& path : line.positional()) {
+  for (const std::string& path : args.meshes) {
     auto read = file_bytes(path);
     if (!read) return std::fprintf(stderr, "reebdex: %s\n", read.error().message.c_str()), 1;
     std::string bytes = std::move(*read);
     const MeshFormat format = mesh_format_from_name(path);
-    auto a = analyse_mesh_bytes(bytes, format, analysis_options(line));
+    auto a = analyse_mesh_bytes(bytes, format, options);
     if (a) sources.push_back({std::move(bytes), format, std::move(*a)});
   }
   if (sources.empty()) return std::fprintf(stderr, "reebdex: no mesh could be analysed\n"), 1;
@@ -49,28 +85,20 @@ int run_bench_fill_command(int argc, char** argv) {
     std::snprintf(id, sizeof id, "copy-%06zu", i);
     // Each copy differs by a trailing comment, so content hashes differ as for real files.
     const std::string bytes = s.bytes + "\n# copy " + id + "\n";
-    auto put = (*index)->put_model(*collection, {id, "copy", bytes, s.format, &s.analysis}, true);
+    auto put =
+        (*index)->put_model(args.collection, {id, "copy", bytes, s.format, &s.analysis}, true);
     if (!put) return std::fprintf(stderr, "reebdex: %s\n", put.error().message.c_str()), 1;
   }
-  std::printf("%zu models in %s/%s\n", models, db->c_str(), collection->c_str());
+  std::printf("%zu models in %s/%s\n", models, args.db.c_str(), args.collection.c_str());
   return 0;
 }
 
-int run_bench_http_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  const auto port = int(line.number("port", 0));
-  const auto collection = line.value("collection");
-  if (port <= 0 || !collection || line.positional().size() != 1) {
-    std::fprintf(stderr,
-                 "usage: reebdex bench-http --port P --collection NAME [--clients C] [--requests N] MESH\n");
-    return 2;
-  }
-  const int clients = std::max(1, int(line.number("clients", 1)));
-  const int requests = std::max(1, int(line.number("requests", 50)));
-  const auto body = file_bytes(line.positional()[0]);
+int run_bench_http(const BenchHttpArguments& args) {
+  const int port = args.port, clients = args.clients, requests = args.requests;
+  const auto body = file_bytes(args.mesh);
   if (!body) return std::fprintf(stderr, "reebdex: %s\n", body.error().message.c_str()), 1;
-  const std::string format = mesh_format_name(mesh_format_from_name(line.positional()[0]));
-  const std::string path = "/v1/collections/" + *collection + "/search?k=10&format=" + format;
+  const std::string format = mesh_format_name(mesh_format_from_name(args.mesh));
+  const std::string path = "/v1/collections/" + args.collection + "/search?k=10&format=" + format;
   std::vector<double> latencies;
   std::mutex mutex;
   int errors = 0;
@@ -84,18 +112,36 @@ int run_bench_http_command(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         auto res = client.Post(path, *body, "application/octet-stream");
         const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
         std::lock_guard<std::mutex> lock(mutex);
-        if (!res || res->status != 200) ++errors;
-        else latencies.push_back(ms);
+        if (!res || res->status != 200)
+          ++errors;
+        else
+          latencies.push_back(ms);
       }
     });
   for (std::thread& t : pool) t.join();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("| %d | %zu | %.1f | %.1f | %.1f | %.1f | %d |\n", clients, latencies.size(),
               percentile(latencies, 0.5), percentile(latencies, 0.95), percentile(latencies, 0.99),
               latencies.size() / seconds, errors);
   return errors ? 1 : 0;
+}
+
+}  // namespace
+
+int run_bench_fill_command(int argc, char** argv) {
+  BenchFillArguments args;
+  if (auto exit_code = parse_bench_fill_arguments(argc, argv, args)) return *exit_code;
+  return run_bench_fill(args);
+}
+
+int run_bench_http_command(int argc, char** argv) {
+  BenchHttpArguments args;
+  if (auto exit_code = parse_bench_http_arguments(argc, argv, args)) return *exit_code;
+  return run_bench_http(args);
 }
 
 }  // namespace reebdex

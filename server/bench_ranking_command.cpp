@@ -12,13 +12,19 @@
 #include "core/matching/chart_set.h"
 #include "core/matching/ranking.h"
 #include "core/pipeline/mesh_analysis.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
-#include "server/matching_options.h"
+#include "server/setting_flags.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex bench-ranking` was asked to time.
+struct BenchRankingArguments {
+  std::string dir;
+  int runs = 21;
+  SettingTexts settings;
+};
 
 std::vector<ChartSet> real_chart_sets(const std::string& dir, const AnalysisOptions& options) {
   std::vector<std::string> files;
@@ -66,36 +72,41 @@ double median_ms(const ChartSet& query, const std::vector<ChartSet>& models,
   return ms[ms.size() / 2];
 }
 
-}  // namespace
+std::optional<int> parse_bench_ranking_arguments(int argc, char** argv,
+                                                 BenchRankingArguments& args) {
+  CommandApp app("bench-ranking", "Ranking time against 106, 1,000 and 10,000 models.");
+  add_required(app, "DIR", args.dir, "", "a folder of real meshes, copied up to the sizes");
+  add_whole_number(app, "--runs", args.runs, 1, 100000, "queries timed per size");
+  add_setting_flags(app, args.settings);
+  return app.parse_line(argc, argv);
+}
 
-int run_bench_ranking_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {"no-area-weight", "normalise", "split-disks"});
-  if (!line.problem().empty() || line.positional().size() != 1) {
-    std::fprintf(stderr, "usage: reebdex bench-ranking DIR [--runs N]\n");
-    return 2;
-  }
-  auto matching = matching_options(line);
-  if (!matching) {
-    std::fprintf(stderr, "reebdex: %s\n", matching.error().message.c_str());
-    return 2;
-  }
-  const auto real = real_chart_sets(line.positional()[0], analysis_options(line));
+int run_bench_ranking(const BenchRankingArguments& args) {
+  const CollectionSettings settings = settings_with(args.settings);
+  const auto real = real_chart_sets(args.dir, settings.analysis);
   if (real.empty()) {
-    std::fprintf(stderr, "reebdex: no mesh in %s could be analysed\n",
-                 line.positional()[0].c_str());
+    std::fprintf(stderr, "reebdex: no mesh in %s could be analysed\n", args.dir.c_str());
     return 1;
   }
-  const int runs = std::max(1, int(line.number("runs", 21)));
+  const int runs = args.runs;
   std::printf("| models | 1 thread (ms) | %d threads (ms) |\n|---:|---:|---:|\n", worker_count(0));
   for (std::size_t n : {std::size_t(106), std::size_t(1000), std::size_t(10000)}) {
     const auto models = collection(real, n);
     const ChartSet& query = real[real.size() / 2];
-    std::printf("| %zu | %.3f | %.3f |\n", n, median_ms(query, models, *matching, 1, runs),
-                median_ms(query, models, *matching, 0, runs));
+    std::printf("| %zu | %.3f | %.3f |\n", n, median_ms(query, models, settings.distance, 1, runs),
+                median_ms(query, models, settings.distance, 0, runs));
   }
   std::printf("median of %d queries, top 10 with their matches, query charts already computed\n",
               runs);
   return 0;
+}
+
+}  // namespace
+
+int run_bench_ranking_command(int argc, char** argv) {
+  BenchRankingArguments args;
+  if (auto exit_code = parse_bench_ranking_arguments(argc, argv, args)) return *exit_code;
+  return run_bench_ranking(args);
 }
 
 }  // namespace reebdex

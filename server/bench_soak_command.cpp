@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "core/reading/mesh_format.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/latency_percentile.h"
 #include "server/mesh_files.h"
@@ -22,6 +22,17 @@ namespace reebdex {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// What `reebdex bench-soak` was asked to load.
+struct BenchSoakArguments {
+  int port = 0;
+  std::string collection;
+  std::vector<std::string> meshes;  // queries and uploads
+  double seconds = 60;
+  int searchers = 16, writers = 2;
+  int window = 10;  // each writer deletes the model it wrote this many writes before
+  bool json = false;
+};
 
 struct Upload {
   std::string bytes;
@@ -136,27 +147,36 @@ void print_table(const Soak& soak, const std::vector<double>& memory, double sec
       *std::max_element(memory.begin(), memory.end()) / mb);
 }
 
-}  // namespace
+std::optional<int> parse_bench_soak_arguments(int argc, char** argv, BenchSoakArguments& args) {
+  CommandApp app("bench-soak",
+                 "A bounded load of searches and writes on a running daemon, and its memory.\n"
+                 "The admin key, if any, comes from REEBDEX_ADMIN_KEY.");
+  add_required(app, "MESH", args.meshes, "", "the meshes searched and uploaded");
+  add_whole_number(app, "--port", args.port, 1, 65535, "the daemon's port on 127.0.0.1")
+      ->required()
+      ->default_str("");
+  add_required(app, "--collection", args.collection, "NAME", "the collection loaded");
+  app.add_option("--seconds", args.seconds, "how long the load lasts")
+      ->capture_default_str()
+      ->check(positive_number())
+      ->type_name("S");
+  add_whole_number(app, "--searchers", args.searchers, 0, 10000, "clients searching");
+  add_whole_number(app, "--writers", args.writers, 0, 10000, "clients adding and deleting models");
+  add_whole_number(app, "--window", args.window, 1, 1'000'000,
+                   "each writer deletes the model it wrote this many writes before");
+  app.add_flag("--json", args.json, "print the tallies and the memory samples as JSON");
+  return app.parse_line(argc, argv);
+}
 
-int run_bench_soak_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {"json"});
+int run_bench_soak(const BenchSoakArguments& args) {
   Soak soak;
-  soak.port = int(line.number("port", 0));
-  soak.collection = line.value("collection").value_or("");
-  const double seconds = line.number("seconds", 60);
-  const int searchers = int(line.number("searchers", 16)), writers = int(line.number("writers", 2));
-  const int window = int(line.number("window", 10));
-  if (!line.problem().empty() || soak.port <= 0 || soak.collection.empty() || seconds <= 0 ||
-      searchers < 0 || writers < 0 || window < 1 || line.positional().empty()) {
-    std::fprintf(stderr,
-                 "usage: reebdex bench-soak --port P --collection NAME [--seconds S] "
-                 "[--searchers N] [--writers N] [--window N] [--json] MESH...\n"
-                 "  the admin key, if any, comes from REEBDEX_ADMIN_KEY\n");
-    return 2;
-  }
+  soak.port = args.port;
+  soak.collection = args.collection;
+  const double seconds = args.seconds;
+  const int searchers = args.searchers, writers = args.writers, window = args.window;
   if (const char* key = std::getenv("REEBDEX_ADMIN_KEY"))
     soak.headers = {{"Authorization", std::string("Bearer ") + key}};
-  for (const std::string& path : line.positional()) {
+  for (const std::string& path : args.meshes) {
     auto bytes = file_bytes(path);
     if (!bytes) return std::fprintf(stderr, "reebdex: %s\n", bytes.error().message.c_str()), 1;
     soak.uploads.push_back({std::move(*bytes), mesh_format_name(mesh_format_from_name(path))});
@@ -177,7 +197,7 @@ int run_bench_soak_command(int argc, char** argv) {
   memory.push_back(resident_bytes(soak));
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
 
-  if (line.has("json")) {
+  if (args.json) {
     const nlohmann::json out = {{"seconds", elapsed},
                                 {"search", soak.searches.json()},
                                 {"add_model", soak.writes.json()},
@@ -192,6 +212,14 @@ int run_bench_soak_command(int argc, char** argv) {
                           soak.writes.no_answer + soak.deletes.no_answer >
                       0;
   return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int run_bench_soak_command(int argc, char** argv) {
+  BenchSoakArguments args;
+  if (auto exit_code = parse_bench_soak_arguments(argc, argv, args)) return *exit_code;
+  return run_bench_soak(args);
 }
 
 }  // namespace reebdex

@@ -4,17 +4,25 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "core/pipeline/mesh_analysis.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/labels_csv.h"
+#include "server/setting_flags.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex chart-stats` was asked to count.
+struct ChartStatsArguments {
+  std::string dir, labels;
+  std::vector<double> thresholds;  // persistence thresholds, one table block each
+  SettingTexts settings;           // every setting but persistence
+};
 
 struct ClassCounts {
   std::vector<int> features, charts;
@@ -44,42 +52,55 @@ double relative_spread(std::vector<int> v) {
   return sum / v.size() / std::max(1.0, median);
 }
 
-std::vector<double> number_list(const std::string& text) {
+// "0.05,0.07" -> {0.05, 0.07}, each a persistence the settings accept; nullopt otherwise.
+std::optional<std::vector<double>> persistence_list(const std::string& text) {
   std::vector<double> out;
   std::stringstream s(text);
-  for (std::string item; std::getline(s, item, ',');) out.push_back(std::stod(item));
+  for (std::string item; std::getline(s, item, ',');) {
+    CollectionSettings scratch;
+    if (set_setting(scratch, "persistence", item)) return std::nullopt;
+    out.push_back(scratch.analysis.signature.persistence_fraction);
+  }
+  if (out.empty()) return std::nullopt;
   return out;
 }
 
-}  // namespace
+std::optional<int> parse_chart_stats_arguments(int argc, char** argv, ChartStatsArguments& args) {
+  CommandApp app("chart-stats",
+                 "Feature points and charts per class, and their stability across poses.");
+  add_required(app, "DIR", args.dir, "", "the folder of the meshes");
+  add_required(app, "--labels", args.labels, "labels.csv", "file,class per mesh of DIR");
+  std::string thresholds = setting_text(CollectionSettings{}, "persistence");
+  app.add_option("--persistence", thresholds,
+                 "persistence thresholds to compare, separated by commas (see signature --help)")
+      ->capture_default_str()
+      ->type_name("F,F,...")
+      ->check(accepting([](const std::string& text) { return bool(persistence_list(text)); },
+                        "persistence thresholds (each above 0 and at most 1) separated by commas"));
+  add_setting_flags(app, args.settings, {"persistence"});
+  if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
+  args.thresholds = *persistence_list(thresholds);
+  return std::nullopt;
+}
 
-int run_chart_stats_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  const auto labels_path = line.value("labels");
-  if (!line.problem().empty() || line.positional().size() != 1 || !labels_path) {
-    std::fprintf(stderr,
-                 "usage: reebdex chart-stats DIR --labels labels.csv [--persistence a,b,...]\n");
-    return 2;
-  }
-  auto labels = read_labels_csv(*labels_path);
+int run_chart_stats(const ChartStatsArguments& args) {
+  auto labels = read_labels_csv(args.labels);
   if (!labels) {
     std::fprintf(stderr, "reebdex: %s\n", labels.error().message.c_str());
     return 1;
   }
-  AnalysisOptions options = analysis_options(line);
-  std::vector<double> thresholds = {options.signature.persistence_fraction};
-  if (auto list = line.value("persistence")) thresholds = number_list(*list);
+  AnalysisOptions options = settings_with(args.settings).analysis;
 
   std::printf(
       "| persistence | class | meshes | feature points (min / median / max) | charts (min / "
       "median / max) | modal chart count share | chart count spread "
       "|\n|---|---|---:|---|---|---:|---:|\n");
-  for (double threshold : thresholds) {
+  for (double threshold : args.thresholds) {
     options.signature.persistence_fraction = threshold;
     std::map<std::string, ClassCounts> classes;
     int failures = 0;
     for (const auto& [file, label] : *labels) {
-      auto a = analyse_mesh_file(line.positional()[0] + "/" + file, options);
+      auto a = analyse_mesh_file(args.dir + "/" + file, options);
       if (!a) {
         std::fprintf(stderr, "%s: %s\n", file.c_str(), a.error().message.c_str());
         ++failures;
@@ -102,6 +123,14 @@ int run_chart_stats_command(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+}  // namespace
+
+int run_chart_stats_command(int argc, char** argv) {
+  ChartStatsArguments args;
+  if (auto exit_code = parse_chart_stats_arguments(argc, argv, args)) return *exit_code;
+  return run_chart_stats(args);
 }
 
 }  // namespace reebdex

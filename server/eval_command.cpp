@@ -17,15 +17,24 @@
 #include "core/matching/ranking.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "core/signatures/d2_distribution.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/labels_csv.h"
-#include "server/matching_options.h"
 #include "server/progress_bar.h"
+#include "server/setting_flags.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex eval` was asked to evaluate and write.
+struct EvalArguments {
+  std::string dir, labels;
+  std::vector<std::string> methods;  // rcu, hba, d2
+  std::string matrix, plot;          // files to write; empty: none
+  bool json = false;
+  int threads = 0;  // 0: one per core
+  SettingTexts settings;
+};
 
 // What each model contributes to every method.
 struct EvaluatedModel {
@@ -187,38 +196,49 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-}  // namespace
+std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& args) {
+  CommandApp app("eval",
+                 "Leave-one-out NN, tiers, E-measure and DCG of the methods on a labelled set.");
+  add_required(app, "DIR", args.dir, "", "the folder of the meshes");
+  add_required(app, "--labels", args.labels, "labels.csv", "file,class per mesh of DIR");
+  std::string methods = "rcu";
+  app.add_option("--method", methods,
+                 "rcu (Reeb charts), hba (chart areas and f-spans), d2 (shape distribution), "
+                 "several separated by commas, or all")
+      ->capture_default_str()
+      ->type_name("rcu|hba|d2|all")
+      ->check(accepting(
+          [](const std::string& text) {
+            const auto list = split_list(text);
+            if (list.size() == 1 && list[0] == "all") return true;
+            for (const auto& m : list)
+              if (m != "rcu" && m != "hba" && m != "d2") return false;
+            return !list.empty();
+          },
+          "rcu, hba, d2 (several separated by commas) or all"));
+  app.add_option("--matrix", args.matrix, "write the first method's distance matrix")
+      ->type_name("OUT.csv");
+  app.add_option("--plot", args.plot, "write the methods' precision-recall curves")
+      ->type_name("OUT.svg");
+  app.add_flag("--json", args.json, "print everything as one JSON object");
+  add_whole_number(app, "--threads", args.threads, 0, 1024, "threads (0: one per core)");
+  add_setting_flags(app, args.settings);
+  if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
+  args.methods = split_list(methods);
+  if (args.methods.size() == 1 && args.methods[0] == "all") args.methods = {"rcu", "hba", "d2"};
+  return std::nullopt;
+}
 
-int run_eval_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {"json", "no-area-weight", "normalise", "split-disks"});
-  const auto labels_path = line.value("labels");
-  if (!line.problem().empty() || line.positional().size() != 1 || !labels_path) {
-    std::fprintf(stderr,
-                 "usage: reebdex eval DIR --labels labels.csv [--method rcu|hba|d2|all] "
-                 "[--matrix OUT.csv] [--plot pr.svg] [--json] [--threads N]\n");
-    return 2;
-  }
-  auto labels = read_labels_csv(*labels_path);
+int run_eval(const EvalArguments& args) {
+  auto labels = read_labels_csv(args.labels);
   if (!labels) {
     std::fprintf(stderr, "reebdex: %s\n", labels.error().message.c_str());
     return 1;
   }
-  std::vector<std::string> methods = split_list(line.value("method").value_or("rcu"));
-  if (methods.size() == 1 && methods[0] == "all") methods = {"rcu", "hba", "d2"};
-  for (const auto& m : methods)
-    if (m != "rcu" && m != "hba" && m != "d2") {
-      std::fprintf(stderr, "reebdex: unknown method '%s' (rcu, hba, d2 or all)\n", m.c_str());
-      return 2;
-    }
-  auto matching = matching_options(line);
-  if (!matching) {
-    std::fprintf(stderr, "reebdex: %s\n", matching.error().message.c_str());
-    return 2;
-  }
-  const int threads = int(line.number("threads", 0));
+  const CollectionSettings settings = settings_with(args.settings);
+  const int threads = args.threads;
   std::vector<std::string> failures;
-  const auto models =
-      analyse_collection(line.positional()[0], *labels, analysis_options(line), threads, failures);
+  const auto models = analyse_collection(args.dir, *labels, settings.analysis, threads, failures);
   if (models.size() < 2) {
     std::fprintf(stderr, "reebdex: fewer than two models could be analysed\n");
     return 1;
@@ -227,13 +247,13 @@ int run_eval_command(int argc, char** argv) {
   for (const auto& m : models) model_labels.push_back(m.label);
 
   std::vector<MethodResult> results;
-  for (const auto& method : methods) {
+  for (const auto& method : args.methods) {
     MethodResult r;
     r.name = method == "rcu" ? "RCU" : method == "hba" ? "HBA" : "D2";
     if (method == "d2") {
       r.distances = d2_matrix(models);
     } else {
-      ModelDistanceOptions o = *matching;
+      ModelDistanceOptions o = settings.distance;
       if (method == "hba") o.metric = ChartMetric::attributes_l1;
       r.distances = chart_matrix(models, o, threads);
     }
@@ -246,21 +266,28 @@ int run_eval_command(int argc, char** argv) {
     results.push_back(std::move(r));
   }
 
-  if (auto path = line.value("matrix");
-      path && !write_matrix_csv(*path, models, results.front().distances)) {
-    std::fprintf(stderr, "reebdex: cannot write %s\n", path->c_str());
+  if (!args.matrix.empty() && !write_matrix_csv(args.matrix, models, results.front().distances)) {
+    std::fprintf(stderr, "reebdex: cannot write %s\n", args.matrix.c_str());
     return 1;
   }
-  if (auto path = line.value("plot")) {
+  if (!args.plot.empty()) {
     std::vector<std::pair<std::string, std::vector<PrecisionRecallPoint>>> curves;
     for (const auto& r : results) curves.emplace_back(r.name, r.evaluation.precision_recall);
-    std::ofstream(*path) << precision_recall_svg(curves, "precision-recall, " + *labels_path);
+    std::ofstream(args.plot) << precision_recall_svg(curves, "precision-recall, " + args.labels);
   }
-  if (line.has("json"))
+  if (args.json)
     std::cout << report_json(results, failures, models.size()).dump(2) << '\n';
   else
     print_report(results, failures, models.size());
   return 0;
+}
+
+}  // namespace
+
+int run_eval_command(int argc, char** argv) {
+  EvalArguments args;
+  if (auto exit_code = parse_eval_arguments(argc, argv, args)) return *exit_code;
+  return run_eval(args);
 }
 
 }  // namespace reebdex

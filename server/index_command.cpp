@@ -10,16 +10,24 @@
 #include <sstream>
 
 #include "core/base/parallel_for.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/labels_csv.h"
 #include "server/mesh_files.h"
 #include "server/progress_bar.h"
+#include "server/setting_flags.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex index` was asked to store.
+struct IndexArguments {
+  std::string db, collection, labels;  // labels: empty for none
+  std::vector<std::string> paths;      // files and folders
+  int threads = 0;                     // 0: one per core
+  SettingTexts settings;               // for the meshes' analysis, and a collection it creates
+};
 
 struct IndexTally {
   std::atomic<int> added{0}, skipped{0};
@@ -63,57 +71,68 @@ void print_summary(const IndexTally& tally, std::size_t files) {
   }
 }
 
-}  // namespace
+std::optional<int> parse_index_arguments(int argc, char** argv, IndexArguments& args) {
+  CommandApp app("index",
+                 "Analyse and store meshes (folders recursively), skipping unchanged files.");
+  add_required(app, "PATH", args.paths, "", "mesh files and folders of them");
+  add_required(app, "--db", args.db, "FILE", "the index file (created if missing)");
+  add_required(app, "--collection", args.collection, "NAME", "the collection (created if missing)");
+  app.add_option("--labels", args.labels, "file,class per mesh, by file name")
+      ->type_name("labels.csv");
+  add_whole_number(app, "--threads", args.threads, 0, 1024, "threads (0: one per core)");
+  add_setting_flags(app, args.settings);
+  return app.parse_line(argc, argv);
+}
 
-int run_index_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  const auto db = line.value("db"), collection = line.value("collection");
-  if (!line.problem().empty() || !db || !collection || line.positional().empty()) {
-    std::fprintf(
-        stderr,
-        "usage: reebdex index --db FILE --collection NAME [--labels CSV] [--threads N] PATH...\n");
-    return 2;
-  }
+int run_index(const IndexArguments& args) {
   std::map<std::string, std::string> labels;
-  if (auto path = line.value("labels")) {
-    auto read = read_labels_csv(*path);
+  if (!args.labels.empty()) {
+    auto read = read_labels_csv(args.labels);
     if (!read) {
       std::fprintf(stderr, "reebdex: %s\n", read.error().message.c_str());
       return 1;
     }
     labels = std::move(*read);
   }
-  auto index = ModelIndex::open(*db);
+  auto index = ModelIndex::open(args.db);
   if (!index) {
-    std::fprintf(stderr, "reebdex: %s: %s\n", db->c_str(), index.error().message.c_str());
+    std::fprintf(stderr, "reebdex: %s: %s\n", args.db.c_str(), index.error().message.c_str());
     return 1;
   }
-  if (!(*index)->collection(*collection)) {
-    auto created = (*index)->create_collection(*collection);
+  if (!(*index)->collection(args.collection)) {
+    auto created = (*index)->create_collection(args.collection);
     if (!created) {
       std::fprintf(stderr, "reebdex: %s\n", created.error().message.c_str());
       return 1;
     }
   }
   std::vector<std::string> missing;
-  const std::vector<MeshFile> files = find_mesh_files(line.positional(), missing);
+  const std::vector<MeshFile> files = find_mesh_files(args.paths, missing);
   IndexTally tally;
   for (const auto& m : missing) tally.fail("io_error", m + ": no such file or folder");
-  const AnalysisOptions options = analysis_options(line);
+  const AnalysisOptions options = settings_with(args.settings).analysis;
   ProgressBar progress("indexing", files.size());
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
-  parallel_for(files.size(), int(line.number("threads", 0)), [&](std::size_t i) {
+  parallel_for(files.size(), args.threads, [&](std::size_t i) {
     const std::string name = std::filesystem::path(files[i].path).filename().string();
     const auto label = labels.find(name);
-    index_one(**index, *collection, files[i], label == labels.end() ? "" : label->second, options,
-              tally);
+    index_one(**index, args.collection, files[i], label == labels.end() ? "" : label->second,
+              options, tally);
     std::lock_guard<std::mutex> lock(progress_mutex);
     progress.advance(++done);
   });
   progress.finish();
   print_summary(tally, files.size() + missing.size());
   return tally.failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int run_index_command(int argc, char** argv) {
+  IndexArguments args;
+  if (auto exit_code = parse_index_arguments(argc, argv, args)) return *exit_code;
+  return run_index(args);
 }
 
 }  // namespace reebdex

@@ -4,53 +4,75 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <optional>
 
 #include "api/model_json.h"
 #include "core/matching/ranking.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
-#include "server/matching_options.h"
+#include "server/setting_flags.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex search` was asked; the analysis and ranking settings are the collection's.
+struct SearchArguments {
+  std::string db, collection, mesh;
+  int k = 10;
+  bool json = false;
+};
+
+// What `reebdex models` was asked to list.
+struct ModelsArguments {
+  std::string db, collection;
+  std::int64_t offset = 0, limit = 1000;
+};
 
 int fail(const Error& e) {
   std::fprintf(stderr, "reebdex: %s (%s)\n", e.message.c_str(), e.code.c_str());
   return 1;
 }
 
-Result<std::unique_ptr<ModelIndex>> open_index(const CommandLine& line) {
-  const auto db = line.value("db");
-  if (!db) return make_error("usage", "--db FILE is required");
-  if (!std::ifstream(*db)) return make_error("io_error", "no index at " + *db);
-  return ModelIndex::open(*db);
+Result<std::unique_ptr<ModelIndex>> open_index(const std::string& db) {
+  if (!std::ifstream(db)) return make_error("io_error", "no index at " + db);
+  return ModelIndex::open(db);
 }
 
-}  // namespace
+void add_db_flag(CLI::App& app, std::string& db) {
+  add_required(app, "--db", db, "FILE", "the index file");
+}
 
-int run_search_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {"json"});
-  const auto collection = line.value("collection");
-  if (!line.problem().empty() || !collection || line.positional().size() != 1) {
-    std::fprintf(stderr,
-                 "usage: reebdex search --db FILE --collection NAME [-k N] [--json] MESH\n");
-    return 2;
-  }
-  auto index = open_index(line);
+void add_collection_flag(CLI::App& app, std::string& collection) {
+  add_required(app, "--collection", collection, "NAME", "the collection");
+}
+
+std::optional<int> parse_search_arguments(int argc, char** argv, SearchArguments& args) {
+  CommandApp app("search", "The most similar models of a collection to a mesh.");
+  add_required(app, "MESH", args.mesh, "", "the query mesh");
+  add_db_flag(app, args.db);
+  add_collection_flag(app, args.collection);
+  add_whole_number(app, "-k", args.k, 1, 1000, "how many results");
+  app.add_flag("--json", args.json, "print the results, with their chart matches, as JSON");
+  refuse_setting_flags(app,
+                       "a search is analysed and ranked with its collection's own settings; "
+                       "'reebdex reindex --set NAME=VALUE' changes them");
+  return app.parse_line(argc, argv);
+}
+
+int run_search(const SearchArguments& args) {
+  auto index = open_index(args.db);
   if (!index) return fail(index.error());
   const auto snapshot = (*index)->snapshot();
-  const auto models = snapshot->find(*collection);
-  if (!models) return fail(make_error("collection_not_found", "no collection " + *collection));
-  auto query = analyse_mesh_file(line.positional()[0], analysis_options(line));
+  const auto models = snapshot->find(args.collection);
+  if (!models) return fail(make_error("collection_not_found", "no collection " + args.collection));
+  // The collection's own settings arrive with the lead's catalog layer; until then, the defaults.
+  const CollectionSettings settings;
+  auto query = analyse_mesh_file(args.mesh, settings.analysis);
   if (!query) return fail(query.error());
-  auto matching = matching_options(line);
-  if (!matching) return fail(matching.error());
-  const int k = int(line.number("k", 10));
-  const auto ranked = rank_models(chart_set(query->signature), models->charts, k, *matching);
-  if (line.has("json")) {
+  const auto ranked =
+      rank_models(chart_set(query->signature), models->charts, args.k, settings.distance);
+  if (args.json) {
     std::cout << nlohmann::json{{"results", ranked_to_json(ranked, *models)}}.dump() << '\n';
     return 0;
   }
@@ -61,9 +83,14 @@ int run_search_command(int argc, char** argv) {
   return 0;
 }
 
-int run_collections_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  auto index = open_index(line);
+std::optional<int> parse_collections_arguments(int argc, char** argv, std::string& db) {
+  CommandApp app("collections", "The collections of an index, with their model counts.");
+  add_db_flag(app, db);
+  return app.parse_line(argc, argv);
+}
+
+int run_collections(const std::string& db) {
+  auto index = open_index(db);
   if (!index) return fail(index.error());
   auto list = (*index)->collections();
   if (!list) return fail(list.error());
@@ -73,25 +100,46 @@ int run_collections_command(int argc, char** argv) {
   return 0;
 }
 
-int run_models_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  const auto collection = line.value("collection");
-  if (!collection) {
-    std::fprintf(stderr,
-                 "usage: reebdex models --db FILE --collection NAME [--offset N] [--limit N]\n");
-    return 2;
-  }
-  auto index = open_index(line);
+std::optional<int> parse_models_arguments(int argc, char** argv, ModelsArguments& args) {
+  CommandApp app("models", "A page of a collection's models, by id.");
+  add_db_flag(app, args.db);
+  add_collection_flag(app, args.collection);
+  add_whole_number(app, "--offset", args.offset, 0, 1'000'000'000'000, "models skipped");
+  add_whole_number(app, "--limit", args.limit, 1, 1'000'000'000, "models listed at most");
+  return app.parse_line(argc, argv);
+}
+
+int run_models(const ModelsArguments& args) {
+  auto index = open_index(args.db);
   if (!index) return fail(index.error());
   std::int64_t total = 0;
-  auto list = (*index)->models(*collection, std::int64_t(line.number("offset", 0)),
-                               std::int64_t(line.number("limit", 1000)), &total);
+  auto list = (*index)->models(args.collection, args.offset, args.limit, &total);
   if (!list) return fail(list.error());
   for (const ModelSummary& m : *list)
     std::printf("%s\t%s\t%d vertices\t%d charts\tgenus %d\n", m.id.c_str(), m.label.c_str(),
                 m.vertices, m.charts, m.genus);
   std::fprintf(stderr, "%zu of %lld models\n", list->size(), static_cast<long long>(total));
   return 0;
+}
+
+}  // namespace
+
+int run_search_command(int argc, char** argv) {
+  SearchArguments args;
+  if (auto exit_code = parse_search_arguments(argc, argv, args)) return *exit_code;
+  return run_search(args);
+}
+
+int run_collections_command(int argc, char** argv) {
+  std::string db;
+  if (auto exit_code = parse_collections_arguments(argc, argv, db)) return *exit_code;
+  return run_collections(db);
+}
+
+int run_models_command(int argc, char** argv) {
+  ModelsArguments args;
+  if (auto exit_code = parse_models_arguments(argc, argv, args)) return *exit_code;
+  return run_models(args);
 }
 
 }  // namespace reebdex

@@ -13,12 +13,21 @@
 #include "core/drawing/segmentation_svg.h"
 #include "core/drawing/signature_curves_svg.h"
 #include "core/pipeline/mesh_analysis.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
+#include "server/setting_flags.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex signature` was asked to do.
+struct SignatureArguments {
+  std::string mesh;
+  bool json = false;
+  std::string segmentation, render, plot;  // files to write; empty: none
+  std::vector<int> charts;                 // the charts --plot draws; empty: all
+  SettingTexts settings;
+};
 
 void print_summary(const std::string& path, const MeshAnalysis& a) {
   const ShapeSignature& s = a.signature;
@@ -69,63 +78,72 @@ std::optional<std::vector<int>> chart_list(const std::string& text) {
 }
 
 // --segmentation (PLY), --render (SVG picture of the charts), --plot (SVG of λ(ρ)).
-bool write_drawings(const CommandLine& line, const std::string& path, const MeshAnalysis& a,
-                    const std::vector<int>& charts) {
+bool write_drawings(const SignatureArguments& args, const MeshAnalysis& a) {
   const ShapeSignature& s = a.signature;
-  const std::string name = std::filesystem::path(path).filename().string();
-  if (auto out = line.value("segmentation"))
-    if (!write_file(*out,
-                    segmentation_ply(a.clean.mesh, s.f, s.partition, s.feature_points.vertices,
-                                     0.01 * s.feature_points.diameter)))
-      return false;
-  if (auto out = line.value("render"))
-    if (!write_file(
-            *out, segmentation_svg(a.clean.mesh, s.f, s.partition, s.feature_points.vertices,
+  const std::string name = std::filesystem::path(args.mesh).filename().string();
+  if (!args.segmentation.empty() &&
+      !write_file(args.segmentation,
+                  segmentation_ply(a.clean.mesh, s.f, s.partition, s.feature_points.vertices,
+                                   0.01 * s.feature_points.diameter)))
+    return false;
+  if (!args.render.empty() &&
+      !write_file(args.render,
+                  segmentation_svg(a.clean.mesh, s.f, s.partition, s.feature_points.vertices,
                                    name + ": " + std::to_string(s.charts.size()) + " Reeb charts")))
-      return false;
-  for (int id : charts)
+    return false;
+  for (int id : args.charts)
     if (id >= int(s.charts.size()))
       std::fprintf(stderr, "reebdex: warning: no chart %d (the mesh has charts 0 to %zu)\n", id,
                    s.charts.size() - 1);
-  if (auto out = line.value("plot"))
-    if (!write_file(*out, signature_curves_svg(s, charts, name + ": stretching signatures")))
-      return false;
+  if (!args.plot.empty() &&
+      !write_file(args.plot,
+                  signature_curves_svg(s, args.charts, name + ": stretching signatures")))
+    return false;
   return true;
+}
+
+std::optional<int> parse_signature_arguments(int argc, char** argv, SignatureArguments& args) {
+  CommandApp app("signature", "Reeb charts and stretching signatures of one mesh.");
+  add_required(app, "MESH", args.mesh, "", "the mesh: OFF, OBJ, PLY or STL, ASCII or binary");
+  app.add_flag("--json", args.json, "print the analysis as JSON");
+  app.add_option("--segmentation", args.segmentation, "write the charts as a coloured PLY")
+      ->type_name("OUT.ply");
+  app.add_option("--render", args.render, "write a picture of the charts")->type_name("OUT.svg");
+  app.add_option("--plot", args.plot, "write the charts' stretching signatures")
+      ->type_name("OUT.svg");
+  std::string charts;
+  app.add_option("--charts", charts, "the charts --plot draws (default: all)")
+      ->type_name("ID,ID,...")
+      ->check(accepting([](const std::string& text) { return bool(chart_list(text)); },
+                        "chart ids separated by commas (e.g. 0,3,4)"));
+  add_setting_flags(app, args.settings);
+  if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
+  if (!charts.empty()) args.charts = *chart_list(charts);
+  return std::nullopt;
+}
+
+int run_signature(const SignatureArguments& args) {
+  auto analysis = analyse_mesh_file(args.mesh, settings_with(args.settings).analysis);
+  if (!analysis) {
+    if (args.json) std::cout << error_to_json(analysis.error()).dump() << '\n';
+    std::fprintf(stderr, "reebdex: %s: %s (%s)\n", args.mesh.c_str(),
+                 analysis.error().message.c_str(), analysis.error().code.c_str());
+    return 1;
+  }
+  if (!write_drawings(args, *analysis)) return 1;
+  if (args.json)
+    std::cout << analysis_to_json(*analysis).dump() << '\n';
+  else
+    print_summary(args.mesh, *analysis);
+  return 0;
 }
 
 }  // namespace
 
 int run_signature_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {"json"});
-  if (!line.problem().empty() || line.positional().size() != 1) {
-    std::fprintf(stderr,
-                 "usage: reebdex signature MESH [--json] [--segmentation OUT.ply] "
-                 "[--render OUT.svg] [--plot OUT.svg [--charts ID,ID,...]]\n");
-    return 2;
-  }
-  std::vector<int> charts;
-  if (auto text = line.value("charts")) {
-    auto ids = chart_list(*text);
-    if (!ids) {
-      std::fprintf(stderr, "reebdex: --charts takes chart ids separated by commas, e.g. 0,3,4\n");
-      return 2;
-    }
-    charts = *ids;
-  }
-  const std::string& path = line.positional()[0];
-  auto analysis = analyse_mesh_file(path, analysis_options(line));
-  if (!analysis) {
-    if (line.has("json")) std::cout << error_to_json(analysis.error()).dump() << '\n';
-    std::fprintf(stderr, "reebdex: %s: %s (%s)\n", path.c_str(), analysis.error().message.c_str(),
-                 analysis.error().code.c_str());
-    return 1;
-  }
-  if (!write_drawings(line, path, *analysis, charts)) return 1;
-  if (line.has("json"))
-    std::cout << analysis_to_json(*analysis).dump() << '\n';
-  else
-    print_summary(path, *analysis);
-  return 0;
+  SignatureArguments args;
+  if (auto exit_code = parse_signature_arguments(argc, argv, args)) return *exit_code;
+  return run_signature(args);
 }
 
 }  // namespace reebdex

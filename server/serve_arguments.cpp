@@ -1,0 +1,141 @@
+#include "server/serve_arguments.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <thread>
+
+#include "api/origin_policy.h"
+#include "server/command_app.h"
+#include "server/setting_flags.h"
+
+namespace reebdex {
+namespace {
+
+constexpr long kMaxCount = 999'999'999;  // the old parser's nine digits
+
+// The folder web/ beside the running executable (build/web for build/reebdex).
+std::string default_web_root() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string("web") : (exe.parent_path() / "web").string();
+}
+
+std::optional<ListenAddress> parse_listen(const std::string& text) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) return std::nullopt;
+  ListenAddress a;
+  a.host = text.substr(0, colon);
+  if (a.host.size() > 2 && a.host.front() == '[' && a.host.back() == ']')
+    a.host = a.host.substr(1, a.host.size() - 2);
+  const std::string port = text.substr(colon + 1);
+  if (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5)
+    return std::nullopt;
+  a.port = std::stoi(port);
+  if (a.port > 65535) return std::nullopt;
+  return a;
+}
+
+// "64m" -> 67108864; nullopt for anything but digits with an optional k, m or g, and for 0.
+std::optional<std::size_t> parse_bytes(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  std::size_t multiplier = 1;
+  std::string digits = text;
+  switch (std::tolower(static_cast<unsigned char>(text.back()))) {
+    case 'k':
+      multiplier = std::size_t(1) << 10;
+      break;
+    case 'm':
+      multiplier = std::size_t(1) << 20;
+      break;
+    case 'g':
+      multiplier = std::size_t(1) << 30;
+      break;
+    default:
+      break;
+  }
+  if (multiplier != 1) digits.pop_back();
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+      digits.size() > 12)
+    return std::nullopt;
+  const std::size_t bytes = std::stoull(digits) * multiplier;
+  if (bytes == 0) return std::nullopt;
+  return bytes;
+}
+
+// "https://a.example,http://b.example:8000" -> its origins; nullopt if one is not an origin.
+std::optional<std::vector<std::string>> parse_origins(const std::string& text) {
+  std::vector<std::string> origins;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string origin = text.substr(at, comma - at);
+    if (!is_origin_text(origin)) return std::nullopt;
+    origins.push_back(origin);
+    at = comma + 1;
+  }
+  return origins;
+}
+
+const char* kServeNotes =
+    "Keys also come from REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is\n"
+    "open and the daemon only listens on a loopback address. Port 0 picks a free port. Analyses\n"
+    "are capped by --max-analyses and each stopped after --max-analysis-seconds with a 503.\n"
+    "--cors-origin names the origins of pages elsewhere that may call the API from a browser\n"
+    "(e.g. https://app.example.org); writes from a page of any other origin are refused.\n"
+    "The settings are those of the collections the daemon creates.";
+
+}  // namespace
+
+std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& args) {
+  const long cores = long(std::max(1u, std::thread::hardware_concurrency()));
+  args.max_analyses = args.ranking_threads = cores;
+  args.web_root = default_web_root();
+  CommandApp app("serve", "The HTTP daemon: the API of README over an index file.");
+  app.footer(kServeNotes);
+  add_required(app, "--db", args.db, "FILE", "the index file (created if missing)");
+  std::string listen = "127.0.0.1:8080", max_body = "64m", origins;
+  app.add_option("--listen", listen, "the address to listen on")
+      ->capture_default_str()
+      ->type_name("HOST:PORT")
+      ->check(accepting([](const std::string& t) { return bool(parse_listen(t)); },
+                        "HOST:PORT (e.g. 127.0.0.1:8080, [::1]:0)"));
+  add_whole_number(app, "--threads", args.threads, 1, 100'000, "connections served at once");
+  add_whole_number(app, "--read-timeout", args.read_timeout, 1, kMaxCount,
+                   "seconds a connection may wait for a request's next bytes");
+  add_whole_number(app, "--write-timeout", args.write_timeout, 1, kMaxCount,
+                   "seconds an answer may wait for the client to read");
+  add_whole_number(app, "--keep-alive-requests", args.keep_alive_requests, 1, kMaxCount,
+                   "requests served on one connection");
+  add_whole_number(app, "--keep-alive-timeout", args.keep_alive_timeout, 1, kMaxCount,
+                   "seconds an idle connection is kept");
+  add_whole_number(app, "--max-analyses", args.max_analyses, 1, 10'000,
+                   "analyses run at once (default: the cores)");
+  add_whole_number(app, "--ranking-threads", args.ranking_threads, 1, 1024,
+                   "threads ranking one search (default: the cores)");
+  add_whole_number(app, "--max-analysis-seconds", args.max_analysis_seconds, 0, kMaxCount,
+                   "an analysis running longer is stopped with a 503 (0: never)");
+  app.add_option("--max-body", max_body, "the largest request body")
+      ->capture_default_str()
+      ->type_name("BYTES[k|m|g]")
+      ->check(accepting([](const std::string& t) { return bool(parse_bytes(t)); },
+                        "a byte count above 0, optionally with k, m or g"));
+  app.add_option("--admin-key-file", args.admin_key_file, "the key for writes and reads")
+      ->type_name("F");
+  app.add_option("--search-key-file", args.search_key_file, "the key for reads")->type_name("F");
+  app.add_option("--web-root", args.web_root, "the built web page served at /")
+      ->capture_default_str()
+      ->type_name("DIR");
+  app.add_option("--cors-origin", origins, "origins whose pages may call the API")
+      ->type_name("ORIGIN[,ORIGIN...]")
+      ->check(accepting([](const std::string& t) { return bool(parse_origins(t)); },
+                        "origins (scheme://host[:port], no path) separated by commas"));
+  add_setting_flags(app, args.settings);
+  if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
+  args.listen = *parse_listen(listen);
+  args.max_body = *parse_bytes(max_body);
+  if (!origins.empty()) args.cors_origins = *parse_origins(origins);
+  return std::nullopt;
+}
+
+}  // namespace reebdex
