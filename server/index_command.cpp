@@ -9,17 +9,26 @@
 #include <mutex>
 #include <sstream>
 
+#include "catalog/catalog.h"
 #include "core/base/parallel_for.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/labels_csv.h"
 #include "server/mesh_files.h"
 #include "server/progress_bar.h"
+#include "server/setting_flags.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
 namespace {
+
+// What `reebdex index` was asked to store.
+struct IndexArguments {
+  std::string db, collection, labels;  // labels: empty for none
+  std::vector<std::string> paths;      // files and folders
+  int threads = 0;                     // 0: one per core
+  SettingTexts settings;               // for the meshes' analysis, and a collection it creates
+};
 
 struct IndexTally {
   std::atomic<int> added{0}, skipped{0};
@@ -32,22 +41,14 @@ struct IndexTally {
   }
 };
 
-void index_one(ModelIndex& index, const std::string& collection, const MeshFile& file,
-               const std::string& label, const AnalysisOptions& options, IndexTally& tally) {
+void index_one(Catalog& catalog, const std::string& collection, const MeshFile& file,
+               const std::string& label, IndexTally& tally) {
   auto bytes = file_bytes(file.path);
   if (!bytes) return tally.fail(bytes.error().code, file.path + ": " + bytes.error().message);
-  auto stored = index.content_hash(collection, file.id);
-  if (stored && stored->has_value() && **stored == sha256_hex(*bytes)) {
-    ++tally.skipped;
-    return;
-  }
-  const MeshFormat format = mesh_format_from_name(file.path);
-  auto analysis = analyse_mesh_bytes(*bytes, format, options);
-  if (!analysis)
-    return tally.fail(analysis.error().code, file.path + ": " + analysis.error().message);
-  auto put = index.put_model(collection, {file.id, label, *bytes, format, &*analysis}, true);
-  if (!put) return tally.fail(put.error().code, file.path + ": " + put.error().message);
-  ++tally.added;
+  auto stored = catalog.put_model_if_changed(
+      collection, {file.id, label, std::move(*bytes), mesh_format_from_name(file.path)});
+  if (!stored) return tally.fail(stored.error().code, file.path + ": " + stored.error().message);
+  ++(*stored ? tally.added : tally.skipped);
 }
 
 void print_summary(const IndexTally& tally, std::size_t files) {
@@ -63,50 +64,54 @@ void print_summary(const IndexTally& tally, std::size_t files) {
   }
 }
 
-}  // namespace
+std::optional<int> parse_index_arguments(int argc, char** argv, IndexArguments& args) {
+  CommandApp app("index",
+                 "Analyse and store meshes (folders recursively), skipping unchanged files.");
+  add_required(app, "PATH", args.paths, "", "mesh files and folders of them");
+  add_required(app, "--db", args.db, "FILE", "the index file (created if missing)");
+  add_required(app, "--collection", args.collection, "NAME", "the collection (created if missing)");
+  app.add_option("--labels", args.labels, "file,class per mesh, by file name")
+      ->type_name("labels.csv");
+  add_whole_number(app, "--threads", args.threads, 0, 1024, "threads (0: one per core)");
+  add_setting_flags(app, args.settings);
+  return app.parse_line(argc, argv);
+}
 
-int run_index_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  const auto db = line.value("db"), collection = line.value("collection");
-  if (!line.problem().empty() || !db || !collection || line.positional().empty()) {
-    std::fprintf(
-        stderr,
-        "usage: reebdex index --db FILE --collection NAME [--labels CSV] [--threads N] PATH...\n");
-    return 2;
-  }
+int run_index(const IndexArguments& args) {
   std::map<std::string, std::string> labels;
-  if (auto path = line.value("labels")) {
-    auto read = read_labels_csv(*path);
+  if (!args.labels.empty()) {
+    auto read = read_labels_csv(args.labels);
     if (!read) {
       std::fprintf(stderr, "reebdex: %s\n", read.error().message.c_str());
       return 1;
     }
     labels = std::move(*read);
   }
-  auto index = ModelIndex::open(*db);
+  auto index = ModelIndex::open(args.db);
   if (!index) {
-    std::fprintf(stderr, "reebdex: %s: %s\n", db->c_str(), index.error().message.c_str());
+    std::fprintf(stderr, "reebdex: %s: %s\n", args.db.c_str(), index.error().message.c_str());
     return 1;
   }
-  if (!(*index)->collection(*collection)) {
-    auto created = (*index)->create_collection(*collection);
-    if (!created) {
-      std::fprintf(stderr, "reebdex: %s\n", created.error().message.c_str());
-      return 1;
-    }
+  CatalogOptions options;
+  options.defaults = settings_with(args.settings);
+  Catalog catalog(**index, options, analyse_at_once);
+  // A new collection gets the settings given; an existing one must already have them.
+  if (auto opened = catalog.open_or_create_collection(args.collection, args.settings); !opened) {
+    std::fprintf(stderr, "reebdex: %s (%s)\n", opened.error().message.c_str(),
+                 opened.error().code.c_str());
+    return 1;
   }
   std::vector<std::string> missing;
-  const std::vector<MeshFile> files = find_mesh_files(line.positional(), missing);
+  const std::vector<MeshFile> files = find_mesh_files(args.paths, missing);
   IndexTally tally;
   for (const auto& m : missing) tally.fail("io_error", m + ": no such file or folder");
-  const AnalysisOptions options = analysis_options(line);
   ProgressBar progress("indexing", files.size());
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
-  parallel_for(files.size(), int(line.number("threads", 0)), [&](std::size_t i) {
+  parallel_for(files.size(), args.threads, [&](std::size_t i) {
     const std::string name = std::filesystem::path(files[i].path).filename().string();
     const auto label = labels.find(name);
-    index_one(**index, *collection, files[i], label == labels.end() ? "" : label->second, options,
+    index_one(catalog, args.collection, files[i], label == labels.end() ? "" : label->second,
               tally);
     std::lock_guard<std::mutex> lock(progress_mutex);
     progress.advance(++done);
@@ -114,6 +119,14 @@ int run_index_command(int argc, char** argv) {
   progress.finish();
   print_summary(tally, files.size() + missing.size());
   return tally.failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int run_index_command(int argc, char** argv) {
+  IndexArguments args;
+  if (auto exit_code = parse_index_arguments(argc, argv, args)) return *exit_code;
+  return run_index(args);
 }
 
 }  // namespace reebdex

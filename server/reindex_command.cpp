@@ -1,64 +1,82 @@
-// `reebdex reindex --db FILE`: recomputes every model's charts from its stored mesh (after a
-// change of the signature algorithm), in parallel, keeping ids, labels and meshes.
-#include <atomic>
+// `reebdex reindex --db FILE [--collection NAME] [--set KEY=VALUE]...`: recomputes models'
+// charts from their stored meshes (after a change of the signature algorithm, or of settings),
+// in parallel, keeping ids, labels and meshes.
 #include <cstdio>
-#include <mutex>
+#include <optional>
 
-#include "core/base/parallel_for.h"
-#include "server/analysis_options.h"
-#include "server/command_line.h"
+#include "catalog/catalog.h"
+#include "server/command_app.h"
 #include "server/commands.h"
 #include "server/progress_bar.h"
-#include "storage/model_index.h"
+#include "server/setting_flags.h"
 
 namespace reebdex {
+namespace {
 
-int run_reindex_command(int argc, char** argv) {
-  const CommandLine line(argc, argv, 2, {});
-  const auto db = line.value("db");
-  if (!line.problem().empty() || !db) {
-    std::fprintf(stderr, "usage: reebdex reindex --db FILE [--threads N]\n");
-    return 2;
-  }
-  auto index = ModelIndex::open(*db);
+// What `reebdex reindex` was asked to recompute.
+struct ReindexArguments {
+  std::string db;
+  std::string collection;  // empty: every collection
+  SettingTexts settings;   // the --set changes
+  int threads = 0;         // 0: one per core
+};
+
+std::optional<int> parse_reindex_arguments(int argc, char** argv, ReindexArguments& args) {
+  CommandApp app("reindex", "Recompute every signature from the stored meshes.");
+  add_required(app, "--db", args.db, "FILE", "the index file");
+  app.add_option("--collection", args.collection, "only this collection (default: all)")
+      ->type_name("NAME");
+  add_setting_assignments(app, args.settings);
+  add_whole_number(app, "--threads", args.threads, 0, 1024, "threads (0: one per core)");
+  refuse_setting_flags(app, "reindex takes a setting as --set NAME=VALUE");
+  return app.parse_line(argc, argv);
+}
+
+int run_reindex(const ReindexArguments& args) {
+  auto index = ModelIndex::open(args.db);
   if (!index) {
     std::fprintf(stderr, "reebdex: %s\n", index.error().message.c_str());
     return 1;
   }
-  struct Job {
-    std::string collection, id;
-  };
-  std::vector<Job> jobs;
-  for (const auto& c : (*index)->snapshot()->collections)
-    for (const std::string& id : c->ids) jobs.push_back({c->name, id});
-  const AnalysisOptions options = analysis_options(line);
-  std::mutex mutex;
-  std::vector<std::string> failures;
-  std::size_t done = 0;
-  ProgressBar progress("reindexing", jobs.size());
-  parallel_for(jobs.size(), int(line.number("threads", 0)), [&](std::size_t i) {
-    const Job& job = jobs[i];
-    std::string failure;
-    auto mesh = (*index)->mesh(job.collection, job.id);
-    if (!mesh) {
-      failure = mesh.error().message;
-    } else if (auto analysis = analyse_mesh_bytes(mesh->bytes, mesh->format, options); !analysis) {
-      failure = analysis.error().code + ": " + analysis.error().message;
-    } else if (auto put = (*index)->put_model(
-                   job.collection, {job.id, mesh->label, mesh->bytes, mesh->format, &*analysis},
-                   true);
-               !put) {
-      failure = put.error().message;
+  CatalogOptions options;
+  options.reindex_threads = args.threads;
+  Catalog catalog(**index, options, analyse_at_once);
+  std::vector<std::string> names;
+  if (!args.collection.empty()) {
+    names.push_back(args.collection);
+  } else {
+    for (const auto& c : (*index)->snapshot()->collections) names.push_back(c->name);
+  }
+  int failed = 0;
+  for (const std::string& name : names) {
+    const auto collection = (*index)->snapshot()->find(name);
+    ProgressBar progress("reindexing " + name, collection ? collection->ids.size() : 0);
+    auto report = catalog.reindex(name, args.settings,
+                                  [&](std::size_t done, std::size_t) { progress.advance(done); });
+    progress.finish();
+    if (!report) {
+      std::fprintf(stderr, "reebdex: %s: %s (%s)\n", name.c_str(), report.error().message.c_str(),
+                   report.error().code.c_str());
+      ++failed;
+      continue;
     }
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!failure.empty()) failures.push_back(job.collection + "/" + job.id + ": " + failure);
-    progress.advance(++done);
-  });
-  progress.finish();
-  std::fprintf(stderr, "%zu models reindexed, %zu failed\n", jobs.size() - failures.size(),
-               failures.size());
-  for (const auto& f : failures) std::fprintf(stderr, "  %s\n", f.c_str());
-  return failures.empty() ? 0 : 1;
+    std::string changed;
+    for (const std::string& setting : report->changed_settings)
+      changed += (changed.empty() ? "" : ", ") + setting + " = " +
+                 setting_text(report->info.settings, setting);
+    std::fprintf(stderr, "%s: %zu models reindexed in %.1f s (%zu analyses)%s%s\n", name.c_str(),
+                 report->models, report->seconds, report->analyses, changed.empty() ? "" : "; now ",
+                 changed.c_str());
+  }
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int run_reindex_command(int argc, char** argv) {
+  ReindexArguments args;
+  if (auto exit_code = parse_reindex_arguments(argc, argv, args)) return *exit_code;
+  return run_reindex(args);
 }
 
 }  // namespace reebdex

@@ -121,11 +121,16 @@ httplib::Result send(httplib::Client& c, const RouteSpec& route, const httplib::
     query.clear();
   } else if (route.method == "POST" && route.path == "/v1/collections/{collection}/models") {
     query += "&id=added-" + std::to_string(serial);
+  } else if (route.method == "PATCH") {
+    body = R"({"settings": {}})";  // a reindex with the same settings
+    type = "application/json";
+    query.clear();
   } else if (!route.body) {
     body.clear();
     query.clear();
   }
   if (route.method == "PUT") return c.Put(path + query, headers, body, type);
+  if (route.method == "PATCH") return c.Patch(path + query, headers, body, type);
   return c.Post(path + query, headers, body, type);
 }
 

@@ -290,7 +290,7 @@ std::vector<Case> refused_cases() {
        404,
        "model_not_found"},
       {"unknown route", {"GET", "/v1/zoo", {}, ""}, 404, "not_found"},
-      {"wrong method", {"PATCH", "/v1/collections/zoo", {}, ""}, 405, "method_not_allowed"},
+      {"wrong method", {"PUT", "/v1/collections/zoo", {}, ""}, 405, "method_not_allowed"},
       {"target too long",
        {"GET", "/v1/collections/" + std::string(20000, 'z'), {}, ""},
        414,

@@ -41,11 +41,12 @@ TEST(CollectionRequest, ReadsSettingsAsTheirTexts) {
       R"({"name": "c", "settings": {"persistence": 0.1, "max_vertices": 5000,
           "min_vertices": 1e3, "area_weight": false, "chart_metric": "l1"}})");
   ASSERT_TRUE(request) << request.error().message;
-  const SettingTexts expected = {{"persistence", "0.1"},
+  // In the members' order as nlohmann::json keeps them (by name).
+  const SettingTexts expected = {{"area_weight", "false"},
+                                 {"chart_metric", "l1"},
                                  {"max_vertices", "5000"},
                                  {"min_vertices", "1000"},
-                                 {"area_weight", "false"},
-                                 {"chart_metric", "l1"}};
+                                 {"persistence", "0.1"}};
   EXPECT_EQ(request->settings, expected);
   // Applied to the defaults, they give exactly these values.
   CollectionSettings s;

@@ -191,7 +191,7 @@ TEST_F(HostileRequests, Item7UnservedMethodsAre405WithAllow) {
         send(std::string(method) + " /v1/collections/c HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
     EXPECT_EQ(r.status, 405) << r.head;
     EXPECT_EQ(error_code(r.body), "method_not_allowed");
-    EXPECT_EQ(header_value(r.head, "Allow"), "GET, DELETE");
+    EXPECT_EQ(header_value(r.head, "Allow"), "GET, PATCH, DELETE");
   }
   const RawResponse unknown = send("TRACE /nowhere HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
   EXPECT_EQ(unknown.status, 404);

@@ -91,6 +91,10 @@ class QueryParameters : public ::testing::Test {
       body = R"({"name":"made"})";
       type = "application/json";
       needed.clear();
+    } else if (route.method == "PATCH") {
+      body = R"({"settings":{}})";
+      type = "application/json";
+      needed.clear();
     } else if (route.path == "/v1/collections/{collection}/models") {
       needed += "id=new&";
     } else if (!route.body) {

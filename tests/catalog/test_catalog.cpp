@@ -6,7 +6,7 @@
 
 #include "catalog/catalog.h"
 #include "support/catalog_fixture.h"
-#include "support/tosca_samples.h"
+#include "support/http_testing.h"
 
 namespace reebdex {
 namespace {
@@ -17,13 +17,13 @@ class CatalogTest : public testing::CatalogFixture {
  protected:
   StoredModel put(const std::string& collection, const std::string& name) {
     const auto mesh = tosca_mesh(name);
-    EXPECT_FALSE(mesh.bytes.empty()) << name;
-    auto stored = catalog_->put_model(collection, {name, "", mesh.bytes, MeshFormat::off}, false);
+    EXPECT_FALSE(mesh.empty()) << name;
+    auto stored = catalog_->put_model(collection, {name, "", mesh, MeshFormat::off}, false);
     EXPECT_TRUE(stored) << stored.error().message;
     return stored ? std::move(*stored) : StoredModel{};
   }
   static ChartSet charts_with(const std::string& name, const CollectionSettings& settings) {
-    auto a = analyse_mesh_bytes(tosca_mesh(name).bytes, MeshFormat::off, settings.analysis);
+    auto a = analyse_mesh_bytes(tosca_mesh(name), MeshFormat::off, settings.analysis);
     EXPECT_TRUE(a) << a.error().message;
     return a ? chart_set(a->signature) : ChartSet{};
   }
@@ -78,7 +78,7 @@ TEST_F(CatalogTest, ModelsAndQueriesAreAnalysedWithTheCollectionsSettings) {
   EXPECT_EQ(catalog_->model("coarse", "dog0")->charts->size(), coarse_charts.size());
   EXPECT_EQ(catalog_->model("fine", "dog0")->charts->size(), fine_charts.size());
 
-  const std::string query = tosca_mesh("dog0").bytes;
+  const std::string query = tosca_mesh("dog0");
   for (const auto& [collection, expected] :
        {std::pair{"coarse", coarse_charts}, std::pair{"fine", fine_charts}}) {
     auto answer = catalog_->search(collection, query, MeshFormat::off, 3);
@@ -148,10 +148,10 @@ TEST_F(CatalogTest, AWriteOvertakenByAReindexIsAnalysedAgainWithTheNewSettings) 
 TEST_F(CatalogTest, AStaleWriteIsRefusedInsideItsTransaction) {
   ASSERT_TRUE(catalog_->create_collection("c", {}));
   const auto mesh = tosca_mesh("cat0");
-  auto a = analyse_mesh_bytes(mesh.bytes, MeshFormat::off);
+  auto a = analyse_mesh_bytes(mesh, MeshFormat::off);
   ASSERT_TRUE(a);
   ASSERT_TRUE(index_->replace_charts("c", CollectionSettings{}, 1, {}));  // generation 1 -> 2
-  auto refused = index_->put_model("c", {"cat0", "", mesh.bytes, MeshFormat::off, &*a}, false, 1);
+  auto refused = index_->put_model("c", {"cat0", "", mesh, MeshFormat::off, &*a}, false, 1);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().code, "settings_changed");
   EXPECT_EQ(catalog_->models("c", 0, 10)->total, 0);

@@ -10,7 +10,7 @@
 
 #include "catalog/catalog.h"
 #include "support/catalog_fixture.h"
-#include "support/tosca_samples.h"
+#include "support/http_testing.h"
 
 namespace reebdex {
 namespace {
@@ -28,8 +28,7 @@ class ReindexTest : public testing::CatalogFixture {
     for (const std::string& name : kModels) put(name);
   }
   void put(const std::string& name) {
-    auto stored =
-        catalog_->put_model("c", {name, "", tosca_mesh(name).bytes, MeshFormat::off}, true);
+    auto stored = catalog_->put_model("c", {name, "", tosca_mesh(name), MeshFormat::off}, true);
     ASSERT_TRUE(stored) << name << ": " << stored.error().message;
   }
   // Every stored model's charts are those its mesh gives under the collection's settings.
@@ -37,8 +36,7 @@ class ReindexTest : public testing::CatalogFixture {
     const auto c = index_->snapshot()->find("c");
     ASSERT_TRUE(c);
     for (std::size_t i = 0; i < c->ids.size(); ++i) {
-      auto a =
-          analyse_mesh_bytes(tosca_mesh(c->ids[i]).bytes, MeshFormat::off, c->settings.analysis);
+      auto a = analyse_mesh_bytes(tosca_mesh(c->ids[i]), MeshFormat::off, c->settings.analysis);
       ASSERT_TRUE(a);
       const ChartSet expected = chart_set(a->signature);
       EXPECT_EQ(c->charts[i].size(), expected.size()) << c->ids[i];
@@ -54,7 +52,7 @@ TEST_F(ReindexTest, SearchesDuringAReindexNeverFailNorMixSettings) {
   std::vector<std::string> problems;
   std::mutex problems_mutex;
   auto searcher = [&](const std::string& name) {
-    const std::string bytes = tosca_mesh(name).bytes;
+    const std::string bytes = tosca_mesh(name);
     // Until two searches have begun after the reindex returned.
     for (int after = 0; after < 2;) {
       if (!reindexing.load()) ++after;
@@ -106,10 +104,10 @@ TEST_F(ReindexTest, ModelsWrittenDuringAReindexGetTheNewSettingsCharts) {
     for (std::size_t i = 0; reindexing.load() || i < 2; ++i) {
       const auto& [id, source] = swaps[i % swaps.size()];
       auto put = catalog_->put_model(
-          "c", {id, "", tosca_mesh(i % 2 ? id : source).bytes, MeshFormat::off}, true);
+          "c", {id, "", tosca_mesh(i % 2 ? id : source), MeshFormat::off}, true);
       EXPECT_TRUE(put) << put.error().message;
       auto added = catalog_->put_model(
-          "c", {"extra" + std::to_string(i), "", tosca_mesh("wolf1").bytes, MeshFormat::off}, true);
+          "c", {"extra" + std::to_string(i), "", tosca_mesh("wolf1"), MeshFormat::off}, true);
       EXPECT_TRUE(added) << added.error().message;
       if (i > 0) {
         EXPECT_TRUE(catalog_->delete_model("c", "extra" + std::to_string(i - 1)));
@@ -126,7 +124,7 @@ TEST_F(ReindexTest, ModelsWrittenDuringAReindexGetTheNewSettingsCharts) {
   // ones written after the swap were analysed with it in the first place. (The extra models'
   // bytes are wolf1's: expect_charts_of_the_settings reads them by id, so check them apart.)
   const auto c = index_->snapshot()->find("c");
-  auto wolf = analyse_mesh_bytes(tosca_mesh("wolf1").bytes, MeshFormat::off, c->settings.analysis);
+  auto wolf = analyse_mesh_bytes(tosca_mesh("wolf1"), MeshFormat::off, c->settings.analysis);
   ASSERT_TRUE(wolf);
   for (std::size_t i = 0; i < c->ids.size(); ++i) {
     if (c->ids[i].rfind("extra", 0) != 0) continue;

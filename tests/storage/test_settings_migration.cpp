@@ -13,7 +13,7 @@
 #include "storage/model_table.h"
 #include "storage/prepared_model.h"
 #include "storage/schema_migrations.h"
-#include "support/tosca_samples.h"
+#include "support/http_testing.h"
 
 namespace reebdex {
 namespace {
@@ -45,9 +45,9 @@ class SettingsMigration : public ::testing::Test {
     const std::int64_t collection = 1;
     for (const char* name : {"cat0", "dog0"}) {
       const auto mesh = tosca_mesh(name);
-      auto a = analyse_mesh_bytes(mesh.bytes, MeshFormat::off);
+      auto a = analyse_mesh_bytes(mesh, MeshFormat::off);
       ASSERT_TRUE(a) << a.error().message;
-      auto prepared = prepare_model({name, "animal", mesh.bytes, MeshFormat::off, &*a});
+      auto prepared = prepare_model({name, "animal", mesh, MeshFormat::off, &*a});
       ASSERT_TRUE(prepared) << prepared.error().message;
       auto row = insert_model(*c, collection, prepared->row);
       ASSERT_TRUE(row) << row.error().message;
@@ -78,13 +78,13 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
 
   // The migrated index serves: the stored cat0 finds itself, a reindex brings the version on.
   Catalog catalog(**index, {}, {});
-  auto answer = catalog.search("old", tosca_mesh("cat0").bytes, MeshFormat::off, 2);
+  auto answer = catalog.search("old", tosca_mesh("cat0"), MeshFormat::off, 2);
   ASSERT_TRUE(answer) << answer.error().message;
   EXPECT_EQ(answer->collection->ids[answer->ranked[0].index], "cat0");
   EXPECT_EQ(answer->ranked[0].distance, 0.0);
   auto mesh = catalog.mesh("old", "dog0");
   ASSERT_TRUE(mesh);
-  EXPECT_EQ(mesh->bytes, tosca_mesh("dog0").bytes);
+  EXPECT_EQ(mesh->bytes, tosca_mesh("dog0"));
   auto report = catalog.reindex("old", {});
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_EQ(report->changed_settings, std::vector<std::string>{"signature_version"});
