@@ -10,6 +10,7 @@ endforeach()
 # The request bodies' parsers and the name checks they feed, compiled from their own files: the
 # rest of reebdex_api and reebdex_storage (cpp-httplib, SQLite) would only slow the build.
 target_sources(fuzz_request_json PRIVATE ${CMAKE_SOURCE_DIR}/api/collection_request.cpp
+               ${CMAKE_SOURCE_DIR}/api/settings_json.cpp
                ${CMAKE_SOURCE_DIR}/api/url_text.cpp
                ${CMAKE_SOURCE_DIR}/storage/name_validation.cpp)
 target_link_libraries(fuzz_request_json PRIVATE nlohmann_json::nlohmann_json)

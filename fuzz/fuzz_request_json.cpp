@@ -1,6 +1,8 @@
-// libFuzzer target: arbitrary bytes as every JSON request body the API parses. Today that is
-// POST /v1/collections ({"name": ...}), parsed by parse_collection_request and then checked by
-// storage's check_name, as the route does. A new JSON body gets its parser called here too.
+// libFuzzer target: arbitrary bytes as every JSON request body the API parses: POST
+// /v1/collections ({"name": ..., "settings": {...}}), parsed by parse_collection_request and
+// then checked by storage's check_name, and PATCH /v1/collections/{c} ({"settings": {...}}),
+// parsed by parse_settings_request; the settings of both applied as the catalog applies them.
+// A new JSON body gets its parser called here too.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -12,13 +14,33 @@
 namespace reebdex {
 namespace {
 
+// Settings that parsed apply or fail with invalid_setting, never anything else.
+void apply_settings(const SettingTexts& texts) {
+  CollectionSettings settings;
+  if (const auto refused = set_settings(settings, texts))
+    fuzz_require(refused->code == "invalid_setting",
+                 "set_settings fails only with invalid_setting");
+}
+
+void fuzz_settings_request(std::string_view body) {
+  const Result<SettingTexts> texts = parse_settings_request(body);
+  if (!texts) {
+    fuzz_require(is_one_of(texts.error().code, {"invalid_json", "invalid_setting"}),
+                 "parse_settings_request fails only with its documented codes");
+    return;
+  }
+  apply_settings(*texts);
+}
+
 void fuzz_collection_request(std::string_view body) {
   const Result<CollectionRequest> request = parse_collection_request(body);
   if (!request) {
-    fuzz_require(is_one_of(request.error().code, {"invalid_json", "invalid_name"}),
-                 "parse_collection_request fails only with its documented codes");
+    fuzz_require(
+        is_one_of(request.error().code, {"invalid_json", "invalid_name", "invalid_setting"}),
+        "parse_collection_request fails only with its documented codes");
     return;
   }
+  apply_settings(request->settings);
   fuzz_require(request->name.find('/') == std::string::npos, "a parsed name holds no '/'");
   if (const auto refused = check_name(request->name, "collection name"))
     fuzz_require(refused->code == "invalid_name", "check_name fails only with invalid_name");
@@ -30,5 +52,6 @@ void fuzz_collection_request(std::string_view body) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view body(reinterpret_cast<const char*>(data), size);
   reebdex::fuzz_collection_request(body);
+  reebdex::fuzz_settings_request(body);
   return 0;
 }
