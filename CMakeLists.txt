@@ -51,11 +51,17 @@ file(GLOB_RECURSE REEBDEX_API_SOURCES CONFIGURE_DEPENDS api/*.cpp)
 add_library(reebdex_api STATIC ${REEBDEX_API_SOURCES})
 target_link_libraries(reebdex_api PUBLIC reebdex_catalog reebdex_core reebdex_storage
                       nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+# cpp-httplib's and nlohmann::json's headers were most of each api/ file's compile time: parsed
+# once per target instead (as the tests do).
+target_precompile_headers(reebdex_api PRIVATE <httplib.h> <nlohmann/json.hpp> <string> <vector>)
 
 # server/: the `reebdex` executable (CLI subcommands).
 file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
 target_link_libraries(reebdex PRIVATE reebdex_api reebdex_catalog reebdex_storage CLI11::CLI11)
+# CLI11 is header-only and large (11 s for a command's file without this, most of it CLI11).
+target_precompile_headers(reebdex PRIVATE <CLI/CLI.hpp> <httplib.h> <nlohmann/json.hpp> <string>
+                          <vector>)
 
 if(REEBDEX_FUZZ)
   add_subdirectory(fuzz)

@@ -31,7 +31,11 @@ constexpr std::size_t kUncompressedFrom = 64 << 10;
 }  // namespace
 
 void set_uncompressed_content(httplib::Response& res, std::string body, const char* type) {
-  auto bytes = std::make_shared<const std::string>(std::move(body));
+  set_uncompressed_content(res, std::make_shared<const std::string>(std::move(body)), type);
+}
+
+void set_uncompressed_content(httplib::Response& res, std::shared_ptr<const std::string> bytes,
+                              const char* type) {
   res.set_content_provider(
       bytes->size(), type,
       [bytes](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
@@ -41,11 +45,13 @@ void set_uncompressed_content(httplib::Response& res, std::string body, const ch
 
 void send_json(httplib::Response& res, int status, const json& body) {
   res.status = status;
-  std::string text = dump(body);
-  if (text.size() >= kUncompressedFrom)
+  // Made in place: GCC 12 takes a move of a string known to be 64 KiB or more for a move out of
+  // its small buffer (-Warray-bounds, a false positive).
+  auto text = std::make_shared<const std::string>(dump(body));
+  if (text->size() >= kUncompressedFrom)
     set_uncompressed_content(res, std::move(text), "application/json");
   else
-    res.set_content(std::move(text), "application/json");
+    res.set_content(*text, "application/json");
 }
 
 void send_error(ApiContext& ctx, httplib::Response& res, const Error& error) {

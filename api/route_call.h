@@ -53,6 +53,8 @@ Reply no_content();
 // A body with a Content-Length that cpp-httplib sends as is: it compresses only set_content()
 // bodies and chunked providers.
 void set_uncompressed_content(httplib::Response& res, std::string body, const char* type);
+void set_uncompressed_content(httplib::Response& res, std::shared_ptr<const std::string> bytes,
+                              const char* type);
 // JSON, uncompressed from 64 KiB on (brotli at quality 11 takes seconds on large answers).
 void send_json(httplib::Response& res, int status, const nlohmann::json& body);
 // The error's JSON body with its status (and WWW-Authenticate for 401), counted in the metrics.
