@@ -216,14 +216,18 @@ TEST_F(HostileRequests, ASlowHeadIsCutOffWithItsTimeout) {
   const auto t0 = std::chrono::steady_clock::now();
   ::send(fd, "GET /health HTTP/1.1\r\n", 22, MSG_NOSIGNAL);
   RawResponse r;
-  for (int i = 0; i < 8 && r.status == 0; ++i) {
+  // A byte every 0.4 s for 1.6 s, then silence: no byte is sent near the 2 s cut-off, where it
+  // could meet the daemon's close and have the kernel reset the connection over the 408.
+  for (int i = 0; i < 4 && r.status == 0; ++i) {
     ::send(fd, "X", 1, MSG_NOSIGNAL);
-    r = read_response(fd, 1s);
+    r = read_response(fd, 400ms);
   }
+  if (r.status == 0) r = read_response(fd, 4s);
   ::close(fd);
   EXPECT_EQ(r.status, 408);
   EXPECT_EQ(error_code(r.body), "request_timeout");
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
+  // Cut off 2 s after the head began, not 2 s after its last byte (3.6 s).
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 3s);
 }
 
 // Found by review: on a kept-alive connection, a request refused before its body was read (a

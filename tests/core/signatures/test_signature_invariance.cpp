@@ -39,8 +39,11 @@ class Invariance : public ::testing::TestWithParam<int> {
     return {"TOSCA cat", real_mesh("cat3.off"), 0};
   }
   static TriangleMesh real_mesh(const std::string& name) {
-    auto soup =
-        read_mesh_file(std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/" + name);
+    // Appended, not concatenated: GCC 12 at -O1 warns on `std::string(literal) + literal` here
+    // (-Warray-bounds, a false positive in the inlined move).
+    std::string path = REEBDEX_SHARED_DIR;
+    path.append("/datasets/tosca5k/meshes/").append(name);
+    auto soup = read_mesh_file(path);
     EXPECT_TRUE(soup.ok()) << name;
     if (!soup) return {};
     auto clean = clean_mesh(*soup);
@@ -79,7 +82,9 @@ TEST_P(Invariance, RenumberedVerticesAndFaces) {
 // Repaired meshes have high-valence cap centres and multi-saddles, where cancelled branches must
 // be glued back by geometry, not by triangle order: every renumbering gives the same charts.
 TEST(InvarianceCheck, RenumberedRepairedMeshGivesTheSameCharts) {
-  auto soup = read_mesh_file(std::string(REEBDEX_CGAL_MESHES_DIR) + "/elephant-with-holes.off");
+  std::string path = REEBDEX_CGAL_MESHES_DIR;
+  path.append("/elephant-with-holes.off");
+  auto soup = read_mesh_file(path);
   ASSERT_TRUE(soup.ok());
   auto clean = clean_mesh(*soup);
   ASSERT_TRUE(clean.ok());
