@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -150,6 +150,8 @@ class Catalog {
   Result<bool> write_copy(const std::string& path);
 
  private:
+  // The collection as published now, or "collection_not_found".
+  Result<std::shared_ptr<const CollectionSnapshot>> published(const std::string& name) const;
   Result<MeshAnalysis> analyse(std::string_view bytes, MeshFormat format,
                                const AnalysisOptions& options, double* ms = nullptr) const;
 

@@ -64,9 +64,16 @@ Result<bool> Catalog::delete_collection(const std::string& name) {
   return index_.delete_collection(name);
 }
 
-std::optional<Error> Catalog::check_collection(const std::string& name) const {
-  if (index_.snapshot()->find(name)) return std::nullopt;
+Result<std::shared_ptr<const CollectionSnapshot>> Catalog::published(
+    const std::string& name) const {
+  if (auto collection = index_.snapshot()->find(name)) return collection;
   return make_error("collection_not_found", "no collection '" + name + "'");
+}
+
+std::optional<Error> Catalog::check_collection(const std::string& name) const {
+  auto collection = published(name);
+  if (collection) return std::nullopt;
+  return collection.error();
 }
 
 }  // namespace reebdex

@@ -17,14 +17,15 @@ Result<StoredModel> Catalog::put_model(const std::string& collection, ModelUploa
                                        bool replace) {
   const WriteGate::Passage passage(write_gate_);
   for (int attempt = 0;; ++attempt) {
-    const auto snapshot = index_.snapshot()->find(collection);
-    if (!snapshot) return make_error("collection_not_found", "no collection '" + collection + "'");
+    const auto found = published(collection);
+    if (!found) return found.error();
+    const CollectionSnapshot& snapshot = **found;
     Result<MeshAnalysis> analysis =
-        analyse(upload.bytes, upload.format, snapshot->settings.analysis);
+        analyse(upload.bytes, upload.format, snapshot.settings.analysis);
     if (!analysis) return analysis.error();
     const ModelToStore model{upload.id, upload.label, upload.bytes, upload.format, &*analysis};
     Result<ModelSummary> summary =
-        index_.put_model(collection, model, replace, snapshot->settings_generation);
+        index_.put_model(collection, model, replace, snapshot.settings_generation);
     if (summary) return StoredModel{std::move(*summary), std::move(*analysis)};
     if (summary.error().code != "settings_changed" || attempt + 1 == kWriteAttempts)
       return summary.error();
@@ -69,13 +70,13 @@ Result<StoredMesh> Catalog::mesh(const std::string& collection, const std::strin
 }
 
 Result<ChartsView> Catalog::charts_view(const std::string& collection, const std::string& id) {
-  const auto snapshot = index_.snapshot()->find(collection);
-  if (!snapshot) return make_error("collection_not_found", "no collection '" + collection + "'");
+  const auto found = published(collection);
+  if (!found) return found.error();
   Result<ModelSummary> summary = index_.model(collection, id);
   if (!summary) return summary.error();
   Result<StoredMesh> mesh = index_.mesh(collection, id);
   if (!mesh) return mesh.error();
-  Result<MeshAnalysis> analysis = analyse(mesh->bytes, mesh->format, snapshot->settings.analysis);
+  Result<MeshAnalysis> analysis = analyse(mesh->bytes, mesh->format, (*found)->settings.analysis);
   if (!analysis) return analysis.error();
   return ChartsView{std::move(*summary), std::move(*analysis)};
 }

@@ -2,7 +2,6 @@
 // go on against the published charts, then everything swapped in one transaction
 // (ModelIndex::replace_charts). Models written meanwhile are analysed again before the swap.
 #include <chrono>
-#include <map>
 
 #include "catalog/catalog.h"
 #include "core/base/parallel_for.h"
@@ -58,16 +57,17 @@ Result<ReindexReport> Catalog::reindex(const std::string& collection, const Sett
   const ReindexClaim claim(reindexing_mutex_, reindexing_, collection);
   if (!claim.claimed())
     return make_error("reindex_running", "collection " + collection + " is being reindexed");
-  const auto before = index_.snapshot()->find(collection);
-  if (!before) return make_error("collection_not_found", "no collection '" + collection + "'");
-  CollectionSettings next = before->settings;
+  const auto found = published(collection);
+  if (!found) return found.error();
+  const CollectionSnapshot& before = **found;
+  CollectionSettings next = before.settings;
   if (auto refused = set_settings(next, changes)) return *refused;
   next.signature_version = kSignatureVersion;
 
   ReindexReport report;
-  report.changed_settings = differing_settings(before->settings, next);
-  std::map<std::string, RebuiltCharts> rebuilt;
-  std::vector<std::string> todo = before->ids;
+  report.changed_settings = differing_settings(before.settings, next);
+  RebuiltCollection rebuilt;
+  std::vector<std::string> todo = before.ids;
   std::optional<WriteGate::Closure> gate_closed;
   for (int round = 0; round < kReindexRounds; ++round) {
     std::vector<std::optional<RebuiltCharts>> fresh(todo.size());
@@ -98,15 +98,12 @@ Result<ReindexReport> Catalog::reindex(const std::string& collection, const Sett
                             collection + " is unchanged: " + failures.named);
     for (auto& r : fresh)
       if (r) rebuilt[r->id] = std::move(*r);
-    std::vector<RebuiltCharts> all;
-    all.reserve(rebuilt.size());
-    for (auto& [id, r] : rebuilt) all.push_back(r);
     Result<ReplaceOutcome> outcome =
-        index_.replace_charts(collection, next, before->settings_generation, all);
+        index_.replace_charts(collection, next, before.settings_generation, rebuilt);
     if (!outcome) return outcome.error();
     if (outcome->replaced) {
       report.info = std::move(outcome->info);
-      report.models = all.size();
+      report.models = std::size_t(report.info.models);
       report.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return report;

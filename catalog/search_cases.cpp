@@ -16,20 +16,21 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 Result<SearchAnswer> Catalog::search(const std::string& collection, std::string_view bytes,
                                      MeshFormat format, int k) {
-  const auto before = index_.snapshot()->find(collection);
-  if (!before) return make_error("collection_not_found", "no collection '" + collection + "'");
+  const auto before = published(collection);
+  if (!before) return before.error();
   SearchAnswer answer;
   Result<MeshAnalysis> analysis =
-      analyse(bytes, format, before->settings.analysis, &answer.analysis_ms);
+      analyse(bytes, format, (*before)->settings.analysis, &answer.analysis_ms);
   if (!analysis) return analysis.error();
   answer.analysis = std::move(*analysis);
   answer.query = chart_set(answer.analysis.signature);
   // Ranked against the collection as it is now, so that a write during the analysis is seen;
   // unless a reindex changed its settings meanwhile: the query's charts are those of the old
   // settings, and so are the charts of the snapshot taken before.
-  auto now = index_.snapshot()->find(collection);
-  if (!now) return make_error("collection_not_found", "no collection '" + collection + "'");
-  answer.collection = now->settings_generation == before->settings_generation ? now : before;
+  const auto now = published(collection);
+  if (!now) return now.error();
+  answer.collection =
+      (*now)->settings_generation == (*before)->settings_generation ? *now : *before;
   const auto ranking_start = std::chrono::steady_clock::now();
   answer.ranked = rank_models(answer.query, answer.collection->charts, k,
                               answer.collection->settings.distance, options.ranking_threads);
@@ -40,9 +41,9 @@ Result<SearchAnswer> Catalog::search(const std::string& collection, std::string_
 Result<SimilarAnswer> Catalog::similar(const std::string& collection, const std::string& id,
                                        int k) {
   SimilarAnswer answer;
-  answer.collection = index_.snapshot()->find(collection);
-  if (!answer.collection)
-    return make_error("collection_not_found", "no collection '" + collection + "'");
+  const auto found = published(collection);
+  if (!found) return found.error();
+  answer.collection = *found;
   const CollectionSnapshot& c = *answer.collection;
   const auto at = std::find(c.ids.begin(), c.ids.end(), id);
   if (at == c.ids.end())

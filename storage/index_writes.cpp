@@ -1,7 +1,5 @@
 #include "storage/index_writes.h"
 
-#include <map>
-
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/model_table.h"
@@ -108,13 +106,12 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
 namespace {
 
 // The models whose rebuilt charts are missing or were made from other bytes than those stored.
-std::vector<std::string> changed_models(
-    const std::vector<ModelContent>& stored,
-    const std::map<std::string, const RebuiltCharts*>& rebuilt) {
+std::vector<std::string> changed_models(const std::vector<ModelContent>& stored,
+                                        const RebuiltCollection& rebuilt) {
   std::vector<std::string> changed;
   for (const ModelContent& m : stored) {
     const auto it = rebuilt.find(m.id);
-    if (it == rebuilt.end() || it->second->content_hash != m.content_hash) changed.push_back(m.id);
+    if (it == rebuilt.end() || it->second.content_hash != m.content_hash) changed.push_back(m.id);
   }
   return changed;
 }
@@ -123,17 +120,14 @@ std::vector<std::string> changed_models(
 
 Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
-    const CollectionSettings& settings, std::int64_t generation,
-    const std::vector<RebuiltCharts>& rebuilt) {
+    const CollectionSettings& settings, std::int64_t generation, const RebuiltCollection& rebuilt) {
   Result<CollectionRow> owner = existing_collection(connection, collection);
   if (!owner) return owner.error();
   if (owner->info.settings_generation != generation) return settings_changed(collection);
   Result<std::vector<ModelContent>> stored = model_contents(connection, owner->row);
   if (!stored) return stored.error();
-  std::map<std::string, const RebuiltCharts*> by_id;
-  for (const RebuiltCharts& r : rebuilt) by_id[r.id] = &r;
   ReplaceOutcome outcome;
-  outcome.changed_ids = changed_models(*stored, by_id);
+  outcome.changed_ids = changed_models(*stored, rebuilt);
   // Nothing written yet: the caller rebuilds the changed models and tries again.
   if (!outcome.changed_ids.empty())
     return WriteOutcome<ReplaceOutcome>{std::move(outcome),
@@ -141,7 +135,7 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
 
   auto changed = std::make_shared<CollectionSnapshot>(*published_collection(current, collection));
   for (const ModelContent& m : *stored) {
-    const RebuiltCharts& r = *by_id.at(m.id);
+    const RebuiltCharts& r = rebuilt.at(m.id);
     Result<bool> done = update_model_analysis(connection, m.row, r);
     if (done) done = delete_charts(connection, m.row);
     if (done) done = insert_charts(connection, m.row, r.charts);
@@ -154,10 +148,10 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
   // The snapshot is in step with the rows (both change only under the writer's lock), so its
   // models are the stored ones, in the same order.
   for (std::size_t i = 0; i < changed->ids.size(); ++i) {
-    const auto it = by_id.find(changed->ids[i]);
-    if (it == by_id.end())
+    const auto it = rebuilt.find(changed->ids[i]);
+    if (it == rebuilt.end())
       return make_error("storage_error", "the snapshot of " + collection + " is out of step");
-    changed->charts[i] = it->second->chart_set;
+    changed->charts[i] = it->second.chart_set;
   }
   changed->settings = settings;
   changed->settings_generation = generation + 1;

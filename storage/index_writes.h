@@ -36,8 +36,7 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
                                                    PreparedModel& model, bool replace);
 Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
-    const CollectionSettings& settings, std::int64_t generation,
-    const std::vector<RebuiltCharts>& rebuilt);
+    const CollectionSettings& settings, std::int64_t generation, const RebuiltCollection& rebuilt);
 Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,
                                               const IndexSnapshot& current,
                                               const std::string& collection, const std::string& id);

@@ -118,7 +118,7 @@ Result<ModelSummary> ModelIndex::put_model(const std::string& collection, const 
 Result<ReplaceOutcome> ModelIndex::replace_charts(const std::string& collection,
                                                   const CollectionSettings& settings,
                                                   std::int64_t generation,
-                                                  const std::vector<RebuiltCharts>& rebuilt) {
+                                                  const RebuiltCollection& rebuilt) {
   return without_exceptions([&]() -> Result<ReplaceOutcome> {
     if (auto error = check_names(collection, nullptr)) return *error;
     return state_->write<ReplaceOutcome>([&](SqliteConnection& c, const IndexSnapshot& current) {

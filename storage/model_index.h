@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -75,6 +76,8 @@ struct RebuiltCharts {
 };
 RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
                              const MeshAnalysis& analysis);
+// A collection's rebuilt charts, by model id.
+using RebuiltCollection = std::map<std::string, RebuiltCharts>;
 
 struct ReplaceOutcome {
   bool replaced = false;
@@ -123,7 +126,7 @@ class ModelIndex {
   // "settings_changed" if the generation is no longer `generation`.
   Result<ReplaceOutcome> replace_charts(const std::string& collection,
                                         const CollectionSettings& settings, std::int64_t generation,
-                                        const std::vector<RebuiltCharts>& rebuilt);
+                                        const RebuiltCollection& rebuilt);
 
   // Reads (from the writer connection, under its lock; they are rare and small).
   Result<std::vector<CollectionInfo>> collections();

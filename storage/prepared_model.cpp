@@ -16,24 +16,25 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   Result<std::string> compressed = compress_mesh(model.mesh_bytes);
   if (!compressed) return compressed.error();
 
-  const MeshAnalysis& analysis = *model.analysis;
+  // What the analysis gives is what a reindex stores too.
+  RebuiltCharts analysed = rebuilt_charts(model.id, sha256_hex(model.mesh_bytes), *model.analysis);
   PreparedModel prepared;
   ModelSummary& s = prepared.row.summary;
   s.id = model.id;
   s.label = model.label;
-  s.vertices = analysis.clean.mesh.vertex_count();
-  s.faces = analysis.clean.mesh.triangle_count();
-  s.genus = analysis.signature.genus;
-  s.charts = static_cast<int>(analysis.signature.charts.size());
-  s.surface_area = analysis.signature.surface_area;
-  s.content_hash = sha256_hex(model.mesh_bytes);
+  s.vertices = analysed.vertices;
+  s.faces = analysed.faces;
+  s.genus = analysed.genus;
+  s.charts = static_cast<int>(analysed.charts.size());
+  s.surface_area = analysed.surface_area;
+  s.content_hash = std::move(analysed.content_hash);
   s.signature_version = kSignatureVersion;
   s.created_at = iso8601_utc_now();
   prepared.row.mesh_format = mesh_format_name(model.format);
   prepared.row.mesh_size = static_cast<std::int64_t>(model.mesh_bytes.size());
   prepared.row.compressed_mesh = std::move(*compressed);
-  prepared.charts = stored_charts(analysis.signature);
-  prepared.chart_set = chart_set_from_stored(prepared.charts);
+  prepared.charts = std::move(analysed.charts);
+  prepared.chart_set = std::move(analysed.chart_set);
   return prepared;
 }
 

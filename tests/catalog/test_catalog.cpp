@@ -132,7 +132,8 @@ TEST_F(CatalogTest, AWriteOvertakenByAReindexIsAnalysedAgainWithTheNewSettings) 
       auto before = index->snapshot()->find("c");
       auto mesh = index->mesh("c", "dog0");
       auto a = analyse_mesh_bytes(mesh->bytes, mesh->format, coarse.analysis);
-      std::vector<RebuiltCharts> rebuilt{rebuilt_charts("dog0", sha256_hex(mesh->bytes), *a)};
+      const RebuiltCollection rebuilt{
+          {"dog0", rebuilt_charts("dog0", sha256_hex(mesh->bytes), *a)}};
       auto swapped = index->replace_charts("c", coarse, before->settings_generation, rebuilt);
       EXPECT_TRUE(swapped && swapped->replaced);
     }
