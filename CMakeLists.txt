@@ -28,12 +28,22 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(CLI11 2.1 CONFIG REQUIRED)  # the command line of the reebdex executable
+# Asset formats (glTF/GLB with Draco, 3MF, Collada, FBX), read in a child process (core/reading).
+find_package(assimp 5.2 CONFIG REQUIRED)
+# Simplification of meshes over the analysis budget (core/cleaning).
+find_package(meshoptimizer CONFIG REQUIRED)
+# The volumetric wrap of what cleaning cannot mend (core/wrapping). Debian's FindOpenVDB.cmake
+# insists on Boost.Iostreams, which only OpenVDB's file I/O needs: the library and TBB directly.
+find_library(OPENVDB_LIBRARY openvdb REQUIRED)
+find_package(TBB CONFIG REQUIRED)
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(reebdex_core STATIC ${REEBDEX_CORE_SOURCES})
 target_include_directories(reebdex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reebdex_core PUBLIC Threads::Threads)
+target_link_libraries(reebdex_core PRIVATE assimp::assimp meshoptimizer::meshoptimizer
+                      ${OPENVDB_LIBRARY} TBB::tbb)
 
 # storage/: the SQLite index and the in-memory snapshot. No HTTP.
 file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)
