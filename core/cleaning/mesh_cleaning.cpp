@@ -126,7 +126,8 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
   result.mesh = compact(state);
   scale_positions(result.mesh.positions, -state.scale_exponent);
   sort_repairs(state.repairs);
-  result.repairs = std::move(state.repairs);
+  result.repairs = soup.reading_repairs;
+  result.repairs.insert(result.repairs.end(), state.repairs.begin(), state.repairs.end());
   result.euler_characteristic =
       result.mesh.vertex_count() - edges.edge_count() + result.mesh.triangle_count();
   result.genus = (2 - result.euler_characteristic) / 2;

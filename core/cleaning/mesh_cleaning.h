@@ -18,14 +18,9 @@
 #include "core/base/analysis_deadline.h"
 #include "core/base/result.h"
 #include "core/mesh/mesh.h"
+#include "core/mesh/repair.h"
 
 namespace reebdex {
-
-struct Repair {
-  std::string kind;
-  int count;
-  std::string message;
-};
 
 struct CleanOptions {
   std::size_t max_vertices = 2'000'000;

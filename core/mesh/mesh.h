@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/mesh/repair.h"
+
 namespace reebdex {
 
 struct Vec3 {
@@ -48,6 +50,9 @@ using Triangle = std::array<int, 3>;
 struct PolygonSoup {
   std::vector<Vec3> positions;
   std::vector<std::vector<std::int64_t>> faces;
+  // What the reader left out or changed (points and lines it ignored, say); cleaning reports
+  // them first among the mesh's repairs.
+  std::vector<Repair> reading_repairs;
 };
 
 // Closed, consistently oriented triangle 2-manifold (after clean_mesh), or any triangle mesh
