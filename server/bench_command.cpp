@@ -1,7 +1,9 @@
 // `reebdex bench`: the per-stage cost of the signature pipeline on real meshes, as a Markdown
 // table of medians over several runs (single thread), and the growth exponent between sizes.
 // With --check-gaps, also the longest time between two checks of the analysis's deadline (how
-// late a timeout or a gone client can be noticed).
+// late a timeout or a gone client can be noticed). Folders are walked like `reebdex index` does;
+// a mesh that is refused is listed with its error code and the others are still timed, and the
+// totals over all meshes are summarised (median, 95th percentile, the slowest).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -45,6 +47,36 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+// The value below which a fraction q of the values lie (nearest rank).
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * double(v.size())));
+  return v[std::min(v.size() - 1, rank > 0 ? rank - 1 : 0)];
+}
+
+struct TimedMesh {
+  std::string name;
+  int vertices = 0;
+  double total_ms = 0;
+};
+
+// Median, 95th percentile and the five slowest meshes, and the refusals by error code.
+void print_summary(std::vector<TimedMesh> timed, const std::vector<std::string>& refusals) {
+  std::vector<double> totals;
+  for (const TimedMesh& t : timed) totals.push_back(t.total_ms);
+  std::printf(
+      "%zu meshes timed, %zu refused: total per mesh median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+      timed.size(), refusals.size(), median(totals), quantile(totals, 0.95),
+      totals.empty() ? 0.0 : *std::max_element(totals.begin(), totals.end()));
+  std::sort(timed.begin(), timed.end(),
+            [](const TimedMesh& a, const TimedMesh& b) { return a.total_ms > b.total_ms; });
+  for (std::size_t i = 0; i < std::min<std::size_t>(5, timed.size()); ++i)
+    std::printf("slowest %zu: %s, %d vertices, %.2f ms\n", i + 1, timed[i].name.c_str(),
+                timed[i].vertices, timed[i].total_ms);
+  for (const std::string& refusal : refusals) std::printf("refused: %s\n", refusal.c_str());
+}
+
 std::optional<int> parse_bench_arguments(int argc, char** argv, BenchArguments& args) {
   CommandApp app("bench",
                  "Per-stage timings (median over runs, one thread) of the signature pipeline.");
@@ -82,8 +114,20 @@ int run_bench(const BenchArguments& args) {
   std::printf("\n|---|---:|");
   for (int i = 0; i < kStages; ++i) std::printf("---:|");
   std::printf("\n");
-  std::vector<std::pair<double, double>> sizes;  // (vertices, total ms)
+  // Files in the order given (a size series reads left to right), folders expanded in place.
+  std::vector<MeshFile> files;
   for (const std::string& path : args.meshes) {
+    std::vector<std::string> missing;
+    for (MeshFile& file : find_mesh_files({path}, missing)) files.push_back(std::move(file));
+    if (!missing.empty()) return std::fprintf(stderr, "%s: no such file\n", path.c_str()), 1;
+  }
+  std::vector<TimedMesh> timed;
+  std::vector<std::string> refusals;  // "file: code: message"
+  auto refuse = [&](const MeshFile& file, const Error& error) {
+    refusals.push_back(file.id + ": " + error.code + ": " + error.message);
+  };
+  for (const MeshFile& file : files) {
+    const std::string& path = file.path;
     auto read = file_bytes(path);
     if (!read) return std::fprintf(stderr, "%s\n", read.error().message.c_str()), 1;
     std::string bytes = std::move(*read);
@@ -91,8 +135,8 @@ int run_bench(const BenchArguments& args) {
     if (subdivide > 0) {
       auto first = analyse_mesh_bytes(bytes, format, options);
       if (!first) {
-        std::fprintf(stderr, "%s: %s\n", path.c_str(), first.error().message.c_str());
-        return 1;
+        refuse(file, first.error());
+        continue;
       }
       TriangleMesh mesh = first->clean.mesh;
       for (int k = 0; k < subdivide; ++k) mesh = midpoint_subdivision(mesh);
@@ -101,23 +145,28 @@ int run_bench(const BenchArguments& args) {
     }
     std::vector<std::vector<double>> samples(kStages);
     int vertices = 0;
-    for (int run = 0; run < runs; ++run) {
+    std::optional<Error> refused;
+    for (int run = 0; run < runs && !refused; ++run) {
       run_start = last_check = Clock::now();
       auto a = analyse_mesh_bytes(bytes, format, options);
       if (!a) {
-        std::fprintf(stderr, "%s: %s\n", path.c_str(), a.error().message.c_str());
-        return 1;
+        refused = a.error();
+        break;
       }
       vertices = a->clean.mesh.vertex_count();
       const auto t = stage_times(*a);
       for (int i = 0; i < kStages; ++i) samples[i].push_back(t[i]);
     }
-    std::string name = path.substr(path.find_last_of('/') + 1);
+    if (refused) {
+      refuse(file, *refused);
+      continue;
+    }
+    std::string name = file.id;
     if (subdivide > 0) name += " (subdivided x" + std::to_string(subdivide) + ")";
     std::printf("| %s | %d |", name.c_str(), vertices);
     for (int i = 0; i < kStages; ++i) std::printf(" %.2f |", median(samples[i]));
     std::printf("\n");
-    sizes.emplace_back(vertices, median(samples[kStages - 1]));
+    timed.push_back({name, vertices, median(samples[kStages - 1])});
     if (args.check_gaps) {
       std::printf("longest gap between deadline checks: %.1f ms, ending %.0f ms into a run\n",
                   longest_gap_ms, gap_end_ms);
@@ -125,12 +174,15 @@ int run_bench(const BenchArguments& args) {
     }
     std::fflush(stdout);
   }
-  for (std::size_t i = 1; i < sizes.size(); ++i)
-    std::printf("growth exponent %zu->%zu: %.2f\n", i, i + 1,
-                std::log(sizes[i].second / sizes[i - 1].second) /
-                    std::log(sizes[i].first / sizes[i - 1].first));
+  // Between sizes of one shape (a few files, usually --subdivide runs); meaningless across a set.
+  if (timed.size() <= 8)
+    for (std::size_t i = 1; i < timed.size(); ++i)
+      std::printf("growth exponent %zu->%zu: %.2f\n", i, i + 1,
+                  std::log(timed[i].total_ms / timed[i - 1].total_ms) /
+                      std::log(double(timed[i].vertices) / timed[i - 1].vertices));
   std::printf("medians of %d runs, milliseconds, one thread\n", runs);
-  return 0;
+  print_summary(timed, refusals);
+  return refusals.empty() ? 0 : 3;
 }
 
 }  // namespace

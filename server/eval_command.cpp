@@ -42,6 +42,9 @@ struct EvaluatedModel {
   std::string file, label;
   ChartSet charts;
   D2Histogram d2{};
+  int vertices = 0;             // as analysed (after repairs, simplification or a wrap)
+  double analysis_ms = 0;       // read, clean and signature, on one of the eval's threads
+  std::vector<Repair> repairs;  // what was done to the file's mesh to analyse it
 };
 
 struct MethodResult {
@@ -65,8 +68,13 @@ std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
     std::optional<EvaluatedModel> model;
     std::string failure;
     if (analysis) {
-      model = EvaluatedModel{file, label, chart_set(analysis->signature),
-                             d2_distribution(analysis->clean.mesh)};
+      model = EvaluatedModel{file,
+                             label,
+                             chart_set(analysis->signature),
+                             d2_distribution(analysis->clean.mesh),
+                             analysis->clean.mesh.vertex_count(),
+                             analysis->total_ms(),
+                             analysis->clean.repairs};
     } else {
       failure = file + ": " + analysis.error().code + ": " + analysis.error().message;
     }
@@ -152,8 +160,25 @@ nlohmann::json scores_json(const RetrievalScores& s) {
           {"dcg", s.dcg}};
 }
 
+// One entry a model: what was analysed and what was done to its file to get there.
+nlohmann::json analyses_json(const std::vector<EvaluatedModel>& models) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const EvaluatedModel& m : models) {
+    nlohmann::json repairs = nlohmann::json::array();
+    for (const Repair& r : m.repairs)
+      repairs.push_back({{"kind", r.kind}, {"count", r.count}, {"message", r.message}});
+    out.push_back({{"file", m.file},
+                   {"label", m.label},
+                   {"vertices", m.vertices},
+                   {"analysis_ms", m.analysis_ms},
+                   {"repairs", repairs}});
+  }
+  return out;
+}
+
 nlohmann::json report_json(const std::vector<MethodResult>& results,
-                           const std::vector<std::string>& failures, std::size_t models) {
+                           const std::vector<std::string>& failures,
+                           const std::vector<EvaluatedModel>& models) {
   nlohmann::json methods = nlohmann::json::array();
   for (const auto& r : results) {
     nlohmann::json classes = nlohmann::json::array(), confusions = nlohmann::json::array(),
@@ -171,7 +196,10 @@ nlohmann::json report_json(const std::vector<MethodResult>& results,
                        {"wrong_first_results", confusions},
                        {"precision_recall", curve}});
   }
-  return {{"models", models}, {"failures", failures}, {"methods", methods}};
+  return {{"models", models.size()},
+          {"failures", failures},
+          {"methods", methods},
+          {"analyses", analyses_json(models)}};
 }
 
 bool write_matrix_csv(const std::string& path, const std::vector<EvaluatedModel>& models,
@@ -277,7 +305,7 @@ int run_eval(const EvalArguments& args) {
     std::ofstream(args.plot) << precision_recall_svg(curves, "precision-recall, " + args.labels);
   }
   if (args.json)
-    std::cout << report_json(results, failures, models.size()).dump(2) << '\n';
+    std::cout << report_json(results, failures, models).dump(2) << '\n';
   else
     print_report(results, failures, models.size());
   return 0;

@@ -49,6 +49,21 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
     EXPECT_EQ(m["precision_recall"].size(), 21u);
   }
   EXPECT_EQ(j["methods"][0]["method"], "RCU");
+  // One entry a model analysed: what was analysed, how long it took, what was repaired.
+  ASSERT_EQ(j["analyses"].size(), 100u);
+  for (const auto& a : j["analyses"]) {
+    // TOSCA meshes (5,000 vertices) are analysed on the exact path: a few vertices split or
+    // merged, a few stray pieces dropped, never wrapped or simplified.
+    EXPECT_GT(a["vertices"].get<int>(), 4000) << a.dump();
+    EXPECT_LE(a["vertices"].get<int>(), 5010) << a.dump();
+    EXPECT_GT(a["analysis_ms"].get<double>(), 0);
+    ASSERT_TRUE(a["repairs"].is_array());
+    for (const auto& r : a["repairs"]) {
+      EXPECT_NE(r["kind"], "wrapped") << a.dump();
+      EXPECT_NE(r["kind"], "simplified") << a.dump();
+    }
+  }
+  EXPECT_EQ(j["analyses"][0]["file"], "cat0.off");
   // Pose-invariant charts beat the pose-sensitive global D2 on this articulated set.
   EXPECT_GT(j["methods"][0]["scores"]["first_tier"], j["methods"][2]["scores"]["first_tier"]);
 

@@ -1,0 +1,45 @@
+// `reebdex bench` over a folder, as the realworld timing benchmark runs it: every mesh that is
+// accepted gets its row, a refused one is listed with its error code instead of stopping the
+// run, and the totals are summarised (median, p95, the slowest).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "support/command_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTosca = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes";
+
+TEST(BenchCommand, AFolderIsTimedPastARefusedMeshAndSummarised) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "bench_folder";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(kTosca + "/cat0.off", dir / "a_cat.off");
+  fs::copy_file(kTosca + "/horse0.off", dir / "c_horse.off");
+  std::ofstream(dir / "b_empty.obj") << "# no vertices, no faces\n";
+
+  const auto r = reebdex::testing::run_reebdex("bench --runs 1 " + dir.string());
+  // Exit 3: some mesh was refused, the others were timed.
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("| a_cat.off | 5000 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| c_horse.off |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("refused: b_empty.obj: mesh_empty"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 meshes timed, 1 refused: total per mesh median"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("slowest 1: "), std::string::npos) << r.out;
+}
+
+TEST(BenchCommand, FilesKeepTheOrderGivenForTheGrowthExponent) {
+  const auto r = reebdex::testing::run_reebdex("bench --runs 1 " + kTosca + "/horse0.off " +
+                                               kTosca + "/cat0.off");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(r.out.find("| horse0.off |"), r.out.find("| cat0.off |")) << r.out;
+  EXPECT_NE(r.out.find("growth exponent 1->2"), std::string::npos) << r.out;
+}
+
+}  // namespace
