@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 60> kTable{{
+constexpr std::array<CodeStatus, 64> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -27,6 +27,8 @@ constexpr std::array<CodeStatus, 60> kTable{{
     {"mesh_truncated", 400},
     {"mesh_coordinates_not_finite", 400},
     {"mesh_index_out_of_range", 400},
+    // The contained reader of the asset formats crashed on the file (core/reading/asset_reader.h).
+    {"mesh_reader_crashed", 400},
     // Keys.
     {"unauthorized", 401},
     {"forbidden", 403},
@@ -61,6 +63,9 @@ constexpr std::array<CodeStatus, 60> kTable{{
     {"mesh_not_orientable", 422},
     {"mesh_open", 422},
     {"mesh_no_area", 422},
+    {"mesh_no_faces", 422},
+    {"mesh_buffer_missing", 422},
+    {"mesh_reader_limit", 422},
     {"mesh_too_coarse", 422},
     {"reeb_graph_inconsistent", 422},
     {"reeb_loops_mismatch", 422},

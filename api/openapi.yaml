@@ -20,10 +20,14 @@ info:
     UTF-8 (at most 128 bytes) except '/': an encoded slash (%2F) in a path is refused with
     `invalid_path`.
 
-    Meshes are OFF, OBJ, PLY or STL (ASCII or binary), sent either as the raw body or as the
-    multipart/form-data part named "mesh". The format is taken from the first of: `?format=`
+    Meshes are OFF, OBJ, PLY or STL (ASCII or binary), glTF 2.0 (.gltf with embedded data: URI
+    buffers, or .glb, Draco-compressed too), 3MF, Collada (.dae) or FBX, sent either as the raw
+    body or as the multipart/form-data part named "mesh". Only triangles are read: points and
+    lines are left out and reported as the repair "ignored_points_and_lines". A .gltf whose
+    buffers are separate files is refused with 422 mesh_buffer_missing. The format is taken from the first of: `?format=`
     (or a multipart field "format"), the file name (the part's, or `?filename=`), the
-    Content-Type (model/stl, application/sla, model/obj, application/ply, model/x-off, ...),
+    Content-Type (model/stl, application/sla, model/obj, application/ply, model/x-off,
+    model/gltf-binary, model/gltf+json, model/3mf, model/vnd.collada+xml, ...),
     the bytes themselves.
 
     Bodies are limited (64 MiB by default, `reebdex serve --max-body`) after chunked decoding and
@@ -581,7 +585,7 @@ components:
     format:
       name: format
       in: query
-      schema: {type: string, enum: [off, obj, ply, stl]}
+      schema: {type: string, enum: [off, obj, ply, stl, gltf, glb, 3mf, dae, fbx]}
     filename:
       name: filename
       in: query
@@ -614,14 +618,17 @@ components:
       description: |
         An error. Codes and statuses (api/error_status.cpp): 400 bad_request, invalid_json,
         invalid_parameter, invalid_name, invalid_id, invalid_path, invalid_setting, mesh_missing, mesh_empty,
-        mesh_parse_error, mesh_truncated, mesh_coordinates_not_finite, mesh_index_out_of_range;
+        mesh_parse_error, mesh_truncated, mesh_coordinates_not_finite, mesh_index_out_of_range,
+        mesh_reader_crashed (the contained reader of glTF/3MF/Collada/FBX crashed on the file);
         401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed; 404 not_found,
         collection_not_found, model_not_found; 405 method_not_allowed; 408 request_timeout;
         409 collection_exists, model_exists, settings_changed, reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
         431 headers_too_large;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
-        mesh_open, mesh_no_area, mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
+        mesh_open, mesh_no_area, mesh_no_faces (only points and lines), mesh_buffer_missing (a .gltf
+        buffer that is a separate file), mesh_reader_limit (the reader's memory or time limit),
+        mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
         triangles); 500 internal_error, io_error, storage_error, storage_corrupt;
         501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, reindex_contended,

@@ -189,7 +189,7 @@ void drain_request_body(const httplib::Request& request, httplib::Response& resp
 MeshFormat mesh_format_from_content_type(std::string_view content_type) {
   std::string type = lower(content_type.substr(0, content_type.find(';')));
   while (!type.empty() && type.back() == ' ') type.pop_back();
-  static const std::array<std::pair<std::string_view, MeshFormat>, 16> kTypes{{
+  static const std::array<std::pair<std::string_view, MeshFormat>, 22> kTypes{{
       {"model/stl", MeshFormat::stl},
       {"model/x.stl-ascii", MeshFormat::stl},
       {"model/x.stl-binary", MeshFormat::stl},
@@ -206,6 +206,12 @@ MeshFormat mesh_format_from_content_type(std::string_view content_type) {
       {"model/off", MeshFormat::off},
       {"model/x-off", MeshFormat::off},
       {"application/x-off", MeshFormat::off},
+      {"model/gltf-binary", MeshFormat::glb},
+      {"model/gltf+json", MeshFormat::gltf},
+      {"model/3mf", MeshFormat::threemf},
+      {"application/vnd.ms-package.3dmanufacturing-3dmodel+xml", MeshFormat::threemf},
+      {"model/vnd.collada+xml", MeshFormat::dae},
+      {"application/vnd.autodesk.fbx", MeshFormat::fbx},
   }};
   for (const auto& [name, format] : kTypes)
     if (type == name) return format;
@@ -217,8 +223,9 @@ Result<MeshFormat> choose_mesh_format(std::string_view format_name, std::string_
   if (!format_name.empty()) {
     const MeshFormat f = mesh_format_from_name(format_name);
     if (f == MeshFormat::unknown)
-      return make_error("mesh_format_unknown", "unknown format '" + std::string(format_name) +
-                                                   "': use off, obj, ply or stl");
+      return make_error("mesh_format_unknown",
+                        "unknown format '" + std::string(format_name) +
+                            "': use off, obj, ply, stl, gltf, glb, 3mf, dae or fbx");
     return f;
   }
   if (!filename.empty()) {
@@ -229,9 +236,10 @@ Result<MeshFormat> choose_mesh_format(std::string_view format_name, std::string_
     return f;
   if (const MeshFormat f = sniff_mesh_format(bytes); f != MeshFormat::unknown) return f;
   if (bytes.empty()) return make_error("mesh_missing", "the request has no mesh in its body");
-  return make_error("mesh_format_unknown",
-                    "the mesh format is neither given (?format=off|obj|ply|stl, a file name, a "
-                    "Content-Type) nor recognisable from the content");
+  return make_error(
+      "mesh_format_unknown",
+      "the mesh format is neither given (?format=off|obj|ply|stl|gltf|glb|3mf|dae|fbx, a file "
+      "name, a Content-Type) nor recognisable from the content");
 }
 
 }  // namespace reebdex

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/reading/mesh_format.h"
+#include "core/reading/mesh_reader.h"
 
 namespace reebdex {
 
@@ -35,11 +34,7 @@ std::vector<MeshFile> find_mesh_files(const std::vector<std::string>& paths,
 }
 
 Result<std::string> file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error("io_error", "cannot open " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_mesh_file_bytes(path);
 }
 
 }  // namespace reebdex

@@ -86,9 +86,13 @@ Result<Reply> get_model_mesh(Call& call) {
   auto mesh = call.ctx.catalog.mesh(call.segment(1), id);
   if (!mesh) return mesh.error();
   const char* extension = mesh_format_name(mesh->format);
-  const char* type = mesh->format == MeshFormat::stl   ? "model/stl"
-                     : mesh->format == MeshFormat::obj ? "model/obj"
-                                                       : "application/octet-stream";
+  const char* type = mesh->format == MeshFormat::stl       ? "model/stl"
+                     : mesh->format == MeshFormat::obj     ? "model/obj"
+                     : mesh->format == MeshFormat::glb     ? "model/gltf-binary"
+                     : mesh->format == MeshFormat::gltf    ? "model/gltf+json"
+                     : mesh->format == MeshFormat::threemf ? "model/3mf"
+                     : mesh->format == MeshFormat::dae     ? "model/vnd.collada+xml"
+                                                           : "application/octet-stream";
   call.res.status = 200;
   call.res.set_header("Content-Disposition", "attachment; filename*=UTF-8''" +
                                                  percent_encode_segment(id) + "." + extension);

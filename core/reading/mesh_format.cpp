@@ -1,5 +1,6 @@
 #include "core/reading/mesh_format.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <string>
@@ -63,6 +64,52 @@ bool has_obj_vertex_line(std::string_view bytes) {
   return false;
 }
 
+// "glTF", version, then the total length, which must be the file's (little-endian u32s).
+bool is_glb(std::string_view bytes) {
+  if (bytes.size() < 12 || bytes.substr(0, 4) != "glTF") return false;
+  std::uint32_t length = 0;
+  for (int i = 3; i >= 0; --i) length = length << 8 | static_cast<unsigned char>(bytes[8 + i]);
+  return length == bytes.size();
+}
+
+bool contains_ignoring_case(std::string_view bytes, std::string_view needle) {
+  auto same = [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) ==
+           std::tolower(static_cast<unsigned char>(b));
+  };
+  return std::search(bytes.begin(), bytes.end(), needle.begin(), needle.end(), same) != bytes.end();
+}
+
+// A zip (local file header first) naming the 3MF model part, whose name appears in the local
+// header and again in the central directory.
+bool is_3mf(std::string_view bytes) {
+  return bytes.substr(0, 4) == std::string_view("PK\x03\x04", 4) &&
+         contains_ignoring_case(bytes, "3D/3dmodel.model");
+}
+
+// A JSON object with an "asset" member: the one member glTF requires. Base64 data URIs hold no
+// quotes, so the search cannot be fooled by embedded buffers.
+bool is_gltf(std::string_view bytes) {
+  std::size_t i = bytes.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  if (i == std::string_view::npos || bytes[i] != '{') return false;
+  for (std::size_t at = bytes.find("\"asset\""); at != std::string_view::npos;
+       at = bytes.find("\"asset\"", at + 1)) {
+    std::size_t value = bytes.find_first_not_of(" \t\r\n", at + 7);
+    if (value == std::string_view::npos || bytes[value] != ':') continue;
+    value = bytes.find_first_not_of(" \t\r\n", value + 1);
+    if (value != std::string_view::npos && bytes[value] == '{') return true;
+  }
+  return false;
+}
+
+bool is_collada(std::string_view bytes) {
+  return bytes.substr(0, 4096).find("<COLLADA") != std::string_view::npos;
+}
+
+bool is_fbx(std::string_view bytes) {
+  return bytes.substr(0, 18) == "Kaydara FBX Binary" || bytes.substr(0, 5) == "; FBX";
+}
+
 }  // namespace
 
 MeshFormat mesh_format_from_name(std::string_view name) {
@@ -75,6 +122,11 @@ MeshFormat mesh_format_from_name(std::string_view name) {
   if (ext == "obj") return MeshFormat::obj;
   if (ext == "ply") return MeshFormat::ply;
   if (ext == "stl") return MeshFormat::stl;
+  if (ext == "gltf") return MeshFormat::gltf;
+  if (ext == "glb") return MeshFormat::glb;
+  if (ext == "3mf") return MeshFormat::threemf;
+  if (ext == "dae") return MeshFormat::dae;
+  if (ext == "fbx") return MeshFormat::fbx;
   return MeshFormat::unknown;
 }
 
@@ -88,18 +140,39 @@ const char* mesh_format_name(MeshFormat format) {
       return "ply";
     case MeshFormat::stl:
       return "stl";
+    case MeshFormat::gltf:
+      return "gltf";
+    case MeshFormat::glb:
+      return "glb";
+    case MeshFormat::threemf:
+      return "3mf";
+    case MeshFormat::dae:
+      return "dae";
+    case MeshFormat::fbx:
+      return "fbx";
     case MeshFormat::unknown:
       break;
   }
   return "unknown";
 }
 
+bool is_asset_format(MeshFormat format) {
+  return format == MeshFormat::gltf || format == MeshFormat::glb || format == MeshFormat::threemf ||
+         format == MeshFormat::dae || format == MeshFormat::fbx;
+}
+
 MeshFormat sniff_mesh_format(std::string_view bytes) {
-  // Binary STL first: its free-form 80-byte header may itself start with "solid" or "ply".
+  // GLB first (its magic and its length field together cannot be an accident), then binary STL:
+  // its free-form 80-byte header may itself start with "solid" or "ply".
+  if (is_glb(bytes)) return MeshFormat::glb;
   if (is_binary_stl(bytes)) return MeshFormat::stl;
   if (bytes.substr(0, 4) == "ply\n" || bytes.substr(0, 5) == "ply\r\n") return MeshFormat::ply;
   if (is_off_keyword(first_token(bytes))) return MeshFormat::off;
   if (is_ascii_stl(bytes)) return MeshFormat::stl;
+  if (is_3mf(bytes)) return MeshFormat::threemf;
+  if (is_collada(bytes)) return MeshFormat::dae;
+  if (is_fbx(bytes)) return MeshFormat::fbx;
+  if (is_gltf(bytes)) return MeshFormat::gltf;
   if (has_obj_vertex_line(bytes)) return MeshFormat::obj;
   return MeshFormat::unknown;
 }

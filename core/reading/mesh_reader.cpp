@@ -3,9 +3,12 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <new>
 
+#include "core/reading/asset_reader.h"
+#include "core/reading/gltf_buffers.h"
 #include "core/reading/mesh_readers.h"
 #include "core/reading/soup_validation.h"
 #include "core/reading/text_scanner.h"
@@ -30,11 +33,18 @@ Result<PolygonSoup> dispatch(std::string_view bytes, MeshFormat format,
       return read_ply(bytes, options);
     case MeshFormat::stl:
       return read_stl(bytes, options);
+    case MeshFormat::gltf:
+    case MeshFormat::glb:
+    case MeshFormat::threemf:
+    case MeshFormat::dae:
+    case MeshFormat::fbx:
+      return read_asset(bytes, format, options);
     case MeshFormat::unknown:
       break;
   }
   return make_error("mesh_format_unknown",
-                    "not an OFF, OBJ, PLY or STL file (name the format or use a known extension)");
+                    "not an OFF, OBJ, PLY, STL, glTF, GLB, 3MF, Collada or FBX file (name the "
+                    "format or use a known extension)");
 }
 
 struct FileCloser {
@@ -58,7 +68,7 @@ Result<PolygonSoup> read_mesh(std::string_view bytes, MeshFormat format,
   }
 }
 
-Result<PolygonSoup> read_mesh_file(const std::string& path, const ReadOptions& options) {
+Result<std::string> read_mesh_file_bytes(const std::string& path) {
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
   if (!file) return make_error("io_error", "cannot open " + path);
   struct stat status {};
@@ -74,7 +84,21 @@ Result<PolygonSoup> read_mesh_file(const std::string& path, const ReadOptions& o
     return make_error("out_of_memory", "not enough memory to read " + path);
   }
   if (std::ferror(file.get())) return make_error("io_error", "cannot read " + path);
-  return read_mesh(bytes, mesh_format_from_name(path), options);
+  MeshFormat format = mesh_format_from_name(path);
+  if (format == MeshFormat::unknown) format = sniff_mesh_format(bytes);
+  if (format != MeshFormat::gltf) return bytes;
+  try {
+    return embed_gltf_buffers(
+        bytes, folder_buffer_loader(std::filesystem::path(path).parent_path().string()));
+  } catch (const std::bad_alloc&) {
+    return make_error("out_of_memory", "not enough memory to read " + path);
+  }
+}
+
+Result<PolygonSoup> read_mesh_file(const std::string& path, const ReadOptions& options) {
+  Result<std::string> bytes = read_mesh_file_bytes(path);
+  if (!bytes) return bytes.error();
+  return read_mesh(*bytes, mesh_format_from_name(path), options);
 }
 
 }  // namespace reebdex

@@ -1,0 +1,25 @@
+// Reading glTF/GLB (with Draco), 3MF, Collada and FBX through Assimp, contained: Assimp runs in
+// a forked child process with limited memory and CPU time (contained_child.h), so that a crash,
+// a hang or an allocation without end on hostile bytes is an error value here. Only triangles
+// are kept (strips and fans triangulated, node transforms applied); points and lines are left
+// out and reported in PolygonSoup::reading_repairs ("ignored_points_and_lines").
+//
+// Error codes: those of read_mesh, and "mesh_no_faces" (only points and lines),
+// "mesh_buffer_missing" (a .gltf whose buffers are separate files), "mesh_reader_crashed",
+// "mesh_reader_limit", "analysis_timeout", "analysis_cancelled".
+#pragma once
+
+#include <string_view>
+
+#include "core/base/result.h"
+#include "core/mesh/mesh.h"
+#include "core/reading/mesh_reader.h"
+
+namespace reebdex {
+
+// `format` must be an asset format (is_asset_format). A .gltf must be self-contained (its
+// buffers data: URIs, see gltf_buffers.h).
+Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
+                               const ReadOptions& options);
+
+}  // namespace reebdex
