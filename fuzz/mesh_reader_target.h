@@ -26,10 +26,13 @@ inline void check_read_soup(const PolygonSoup& soup, const ReadOptions& options)
 }
 
 inline void check_read_error(const Error& error) {
-  fuzz_require(is_one_of(error.code, {"mesh_empty", "mesh_format_unknown", "mesh_parse_error",
-                                      "mesh_truncated", "mesh_too_many_vertices",
-                                      "mesh_too_many_faces", "mesh_coordinates_not_finite",
-                                      "mesh_index_out_of_range", "out_of_memory"}),
+  fuzz_require(is_one_of(error.code,
+                         {"mesh_empty", "mesh_format_unknown", "mesh_parse_error", "mesh_truncated",
+                          "mesh_too_many_vertices", "mesh_too_many_faces",
+                          "mesh_coordinates_not_finite", "mesh_index_out_of_range", "out_of_memory",
+                          // the asset formats' (asset_reader.h)
+                          "mesh_no_faces", "mesh_buffer_missing", "mesh_reader_crashed",
+                          "mesh_reader_limit"}),
                "read_mesh fails only with its documented codes");
   fuzz_require(!error.message.empty(), "every error has a message");
 }

@@ -1,0 +1,44 @@
+// glTF, GLB and 3MF files written by the tests themselves (the JSON, the binary buffer, a zip),
+// so that what a reader must find in them is known exactly.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace reebdex::testing {
+
+// One glTF primitive: float positions and (if not empty) 32-bit indices, in a mode (0 points,
+// 1 lines, 4 triangles, 5 strip, 6 fan).
+struct GltfPrimitive {
+  std::vector<Vec3> positions;
+  std::vector<unsigned> indices;
+  int mode = 4;
+};
+
+// A scene of one node holding one mesh of these primitives, the node translated and scaled.
+struct GltfScene {
+  std::vector<GltfPrimitive> primitives;
+  Vec3 translation{0, 0, 0};
+  Vec3 scale{1, 1, 1};
+};
+
+// The buffer's bytes and the JSON (without "buffers"[0]."uri") of a scene.
+struct GltfParts {
+  std::string json_without_uri;  // a JSON object; buffers[0] has byteLength only
+  std::string buffer;
+};
+GltfParts gltf_parts(const GltfScene& scene);
+// A .gltf whose buffer is a data: URI (`uri` empty) or the file `uri`.
+std::string gltf_text(const GltfScene& scene, const std::string& uri = "");
+std::string glb_bytes(const GltfScene& scene);
+
+// A zip of the entries, stored (uncompressed), with zlib's crc32.
+std::string stored_zip(const std::vector<std::pair<std::string, std::string>>& entries);
+
+// A 3MF package of the meshes, one object each, every object a build item.
+std::string threemf_bytes(const std::vector<TriangleMesh>& objects);
+
+}  // namespace reebdex::testing
