@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "core/reading/gltf_reordering.h"
 #include "core/reading/mesh_readers.h"
 
 namespace reebdex {
@@ -136,6 +137,10 @@ Result<AssetGeometry> import_asset(std::string_view bytes, MeshFormat format,
     // The format's name is Assimp's extension hint. Triangulate turns polygons (and what strips and
     // fans became) into triangles; points and lines stay faces of one and two indices, counted and
     // left out.
+    std::string reordered;
+    if (format == MeshFormat::gltf) reordered = gltf_with_asset_first(bytes);
+    if (format == MeshFormat::glb) reordered = glb_with_asset_first(bytes);
+    if (!reordered.empty()) bytes = reordered;
     const aiScene* scene = importer.ReadFileFromMemory(
         bytes.data(), bytes.size(), aiProcess_Triangulate, mesh_format_name(format));
     if (!scene) {

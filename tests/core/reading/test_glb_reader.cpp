@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "core/reading/mesh_reader.h"
 #include "support/asset_files.h"
@@ -43,6 +44,16 @@ TEST(GlbReader, GarbageAfterTheMagicIsAParseError) {
   auto soup = read_mesh(glb, MeshFormat::glb);
   ASSERT_FALSE(soup);
   EXPECT_EQ(soup.error().code, "mesh_parse_error") << soup.error().message;
+}
+
+// trimesh writes "asset" after "buffers"; Assimp 5.2 alone would find "no suitable reader".
+TEST(GlbReader, ReadsAGlbWhoseAssetComesLate) {
+  std::string path = REEBDEX_SHARED_DIR;
+  path += "/datasets/formats/cube.glb";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is not there";
+  auto soup = read_mesh_file(path);
+  ASSERT_TRUE(soup) << soup.error().code << ": " << soup.error().message;
+  EXPECT_EQ(soup->faces.size(), 12u);
 }
 
 }  // namespace
