@@ -350,7 +350,7 @@ paths:
       summary: the stored mesh, byte for byte as uploaded
       responses:
         "200":
-          description: the mesh file; X-Mesh-Format says off, obj, ply or stl
+          description: the mesh file; X-Mesh-Format says off, obj, ply, stl, gltf, glb, 3mf, dae or fbx
           content:
             application/octet-stream:
               schema: {type: string, format: binary}

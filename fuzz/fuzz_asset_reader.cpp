@@ -4,6 +4,13 @@
 // of the documented errors, and stay alive.
 #include "fuzz/mesh_reader_target.h"
 
+// In the reader's child there is no RLIMIT_AS under AddressSanitizer: a huge allocation fails
+// (Assimp sees bad_alloc) instead of reaching libFuzzer's malloc limit, whose report would come
+// from the child.
+extern "C" const char* __asan_default_options() {
+  return "allocator_may_return_null=1:max_allocation_size_mb=1536";
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using reebdex::MeshFormat;
   if (size == 0) return 0;

@@ -104,7 +104,7 @@ bool write_drawings(const SignatureArguments& args, const MeshAnalysis& a) {
 
 std::optional<int> parse_signature_arguments(int argc, char** argv, SignatureArguments& args) {
   CommandApp app("signature", "Reeb charts and stretching signatures of one mesh.");
-  add_required(app, "MESH", args.mesh, "", "the mesh: OFF, OBJ, PLY or STL, ASCII or binary");
+  add_required(app, "MESH", args.mesh, "", "the mesh: OFF, OBJ, PLY, STL, glTF/GLB, 3MF, Collada or FBX");
   app.add_flag("--json", args.json, "print the analysis as JSON");
   app.add_option("--segmentation", args.segmentation, "write the charts as a coloured PLY")
       ->type_name("OUT.ply");

@@ -23,6 +23,9 @@
 #define REEBDEX_UNDER_ASAN 1
 #endif
 #endif
+#ifdef REEBDEX_UNDER_ASAN
+#include <sanitizer/common_interface_defs.h>
+#endif
 
 namespace reebdex {
 namespace {
@@ -63,7 +66,14 @@ bool write_all(int fd, const char* data, std::size_t n) {
   sigset_t all;
   sigemptyset(&all);
   sigprocmask(SIG_SETMASK, &all, nullptr);
-  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGALRM, SIGXCPU}) signal(s, SIG_DFL);
+  // Crash signals too: a handler of the parent's (a sanitizer's, libFuzzer's) must not run its
+  // crash reporting in the child; the parent reports the death.
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGALRM, SIGXCPU, SIGSEGV, SIGBUS, SIGFPE, SIGILL,
+                SIGABRT, SIGTRAP, SIGSYS})
+    signal(s, SIG_DFL);
+#ifdef REEBDEX_UNDER_ASAN
+  __sanitizer_set_death_callback(nullptr);  // libFuzzer's would save the input as its own crash
+#endif
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   rlimit none{0, 0};
   setrlimit(RLIMIT_CORE, &none);

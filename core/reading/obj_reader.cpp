@@ -1,6 +1,7 @@
 // Wavefront OBJ: "v x y z [w | r g b]" and "f i i i ..." lines, where each corner is "i", "i/j",
 // "i/j/k" or "i//k" and negative indices count back from the latest vertex. Everything else
-// (vn, vt, g, o, s, usemtl, mtllib, l, ...) is skipped. '#' starts a comment.
+// (vn, vt, g, o, s, usemtl, mtllib, l, ...) is skipped. '#' starts a comment; a face line
+// ending in '\' goes on on the next line.
 #include <optional>
 #include <string>
 #include <utility>
@@ -56,6 +57,12 @@ class ObjReader {
     face.reserve(4);
     for (std::string_view token = s_.next_token_on_line(); !token.empty();
          token = s_.next_token_on_line()) {
+      // A backslash ending a line continues the face on the next one (the OBJ specification's
+      // line continuation, which some exporters use for long polygons).
+      if (token == "\\" && s_.at_line_end()) {
+        s_.skip_line();
+        continue;
+      }
       std::int64_t index = 0;
       if (auto error = corner_index(token, index)) return error;
       face.push_back(index);

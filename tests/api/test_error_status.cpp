@@ -43,6 +43,14 @@ TEST(ErrorStatus, AnalysisLimitsHaveTheirStatuses) {
   EXPECT_EQ(http_status_for("analysis_cancelled"), 499);
 }
 
+// Issue 12: a file that crashes the contained reader is the request's fault (400); the asset
+// formats' refusals of well-formed files are 422.
+TEST(ErrorStatus, AssetReaderCodesHaveTheirStatuses) {
+  EXPECT_EQ(http_status_for("mesh_reader_crashed"), 400);
+  for (const char* code : {"mesh_no_faces", "mesh_buffer_missing", "mesh_reader_limit"})
+    EXPECT_EQ(http_status_for(code), 422) << code;
+}
+
 TEST(ErrorStatus, UnknownCodesFallBackByFamily) {
   EXPECT_EQ(http_status_for("mesh_something_new"), 422);
   EXPECT_EQ(http_status_for("reeb_something_new"), 422);

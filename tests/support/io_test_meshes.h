@@ -41,7 +41,7 @@ inline SampleMesh octahedron() {
 }
 
 inline PolygonSoup soup_of(const SampleMesh& mesh) {
-  return {mesh.positions, mesh.faces};
+  return {mesh.positions, mesh.faces, {}};
 }
 
 // (Built with snprintf and +=: GCC 12 warns falsely on chains of std::string operator+.)

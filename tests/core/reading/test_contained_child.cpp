@@ -9,6 +9,8 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "core/reading/contained_child.h"
@@ -157,6 +159,22 @@ TEST(ContainedChild, AFileThatCrashesAssimpIsAnErrorAndTheParentGoesOn) {
   auto fine = read_mesh_file(dir);  // and the next read still works
   ASSERT_TRUE(fine) << fine.error().message;
   EXPECT_GT(fine->faces.size(), 1000u);
+  EXPECT_TRUE(no_children_left());
+}
+
+// A 1.5 KB 3MF found by fuzz_asset_reader (its first byte picks the format) on which Assimp's
+// zip reader fails an assertion and aborts.
+TEST(ContainedChild, AFuzzedZipThatAbortsAssimpIsAnError) {
+  std::string path = REEBDEX_SOURCE_DIR;
+  path += "/fuzz/corpus/fuzz_asset_reader/crashes-assimp-zip-assert.3mf";
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  const std::string bytes = s.str();
+  ASSERT_GT(bytes.size(), 1000u) << path;
+  auto soup = read_mesh(std::string_view(bytes).substr(1), MeshFormat::threemf);
+  ASSERT_FALSE(soup);
+  EXPECT_EQ(soup.error().code, "mesh_reader_crashed") << soup.error().message;
   EXPECT_TRUE(no_children_left());
 }
 

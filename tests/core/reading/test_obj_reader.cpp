@@ -82,6 +82,16 @@ TEST(obj_reader, CrLfLineEndsAndComments) {
   EXPECT_EQ(soup->faces, (std::vector<std::vector<std::int64_t>>{{0, 1, 2}}));
 }
 
+// The continuation of wallhole.obj (formats test set): "f 1/1/1 2/2/2 \" then the rest.
+TEST(obj_reader, ABackslashContinuesAFaceOnTheNextLine) {
+  Result<PolygonSoup> soup = read_obj_text(
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/2 \\\r\n3/3/3 4/4/4\r\nf 1 3 \\\n  4\n");
+  ASSERT_TRUE(soup.ok()) << soup.error().message;
+  EXPECT_EQ(soup->faces, (std::vector<std::vector<std::int64_t>>{{0, 1, 2, 3}, {0, 2, 3}}));
+  // A backslash that is not last on its line is still a garbled index.
+  expect_error(read_obj_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 \\ 2 3\n"), "mesh_parse_error");
+}
+
 TEST(obj_reader, GarbledTokenNamesTheLine) {
   std::string message =
       expect_error(read_obj_text("v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n"), "mesh_parse_error");
