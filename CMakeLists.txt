@@ -30,6 +30,10 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(CLI11 2.1 CONFIG REQUIRED)  # the command line of the reebdex executable
 # Asset formats (glTF/GLB with Draco, 3MF, Collada, FBX), read in a child process (core/reading).
 find_package(assimp 5.2 CONFIG REQUIRED)
+# 3MF (core/reading), in the same child process: Assimp 5.2 crashes on real 3MF files. Its
+# pkg-config file asks for libzip, which the library does not need: found directly.
+find_library(LIB3MF_LIBRARY 3MF REQUIRED)
+find_path(LIB3MF_INCLUDE_DIR Model/COM/NMR_DLLInterfaces.h PATH_SUFFIXES lib3mf REQUIRED)
 # Simplification of meshes over the analysis budget (core/cleaning).
 find_package(meshoptimizer CONFIG REQUIRED)
 # The volumetric wrap of what cleaning cannot mend (core/wrapping). Debian's FindOpenVDB.cmake
@@ -42,7 +46,8 @@ file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(reebdex_core STATIC ${REEBDEX_CORE_SOURCES})
 target_include_directories(reebdex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reebdex_core PUBLIC Threads::Threads)
-target_link_libraries(reebdex_core PRIVATE assimp::assimp meshoptimizer::meshoptimizer
+target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
+target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
                       ${OPENVDB_LIBRARY} TBB::tbb)
 
 # storage/: the SQLite index and the in-memory snapshot. No HTTP.

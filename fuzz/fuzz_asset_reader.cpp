@@ -1,20 +1,49 @@
-// libFuzzer target: the contained asset reader (Assimp in a child process) on arbitrary bytes.
-// The first byte picks the format (glTF, GLB, 3MF, Collada, FBX), the rest is the file. Whatever
-// Assimp does in the child, the parent must return a soup that keeps read_mesh's promises or one
-// of the documented errors, and stay alive.
+// libFuzzer target: the contained asset reader (Assimp, lib3mf, in a child process) on arbitrary
+// bytes. The first byte picks the format (glTF, GLB, 3MF, Collada, FBX), the rest is the file.
+// Whatever the library does in the child, the parent must return a soup that keeps read_mesh's
+// promises or one of the documented errors, and stay alive.
+//
+// REEBDEX_KEEP_READER_CRASHES=DIR saves each input on which the child crashed into DIR (a crash
+// there is contained, so libFuzzer does not save it): real crashers for the containment tests.
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
 #include "fuzz/mesh_reader_target.h"
 
 // In the reader's child there is no RLIMIT_AS under AddressSanitizer: a huge allocation fails
-// (Assimp sees bad_alloc) instead of reaching libFuzzer's malloc limit, whose report would come
-// from the child.
+// (the library sees bad_alloc) instead of reaching libFuzzer's malloc limit, whose report would
+// come from the child.
 extern "C" const char* __asan_default_options() {
   return "allocator_may_return_null=1:max_allocation_size_mb=1536";
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using reebdex::MeshFormat;
+  using namespace reebdex;
   if (size == 0) return 0;
   static constexpr MeshFormat kFormats[] = {MeshFormat::gltf, MeshFormat::glb, MeshFormat::threemf,
                                             MeshFormat::dae, MeshFormat::fbx};
-  return reebdex::fuzz_mesh_reader(data + 1, size - 1, kFormats[data[0] % 5]);
+  const std::string_view bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
+  ReadOptions options;
+  options.max_vertices = 100'000;
+  options.max_faces = 200'000;
+  const Result<PolygonSoup> soup = read_mesh(bytes, kFormats[data[0] % 5], options);
+  if (soup) {
+    check_read_soup(*soup, options);
+    return 0;
+  }
+  check_read_error(soup.error());
+  const char* keep = std::getenv("REEBDEX_KEEP_READER_CRASHES");
+  if (keep && soup.error().code == "mesh_reader_crashed") {
+    const std::string whole(reinterpret_cast<const char*>(data), size);
+    const std::string path = std::string(keep) + "/crash-" +
+                             std::to_string(std::hash<std::string>{}(whole)) + "." +
+                             mesh_format_name(kFormats[data[0] % 5]);
+    if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+      std::fwrite(whole.data(), 1, whole.size(), f);
+      std::fclose(f);
+    }
+  }
+  return 0;
 }

@@ -11,6 +11,7 @@
 
 #include "core/reading/gltf_reordering.h"
 #include "core/reading/mesh_readers.h"
+#include "core/reading/threemf_import.h"
 
 namespace reebdex {
 namespace {
@@ -132,6 +133,7 @@ Error memory_limit_error() {
 
 Result<AssetGeometry> import_asset(std::string_view bytes, MeshFormat format,
                                    std::size_t max_vertices, std::size_t max_faces) {
+  if (format == MeshFormat::threemf) return import_3mf(bytes, max_vertices, max_faces);
   try {
     Assimp::Importer importer;  // one per read: no state shared between reads
     // The format's name is Assimp's extension hint. Triangulate turns polygons (and what strips and

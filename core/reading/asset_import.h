@@ -1,7 +1,7 @@
 // The child process's side of reading glTF/GLB, 3MF, Collada and FBX: Assimp parses the bytes
-// and every triangle of every mesh the node tree places is collected, with the node transforms
-// applied. Runs only inside run_in_child (asset_reader.cpp): Assimp is never trusted with
-// hostile bytes in the daemon's own process.
+// (lib3mf a 3MF, threemf_import.h) and every triangle of every mesh the node tree places is
+// collected, with the node transforms applied. Runs only inside run_in_child (asset_reader.cpp):
+// Assimp is never trusted with hostile bytes in the daemon's own process.
 #pragma once
 
 #include <cstddef>

@@ -1,8 +1,9 @@
-// Reading glTF/GLB (with Draco), 3MF, Collada and FBX through Assimp, contained: Assimp runs in
-// a forked child process with limited memory and CPU time (contained_child.h), so that a crash,
-// a hang or an allocation without end on hostile bytes is an error value here. Only triangles
-// are kept (strips and fans triangulated, node transforms applied); points and lines are left
-// out and reported in PolygonSoup::reading_repairs ("ignored_points_and_lines").
+// Reading glTF/GLB (with Draco), Collada and FBX through Assimp and 3MF through lib3mf,
+// contained: the library runs in a forked child process with limited memory and CPU time
+// (contained_child.h), so that a crash, a hang or an allocation without end on hostile bytes is an
+// error value here. Only triangles are kept (strips and fans triangulated, node transforms
+// applied); points and lines are left out and reported in PolygonSoup::reading_repairs
+// ("ignored_points_and_lines").
 //
 // Error codes: those of read_mesh, and "mesh_no_faces" (only points and lines),
 // "mesh_buffer_missing" (a .gltf whose buffers are separate files), "mesh_reader_crashed",

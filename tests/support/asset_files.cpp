@@ -155,7 +155,8 @@ std::string stored_zip(const std::vector<std::pair<std::string, std::string>>& e
   return out;
 }
 
-std::string threemf_bytes(const std::vector<TriangleMesh>& objects) {
+std::string threemf_bytes(const std::vector<TriangleMesh>& objects,
+                          const std::string& last_item_attributes) {
   std::ostringstream model;
   model.precision(17);
   model << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"millimeter\" "
@@ -172,7 +173,8 @@ std::string threemf_bytes(const std::vector<TriangleMesh>& objects) {
   }
   model << "</resources>\n<build>\n";
   for (std::size_t i = 0; i < objects.size(); ++i)
-    model << "<item objectid=\"" << i + 1 << "\"/>\n";
+    model << "<item objectid=\"" << i + 1 << "\" "
+          << (i + 1 == objects.size() ? last_item_attributes : "") << "/>\n";
   model << "</build>\n</model>\n";
   const std::string types =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Types "

@@ -38,7 +38,9 @@ std::string glb_bytes(const GltfScene& scene);
 // A zip of the entries, stored (uncompressed), with zlib's crc32.
 std::string stored_zip(const std::vector<std::pair<std::string, std::string>>& entries);
 
-// A 3MF package of the meshes, one object each, every object a build item.
-std::string threemf_bytes(const std::vector<TriangleMesh>& objects);
+// A 3MF package of the meshes, one object each, every object a build item; the last item gets
+// `last_item_attributes` (a transform="..." say).
+std::string threemf_bytes(const std::vector<TriangleMesh>& objects,
+                          const std::string& last_item_attributes = "");
 
 }  // namespace reebdex::testing

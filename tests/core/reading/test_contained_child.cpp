@@ -1,6 +1,5 @@
 // The contained reader: whatever the child does (crashes, loops, sleeps, allocates without end)
-// the parent gets an error value, keeps running, leaks no descriptor and leaves no zombie. And a
-// real file that crashes Assimp 5.2 (a 3MF of the formats test set) is such an error.
+// the parent gets an error value, keeps running, leaks no descriptor and leaves no zombie.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -141,41 +140,6 @@ TEST(ContainedChild, ReadsFromManyThreadsAtOnce) {
     });
   for (auto& thread : threads) thread.join();
   EXPECT_EQ(right.load(), 40);
-}
-
-// Assimp 5.2.5 frees an invalid pointer on these 3MF files (found measuring it against lib3mf).
-TEST(ContainedChild, AFileThatCrashesAssimpIsAnErrorAndTheParentGoesOn) {
-  std::string dir = REEBDEX_SHARED_DIR;
-  dir += "/datasets/formats/";
-  if (!std::filesystem::exists(dir + "counterX.3MF")) GTEST_SKIP() << dir << " is not there";
-  for (const char* name : {"counterX.3MF", "cube_and_sphere_same_name.3mf"}) {
-    std::string path = dir;
-    path += name;
-    auto soup = read_mesh_file(path);
-    ASSERT_FALSE(soup) << name;
-    EXPECT_EQ(soup.error().code, "mesh_reader_crashed") << name << ": " << soup.error().message;
-  }
-  dir += "featuretype.3MF";
-  auto fine = read_mesh_file(dir);  // and the next read still works
-  ASSERT_TRUE(fine) << fine.error().message;
-  EXPECT_GT(fine->faces.size(), 1000u);
-  EXPECT_TRUE(no_children_left());
-}
-
-// A 1.5 KB 3MF found by fuzz_asset_reader (its first byte picks the format) on which Assimp's
-// zip reader fails an assertion and aborts.
-TEST(ContainedChild, AFuzzedZipThatAbortsAssimpIsAnError) {
-  std::string path = REEBDEX_SOURCE_DIR;
-  path += "/fuzz/corpus/fuzz_asset_reader/crashes-assimp-zip-assert.3mf";
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  const std::string bytes = s.str();
-  ASSERT_GT(bytes.size(), 1000u) << path;
-  auto soup = read_mesh(std::string_view(bytes).substr(1), MeshFormat::threemf);
-  ASSERT_FALSE(soup);
-  EXPECT_EQ(soup.error().code, "mesh_reader_crashed") << soup.error().message;
-  EXPECT_TRUE(no_children_left());
 }
 
 }  // namespace
