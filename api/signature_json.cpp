@@ -33,6 +33,7 @@ nlohmann::json chart_json(const ReebChart& c) {
 nlohmann::json timings_json(const MeshAnalysis& a) {
   const StageTimings& t = a.signature.timings_ms;
   return {{"read", a.read_ms},
+          {"simplify", a.simplify_ms},
           {"clean", a.clean_ms},
           {"connectivity", t.connectivity},
           {"geodesic_setup", t.geodesic_setup},

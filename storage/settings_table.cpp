@@ -22,7 +22,9 @@ Result<CollectionSettings> read_settings(SqliteConnection& connection,
     seen.insert(key);
   }
   for (const SettingSpec& spec : collection_setting_specs())
-    if (!seen.count(std::string(spec.name)))
+    if (seen.count(std::string(spec.name)) == 0 && !spec.absent_text.empty())
+      set_setting(settings, spec.name, spec.absent_text, true);  // cannot refuse: reebdex's own
+    else if (!seen.count(std::string(spec.name)))
       return make_error("storage_corrupt",
                         "a collection has no stored setting " + std::string(spec.name));
   return settings;

@@ -3,25 +3,15 @@
 // triangles.
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <string>
 
 #include "core/base/index_deduplicator.h"
 #include "core/cleaning/cleaning_steps.h"
+#include "core/mesh/position_hash.h"
 
 namespace reebdex {
 namespace {
-
-// Adding 0.0 turns -0.0 into +0.0: they compare equal and must hash alike.
-std::uint64_t coordinate_bits(double x) {
-  return std::bit_cast<std::uint64_t>(x + 0.0);
-}
-
-std::uint64_t position_hash(Vec3 p) {
-  return mix_hash(coordinate_bits(p.x) ^
-                  mix_hash(coordinate_bits(p.y) ^ mix_hash(coordinate_bits(p.z))));
-}
 
 Triangle sorted(Triangle t) {
   std::sort(t.begin(), t.end());
@@ -40,7 +30,7 @@ std::vector<int> merge_vertices(const PolygonSoup& soup, CleaningState& state,
   const std::vector<Vec3>& p = soup.positions;
   IndexDeduplicator first_at(
       n, [&](int v) { return position_hash(p[v]); },
-      [&](int a, int b) { return p[a].x == p[b].x && p[a].y == p[b].y && p[a].z == p[b].z; });
+      [&](int a, int b) { return same_position(p[a], p[b]); });
   int unreferenced = 0;
   DeadlineTicker ticker(deadline);
   for (int v = 0; v < n; ++v) {

@@ -20,7 +20,7 @@ struct SettingField {
 using S = CollectionSettings;
 constexpr double kCount = 1e9;  // caps and counts: whatever an int64 and a size_t both hold
 
-const std::array<SettingField, 15> kFields{{
+const std::array<SettingField, 16> kFields{{
     {{"persistence", SettingKind::real,
       "Reeb graph branches with an f-span below this fraction of max f are cancelled"},
      0,
@@ -69,6 +69,15 @@ const std::array<SettingField, 15> kFields{{
      {},
      [](const S& s) { return double(s.analysis.min_vertices); },
      [](S& s, double v) { s.analysis.min_vertices = int(v); }},
+    // Indexes written before simplification analysed every mesh whole.
+    {{"simplify_above", SettingKind::integer,
+      "meshes with more vertices are simplified to this many before analysis", true, "1000000000"},
+     1000,
+     kCount,
+     false,
+     {},
+     [](const S& s) { return double(s.analysis.simplify_above); },
+     [](S& s, double v) { s.analysis.simplify_above = int(v); }},
     {{"max_hole_area", SettingKind::real,
       "holes are filled when a cap is at most this fraction of the surface area"},
      0,

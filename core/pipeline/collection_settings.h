@@ -33,6 +33,9 @@ struct SettingSpec {
   SettingKind kind;
   std::string_view help;  // one line, for `COMMAND --help` and docs
   bool user_settable = true;
+  // The value of a setting missing from an index written before the setting existed: what the
+  // collection's models were analysed with. Empty: every index has it.
+  std::string_view absent_text = {};
 };
 
 // All settings, in the order they are listed and stored.

@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <new>
+#include <optional>
 #include <string>
 
 #include "core/cleaning/power_of_two_scale.h"
 #include "core/mesh/mesh_writing.h"
+#include "core/reading/soup_validation.h"
+#include "core/simplification/mesh_simplification.h"
+#include "core/simplification/welded_triangles.h"
 
 namespace reebdex {
 namespace {
@@ -33,12 +38,49 @@ void refine_coarse_mesh(CleanMesh& clean, int min_vertices) {
                                std::to_string(clean.mesh.vertex_count()) + " vertices"});
 }
 
+// A soup with more distinct positions than the budget becomes its simplification, the repair
+// "simplified" last among the reading's, so that cleaning reports it first. Done before cleaning:
+// each cleaning step costs up to half a second on 2M vertices, and a simplified mesh still goes
+// through every one of them. A soup cleaning would refuse is left for it to name the defect.
+std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget) {
+  if (soup.positions.size() <= static_cast<std::size_t>(budget)) return std::nullopt;
+  if (validate_soup(soup, soup.positions.size())) return std::nullopt;
+  try {
+    TriangleMesh welded = welded_triangles(soup);
+    const int from = welded.vertex_count();
+    if (from <= budget) return std::nullopt;
+    std::string message;
+    if (soup.positions.size() != static_cast<std::size_t>(from))
+      message = "; the file's " + std::to_string(soup.positions.size()) + " vertices had " +
+                std::to_string(from) + " distinct positions";
+    std::vector<Repair> repairs = std::move(soup.reading_repairs);
+    // The soup (56 bytes a triangle) goes before the simplifier allocates its own arrays.
+    soup = PolygonSoup{};
+    SimplifiedMesh simplified = simplify_mesh(welded, budget);
+    welded = TriangleMesh{};
+    const int to = simplified.mesh.vertex_count();
+    repairs.push_back(
+        {"simplified", from - to, simplification_message(from, simplified) + message});
+    soup.reading_repairs = std::move(repairs);
+    soup.positions = std::move(simplified.mesh.positions);
+    soup.faces.reserve(simplified.mesh.triangles.size());
+    for (const Triangle& t : simplified.mesh.triangles) soup.faces.push_back({t[0], t[1], t[2]});
+    return std::nullopt;
+  } catch (const std::bad_alloc&) {
+    return make_error("out_of_memory", "not enough memory to simplify the mesh");
+  }
+}
+
 Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
                                   const AnalysisOptions& options) {
   if (!soup) return soup.error();
   if (auto stop = options.deadline.reached()) return *stop;
   MeshAnalysis out;
   out.read_ms = read_ms;
+  const auto simplify_start = std::chrono::steady_clock::now();
+  if (auto error = simplify_large_soup(*soup, options.simplify_above)) return *error;
+  out.simplify_ms = elapsed_ms(simplify_start);
+  if (auto stop = options.deadline.reached()) return *stop;
   const auto start = std::chrono::steady_clock::now();
   CleanOptions clean_options = options.clean;
   clean_options.max_vertices = std::min(clean_options.max_vertices, options.read.max_vertices);

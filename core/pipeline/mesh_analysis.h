@@ -19,6 +19,10 @@ struct AnalysisOptions {
   SignatureOptions signature;
   // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
   int min_vertices = 500;
+  // Meshes with more vertices (after merging equal positions) are simplified to this many before
+  // cleaning, and the repair "simplified" says so: analysis time grows with the vertex count,
+  // charts hardly change past it (docs/choices.md, "Simplification").
+  int simplify_above = 100'000;
   // Checked after reading (bounded by the body and vertex caps) and throughout cleaning and the
   // signature; when reached, the analysis returns its error (analysis_timeout, _cancelled).
   AnalysisDeadline deadline;
@@ -27,8 +31,10 @@ struct AnalysisOptions {
 struct MeshAnalysis {
   CleanMesh clean;
   ShapeSignature signature;
-  double read_ms = 0, clean_ms = 0;
-  double total_ms() const { return read_ms + clean_ms + signature.timings_ms.total(); }
+  double read_ms = 0, simplify_ms = 0, clean_ms = 0;
+  double total_ms() const {
+    return read_ms + simplify_ms + clean_ms + signature.timings_ms.total();
+  }
 };
 
 Result<MeshAnalysis> analyse_mesh_file(const std::string& path,

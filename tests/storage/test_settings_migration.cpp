@@ -2,7 +2,8 @@
 // statements version 1 used): every collection gets every setting with version 1's defaults
 // and its models' oldest signature version, generation 1; models, charts and meshes are kept;
 // the migrated index searches and reindexes. And settings written by this version survive a
-// reopen exactly, and a damaged settings row is refused at open.
+// reopen exactly, a setting added later reads as the index was built, and a damaged settings
+// row is refused at open.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -65,9 +66,11 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
   ASSERT_TRUE(index) << index.error().message;
   auto old = (*index)->collection("old");
   ASSERT_TRUE(old) << old.error().message;
-  // Version 1's defaults are today's, but for the version of the oldest model.
+  // Version 1's defaults are today's, but for the version of the oldest model, and but for
+  // simplification, added later: a version 1 index analysed every mesh whole.
   CollectionSettings expected;
   expected.signature_version = 1;
+  expected.analysis.simplify_above = 1'000'000'000;
   EXPECT_EQ(setting_texts(old->settings), setting_texts(expected));
   EXPECT_EQ(old->settings_generation, 1);
   EXPECT_EQ(old->models, 2);
@@ -109,6 +112,24 @@ TEST_F(SettingsMigration, SettingsSurviveAReopenExactly) {
   EXPECT_EQ(setting_texts((*index)->snapshot()->find("c")->settings), setting_texts(settings));
   EXPECT_EQ((*index)->snapshot()->find("c")->settings.analysis.signature.persistence_fraction,
             0.123456789012345);
+}
+
+// An index written before simplify_above existed has no row for it: its models were analysed
+// whole, and so must its queries be.
+TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
+  {
+    auto index = ModelIndex::open(path_);
+    ASSERT_TRUE(index);
+    ASSERT_TRUE((*index)->create_collection("c"));
+  }
+  {
+    Result<SqliteConnection> c = SqliteConnection::open(path_);
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(c->execute("DELETE FROM collection_settings WHERE key = 'simplify_above'"));
+  }
+  auto index = ModelIndex::open(path_);
+  ASSERT_TRUE(index) << index.error().message;
+  EXPECT_EQ(setting_text((*index)->collection("c")->settings, "simplify_above"), "1000000000");
 }
 
 TEST_F(SettingsMigration, ADamagedSettingIsRefusedAtOpen) {

@@ -1,0 +1,147 @@
+#include "core/simplification/mesh_simplification.h"
+
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+namespace reebdex {
+namespace {
+
+// Positions as meshoptimizer takes them: float, the bounding box's centre at 0 and its largest
+// side 1, so that no coordinate over- or underflows a float (the file may be in any units).
+std::vector<float> unit_float_positions(const std::vector<Vec3>& positions) {
+  Vec3 low = positions.empty() ? Vec3{} : positions[0], high = low;
+  for (const Vec3& p : positions) {
+    low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
+    high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
+  }
+  const Vec3 centre = lerp(low, high, 0.5);
+  const double side = std::max({high.x - low.x, high.y - low.y, high.z - low.z});
+  const double scale = side > 0 && std::isfinite(side) ? 1 / side : 1;
+  std::vector<float> out(3 * positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    out[3 * v] = static_cast<float>((positions[v].x - centre.x) * scale);
+    out[3 * v + 1] = static_cast<float>((positions[v].y - centre.y) * scale);
+    out[3 * v + 2] = static_cast<float>((positions[v].z - centre.z) * scale);
+  }
+  return out;
+}
+
+std::array<unsigned, 3> sorted_corners(const unsigned* t) {
+  std::array<unsigned, 3> k = {t[0], t[1], t[2]};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// Collapses that pinch a thin spot (a vertex of valence 3, two sheets close together) can leave
+// two faces back to back on the same three vertices, or an edge with three or four faces, which
+// no manifold has. Those faces go (every copy of a repeated face, every face of such an edge);
+// the small holes left are capped by cleaning. Returns how many faces went.
+int remove_folds(std::vector<unsigned>& indices) {
+  const std::size_t faces = indices.size() / 3;
+  std::vector<char> drop(faces, 0);
+  // Repeated vertex sets, whatever the orientation, and faces with a repeated corner.
+  std::vector<std::uint32_t> order(faces);
+  for (std::size_t f = 0; f < faces; ++f) order[f] = static_cast<std::uint32_t>(f);
+  auto key = [&](std::uint32_t f) { return sorted_corners(&indices[3 * f]); };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto ka = key(a), kb = key(b);
+    return ka != kb ? ka < kb : a < b;
+  });
+  for (std::size_t i = 0; i < faces;) {
+    std::size_t j = i + 1;
+    while (j < faces && key(order[j]) == key(order[i])) ++j;
+    const auto k = key(order[i]);
+    const bool degenerate = k[0] == k[1] || k[1] == k[2];
+    if (j - i > 1 || degenerate)
+      for (std::size_t m = i; m < j; ++m) drop[order[m]] = 1;
+    i = j;
+  }
+  // Edges with more than two of the remaining faces: (lower, higher, face) sorted.
+  std::vector<std::array<std::uint32_t, 3>> edges;
+  edges.reserve(indices.size());
+  for (std::size_t f = 0; f < faces; ++f) {
+    if (drop[f]) continue;
+    for (int c = 0; c < 3; ++c) {
+      const unsigned a = indices[3 * f + c], b = indices[3 * f + (c + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(f)});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
+    if (j - i > 2)
+      for (std::size_t m = i; m < j; ++m) drop[edges[m][2]] = 1;
+    i = j;
+  }
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < faces; ++f) {
+    if (drop[f]) continue;
+    for (int c = 0; c < 3; ++c) indices[3 * kept + c] = indices[3 * f + c];
+    ++kept;
+  }
+  indices.resize(3 * kept);
+  return static_cast<int>(faces - kept);
+}
+
+}  // namespace
+
+SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices) {
+  SimplifiedMesh out;
+  if (mesh.vertex_count() <= target_vertices) {
+    out.mesh = mesh;
+    return out;
+  }
+  std::vector<unsigned> indices(3 * mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) indices[3 * t + c] = static_cast<unsigned>(mesh.triangles[t][c]);
+  {
+    const std::vector<float> positions = unit_float_positions(mesh.positions);
+    std::vector<unsigned> simplified(indices.size());
+    // A closed surface has about twice as many faces as vertices. No error bound: the budget
+    // decides, as its setting says (1e9 of the extent: never reached).
+    const std::size_t target_indices = 6 * static_cast<std::size_t>(target_vertices);
+    float error = 0;
+    const std::size_t count =
+        meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
+                         mesh.positions.size(), 3 * sizeof(float), target_indices, 1e9f, 0, &error);
+    simplified.resize(count);
+    indices = std::move(simplified);
+    out.relative_error = error;
+  }
+  out.removed_fold_faces = remove_folds(indices);
+  // The vertices still used, in input order.
+  std::vector<int> new_index(mesh.positions.size(), -1);
+  for (unsigned v : indices) new_index[v] = 0;
+  for (std::size_t v = 0; v < new_index.size(); ++v) {
+    if (new_index[v] < 0) continue;
+    new_index[v] = out.mesh.vertex_count();
+    out.mesh.positions.push_back(mesh.positions[v]);
+  }
+  out.mesh.triangles.reserve(indices.size() / 3);
+  for (std::size_t i = 0; i < indices.size(); i += 3)
+    out.mesh.triangles.push_back(
+        {new_index[indices[i]], new_index[indices[i + 1]], new_index[indices[i + 2]]});
+  return out;
+}
+
+std::string simplification_message(int from_vertices, const SimplifiedMesh& simplified) {
+  char error[32];
+  std::snprintf(error, sizeof error, "%.2g", simplified.relative_error);
+  std::string message = "from " + std::to_string(from_vertices) + " to " +
+                        std::to_string(simplified.mesh.vertex_count()) +
+                        " vertices (quadric edge collapses, largest error " + error +
+                        " of the mesh's extent";
+  if (simplified.removed_fold_faces > 0)
+    message += "; " + std::to_string(simplified.removed_fold_faces) +
+               " faces of folds removed, their holes capped";
+  return message + ")";
+}
+
+}  // namespace reebdex

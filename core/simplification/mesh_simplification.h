@@ -1,0 +1,32 @@
+// Simplification of a triangle mesh to about a target vertex count: quadric edge collapses
+// (meshoptimizer's meshopt_simplify), then the folds those collapses can leave (faces back to back
+// on the same three vertices, edges with more than two faces) are removed, so that what is left
+// goes through clean_mesh like a file's mesh. Why meshoptimizer, with the measurements:
+// docs/choices.md, "Simplification". Used by the pipeline for meshes over the analysis budget
+// (docs/pipeline.md, "Simplification") and by anything else that makes large meshes.
+#pragma once
+
+#include <string>
+
+#include "core/mesh/mesh.h"
+
+namespace reebdex {
+
+struct SimplifiedMesh {
+  // Vertices are a subset of the input's, in their input order (no vertex moves: collapses go
+  // to an end of the edge). Not necessarily closed: a removed fold leaves a small hole.
+  TriangleMesh mesh;
+  int removed_fold_faces = 0;
+  double relative_error = 0;  // meshoptimizer's, relative to the mesh's extent
+};
+
+// To about `target_vertices` vertices (a few more when the collapses that remain would fold the
+// surface). A mesh with at most that many vertices comes back unchanged. Deterministic.
+// Positions are given to meshoptimizer in single precision, relative to the bounding box's
+// centre; the vertices kept keep their double positions. May throw std::bad_alloc.
+SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices);
+
+// The repair message: "from N to M vertices (...)".
+std::string simplification_message(int from_vertices, const SimplifiedMesh& simplified);
+
+}  // namespace reebdex
