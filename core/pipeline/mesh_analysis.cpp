@@ -56,7 +56,9 @@ std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget) {
     std::vector<Repair> repairs = std::move(soup.reading_repairs);
     // The soup (56 bytes a triangle) goes before the simplifier allocates its own arrays.
     soup = PolygonSoup{};
-    SimplifiedMesh simplified = simplify_mesh(welded, budget);
+    // On two threads, the one stage that is: on a large mesh it is most of the analysis, and its
+    // result does not depend on the thread count.
+    SimplifiedMesh simplified = simplify_mesh(welded, budget, {.threads = 2});
     welded = TriangleMesh{};
     const int to = simplified.mesh.vertex_count();
     repairs.push_back(

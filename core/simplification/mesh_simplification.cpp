@@ -4,10 +4,15 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <new>
+#include <utility>
 #include <vector>
+
+#include "core/base/parallel_for.h"
 
 namespace reebdex {
 namespace {
@@ -90,9 +95,71 @@ int remove_folds(std::vector<unsigned>& indices) {
   return static_cast<int>(faces - kept);
 }
 
+// Quadric edge collapses of `indices` (global vertex ids) down to about target_indices; no error
+// bound: the budget decides, as its setting says (1e9 of the extent is never reached). The
+// vertices the faces use are numbered compactly first, so that meshoptimizer's per-vertex arrays
+// are of the part's size.
+std::vector<unsigned> collapse_edges(const std::vector<float>& positions,
+                                     const std::vector<unsigned>& indices,
+                                     std::size_t target_indices, unsigned options, float& error) {
+  std::vector<unsigned> local(positions.size() / 3, ~0u), global;
+  std::vector<float> part_positions;
+  std::vector<unsigned> part(indices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    unsigned& id = local[indices[i]];
+    if (id == ~0u) {
+      id = static_cast<unsigned>(global.size());
+      global.push_back(indices[i]);
+      part_positions.insert(part_positions.end(), &positions[3 * indices[i]],
+                            &positions[3 * indices[i]] + 3);
+    }
+    part[i] = id;
+  }
+  local = {};
+  std::vector<unsigned> simplified(part.size());
+  simplified.resize(meshopt_simplify(simplified.data(), part.data(), part.size(),
+                                     part_positions.data(), global.size(), 3 * sizeof(float),
+                                     target_indices, 1e9f, options, &error));
+  for (unsigned& v : simplified) v = global[v];
+  return simplified;
+}
+
+// The faces on either side of the median of their centroids along the box's longest axis (ties
+// by face index: deterministic). Each half is simplified with its cut locked, so that the halves
+// still meet along it, on two threads: meshoptimizer's collapses are most of a large mesh's
+// analysis (README, "Benchmark").
+std::array<std::vector<unsigned>, 2> split_in_halves(const std::vector<float>& positions,
+                                                     const std::vector<unsigned>& indices) {
+  const std::size_t faces = indices.size() / 3;
+  std::array<float, 3> low = {positions[0], positions[1], positions[2]}, high = low;
+  for (std::size_t v = 0; v < positions.size(); v += 3)
+    for (int a = 0; a < 3; ++a) {
+      low[a] = std::min(low[a], positions[v + a]);
+      high[a] = std::max(high[a], positions[v + a]);
+    }
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (high[a] - low[a] > high[axis] - low[axis]) axis = a;
+  std::vector<std::pair<float, std::uint32_t>> keys(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+    keys[f] = {positions[3 * indices[3 * f] + axis] + positions[3 * indices[3 * f + 1] + axis] +
+                   positions[3 * indices[3 * f + 2] + axis],
+               static_cast<std::uint32_t>(f)};
+  std::nth_element(keys.begin(), keys.begin() + faces / 2, keys.end());
+  std::vector<char> first(faces, 0);
+  for (std::size_t i = 0; i < faces / 2; ++i) first[keys[i].second] = 1;
+  std::array<std::vector<unsigned>, 2> halves;
+  for (int h = 0; h < 2; ++h) halves[h].reserve(3 * (faces / 2 + 1));
+  for (std::size_t f = 0; f < faces; ++f)
+    halves[first[f] ? 0 : 1].insert(halves[first[f] ? 0 : 1].end(), &indices[3 * f],
+                                    &indices[3 * f] + 3);
+  return halves;
+}
+
 }  // namespace
 
-SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices) {
+SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices,
+                             const SimplifyOptions& options) {
   SimplifiedMesh out;
   if (mesh.vertex_count() <= target_vertices) {
     out.mesh = mesh;
@@ -103,17 +170,34 @@ SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices) {
     for (int c = 0; c < 3; ++c) indices[3 * t + c] = static_cast<unsigned>(mesh.triangles[t][c]);
   {
     const std::vector<float> positions = unit_float_positions(mesh.positions);
-    std::vector<unsigned> simplified(indices.size());
-    // A closed surface has about twice as many faces as vertices. No error bound: the budget
-    // decides, as its setting says (1e9 of the extent: never reached).
+    // A closed surface has about twice as many faces as vertices.
     const std::size_t target_indices = 6 * static_cast<std::size_t>(target_vertices);
-    float error = 0;
-    const std::size_t count =
-        meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
-                         mesh.positions.size(), 3 * sizeof(float), target_indices, 1e9f, 0, &error);
-    simplified.resize(count);
-    indices = std::move(simplified);
-    out.relative_error = error;
+    if (indices.size() / 3 <= options.halved_above_faces) {
+      float error = 0;
+      indices = collapse_edges(positions, indices, target_indices, 0, error);
+      out.relative_error = error;
+    } else {
+      std::array<std::vector<unsigned>, 2> halves = split_in_halves(positions, indices);
+      indices = {};
+      std::array<float, 2> errors{};
+      // Each half's share of the target, by its faces (fixed before either half changes).
+      const std::size_t all = halves[0].size() + halves[1].size();
+      const std::array<std::size_t, 2> shares = {target_indices * halves[0].size() / all,
+                                                 target_indices * halves[1].size() / all};
+      std::atomic<bool> out_of_memory = false;
+      parallel_for(2, options.threads, [&](std::size_t h) {
+        try {
+          halves[h] = collapse_edges(positions, halves[h], shares[h], meshopt_SimplifyLockBorder,
+                                     errors[h]);
+        } catch (const std::bad_alloc&) {
+          out_of_memory = true;  // a thread must not throw; rethrown on the caller's
+        }
+      });
+      if (out_of_memory) throw std::bad_alloc();
+      indices = std::move(halves[0]);
+      indices.insert(indices.end(), halves[1].begin(), halves[1].end());
+      out.relative_error = std::max(errors[0], errors[1]);
+    }
   }
   out.removed_fold_faces = remove_folds(indices);
   // The vertices still used, in input order.

@@ -6,6 +6,7 @@
 // (docs/pipeline.md, "Simplification") and by anything else that makes large meshes.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "core/mesh/mesh.h"
@@ -20,11 +21,20 @@ struct SimplifiedMesh {
   double relative_error = 0;  // meshoptimizer's, relative to the mesh's extent
 };
 
+struct SimplifyOptions {
+  // A mesh with more faces is cut in two halves at the median along its longest axis, simplified
+  // apart with the cut kept (its vertices stay: about a thousandth of a million-face mesh's),
+  // on up to two threads.
+  std::size_t halved_above_faces = 1'000'000;
+  int threads = 1;  // 0: the machine's cores; the result does not depend on it
+};
+
 // To about `target_vertices` vertices (a few more when the collapses that remain would fold the
 // surface). A mesh with at most that many vertices comes back unchanged. Deterministic.
 // Positions are given to meshoptimizer in single precision, relative to the bounding box's
 // centre; the vertices kept keep their double positions. May throw std::bad_alloc.
-SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices);
+SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices,
+                             const SimplifyOptions& options = {});
 
 // The repair message: "from N to M vertices (...)".
 std::string simplification_message(int from_vertices, const SimplifiedMesh& simplified);

@@ -66,6 +66,25 @@ TEST(MeshSimplification, ReachesAboutTheTargetAndStaysClosedWithItsGenus) {
   expect_closed_with_genus(s, 1, "torus");
 }
 
+// A large mesh is simplified in two halves with their cut kept: still closed with its genus, about
+// the target, and the same on one thread as on two.
+TEST(MeshSimplification, HalvesMeetAlongTheirCutWhateverTheThreadCount) {
+  const TriangleMesh full = armadillo();
+  SimplifyOptions one{.halved_above_faces = 10000, .threads = 1};
+  SimplifyOptions two{.halved_above_faces = 10000, .threads = 2};
+  SimplifiedMesh a = simplify_mesh(full, 8000, one);
+  SimplifiedMesh b = simplify_mesh(full, 8000, two);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  ASSERT_EQ(a.mesh.positions.size(), b.mesh.positions.size());
+  EXPECT_EQ(std::memcmp(a.mesh.positions.data(), b.mesh.positions.data(),
+                        a.mesh.positions.size() * sizeof(Vec3)),
+            0);
+  // The cut's vertices stay (a few hundred of the armadillo's).
+  EXPECT_GE(a.mesh.vertex_count(), 8000 * 0.97);
+  EXPECT_LE(a.mesh.vertex_count(), 8000 * 1.15);
+  expect_closed_with_genus(a, 0, "armadillo in halves");
+}
+
 TEST(MeshSimplification, KeepsInputVerticesInOrderAndLeavesSmallMeshesAlone) {
   const TriangleMesh sphere = shapes::icosphere(4);  // 2,562 vertices
   SimplifiedMesh same = simplify_mesh(sphere, sphere.vertex_count());
