@@ -15,6 +15,7 @@ TEST(CollectionSettings, DefaultsAreTheOptionsDefaults) {
   EXPECT_EQ(setting_text(s, "unmatched"), "constant");
   EXPECT_EQ(setting_text(s, "area_weight"), "true");
   EXPECT_EQ(setting_text(s, "max_vertices"), "2000000");
+  EXPECT_EQ(setting_text(s, "simplify_above"), "100000");
   EXPECT_EQ(setting_text(s, "signature_version"), std::to_string(kSignatureVersion));
   EXPECT_EQ(setting_texts(s).size(), collection_setting_specs().size());
 }
@@ -27,6 +28,7 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
                                       {"max_vertices", "100000"},
                                       {"max_faces", "400000"},
                                       {"min_vertices", "0"},
+                                      {"simplify_above", "50000"},
                                       {"max_hole_area", "0.25"},
                                       {"chart_metric", "l1"},
                                       {"unmatched", "neutral"},
@@ -38,6 +40,7 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   EXPECT_DOUBLE_EQ(changed.analysis.signature.persistence_fraction, 0.1);
   EXPECT_EQ(changed.analysis.read.max_vertices, 100000u);
   EXPECT_EQ(changed.analysis.clean.max_vertices, 100000u);
+  EXPECT_EQ(changed.analysis.simplify_above, 50000);
   EXPECT_EQ(changed.distance.metric, ChartMetric::signature_l1);
   EXPECT_EQ(changed.distance.unmatched, UnmatchedCost::neutral);
   EXPECT_FALSE(changed.distance.area_weighted);
@@ -58,7 +61,8 @@ TEST(CollectionSettings, RealsKeepEveryBit) {
   s.distance.unmatched_price = 1.0 / 3.0;
   CollectionSettings back;
   ASSERT_FALSE(set_settings(back, setting_texts(s), true));
-  EXPECT_EQ(back.analysis.signature.persistence_fraction, s.analysis.signature.persistence_fraction);
+  EXPECT_EQ(back.analysis.signature.persistence_fraction,
+            s.analysis.signature.persistence_fraction);
   EXPECT_EQ(back.distance.unmatched_price, s.distance.unmatched_price);
 }
 
