@@ -36,6 +36,7 @@ find_package(meshoptimizer CONFIG REQUIRED)
 # insists on Boost.Iostreams, which only OpenVDB's file I/O needs: the library and TBB directly.
 find_library(OPENVDB_LIBRARY openvdb REQUIRED)
 find_package(TBB CONFIG REQUIRED)
+find_package(Imath CONFIG REQUIRED)  # OpenVDB's half floats, used by its grids' code inline
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -43,7 +44,7 @@ add_library(reebdex_core STATIC ${REEBDEX_CORE_SOURCES})
 target_include_directories(reebdex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reebdex_core PUBLIC Threads::Threads)
 target_link_libraries(reebdex_core PRIVATE assimp::assimp meshoptimizer::meshoptimizer
-                      ${OPENVDB_LIBRARY} TBB::tbb)
+                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath)
 
 # storage/: the SQLite index and the in-memory snapshot. No HTTP.
 file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)

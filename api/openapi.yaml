@@ -666,6 +666,8 @@ components:
         max_faces: {type: integer, minimum: 4, default: 8000000}
         min_vertices: {type: integer, minimum: 0, default: 500}
         max_hole_area: {type: number, minimum: 0, maximum: 1, default: 0.3}
+        repair: {type: string, enum: [strict, auto, wrap], default: auto}
+        wrap_resolution: {type: integer, minimum: 16, maximum: 1024, default: 64}
         chart_metric: {type: string, enum: [l1, log, attributes], default: log}
         unmatched: {type: string, enum: [free, constant, neutral], default: constant}
         unmatched_price: {type: number, minimum: 0, default: 1}

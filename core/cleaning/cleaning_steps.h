@@ -29,6 +29,8 @@ struct CleaningState {
   // Positions are multiplied by 2^scale_exponent once outliers are gone (power_of_two_scale.h);
   // lengths and areas in messages are given back in the file's units.
   int scale_exponent = 0;
+  // The share of the area in the components that were dropped (0 if none was).
+  double dropped_area_fraction = 0;
 
   double file_length(double length) const { return std::ldexp(length, -scale_exponent); }
   double file_area(double area) const { return std::ldexp(area, -2 * scale_exponent); }

@@ -93,6 +93,19 @@ int apply_flips(CleaningState& state, const ComponentWalker& walker, int kept) {
   return invert ? walker.components()[kept].face_count - flips : flips;
 }
 
+// The share of the surface's area outside component `kept`.
+double dropped_area_fraction(const CleaningState& state, const ComponentWalker& walker, int kept) {
+  double total = 0, dropped = 0;
+  for (std::size_t t = 0; t < state.triangles.size(); ++t) {
+    const Triangle& f = state.triangles[t];
+    const double a =
+        triangle_area(state.positions[f[0]], state.positions[f[1]], state.positions[f[2]]);
+    total += a;
+    if (walker.label(static_cast<int>(t)) != kept) dropped += a;
+  }
+  return total > 0 ? dropped / total : 0;
+}
+
 std::string edge_name(int a, int b) {
   std::string name = "(";
   name += std::to_string(a);
@@ -127,6 +140,8 @@ std::optional<Error> keep_largest_component_oriented(CleaningState& state, const
             edge_name(half_edge_from(state.triangles, h), half_edge_to(state.triangles, h)));
   const int face_count = static_cast<int>(state.triangles.size());
   const int reoriented = apply_flips(state, walker, kept);
+  if (components.size() > 1)
+    state.dropped_area_fraction = dropped_area_fraction(state, walker, kept);
   state.keep_triangles([&](std::size_t t) { return walker.label(static_cast<int>(t)) == kept; });
   const int dropped = static_cast<int>(components.size()) - 1;
   changed = dropped > 0 || reoriented > 0;

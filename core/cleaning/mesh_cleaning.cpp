@@ -131,6 +131,7 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
   result.euler_characteristic =
       result.mesh.vertex_count() - edges.edge_count() + result.mesh.triangle_count();
   result.genus = (2 - result.euler_characteristic) / 2;
+  result.dropped_area_fraction = state.dropped_area_fraction;
   return result;
 }
 

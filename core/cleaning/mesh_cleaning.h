@@ -34,6 +34,9 @@ struct CleanMesh {
   std::vector<Repair> repairs;
   int genus = 0;
   int euler_characteristic = 0;
+  // The share of the surface's area in the connected components that were dropped (0 if none
+  // was): what the pipeline's auto repair mode judges whether a real part was lost by.
+  double dropped_area_fraction = 0;
 };
 
 // Positions come back in the soup's units (cleaning itself works on them scaled by a power of two).

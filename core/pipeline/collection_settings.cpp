@@ -20,7 +20,7 @@ struct SettingField {
 using S = CollectionSettings;
 constexpr double kCount = 1e9;  // caps and counts: whatever an int64 and a size_t both hold
 
-const std::array<SettingField, 15> kFields{{
+const std::array<SettingField, 17> kFields{{
     {{"persistence", SettingKind::real,
       "Reeb graph branches with an f-span below this fraction of max f are cancelled"},
      0,
@@ -77,6 +77,22 @@ const std::array<SettingField, 15> kFields{{
      {},
      [](const S& s) { return s.analysis.clean.max_hole_area_fraction; },
      [](S& s, double v) { s.analysis.clean.max_hole_area_fraction = v; }},
+    {{"repair", SettingKind::choice,
+      "what cleaning cannot mend: strict (refused), auto (wrapped) or wrap (every mesh wrapped)"},
+     0,
+     0,
+     false,
+     {"strict", "auto", "wrap"},
+     [](const S& s) { return double(int(s.analysis.repair)); },
+     [](S& s, double v) { s.analysis.repair = RepairMode(int(v)); }},
+    {{"wrap_resolution", SettingKind::integer,
+      "voxels across the bounding box's diagonal of the volumetric wrap"},
+     16,
+     1024,
+     false,
+     {},
+     [](const S& s) { return double(s.analysis.wrap.resolution); },
+     [](S& s, double v) { s.analysis.wrap.resolution = int(v); }},
     {{"chart_metric", SettingKind::choice,
       "chart distance: l1 (the paper's), log (L1 on log lambda) or attributes (HBA)"},
      0,

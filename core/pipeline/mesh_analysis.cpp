@@ -42,12 +42,13 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
   const auto start = std::chrono::steady_clock::now();
   CleanOptions clean_options = options.clean;
   clean_options.max_vertices = std::min(clean_options.max_vertices, options.read.max_vertices);
-  auto clean = clean_mesh(*soup, clean_options, options.deadline);
-  // The soup (a vector per face: 56 bytes a triangle) is not needed past cleaning; freed here
+  // The soup (a vector per face: 56 bytes a triangle) is not needed past cleaning; freed there
   // it is not part of the signature's peak (270 MB of a 2M-vertex mesh's).
-  soup = PolygonSoup{};
-  if (!clean) return clean.error();
-  out.clean = std::move(*clean);
+  auto surface = clean_or_wrap(std::move(*soup), clean_options, options.repair, options.wrap,
+                               options.deadline);
+  if (!surface) return surface.error();
+  out.clean = std::move(surface->clean);
+  out.wrap = surface->wrap;
   // Analysed with the largest side of the box in [0.5, 1), a power-of-two scaling: bit for bit the
   // same charts as in the file's units for ordinary meshes, and no overflow or underflow (nor
   // float edge lengths out of range) for coordinates of 1e-300 or 1e300. Given back in file units.

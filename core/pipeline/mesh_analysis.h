@@ -2,11 +2,13 @@
 // The one entry point that the CLI, the indexer and the HTTP API share.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "core/base/analysis_deadline.h"
 #include "core/cleaning/mesh_cleaning.h"
+#include "core/pipeline/surface_repair.h"
 #include "core/reading/mesh_format.h"
 #include "core/reading/mesh_reader.h"
 #include "core/signatures/shape_signature.h"
@@ -16,6 +18,9 @@ namespace reebdex {
 struct AnalysisOptions {
   ReadOptions read;
   CleanOptions clean;
+  // What is done with a soup that clean_mesh refuses or loses parts of (surface_repair.h).
+  RepairMode repair = RepairMode::automatic;
+  WrapOptions wrap;
   SignatureOptions signature;
   // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
   int min_vertices = 500;
@@ -26,6 +31,7 @@ struct AnalysisOptions {
 
 struct MeshAnalysis {
   CleanMesh clean;
+  std::optional<WrapDeviation> wrap;  // the wrap's, when the wrap was analysed
   ShapeSignature signature;
   double read_ms = 0, clean_ms = 0;
   double total_ms() const { return read_ms + clean_ms + signature.timings_ms.total(); }

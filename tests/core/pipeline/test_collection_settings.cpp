@@ -15,6 +15,7 @@ TEST(CollectionSettings, DefaultsAreTheOptionsDefaults) {
   EXPECT_EQ(setting_text(s, "unmatched"), "constant");
   EXPECT_EQ(setting_text(s, "area_weight"), "true");
   EXPECT_EQ(setting_text(s, "max_vertices"), "2000000");
+  EXPECT_EQ(setting_text(s, "repair"), "auto");
   EXPECT_EQ(setting_text(s, "signature_version"), std::to_string(kSignatureVersion));
   EXPECT_EQ(setting_texts(s).size(), collection_setting_specs().size());
 }
@@ -28,6 +29,8 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
                                       {"max_faces", "400000"},
                                       {"min_vertices", "0"},
                                       {"max_hole_area", "0.25"},
+                                      {"repair", "strict"},
+                                      {"wrap_resolution", "96"},
                                       {"chart_metric", "l1"},
                                       {"unmatched", "neutral"},
                                       {"unmatched_price", "2.5"},
@@ -42,6 +45,8 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   EXPECT_EQ(changed.distance.unmatched, UnmatchedCost::neutral);
   EXPECT_FALSE(changed.distance.area_weighted);
   EXPECT_TRUE(changed.distance.split_disks_by_extremum);
+  EXPECT_EQ(changed.analysis.repair, RepairMode::strict);
+  EXPECT_EQ(changed.analysis.wrap.resolution, 96);
   // Every setting differs from the defaults but the version.
   EXPECT_EQ(differing_settings(changed, CollectionSettings{}).size(),
             collection_setting_specs().size() - 1);
@@ -58,7 +63,8 @@ TEST(CollectionSettings, RealsKeepEveryBit) {
   s.distance.unmatched_price = 1.0 / 3.0;
   CollectionSettings back;
   ASSERT_FALSE(set_settings(back, setting_texts(s), true));
-  EXPECT_EQ(back.analysis.signature.persistence_fraction, s.analysis.signature.persistence_fraction);
+  EXPECT_EQ(back.analysis.signature.persistence_fraction,
+            s.analysis.signature.persistence_fraction);
   EXPECT_EQ(back.distance.unmatched_price, s.distance.unmatched_price);
 }
 
