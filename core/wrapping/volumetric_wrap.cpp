@@ -227,7 +227,7 @@ Result<WrappedMesh> run_wrap(const PolygonSoup& soup, const WrapOptions& options
   DeadlineInterrupter interrupter(deadline);
   FloatGrid::Ptr udf = openvdb::tools::meshToUnsignedDistanceField<FloatGrid>(
       interrupter, *xform, input.points, input.triangles, std::vector<Vec4I>{},
-      float(options.offset_voxels + 2));
+      float(options.offset_voxels + 1));
   if (auto stop = deadline.reached()) return *stop;
   FloatGrid::Ptr solid = exterior_level_set(*udf, offset);
   if (auto stop = deadline.reached()) return *stop;

@@ -126,11 +126,19 @@ TEST_P(CgalBroken, GetsItsRepairOrItsError) {
   const auto [file, expected, genus] = GetParam();
   const std::string path = kCgal + "/" + file;
   ASSERT_TRUE(fs::exists(path)) << path << " missing: run scripts/fetch-cgal-meshes";
-  auto a = analyse_mesh_file(path);
+  AnalysisOptions strict;
+  strict.repair = RepairMode::strict;
+  auto a = analyse_mesh_file(path, strict);
   if (std::string(expected).rfind("mesh_", 0) == 0) {
     ASSERT_FALSE(a.ok()) << file << " was accepted";
     EXPECT_EQ(a.error().code, expected) << a.error().message;
     EXPECT_FALSE(a.error().message.empty());
+    // What strict refuses, the default (auto) wraps and analyses.
+    auto wrapped = analyse_mesh_file(path);
+    ASSERT_TRUE(wrapped.ok()) << file << ": " << wrapped.error().code << " "
+                              << wrapped.error().message;
+    EXPECT_TRUE(wrapped->wrap.has_value()) << file << " was not wrapped";
+    expect_valid(*wrapped, file);
     return;
   }
   ASSERT_TRUE(a.ok()) << file << ": " << a.error().code << " " << a.error().message;
