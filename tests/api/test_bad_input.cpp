@@ -377,10 +377,13 @@ class BadInput : public ::testing::Test {
     fs::create_directories(dir_);
     std::ofstream(dir_ / "admin.key") << kAdminKey << "\n";
     std::ofstream(dir_ / "search.key") << kSearchKey << "\n";
-    daemon_ = new Daemon({"--db", (dir_ / "index.sqlite3").string(), "--listen", "127.0.0.1:0",
-                          "--max-body", "1m", "--admin-key-file", (dir_ / "admin.key").string(),
-                          "--search-key-file", (dir_ / "search.key").string()},
-                         (dir_ / "daemon.log").string());
+    // Strict repair: the refusals of what cleaning cannot mend are among the codes checked (the
+    // default, auto, wraps those meshes instead).
+    daemon_ =
+        new Daemon({"--db", (dir_ / "index.sqlite3").string(), "--listen", "127.0.0.1:0",
+                    "--max-body", "1m", "--admin-key-file", (dir_ / "admin.key").string(),
+                    "--search-key-file", (dir_ / "search.key").string(), "--repair", "strict"},
+                   (dir_ / "daemon.log").string());
     ASSERT_GT(daemon_->port(), 0) << daemon_->log();
     // A collection of three TOSCA meshes, and a second one with one.
     httplib::Client c = client();

@@ -187,7 +187,8 @@ TEST_F(HttpApi, PutReplacesAndIdsArePercentDecoded) {
 }
 
 TEST_F(HttpApi, ErrorsAreJsonWithStableCodes) {
-  auto daemon = start({"--max-body", "64k", "--max-vertices", "4000"});
+  // Strict repair, so that an open mesh is refused (auto would wrap it).
+  auto daemon = start({"--max-body", "64k", "--max-vertices", "4000", "--repair", "strict"});
   auto c = client(*daemon);
   create_collection(*c, "tosca");
 
