@@ -16,6 +16,7 @@ TEST(CollectionSettings, DefaultsAreTheOptionsDefaults) {
   EXPECT_EQ(setting_text(s, "area_weight"), "true");
   EXPECT_EQ(setting_text(s, "max_vertices"), "2000000");
   EXPECT_EQ(setting_text(s, "simplify_above"), "100000");
+  EXPECT_EQ(setting_text(s, "repair"), "auto");
   EXPECT_EQ(setting_text(s, "signature_version"), std::to_string(kSignatureVersion));
   EXPECT_EQ(setting_texts(s).size(), collection_setting_specs().size());
 }
@@ -30,6 +31,8 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
                                       {"min_vertices", "0"},
                                       {"simplify_above", "50000"},
                                       {"max_hole_area", "0.25"},
+                                      {"repair", "strict"},
+                                      {"wrap_resolution", "96"},
                                       {"chart_metric", "l1"},
                                       {"unmatched", "neutral"},
                                       {"unmatched_price", "2.5"},
@@ -45,6 +48,8 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   EXPECT_EQ(changed.distance.unmatched, UnmatchedCost::neutral);
   EXPECT_FALSE(changed.distance.area_weighted);
   EXPECT_TRUE(changed.distance.split_disks_by_extremum);
+  EXPECT_EQ(changed.analysis.repair, RepairMode::strict);
+  EXPECT_EQ(changed.analysis.wrap.resolution, 96);
   // Every setting differs from the defaults but the version.
   EXPECT_EQ(differing_settings(changed, CollectionSettings{}).size(),
             collection_setting_specs().size() - 1);
