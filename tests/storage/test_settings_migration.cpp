@@ -67,10 +67,12 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
   auto old = (*index)->collection("old");
   ASSERT_TRUE(old) << old.error().message;
   // Version 1's defaults are today's, but for the version of the oldest model, and but for
-  // simplification, added later: a version 1 index analysed every mesh whole.
+  // the settings added later: a version 1 index analysed every mesh whole, and refused what
+  // cleaning could not mend instead of wrapping it.
   CollectionSettings expected;
   expected.signature_version = 1;
   expected.analysis.simplify_above = 1'000'000'000;
+  expected.analysis.repair = RepairMode::strict;
   EXPECT_EQ(setting_texts(old->settings), setting_texts(expected));
   EXPECT_EQ(old->settings_generation, 1);
   EXPECT_EQ(old->models, 2);
@@ -114,8 +116,8 @@ TEST_F(SettingsMigration, SettingsSurviveAReopenExactly) {
             0.123456789012345);
 }
 
-// An index written before simplify_above existed has no row for it: its models were analysed
-// whole, and so must its queries be.
+// An index written before simplify_above and repair existed has no row for them: its models were
+// analysed whole and never wrapped, and so must its queries be.
 TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
   {
     auto index = ModelIndex::open(path_);
@@ -125,11 +127,16 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
   {
     Result<SqliteConnection> c = SqliteConnection::open(path_);
     ASSERT_TRUE(c);
-    ASSERT_TRUE(c->execute("DELETE FROM collection_settings WHERE key = 'simplify_above'"));
+    ASSERT_TRUE(c->execute(
+        "DELETE FROM collection_settings WHERE key IN ('simplify_above', 'repair', "
+        "'wrap_resolution')"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;
-  EXPECT_EQ(setting_text((*index)->collection("c")->settings, "simplify_above"), "1000000000");
+  const CollectionSettings settings = (*index)->collection("c")->settings;
+  EXPECT_EQ(setting_text(settings, "simplify_above"), "1000000000");
+  EXPECT_EQ(setting_text(settings, "repair"), "strict");
+  EXPECT_EQ(setting_text(settings, "wrap_resolution"), "64");
 }
 
 TEST_F(SettingsMigration, ADamagedSettingIsRefusedAtOpen) {
