@@ -24,7 +24,8 @@ info:
     buffers, or .glb, Draco-compressed too), 3MF, Collada (.dae) or FBX, sent either as the raw
     body or as the multipart/form-data part named "mesh". Only triangles are read: points and
     lines are left out and reported as the repair "ignored_points_and_lines". A .gltf whose
-    buffers are separate files is refused with 422 mesh_buffer_missing. The format is taken from the first of: `?format=`
+    buffers are separate files is refused with 422 mesh_buffer_missing, unless they are sent as
+    other parts of a multipart upload, each with the uri as its file name. The format is taken from the first of: `?format=`
     (or a multipart field "format"), the file name (the part's, or `?filename=`), the
     Content-Type (model/stl, application/sla, model/obj, application/ply, model/x-off,
     model/gltf-binary, model/gltf+json, model/3mf, model/vnd.collada+xml, ...),

@@ -98,7 +98,8 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
   if (request.is_multipart_form_data()) {
     body.multipart = true;
     std::size_t parts = 0;
-    std::string current;  // the name of the part being received
+    std::string current;                  // the name of the part being received
+    std::string* current_file = nullptr;  // where a part other than the mesh and fields goes
     bool have_mesh = false;
     read_ok = reader(
         [&](const httplib::MultipartFormData& part) {
@@ -107,6 +108,7 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
             return false;
           }
           current = part.name;
+          current_file = nullptr;
           // A second part of a name would be appended to the first (two meshes stored as one
           // file, two ids as one): refused, as is any ambiguity about what was meant.
           if ((current == "mesh" && have_mesh) ||
@@ -120,6 +122,10 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
             body.content_type = part.content_type;
           } else if (is_field(current)) {
             body.fields[current];
+          } else {
+            // A repeated name keeps its first part (any use of it is then ambiguous anyway).
+            const std::string& key = part.filename.empty() ? part.name : part.filename;
+            if (!body.files.count(key)) current_file = &body.files[key];
           }
           return true;
         },
@@ -135,7 +141,9 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
               return false;
             }
             field->second.append(data, n);
-          }  // other parts are counted and dropped
+          } else if (current_file) {
+            current_file->append(data, n);
+          }
           return true;
         });
     if (!field_repeated.empty()) {

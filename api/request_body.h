@@ -32,9 +32,11 @@ struct RequestBody {
   std::string bytes;         // the raw body, or the multipart part named "mesh"
   std::string filename;      // the multipart part's file name, if any
   std::string content_type;  // the part's Content-Type, or the request's
-  // The multipart fields "id", "label", "format" and "filename", if sent (other parts are read
-  // and dropped).
+  // The multipart fields "id", "label", "format" and "filename", if sent.
   std::map<std::string, std::string> fields;
+  // Every other multipart part, by its file name (its part name if it has none): a .gltf's
+  // buffers, sent beside it (read_upload embeds them).
+  std::map<std::string, std::string> files;
   bool multipart = false;
 };
 

@@ -7,6 +7,7 @@
 #include "api/error_status.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
+#include "core/reading/gltf_buffers.h"
 
 namespace reebdex {
 
@@ -111,6 +112,22 @@ Result<Upload> read_upload(Call& call) {
   if (!format) return format.error();
   upload.format = *format;
   if (upload.body.filename.empty()) upload.body.filename = filename;
+  // A .gltf's buffers sent as other parts are embedded, so that what is stored reads alone.
+  if (upload.format == MeshFormat::gltf && !upload.body.files.empty()) {
+    const auto& files = upload.body.files;
+    Result<std::string> embedded =
+        embed_gltf_buffers(upload.body.bytes, [&](const std::string& uri) -> Result<std::string> {
+          const auto part = files.find(uri);
+          if (part == files.end())
+            return make_error("mesh_buffer_missing",
+                              "the glTF buffer \"" + uri +
+                                  "\" is not among the parts of the upload (send it as a part "
+                                  "whose file name is the uri)");
+          return part->second;
+        });
+    if (!embedded) return embedded.error();
+    upload.body.bytes = std::move(*embedded);
+  }
   return upload;
 }
 

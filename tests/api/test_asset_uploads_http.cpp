@@ -1,12 +1,14 @@
 // glTF uploads through the real daemon: a GLB is indexed (format named, or recognised from its
 // bytes) and found again by a search; a .gltf whose buffer is a separate file is refused with
-// its code and the uri; a 3MF that crashes Assimp is an error and the daemon keeps serving.
+// its code and the uri unless it comes as another part; a glTF on which Assimp would allocate
+// 4.8 GB stops at its child's limit and the daemon keeps serving.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "support/asset_files.h"
 #include "support/http_api_fixture.h"
 
 namespace reebdex::testing {
@@ -76,14 +78,39 @@ TEST_F(AssetUploads, AGltfWithASeparateBufferIsRefusedWithTheUri) {
       << error.dump();
 }
 
-TEST_F(AssetUploads, AFileThatCrashesTheReaderLeavesTheDaemonServing) {
+// The buffer as another part, named by its uri: embedded, so that the stored .gltf reads alone.
+TEST_F(AssetUploads, AGltfWithItsBufferAsAnotherPartIsIndexed) {
   auto daemon = start();
   auto c = client(*daemon);
-  auto r = c->Post("/v1/signatures?format=3mf", bearer(kAdminKey), formats_file("counterX.3MF"),
-                   "application/octet-stream");
+  create_collection(*c, "assets");
+  httplib::MultipartFormDataItems items = {
+      {"mesh", formats_file("TestScene.gltf"), "TestScene.gltf", "model/gltf+json"},
+      {"buffer", formats_file("TestScene.bin"), "TestScene.bin", "application/octet-stream"}};
+  auto r = c->Post("/v1/collections/assets/models?id=scene", bearer(kAdminKey), items);
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 400) << r->body;
-  EXPECT_EQ(body_json(r)["error"]["code"], "mesh_reader_crashed");
+  ASSERT_EQ(r->status, 201) << r->body;
+  auto stored = c->Get("/v1/collections/assets/models/scene/mesh", bearer(kAdminKey));
+  ASSERT_TRUE(stored);
+  EXPECT_EQ(stored->body.find("TestScene.bin"), std::string::npos);
+  EXPECT_NE(stored->body.find("data:application/octet-stream;base64,"), std::string::npos);
+
+  items[1].filename = "Other.bin";  // not the uri the .gltf names
+  auto missing = c->Post("/v1/collections/assets/models?id=scene2", bearer(kAdminKey), items);
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 422) << missing->body;
+  EXPECT_EQ(body_json(missing)["error"]["code"], "mesh_buffer_missing");
+}
+
+// A 530-byte glTF on which Assimp allocates 4.8 GB: its child stops at 1.5 GiB, the daemon
+// answers and goes on serving.
+TEST_F(AssetUploads, AHostileGltfLeavesTheDaemonServing) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  auto r = c->Post("/v1/signatures?format=gltf", bearer(kAdminKey),
+                   gltf_with_huge_sparse_accessor(), "application/octet-stream");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 422) << r->body;
+  EXPECT_EQ(body_json(r)["error"]["code"], "mesh_reader_limit");
   auto health = c->Get("/health");
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200);

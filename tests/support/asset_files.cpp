@@ -110,6 +110,10 @@ std::string glb_bytes(const GltfScene& scene) {
   return out;
 }
 
+std::string gltf_with_huge_sparse_accessor() {
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":4}]}],"accessors":[{"componentType":5126,"count":400000000,"type":"VEC3","min":[0,0,0],"max":[1,1,0],"sparse":{"count":1,"indices":{"bufferView":0,"componentType":5125},"values":{"bufferView":0}}}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+}
+
 std::string stored_zip(const std::vector<std::pair<std::string, std::string>>& entries) {
   std::string out, directory;
   for (const auto& [name, data] : entries) {

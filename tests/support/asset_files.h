@@ -35,6 +35,10 @@ GltfParts gltf_parts(const GltfScene& scene);
 std::string gltf_text(const GltfScene& scene, const std::string& uri = "");
 std::string glb_bytes(const GltfScene& scene);
 
+// A 530-byte .gltf whose sparse accessor announces 400,000,000 positions: Assimp 5.2 allocates
+// them (4.8 GB) before it reads the one value, past the reader child's memory limit.
+std::string gltf_with_huge_sparse_accessor();
+
 // A zip of the entries, stored (uncompressed), with zlib's crc32.
 std::string stored_zip(const std::vector<std::pair<std::string, std::string>>& entries);
 

@@ -135,6 +135,19 @@ TEST_F(GltfFolder, BufferUrisOutsideTheFolderAreRefused) {
   EXPECT_EQ(missing.error().code, "mesh_buffer_missing");
 }
 
+// Hostile bytes that would make the daemon itself allocate 4.8 GB: the child hits its limit.
+TEST(GltfReader, AHugeSparseAccessorStopsAtTheChildsMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "RLIMIT_AS is not set under AddressSanitizer";
+#endif
+  auto soup = read_mesh(testing::gltf_with_huge_sparse_accessor(), MeshFormat::gltf);
+  ASSERT_FALSE(soup);
+  EXPECT_EQ(soup.error().code, "mesh_reader_limit") << soup.error().message;
+  EXPECT_NE(soup.error().message.find("memory"), std::string::npos);
+  // and this process goes on reading
+  EXPECT_TRUE(read_mesh(testing::gltf_text(two_primitives()), MeshFormat::gltf));
+}
+
 TEST(GltfReader, FormatFromNameAndContent) {
   EXPECT_EQ(mesh_format_from_name("x/Scene.GLTF"), MeshFormat::gltf);
   EXPECT_EQ(sniff_mesh_format(testing::gltf_text(two_primitives())), MeshFormat::gltf);
