@@ -26,11 +26,14 @@ using namespace reebdex::testing;
 using Clock = std::chrono::steady_clock;
 
 // 655,362 vertices and 1,310,720 triangles (25 MB of binary PLY): 3-5 s of analysis on the
-// project's 2-core machine, more than the 1 s limit below and more than the geometry bound.
+// project's 2-core machine, more than the 1 s limit below and more than the geometry bound,
+// analysed whole (kWhole: simplified to 100,000 vertices it would be neither).
 const std::string& large_mesh() {
   static const std::string bytes = ply_binary(reebdex::shapes::icosphere(8));
   return bytes;
 }
+
+const std::string kWhole = "1000000000";  // --simplify-above: never simplified
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -49,8 +52,8 @@ double metric(int port, const std::string& sample) {
 std::string index_with_two_models(const TempDir& dir) {
   const std::string meshes = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/";
   const std::string db = dir.file("index.db");
-  EXPECT_EQ(run_reebdex("index --db " + db + " --collection limits " + meshes + "cat0.off " +
-                        meshes + "dog0.off")
+  EXPECT_EQ(run_reebdex("index --simplify-above " + kWhole + " --db " + db +
+                        " --collection limits " + meshes + "cat0.off " + meshes + "dog0.off")
                 .exit_code,
             0);
   return db;
@@ -60,9 +63,9 @@ TEST(AnalysisLimits, AnAnalysisOverTheTimeLimitIs503AndChangesNothing) {
   TempDir dir("reebdex-limits");
   const std::string db = index_with_two_models(dir);
   // One analysis at a time: the search after the timeout proves that its place was freed.
-  Daemon daemon(
-      {"--db", db, "--listen", "127.0.0.1:0", "--max-analysis-seconds", "1", "--max-analyses", "1"},
-      dir.file("daemon.log"));
+  Daemon daemon({"--db", db, "--listen", "127.0.0.1:0", "--max-analysis-seconds", "1",
+                 "--max-analyses", "1", "--simplify-above", kWhole},
+                dir.file("daemon.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
   httplib::Client client("127.0.0.1", daemon.port());
   client.set_read_timeout(60, 0);
@@ -95,7 +98,8 @@ TEST(AnalysisLimits, AnAnalysisOverTheTimeLimitIs503AndChangesNothing) {
 TEST(AnalysisLimits, GeometryOverTheBoundIsRefusedWith422) {
   TempDir dir("reebdex-limits");
   const std::string db = index_with_two_models(dir);
-  Daemon daemon({"--db", db, "--listen", "127.0.0.1:0"}, dir.file("daemon.log"));
+  Daemon daemon({"--db", db, "--listen", "127.0.0.1:0", "--simplify-above", kWhole},
+                dir.file("daemon.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
   httplib::Client client("127.0.0.1", daemon.port());
   client.set_read_timeout(120, 0);
@@ -130,8 +134,9 @@ TEST(AnalysisLimits, GeometryOverTheBoundIsRefusedWith422) {
 TEST(AnalysisLimits, AnAnalysisWhoseClientHasGoneIsAbandonedWithinTwoSeconds) {
   TempDir dir("reebdex-limits");
   const std::string db = index_with_two_models(dir);
-  Daemon daemon({"--db", db, "--listen", "127.0.0.1:0", "--max-analyses", "1"},
-                dir.file("daemon.log"));
+  Daemon daemon(
+      {"--db", db, "--listen", "127.0.0.1:0", "--max-analyses", "1", "--simplify-above", kWhole},
+      dir.file("daemon.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
   const std::string cancelled = "reebdex_analyses_stopped_total{reason=\"cancelled\"}";
   ASSERT_EQ(metric(daemon.port(), cancelled), 0);
