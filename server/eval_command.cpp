@@ -42,9 +42,10 @@ struct EvaluatedModel {
   std::string file, label;
   ChartSet charts;
   D2Histogram d2{};
-  int vertices = 0;             // as analysed (after repairs, simplification or a wrap)
-  double analysis_ms = 0;       // read, clean and signature, on one of the eval's threads
-  std::vector<Repair> repairs;  // what was done to the file's mesh to analyse it
+  int vertices = 0;                   // as analysed (after repairs, simplification or a wrap)
+  double analysis_ms = 0;             // read, clean and signature, on one of the eval's threads
+  std::vector<Repair> repairs;        // what was done to the file's mesh to analyse it
+  std::optional<WrapDeviation> wrap;  // when the wrap was analysed, relative to the diagonal
 };
 
 struct MethodResult {
@@ -74,7 +75,8 @@ std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
                              d2_distribution(analysis->clean.mesh),
                              analysis->clean.mesh.vertex_count(),
                              analysis->total_ms(),
-                             analysis->clean.repairs};
+                             analysis->clean.repairs,
+                             analysis->wrap};
     } else {
       failure = file + ": " + analysis.error().code + ": " + analysis.error().message;
     }
@@ -167,11 +169,18 @@ nlohmann::json analyses_json(const std::vector<EvaluatedModel>& models) {
     nlohmann::json repairs = nlohmann::json::array();
     for (const Repair& r : m.repairs)
       repairs.push_back({{"kind", r.kind}, {"count", r.count}, {"message", r.message}});
-    out.push_back({{"file", m.file},
-                   {"label", m.label},
-                   {"vertices", m.vertices},
-                   {"analysis_ms", m.analysis_ms},
-                   {"repairs", repairs}});
+    nlohmann::json entry = {{"file", m.file},
+                            {"label", m.label},
+                            {"vertices", m.vertices},
+                            {"analysis_ms", m.analysis_ms},
+                            {"repairs", repairs}};
+    if (m.wrap)
+      entry["wrap_deviation"] = {{"wrap_to_input_max", m.wrap->wrap_to_input_max},
+                                 {"wrap_to_input_mean", m.wrap->wrap_to_input_mean},
+                                 {"input_to_wrap_max", m.wrap->input_to_wrap_max},
+                                 {"input_to_wrap_mean", m.wrap->input_to_wrap_mean},
+                                 {"input_to_wrap_saturated", m.wrap->input_to_wrap_saturated}};
+    out.push_back(std::move(entry));
   }
   return out;
 }

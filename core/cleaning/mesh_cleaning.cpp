@@ -140,6 +140,10 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
 Result<CleanMesh> clean_mesh(const PolygonSoup& soup, const CleanOptions& options,
                              const AnalysisDeadline& deadline) {
   if (auto error = validate_soup(soup, options.max_vertices)) return *error;
+  // A point cloud (a scan's PLY, an OBJ of "v" lines only): the file's fault, named as such.
+  if (soup.faces.empty())
+    return make_error("mesh_no_faces", "the file has " + std::to_string(soup.positions.size()) +
+                                           " vertices but no faces (points or lines only)");
   if (auto stop = deadline.reached()) return *stop;
   // Triangle corners are numbered with int; polygons become size - 2 triangles.
   std::size_t triangles = 0;

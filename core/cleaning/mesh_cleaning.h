@@ -6,7 +6,7 @@
 // "merged_duplicate_vertices", "triangulated_polygons", "removed_outlier_vertices",
 // "dropped_degenerate_faces", "dropped_duplicate_faces", "dropped_components",
 // "reoriented_faces", "split_nonmanifold_vertices", "filled_holes".
-// Error codes: "mesh_too_many_vertices", "mesh_coordinates_not_finite",
+// Error codes: "mesh_no_faces" (vertices only), "mesh_too_many_vertices", "mesh_coordinates_not_finite",
 // "mesh_index_out_of_range", "mesh_not_manifold", "mesh_not_orientable", "mesh_open",
 // "mesh_no_area".
 #pragma once

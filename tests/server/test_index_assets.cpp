@@ -18,15 +18,14 @@ using reebdex::testing::run_reebdex_with_stderr;
 class IndexAssets : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string formats = REEBDEX_SHARED_DIR;
-    formats += "/datasets/formats";
-    if (!fs::exists(formats + "/TestScene.gltf")) GTEST_SKIP() << formats << " is not there";
+    const fs::path formats = fs::path(REEBDEX_SHARED_DIR) / "datasets" / "formats";
+    if (!fs::exists(formats / "TestScene.gltf")) GTEST_SKIP() << formats << " is not there";
     dir_ = fs::path(::testing::TempDir()) / ("index-assets-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "assets");
     for (const char* name : {"TestScene.gltf", "TestScene.bin", "Mesh_PrimitiveMode_04.gltf",
                              "Mesh_PrimitiveMode_04.bin", "Duck.glb", "duck.dae"})
-      fs::copy_file(fs::path(formats) / name, dir_ / "assets" / name);
+      fs::copy_file(formats / name, dir_ / "assets" / name);
     db_ = (dir_ / "index.db").string();
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -38,10 +37,9 @@ class IndexAssets : public ::testing::Test {
 TEST_F(IndexAssets, AGltfWithBufferFilesIsIndexedSelfContained) {
   const auto run = run_reebdex_with_stderr("index --db " + db_ + " --collection assets " +
                                            (dir_ / "assets").string());
-  // Four meshes (the .bin files are buffers); the flat square of Mesh_PrimitiveMode_04 is open,
-  // refused by cleaning after its buffer was read, not for a missing buffer.
-  EXPECT_NE(run.err.find("4 files: 3 indexed"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("mesh_open"), std::string::npos) << run.err;
+  // Four meshes (the .bin files are buffers), all indexed: the flat square of
+  // Mesh_PrimitiveMode_04 is open and is wrapped, once its buffer was read.
+  EXPECT_NE(run.err.find("4 files: 4 indexed"), std::string::npos) << run.err;
   EXPECT_EQ(run.err.find("mesh_buffer_missing"), std::string::npos) << run.err;
   fs::remove_all(dir_ / "assets");  // the stored bytes must be enough
   const auto reindex = run_reebdex_with_stderr("reindex --db " + db_);

@@ -31,7 +31,13 @@ inline CommandRun run_shell_line(const std::string& command) {
 
 // `arguments` follow the executable name; stderr is discarded.
 inline CommandRun run_reebdex(const std::string& arguments) {
-  return run_shell_line(std::string(REEBDEX_BINARY) + " " + arguments + " 2>/dev/null");
+  // Appended rather than concatenated: GCC 12 at -O1 warns (-Warray-bounds) about the inlined
+  // operator+ chain on a temporary.
+  std::string line = REEBDEX_BINARY;
+  line += ' ';
+  line += arguments;
+  line += " 2>/dev/null";
+  return run_shell_line(line);
 }
 
 // Like run_reebdex, with stderr kept in `err`. With `seconds`, a run that has not ended by then

@@ -279,13 +279,24 @@ TEST(mesh_cleaning, DegenerateAndDuplicateFacesAreDropped) {
   expect_closed_oriented_manifold(clean);
 }
 
+// A point cloud is refused for what it is, not as a mesh whose faces have no area.
+TEST(mesh_cleaning, VerticesWithoutFacesAreNoFaces) {
+  PolygonSoup soup;
+  soup.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  auto r = clean_mesh(soup);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, "mesh_no_faces");
+  EXPECT_NE(r.error().message.find("3 vertices but no faces"), std::string::npos)
+      << r.error().message;
+}
+
 TEST(mesh_cleaning, AllDegenerateHasNoArea) {
   SampleMesh line = {{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}},
                      {{0, 1, 2}, {1, 2, 3}, {0, 1, 3}}};
   std::string message = expect_error(clean_mesh(soup_of(line)), "mesh_no_area");
   EXPECT_NE(message.find("3 faces"), std::string::npos) << message;
   SampleMesh points = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {}};
-  expect_error(clean_mesh(soup_of(points)), "mesh_no_area");
+  expect_error(clean_mesh(soup_of(points)), "mesh_no_faces");  // points only: no faces at all
   SampleMesh repeated = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {2, 2, 2}}};
   expect_error(clean_mesh(soup_of(repeated)), "mesh_no_area");
 }
