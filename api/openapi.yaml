@@ -21,7 +21,7 @@ info:
     `invalid_path`.
 
     Meshes are OFF, OBJ, PLY or STL (ASCII or binary), glTF 2.0 (.gltf with embedded data: URI
-    buffers, or .glb, Draco-compressed too), 3MF, Collada (.dae) or FBX, sent either as the raw
+    buffers, or .glb; Draco-compressed primitives are refused), 3MF, Collada (.dae) or FBX, sent either as the raw
     body or as the multipart/form-data part named "mesh". Only triangles are read: points and
     lines are left out and reported as the repair "ignored_points_and_lines". A .gltf whose
     buffers are separate files is refused with 422 mesh_buffer_missing, unless they are sent as

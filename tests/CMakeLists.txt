@@ -50,6 +50,10 @@ foreach(test_file ${REEBDEX_TEST_FILES})
   if(test_file MATCHES "/server/|/api/test_(asset_uploads_http|http_api|http_keys|http_operations|bad_input|access_table|web_routes|hostile_requests|cross_site|query_parameters|collection_settings_http)")
     add_dependencies(${test_name} reebdex reebdex_io_fault_preload)  # runs the real executable
   endif()
+  if(test_name STREQUAL "test_draco_glb_reader")
+    find_package(draco CONFIG REQUIRED)  # the test encodes its own Draco primitive
+    target_link_libraries(${test_name} PRIVATE draco::draco)
+  endif()
   if(test_name STREQUAL "test_soak")
     # It loads both cores for a minute: nothing else runs beside it, to keep it and them fair.
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

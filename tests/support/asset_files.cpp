@@ -97,7 +97,10 @@ std::string gltf_text(const GltfScene& scene, const std::string& uri) {
 
 std::string glb_bytes(const GltfScene& scene) {
   GltfParts parts = gltf_parts(scene);
-  std::string json_chunk = parts.json_without_uri, bin = parts.buffer;
+  return glb_container(parts.json_without_uri, parts.buffer);
+}
+
+std::string glb_container(std::string json_chunk, std::string bin) {
   pad4(json_chunk, ' ');
   pad4(bin, '\0');
   std::string out = "glTF";

@@ -34,6 +34,8 @@ GltfParts gltf_parts(const GltfScene& scene);
 // A .gltf whose buffer is a data: URI (`uri` empty) or the file `uri`.
 std::string gltf_text(const GltfScene& scene, const std::string& uri = "");
 std::string glb_bytes(const GltfScene& scene);
+// A GLB of a JSON chunk and a binary chunk (each padded to 4 bytes as the format asks).
+std::string glb_container(std::string json_chunk, std::string bin);
 
 // A 530-byte .gltf whose sparse accessor announces 400,000,000 positions: Assimp 5.2 allocates
 // them (4.8 GB) before it reads the one value, past the reader child's memory limit.
