@@ -47,6 +47,14 @@ file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(reebdex_core STATIC ${REEBDEX_CORE_SOURCES})
 target_include_directories(reebdex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reebdex_core PUBLIC Threads::Threads)
+if(REEBDEX_FUZZ)
+  # TBB's concurrent_hash_map (inlined into OpenVDB's mesh-to-volume code) walks its buckets
+  # through a sentinel pointer value (0x3) that it downcasts without dereferencing: UBSan's
+  # alignment check reports it at once. Not reebdex's code, nor reachable from the input: the
+  # check is off for the one file that includes OpenVDB, every other check stays on.
+  set_source_files_properties(core/wrapping/volumetric_wrap.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize=alignment)
+endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
                       ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath)
