@@ -67,4 +67,8 @@ struct TriangleMesh {
 
 double surface_area(const TriangleMesh& mesh);
 
+// The mesh as a soup of its triangles, for a stage whose output is cleaned like a file's (a
+// simplification, a wrap). Takes the positions; the mesh is left empty.
+PolygonSoup polygon_soup(TriangleMesh&& mesh);
+
 }  // namespace reebdex

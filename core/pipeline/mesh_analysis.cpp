@@ -63,10 +63,8 @@ std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget) {
     const int to = simplified.mesh.vertex_count();
     repairs.push_back(
         {"simplified", from - to, simplification_message(from, simplified) + message});
+    soup = polygon_soup(std::move(simplified.mesh));
     soup.reading_repairs = std::move(repairs);
-    soup.positions = std::move(simplified.mesh.positions);
-    soup.faces.reserve(simplified.mesh.triangles.size());
-    for (const Triangle& t : simplified.mesh.triangles) soup.faces.push_back({t[0], t[1], t[2]});
     return std::nullopt;
   } catch (const std::bad_alloc&) {
     return make_error("out_of_memory", "not enough memory to simplify the mesh");

@@ -21,19 +21,14 @@ Result<RepairedSurface> wrap_and_clean(PolygonSoup&& soup, const CleanOptions& c
   std::vector<Repair> repairs = std::move(soup.reading_repairs);
   soup = PolygonSoup{};
   if (!wrapped) return wrapped.error();
-  PolygonSoup wrap_soup_faces;
-  wrap_soup_faces.positions = std::move(wrapped->mesh.positions);
-  wrap_soup_faces.faces.reserve(wrapped->mesh.triangles.size());
-  for (const Triangle& t : wrapped->mesh.triangles)
-    wrap_soup_faces.faces.push_back({t[0], t[1], t[2]});
-  wrapped->mesh = TriangleMesh{};
-  auto clean = clean_mesh(wrap_soup_faces, clean_options, deadline);
+  // The reader's repairs, then the wrap's: clean_mesh reports a soup's own repairs first.
+  PolygonSoup wrap = polygon_soup(std::move(wrapped->mesh));
+  repairs.insert(repairs.end(), wrapped->repairs.begin(), wrapped->repairs.end());
+  wrap.reading_repairs = std::move(repairs);
+  auto clean = clean_mesh(wrap, clean_options, deadline);
   if (!clean) return clean.error();
   RepairedSurface out;
   out.clean = std::move(*clean);
-  repairs.insert(repairs.end(), wrapped->repairs.begin(), wrapped->repairs.end());
-  repairs.insert(repairs.end(), out.clean.repairs.begin(), out.clean.repairs.end());
-  out.clean.repairs = std::move(repairs);
   out.clean.dropped_area_fraction = wrapped->dropped_area_fraction;
   out.wrap = wrapped->deviation;
   return out;

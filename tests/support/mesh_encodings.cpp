@@ -91,10 +91,7 @@ std::string stl_binary(const TriangleMesh& mesh) {
 }
 
 PolygonSoup soup_of(const TriangleMesh& mesh) {
-  PolygonSoup soup;
-  soup.positions = mesh.positions;
-  for (const Triangle& t : mesh.triangles) soup.faces.push_back({t[0], t[1], t[2]});
-  return soup;
+  return polygon_soup(TriangleMesh(mesh));
 }
 
 }  // namespace reebdex::testing
