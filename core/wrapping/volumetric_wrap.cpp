@@ -27,7 +27,10 @@ using openvdb::Vec3I;
 using openvdb::Vec3s;
 using openvdb::Vec4I;
 
-// OpenVDB asks its interrupter between chunks of work: the analysis deadline.
+// OpenVDB asks its interrupter between chunks of work: the analysis deadline. Passed on as the
+// virtual base, NullInterrupter&, for which libopenvdb holds the mesh-to-volume code compiled
+// (explicit instantiation): with the derived type this file instantiated all of it again, 80 s of
+// its build (160 s under the fuzz build's sanitizers).
 class DeadlineInterrupter : public openvdb::util::NullInterrupter {
  public:
   explicit DeadlineInterrupter(const AnalysisDeadline& deadline) : deadline_(deadline) {}
@@ -173,7 +176,7 @@ std::vector<Vec3s> input_samples(const FloatSoup& soup) {
 
 WrapDeviation measure_deviation(const FloatGrid& udf, const Polygons& wrap, const FloatSoup& soup,
                                 const openvdb::math::Transform& xform,
-                                DeadlineInterrupter& interrupter) {
+                                openvdb::util::NullInterrupter& interrupter) {
   WrapDeviation deviation;
   openvdb::tools::GridSampler<FloatGrid, openvdb::tools::BoxSampler> to_input(udf);
   for (const Vec3s& p : wrap.points) {
@@ -224,7 +227,8 @@ Result<WrappedMesh> run_wrap(const PolygonSoup& soup, const WrapOptions& options
   const double voxel = 1.0 / options.resolution;
   const float offset = float(options.offset_voxels * voxel);
   openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(voxel);
-  DeadlineInterrupter interrupter(deadline);
+  DeadlineInterrupter deadline_interrupter(deadline);
+  openvdb::util::NullInterrupter& interrupter = deadline_interrupter;
   FloatGrid::Ptr udf = openvdb::tools::meshToUnsignedDistanceField<FloatGrid>(
       interrupter, *xform, input.points, input.triangles, std::vector<Vec4I>{},
       float(options.offset_voxels + 1));
