@@ -83,6 +83,9 @@ target_precompile_headers(reebdex_api PRIVATE <httplib.h> <nlohmann/json.hpp> <s
 file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
 target_link_libraries(reebdex PRIVATE reebdex_api reebdex_catalog reebdex_storage CLI11::CLI11)
+# The commands are argument parsing and printing around calls into the libraries (-O3): -O1 builds
+# them in about two thirds of the time, and what they time (bench, eval) is library code.
+target_compile_options(reebdex PRIVATE -O1)
 # CLI11 is header-only and large (11 s for a command's file without this, most of it CLI11).
 target_precompile_headers(reebdex PRIVATE <CLI/CLI.hpp> <httplib.h> <nlohmann/json.hpp> <string>
                           <vector>)

@@ -28,10 +28,10 @@ set(REEBDEX_TEST_PCH_OWNER "")
 foreach(test_file ${REEBDEX_TEST_FILES})
   get_filename_component(test_name ${test_file} NAME_WE)
   add_executable(${test_name} ${test_file})
-  # The code under test is built as released (-O3, in the libraries); the test files themselves
-  # need no more than -O1, which compiles them about a quarter faster and keeps the suite under
-  # its 15 minutes.
-  target_compile_options(${test_name} PRIVATE -O1)
+  # The code under test is built as released (-O3, in the libraries and tests/support); the test
+  # files themselves are only assertions and calls, built unoptimised: a third faster to compile
+  # than at -O1, which keeps the suite under its 15 minutes.
+  target_compile_options(${test_name} PRIVATE -O0)
   target_link_libraries(${test_name} PRIVATE reebdex_test_support reebdex_api reebdex_storage
                         GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
