@@ -89,6 +89,9 @@ target_compile_options(reebdex PRIVATE -O1)
 # CLI11 is header-only and large (11 s for a command's file without this, most of it CLI11).
 target_precompile_headers(reebdex PRIVATE <CLI/CLI.hpp> <httplib.h> <nlohmann/json.hpp> <string>
                           <vector>)
+# Loading that 185 MB header costs a file about 5 s: the files that use none of them skip it.
+set_source_files_properties(server/main.cpp server/labels_csv.cpp server/progress_bar.cpp
+                            server/mesh_files.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 if(REEBDEX_FUZZ)
   add_subdirectory(fuzz)

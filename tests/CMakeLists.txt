@@ -23,8 +23,10 @@ set(REEBDEX_CGAL_MESHES_DIR "${CMAKE_BINARY_DIR}/cgal-data/meshes" CACHE PATH
 file(GLOB_RECURSE REEBDEX_TEST_FILES CONFIGURE_DEPENDS core/test_*.cpp storage/test_*.cpp catalog/test_*.cpp api/test_*.cpp server/test_*.cpp)
 # GoogleTest, nlohmann::json and cpp-httplib's header are most of each test file's compile
 # time: they are compiled once, into the first test's precompiled header, which the others reuse
-# (they share its flags and definitions).
+# (they share its flags and definitions). The tests of core/ use neither JSON nor HTTP, and
+# loading that 170 MB header cost them more than it saved: theirs holds GoogleTest alone.
 set(REEBDEX_TEST_PCH_OWNER "")
+set(REEBDEX_CORE_TEST_PCH_OWNER "")
 foreach(test_file ${REEBDEX_TEST_FILES})
   get_filename_component(test_name ${test_file} NAME_WE)
   add_executable(${test_name} ${test_file})
@@ -40,7 +42,14 @@ foreach(test_file ${REEBDEX_TEST_FILES})
       REEBDEX_BINARY="$<TARGET_FILE:reebdex>"
       REEBDEX_IO_FAULT_PRELOAD="$<TARGET_FILE:reebdex_io_fault_preload>"
       REEBDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  if(NOT REEBDEX_TEST_PCH_OWNER)
+  if(test_file MATCHES "/tests/core/")
+    if(NOT REEBDEX_CORE_TEST_PCH_OWNER)
+      target_precompile_headers(${test_name} PRIVATE <gtest/gtest.h> <string> <vector>)
+      set(REEBDEX_CORE_TEST_PCH_OWNER ${test_name})
+    else()
+      target_precompile_headers(${test_name} REUSE_FROM ${REEBDEX_CORE_TEST_PCH_OWNER})
+    endif()
+  elseif(NOT REEBDEX_TEST_PCH_OWNER)
     target_precompile_headers(${test_name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>
                               <httplib.h> <string> <vector> <map> <filesystem>)
     set(REEBDEX_TEST_PCH_OWNER ${test_name})
