@@ -53,7 +53,8 @@ if(REEBDEX_FUZZ)
   # alignment check reports it at once. Not reebdex's code, nor reachable from the input: the
   # check is off for the one file that includes OpenVDB, every other check stays on.
   set_source_files_properties(core/wrapping/volumetric_wrap.cpp PROPERTIES COMPILE_OPTIONS
-                              -fno-sanitize=alignment)
+                              -fno-sanitize=alignment COMPILE_DEFINITIONS
+                              REEBDEX_WRAP_WITH_LIBRARY_INSTANCES)
 endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer

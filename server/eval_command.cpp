@@ -178,8 +178,7 @@ nlohmann::json analyses_json(const std::vector<EvaluatedModel>& models) {
       entry["wrap_deviation"] = {{"wrap_to_input_max", m.wrap->wrap_to_input_max},
                                  {"wrap_to_input_mean", m.wrap->wrap_to_input_mean},
                                  {"input_to_wrap_max", m.wrap->input_to_wrap_max},
-                                 {"input_to_wrap_mean", m.wrap->input_to_wrap_mean},
-                                 {"input_to_wrap_saturated", m.wrap->input_to_wrap_saturated}};
+                                 {"input_to_wrap_mean", m.wrap->input_to_wrap_mean}};
     out.push_back(std::move(entry));
   }
   return out;

@@ -3,6 +3,7 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
+#include <openvdb/tools/FastSweeping.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/VolumeToMesh.h>
@@ -27,10 +28,7 @@ using openvdb::Vec3I;
 using openvdb::Vec3s;
 using openvdb::Vec4I;
 
-// OpenVDB asks its interrupter between chunks of work: the analysis deadline. Passed on as the
-// virtual base, NullInterrupter&, for which libopenvdb holds the mesh-to-volume code compiled
-// (explicit instantiation): with the derived type this file instantiated all of it again, 80 s of
-// its build (160 s under the fuzz build's sanitizers).
+// OpenVDB asks its interrupter between chunks of work: the analysis deadline.
 class DeadlineInterrupter : public openvdb::util::NullInterrupter {
  public:
   explicit DeadlineInterrupter(const AnalysisDeadline& deadline) : deadline_(deadline) {}
@@ -39,6 +37,17 @@ class DeadlineInterrupter : public openvdb::util::NullInterrupter {
  private:
   const AnalysisDeadline& deadline_;
 };
+
+// The type OpenVDB's mesh-to-volume code is instantiated for. The fuzz build passes the virtual
+// base, NullInterrupter&, for which libopenvdb holds that code compiled (explicit instantiation):
+// instantiated here under the sanitizers it was 160 s of that build, the suite's longest file.
+// The release build instantiates it for the derived type, at -O3: its wraps measured 6-10 %
+// faster than with libopenvdb's code (m997.obj, 3 pairs).
+#ifdef REEBDEX_WRAP_WITH_LIBRARY_INSTANCES
+using WrapInterrupter = openvdb::util::NullInterrupter;
+#else
+using WrapInterrupter = DeadlineInterrupter;
+#endif
 
 // Triangles in a frame where the box's centre is at 0 and its diagonal is 1: floats (OpenVDB's
 // positions) are precise enough there whatever the file's units, and distances are already
@@ -94,6 +103,8 @@ FloatGrid::Ptr exterior_level_set(const FloatGrid& udf, float offset) {
   FloatGrid::Ptr solid = FloatGrid::create(udf.background() - offset);
   solid->setTransform(udf.transform().copy());
   openvdb::tools::copyFromDense(values, *solid, 0.0f);
+  // Blocks of one value become tiles, which fast sweeping (measure_deviation) refuses.
+  solid->tree().voxelizeActiveTiles();
   return solid;
 }
 
@@ -174,9 +185,14 @@ std::vector<Vec3s> input_samples(const FloatSoup& soup) {
   return samples;
 }
 
-WrapDeviation measure_deviation(const FloatGrid& udf, const Polygons& wrap, const FloatSoup& soup,
-                                const openvdb::math::Transform& xform,
-                                openvdb::util::NullInterrupter& interrupter) {
+// Wrap to input: the input's distance field at the wrap's vertices. Input to wrap: the wrap's
+// signed distance at the input's samples, by fast sweeping (the Eikonal equation solved over the
+// solid's voxels from its zero crossing, libopenvdb's sdfToSdf), so that parts hidden deep inside
+// the wrap get their whole distance. A distance field of the wrap's triangles (OpenVDB's
+// mesh-to-volume, as for the input) cost two thirds of a realworld file's analysis in a band of
+// 4 voxels, and saturated at it.
+WrapDeviation measure_deviation(const FloatGrid& udf, const FloatGrid& solid, const Polygons& wrap,
+                                const FloatSoup& soup) {
   WrapDeviation deviation;
   openvdb::tools::GridSampler<FloatGrid, openvdb::tools::BoxSampler> to_input(udf);
   for (const Vec3s& p : wrap.points) {
@@ -184,16 +200,11 @@ WrapDeviation measure_deviation(const FloatGrid& udf, const Polygons& wrap, cons
     deviation.wrap_to_input_max = std::max(deviation.wrap_to_input_max, d);
     deviation.wrap_to_input_mean += d / double(wrap.points.size());
   }
-  // A second distance field, of the wrap, in a band of 4 voxels (farther counts as 4).
-  constexpr float kBand = 4;
-  FloatGrid::Ptr wrap_udf = openvdb::tools::meshToUnsignedDistanceField<FloatGrid>(
-      interrupter, xform, wrap.points, wrap.triangles, std::vector<Vec4I>{}, kBand);
-  openvdb::tools::GridSampler<FloatGrid, openvdb::tools::BoxSampler> to_wrap(*wrap_udf);
+  FloatGrid::Ptr wrap_sdf = openvdb::tools::sdfToSdf(solid, 0.0f);
+  openvdb::tools::GridSampler<FloatGrid, openvdb::tools::BoxSampler> to_wrap(*wrap_sdf);
   const std::vector<Vec3s> samples = input_samples(soup);
-  const double band = wrap_udf->background();
   for (const Vec3s& p : samples) {
-    const double d = std::min(band, double(to_wrap.wsSample(p)));
-    deviation.input_to_wrap_saturated |= d >= 0.999 * band;
+    const double d = std::abs(double(to_wrap.wsSample(p)));
     deviation.input_to_wrap_max = std::max(deviation.input_to_wrap_max, d);
     deviation.input_to_wrap_mean += d / double(samples.size());
   }
@@ -214,9 +225,8 @@ Repair wrapped_repair(const WrappedMesh& w, const WrapOptions& options) {
               " voxels across the diagonal (voxel " + number(w.voxel_size) +
               "); deviation / diagonal: wrap to input max " + number(d.wrap_to_input_max) +
               " mean " + number(d.wrap_to_input_mean) + ", input to wrap max " +
-              (d.input_to_wrap_saturated ? ">=" : "") + number(d.input_to_wrap_max) + " mean " +
-              number(d.input_to_wrap_mean) + "; " + std::to_string(w.mesh.vertex_count()) +
-              " vertices"};
+              number(d.input_to_wrap_max) + " mean " + number(d.input_to_wrap_mean) + "; " +
+              std::to_string(w.mesh.vertex_count()) + " vertices"};
 }
 
 Result<WrappedMesh> run_wrap(const PolygonSoup& soup, const WrapOptions& options,
@@ -228,7 +238,7 @@ Result<WrappedMesh> run_wrap(const PolygonSoup& soup, const WrapOptions& options
   const float offset = float(options.offset_voxels * voxel);
   openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(voxel);
   DeadlineInterrupter deadline_interrupter(deadline);
-  openvdb::util::NullInterrupter& interrupter = deadline_interrupter;
+  WrapInterrupter& interrupter = deadline_interrupter;
   FloatGrid::Ptr udf = openvdb::tools::meshToUnsignedDistanceField<FloatGrid>(
       interrupter, *xform, input.points, input.triangles, std::vector<Vec4I>{},
       float(options.offset_voxels + 1));
@@ -246,7 +256,7 @@ Result<WrappedMesh> run_wrap(const PolygonSoup& soup, const WrapOptions& options
   if (signed_volume(wrap) < 0)
     for (Vec3I& t : wrap.triangles) std::swap(t[1], t[2]);
   if (auto stop = deadline.reached()) return *stop;
-  out.deviation = measure_deviation(*udf, wrap, input, *xform, interrupter);
+  out.deviation = measure_deviation(*udf, *solid, wrap, input);
   if (auto stop = deadline.reached()) return *stop;
   out.diagonal = input.diagonal;
   out.voxel_size = voxel * input.diagonal;

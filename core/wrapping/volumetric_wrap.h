@@ -34,11 +34,10 @@ struct WrapOptions {
 // Distances relative to the bounding box's diagonal of the input.
 struct WrapDeviation {
   double wrap_to_input_max = 0, wrap_to_input_mean = 0;  // over the wrap's vertices
-  // Over the input's vertices and face centroids (sampled). Distances beyond the measuring band
-  // count as the band's width (`input_to_wrap_saturated` says whether any did): parts hidden
-  // inside the wrap, such as a car's seats, are that far from it.
+  // Over the input's vertices and face centroids (sampled), by fast sweeping over the voxels
+  // (within a fraction of a voxel): parts hidden inside the wrap, such as a car's seats, are
+  // far from it, however deep.
   double input_to_wrap_max = 0, input_to_wrap_mean = 0;
-  bool input_to_wrap_saturated = false;
 };
 
 struct WrappedMesh {

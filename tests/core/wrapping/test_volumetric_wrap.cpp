@@ -115,13 +115,29 @@ TEST(VolumetricWrap, DeviationFromASphereIsTheOffsetWithinAVoxel) {
   EXPECT_LE(wrap.deviation.wrap_to_input_max, 2 * voxel);
   EXPECT_NEAR(wrap.deviation.input_to_wrap_mean, voxel, 0.25 * voxel);
   EXPECT_LE(wrap.deviation.input_to_wrap_max, 2 * voxel);
-  EXPECT_FALSE(wrap.deviation.input_to_wrap_saturated);
   // And measured independently: every wrap vertex is a voxel outside the unit sphere.
   for (const Vec3& p : wrap.mesh.positions)
     EXPECT_NEAR(norm(p), 1 + wrap.voxel_size, wrap.voxel_size);
   ASSERT_FALSE(wrap.repairs.empty());
   EXPECT_EQ(wrap.repairs[0].kind, "wrapped");
   EXPECT_EQ(wrap.repairs[0].count, wrap.mesh.vertex_count());
+}
+
+TEST(VolumetricWrap, PartHiddenDeepInsideIsMeasuredAtItsWholeDepth) {
+  // A sphere of radius 0.1 at the centre of the unit sphere: never meshed (it is not exterior),
+  // and 0.9 + a voxel from the wrap, 16 voxels deep; the measure once saturated at 4 voxels.
+  TriangleMesh inner = shapes::icosphere(3);
+  for (Vec3& p : inner.positions) p = 0.1 * p;
+  const WrappedMesh wrap = wrap_ok(soup_of_pieces({shapes::icosphere(3), inner}));
+  const double voxel = 1.0 / WrapOptions{}.resolution, diagonal = 2 * std::sqrt(3.0);
+  const double depth = 0.9 / diagonal + voxel;
+  // Fast sweeping's first-order scheme: within a quarter voxel near the wrap (the sphere above),
+  // within 5 % this deep (it measured 3.3 % short).
+  EXPECT_NEAR(wrap.deviation.input_to_wrap_max, depth, 0.05 * depth);
+  // Half the samples are on each sphere (as many triangles each).
+  EXPECT_NEAR(wrap.deviation.input_to_wrap_mean, (voxel + depth) / 2, 0.05 * depth);
+  EXPECT_NEAR(wrap.deviation.wrap_to_input_mean, voxel, 0.25 * voxel);
+  for (const Vec3& p : wrap.mesh.positions) EXPECT_GT(norm(p), 1.0);
 }
 
 TEST(VolumetricWrap, CavityOfAClosedShellIsNotMeshed) {
