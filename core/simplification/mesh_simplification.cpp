@@ -170,8 +170,11 @@ SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices,
     for (int c = 0; c < 3; ++c) indices[3 * t + c] = static_cast<unsigned>(mesh.triangles[t][c]);
   {
     const std::vector<float> positions = unit_float_positions(mesh.positions);
-    // A closed surface has about twice as many faces as vertices.
-    const std::size_t target_indices = 6 * static_cast<std::size_t>(target_vertices);
+    // A closed surface has about twice as many faces as vertices; slightly fewer (2V - 4 for a
+    // sphere), so a target just below the vertex count must not ask meshoptimizer for more
+    // indices than there are: its assertion would abort the process.
+    const std::size_t target_indices =
+        std::min(6 * static_cast<std::size_t>(target_vertices), indices.size());
     if (indices.size() / 3 <= options.halved_above_faces) {
       float error = 0;
       indices = collapse_edges(positions, indices, target_indices, 0, error);

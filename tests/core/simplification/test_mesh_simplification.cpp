@@ -102,6 +102,19 @@ TEST(MeshSimplification, KeepsInputVerticesInOrderAndLeavesSmallMeshesAlone) {
   }
 }
 
+// A sphere has 2V - 4 faces: a target of one vertex fewer once asked meshoptimizer for more
+// indices than the mesh has, and its assertion aborted the process (a 5,001-vertex TOSCA mesh
+// simplified for its spectrum; a 100,001-vertex upload for the analysis).
+TEST(MeshSimplification, TargetJustBelowTheVertexCountIsReachedWithoutAborting) {
+  const TriangleMesh sphere = shapes::icosphere(4);  // 2,562 vertices, 5,120 faces
+  const SimplifiedMesh s = simplify_mesh(sphere, sphere.vertex_count() - 1);
+  EXPECT_LE(s.mesh.vertex_count(), sphere.vertex_count());
+  EXPECT_GT(s.mesh.vertex_count(), sphere.vertex_count() - 10);
+  const SimplifiedMesh halved =
+      simplify_mesh(sphere, sphere.vertex_count() - 1, {.halved_above_faces = 1000});
+  EXPECT_LE(halved.mesh.vertex_count(), sphere.vertex_count());
+}
+
 TEST(MeshSimplification, PipelineReportsItAsARepair) {
   AnalysisOptions options;
   options.simplify_above = 10000;
