@@ -41,6 +41,10 @@ find_package(meshoptimizer CONFIG REQUIRED)
 find_library(OPENVDB_LIBRARY openvdb REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)  # OpenVDB's half floats, used by its grids' code inline
+# The Laplace-Beltrami spectrum (core/signatures/laplace_spectrum.cpp, the only file using them):
+# Spectra's shift-invert Lanczos over Eigen's sparse Cholesky. Both header-only.
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(spectra 1.0 CONFIG REQUIRED)
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -58,7 +62,7 @@ if(REEBDEX_FUZZ)
 endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
-                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath)
+                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra)
 
 # storage/: the SQLite index and the in-memory snapshot. No HTTP.
 file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)

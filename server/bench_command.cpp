@@ -30,16 +30,16 @@ struct BenchArguments {
   SettingTexts settings;
 };
 
-constexpr int kStages = 12;
-const char* kStageNames[kStages] = {"read",           "simplify",    "clean",      "connectivity",
-                                    "geodesic setup", "feature pts", "f",          "critical",
-                                    "Reeb graph",     "charts",      "signatures", "total"};
+constexpr int kStages = 13;
+const char* kStageNames[kStages] = {
+    "read",     "simplify",   "clean",  "connectivity", "geodesic setup", "feature pts", "f",
+    "critical", "Reeb graph", "charts", "signatures",   "spectrum",       "total"};
 
 std::array<double, kStages> stage_times(const MeshAnalysis& a) {
   const StageTimings& t = a.signature.timings_ms;
-  return {a.read_ms,        a.simplify_ms,    a.clean_ms,       t.connectivity,
-          t.geodesic_setup, t.feature_points, t.morse_function, t.critical_points,
-          t.reeb_graph,     t.charts,         t.signatures,     a.total_ms()};
+  return {a.read_ms,        a.simplify_ms,    a.clean_ms,        t.connectivity, t.geodesic_setup,
+          t.feature_points, t.morse_function, t.critical_points, t.reeb_graph,   t.charts,
+          t.signatures,     a.spectrum_ms,    a.total_ms()};
 }
 
 double median(std::vector<double> v) {

@@ -71,6 +71,22 @@ std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget) {
   }
 }
 
+// The spectrum of the analysed mesh, of its simplification when it has more vertices than the
+// spectrum's budget; none when no eigenvalues are asked for (collections made before the spectrum).
+Result<std::vector<double>> analysed_spectrum(const TriangleMesh& mesh,
+                                              const SpectrumOptions& options,
+                                              const AnalysisDeadline& deadline) {
+  if (options.eigenvalues == 0) return std::vector<double>{};
+  if (mesh.vertex_count() <= options.max_vertices)
+    return laplace_beltrami_spectrum(mesh, options.eigenvalues, deadline);
+  try {
+    const SimplifiedMesh coarse = simplify_mesh(mesh, options.max_vertices);
+    return laplace_beltrami_spectrum(coarse.mesh, options.eigenvalues, deadline);
+  } catch (const std::bad_alloc&) {
+    return make_error("out_of_memory", "not enough memory to simplify the mesh for its spectrum");
+  }
+}
+
 Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
                                   const AnalysisOptions& options) {
   if (!soup) return soup.error();
@@ -101,8 +117,14 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
   out.clean_ms = elapsed_ms(start);
   auto signature =
       compute_shape_signature(mesh, out.clean.genus, options.signature, options.deadline);
+  const auto spectrum_start = std::chrono::steady_clock::now();
+  auto spectrum = signature ? analysed_spectrum(mesh, options.spectrum, options.deadline)
+                            : Result<std::vector<double>>(signature.error());
+  out.spectrum_ms = elapsed_ms(spectrum_start);
   scale_positions(mesh.positions, -exponent);
   if (!signature) return signature.error();
+  if (!spectrum) return spectrum.error();
+  out.spectrum = std::move(*spectrum);
   out.signature = std::move(*signature);
   scale_lengths(out.signature, -exponent);
   return out;

@@ -11,6 +11,7 @@
 #include "core/pipeline/surface_repair.h"
 #include "core/reading/mesh_format.h"
 #include "core/reading/mesh_reader.h"
+#include "core/signatures/laplace_spectrum.h"
 #include "core/signatures/shape_signature.h"
 
 namespace reebdex {
@@ -22,6 +23,7 @@ struct AnalysisOptions {
   RepairMode repair = RepairMode::automatic;
   WrapOptions wrap;
   SignatureOptions signature;
+  SpectrumOptions spectrum;
   // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
   int min_vertices = 500;
   // Meshes with more vertices (after merging equal positions) are simplified to this many before
@@ -37,9 +39,10 @@ struct MeshAnalysis {
   CleanMesh clean;
   std::optional<WrapDeviation> wrap;  // the wrap's, when the wrap was analysed
   ShapeSignature signature;
-  double read_ms = 0, simplify_ms = 0, clean_ms = 0;
+  std::vector<double> spectrum;  // laplace_beltrami_spectrum of the analysed mesh
+  double read_ms = 0, simplify_ms = 0, clean_ms = 0, spectrum_ms = 0;
   double total_ms() const {
-    return read_ms + simplify_ms + clean_ms + signature.timings_ms.total();
+    return read_ms + simplify_ms + clean_ms + signature.timings_ms.total() + spectrum_ms;
   }
 };
 
