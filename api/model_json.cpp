@@ -1,6 +1,7 @@
 #include "api/model_json.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "api/settings_json.h"
@@ -64,9 +65,13 @@ nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
       matches.push_back({{"query_chart", m.query_chart},
                          {"model_chart", m.model_chart},
                          {"distance", m.distance}});
+    // The parts of the distance; no spectral part for a model analysed without a spectrum.
+    const bool has_spectrum = r.spectral != std::numeric_limits<double>::max();
     results.push_back({{"id", collection.ids[r.index]},
                        {"label", collection.labels[r.index]},
                        {"distance", r.distance},
+                       {"rcu", r.rcu},
+                       {"spectral", has_spectrum ? nlohmann::json(r.spectral) : nlohmann::json()},
                        {"matches", matches}});
   }
   return results;

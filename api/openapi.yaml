@@ -741,7 +741,18 @@ components:
       properties:
         id: {type: string}
         label: {type: string}
-        distance: {type: number}
+        distance:
+          type: number
+          description: as the collection's `ranking` setting ranks (fused by default)
+        rcu:
+          type: number
+          description: the Reeb charts' matching distance (a part of `distance`)
+        spectral:
+          type: number
+          nullable: true
+          description: |
+            the distance between the log Laplace-Beltrami spectra (the other part); null for a
+            model of a collection made without spectra (`eigenvalues` 0)
         matches:
           type: array
           items:

@@ -23,7 +23,7 @@ Result<SearchAnswer> Catalog::search(const std::string& collection, std::string_
       analyse(bytes, format, (*before)->settings.analysis, &answer.analysis_ms);
   if (!analysis) return analysis.error();
   answer.analysis = std::move(*analysis);
-  answer.query = chart_set(answer.analysis.signature);
+  answer.query = chart_set(answer.analysis.signature, answer.analysis.spectrum);
   // Ranked against the collection as it is now, so that a write during the analysis is seen;
   // unless a reindex changed its settings meanwhile: the query's charts are those of the old
   // settings, and so are the charts of the snapshot taken before.

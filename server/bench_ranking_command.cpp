@@ -32,7 +32,8 @@ std::vector<ChartSet> real_chart_sets(const std::string& dir, const AnalysisOpti
   std::sort(files.begin(), files.end());
   std::vector<std::optional<ChartSet>> sets(files.size());
   parallel_for(files.size(), 0, [&](std::size_t i) {
-    if (auto a = analyse_mesh_file(files[i], options)) sets[i] = chart_set(a->signature);
+    if (auto a = analyse_mesh_file(files[i], options))
+      sets[i] = chart_set(a->signature, a->spectrum);
   });
   std::vector<ChartSet> out;
   for (auto& s : sets)

@@ -2,6 +2,7 @@
 // Retrieval metrics) of the method and of the paper's baselines (docs/matching.md, Baselines) on a
 // labelled set, in the paper's table format.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -30,7 +31,7 @@ namespace {
 // What `reebdex eval` was asked to evaluate and write.
 struct EvalArguments {
   std::string dir, labels;
-  std::vector<std::string> methods;  // rcu, hba, d2
+  std::vector<std::string> methods;  // kMethods
   std::string matrix, plot;          // files to write; empty: none
   bool json = false;
   int threads = 0;  // 0: one per core
@@ -42,6 +43,7 @@ struct EvaluatedModel {
   std::string file, label;
   ChartSet charts;
   D2Histogram d2{};
+  std::vector<double> spectrum;       // laplace_beltrami_spectrum
   int vertices = 0;                   // as analysed (after repairs, simplification or a wrap)
   double analysis_ms = 0;             // read, clean and signature, on one of the eval's threads
   std::vector<Repair> repairs;        // what was done to the file's mesh to analyse it
@@ -71,8 +73,9 @@ std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
     if (analysis) {
       model = EvaluatedModel{file,
                              label,
-                             chart_set(analysis->signature),
+                             chart_set(analysis->signature, analysis->spectrum),
                              d2_distribution(analysis->clean.mesh),
+                             analysis->spectrum,
                              analysis->clean.mesh.vertex_count(),
                              analysis->total_ms(),
                              analysis->clean.repairs,
@@ -169,11 +172,9 @@ nlohmann::json analyses_json(const std::vector<EvaluatedModel>& models) {
     nlohmann::json repairs = nlohmann::json::array();
     for (const Repair& r : m.repairs)
       repairs.push_back({{"kind", r.kind}, {"count", r.count}, {"message", r.message}});
-    nlohmann::json entry = {{"file", m.file},
-                            {"label", m.label},
-                            {"vertices", m.vertices},
-                            {"analysis_ms", m.analysis_ms},
-                            {"repairs", repairs}};
+    nlohmann::json entry = {{"file", m.file},         {"label", m.label},
+                            {"vertices", m.vertices}, {"analysis_ms", m.analysis_ms},
+                            {"repairs", repairs},     {"spectrum", m.spectrum}};
     if (m.wrap)
       entry["wrap_deviation"] = {{"wrap_to_input_max", m.wrap->wrap_to_input_max},
                                  {"wrap_to_input_mean", m.wrap->wrap_to_input_mean},
@@ -233,26 +234,39 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
+// Every method eval knows, in the order `--method all` reports them.
+const std::vector<std::string> kMethods = {"fused", "rcu", "spectral", "hba", "d2"};
+
+std::string method_title(const std::string& method) {
+  if (method == "rcu" || method == "hba" || method == "d2") {
+    std::string upper = method;
+    for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
+    return upper;
+  }
+  return method;
+}
+
 std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& args) {
   CommandApp app("eval",
                  "Leave-one-out NN, tiers, E-measure and DCG of the methods on a labelled set.");
   add_required(app, "DIR", args.dir, "", "the folder of the meshes");
   add_required(app, "--labels", args.labels, "labels.csv", "file,class per mesh of DIR");
-  std::string methods = "rcu";
+  std::string methods = "fused";
   app.add_option("--method", methods,
-                 "rcu (Reeb charts), hba (chart areas and f-spans), d2 (shape distribution), "
-                 "several separated by commas, or all")
+                 "fused (the default ranking: Reeb charts and spectrum), rcu (Reeb charts), "
+                 "spectral (Laplace-Beltrami spectrum), hba (chart areas and f-spans), d2 (shape "
+                 "distribution), several separated by commas, or all")
       ->capture_default_str()
-      ->type_name("rcu|hba|d2|all")
+      ->type_name("fused|rcu|spectral|hba|d2|all")
       ->check(accepting(
           [](const std::string& text) {
             const auto list = split_list(text);
             if (list.size() == 1 && list[0] == "all") return true;
             for (const auto& m : list)
-              if (m != "rcu" && m != "hba" && m != "d2") return false;
+              if (std::find(kMethods.begin(), kMethods.end(), m) == kMethods.end()) return false;
             return !list.empty();
           },
-          "rcu, hba, d2 (several separated by commas) or all"));
+          "fused, rcu, spectral, hba, d2 (several separated by commas) or all"));
   app.add_option("--matrix", args.matrix, "write the first method's distance matrix")
       ->type_name("OUT.csv");
   app.add_option("--plot", args.plot, "write the methods' precision-recall curves")
@@ -262,7 +276,7 @@ std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& ar
   add_setting_flags(app, args.settings);
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   args.methods = split_list(methods);
-  if (args.methods.size() == 1 && args.methods[0] == "all") args.methods = {"rcu", "hba", "d2"};
+  if (args.methods.size() == 1 && args.methods[0] == "all") args.methods = kMethods;
   return std::nullopt;
 }
 
@@ -286,11 +300,15 @@ int run_eval(const EvalArguments& args) {
   std::vector<MethodResult> results;
   for (const auto& method : args.methods) {
     MethodResult r;
-    r.name = method == "rcu" ? "RCU" : method == "hba" ? "HBA" : "D2";
+    r.name = method_title(method);
     if (method == "d2") {
       r.distances = d2_matrix(models);
     } else {
+      // The collection's chart settings and spectral weight, whatever its ranking setting.
       ModelDistanceOptions o = settings.distance;
+      o.method = method == "fused"      ? RankingMethod::fused
+                 : method == "spectral" ? RankingMethod::spectral
+                                        : RankingMethod::rcu;
       if (method == "hba") o.metric = ChartMetric::attributes_l1;
       r.distances = chart_matrix(models, o, threads);
     }

@@ -6,6 +6,7 @@
 #include "storage/name_validation.h"
 #include "storage/settings_table.h"
 #include "storage/snapshot_edits.h"
+#include "storage/spectrum_table.h"
 #include "storage/utc_timestamp.h"
 
 namespace reebdex {
@@ -39,6 +40,8 @@ Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t 
   }
   Result<bool> charts = insert_charts(connection, model_row, model.charts);
   if (!charts) return charts.error();
+  Result<bool> spectrum = write_spectrum(connection, model_row, model.spectrum);
+  if (!spectrum) return spectrum.error();
   return existing ? existing->summary.created_at : model.row.summary.created_at;
 }
 
@@ -139,6 +142,7 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     Result<bool> done = update_model_analysis(connection, m.row, r);
     if (done) done = delete_charts(connection, m.row);
     if (done) done = insert_charts(connection, m.row, r.charts);
+    if (done) done = write_spectrum(connection, m.row, r.spectrum);
     if (!done) return done.error();
   }
   if (Result<bool> done = write_settings(connection, owner->row, settings); !done)

@@ -72,6 +72,7 @@ struct RebuiltCharts {
   int vertices = 0, faces = 0, genus = 0;
   double surface_area = 0;
   std::vector<StoredChart> charts;
+  std::vector<double> spectrum;  // the eigenvalues, as stored; empty: none
   ChartSet chart_set;
 };
 RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,

@@ -34,6 +34,7 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   prepared.row.mesh_size = static_cast<std::int64_t>(model.mesh_bytes.size());
   prepared.row.compressed_mesh = std::move(*compressed);
   prepared.charts = std::move(analysed.charts);
+  prepared.spectrum = std::move(analysed.spectrum);
   prepared.chart_set = std::move(analysed.chart_set);
   return prepared;
 }
@@ -48,7 +49,8 @@ RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
   rebuilt.genus = analysis.signature.genus;
   rebuilt.surface_area = analysis.signature.surface_area;
   rebuilt.charts = stored_charts(analysis.signature);
-  rebuilt.chart_set = chart_set_from_stored(rebuilt.charts);
+  rebuilt.spectrum = analysis.spectrum;
+  rebuilt.chart_set = chart_set_from_stored(rebuilt.charts, rebuilt.spectrum);
   return rebuilt;
 }
 

@@ -89,6 +89,17 @@ INSERT INTO collection_settings (collection_id, key, value)
   FROM collections c;
 )sql";
 
+// Version 3. Each model's Laplace-Beltrami eigenvalues (storage/spectrum_table.h), in a table of
+// their own: a column added to models would come after the mesh BLOB, which loading the snapshot
+// must not read through. Models stored before have no row; their collections read
+// eigenvalues = 0 and method = rcu (core/pipeline/collection_settings.cpp), as they were made.
+const char* const kVersion3 = R"sql(
+CREATE TABLE spectra (
+  model_id INTEGER PRIMARY KEY REFERENCES models(id) ON DELETE CASCADE,
+  eigenvalues BLOB NOT NULL
+);
+)sql";
+
 Result<int> user_version(SqliteConnection& connection) {
   Result<SqliteStatement> statement = connection.prepare("PRAGMA user_version");
   if (!statement) return statement.error();
@@ -119,6 +130,7 @@ std::span<const SchemaMigration> schema_migrations() {
   static const SchemaMigration kMigrations[] = {
       {"collections, models and charts", kVersion1},
       {"the settings of each collection", kVersion2},
+      {"the spectrum of each model", kVersion3},
   };
   return kMigrations;
 }

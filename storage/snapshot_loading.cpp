@@ -3,6 +3,7 @@
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/model_table.h"
+#include "storage/spectrum_table.h"
 #include "storage/stored_chart.h"
 
 namespace reebdex {
@@ -10,6 +11,7 @@ namespace {
 
 Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnection& connection,
                                                                   ChartReader& charts,
+                                                                  SpectrumReader& spectra,
                                                                   const CollectionRow& row) {
   Result<std::vector<ModelKey>> keys = model_keys(connection, row.row);
   if (!keys) return keys.error();
@@ -23,9 +25,11 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
   for (ModelKey& key : *keys) {
     Result<std::vector<StoredChart>> stored = charts.charts_of(key.row);
     if (!stored) return stored.error();
+    Result<std::vector<double>> spectrum = spectra.spectrum_of(key.row);
+    if (!spectrum) return spectrum.error();
     collection->ids.push_back(std::move(key.id));
     collection->labels.push_back(std::move(key.label));
-    collection->charts.push_back(chart_set_from_stored(*stored));
+    collection->charts.push_back(chart_set_from_stored(*stored, *spectrum));
   }
   return std::shared_ptr<const CollectionSnapshot>(std::move(collection));
 }
@@ -37,10 +41,12 @@ Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& con
   if (!rows) return rows.error();
   Result<ChartReader> charts = ChartReader::prepare(connection);
   if (!charts) return charts.error();
+  Result<SpectrumReader> spectra = SpectrumReader::prepare(connection);
+  if (!spectra) return spectra.error();
   auto snapshot = std::make_shared<IndexSnapshot>();
   for (const CollectionRow& row : *rows) {
     Result<std::shared_ptr<const CollectionSnapshot>> collection =
-        load_collection(connection, *charts, row);
+        load_collection(connection, *charts, *spectra, row);
     if (!collection) return collection.error();
     snapshot->collections.push_back(std::move(*collection));
   }

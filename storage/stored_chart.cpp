@@ -1,5 +1,7 @@
 #include "storage/stored_chart.h"
 
+#include "core/matching/spectral_distance.h"
+
 namespace reebdex {
 namespace {
 
@@ -29,7 +31,8 @@ std::vector<StoredChart> stored_charts(const ShapeSignature& shape) {
   return charts;
 }
 
-ChartSet chart_set_from_stored(std::span<const StoredChart> charts) {
+ChartSet chart_set_from_stored(std::span<const StoredChart> charts,
+                               const std::vector<double>& eigenvalues) {
   std::vector<GroupedChart> grouped;
   grouped.reserve(charts.size());
   for (const StoredChart& c : charts) {
@@ -39,7 +42,9 @@ ChartSet chart_set_from_stored(std::span<const StoredChart> charts) {
     grouped.push_back(
         {group, chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, c.samples)});
   }
-  return chart_set(grouped);
+  ChartSet set = chart_set(grouped);
+  set.log_spectrum = log_spectrum(eigenvalues);
+  return set;
 }
 
 }  // namespace reebdex

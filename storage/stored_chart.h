@@ -28,7 +28,9 @@ struct StoredChart {
 std::vector<StoredChart> stored_charts(const ShapeSignature& shape);
 
 // The ChartSet chart_set(shape) gives, bit for bit, from stored_charts(shape) in chart_index
-// order: each chart's group and descriptor passed to core's one ChartSet builder.
-ChartSet chart_set_from_stored(std::span<const StoredChart> charts);
+// order: each chart's group and descriptor passed to core's one ChartSet builder; with the
+// stored eigenvalues, the log spectrum chart_set(shape, eigenvalues) gives.
+ChartSet chart_set_from_stored(std::span<const StoredChart> charts,
+                               const std::vector<double>& eigenvalues = {});
 
 }  // namespace reebdex

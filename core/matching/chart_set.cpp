@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/matching/spectral_distance.h"
+
 namespace reebdex {
 
 void compute_log_signature(ChartDescriptor& chart) {
@@ -47,6 +49,12 @@ ChartSet chart_set(const ShapeSignature& shape) {
     charts.push_back(
         {chart_group(shape, c), chart_descriptor(c.id, c.area_ratio, c.f_span_ratio, c.signature)});
   return chart_set(charts);
+}
+
+ChartSet chart_set(const ShapeSignature& shape, const std::vector<double>& eigenvalues) {
+  ChartSet set = chart_set(shape);
+  set.log_spectrum = log_spectrum(eigenvalues);
+  return set;
 }
 
 }  // namespace reebdex

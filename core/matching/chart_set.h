@@ -1,6 +1,7 @@
 // What ranking keeps of a shape: its charts' types, attributes and signatures, split by type
-// because disks are only ever matched with disks and annuli with annuli. Compact (one chart is
-// 524 bytes) so that tens of thousands of models stay in memory.
+// because disks are only ever matched with disks and annuli with annuli, and the logarithms of its
+// Laplace-Beltrami spectrum. Compact (one chart is 524 bytes, the spectrum 80) so that tens of
+// thousands of models stay in memory.
 #pragma once
 
 #include <span>
@@ -31,6 +32,9 @@ struct ChartSet {
   std::vector<ChartDescriptor> disks;  // those around minima of f (feature points) first
   std::vector<ChartDescriptor> annuli;
   std::size_t minimum_disks = 0;  // disks[0, minimum_disks) hold a minimum, the rest a maximum
+  // log_spectrum() of the shape's eigenvalues; empty for a model analysed without (collections
+  // made before the spectrum, whose ranking is by charts alone).
+  std::vector<float> log_spectrum{};
 
   std::size_t size() const { return disks.size() + annuli.size(); }
 };
@@ -49,5 +53,8 @@ ChartSet chart_set(std::span<const GroupedChart> charts);
 // A disk whose lower node is a minimum of f holds a feature point: a minimum disk.
 ChartGroup chart_group(const ShapeSignature& shape, const ReebChart& chart);
 ChartSet chart_set(const ShapeSignature& shape);
+// The shape's charts and its spectrum's eigenvalues (MeshAnalysis::spectrum), as ranking keeps
+// them.
+ChartSet chart_set(const ShapeSignature& shape, const std::vector<double>& eigenvalues);
 
 }  // namespace reebdex

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "core/matching/spectral_distance.h"
 
 namespace reebdex {
 namespace {
@@ -95,13 +98,28 @@ double ModelMatcher::total(const ChartSet& query, const ChartSet& model,
   return options_.normalise_by_charts && charts > 0 ? sum / charts : sum;
 }
 
+double ModelMatcher::combined(double rcu, double spectral) const {
+  if (options_.method == RankingMethod::rcu) return rcu;
+  if (options_.method == RankingMethod::spectral) return spectral;
+  // Without a spectrum on either side there is nothing to fuse: the charts alone.
+  if (spectral == std::numeric_limits<double>::max()) return rcu;
+  return fused_distance(rcu, spectral, options_.spectral_weight);
+}
+
 double ModelMatcher::distance(const ChartSet& query, const ChartSet& model) {
-  return total(query, model, nullptr);
+  const double spectral = options_.method == RankingMethod::rcu
+                              ? 0.0
+                              : spectral_distance(query.log_spectrum, model.log_spectrum);
+  const double rcu =
+      options_.method == RankingMethod::spectral ? 0.0 : total(query, model, nullptr);
+  return combined(rcu, spectral);
 }
 
 ModelDistance ModelMatcher::distance_with_matches(const ChartSet& query, const ChartSet& model) {
   ModelDistance out;
-  out.distance = total(query, model, &out.matches);
+  out.rcu = total(query, model, &out.matches);
+  out.spectral = spectral_distance(query.log_spectrum, model.log_spectrum);
+  out.distance = combined(out.rcu, out.spectral);
   return out;
 }
 

@@ -17,6 +17,13 @@ enum class ChartMetric {
   attributes_l1,     // the paper's HBA row: |area ratio| + |f-span ratio| differences only
 };
 
+// What a model distance is made of (docs/matching.md, Spectral term).
+enum class RankingMethod {
+  rcu,       // the charts' optimal matching alone (the paper)
+  spectral,  // the Laplace-Beltrami spectra alone (ShapeDNA)
+  fused,     // fused_distance of the two
+};
+
 enum class UnmatchedCost {
   free,      // left-over charts cost nothing
   constant,  // each left-over chart costs unmatched_price
@@ -37,6 +44,10 @@ struct ModelDistanceOptions {
   // Match disks around minima of f (the feature points' tips) only with each other, and disks
   // around maxima (where geodesic fronts meet) only with each other.
   bool split_disks_by_extremum = false;
+  // When both shapes have a spectrum; a shape without one is ranked by its charts alone (fused),
+  // or last (spectral).
+  RankingMethod method = RankingMethod::fused;
+  double spectral_weight = 0.95;  // w of fused_distance, chosen on the development sets
 };
 
 struct ChartMatch {
@@ -45,7 +56,9 @@ struct ChartMatch {
 };
 
 struct ModelDistance {
-  double distance = 0;
+  double distance = 0;  // as the method ranks
+  double rcu = 0;       // the parts: the charts' matching and the spectra's distance
+  double spectral = 0;
   std::vector<ChartMatch> matches;
 };
 
@@ -57,13 +70,16 @@ class ModelMatcher {
  public:
   explicit ModelMatcher(ModelDistanceOptions options = {}) : options_(options) {}
 
+  // As the method ranks; only the parts the method needs are computed.
   double distance(const ChartSet& query, const ChartSet& model);
+  // With both parts and the chart matches, whatever the method.
   ModelDistance distance_with_matches(const ChartSet& query, const ChartSet& model);
 
   const ModelDistanceOptions& options() const { return options_; }
 
  private:
   double total(const ChartSet& query, const ChartSet& model, std::vector<ChartMatch>* matches);
+  double combined(double rcu, double spectral) const;
   double match_type(std::span<const ChartDescriptor> a, std::span<const ChartDescriptor> b,
                     std::vector<ChartMatch>* matches);
   double unmatched_cost(const ChartDescriptor& c) const;

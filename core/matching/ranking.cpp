@@ -54,7 +54,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const Char
   ModelMatcher matcher(options);
   for (std::size_t r = 0; r < top; ++r) {
     ModelDistance m = matcher.distance_with_matches(query, models[order[r]]);
-    out.push_back({order[r], d[order[r]], std::move(m.matches)});
+    out.push_back({order[r], d[order[r]], m.rcu, m.spectral, std::move(m.matches)});
   }
   return out;
 }

@@ -20,7 +20,7 @@ struct SettingField {
 using S = CollectionSettings;
 constexpr double kCount = 1e9;  // caps and counts: whatever an int64 and a size_t both hold
 
-const std::array<SettingField, 18> kFields{{
+const std::array<SettingField, 22> kFields{{
     {{"persistence", SettingKind::real,
       "Reeb graph branches with an f-span below this fraction of max f are cancelled"},
      0,
@@ -104,6 +104,23 @@ const std::array<SettingField, 18> kFields{{
      {},
      [](const S& s) { return double(s.analysis.wrap.resolution); },
      [](S& s, double v) { s.analysis.wrap.resolution = int(v); }},
+    // Indexes written before the spectrum have none: 0 eigenvalues.
+    {{"eigenvalues", SettingKind::integer,
+      "Laplace-Beltrami eigenvalues kept of each model (0: no spectrum)", true, "0"},
+     0,
+     200,
+     false,
+     {},
+     [](const S& s) { return double(s.analysis.spectrum.eigenvalues); },
+     [](S& s, double v) { s.analysis.spectrum.eigenvalues = int(v); }},
+    {{"spectrum_vertices", SettingKind::integer,
+      "meshes with more vertices are simplified to this many for their spectrum", true, "5000"},
+     500,
+     kCount,
+     false,
+     {},
+     [](const S& s) { return double(s.analysis.spectrum.max_vertices); },
+     [](S& s, double v) { s.analysis.spectrum.max_vertices = int(v); }},
     {{"chart_metric", SettingKind::choice,
       "chart distance: l1 (the paper's), log (L1 on log lambda) or attributes (HBA)"},
      0,
@@ -165,6 +182,24 @@ const std::array<SettingField, 18> kFields{{
      {},
      [](const S& s) { return s.distance.split_disks_by_extremum ? 1.0 : 0.0; },
      [](S& s, double v) { s.distance.split_disks_by_extremum = v != 0; }},
+    // Indexes written before the spectrum ranked by charts alone.
+    {{"ranking", SettingKind::choice,
+      "ranking: rcu (Reeb charts), spectral (Laplace-Beltrami spectrum) or fused (both)", true,
+      "rcu"},
+     0,
+     0,
+     false,
+     {"rcu", "spectral", "fused"},
+     [](const S& s) { return double(int(s.distance.method)); },
+     [](S& s, double v) { s.distance.method = RankingMethod(int(v)); }},
+    {{"spectral_weight", SettingKind::real, "w of the fused distance rcu^(1-w) * spectral^w", true,
+      "0.95"},
+     0,
+     1,
+     false,
+     {},
+     [](const S& s) { return s.distance.spectral_weight; },
+     [](S& s, double v) { s.distance.spectral_weight = v; }},
     {{"signature_version", SettingKind::integer,
       "the version of the signature code that made the charts (set by reebdex)", false},
      1,
@@ -308,6 +343,10 @@ std::optional<Error> set_settings(CollectionSettings& settings, const SettingTex
                                   bool internal) {
   for (const auto& [name, text] : changes)
     if (auto refused = set_setting(settings, name, text, internal)) return refused;
+  if (settings.distance.method != RankingMethod::rcu && settings.analysis.spectrum.eigenvalues == 0)
+    return make_error("invalid_setting", "ranking " + setting_text(settings, "ranking") +
+                                             " ranks by the spectrum: eigenvalues must be at "
+                                             "least 1");
   return std::nullopt;
 }
 

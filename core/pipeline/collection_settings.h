@@ -54,7 +54,8 @@ std::string setting_text(const CollectionSettings& settings, std::string_view na
 // another value than reebdex's own (unless `internal`, for reading stored settings back).
 std::optional<Error> set_setting(CollectionSettings& settings, std::string_view name,
                                  std::string_view text, bool internal = false);
-// Every pair in order; the first refusal stops.
+// Every pair in order; the first refusal stops. Then "invalid_setting" if the settings contradict
+// each other: a method that ranks by the spectrum with no eigenvalues kept.
 std::optional<Error> set_settings(CollectionSettings& settings, const SettingTexts& changes,
                                   bool internal = false);
 

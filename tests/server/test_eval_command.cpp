@@ -38,7 +38,7 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["models"], 100);
-  ASSERT_EQ(j["methods"].size(), 3u);
+  ASSERT_EQ(j["methods"].size(), 5u);
   for (const auto& m : j["methods"]) {
     for (const char* key : {"nn", "first_tier", "second_tier", "e_measure", "dcg"}) {
       const double x = m["scores"][key];
@@ -48,7 +48,11 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
     EXPECT_EQ(m["per_class"].size(), 7u);
     EXPECT_EQ(m["precision_recall"].size(), 21u);
   }
-  EXPECT_EQ(j["methods"][0]["method"], "RCU");
+  EXPECT_EQ(j["methods"][0]["method"], "fused");
+  EXPECT_EQ(j["methods"][1]["method"], "RCU");
+  EXPECT_EQ(j["methods"][2]["method"], "spectral");
+  // With the kinds, the default ranks every query's class first (README, Quality on TOSCA).
+  EXPECT_EQ(j["methods"][0]["scores"]["nn"], 1.0);
   // One entry a model analysed: what was analysed, how long it took, what was repaired.
   ASSERT_EQ(j["analyses"].size(), 100u);
   for (const auto& a : j["analyses"]) {
@@ -58,6 +62,7 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
     EXPECT_LE(a["vertices"].get<int>(), 5010) << a.dump();
     EXPECT_GT(a["analysis_ms"].get<double>(), 0);
     ASSERT_TRUE(a["repairs"].is_array());
+    EXPECT_EQ(a["spectrum"].size(), 20u) << a["file"];  // the default eigenvalues
     for (const auto& r : a["repairs"]) {
       EXPECT_NE(r["kind"], "wrapped") << a.dump();
       EXPECT_NE(r["kind"], "simplified") << a.dump();
@@ -65,7 +70,7 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
   }
   EXPECT_EQ(j["analyses"][0]["file"], "cat0.off");
   // Pose-invariant charts beat the pose-sensitive global D2 on this articulated set.
-  EXPECT_GT(j["methods"][0]["scores"]["first_tier"], j["methods"][2]["scores"]["first_tier"]);
+  EXPECT_GT(j["methods"][1]["scores"]["first_tier"], j["methods"][4]["scores"]["first_tier"]);
 
   std::istringstream csv(read_file(matrix));
   std::string header, row;
@@ -114,7 +119,7 @@ TEST(EvalCommand, TableHasThePapersColumns) {
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("| method | NN | 1st tier | 2nd tier | E-measure | DCG |"),
             std::string::npos);
-  EXPECT_NE(r.out.find("| RCU |"), std::string::npos);
+  EXPECT_NE(r.out.find("| fused |"), std::string::npos);  // the default method
   EXPECT_NE(r.out.find("most frequent wrong first results"), std::string::npos);
 }
 

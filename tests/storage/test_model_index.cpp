@@ -191,7 +191,8 @@ TEST_F(ModelIndexTest, ExistingModelIsKeptUnlessReplaced) {
   const auto c = index->snapshot()->find("c");
   ASSERT_EQ(c->ids.size(), 1u);
   EXPECT_EQ(c->labels[0], "second");
-  EXPECT_TRUE(same_set(c->charts[0], chart_set(sample("dog0").analysis.signature)));
+  EXPECT_TRUE(same_set(c->charts[0], chart_set(sample("dog0").analysis.signature,
+                                               sample("dog0").analysis.spectrum)));
   EXPECT_EQ(index->mesh("c", "m")->bytes, sample("dog0").bytes);
   // The old version is still what `before` shows: readers holding it are unaffected.
   EXPECT_EQ(before->find("c")->labels[0], "first");
@@ -208,7 +209,8 @@ TEST_F(ModelIndexTest, SnapshotHoldsTheChartSetsOfTheAnalyses) {
   for (std::size_t i = 0; i < c->ids.size(); ++i) {
     const Sample& s = sample(c->ids[i]);
     EXPECT_EQ(c->labels[i], s.label);
-    EXPECT_TRUE(same_set(c->charts[i], chart_set(s.analysis.signature))) << s.id;
+    EXPECT_TRUE(same_set(c->charts[i], chart_set(s.analysis.signature, s.analysis.spectrum)))
+        << s.id;
   }
 }
 
@@ -240,7 +242,8 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   EXPECT_EQ(c->ids.size(), ids.size() - 1);
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM models"), std::int64_t(ids.size()) - 1);
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 4);
+  // collections, collection_settings, models, charts, spectra: nothing else was made.
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 5);
 }
 
 TEST_F(ModelIndexTest, InvalidNamesAreRefusedEverywhere) {

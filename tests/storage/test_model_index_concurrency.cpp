@@ -29,7 +29,8 @@ std::string numbered_id(const char* prefix, int i) {
 TEST_F(ModelIndexTest, ReadersNeverSeeATornSnapshot) {
   const std::size_t n = samples().size();
   std::vector<ChartSet> expected;
-  for (const Sample& s : samples()) expected.push_back(chart_set(s.analysis.signature));
+  for (const Sample& s : samples())
+    expected.push_back(chart_set(s.analysis.signature, s.analysis.spectrum));
   auto index = open_index();
   ASSERT_TRUE(index->create_collection("busy"));
   ASSERT_TRUE(index->create_collection("quiet"));

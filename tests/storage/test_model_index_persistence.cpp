@@ -41,6 +41,9 @@ TEST_F(ModelIndexTest, ReopeningFindsEverythingAsItWas) {
   }
   auto index = open_index();
   ASSERT_TRUE(index);
+  // Spectra included: a default collection keeps 20 eigenvalues of each model.
+  ASSERT_FALSE(before->find("first")->charts.empty());
+  EXPECT_EQ(before->find("first")->charts[0].log_spectrum.size(), 20u);
   expect_same_snapshot(*before, *index->snapshot());
   EXPECT_EQ(index->snapshot()->collections.size(), 3u);
   EXPECT_TRUE(index->snapshot()->find("empty")->ids.empty());
@@ -99,6 +102,44 @@ TEST_F(ModelIndexTest, DamagedStoredMeshIsCorrupt) {
   EXPECT_EQ(index->mesh("c", "sphere").error().code, "storage_corrupt");
 }
 
+// A spectrum BLOB cut short, or holding a value that no spectrum has, is refused when the index
+// opens, like a damaged chart: ranking by it would be silently wrong.
+TEST_F(ModelIndexTest, DamagedSpectrumIsRefusedAtOpen) {
+  for (const char* damage : {"UPDATE spectra SET eigenvalues = substr(eigenvalues, 1, 12)",
+                             "UPDATE spectra SET eigenvalues = zeroblob(160)"}) {
+    remove_files(path_);
+    {
+      auto index = open_index();
+      ASSERT_TRUE(index->create_collection("c"));
+      ASSERT_TRUE(index->put_model("c", to_store(sample("sphere")), false));
+    }
+    ASSERT_EQ(sql_number(path_, "SELECT length(eigenvalues) FROM spectra"), 160) << damage;
+    sql_run(path_, damage);
+    auto index = ModelIndex::open(path_);
+    ASSERT_FALSE(index) << damage;
+    EXPECT_EQ(index.error().code, "storage_corrupt") << damage;
+    EXPECT_NE(index.error().message.find("spectrum"), std::string::npos) << index.error().message;
+  }
+}
+
+// Deleting a model deletes its spectrum with it (ON DELETE CASCADE), and replacing it rewrites
+// it: no row outlives its model or doubles.
+TEST_F(ModelIndexTest, SpectrumRowsFollowTheirModels) {
+  {
+    auto index = open_index();
+    ASSERT_TRUE(index->create_collection("c"));
+    ASSERT_TRUE(index->put_model("c", to_store(sample("sphere")), false));
+    ASSERT_TRUE(index->put_model("c", to_store(sample("sphere")), true));
+    ASSERT_TRUE(index->put_model("c", to_store(sample("horse0")), false));
+    ASSERT_TRUE(index->delete_model("c", "horse0"));
+  }
+  EXPECT_EQ(sql_number(path_, "SELECT count(*) FROM spectra"), 1);
+  EXPECT_EQ(sql_number(path_,
+                       "SELECT count(*) FROM spectra s JOIN models m ON m.id = s.model_id "
+                       "WHERE m.external_id = 'sphere'"),
+            1);
+}
+
 TEST_F(ModelIndexTest, WriteCopyIsAConsistentIndexAndNeverOverwrites) {
   auto index = open_index();
   put_all(*index, "c");
@@ -139,7 +180,8 @@ TEST_F(ModelIndexTest, CommittedWritesSurviveAProcessThatDies) {
   const auto c = index->snapshot()->find("c");
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->ids.size(), 1u);
-  EXPECT_TRUE(same_set(c->charts[0], chart_set(sample("cat0").analysis.signature)));
+  EXPECT_TRUE(same_set(c->charts[0], chart_set(sample("cat0").analysis.signature,
+                                               sample("cat0").analysis.spectrum)));
   EXPECT_EQ(index->mesh("c", "cat0")->bytes, sample("cat0").bytes);
 }
 
@@ -154,10 +196,11 @@ TEST_F(ModelIndexTest, LoadedCollectionRanksLikeTheFreshCharts) {
   const auto c = index->snapshot()->find("c");
   ASSERT_EQ(c->ids.size(), samples().size());
   std::vector<ChartSet> fresh;
-  for (const std::string& id : c->ids) fresh.push_back(chart_set(sample(id).analysis.signature));
+  for (const std::string& id : c->ids)
+    fresh.push_back(chart_set(sample(id).analysis.signature, sample(id).analysis.spectrum));
   const int k = int(fresh.size());
   for (const Sample& query : samples()) {
-    const ChartSet q = chart_set(query.analysis.signature);
+    const ChartSet q = chart_set(query.analysis.signature, query.analysis.spectrum);
     const std::vector<RankedModel> loaded = rank_models(q, c->charts, k);
     const std::vector<RankedModel> expected = rank_models(q, fresh, k);
     ASSERT_EQ(loaded.size(), expected.size());

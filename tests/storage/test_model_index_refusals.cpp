@@ -27,7 +27,7 @@ using namespace testing;
 TEST_F(ModelIndexTest, NewFileGetsTheLatestSchemaVersion) {
   { ASSERT_TRUE(open_index()); }
   EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 4);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 5);
 }
 
 TEST_F(ModelIndexTest, ShortenedChartBlobIsCorruptAtOpen) {
@@ -176,8 +176,9 @@ TEST_F(ModelIndexTest, WriteFailingHalfWayIsRolledBackWhole) {
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM charts"), charts_before);
   sql_run(path_, "DROP TRIGGER fail_third_chart");
   auto index = open_index();
-  EXPECT_TRUE(same_set(index->snapshot()->find("c")->charts[0],
-                       chart_set(sample("cat0").analysis.signature)));
+  EXPECT_TRUE(
+      same_set(index->snapshot()->find("c")->charts[0],
+               chart_set(sample("cat0").analysis.signature, sample("cat0").analysis.spectrum)));
 }
 
 }  // namespace

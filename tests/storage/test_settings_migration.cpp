@@ -8,8 +8,10 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "catalog/catalog.h"
+#include "core/matching/spectral_distance.h"
 #include "storage/chart_table.h"
 #include "storage/model_table.h"
 #include "storage/prepared_model.h"
@@ -73,6 +75,8 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
   expected.signature_version = 1;
   expected.analysis.simplify_above = 1'000'000'000;
   expected.analysis.repair = RepairMode::strict;
+  expected.analysis.spectrum.eigenvalues = 0;
+  expected.distance.method = RankingMethod::rcu;
   EXPECT_EQ(setting_texts(old->settings), setting_texts(expected));
   EXPECT_EQ(old->settings_generation, 1);
   EXPECT_EQ(old->models, 2);
@@ -127,9 +131,10 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
   {
     Result<SqliteConnection> c = SqliteConnection::open(path_);
     ASSERT_TRUE(c);
-    ASSERT_TRUE(c->execute(
-        "DELETE FROM collection_settings WHERE key IN ('simplify_above', 'repair', "
-        "'wrap_resolution')"));
+    ASSERT_TRUE(
+        c->execute("DELETE FROM collection_settings WHERE key IN ('simplify_above', 'repair', "
+                   "'wrap_resolution', 'eigenvalues', 'spectrum_vertices', 'ranking', "
+                   "'spectral_weight')"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;
@@ -137,6 +142,47 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
   EXPECT_EQ(setting_text(settings, "simplify_above"), "1000000000");
   EXPECT_EQ(setting_text(settings, "repair"), "strict");
   EXPECT_EQ(setting_text(settings, "wrap_resolution"), "64");
+  // Made before the spectrum: no eigenvalues, ranked by charts alone.
+  EXPECT_EQ(setting_text(settings, "eigenvalues"), "0");
+  EXPECT_EQ(setting_text(settings, "ranking"), "rcu");
+  EXPECT_EQ(setting_text(settings, "spectrum_vertices"), "5000");
+  EXPECT_EQ(setting_text(settings, "spectral_weight"), "0.95");
+}
+
+// An index from before the spectrum (version 2, its settings rows as version 2 wrote them) ranks
+// by charts alone and gives no spectral part; a reindex to the fused ranking stores every model's
+// spectrum, and its searches then give both parts, the stored model finding itself at 0.
+TEST_F(SettingsMigration, AnIndexFromBeforeTheSpectrumIsReindexedToTheFusedRanking) {
+  write_version_1_file();
+  {
+    Result<SqliteConnection> c = SqliteConnection::open(path_);
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(migrate_schema(*c, schema_migrations().first(2)));
+  }
+  auto index = ModelIndex::open(path_);
+  ASSERT_TRUE(index) << index.error().message;
+  Catalog catalog(**index, {}, {});
+  auto before = catalog.search("old", tosca_mesh("cat0"), MeshFormat::off, 2);
+  ASSERT_TRUE(before) << before.error().message;
+  EXPECT_TRUE(before->query.log_spectrum.empty());
+  EXPECT_EQ(before->ranked[0].spectral, std::numeric_limits<double>::max());
+  EXPECT_EQ(before->ranked[1].distance, before->ranked[1].rcu);
+
+  auto report = catalog.reindex("old", {{"ranking", "fused"}, {"eigenvalues", "20"}});
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_EQ(report->changed_settings,
+            (std::vector<std::string>{"eigenvalues", "ranking", "signature_version"}));
+  for (const ChartSet& charts : (*index)->snapshot()->find("old")->charts)
+    EXPECT_EQ(charts.log_spectrum.size(), 20u);
+  auto after = catalog.search("old", tosca_mesh("cat0"), MeshFormat::off, 2);
+  ASSERT_TRUE(after) << after.error().message;
+  EXPECT_EQ(after->collection->ids[after->ranked[0].index], "cat0");
+  EXPECT_EQ(after->ranked[0].distance, 0.0);
+  EXPECT_EQ(after->ranked[0].spectral, 0.0);
+  EXPECT_GT(after->ranked[1].spectral, 0.0);
+  EXPECT_LT(after->ranked[1].spectral, 1e300);
+  EXPECT_EQ(after->ranked[1].distance,
+            fused_distance(after->ranked[1].rcu, after->ranked[1].spectral, 0.95));
 }
 
 TEST_F(SettingsMigration, ADamagedSettingIsRefusedAtOpen) {

@@ -23,23 +23,15 @@ TEST(CollectionSettings, DefaultsAreTheOptionsDefaults) {
 
 TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   CollectionSettings changed;
-  ASSERT_FALSE(set_settings(changed, {{"persistence", "0.1"},
-                                      {"feature_radius", "0.15"},
-                                      {"span_floor", "0.03"},
-                                      {"max_vertices", "100000"},
-                                      {"max_faces", "400000"},
-                                      {"min_vertices", "0"},
-                                      {"simplify_above", "50000"},
-                                      {"max_hole_area", "0.25"},
-                                      {"repair", "strict"},
-                                      {"wrap_resolution", "96"},
-                                      {"chart_metric", "l1"},
-                                      {"unmatched", "neutral"},
-                                      {"unmatched_price", "2.5"},
-                                      {"area_weight", "false"},
-                                      {"attribute_weight", "0.5"},
-                                      {"normalise", "true"},
-                                      {"split_disks", "1"}}));
+  ASSERT_FALSE(set_settings(
+      changed,
+      {{"persistence", "0.1"},      {"feature_radius", "0.15"},  {"span_floor", "0.03"},
+       {"max_vertices", "100000"},  {"max_faces", "400000"},     {"min_vertices", "0"},
+       {"simplify_above", "50000"}, {"max_hole_area", "0.25"},   {"repair", "strict"},
+       {"wrap_resolution", "96"},   {"eigenvalues", "10"},       {"spectrum_vertices", "3000"},
+       {"chart_metric", "l1"},      {"unmatched", "neutral"},    {"unmatched_price", "2.5"},
+       {"area_weight", "false"},    {"attribute_weight", "0.5"}, {"normalise", "true"},
+       {"split_disks", "1"},        {"ranking", "spectral"},     {"spectral_weight", "0.5"}}));
   EXPECT_DOUBLE_EQ(changed.analysis.signature.persistence_fraction, 0.1);
   EXPECT_EQ(changed.analysis.read.max_vertices, 100000u);
   EXPECT_EQ(changed.analysis.clean.max_vertices, 100000u);
@@ -98,6 +90,23 @@ TEST(CollectionSettings, RefusalsNameTheSetting) {
   expect_refused("unmatched", "cheap", "unmatched");
   expect_refused("area_weight", "yes", "area_weight");
   expect_refused("signature_version", "1", "signature_version");  // reebdex's own
+}
+
+// Ranking by the spectrum needs one: refused with no eigenvalues kept, whichever is given first,
+// and accepted for the charts alone (as collections made before the spectrum are).
+TEST(CollectionSettings, RankingByTheSpectrumWithoutEigenvaluesIsRefused) {
+  for (const char* ranking : {"spectral", "fused"}) {
+    CollectionSettings s;
+    const auto refused = set_settings(s, {{"eigenvalues", "0"}, {"ranking", ranking}});
+    ASSERT_TRUE(refused) << ranking;
+    EXPECT_EQ(refused->code, "invalid_setting");
+    EXPECT_NE(refused->message.find("eigenvalues"), std::string::npos) << refused->message;
+    CollectionSettings t;
+    EXPECT_TRUE(set_settings(t, {{"ranking", ranking}, {"eigenvalues", "0"}})) << ranking;
+  }
+  CollectionSettings charts_only;
+  EXPECT_FALSE(set_settings(charts_only, {{"ranking", "rcu"}, {"eigenvalues", "0"}}));
+  EXPECT_EQ(charts_only.analysis.spectrum.eigenvalues, 0);
 }
 
 TEST(CollectionSettings, TheVersionIsSetOnlyInternally) {

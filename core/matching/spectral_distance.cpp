@@ -1,0 +1,34 @@
+#include "core/matching/spectral_distance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace reebdex {
+
+std::vector<float> log_spectrum(const std::vector<double>& eigenvalues) {
+  std::vector<float> out;
+  out.reserve(eigenvalues.size());
+  // Eigenvalues are positive; the floor only keeps a rounding error's zero finite.
+  for (double e : eigenvalues) out.push_back(float(std::log(std::max(e, 1e-30))));
+  return out;
+}
+
+double spectral_distance(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.empty() || b.empty()) return std::numeric_limits<double>::max();
+  const std::size_t n = std::min(a.size(), b.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = double(a[i]) - b[i];
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+double fused_distance(double rcu, double spectral, double spectral_weight) {
+  if (spectral_weight <= 0) return rcu;
+  if (spectral_weight >= 1) return spectral;
+  return std::pow(rcu, 1 - spectral_weight) * std::pow(spectral, spectral_weight);
+}
+
+}  // namespace reebdex

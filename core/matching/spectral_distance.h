@@ -1,0 +1,24 @@
+// The spectral term of a model distance (docs/matching.md, Spectral term): the Euclidean distance
+// between the logarithms of two Laplace-Beltrami spectra (laplace_spectrum.h), and its fusion
+// with the chart distance.
+#pragma once
+
+#include <vector>
+
+namespace reebdex {
+
+// log of each eigenvalue, as ranking keeps it (narrowed to float, computed once).
+std::vector<float> log_spectrum(const std::vector<double>& eigenvalues);
+
+// sqrt(sum_i (log a_i - log b_i)^2) over the eigenvalues both have. The ratio of two eigenvalues
+// is what counts, whatever their rank (on TOSCA, L2 on log eigenvalues ranked better than L2 on
+// the eigenvalues, on the eigenvalues over their index, or L1: docs/choices.md, "Spectrum").
+// The largest double when either is empty (a model analysed without a spectrum).
+double spectral_distance(const std::vector<float>& a, const std::vector<float>& b);
+
+// rcu^(1 - w) * spectral^w: a weighted geometric mean, which ranks the same whatever the scale of
+// either distance, so it needs no normalising constant from the collection (docs/choices.md,
+// "Fusion").
+double fused_distance(double rcu, double spectral, double spectral_weight);
+
+}  // namespace reebdex
