@@ -673,9 +673,12 @@ components:
         max_vertices: {type: integer, minimum: 4, default: 2000000}
         max_faces: {type: integer, minimum: 4, default: 8000000}
         min_vertices: {type: integer, minimum: 0, default: 500}
+        simplify_above: {type: integer, minimum: 1000, default: 100000}
         max_hole_area: {type: number, minimum: 0, maximum: 1, default: 0.3}
         repair: {type: string, enum: [strict, auto, wrap], default: auto}
         wrap_resolution: {type: integer, minimum: 16, maximum: 1024, default: 64}
+        eigenvalues: {type: integer, minimum: 0, maximum: 200, default: 20}
+        spectrum_vertices: {type: integer, minimum: 500, default: 5000}
         chart_metric: {type: string, enum: [l1, log, attributes], default: log}
         unmatched: {type: string, enum: [free, constant, neutral], default: constant}
         unmatched_price: {type: number, minimum: 0, default: 1}
@@ -683,6 +686,8 @@ components:
         attribute_weight: {type: number, minimum: 0, default: 0}
         normalise: {type: boolean, default: false}
         split_disks: {type: boolean, default: false}
+        ranking: {type: string, enum: [rcu, spectral, fused], default: fused}
+        spectral_weight: {type: number, minimum: 0, maximum: 1, default: 0.95}
         signature_version: {type: integer}
     ModelSummary:
       type: object
@@ -792,4 +797,10 @@ components:
         charts:
           type: array
           items: {$ref: "#/components/schemas/Chart"}
+        spectrum:
+          type: array
+          items: {type: number}
+          description: |
+            the smallest non-zero Laplace-Beltrami eigenvalues of the analysed mesh scaled to unit
+            area, ascending (as many as the collection's eigenvalues setting; none for 0)
         timings_ms: {type: object, additionalProperties: {type: number}}

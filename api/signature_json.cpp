@@ -43,6 +43,7 @@ nlohmann::json timings_json(const MeshAnalysis& a) {
           {"reeb_graph", t.reeb_graph},
           {"charts", t.charts},
           {"signatures", t.signatures},
+          {"spectrum", a.spectrum_ms},
           {"total", a.total_ms()}};
 }
 
@@ -66,6 +67,7 @@ nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
           {"critical_points_before_simplification", s.unsimplified_nodes},
           {"reeb_graph", graph_json(s.reeb_graph)},
           {"charts", charts},
+          {"spectrum", analysis.spectrum},
           {"timings_ms", timings_json(analysis)}};
 }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -62,8 +64,12 @@ TEST_F(HttpApi, IndexSearchSimilarListAndDelete) {
     EXPECT_EQ(j["results"][0]["label"], label) << query << ": " << j["results"].dump();
     double previous = -1;
     for (const auto& result : j["results"]) {
-      for (const char* key : {"id", "label", "distance", "matches"})
+      for (const char* key : {"id", "label", "distance", "rcu", "spectral", "matches"})
         EXPECT_TRUE(result.contains(key)) << key;
+      // The default ranking fuses its two parts, both given (docs/matching.md, Spectral term).
+      const double rcu = result["rcu"], spectral = result["spectral"];
+      EXPECT_NEAR(result["distance"].get<double>(), std::pow(rcu, 0.05) * std::pow(spectral, 0.95),
+                  1e-9);
       EXPECT_GE(result["distance"].get<double>(), previous);
       previous = result["distance"];
       ASSERT_FALSE(result["matches"].empty());
@@ -74,6 +80,20 @@ TEST_F(HttpApi, IndexSearchSimilarListAndDelete) {
     EXPECT_GT(j["query"]["charts"].get<int>(), 0);
     for (const char* key : {"analysis", "ranking", "total"})
       EXPECT_GE(j["timings_ms"][key].get<double>(), 0) << key;
+  }
+
+  // The analysis of an upload gives its spectrum: 20 eigenvalues, ascending, and its time.
+  {
+    auto r = c->Post("/v1/signatures?format=off", bearer(kSearchKey), mesh("cat2"),
+                     "application/octet-stream");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200) << r->body;
+    const json j = body_json(r);
+    const auto spectrum = j["spectrum"].get<std::vector<double>>();
+    ASSERT_EQ(spectrum.size(), 20u);
+    EXPECT_GT(spectrum.front(), 0);
+    EXPECT_TRUE(std::is_sorted(spectrum.begin(), spectrum.end()));
+    EXPECT_GT(j["timings_ms"]["spectrum"].get<double>(), 0);
   }
 
   // Multipart upload of a query, the format from the part's file name.
