@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -75,11 +76,16 @@ int run_search(const SearchArguments& args) {
     std::cout << nlohmann::json{{"results", ranked_to_json(answer->ranked, models)}}.dump() << '\n';
     return 0;
   }
-  std::printf("| rank | id | label | distance |\n|---:|---|---|---:|\n");
+  // The distance as the collection ranks, then its two parts (no spectral part without spectra).
+  std::printf("| rank | id | label | distance | rcu | spectral |\n|---:|---|---|---:|---:|---:|\n");
   for (std::size_t i = 0; i < answer->ranked.size(); ++i) {
-    const std::size_t at = std::size_t(answer->ranked[i].index);
-    std::printf("| %zu | %s | %s | %.5f |\n", i + 1, models.ids[at].c_str(),
-                models.labels[at].c_str(), answer->ranked[i].distance);
+    const RankedModel& r = answer->ranked[i];
+    const std::size_t at = std::size_t(r.index);
+    char spectral[32] = "-";
+    if (r.spectral != std::numeric_limits<double>::max())
+      std::snprintf(spectral, sizeof spectral, "%.5f", r.spectral);
+    std::printf("| %zu | %s | %s | %.5f | %.5f | %s |\n", i + 1, models.ids[at].c_str(),
+                models.labels[at].c_str(), r.distance, r.rcu, spectral);
   }
   return 0;
 }

@@ -63,6 +63,13 @@ TEST_F(IndexCommand, HeldBackPosesFindTheirClassFirst) {
     EXPECT_EQ(j["results"][0]["label"], class_of(query)) << query;
     EXPECT_FALSE(j["results"][0]["matches"].empty());
   }
+  // The table gives the distance and its two parts, the spectral one a number.
+  const auto table =
+      run_reebdex("search --db " + db_ + " --collection tosca -k 1 " + kMeshes + "/cat3.off");
+  ASSERT_EQ(table.exit_code, 0);
+  EXPECT_NE(table.out.find("| rank | id | label | distance | rcu | spectral |"), std::string::npos)
+      << table.out;
+  EXPECT_EQ(table.out.find(" - |"), std::string::npos) << table.out;
 }
 
 TEST_F(IndexCommand, RerunSkipsUnchangedFilesAndIdsAreRelativePaths) {
