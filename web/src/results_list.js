@@ -1,5 +1,7 @@
-// The ranked results of a search: rank, id, label, distance, a small 3D view coloured like the
-// match (filled in as each model's charts arrive), and buttons for the match and chart views.
+// The ranked results of a search: rank, id, label, distance with its two parts (the charts'
+// matching, and the spectra's distance when the collection has spectra), a small 3D view coloured
+// like the match (filled in as each model's charts arrive), and buttons for the match and chart
+// views.
 import { chartMesh } from "./chart_mesh.js";
 import { matchColours } from "./match_colours.js";
 import { MeshView } from "./mesh_view.js";
@@ -15,11 +17,15 @@ export function showResults(list, results, { onCompare, onCharts }) {
     canvas.className = "thumbnail";
     const text = document.createElement("div");
     text.className = "text";
-    text.innerHTML = `<b class="id"></b> <span class="label"></span><br><span class="distance"></span>`;
+    text.innerHTML =
+      `<b class="id"></b> <span class="label"></span><br><span class="distance"></span>` +
+      `<br><span class="parts"></span>`;
     text.querySelector(".id").textContent = result.id;
     text.querySelector(".label").textContent = result.label ? `(${result.label})` : "";
     text.querySelector(".distance").textContent = `distance ${result.distance.toFixed(4)}`;
     text.querySelector(".distance").dataset.value = result.distance;
+    const spectral = result.spectral == null ? "" : ` · spectral ${result.spectral.toFixed(4)}`;
+    text.querySelector(".parts").textContent = `rcu ${result.rcu.toFixed(4)}${spectral}`;
     const compare = button("compare", () => onCompare(result, rank));
     compare.className = "compare";
     const charts = button("charts", () => onCharts(result.id));

@@ -64,8 +64,14 @@ test("uploading a mesh shows ranked results: distances ascending, the query's cl
     id: li.dataset.id,
     label: li.querySelector(".label").textContent,
     distance: Number(li.querySelector(".distance").dataset.value),
+    parts: li.querySelector(".parts").textContent,
   })));
   assert.equal(rows.length, INDEXED.length);
+  // Each result shows why it ranked there: the two parts of its distance, as the API gives them.
+  for (let i = 0; i < rows.length; ++i) {
+    const r = searchAnswer.results[i];
+    assert.equal(rows[i].parts, `rcu ${r.rcu.toFixed(4)} · spectral ${r.spectral.toFixed(4)}`);
+  }
   assert.deepEqual(rows.map((r) => r.id), searchAnswer.results.map((r) => r.id));
   for (let i = 1; i < rows.length; ++i) assert.ok(rows[i - 1].distance <= rows[i].distance, "ascending distances");
   assert.equal(rows[0].label, "(cat)");
