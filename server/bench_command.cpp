@@ -93,6 +93,9 @@ std::optional<int> parse_bench_arguments(int argc, char** argv, BenchArguments& 
 int run_bench(const BenchArguments& args) {
   const int runs = args.runs, subdivide = args.subdivide;
   AnalysisOptions options = settings_with(args.settings).analysis;
+  // Every stage on one thread, the spectrum after the signature, so that each column is its own
+  // and the total their sum (the daemon computes the spectrum beside the signature).
+  options.spectrum_beside_signature = false;
   // Longest interval between deadline checks, and when (ms from the start of the run) it ended.
   using Clock = std::chrono::steady_clock;
   Clock::time_point run_start, last_check;

@@ -2,6 +2,7 @@
 // The one entry point that the CLI, the indexer and the HTTP API share.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +25,9 @@ struct AnalysisOptions {
   WrapOptions wrap;
   SignatureOptions signature;
   SpectrumOptions spectrum;
+  // The spectrum on a second thread, beside the signature (off: after it, on the caller's thread,
+  // as `reebdex bench` times the stages one thread).
+  bool spectrum_beside_signature = true;
   // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
   int min_vertices = 500;
   // Meshes with more vertices (after merging equal positions) are simplified to this many before
@@ -41,8 +45,13 @@ struct MeshAnalysis {
   ShapeSignature signature;
   std::vector<double> spectrum;  // laplace_beltrami_spectrum of the analysed mesh
   double read_ms = 0, simplify_ms = 0, clean_ms = 0, spectrum_ms = 0;
+  bool spectrum_in_parallel = false;  // computed beside the signature, on its own thread
+  // The analysis's wall time: the signature and the spectrum overlap when computed side by side.
   double total_ms() const {
-    return read_ms + simplify_ms + clean_ms + signature.timings_ms.total() + spectrum_ms;
+    const double signature_ms = signature.timings_ms.total();
+    return read_ms + simplify_ms + clean_ms +
+           (spectrum_in_parallel ? std::max(signature_ms, spectrum_ms)
+                                 : signature_ms + spectrum_ms);
   }
 };
 

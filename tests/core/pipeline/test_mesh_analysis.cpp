@@ -2,6 +2,10 @@
 // before analysis, and errors passed through with their codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <string>
+
 #include "core/mesh/mesh_writing.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "support/shapes.h"
@@ -40,6 +44,54 @@ TEST(MeshAnalysis, FineMeshesAreNotRefined) {
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->clean.mesh.vertex_count(), 642);
   EXPECT_TRUE(a->clean.repairs.empty());
+}
+
+// The spectrum computed beside the signature, on its own thread, is the one computed after it,
+// bit for bit, and the analysis's total is then its wall time (the longer of the two, not the sum).
+TEST(MeshAnalysis, SpectrumBesideTheSignatureIsTheSameAsAfterIt) {
+  const std::string bytes = off_text(shapes::body_with_limbs(4, 8));
+  AnalysisOptions after;
+  after.spectrum_beside_signature = false;
+  auto one = analyse_mesh_bytes(bytes, MeshFormat::off, after);
+  auto two = analyse_mesh_bytes(bytes, MeshFormat::off);
+  ASSERT_TRUE(one.ok() && two.ok());
+  EXPECT_FALSE(one->spectrum_in_parallel);
+  EXPECT_TRUE(two->spectrum_in_parallel);
+  ASSERT_EQ(two->spectrum.size(), 20u);
+  EXPECT_EQ(one->spectrum, two->spectrum);
+  const double signature_ms = two->signature.timings_ms.total();
+  EXPECT_DOUBLE_EQ(two->total_ms(), two->read_ms + two->simplify_ms + two->clean_ms +
+                                        std::max(signature_ms, two->spectrum_ms));
+  EXPECT_DOUBLE_EQ(one->total_ms(), one->read_ms + one->simplify_ms + one->clean_ms +
+                                        one->signature.timings_ms.total() + one->spectrum_ms);
+}
+
+// A collection made before the spectrum asks for none: none is computed.
+TEST(MeshAnalysis, NoEigenvaluesNoSpectrum) {
+  AnalysisOptions options;
+  options.spectrum.eigenvalues = 0;
+  auto a = analyse_mesh_bytes(off_text(shapes::icosphere(3)), MeshFormat::off, options);
+  ASSERT_TRUE(a.ok());
+  EXPECT_TRUE(a->spectrum.empty());
+}
+
+// A client gone while the signature and the spectrum are computed side by side (the hook then
+// called from both threads) stops the analysis with the deadline's error, the thread joined.
+TEST(MeshAnalysis, CancelledWhileBothThreadsRunReturnsTheDeadlinesError) {
+  const std::string bytes = off_text(shapes::body_with_limbs(4, 8));
+  std::atomic<int> checks = 0;  // how often a whole analysis checks
+  AnalysisOptions counted;
+  counted.deadline = AnalysisDeadline::after(0, [&] { return ++checks < 0; });
+  ASSERT_TRUE(analyse_mesh_bytes(bytes, MeshFormat::off, counted).ok());
+  ASSERT_GT(checks.load(), 8);
+  for (int allowed : {checks / 4, checks / 2, checks * 3 / 4, checks - 2}) {
+    std::atomic<int> calls = 0;
+    AnalysisOptions options;
+    options.deadline = AnalysisDeadline::after(0, [&] { return ++calls > allowed; });
+    auto a = analyse_mesh_bytes(bytes, MeshFormat::off, options);
+    ASSERT_FALSE(a.ok()) << allowed;
+    EXPECT_EQ(a.error().code, "analysis_cancelled") << allowed;
+  }
 }
 
 TEST(MeshAnalysis, UnknownFormatIsSniffedFromTheContent) {
