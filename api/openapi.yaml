@@ -629,7 +629,8 @@ components:
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_no_faces (only points and lines), mesh_buffer_missing (a .gltf
         buffer that is a separate file), mesh_reader_limit (the reader's memory or time limit),
-        mesh_too_coarse, reeb_graph_inconsistent, reeb_loops_mismatch,
+        mesh_too_coarse, spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
+        reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
         triangles); 500 internal_error, io_error, storage_error, storage_corrupt;
         501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, reindex_contended,
@@ -678,7 +679,7 @@ components:
         repair: {type: string, enum: [strict, auto, wrap], default: auto}
         wrap_resolution: {type: integer, minimum: 16, maximum: 1024, default: 64}
         eigenvalues: {type: integer, minimum: 0, maximum: 200, default: 20}
-        spectrum_vertices: {type: integer, minimum: 500, default: 5000}
+        spectrum_vertices: {type: integer, minimum: 500, maximum: 100000, default: 5000}
         chart_metric: {type: string, enum: [l1, log, attributes], default: log}
         unmatched: {type: string, enum: [free, constant, neutral], default: constant}
         unmatched_price: {type: number, minimum: 0, default: 1}

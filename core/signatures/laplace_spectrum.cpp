@@ -17,8 +17,9 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 // A cotangent of an angle under about 1e-6 radians: such slivers (which wraps and simplifications
 // can leave) would put weights of 1e12 and more beside ones of 1, and the factorisation of
-// L - sigma M then loses every digit of the small ones. Clamped, a sliver couples its vertices
-// no more strongly than a 1e-6 rad angle would.
+// L - sigma M then loses every digit of the small ones. A triangle whose largest cotangent is
+// above this has all three scaled by one factor down to it: clamping each alone could make the
+// triangle's energy negative (a flat cap: cotangents +c, +c, -c), and L no longer semi-definite.
 constexpr double kMaxCotangent = 1e6;
 
 // The cotangent stiffness matrix (positive semi-definite: the weak form of -Δ) and the lumped
@@ -50,12 +51,16 @@ bool laplacian_and_mass(const TriangleMesh& mesh, SparseMatrix& stiffness, Eigen
     if (!(twice_area > 0)) continue;
     const Triangle& t = mesh.triangles[f];
     const Vec3 p[3] = {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
+    double cot[3], largest = 0;
+    for (int corner = 0; corner < 3; ++corner) {
+      const Vec3 a = p[(corner + 1) % 3] - p[corner], b = p[(corner + 2) % 3] - p[corner];
+      cot[corner] = dot(a, b) / twice_area;
+      largest = std::max(largest, std::abs(cot[corner]));
+    }
+    const double scale = largest > kMaxCotangent ? kMaxCotangent / largest : 1.0;
     for (int corner = 0; corner < 3; ++corner) {
       const int i = row[t[(corner + 1) % 3]], j = row[t[(corner + 2) % 3]];
-      const Vec3 a = p[(corner + 1) % 3] - p[corner], b = p[(corner + 2) % 3] - p[corner];
-      // Half the cotangent of the angle opposite edge ij.
-      const double half_cot =
-          0.5 * std::clamp(dot(a, b) / twice_area, -kMaxCotangent, kMaxCotangent);
+      const double half_cot = 0.5 * scale * cot[corner];  // of the angle opposite edge ij
       entries.emplace_back(i, j, -half_cot);
       entries.emplace_back(j, i, -half_cot);
       entries.emplace_back(i, i, half_cot);
@@ -71,13 +76,18 @@ bool laplacian_and_mass(const TriangleMesh& mesh, SparseMatrix& stiffness, Eigen
 }
 
 // (L - sigma M)^-1 x for Spectra's shift-invert mode, by a sparse Cholesky factorisation: L - sigma
-// M is positive definite for the negative shift used, so LDL^T applies, several times faster than
+// M is positive definite for the negative shift used (L is semi-definite, see kMaxCotangent), so
+// LDL^T applies, several times faster than
 // the LU that Spectra's own SymShiftInvert uses for sparse matrices.
+// Thrown out of the solver when the deadline has passed, and turned into its error.
+struct DeadlinePassed {};
+
 class ShiftedInverse {
  public:
   using Scalar = double;
-  ShiftedInverse(const SparseMatrix& stiffness, const Eigen::VectorXd& mass)
-      : stiffness_(stiffness), mass_(mass) {}
+  ShiftedInverse(const SparseMatrix& stiffness, const Eigen::VectorXd& mass,
+                 const AnalysisDeadline& deadline)
+      : stiffness_(stiffness), mass_(mass), deadline_(deadline) {}
   Eigen::Index rows() const { return stiffness_.rows(); }
   Eigen::Index cols() const { return stiffness_.cols(); }
   void set_shift(double sigma) {
@@ -86,7 +96,10 @@ class ShiftedInverse {
     solver_.compute(shifted);
     if (solver_.info() != Eigen::Success) throw std::runtime_error("the factorisation failed");
   }
+  // One solve per Lanczos step (a fraction of a millisecond at 5,000 vertices): the deadline is
+  // checked at each, so that a solver slow to converge stops with it.
   void perform_op(const double* x, double* y) const {
+    if (deadline_.passed()) throw DeadlinePassed{};
     Eigen::Map<Eigen::VectorXd>(y, rows()) =
         solver_.solve(Eigen::Map<const Eigen::VectorXd>(x, rows()));
   }
@@ -94,6 +107,7 @@ class ShiftedInverse {
  private:
   const SparseMatrix& stiffness_;
   const Eigen::VectorXd& mass_;
+  const AnalysisDeadline& deadline_;
   Eigen::SimplicialLDLT<SparseMatrix> solver_;
 };
 
@@ -130,6 +144,25 @@ Error spectrum_failed(const std::string& why) {
                     "the Laplace-Beltrami spectrum could not be computed: " + why);
 }
 
+// The eigenvalues of a connected surface, ascending: one zero (the constant function), the rest
+// positive. Anything else (a second zero from a surface in two pieces once zero-area faces are
+// left out, a negative value from rounding) is refused rather than stored: ranking by it would be
+// silently wrong, and the index refuses such values when it loads (storage/spectrum_table.h).
+Result<std::vector<double>> surface_spectrum(std::vector<double> sorted) {
+  // The zero comes out within the solver's tolerance of the largest value kept.
+  const double zero_tolerance = 1e-6 * std::max(1.0, std::abs(sorted.back()));
+  if (!(std::abs(sorted[0]) <= zero_tolerance))
+    return spectrum_failed("the smallest eigenvalue is not zero (" + std::to_string(sorted[0]) +
+                           ")");
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (!(sorted[i] > zero_tolerance) || !std::isfinite(sorted[i]))
+      return spectrum_failed("eigenvalue " + std::to_string(i) + " is " +
+                             std::to_string(sorted[i]) +
+                             ": the surface is not in one piece, or not a surface");
+  sorted.erase(sorted.begin());
+  return sorted;
+}
+
 }  // namespace
 
 Result<std::vector<double>> laplace_beltrami_spectrum(const TriangleMesh& mesh, int count,
@@ -145,7 +178,7 @@ Result<std::vector<double>> laplace_beltrami_spectrum(const TriangleMesh& mesh, 
                            " eigenvalues");
   if (auto stop = deadline.reached()) return *stop;
   try {
-    ShiftedInverse inverse(stiffness, mass);
+    ShiftedInverse inverse(stiffness, mass, deadline);
     LumpedMassProduct mass_product(mass);
     const int basis = std::min(vertices, kBasisPerWanted * wanted);
     Spectra::SymGEigsShiftSolver<ShiftedInverse, LumpedMassProduct, Spectra::GEigsMode::ShiftInvert>
@@ -157,8 +190,10 @@ Result<std::vector<double>> laplace_beltrami_spectrum(const TriangleMesh& mesh, 
     const Eigen::VectorXd values = solver.eigenvalues();
     std::vector<double> out(values.data(), values.data() + values.size());
     std::sort(out.begin(), out.end());
-    out.erase(out.begin());  // the constant function's zero
-    return out;
+    return surface_spectrum(std::move(out));
+  } catch (const DeadlinePassed&) {
+    if (auto stop = deadline.reached()) return *stop;
+    return spectrum_failed("the deadline passed");  // a time limit reached, then not: unreachable
   } catch (const std::exception& e) {
     return spectrum_failed(e.what());
   }

@@ -25,9 +25,9 @@ struct SpectrumOptions {
 // (the constant function's zero eigenvalue left out). `mesh` should be one connected surface (as
 // clean_mesh returns; a boundary is taken as free, Neumann's condition) with more vertices than
 // count + 1; faces of zero area are left out, with the vertices in no other face. Errors:
-// "spectrum_failed" for too few vertices or a solver that does not converge, and
-// the deadline's once it is reached (checked between the solver's stages: the Lanczos iteration
-// itself cannot be interrupted, and takes milliseconds).
+// "spectrum_failed" for too few vertices, a solver that does not converge, or eigenvalues that
+// are not a connected surface's (a second zero, a negative one), and the deadline's once it is
+// reached (checked before the factorisation and at every solve of the Lanczos iteration).
 Result<std::vector<double>> laplace_beltrami_spectrum(const TriangleMesh& mesh, int count,
                                                       const AnalysisDeadline& deadline = {});
 

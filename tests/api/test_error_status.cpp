@@ -41,6 +41,8 @@ TEST(ErrorStatus, AnalysisLimitsHaveTheirStatuses) {
   EXPECT_EQ(http_status_for("analysis_timeout"), 503);
   EXPECT_EQ(http_status_for("geometry_too_large"), 422);
   EXPECT_EQ(http_status_for("analysis_cancelled"), 499);
+  // Issue 13: a mesh whose spectrum cannot be computed is refused as unprocessable, not a 500.
+  EXPECT_EQ(http_status_for("spectrum_failed"), 422);
 }
 
 // Issue 12: a file that crashes the contained reader is the request's fault (400); the asset

@@ -3,6 +3,7 @@
 // different shape does.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -140,17 +141,49 @@ TEST(LaplaceSpectrum, VertexInNoFaceIsLeftOut) {
   EXPECT_LT(worst_relative_difference(spectrum_of(sphere, 10), *spectrum), 1e-9);
 }
 
-// A sliver whose angle is 1e-12 radians puts a cotangent of 1e12 beside ones of 1: clamped, the
-// factorisation still succeeds and the rest of the spectrum is barely moved.
-TEST(LaplaceSpectrum, SliverTriangleDoesNotBreakTheFactorisation) {
+// A sliver whose angle is 1e-12 radians puts a cotangent of 1e12 beside ones of 1; flat caps
+// (angles e, e, pi - 2e) of every flatness around the clamp (1e-6 rad) give +c, +c, -c. The
+// factorisation succeeds, every eigenvalue kept is positive and the spectrum barely moves. (The
+// earlier clamp of each cotangent alone passes this too: its negative eigenvalue lies far from
+// the shift, where the solver never looks; surface_spectrum refuses one that comes near.)
+TEST(LaplaceSpectrum, SliversAndFlatCapsGiveAPositiveSpectrumCloseToTheSpheres) {
   const TriangleMesh sphere = shapes::icosphere(3);
-  TriangleMesh sliver = sphere;
-  const Triangle t = sliver.triangles[0];
-  const Vec3 mid = 0.5 * (sliver.positions[t[0]] + sliver.positions[t[1]]);
-  sliver.positions[t[2]] = mid + 1e-12 * (sliver.positions[t[2]] - mid);
-  const auto spectrum = laplace_beltrami_spectrum(sliver, 10);
-  ASSERT_TRUE(spectrum.ok()) << spectrum.error().message;
-  EXPECT_LT(worst_relative_difference(spectrum_of(sphere, 10), *spectrum), 0.05);
+  const std::vector<double> reference = spectrum_of(sphere, 10);
+  for (double flatness : {1e-12, 3e-7, 9e-7, 1.1e-6, 1e-4}) {
+    TriangleMesh cap = sphere;
+    const Triangle t = cap.triangles[0];
+    const Vec3 mid = 0.5 * (cap.positions[t[0]] + cap.positions[t[1]]);
+    cap.positions[t[2]] = mid + flatness * (cap.positions[t[2]] - mid);
+    const auto spectrum = laplace_beltrami_spectrum(cap, 10);
+    ASSERT_TRUE(spectrum.ok()) << flatness << ": " << spectrum.error().message;
+    EXPECT_GT(spectrum->front(), 0) << flatness;
+    EXPECT_LT(worst_relative_difference(reference, *spectrum), 0.05) << flatness;
+  }
+}
+
+// Two pieces (a sphere and a copy far away) have two zero eigenvalues: refused, not stored with
+// a zero among the values.
+TEST(LaplaceSpectrum, SurfaceInTwoPiecesIsRefused) {
+  TriangleMesh two = shapes::icosphere(2);
+  const int n = two.vertex_count();
+  const TriangleMesh other = shapes::icosphere(2);
+  for (const Vec3& p : other.positions) two.positions.push_back(p + Vec3{5, 0, 0});
+  for (Triangle t : other.triangles) two.triangles.push_back({t[0] + n, t[1] + n, t[2] + n});
+  const auto spectrum = laplace_beltrami_spectrum(two, 10);
+  ASSERT_FALSE(spectrum.ok());
+  EXPECT_EQ(spectrum.error().code, "spectrum_failed");
+  EXPECT_NE(spectrum.error().message.find("one piece"), std::string::npos)
+      << spectrum.error().message;
+}
+
+// The deadline is checked at every solve: a time limit reached during the iteration stops it.
+TEST(LaplaceSpectrum, DeadlineReachedDuringTheIterationStopsIt) {
+  std::atomic<int> checks = 0;
+  const auto stopped = laplace_beltrami_spectrum(
+      shapes::icosphere(4), 20, AnalysisDeadline::after(0, [&] { return ++checks > 10; }));
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_EQ(stopped.error().code, "analysis_cancelled");
+  EXPECT_GT(checks.load(), 10);
 }
 
 TEST(LaplaceSpectrum, PassedDeadlineStopsIt) {
