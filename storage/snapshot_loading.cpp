@@ -27,6 +27,14 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
     if (!stored) return stored.error();
     Result<std::vector<double>> spectrum = spectra.spectrum_of(key.row);
     if (!spectrum) return spectrum.error();
+    // Every model of a collection has as many eigenvalues as it keeps (none when it keeps 0): a
+    // model with fewer would be ranked on a different scale, without a word.
+    const std::size_t kept = std::size_t(row.info.settings.analysis.spectrum.eigenvalues);
+    if (spectrum->size() != kept)
+      return make_error("storage_corrupt", "model " + key.id + " of collection " + row.info.name +
+                                               " has " + std::to_string(spectrum->size()) +
+                                               " eigenvalues where the collection keeps " +
+                                               std::to_string(kept));
     collection->ids.push_back(std::move(key.id));
     collection->labels.push_back(std::move(key.label));
     collection->charts.push_back(chart_set_from_stored(*stored, *spectrum));

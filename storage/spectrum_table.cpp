@@ -47,6 +47,12 @@ Result<std::vector<double>> decode_eigenvalues(std::string_view blob, std::int64
 
 Result<bool> write_spectrum(SqliteConnection& connection, std::int64_t model_row,
                             const std::vector<double>& eigenvalues) {
+  // What a load would refuse is never written (core gives none such: laplace_spectrum.h).
+  for (double e : eigenvalues)
+    if (!(e > 0) || !std::isfinite(e))
+      return make_error("storage_error",
+                        "model row " + std::to_string(model_row) +
+                            ": a spectrum with an eigenvalue that is not positive");
   Result<SqliteStatement> remove = connection.prepare("DELETE FROM spectra WHERE model_id = ?1");
   if (!remove) return remove.error();
   Result<bool> done = remove->bind_int64(1, model_row).run();

@@ -12,7 +12,8 @@
 
 namespace reebdex {
 
-// Replaces the model's spectrum; an empty one deletes its row.
+// Replaces the model's spectrum; an empty one deletes its row. "storage_error" for a value that is
+// not positive and finite (which a load would refuse).
 Result<bool> write_spectrum(SqliteConnection& connection, std::int64_t model_row,
                             const std::vector<double>& eigenvalues);
 

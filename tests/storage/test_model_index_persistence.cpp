@@ -102,11 +102,14 @@ TEST_F(ModelIndexTest, DamagedStoredMeshIsCorrupt) {
   EXPECT_EQ(index->mesh("c", "sphere").error().code, "storage_corrupt");
 }
 
-// A spectrum BLOB cut short, or holding a value that no spectrum has, is refused when the index
-// opens, like a damaged chart: ranking by it would be silently wrong.
+// A spectrum BLOB cut short (mid-value, or by a whole value), holding a value that no spectrum
+// has, or missing is refused when the index opens, like a damaged chart: ranking by it would be
+// silently wrong.
 TEST_F(ModelIndexTest, DamagedSpectrumIsRefusedAtOpen) {
-  for (const char* damage : {"UPDATE spectra SET eigenvalues = substr(eigenvalues, 1, 12)",
-                             "UPDATE spectra SET eigenvalues = zeroblob(160)"}) {
+  for (const char* damage :
+       {"UPDATE spectra SET eigenvalues = substr(eigenvalues, 1, 12)",
+        "UPDATE spectra SET eigenvalues = zeroblob(160)",
+        "UPDATE spectra SET eigenvalues = substr(eigenvalues, 1, 152)", "DELETE FROM spectra"}) {
     remove_files(path_);
     {
       auto index = open_index();
@@ -118,7 +121,10 @@ TEST_F(ModelIndexTest, DamagedSpectrumIsRefusedAtOpen) {
     auto index = ModelIndex::open(path_);
     ASSERT_FALSE(index) << damage;
     EXPECT_EQ(index.error().code, "storage_corrupt") << damage;
-    EXPECT_NE(index.error().message.find("spectrum"), std::string::npos) << index.error().message;
+    const std::string& message = index.error().message;
+    EXPECT_TRUE(message.find("spectrum") != std::string::npos ||
+                message.find("eigenvalues where the collection keeps") != std::string::npos)
+        << message;
   }
 }
 
