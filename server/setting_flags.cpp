@@ -79,6 +79,13 @@ void add_setting_flags(CLI::App& app, SettingTexts& given,
         },
         ""));
   }
+  // Each flag was checked alone; together they must not contradict each other (a spectral
+  // ranking with no eigenvalues kept), or they would become defaults every collection refuses.
+  app.parse_complete_callback([&given] {
+    CollectionSettings settings;
+    if (auto refused = set_settings(settings, given))
+      throw CLI::ValidationError("settings", refused->message);
+  });
 }
 
 void refuse_setting_flags(CLI::App& app, const std::string& reason) {
@@ -116,7 +123,8 @@ void add_setting_assignments(CLI::App& app, SettingTexts& given) {
 
 CollectionSettings settings_with(const SettingTexts& given) {
   CollectionSettings settings;
-  set_settings(settings, given);  // cannot refuse: each text was set_setting's own
+  // Cannot refuse: each text was set_setting's own, and add_setting_flags checked them together.
+  set_settings(settings, given);
   return settings;
 }
 

@@ -18,7 +18,8 @@ std::string setting_flag(std::string_view name);
 
 // Adds the flag of every user-settable setting not in `except`. Each one given is checked by
 // set_setting (a refusal names the flag) and lands in `given` as (name, canonical text), once
-// per setting, the last one given winning.
+// per setting, the last one given winning; once parsed, all of them are checked together by
+// set_settings (a ranking by the spectrum with --eigenvalues 0 is a usage error).
 void add_setting_flags(CLI::App& app, SettingTexts& given,
                        std::initializer_list<std::string_view> except = {});
 

@@ -116,7 +116,7 @@ const std::array<SettingField, 22> kFields{{
     {{"spectrum_vertices", SettingKind::integer,
       "meshes with more vertices are simplified to this many for their spectrum", true, "5000"},
      500,
-     kCount,
+     100'000,  // the factorisation grows faster than the mesh: 100,000 is seconds already
      false,
      {},
      [](const S& s) { return double(s.analysis.spectrum.max_vertices); },

@@ -120,6 +120,9 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
   // The spectrum needs the mesh only: computed beside the signature, on a thread of its own, it
   // adds less to an analysis's latency (warm daemon, 5,000 vertices: 52-57 ms against 74-76 ms
   // one after the other). Both only read the mesh; the thread is joined before it is scaled back.
+  // The deadline's time limit holds on both threads; the daemon's "client gone" hook answers on
+  // the request's thread only (it asks that thread's connection), so a spectrum under way when the
+  // client leaves runs to its end (bounded by the spectrum's vertex budget and the time limit).
   const TriangleMesh& analysed = mesh;
   std::optional<Error> spectrum_error;
   auto spectrum_of_mesh = [&out, &analysed, &options, &spectrum_error] {
@@ -131,7 +134,7 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
         out.spectrum.swap(*spectrum);
       else
         spectrum_error = spectrum.error();
-    } catch (const std::bad_alloc&) {  // a thread must not throw
+    } catch (...) {  // nothing may leave the thread (std::terminate): only bad_alloc can
       spectrum_error = make_error("out_of_memory", "not enough memory for the mesh's spectrum");
     }
     out.spectrum_ms = elapsed_ms(spectrum_start);

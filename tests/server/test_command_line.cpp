@@ -128,6 +128,11 @@ TEST_F(CommandLine, ValuesThatDoNotParseOrAreOutOfRangeAreRefused) {
       {valid_line("bench-http") + " --clients 0", "--clients"},
       {valid_line("bench-soak") + " --seconds 0", "--seconds"},
       {valid_line("bench-soak") + " --window x", "--window"},
+      // Each valid alone, contradictory together: the default ranking by the spectrum with no
+      // eigenvalues kept would make every collection the daemon creates refuse its settings.
+      {valid_line("serve") + " --eigenvalues 0", "eigenvalues must be at least 1"},
+      {valid_line("index") + " --eigenvalues 0 --ranking spectral",
+       "eigenvalues must be at least 1"},
   };
   for (const auto& [line, flag] : cases) expect_refused(line, flag);
 }

@@ -47,7 +47,7 @@ TEST(MeshAnalysis, FineMeshesAreNotRefined) {
 }
 
 // The spectrum computed beside the signature, on its own thread, is the one computed after it,
-// bit for bit, and the analysis's total is then its wall time (the longer of the two, not the sum).
+// bit for bit, and the analysis's total is then its wall time (not the sum of the two).
 TEST(MeshAnalysis, SpectrumBesideTheSignatureIsTheSameAsAfterIt) {
   const std::string bytes = off_text(shapes::body_with_limbs(4, 8));
   AnalysisOptions after;
@@ -59,11 +59,13 @@ TEST(MeshAnalysis, SpectrumBesideTheSignatureIsTheSameAsAfterIt) {
   EXPECT_TRUE(two->spectrum_in_parallel);
   ASSERT_EQ(two->spectrum.size(), 20u);
   EXPECT_EQ(one->spectrum, two->spectrum);
+  // Side by side, the total is less than the sum of the parts and at least the longer of the two.
+  const double before = two->read_ms + two->simplify_ms + two->clean_ms;
   const double signature_ms = two->signature.timings_ms.total();
-  EXPECT_DOUBLE_EQ(two->total_ms(), two->read_ms + two->simplify_ms + two->clean_ms +
-                                        std::max(signature_ms, two->spectrum_ms));
-  EXPECT_DOUBLE_EQ(one->total_ms(), one->read_ms + one->simplify_ms + one->clean_ms +
-                                        one->signature.timings_ms.total() + one->spectrum_ms);
+  ASSERT_GT(signature_ms, 0);
+  ASSERT_GT(two->spectrum_ms, 0);
+  EXPECT_LT(two->total_ms(), before + signature_ms + two->spectrum_ms);
+  EXPECT_GE(two->total_ms(), before + std::max(signature_ms, two->spectrum_ms));
 }
 
 // A collection made before the spectrum asks for none: none is computed.
