@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "api/error_status.h"
+#include "api/json_text.h"
 #include "api/signature_json.h"
 
 namespace reebdex {
@@ -282,7 +283,7 @@ void HttpServer::refuse(httplib::Stream& stream, const HeadCheck& check) {
       error.message += "; " + path + " allows " + allow;
   }
   const int status = http_status_for(error);
-  const std::string body = error_to_json(error).dump();
+  const std::string body = json_text(error_to_json(error));
   std::string answer =
       "HTTP/1.1 " + std::to_string(status) + " " + reason_phrase(status) +
       "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) +

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "api/error_status.h"
+#include "api/json_text.h"
 #include "api/signature_json.h"
 #include "api/url_text.h"
 #include "core/reading/gltf_buffers.h"
@@ -18,10 +19,6 @@ double ms_since(Clock::time_point start) {
 }
 
 namespace {
-
-std::string dump(const json& j) {
-  return j.dump(-1, ' ', false, json::error_handler_t::replace);
-}
 
 // Bodies from this size on are sent as they are, never compressed: cpp-httplib (as Debian builds
 // it) answers "Accept-Encoding: br", which every browser sends, with brotli at quality 11, about
@@ -48,7 +45,7 @@ void send_json(httplib::Response& res, int status, const json& body) {
   res.status = status;
   // Made in place: GCC 12 takes a move of a string known to be 64 KiB or more for a move out of
   // its small buffer (-Warray-bounds, a false positive).
-  auto text = std::make_shared<const std::string>(dump(body));
+  auto text = std::make_shared<const std::string>(json_text(body));
   if (text->size() >= kUncompressedFrom)
     set_uncompressed_content(res, std::move(text), "application/json");
   else

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "api/json_text.h"
 #include "core/reading/mesh_format.h"
 #include "server/command_app.h"
 #include "server/commands.h"
@@ -203,7 +204,7 @@ int run_bench_soak(const BenchSoakArguments& args) {
                                 {"add_model", soak.writes.json()},
                                 {"delete_model", soak.deletes.json()},
                                 {"resident_bytes", memory}};
-    std::printf("%s\n", out.dump(2).c_str());
+    std::printf("%s\n", json_text(out, 2).c_str());
   } else {
     print_table(soak, memory, elapsed);
   }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "api/json_text.h"
 #include "core/base/parallel_for.h"
 #include "core/drawing/precision_recall_svg.h"
 #include "core/evaluation/retrieval_metrics.h"
@@ -331,7 +332,7 @@ int run_eval(const EvalArguments& args) {
     std::ofstream(args.plot) << precision_recall_svg(curves, "precision-recall, " + args.labels);
   }
   if (args.json)
-    std::cout << report_json(results, failures, models).dump(2) << '\n';
+    std::cout << json_text(report_json(results, failures, models), 2) << '\n';
   else
     print_report(results, failures, models.size());
   return 0;

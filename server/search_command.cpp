@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "api/json_text.h"
 #include "api/model_json.h"
 #include "catalog/catalog.h"
 #include "server/command_app.h"
@@ -73,7 +74,7 @@ int run_search(const SearchArguments& args) {
   if (!answer) return fail(answer.error());
   const CollectionSnapshot& models = *answer->collection;
   if (args.json) {
-    std::cout << nlohmann::json{{"results", ranked_to_json(answer->ranked, models)}}.dump() << '\n';
+    std::cout << json_text({{"results", ranked_to_json(answer->ranked, models)}}) << '\n';
     return 0;
   }
   // The distance as the collection ranks, then its two parts (no spectral part without spectra).

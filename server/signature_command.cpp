@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "api/json_text.h"
 #include "api/signature_json.h"
 #include "core/drawing/segmentation_ply.h"
 #include "core/drawing/segmentation_svg.h"
@@ -104,7 +105,8 @@ bool write_drawings(const SignatureArguments& args, const MeshAnalysis& a) {
 
 std::optional<int> parse_signature_arguments(int argc, char** argv, SignatureArguments& args) {
   CommandApp app("signature", "Reeb charts and stretching signatures of one mesh.");
-  add_required(app, "MESH", args.mesh, "", "the mesh: OFF, OBJ, PLY, STL, glTF/GLB, 3MF, Collada or FBX");
+  add_required(app, "MESH", args.mesh, "",
+               "the mesh: OFF, OBJ, PLY, STL, glTF/GLB, 3MF, Collada or FBX");
   app.add_flag("--json", args.json, "print the analysis as JSON");
   app.add_option("--segmentation", args.segmentation, "write the charts as a coloured PLY")
       ->type_name("OUT.ply");
@@ -125,14 +127,14 @@ std::optional<int> parse_signature_arguments(int argc, char** argv, SignatureArg
 int run_signature(const SignatureArguments& args) {
   auto analysis = analyse_mesh_file(args.mesh, settings_with(args.settings).analysis);
   if (!analysis) {
-    if (args.json) std::cout << error_to_json(analysis.error()).dump() << '\n';
+    if (args.json) std::cout << json_text(error_to_json(analysis.error())) << '\n';
     std::fprintf(stderr, "reebdex: %s: %s (%s)\n", args.mesh.c_str(),
                  analysis.error().message.c_str(), analysis.error().code.c_str());
     return 1;
   }
   if (!write_drawings(args, *analysis)) return 1;
   if (args.json)
-    std::cout << analysis_to_json(*analysis).dump() << '\n';
+    std::cout << json_text(analysis_to_json(*analysis)) << '\n';
   else
     print_summary(args.mesh, *analysis);
   return 0;

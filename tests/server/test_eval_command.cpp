@@ -114,6 +114,19 @@ TEST(EvalCommand, FailedFilesAreReportedAndExcluded) {
   EXPECT_NE(j["failures"][1].get<std::string>().find("missing.off: io_error"), std::string::npos);
 }
 
+// A label that is not UTF-8 (as a labels file written in Latin-1 has it) once aborted eval --json
+// (nlohmann's type_error.316): it is written with U+FFFD in place of the bad byte.
+TEST(EvalCommand, JsonWithALabelThatIsNotUtf8) {
+  const std::string labels = ::testing::TempDir() + "/latin1-labels.csv";
+  std::ofstream(labels) << "file,class\ncat0.off,ch\xe9vre\ncat1.off,ch\xe9vre\n";
+  const CommandRun r =
+      run("eval " + kTosca + "/meshes --labels " + labels + " --method rcu --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << r.out;
+  EXPECT_EQ(j["analyses"][0]["label"], "ch\xef\xbf\xbdvre");
+}
+
 TEST(EvalCommand, TableHasThePapersColumns) {
   const CommandRun r = run("eval " + kTosca + "/meshes --labels " + kTosca + "/labels.csv");
   ASSERT_EQ(r.exit_code, 0);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/command_run.h"
+#include "support/raw_sql.h"
 
 namespace {
 
@@ -70,6 +71,23 @@ TEST_F(IndexCommand, HeldBackPosesFindTheirClassFirst) {
   EXPECT_NE(table.out.find("| rank | id | label | distance | rcu | spectral |"), std::string::npos)
       << table.out;
   EXPECT_EQ(table.out.find(" - |"), std::string::npos) << table.out;
+}
+
+// A stored label that is not UTF-8 (new labels must be UTF-8, but an index written before that
+// rule keeps its labels: storage/test_legacy_names) once aborted search --json: written with
+// U+FFFD in place of the bad byte.
+TEST_F(IndexCommand, SearchJsonWithAStoredLabelThatIsNotUtf8) {
+  ASSERT_EQ(run_reebdex("index --db " + db_ + " --collection latin " +
+                        (dir_ / "meshes" / "cat0.off").string())
+                .exit_code,
+            0);
+  reebdex::testing::sql_run(db_, "UPDATE models SET label = CAST(X'6368E9767265' AS TEXT)");
+  const auto r = run_reebdex("search --db " + db_ + " --collection latin -k 1 --json " + kMeshes +
+                             "/cat3.off");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << r.out;
+  EXPECT_EQ(j["results"][0]["label"], "ch\xef\xbf\xbdvre");
 }
 
 TEST_F(IndexCommand, RerunSkipsUnchangedFilesAndIdsAreRelativePaths) {
