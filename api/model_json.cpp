@@ -1,11 +1,11 @@
 #include "api/model_json.h"
 
 #include <algorithm>
-#include <limits>
 #include <vector>
 
 #include "api/settings_json.h"
 #include "api/signature_json.h"
+#include "core/matching/spectral_distance.h"
 
 namespace reebdex {
 
@@ -66,7 +66,7 @@ nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
                          {"model_chart", m.model_chart},
                          {"distance", m.distance}});
     // The parts of the distance; no spectral part for a model analysed without a spectrum.
-    const bool has_spectrum = r.spectral != std::numeric_limits<double>::max();
+    const bool has_spectrum = r.spectral != kNoSpectralDistance;
     results.push_back({{"id", collection.ids[r.index]},
                        {"label", collection.labels[r.index]},
                        {"distance", r.distance},

@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "api/json_text.h"
 #include "api/model_json.h"
 #include "catalog/catalog.h"
+#include "core/matching/spectral_distance.h"
 #include "server/command_app.h"
 #include "server/commands.h"
 #include "server/mesh_files.h"
@@ -83,7 +83,7 @@ int run_search(const SearchArguments& args) {
     const RankedModel& r = answer->ranked[i];
     const std::size_t at = std::size_t(r.index);
     char spectral[32] = "-";
-    if (r.spectral != std::numeric_limits<double>::max())
+    if (r.spectral != kNoSpectralDistance)
       std::snprintf(spectral, sizeof spectral, "%.5f", r.spectral);
     std::printf("| %zu | %s | %s | %.5f | %.5f | %s |\n", i + 1, models.ids[at].c_str(),
                 models.labels[at].c_str(), r.distance, r.rcu, spectral);

@@ -21,6 +21,11 @@ std::string encode_eigenvalues(const std::vector<double>& eigenvalues) {
   return blob;
 }
 
+// What a spectrum may hold (core's are positive and finite); anything else is refused both ways.
+bool is_eigenvalue(double e) {
+  return e > 0 && std::isfinite(e);
+}
+
 Error corrupt_spectrum(std::int64_t model_row, const std::string& why) {
   return make_error("storage_corrupt",
                     "model row " + std::to_string(model_row) + " has a damaged spectrum: " + why);
@@ -36,7 +41,7 @@ Result<std::vector<double>> decode_eigenvalues(std::string_view blob, std::int64
       bits |= std::uint64_t(static_cast<unsigned char>(blob[8 * k + std::size_t(byte)]))
               << (8 * byte);
     eigenvalues[k] = std::bit_cast<double>(bits);
-    if (!(eigenvalues[k] > 0) || !std::isfinite(eigenvalues[k]))
+    if (!is_eigenvalue(eigenvalues[k]))
       return corrupt_spectrum(model_row,
                               "eigenvalue " + std::to_string(k + 1) + " is not positive");
   }
@@ -49,7 +54,7 @@ Result<bool> write_spectrum(SqliteConnection& connection, std::int64_t model_row
                             const std::vector<double>& eigenvalues) {
   // What a load would refuse is never written (core gives none such: laplace_spectrum.h).
   for (double e : eigenvalues)
-    if (!(e > 0) || !std::isfinite(e))
+    if (!is_eigenvalue(e))
       return make_error("storage_error",
                         "model row " + std::to_string(model_row) +
                             ": a spectrum with an eigenvalue that is not positive");

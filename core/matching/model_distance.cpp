@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "core/matching/spectral_distance.h"
 
@@ -102,7 +101,7 @@ double ModelMatcher::combined(double rcu, double spectral) const {
   if (options_.method == RankingMethod::rcu) return rcu;
   if (options_.method == RankingMethod::spectral) return spectral;
   // Without a spectrum on either side there is nothing to fuse: the charts alone.
-  if (spectral == std::numeric_limits<double>::max()) return rcu;
+  if (spectral == kNoSpectralDistance) return rcu;
   return fused_distance(rcu, spectral, options_.spectral_weight);
 }
 

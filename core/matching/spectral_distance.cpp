@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace reebdex {
 
@@ -15,7 +14,7 @@ std::vector<float> log_spectrum(const std::vector<double>& eigenvalues) {
 }
 
 double spectral_distance(const std::vector<float>& a, const std::vector<float>& b) {
-  if (a.empty() || b.empty()) return std::numeric_limits<double>::max();
+  if (a.empty() || b.empty()) return kNoSpectralDistance;
   const std::size_t n = std::min(a.size(), b.size());
   double sum = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -3,9 +3,14 @@
 // with the chart distance.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace reebdex {
+
+// spectral_distance() when either shape has no spectrum (a model analysed without one): the one
+// value every reader of a distance's spectral part tests for.
+constexpr double kNoSpectralDistance = std::numeric_limits<double>::max();
 
 // log of each eigenvalue, as ranking keeps it (narrowed to float, computed once).
 std::vector<float> log_spectrum(const std::vector<double>& eigenvalues);
@@ -13,7 +18,7 @@ std::vector<float> log_spectrum(const std::vector<double>& eigenvalues);
 // sqrt(sum_i (log a_i - log b_i)^2) over the eigenvalues both have. The ratio of two eigenvalues
 // is what counts, whatever their rank (on TOSCA, L2 on log eigenvalues ranked better than L2 on
 // the eigenvalues, on the eigenvalues over their index, or L1: docs/choices.md, "Spectrum").
-// The largest double when either is empty (a model analysed without a spectrum).
+// kNoSpectralDistance when either is empty.
 double spectral_distance(const std::vector<float>& a, const std::vector<float>& b);
 
 // rcu^(1 - w) * spectral^w: a weighted geometric mean, which ranks the same whatever the scale of
