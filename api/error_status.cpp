@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 65> kTable{{
+constexpr std::array<CodeStatus, 70> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -34,6 +34,7 @@ constexpr std::array<CodeStatus, 65> kTable{{
     {"forbidden", 403},
     {"host_not_allowed", 403},
     {"origin_not_allowed", 403},
+    {"read_only", 403},
     // Nothing there.
     {"not_found", 404},
     {"collection_not_found", 404},
@@ -84,6 +85,10 @@ constexpr std::array<CodeStatus, 65> kTable{{
     {"io_error", 500},
     {"storage_error", 500},
     {"storage_corrupt", 500},
+    {"storage_foreign", 500},
+    {"storage_stale_wal", 500},
+    {"storage_outdated", 500},
+    {"index_not_found", 500},
     {"out_of_memory", 503},
     {"analysis_timeout", 503},
     {"not_ready", 503},

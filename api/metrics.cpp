@@ -130,6 +130,11 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const
   for (const auto& c : snapshot.collections)
     out += "reebdex_models{collection=\"" + prometheus_label_value(c->name) + "\"} " +
            std::to_string(c->ids.size()) + "\n";
+  header(out, "reebdex_damaged_models", "gauge",
+         "stored models left out of ranking because their rows are damaged, by collection");
+  for (const auto& c : snapshot.collections)
+    out += "reebdex_damaged_models{collection=\"" + prometheus_label_value(c->name) + "\"} " +
+           std::to_string(c->damage_count()) + "\n";
   header(out, "reebdex_charts", "gauge", "Reeb charts in the in-memory snapshot, by collection");
   for (const auto& c : snapshot.collections) {
     std::size_t charts = 0;

@@ -39,6 +39,9 @@ struct CatalogOptions {
 struct CollectionView {
   CollectionInfo info;
   std::size_t disks = 0, annuli = 0;
+  // Stored models left out of ranking because their rows are damaged (docs/storage.md, Damage).
+  std::int64_t damaged = 0;
+  std::vector<DamagedModel> damaged_models;  // the named ones (a lost row has no name)
 };
 
 struct ModelUpload {

@@ -50,12 +50,15 @@ Result<std::vector<CollectionInfo>> Catalog::collections() {
 Result<CollectionView> Catalog::collection(const std::string& name) {
   Result<CollectionInfo> info = index_.collection(name);
   if (!info) return info.error();
-  CollectionView view{std::move(*info)};
+  CollectionView view;
+  view.info = std::move(*info);
   if (const auto c = index_.snapshot()->find(name)) {
     for (const ChartSet& s : c->charts) {
       view.disks += s.disks.size();
       view.annuli += s.annuli.size();
     }
+    view.damaged = c->damage_count();
+    view.damaged_models = c->damaged;
   }
   return view;
 }

@@ -14,6 +14,7 @@ int run_search_command(int argc, char** argv);
 int run_collections_command(int argc, char** argv);
 int run_models_command(int argc, char** argv);
 int run_reindex_command(int argc, char** argv);
+int run_restore_command(int argc, char** argv);
 int run_bench_fill_command(int argc, char** argv);
 int run_bench_http_command(int argc, char** argv);
 int run_bench_soak_command(int argc, char** argv);

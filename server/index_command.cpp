@@ -15,6 +15,7 @@
 #include "server/commands.h"
 #include "server/labels_csv.h"
 #include "server/mesh_files.h"
+#include "server/opening_report.h"
 #include "server/progress_bar.h"
 #include "server/setting_flags.h"
 #include "storage/model_index.h"
@@ -89,9 +90,11 @@ int run_index(const IndexArguments& args) {
   }
   auto index = ModelIndex::open(args.db);
   if (!index) {
-    std::fprintf(stderr, "reebdex: %s: %s\n", args.db.c_str(), index.error().message.c_str());
+    std::fprintf(stderr, "reebdex: %s: %s (%s)\n", args.db.c_str(), index.error().message.c_str(),
+                 index.error().code.c_str());
     return 1;
   }
+  report_opening(**index, args.db, "index");
   CatalogOptions options;
   options.defaults = settings_with(args.settings);
   Catalog catalog(**index, options, analyse_at_once);

@@ -24,6 +24,8 @@ const Command kCommands[] = {
     {"models", "a page of a collection's models", reebdex::run_models_command},
     {"reindex", "recompute every signature from the stored meshes, optionally with new settings",
      reebdex::run_reindex_command},
+    {"restore", "replace an index file by a snapshot, moving the old file and its WAL aside",
+     reebdex::run_restore_command},
     {"signature", "Reeb charts and stretching signatures of one mesh",
      reebdex::run_signature_command},
     {"bench", "per-stage timings (median over runs) of the signature pipeline",

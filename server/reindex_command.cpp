@@ -7,6 +7,7 @@
 #include "catalog/catalog.h"
 #include "server/command_app.h"
 #include "server/commands.h"
+#include "server/opening_report.h"
 #include "server/progress_bar.h"
 #include "server/setting_flags.h"
 
@@ -33,11 +34,15 @@ std::optional<int> parse_reindex_arguments(int argc, char** argv, ReindexArgumen
 }
 
 int run_reindex(const ReindexArguments& args) {
-  auto index = ModelIndex::open(args.db);
+  IndexOpenOptions existing;
+  existing.create = false;  // a reindex of a missing file has nothing to do: it creates none
+  auto index = ModelIndex::open(args.db, existing);
   if (!index) {
-    std::fprintf(stderr, "reebdex: %s\n", index.error().message.c_str());
+    std::fprintf(stderr, "reebdex: %s (%s)\n", index.error().message.c_str(),
+                 index.error().code.c_str());
     return 1;
   }
+  report_opening(**index, args.db, "reindex");
   CatalogOptions options;
   options.reindex_threads = args.threads;
   Catalog catalog(**index, options, analyse_at_once);

@@ -13,6 +13,7 @@
 #include "server/command_app.h"
 #include "server/commands.h"
 #include "server/mesh_files.h"
+#include "server/opening_report.h"
 #include "server/setting_flags.h"
 #include "storage/model_index.h"
 
@@ -37,9 +38,14 @@ int fail(const Error& e) {
   return 1;
 }
 
-Result<std::unique_ptr<ModelIndex>> open_index(const std::string& db) {
-  if (!std::ifstream(db)) return make_error("io_error", "no index at " + db);
-  return ModelIndex::open(db);
+// These commands only read: the file is never created, converted or written.
+Result<std::unique_ptr<ModelIndex>> open_index(const std::string& db, const std::string& command) {
+  IndexOpenOptions read_only;
+  read_only.create = false;
+  read_only.read_only = true;
+  auto index = ModelIndex::open(db, read_only);
+  if (index) report_opening(**index, db, command);
+  return index;
 }
 
 void add_db_flag(CLI::App& app, std::string& db) {
@@ -64,7 +70,7 @@ std::optional<int> parse_search_arguments(int argc, char** argv, SearchArguments
 }
 
 int run_search(const SearchArguments& args) {
-  auto index = open_index(args.db);
+  auto index = open_index(args.db, "search");
   if (!index) return fail(index.error());
   Catalog catalog(**index, {}, analyse_at_once);
   auto bytes = file_bytes(args.mesh);
@@ -98,7 +104,7 @@ std::optional<int> parse_collections_arguments(int argc, char** argv, std::strin
 }
 
 int run_collections(const std::string& db) {
-  auto index = open_index(db);
+  auto index = open_index(db, "collections");
   if (!index) return fail(index.error());
   auto list = Catalog(**index, {}, analyse_at_once).collections();
   if (!list) return fail(list.error());
@@ -118,7 +124,7 @@ std::optional<int> parse_models_arguments(int argc, char** argv, ModelsArguments
 }
 
 int run_models(const ModelsArguments& args) {
-  auto index = open_index(args.db);
+  auto index = open_index(args.db, "models");
   if (!index) return fail(index.error());
   auto page =
       Catalog(**index, {}, analyse_at_once).models(args.collection, args.offset, args.limit);

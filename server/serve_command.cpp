@@ -20,6 +20,7 @@
 #include "api/routes.h"
 #include "api/snapshot_copies.h"
 #include "server/commands.h"
+#include "server/opening_report.h"
 #include "server/serve_arguments.h"
 #include "server/setting_flags.h"
 #include "storage/model_index.h"
@@ -79,16 +80,20 @@ int run_serve(const ServeArguments& args) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
 
-  auto index = ModelIndex::open(args.db);
+  IndexOpenOptions opening;
+  opening.read_only_if_unwritable = true;
+  auto index = ModelIndex::open(args.db, opening);
   if (!index) {
     std::fprintf(stderr, "reebdex serve: cannot open %s: %s (%s)\n", args.db.c_str(),
                  index.error().message.c_str(), index.error().code.c_str());
     return 1;
   }
+  report_opening(**index, args.db, "serve");
   // Only now, with the index's lock held: no other daemon can be writing a copy of it.
-  if (const std::size_t stale = remove_stale_snapshot_copies(args.db))
-    std::fprintf(stderr, "reebdex serve: removed %zu snapshot copies left by a daemon that died\n",
-                 stale);
+  if (!(*index)->read_only())
+    if (const std::size_t stale = remove_stale_snapshot_copies(args.db))
+      std::fprintf(
+          stderr, "reebdex serve: removed %zu snapshot copies left by a daemon that died\n", stale);
 
   ApiContext context(**index, args.db, int(args.max_analyses));
   // The defaults of collections created from now on; each collection keeps its own.

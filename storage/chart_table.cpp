@@ -16,7 +16,7 @@ void bind_optional(SqliteStatement& statement, int index, const std::optional<do
 }
 
 Error corrupt_chart(std::int64_t model_row, const std::string& why) {
-  return make_error("storage_corrupt",
+  return make_error("model_damaged",
                     "model row " + std::to_string(model_row) + " has a damaged chart: " + why);
 }
 

@@ -20,7 +20,7 @@ Result<bool> delete_charts(SqliteConnection& connection, std::int64_t model_row)
 class ChartReader {
  public:
   static Result<ChartReader> prepare(SqliteConnection& connection);
-  // In chart_index order. "storage_corrupt" for samples of the wrong length, an unknown chart
+  // In chart_index order. "model_damaged" for samples of the wrong length, an unknown chart
   // type, or chart indices that are not 0, 1, 2, ...
   Result<std::vector<StoredChart>> charts_of(std::int64_t model_row);
 

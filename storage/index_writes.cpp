@@ -2,6 +2,8 @@
 
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
+#include "storage/model_check.h"
+#include "storage/model_check_table.h"
 #include "storage/model_table.h"
 #include "storage/name_validation.h"
 #include "storage/settings_table.h"
@@ -42,6 +44,11 @@ Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t 
   if (!charts) return charts.error();
   Result<bool> spectrum = write_spectrum(connection, model_row, model.spectrum);
   if (!spectrum) return spectrum.error();
+  Result<bool> check =
+      write_model_check(connection, model_row, collection_row,
+                        model_checksum(collection_row, model.row.summary.id,
+                                       model.row.summary.label, model.charts, model.spectrum));
+  if (!check) return check.error();
   return existing ? existing->summary.created_at : model.row.summary.created_at;
 }
 
@@ -136,27 +143,29 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     return WriteOutcome<ReplaceOutcome>{std::move(outcome),
                                         std::make_shared<IndexSnapshot>(current)};
 
-  auto changed = std::make_shared<CollectionSnapshot>(*published_collection(current, collection));
+  // Made afresh from the stored models (in id order, as a load gives): damaged ones come back
+  // whole, rebuilt from their meshes.
+  auto changed = std::make_shared<CollectionSnapshot>();
+  changed->name = collection;
+  changed->lost_models = published_collection(current, collection)->lost_models;  // no mesh left
   for (const ModelContent& m : *stored) {
     const RebuiltCharts& r = rebuilt.at(m.id);
     Result<bool> done = update_model_analysis(connection, m.row, r);
     if (done) done = delete_charts(connection, m.row);
     if (done) done = insert_charts(connection, m.row, r.charts);
     if (done) done = write_spectrum(connection, m.row, r.spectrum);
+    if (done)
+      done = write_model_check(connection, m.row, owner->row,
+                               model_checksum(owner->row, m.id, m.label, r.charts, r.spectrum));
     if (!done) return done.error();
+    changed->ids.push_back(m.id);
+    changed->labels.push_back(m.label);
+    changed->charts.push_back(r.chart_set);
   }
   if (Result<bool> done = write_settings(connection, owner->row, settings); !done)
     return done.error();
   if (Result<bool> done = write_settings_generation(connection, owner->row, generation + 1); !done)
     return done.error();
-  // The snapshot is in step with the rows (both change only under the writer's lock), so its
-  // models are the stored ones, in the same order.
-  for (std::size_t i = 0; i < changed->ids.size(); ++i) {
-    const auto it = rebuilt.find(changed->ids[i]);
-    if (it == rebuilt.end())
-      return make_error("storage_error", "the snapshot of " + collection + " is out of step");
-    changed->charts[i] = it->second.chart_set;
-  }
   changed->settings = settings;
   changed->settings_generation = generation + 1;
   outcome.replaced = true;

@@ -6,7 +6,6 @@
 
 #include "storage/collection_table.h"
 #include "storage/exception_barrier.h"
-#include "storage/index_connection.h"
 #include "storage/index_writes.h"
 #include "storage/mesh_compression.h"
 #include "storage/model_table.h"
@@ -20,13 +19,19 @@
 namespace reebdex {
 
 struct ModelIndex::State {
-  State(SqliteConnection c, std::shared_ptr<const IndexSnapshot> first)
-      : connection(std::move(c)), published(std::move(first)) {}
+  State(OpenedIndexFile f, std::shared_ptr<const IndexSnapshot> first)
+      : connection(std::move(f.connection)),
+        published(std::move(first)),
+        read_only(f.read_only),
+        unwritable(std::move(f.unwritable)),
+        lock(std::move(f.lock)),
+        replayed(std::move(f.replayed)) {}
 
   // Runs `change` in a write transaction and publishes its snapshot once COMMIT has succeeded;
   // on any failure the transaction is rolled back and the published snapshot stays as it was.
   template <class T, class Change>
   Result<T> write(Change&& change) {
+    if (read_only) return read_only_refusal();
     std::lock_guard<std::mutex> lock(mutex);
     Result<SqliteTransaction> transaction = SqliteTransaction::begin(connection);
     if (!transaction) return transaction.error();
@@ -43,6 +48,19 @@ struct ModelIndex::State {
   SqliteConnection connection;
   // Replaced only under `mutex`, read by anyone at any time.
   PublishedSnapshot published;
+  const bool read_only;
+  const std::string unwritable;
+  // A read-only index keeps writers out of its file, and reads a replayed copy when the file has
+  // a WAL beside it (storage/index_opening.h).
+  std::optional<IndexFileLock> lock;
+  std::optional<ReplayedCopy> replayed;
+
+  Error read_only_refusal() const {
+    return make_error("read_only", unwritable.empty()
+                                       ? "the index is open read-only: it takes no writes"
+                                       : "the index file cannot be written (" + unwritable +
+                                             "): it is served read-only and takes no writes");
+  }
 };
 
 namespace {
@@ -64,18 +82,37 @@ Error model_not_found(const std::string& collection, const std::string& id) {
 
 ModelIndex::~ModelIndex() = default;
 
-Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path) {
+Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
+                                                     const IndexOpenOptions& options) {
   return without_exceptions([&]() -> Result<std::unique_ptr<ModelIndex>> {
-    Result<SqliteConnection> connection = open_index_connection(path);
-    if (!connection) return connection.error();
-    Result<int> migrated = migrate_schema(*connection, schema_migrations());
-    if (!migrated) return migrated.error();
-    Result<std::shared_ptr<const IndexSnapshot>> first = load_snapshot(*connection);
+    // A WAL replayed on a copy must leave every model whole, as the load below requires.
+    const ReplayCheck whole = [](SqliteConnection& copy) -> std::optional<std::string> {
+      Result<std::shared_ptr<const IndexSnapshot>> loaded = load_snapshot(copy);
+      if (!loaded) return loaded.error().message;
+      if (const std::int64_t n = damaged_models(**loaded); n > 0)
+        return std::to_string(n) + " models would be damaged";
+      return std::nullopt;
+    };
+    Result<OpenedIndexFile> file = open_index_file(path, options, whole);
+    if (!file) return file.error();
+    if (!file->read_only) {
+      Result<int> migrated = migrate_schema(file->connection, schema_migrations());
+      if (!migrated) return migrated.error();
+    }
+    Result<std::shared_ptr<const IndexSnapshot>> first = load_snapshot(file->connection);
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
-    index->state_ = std::make_unique<State>(std::move(*connection), std::move(*first));
+    index->state_ = std::make_unique<State>(std::move(*file), std::move(*first));
     return index;
   });
+}
+
+bool ModelIndex::read_only() const {
+  return state_->read_only;
+}
+
+const std::string& ModelIndex::unwritable() const {
+  return state_->unwritable;
 }
 
 std::shared_ptr<const IndexSnapshot> ModelIndex::snapshot() const {

@@ -16,9 +16,17 @@
 #include "core/matching/chart_set.h"
 #include "core/pipeline/collection_settings.h"
 #include "core/pipeline/mesh_analysis.h"
+#include "storage/index_opening.h"
 #include "storage/stored_chart.h"
 
 namespace reebdex {
+
+// A stored model that the snapshot leaves out because its rows are damaged (docs/storage.md,
+// Damage): ranking never sees it until a write or a reindex stores it whole again.
+struct DamagedModel {
+  std::string id;
+  std::string reason;  // "checksum mismatch", "chart 3: a sample that is not a finite ratio"
+};
 
 // One collection as searches see it: parallel arrays, immutable once published.
 struct CollectionSnapshot {
@@ -28,6 +36,9 @@ struct CollectionSnapshot {
   std::vector<std::string> ids;
   std::vector<std::string> labels;
   std::vector<ChartSet> charts;
+  std::vector<DamagedModel> damaged;  // in id order, none of them in `ids`
+  std::int64_t lost_models = 0;       // models whose row itself is lost: no id to name
+  std::int64_t damage_count() const { return std::int64_t(damaged.size()) + lost_models; }
 };
 
 // Every collection at one moment. Shared by readers; never modified after publication.
@@ -98,12 +109,16 @@ struct StoredMesh {
 // "storage_error" (SQLite failed; message has its text), "storage_full" (no
 // space left for a write), "storage_corrupt"
 // (a chart BLOB of the wrong length, an unknown schema version), "collection_not_found",
-// "collection_exists", "model_not_found", "model_exists", "invalid_name".
+// "collection_exists", "model_not_found", "model_exists", "invalid_name", "read_only" (a write
+// to an index opened read-only).
 class ModelIndex {
  public:
-  // Opens or creates the database (WAL, synchronous=FULL, foreign_keys=ON), migrates the
-  // schema forward (PRAGMA user_version), and loads every signature into the first snapshot.
-  static Result<std::unique_ptr<ModelIndex>> open(const std::string& path);
+  // Opens (storage/index_opening.h: nothing is written before the file is accepted) or creates
+  // the database (WAL, synchronous=FULL, foreign_keys=ON), migrates the schema forward (PRAGMA
+  // user_version), and loads every signature into the first snapshot, leaving damaged models
+  // out. Read-only: nothing written, no migration, every write "read_only".
+  static Result<std::unique_ptr<ModelIndex>> open(const std::string& path,
+                                                  const IndexOpenOptions& options = {});
   ~ModelIndex();
   ModelIndex(const ModelIndex&) = delete;
   ModelIndex& operator=(const ModelIndex&) = delete;
@@ -142,6 +157,10 @@ class ModelIndex {
 
   // A consistent copy of the whole database (VACUUM INTO), for backups and read replicas.
   Result<bool> write_copy(const std::string& path);
+
+  // Opened read-only (asked, or the file cannot be written: then `unwritable` says why).
+  bool read_only() const;
+  const std::string& unwritable() const;
 
  private:
   ModelIndex() = default;

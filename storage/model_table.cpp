@@ -88,7 +88,7 @@ Result<std::vector<ModelKey>> model_keys(SqliteConnection& connection,
 Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
                                                  std::int64_t collection_row) {
   Result<SqliteStatement> select = connection.prepare(
-      "SELECT id, external_id, content_hash FROM models WHERE collection_id = ?1 "
+      "SELECT id, external_id, content_hash, label FROM models WHERE collection_id = ?1 "
       "ORDER BY external_id");
   if (!select) return select.error();
   select->bind_int64(1, collection_row);
@@ -97,7 +97,8 @@ Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
     Result<bool> row = select->step();
     if (!row) return row.error();
     if (!*row) return contents;
-    contents.push_back({select->column_int64(0), select->column_text(1), select->column_text(2)});
+    contents.push_back({select->column_int64(0), select->column_text(1), select->column_text(2),
+                        select->column_text(3)});
   }
 }
 

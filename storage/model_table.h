@@ -51,7 +51,7 @@ Result<std::optional<CompressedMesh>> find_mesh(SqliteConnection& connection,
 
 struct ModelContent {
   std::int64_t row = 0;
-  std::string id, content_hash;
+  std::string id, content_hash, label;
 };
 // In external-id order.
 Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,

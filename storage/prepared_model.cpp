@@ -1,6 +1,7 @@
 #include "storage/prepared_model.h"
 
 #include "storage/mesh_compression.h"
+#include "storage/model_check.h"
 #include "storage/name_validation.h"
 #include "storage/utc_timestamp.h"
 
@@ -18,6 +19,9 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
 
   // What the analysis gives is what a reindex stores too.
   RebuiltCharts analysed = rebuilt_charts(model.id, sha256_hex(model.mesh_bytes), *model.analysis);
+  // What a load would leave out as damaged is never written (core gives no such values).
+  if (auto why = implausible_values(analysed.charts))
+    return make_error("storage_error", "model " + model.id + ": the analysis gave " + *why);
   PreparedModel prepared;
   ModelSummary& s = prepared.row.summary;
   s.id = model.id;

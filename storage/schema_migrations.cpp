@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "storage/index_file_identity.h"
+#include "storage/model_check_table.h"
 #include "storage/sqlite_transaction.h"
 
 namespace reebdex {
@@ -100,6 +102,21 @@ CREATE TABLE spectra (
 );
 )sql";
 
+// Version 4. Each model's checksum (storage/model_check.h), checked when the snapshot loads so that
+// a damaged page is never served as if whole. Models stored before get theirs from their rows as
+// they read at migration (fill_model_checks).
+const char* const kVersion4 = R"sql(
+CREATE TABLE model_checks (
+  model_id INTEGER PRIMARY KEY REFERENCES models(id) ON DELETE CASCADE,
+  collection_id INTEGER NOT NULL,
+  checksum INTEGER NOT NULL
+);
+)sql";
+
+std::string mark_file_sql() {
+  return "PRAGMA application_id = " + std::to_string(kReebdexApplicationId);
+}
+
 Result<int> user_version(SqliteConnection& connection) {
   Result<SqliteStatement> statement = connection.prepare("PRAGMA user_version");
   if (!statement) return statement.error();
@@ -113,13 +130,15 @@ Result<bool> apply(SqliteConnection& connection, const SchemaMigration& migratio
   Result<SqliteTransaction> transaction = SqliteTransaction::begin(connection);
   if (!transaction) return transaction.error();
   Result<bool> done = connection.execute(migration.sql);
+  if (done && migration.fill) done = migration.fill(connection);
   if (!done) {
     return make_error(done.error().code, "migrating the schema to version " +
                                              std::to_string(new_version) + " (" +
                                              migration.description + "): " + done.error().message);
   }
   // PRAGMA takes no bound parameters; the version is a number we made.
-  done = connection.execute("PRAGMA user_version = " + std::to_string(new_version));
+  done = connection.execute("PRAGMA user_version = " + std::to_string(new_version) + "; " +
+                            mark_file_sql());
   if (!done) return done;
   return transaction->commit();
 }
@@ -131,6 +150,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"collections, models and charts", kVersion1},
       {"the settings of each collection", kVersion2},
       {"the spectrum of each model", kVersion3},
+      {"the checksum of each model", kVersion4, fill_model_checks},
   };
   return kMigrations;
 }
@@ -152,6 +172,12 @@ Result<int> migrate_schema(SqliteConnection& connection,
   for (int version = *found; version < known; ++version) {
     Result<bool> done = apply(connection, migrations[std::size_t(version)], version + 1);
     if (!done) return done.error();
+  }
+  Result<std::string> mark = connection.query_text("PRAGMA application_id");
+  if (!mark) return mark.error();
+  if (*mark != std::to_string(kReebdexApplicationId)) {
+    Result<bool> marked = connection.execute(mark_file_sql());
+    if (!marked) return marked.error();
   }
   return found;
 }

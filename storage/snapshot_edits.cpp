@@ -37,6 +37,20 @@ std::vector<T> copy_without(const std::vector<T>& v, std::size_t position) {
   return out;
 }
 
+// The collection's name, settings and damage record, without models; the model `id` is no
+// longer damaged (it has just been written or deleted).
+std::shared_ptr<CollectionSnapshot> shell_of(const CollectionSnapshot& before,
+                                             const std::string& id) {
+  auto after = std::make_shared<CollectionSnapshot>();
+  after->name = before.name;
+  after->settings = before.settings;
+  after->settings_generation = before.settings_generation;
+  after->lost_models = before.lost_models;
+  for (const DamagedModel& d : before.damaged)
+    if (d.id != id) after->damaged.push_back(d);
+  return after;
+}
+
 }  // namespace
 
 std::shared_ptr<const CollectionSnapshot> collection_with_model(const CollectionSnapshot& before,
@@ -45,10 +59,7 @@ std::shared_ptr<const CollectionSnapshot> collection_with_model(const Collection
                                                                 ChartSet charts) {
   const std::size_t at = model_position(before, id);
   const bool replace = at < before.ids.size() && before.ids[at] == id;
-  auto after = std::make_shared<CollectionSnapshot>();
-  after->name = before.name;
-  after->settings = before.settings;
-  after->settings_generation = before.settings_generation;
+  auto after = shell_of(before, id);
   after->ids = copy_with(before.ids, at, replace, id);
   after->labels = copy_with(before.labels, at, replace, label);
   after->charts = copy_with(before.charts, at, replace, std::move(charts));
@@ -58,12 +69,14 @@ std::shared_ptr<const CollectionSnapshot> collection_with_model(const Collection
 std::shared_ptr<const CollectionSnapshot> collection_without_model(const CollectionSnapshot& before,
                                                                    const std::string& id) {
   const std::size_t at = model_position(before, id);
-  if (at == before.ids.size() || before.ids[at] != id)
-    return std::make_shared<CollectionSnapshot>(before);
-  auto after = std::make_shared<CollectionSnapshot>();
-  after->name = before.name;
-  after->settings = before.settings;
-  after->settings_generation = before.settings_generation;
+  if (at == before.ids.size() || before.ids[at] != id) {
+    auto after = shell_of(before, id);
+    after->ids = before.ids;
+    after->labels = before.labels;
+    after->charts = before.charts;
+    return after;
+  }
+  auto after = shell_of(before, id);
   after->ids = copy_without(before.ids, at);
   after->labels = copy_without(before.labels, at);
   after->charts = copy_without(before.charts, at);

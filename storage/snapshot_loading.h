@@ -1,5 +1,6 @@
 // The first snapshot, from every row of the database: collections by name, models by external
-// id, each model's ChartSet rebuilt from its chart rows as core's chart_set() builds it.
+// id, each model's ChartSet rebuilt from its chart rows as core's chart_set() builds it, once its
+// rows are checked (storage/model_check.h).
 #pragma once
 
 #include <memory>
@@ -10,7 +11,12 @@
 
 namespace reebdex {
 
-// "storage_corrupt" if any chart row is damaged (the index would rank wrongly otherwise).
+// A model whose rows are damaged (unreadable BLOBs, a checksum that does not match, values no
+// analysis gives, too few eigenvalues) is left out and listed in its collection's `damaged`.
+// Errors are the file's: SQLite cannot read it ("storage_corrupt" for a malformed file).
 Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& connection);
+
+// Damaged and lost models of every collection.
+std::int64_t damaged_models(const IndexSnapshot& snapshot);
 
 }  // namespace reebdex

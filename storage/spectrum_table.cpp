@@ -27,7 +27,7 @@ bool is_eigenvalue(double e) {
 }
 
 Error corrupt_spectrum(std::int64_t model_row, const std::string& why) {
-  return make_error("storage_corrupt",
+  return make_error("model_damaged",
                     "model row " + std::to_string(model_row) + " has a damaged spectrum: " + why);
 }
 

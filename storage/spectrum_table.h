@@ -21,7 +21,7 @@ Result<bool> write_spectrum(SqliteConnection& connection, std::int64_t model_row
 class SpectrumReader {
  public:
   static Result<SpectrumReader> prepare(SqliteConnection& connection);
-  // Empty when the model has none. "storage_corrupt" for a BLOB whose length is not a multiple
+  // Empty when the model has none. "model_damaged" for a BLOB whose length is not a multiple
   // of 8 bytes, or a value that is not a positive finite number.
   Result<std::vector<double>> spectrum_of(std::int64_t model_row);
 

@@ -2,11 +2,29 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
+#include <filesystem>
 #include <utility>
 
 #include "storage/sqlite_error.h"
 
 namespace reebdex {
+
+std::string sqlite_file_uri(const std::string& path, const std::string& query) {
+  const std::string absolute = std::filesystem::absolute(path).string();
+  std::string uri = "file:";
+  static const char kHex[] = "0123456789ABCDEF";
+  for (unsigned char c : absolute) {
+    if (std::isalnum(c) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
+      uri += char(c);
+    } else {
+      uri += '%';
+      uri += kHex[c >> 4];
+      uri += kHex[c & 15];
+    }
+  }
+  return uri + "?" + query;
+}
 
 Result<SqliteConnection> SqliteConnection::open(const std::string& path) {
   sqlite3* db = nullptr;
@@ -15,6 +33,17 @@ Result<SqliteConnection> SqliteConnection::open(const std::string& path) {
   const int code = sqlite3_open_v2(path.c_str(), &db, flags, nullptr);
   SqliteConnection connection(db);  // closes db even when opening failed
   if (code != SQLITE_OK) return sqlite_error(db, code, "opening " + path);
+  return connection;
+}
+
+Result<SqliteConnection> SqliteConnection::open_immutable(const std::string& path) {
+  sqlite3* db = nullptr;
+  const int flags =
+      SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
+  const int code =
+      sqlite3_open_v2(sqlite_file_uri(path, "mode=ro&immutable=1").c_str(), &db, flags, nullptr);
+  SqliteConnection connection(db);
+  if (code != SQLITE_OK) return sqlite_error(db, code, "opening " + path + " read-only");
   return connection;
 }
 

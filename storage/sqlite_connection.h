@@ -12,11 +12,18 @@ struct sqlite3;
 
 namespace reebdex {
 
+// A file: URI that opens `path` (made absolute, percent-encoded) with the given query
+// ("mode=ro&immutable=1").
+std::string sqlite_file_uri(const std::string& path, const std::string& query);
+
 class SqliteConnection {
  public:
   // Opens (creating if needed) the database file for reading and writing. Statements are
   // serialised by the caller, so SQLite's own per-connection mutex is left out.
   static Result<SqliteConnection> open(const std::string& path);
+  // Opens the file read-only and immutable: SQLite takes no lock, reads no WAL and writes
+  // nothing, not even a -shm file (the caller keeps writers out: storage/index_file_lock.h).
+  static Result<SqliteConnection> open_immutable(const std::string& path);
 
   SqliteConnection(SqliteConnection&& other) noexcept;
   SqliteConnection& operator=(SqliteConnection&& other) noexcept;

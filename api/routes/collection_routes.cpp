@@ -31,6 +31,9 @@ Result<Reply> create_collection(Call& call) {
   return ok(collection_to_json(*info), 201);
 }
 
+// The damaged models named in a collection's answer, at most (the count is always whole).
+constexpr std::size_t kDamagedListed = 100;
+
 Result<Reply> get_collection(Call& call) {
   auto view = call.ctx.catalog.collection(call.segment(1));
   if (!view) return view.error();
@@ -38,6 +41,11 @@ Result<Reply> get_collection(Call& call) {
   out["charts"] = view->disks + view->annuli;
   out["disks"] = view->disks;
   out["annuli"] = view->annuli;
+  out["damaged_models"] = view->damaged;
+  json damaged = json::array();
+  for (const DamagedModel& d : view->damaged_models)
+    if (damaged.size() < kDamagedListed) damaged.push_back({{"id", d.id}, {"reason", d.reason}});
+  out["damaged"] = std::move(damaged);
   return ok(out);
 }
 

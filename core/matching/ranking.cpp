@@ -1,6 +1,7 @@
 #include "core/matching/ranking.h"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
 #include "core/base/parallel_for.h"
@@ -45,8 +46,12 @@ std::vector<double> distances_to_all(const ChartSet& query, std::span<const Char
 std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const ChartSet> models, int k,
                                      const ModelDistanceOptions& options, int threads) {
   const std::vector<double> d = distances_to_all(query, models, options, threads);
-  std::vector<int> order(models.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+  // A distance that is not a number ranks nothing (and would break the sort's ordering): a model
+  // whose charts give one is left out of the answer, which only ever holds numbers.
+  std::vector<int> order;
+  order.reserve(models.size());
+  for (std::size_t i = 0; i < models.size(); ++i)
+    if (std::isfinite(d[i])) order.push_back(int(i));
   const std::size_t top = std::min<std::size_t>(std::max(k, 0), order.size());
   auto closer = [&](int a, int b) { return d[a] < d[b] || (d[a] == d[b] && a < b); };
   std::partial_sort(order.begin(), order.begin() + top, order.end(), closer);

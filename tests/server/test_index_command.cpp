@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "storage/model_check_table.h"
 #include "support/command_run.h"
 #include "support/raw_sql.h"
 
@@ -81,12 +82,21 @@ TEST_F(IndexCommand, SearchJsonWithAStoredLabelThatIsNotUtf8) {
                         (dir_ / "meshes" / "cat0.off").string())
                 .exit_code,
             0);
-  reebdex::testing::sql_run(db_, "UPDATE models SET label = CAST(X'6368E9767265' AS TEXT)");
+  // A label stored so by an older reebdex: its checksum made as the version-4 migration makes
+  // those of older rows (otherwise the model would rightly load as damaged).
+  reebdex::testing::sql_run(db_,
+                            "UPDATE models SET label = CAST(X'6368E9767265' AS TEXT);"
+                            "DELETE FROM model_checks");
+  {
+    auto connection = reebdex::SqliteConnection::open(db_);
+    ASSERT_TRUE(connection && reebdex::fill_model_checks(*connection));
+  }
   const auto r = run_reebdex("search --db " + db_ + " --collection latin -k 1 --json " + kMeshes +
                              "/cat3.off");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out, nullptr, false);
   ASSERT_TRUE(j.is_object()) << r.out;
+  ASSERT_EQ(j["results"].size(), 1u) << r.out;
   EXPECT_EQ(j["results"][0]["label"], "ch\xef\xbf\xbdvre");
 }
 

@@ -243,7 +243,7 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM models"), std::int64_t(ids.size()) - 1);
   // collections, collection_settings, models, charts, spectra: nothing else was made.
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 5);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 6);
 }
 
 TEST_F(ModelIndexTest, InvalidNamesAreRefusedEverywhere) {

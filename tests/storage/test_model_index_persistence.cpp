@@ -103,9 +103,9 @@ TEST_F(ModelIndexTest, DamagedStoredMeshIsCorrupt) {
 }
 
 // A spectrum BLOB cut short (mid-value, or by a whole value), holding a value that no spectrum
-// has, or missing is refused when the index opens, like a damaged chart: ranking by it would be
-// silently wrong.
-TEST_F(ModelIndexTest, DamagedSpectrumIsRefusedAtOpen) {
+// has, or missing leaves its model out of ranking, reported as damaged, when the index opens:
+// ranking by it would be silently wrong.
+TEST_F(ModelIndexTest, DamagedSpectrumLeavesItsModelOut) {
   for (const char* damage :
        {"UPDATE spectra SET eigenvalues = substr(eigenvalues, 1, 12)",
         "UPDATE spectra SET eigenvalues = zeroblob(160)",
@@ -115,16 +115,22 @@ TEST_F(ModelIndexTest, DamagedSpectrumIsRefusedAtOpen) {
       auto index = open_index();
       ASSERT_TRUE(index->create_collection("c"));
       ASSERT_TRUE(index->put_model("c", to_store(sample("sphere")), false));
+      ASSERT_TRUE(index->put_model("c", to_store(sample("cat0")), false));
     }
-    ASSERT_EQ(sql_number(path_, "SELECT length(eigenvalues) FROM spectra"), 160) << damage;
-    sql_run(path_, damage);
-    auto index = ModelIndex::open(path_);
-    ASSERT_FALSE(index) << damage;
-    EXPECT_EQ(index.error().code, "storage_corrupt") << damage;
-    const std::string& message = index.error().message;
-    EXPECT_TRUE(message.find("spectrum") != std::string::npos ||
-                message.find("eigenvalues where the collection keeps") != std::string::npos)
-        << message;
+    ASSERT_EQ(sql_number(path_, "SELECT length(eigenvalues) FROM spectra LIMIT 1"), 160) << damage;
+    sql_run(path_, std::string(damage) +
+                       " WHERE model_id = (SELECT id FROM models WHERE external_id = 'sphere')");
+    auto index = open_index();
+    ASSERT_TRUE(index) << damage;
+    const auto c = index->snapshot()->find("c");
+    EXPECT_EQ(c->ids, std::vector<std::string>{"cat0"}) << damage;
+    ASSERT_EQ(c->damaged.size(), 1u) << damage;
+    EXPECT_EQ(c->damaged[0].id, "sphere");
+    const std::string& reason = c->damaged[0].reason;
+    EXPECT_TRUE(reason.find("spectrum") != std::string::npos ||
+                reason.find("checksum") != std::string::npos ||
+                reason.find("eigenvalues where the collection keeps") != std::string::npos)
+        << reason;
   }
 }
 

@@ -27,10 +27,10 @@ using namespace testing;
 TEST_F(ModelIndexTest, NewFileGetsTheLatestSchemaVersion) {
   { ASSERT_TRUE(open_index()); }
   EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 5);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 6);
 }
 
-TEST_F(ModelIndexTest, ShortenedChartBlobIsCorruptAtOpen) {
+TEST_F(ModelIndexTest, ShortenedChartBlobLeavesItsModelOut) {
   {
     auto index = open_index();
     ASSERT_TRUE(index->create_collection("c"));
@@ -38,22 +38,26 @@ TEST_F(ModelIndexTest, ShortenedChartBlobIsCorruptAtOpen) {
   }
   sql_run(path_, "UPDATE charts SET samples = substr(samples, 1, 255) WHERE chart_index = 1");
   EXPECT_EQ(sql_number(path_, "SELECT length(samples) FROM charts WHERE chart_index = 1"), 255);
-  Result<std::unique_ptr<ModelIndex>> index = ModelIndex::open(path_);
-  ASSERT_FALSE(index);
-  EXPECT_EQ(index.error().code, "storage_corrupt");
-  EXPECT_NE(index.error().message.find("255"), std::string::npos) << index.error().message;
+  auto index = open_index();
+  ASSERT_TRUE(index);
+  const auto c = index->snapshot()->find("c");
+  EXPECT_TRUE(c->ids.empty());
+  ASSERT_EQ(c->damaged.size(), 1u);
+  EXPECT_EQ(c->damaged[0].id, "horse0");
+  EXPECT_NE(c->damaged[0].reason.find("255"), std::string::npos) << c->damaged[0].reason;
 }
 
-TEST_F(ModelIndexTest, GappedChartIndicesAreCorruptAtOpen) {
+TEST_F(ModelIndexTest, GappedChartIndicesLeaveTheirModelOut) {
   {
     auto index = open_index();
     ASSERT_TRUE(index->create_collection("c"));
     ASSERT_TRUE(index->put_model("c", to_store(sample("limbs3")), false));
   }
   sql_run(path_, "DELETE FROM charts WHERE chart_index = 0");
-  Result<std::unique_ptr<ModelIndex>> index = ModelIndex::open(path_);
-  ASSERT_FALSE(index);
-  EXPECT_EQ(index.error().code, "storage_corrupt");
+  auto index = open_index();
+  ASSERT_TRUE(index);
+  EXPECT_TRUE(index->snapshot()->find("c")->ids.empty());
+  EXPECT_EQ(index->snapshot()->find("c")->damage_count(), 1);
 }
 
 TEST_F(ModelIndexTest, FutureSchemaVersionIsCorruptAtOpen) {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "storage/mesh_compression.h"
+#include "storage/model_check_table.h"
 #include "storage/model_index.h"
 #include "support/raw_sql.h"
 
@@ -104,6 +105,12 @@ class ModelIndexScale : public ::testing::Test {
                 "INSERT INTO spectra SELECT m.id, s.eigenvalues FROM models m, spectra s "
                 "WHERE m.id > 1 AND s.model_id = 1;"
                 "COMMIT;");
+    // The copies' checksums, as the version-4 migration makes them for rows stored before it.
+    Result<SqliteConnection> connection = SqliteConnection::open(path_);
+    ASSERT_TRUE(connection);
+    ASSERT_TRUE(connection->execute("BEGIN"));
+    ASSERT_TRUE(fill_model_checks(*connection));
+    ASSERT_TRUE(connection->execute("COMMIT"));
   }
 
   std::string path_;

@@ -1,0 +1,126 @@
+#include "storage/index_opening.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "storage/index_connection.h"
+#include "storage/index_file_identity.h"
+#include "storage/schema_migrations.h"
+
+namespace reebdex {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::uintmax_t size_of(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(path, error);
+  return error ? 0 : size;
+}
+
+// Why a writer could not work on the file (SQLite also creates PATH-wal in its folder), or "".
+std::string why_unwritable(const std::string& path) {
+  const auto why = [](const std::string& what) -> std::string {
+    if (errno == EROFS) return "the file system is read-only";
+    return what + " is not writable (" + std::strerror(errno) + ")";
+  };
+  if (::access(path.c_str(), W_OK) != 0) return why("the file");
+  const fs::path parent = fs::path(path).parent_path();
+  const fs::path folder = parent.empty() ? fs::path(".") : parent;
+  if (::access(folder.c_str(), W_OK) != 0) return why("its folder");
+  return "";
+}
+
+// The identity of a private copy (read with plain file calls: nothing else has it open).
+Result<IndexFileIdentity> identity_of_copy(const std::string& copy) {
+  std::ifstream in(copy, std::ios::binary);
+  std::string start(100, '\0');
+  in.read(start.data(), 100);
+  start.resize(std::size_t(in.gcount()));
+  return identify_index_file(copy, start);
+}
+
+Error outdated(const std::string& path, int version) {
+  return make_error("storage_outdated",
+                    path + " has schema version " + std::to_string(version) +
+                        " and this reebdex "
+                        "writes version " +
+                        std::to_string(latest_schema_version()) +
+                        "; a command that only reads never converts a file: open it once with "
+                        "'reebdex serve' or 'reebdex reindex', which upgrade it");
+}
+
+// The replayed copy must come out an index as whole as a file is opened: same checks.
+Result<IndexFileIdentity> check_replayed(const std::string& path, const ReplayedCopy& copy,
+                                         const ReplayCheck& check_replay) {
+  Result<IndexFileIdentity> identity = identity_of_copy(copy.path);
+  if (!identity) return stale_wal(path, identity.error().message);
+  if (auto refused = refusal_of(*identity, path)) return stale_wal(path, refused->message);
+  if (identity->schema_version == latest_schema_version() && check_replay) {
+    Result<SqliteConnection> connection = SqliteConnection::open_immutable(copy.path);
+    if (!connection) return stale_wal(path, connection.error().message);
+    if (auto damage = check_replay(*connection)) return stale_wal(path, *damage);
+  }
+  return identity;
+}
+
+}  // namespace
+
+Result<OpenedIndexFile> open_index_file(const std::string& path, const IndexOpenOptions& options,
+                                        const ReplayCheck& check_replay) {
+  std::error_code error;
+  const bool exists = fs::exists(path, error);
+  const bool wal = size_of(path + "-wal") > 0;
+  if (!exists) {
+    if (wal) return stale_wal(path, "there is no index file beside it");
+    if (!options.create || options.read_only)
+      return make_error("index_not_found", "no index at " + path);
+    Result<SqliteConnection> created = open_index_connection(path);
+    if (!created) return created.error();
+    return OpenedIndexFile{std::move(*created), false, "", std::nullopt, std::nullopt};
+  }
+  Result<IndexFileLock> taken = IndexFileLock::take_shared(path);
+  if (!taken) return taken.error();
+  std::optional<IndexFileLock> lock(std::move(*taken));
+  Result<std::string> start = lock->read_start(100);
+  if (!start) return start.error();
+  Result<IndexFileIdentity> identity = identify_index_file(path, *start);
+  if (!identity) return identity.error();
+  if (auto refused = refusal_of(*identity, path)) return *refused;
+  std::optional<ReplayedCopy> replayed;
+  if (wal) {
+    Result<ReplayedCopy> copy = replay_wal_on_copy(path, *lock);
+    if (!copy) return copy.error();
+    identity = check_replayed(path, *copy, check_replay);
+    if (!identity) return identity.error();
+    replayed = std::move(*copy);
+  }
+  const std::string unwritable = why_unwritable(path);
+  const bool read_only =
+      options.read_only || (!unwritable.empty() && options.read_only_if_unwritable);
+  if (!read_only && !unwritable.empty())
+    return make_error("read_only", path + " cannot be written: " + unwritable);
+  if (!read_only) {
+    lock.reset();  // the writer takes the file's own lock
+    Result<SqliteConnection> writer = open_index_connection(path);
+    if (!writer) return writer.error();
+    return OpenedIndexFile{std::move(*writer), false, "", std::nullopt, std::nullopt};
+  }
+  if (identity->kind == IndexFileKind::empty)
+    return make_error("index_not_found", path + " is an empty file, not an index");
+  if (identity->schema_version != latest_schema_version())
+    return outdated(path, identity->schema_version);
+  Result<SqliteConnection> reader =
+      SqliteConnection::open_immutable(replayed ? replayed->path : path);
+  if (!reader) return reader.error();
+  return OpenedIndexFile{std::move(*reader), true, unwritable, std::move(*lock),
+                         std::move(replayed)};
+}
+
+}  // namespace reebdex

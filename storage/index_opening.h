@@ -1,0 +1,45 @@
+// Opening an index file (docs/storage.md, Opening): nothing is written before the file is
+// accepted. Under a shared lock (storage/index_file_lock.h) the file's identity and schema are
+// read without writing (storage/index_file_identity.h), a WAL beside it is replayed into a
+// private copy first (storage/wal_replay_check.h), and only then is the writer connection opened,
+// or, for commands that only read and for files that cannot be written, an immutable read-only
+// one that writes nothing at all.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/base/result.h"
+#include "storage/index_file_lock.h"
+#include "storage/sqlite_connection.h"
+#include "storage/wal_replay_check.h"
+
+namespace reebdex {
+
+struct IndexOpenOptions {
+  bool create = true;                    // a missing file becomes a new index
+  bool read_only = false;                // never write: the commands that only read
+  bool read_only_if_unwritable = false;  // a file that cannot be written is opened read-only
+};
+
+struct OpenedIndexFile {
+  SqliteConnection connection;
+  bool read_only = false;
+  std::string unwritable;                // why the file cannot be written, when it cannot
+  std::optional<IndexFileLock> lock;     // a read-only opening keeps writers out while it lives
+  std::optional<ReplayedCopy> replayed;  // what a read-only opening of a file with a WAL reads
+};
+
+// Checks a replayed copy whose schema is this build's as a whole index would be loaded (every
+// model's checksum); an error refuses the WAL.
+using ReplayCheck = std::function<std::optional<std::string>(SqliteConnection& copy)>;
+
+// "index_not_found" (missing, and not to be created), "storage_busy", "storage_foreign",
+// "storage_corrupt" (no SQLite file, a newer schema), "storage_stale_wal", "storage_outdated"
+// (a read-only opening of an older schema, which it may not convert), "read_only" (writes
+// wanted on a file that cannot be written).
+Result<OpenedIndexFile> open_index_file(const std::string& path, const IndexOpenOptions& options,
+                                        const ReplayCheck& check_replay);
+
+}  // namespace reebdex

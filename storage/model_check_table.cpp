@@ -1,0 +1,77 @@
+#include "storage/model_check_table.h"
+
+#include "storage/chart_table.h"
+#include "storage/model_check.h"
+#include "storage/spectrum_table.h"
+
+namespace reebdex {
+
+Result<bool> write_model_check(SqliteConnection& connection, std::int64_t model_row,
+                               std::int64_t collection_row, std::uint32_t checksum) {
+  Result<SqliteStatement> upsert = connection.prepare(
+      "INSERT OR REPLACE INTO model_checks (model_id, collection_id, checksum) "
+      "VALUES (?1, ?2, ?3)");
+  if (!upsert) return upsert.error();
+  return upsert->bind_int64(1, model_row)
+      .bind_int64(2, collection_row)
+      .bind_int64(3, std::int64_t(checksum))
+      .run();
+}
+
+Result<ModelCheckReader> ModelCheckReader::prepare(SqliteConnection& connection) {
+  Result<SqliteStatement> select =
+      connection.prepare("SELECT checksum FROM model_checks WHERE model_id = ?1");
+  if (!select) return select.error();
+  return ModelCheckReader(std::move(*select));
+}
+
+Result<std::optional<std::int64_t>> ModelCheckReader::checksum_of(std::int64_t model_row) {
+  statement_.reset();
+  statement_.bind_int64(1, model_row);
+  Result<bool> row = statement_.step();
+  if (!row) return row.error();
+  std::optional<std::int64_t> checksum;
+  if (*row) checksum = statement_.column_int64(0);
+  statement_.reset();
+  return checksum;
+}
+
+Result<std::map<std::int64_t, std::int64_t>> lost_models(SqliteConnection& connection) {
+  Result<SqliteStatement> select = connection.prepare(
+      "SELECT collection_id, count(*) FROM model_checks "
+      "WHERE model_id NOT IN (SELECT id FROM models) GROUP BY collection_id");
+  if (!select) return select.error();
+  std::map<std::int64_t, std::int64_t> lost;
+  for (;;) {
+    Result<bool> row = select->step();
+    if (!row) return row.error();
+    if (!*row) return lost;
+    lost[select->column_int64(0)] = select->column_int64(1);
+  }
+}
+
+Result<bool> fill_model_checks(SqliteConnection& connection) {
+  Result<SqliteStatement> models =
+      connection.prepare("SELECT id, collection_id, external_id, label FROM models");
+  if (!models) return models.error();
+  Result<ChartReader> charts = ChartReader::prepare(connection);
+  if (!charts) return charts.error();
+  Result<SpectrumReader> spectra = SpectrumReader::prepare(connection);
+  if (!spectra) return spectra.error();
+  for (;;) {
+    Result<bool> row = models->step();
+    if (!row) return row.error();
+    if (!*row) return true;
+    const std::int64_t model_row = models->column_int64(0);
+    Result<std::vector<StoredChart>> stored = charts->charts_of(model_row);
+    Result<std::vector<double>> spectrum = spectra->spectrum_of(model_row);
+    if (!stored || !spectrum) continue;
+    Result<bool> written =
+        write_model_check(connection, model_row, models->column_int64(1),
+                          model_checksum(models->column_int64(1), models->column_text(2),
+                                         models->column_text(3), *stored, *spectrum));
+    if (!written) return written;
+  }
+}
+
+}  // namespace reebdex

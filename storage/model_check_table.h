@@ -1,0 +1,39 @@
+// Reading and writing rows of the model_checks table (see schema_migrations.cpp, version 4): each
+// model's checksum (storage/model_check.h), with its collection so that a model whose row is lost
+// can still be counted against the collection it belonged to.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+
+#include "core/base/result.h"
+#include "storage/sqlite_connection.h"
+#include "storage/sqlite_statement.h"
+
+namespace reebdex {
+
+Result<bool> write_model_check(SqliteConnection& connection, std::int64_t model_row,
+                               std::int64_t collection_row, std::uint32_t checksum);
+
+// Reads the checksums of one model after another with one prepared statement.
+class ModelCheckReader {
+ public:
+  static Result<ModelCheckReader> prepare(SqliteConnection& connection);
+  // As stored (a damaged one may not fit 32 bits); none when the model has no check row (damage,
+  // since every write adds one).
+  Result<std::optional<std::int64_t>> checksum_of(std::int64_t model_row);
+
+ private:
+  explicit ModelCheckReader(SqliteStatement statement) : statement_(std::move(statement)) {}
+  SqliteStatement statement_;
+};
+
+// Check rows whose model row is gone (a damaged models page), counted by collection row.
+Result<std::map<std::int64_t, std::int64_t>> lost_models(SqliteConnection& connection);
+
+// The version-4 migration's second step: a check row for every model stored before, from its
+// rows as they read now (a model whose charts cannot be read gets none, and loads as damaged).
+Result<bool> fill_model_checks(SqliteConnection& connection);
+
+}  // namespace reebdex
