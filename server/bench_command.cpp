@@ -120,9 +120,12 @@ int run_bench(const BenchArguments& args) {
   // Files in the order given (a size series reads left to right), folders expanded in place.
   std::vector<MeshFile> files;
   for (const std::string& path : args.meshes) {
-    std::vector<std::string> missing;
-    for (MeshFile& file : find_mesh_files({path}, missing)) files.push_back(std::move(file));
-    if (!missing.empty()) return std::fprintf(stderr, "%s: no such file\n", path.c_str()), 1;
+    MeshFileSearch found = find_mesh_files({path});
+    if (!found.unreadable.empty()) {
+      const UnreadableEntry& first = found.unreadable.front();
+      return std::fprintf(stderr, "%s: %s\n", first.path.c_str(), first.error.message.c_str()), 1;
+    }
+    for (MeshFile& file : found.files) files.push_back(std::move(file));
   }
   std::vector<TimedMesh> timed;
   std::vector<std::string> refusals;  // "file: code: message"

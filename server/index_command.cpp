@@ -1,6 +1,7 @@
 // `reebdex index --db FILE --collection NAME [--labels CSV] PATH...`: bulk indexing, in parallel
 // over the cores, with a progress line, skipping files whose content is already indexed, and a
-// summary of failures by reason (exit 1 if any file failed).
+// summary of failures by reason (exit 1 if any file failed, or any path or folder entry could not
+// be read: server/mesh_files.h).
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -101,10 +102,11 @@ int run_index(const IndexArguments& args) {
                  opened.error().code.c_str());
     return 1;
   }
-  std::vector<std::string> missing;
-  const std::vector<MeshFile> files = find_mesh_files(args.paths, missing);
+  const MeshFileSearch found = find_mesh_files(args.paths);
+  const std::vector<MeshFile>& files = found.files;
   IndexTally tally;
-  for (const auto& m : missing) tally.fail("io_error", m + ": no such file or folder");
+  for (const UnreadableEntry& entry : found.unreadable)
+    tally.fail(entry.error.code, entry.path + ": " + entry.error.message);
   ProgressBar progress("indexing", files.size());
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
@@ -117,7 +119,7 @@ int run_index(const IndexArguments& args) {
     progress.advance(++done);
   });
   progress.finish();
-  print_summary(tally, files.size() + missing.size());
+  print_summary(tally, files.size() + found.unreadable.size());
   return tally.failures.empty() ? 0 : 1;
 }
 

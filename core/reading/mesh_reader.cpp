@@ -2,10 +2,12 @@
 
 #include <sys/stat.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <new>
+#include <system_error>
 
 #include "core/reading/asset_reader.h"
 #include "core/reading/gltf_buffers.h"
@@ -70,7 +72,9 @@ Result<PolygonSoup> read_mesh(std::string_view bytes, MeshFormat format,
 
 Result<std::string> read_mesh_file_bytes(const std::string& path) {
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) return make_error("io_error", "cannot open " + path);
+  if (!file)
+    return make_error("io_error",
+                      "cannot open " + path + ": " + std::generic_category().message(errno));
   struct stat status {};
   if (fstat(fileno(file.get()), &status) != 0 || S_ISDIR(status.st_mode))
     return make_error("io_error", "cannot read " + path + " (not a file)");
