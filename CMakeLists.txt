@@ -45,6 +45,10 @@ find_package(Imath CONFIG REQUIRED)  # OpenVDB's half floats, used by its grids'
 # Spectra's shift-invert Lanczos over Eigen's sparse Cholesky. Both header-only.
 find_package(Eigen3 3.4 CONFIG REQUIRED)
 find_package(spectra 1.0 CONFIG REQUIRED)
+# CSV (RFC 4180) of labels files and eval's matrix (server/csv_text.cpp): libcsv, whose Debian
+# package has neither a CMake nor a pkg-config file.
+find_library(LIBCSV_LIBRARY NAMES libcsv.a csv REQUIRED)  # static: nothing to install to run
+find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -84,10 +88,20 @@ target_link_libraries(reebdex_api PUBLIC reebdex_catalog reebdex_core reebdex_st
 # once per target instead (as the tests do).
 target_precompile_headers(reebdex_api PRIVATE <httplib.h> <nlohmann/json.hpp> <string> <vector>)
 
+# server/'s files that read and write the commands' files (labels files and their CSV, folders of
+# meshes): a library of their own, so that their tests link them without the executable.
+set(REEBDEX_COMMAND_FILES_SOURCES server/csv_text.cpp server/labels_csv.cpp server/mesh_files.cpp)
+add_library(reebdex_command_files STATIC ${REEBDEX_COMMAND_FILES_SOURCES})
+target_link_libraries(reebdex_command_files PUBLIC reebdex_core PRIVATE ${LIBCSV_LIBRARY})
+target_include_directories(reebdex_command_files PRIVATE ${LIBCSV_INCLUDE_DIR})
+
 # server/: the `reebdex` executable (CLI subcommands).
 file(GLOB_RECURSE REEBDEX_SERVER_SOURCES CONFIGURE_DEPENDS server/*.cpp)
+list(TRANSFORM REEBDEX_COMMAND_FILES_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM REEBDEX_SERVER_SOURCES ${REEBDEX_COMMAND_FILES_SOURCES})
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
-target_link_libraries(reebdex PRIVATE reebdex_api reebdex_catalog reebdex_storage CLI11::CLI11)
+target_link_libraries(reebdex PRIVATE reebdex_command_files reebdex_api reebdex_catalog
+                      reebdex_storage CLI11::CLI11)
 # The commands are argument parsing and printing around calls into the libraries (-O3): -O1 builds
 # them in about two thirds of the time, and what they time (bench, eval) is library code.
 target_compile_options(reebdex PRIVATE -O1)
@@ -95,8 +109,8 @@ target_compile_options(reebdex PRIVATE -O1)
 target_precompile_headers(reebdex PRIVATE <CLI/CLI.hpp> <httplib.h> <nlohmann/json.hpp> <string>
                           <vector>)
 # Loading that 185 MB header costs a file about 5 s: the files that use none of them skip it.
-set_source_files_properties(server/main.cpp server/labels_csv.cpp server/progress_bar.cpp
-                            server/mesh_files.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(server/main.cpp server/progress_bar.cpp PROPERTIES
+                            SKIP_PRECOMPILE_HEADERS ON)
 
 if(REEBDEX_FUZZ)
   add_subdirectory(fuzz)

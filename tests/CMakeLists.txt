@@ -59,6 +59,9 @@ foreach(test_file ${REEBDEX_TEST_FILES})
   if(test_file MATCHES "/server/|/api/test_(asset_uploads_http|http_api|http_keys|http_operations|bad_input|access_table|web_routes|hostile_requests|cross_site|query_parameters|collection_settings_http)")
     add_dependencies(${test_name} reebdex reebdex_io_fault_preload)  # runs the real executable
   endif()
+  if(test_name STREQUAL "test_labels_csv")
+    target_link_libraries(${test_name} PRIVATE reebdex_command_files)  # server/'s CSV and labels
+  endif()
   if(test_name STREQUAL "test_draco_glb_reader")
     find_package(draco CONFIG REQUIRED)  # the test encodes its own Draco primitive
     target_link_libraries(${test_name} PRIVATE draco::draco)
