@@ -22,6 +22,7 @@
 #include "core/signatures/d2_distribution.h"
 #include "server/command_app.h"
 #include "server/commands.h"
+#include "server/csv_text.h"
 #include "server/labels_csv.h"
 #include "server/progress_bar.h"
 #include "server/setting_flags.h"
@@ -212,16 +213,17 @@ nlohmann::json report_json(const std::vector<MethodResult>& results,
           {"analyses", analyses_json(models)}};
 }
 
+// RFC 4180 CSV: a file name or label holding a comma, a quote or a line end is quoted.
 bool write_matrix_csv(const std::string& path, const std::vector<EvaluatedModel>& models,
                       const std::vector<double>& d) {
   std::ofstream out(path);
   out << "file,label";
-  for (const auto& m : models) out << ',' << m.file;
+  for (const auto& m : models) out << ',' << csv_field(m.file);
   out << '\n';
   out.precision(9);
   const std::size_t n = models.size();
   for (std::size_t i = 0; i < n; ++i) {
-    out << models[i].file << ',' << models[i].label;
+    out << csv_field(models[i].file) << ',' << csv_field(models[i].label);
     for (std::size_t j = 0; j < n; ++j) out << ',' << d[i * n + j];
     out << '\n';
   }

@@ -1,6 +1,6 @@
 // Labels files read as RFC 4180 CSV (server/labels_csv.h, server/csv_text.h), from real files:
 // quoting, line ends, the byte order mark, the header rule, every refusal naming its line; the
-// datasets' files; a folder given as --labels.
+// datasets' files; eval's --matrix read back by the same rules; a folder given as --labels.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -183,6 +183,42 @@ TEST(CsvField, QuotesOnlyWhatNeedsIt) {
   EXPECT_EQ(reebdex::csv_field("two\nlines"), "\"two\nlines\"");
   EXPECT_EQ(reebdex::csv_field("cr\r"), "\"cr\r\"");
   EXPECT_EQ(reebdex::csv_field(""), "");
+}
+
+// eval --matrix writes file names and labels with commas and quotes so that the labels reader's
+// CSV rules read them back: every row has the header's field count and the names as they were.
+TEST_F(LabelsCsv, EvalMatrixReadsBackByTheSameRules) {
+  const std::string meshes = kDatasets + "/tosca5k/meshes";
+  const std::string odd_file = "cat,\"0\".off", odd_label = "cat, \"felis\"";
+  fs::copy_file(meshes + "/cat0.off", dir_ / odd_file);
+  for (const char* name : {"cat1.off", "horse0.off", "horse5.off"})
+    fs::copy_file(meshes + "/" + name, dir_ / name);
+  const std::string labels = file_of(
+      "file,class\n\"cat,\"\"0\"\".off\",\"cat, \"\"felis\"\"\"\ncat1.off,\"cat, \"\"felis\"\"\"\n"
+      "horse0.off,horse\nhorse5.off,horse\n");
+  ASSERT_EQ(read_labels_csv(labels)->at(odd_file), odd_label);
+  const std::string matrix = (dir_ / "matrix.csv").string();
+  const auto r = reebdex::testing::run_reebdex("eval " + dir_.string() + " --labels " + labels +
+                                               " --method d2 --matrix " + matrix);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::stringstream text;
+  text << std::ifstream(matrix, std::ios::binary).rdbuf();
+  auto rows = reebdex::parse_csv_rows(text.str(), matrix);
+  ASSERT_TRUE(rows.ok()) << rows.error().message;
+  ASSERT_EQ(rows->size(), 5u);
+  for (const auto& row : *rows) EXPECT_EQ(row.fields.size(), 6u) << row.line;
+  const auto& header = (*rows)[0].fields;
+  EXPECT_EQ(header[0], "file");
+  EXPECT_EQ(header[1], "label");
+  EXPECT_EQ(header[2], odd_file);  // the models by file name: ',' sorts before '1'
+  EXPECT_EQ(header[3], "cat1.off");
+  EXPECT_EQ((*rows)[1].fields[0], odd_file);
+  EXPECT_EQ((*rows)[1].fields[1], odd_label);
+  EXPECT_EQ((*rows)[1].fields[2], "0");  // its distance to itself
+  EXPECT_EQ((*rows)[2].fields[1], odd_label);
+  EXPECT_EQ((*rows)[3].fields[1], "horse");
+  // And the matrix's first two columns are a labels file: its header is an accepted one.
+  EXPECT_TRUE(reebdex::is_labels_header(header[0], header[1]));
 }
 
 }  // namespace
