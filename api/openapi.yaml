@@ -171,6 +171,17 @@ paths:
                       charts: {type: integer}
                       disks: {type: integer}
                       annuli: {type: integer}
+                      damaged_models:
+                        type: integer
+                        description: stored models left out of ranking because their rows are damaged (docs/storage.md, Damage)
+                      damaged:
+                        type: array
+                        description: the first 100 of them by id, with the reason
+                        items:
+                          type: object
+                          properties:
+                            id: {type: string}
+                            reason: {type: string}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
@@ -621,7 +632,8 @@ components:
         invalid_parameter, invalid_name, invalid_id, invalid_path, invalid_setting, mesh_missing, mesh_empty,
         mesh_parse_error, mesh_truncated, mesh_coordinates_not_finite, mesh_index_out_of_range,
         mesh_reader_crashed (the contained reader of glTF/3MF/Collada/FBX crashed on the file);
-        401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed; 404 not_found,
+        401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed, read_only (a write
+        to an index served read-only: its file or mount cannot be written); 404 not_found,
         collection_not_found, model_not_found; 405 method_not_allowed; 408 request_timeout;
         409 collection_exists, model_exists, settings_changed, reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;

@@ -10,8 +10,24 @@
 #include <vector>
 
 namespace reebdex {
+namespace {
+
+Error lock_refusal(const std::string& path, int code) {
+  if ((code & 0xff) != SQLITE_BUSY)
+    return make_error("storage_error",
+                      "cannot lock " + path + ": " + std::string(sqlite3_errstr(code)));
+  return make_error("storage_busy", path +
+                                        " is in use by another process (reebdex keeps one "
+                                        "connection per index file)");
+}
+
+}  // namespace
 
 Result<IndexFileLock> IndexFileLock::take_shared(const std::string& path) {
+  return take(path, SQLITE_OPEN_READONLY);
+}
+
+Result<IndexFileLock> IndexFileLock::take(const std::string& path, int open_flags) {
   sqlite3_vfs* vfs = sqlite3_vfs_find(nullptr);
   if (!vfs) return make_error("storage_error", "SQLite has no file system layer");
   IndexFileLock lock;
@@ -23,22 +39,27 @@ Result<IndexFileLock> IndexFileLock::take_shared(const std::string& path) {
   lock.name_ = sqlite3_create_filename(path.c_str(), (path + "-journal").c_str(),
                                        (path + "-wal").c_str(), 0, nullptr);
   if (!lock.name_) return make_error("storage_error", "out of memory");
-  int code = vfs->xOpen(vfs, lock.name_, file, SQLITE_OPEN_MAIN_DB | SQLITE_OPEN_READONLY, &flags);
+  int code = vfs->xOpen(vfs, lock.name_, file, SQLITE_OPEN_MAIN_DB | open_flags, &flags);
   if (code != SQLITE_OK) {
     if (file->pMethods) file->pMethods->xClose(file);
     return make_error("storage_error",
-                      "cannot open " + path + " for reading (" + sqlite3_errstr(code) + ")");
+                      "cannot open " + path + " to lock it (" + sqlite3_errstr(code) + ")");
   }
   lock.file_ = file;
   code = file->pMethods->xLock(file, SQLITE_LOCK_SHARED);
-  if (code != SQLITE_OK) {
-    return make_error((code & 0xff) == SQLITE_BUSY ? "storage_busy" : "storage_error",
-                      path +
-                          " is in use by another process (reebdex keeps one connection per "
-                          "index file): " +
-                          sqlite3_errstr(code));
-  }
+  if (code != SQLITE_OK) return lock_refusal(path, code);
   lock.locked_ = true;
+  return lock;
+}
+
+Result<IndexFileLock> IndexFileLock::take_exclusive(const std::string& path) {
+  // A write lock needs a descriptor open for writing (nothing is written through it).
+  Result<IndexFileLock> lock = take(path, SQLITE_OPEN_READWRITE);
+  if (!lock) return lock;
+  for (int level : {SQLITE_LOCK_RESERVED, SQLITE_LOCK_EXCLUSIVE}) {
+    const int code = lock->file_->pMethods->xLock(lock->file_, level);
+    if (code != SQLITE_OK) return lock_refusal(path, code);
+  }
   return lock;
 }
 
@@ -84,10 +105,6 @@ Result<std::string> IndexFileLock::read_start(std::size_t bytes) {
   if (code != SQLITE_OK) return make_error("storage_error", "cannot read the index file's header");
   return start;
 }
-
-}  // namespace reebdex
-
-namespace reebdex {
 
 Result<bool> IndexFileLock::copy_to(const std::string& destination) {
   sqlite3_int64 size = 0;

@@ -19,6 +19,9 @@ class IndexFileLock {
   // "storage_busy" when another connection (a daemon, a CLI run) holds the file for writing;
   // "storage_error" when it cannot be opened for reading.
   static Result<IndexFileLock> take_shared(const std::string& path);
+  // As take_shared, then exclusive: no other connection may even read the file meanwhile (a
+  // restore replacing it).
+  static Result<IndexFileLock> take_exclusive(const std::string& path);
 
   IndexFileLock(IndexFileLock&&) noexcept;
   IndexFileLock& operator=(IndexFileLock&&) noexcept;
@@ -32,6 +35,7 @@ class IndexFileLock {
 
  private:
   IndexFileLock() = default;
+  static Result<IndexFileLock> take(const std::string& path, int open_flags);
   void release();
   std::unique_ptr<char[]> storage_;  // the VFS's sqlite3_file, of the size it asks for
   sqlite3_file* file_ = nullptr;

@@ -1,5 +1,6 @@
 #include "storage/index_opening.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -70,11 +71,57 @@ Result<IndexFileIdentity> check_replayed(const std::string& path, const Replayed
   return identity;
 }
 
+// A replay that fails because the file itself is damaged is not the WAL's fault: moving the WAL
+// away, as storage_stale_wal advises, would lose its writes for nothing.
+Error blamed(const std::string& path, Error error) {
+  if (error.code != "storage_stale_wal") return error;
+  Result<SqliteConnection> alone = SqliteConnection::open_immutable(path);
+  Result<std::string> check =
+      alone ? alone->query_text("PRAGMA quick_check") : Result<std::string>(alone.error());
+  if (check && *check == "ok") return error;
+  return make_error("storage_corrupt",
+                    path + " is damaged itself, with or without its WAL (" +
+                        (check ? "quick_check: " + check->substr(0, 300) : check.error().message) +
+                        "); neither file was changed: restore a snapshot, and keep " + path +
+                        "-wal, which holds the writes since the last checkpoint");
+}
+
+// The inode the path names now (0: none), to tell a file replaced meanwhile.
+ino_t inode_of(const std::string& path) {
+  struct stat status {};
+  return ::stat(path.c_str(), &status) == 0 ? status.st_ino : 0;
+}
+
+// The writer connection on the accepted file. The shared lock is given up for the writer's own;
+// a file replaced in between (a restore) is refused rather than opened unchecked. A file of an
+// older schema must pass quick_check before its migration writes to it.
+Result<OpenedIndexFile> open_writer(const std::string& path, int version,
+                                    std::optional<IndexFileLock>& lock) {
+  const ino_t checked = inode_of(path);
+  lock.reset();
+  Result<SqliteConnection> writer = open_index_connection(path);
+  if (!writer) return writer.error();
+  if (inode_of(path) != checked)
+    return make_error("storage_busy", path + " was replaced while it was being opened; try again");
+  if (version != 0 && version < latest_schema_version()) {
+    Result<std::string> check = writer->query_text("PRAGMA quick_check");
+    if (!check) return check.error();
+    if (*check != "ok")
+      return make_error("storage_corrupt",
+                        path + " is damaged (quick_check: " + check->substr(0, 300) +
+                            "); it was not converted: restore a snapshot");
+  }
+  return OpenedIndexFile{std::move(*writer), false, "", std::nullopt, std::nullopt};
+}
+
 }  // namespace
 
-Result<OpenedIndexFile> open_index_file(const std::string& path, const IndexOpenOptions& options,
+Result<OpenedIndexFile> open_index_file(const std::string& given, const IndexOpenOptions& options,
                                         const ReplayCheck& check_replay) {
   std::error_code error;
+  // Through a link, SQLite opens the file linked to and keeps its WAL beside that file.
+  const std::string path = fs::exists(given, error) ? fs::canonical(given, error).string() : given;
+  if (error) return make_error("storage_error", "cannot resolve " + given + ": " + error.message());
   const bool exists = fs::exists(path, error);
   const bool wal = size_of(path + "-wal") > 0;
   if (!exists) {
@@ -96,9 +143,9 @@ Result<OpenedIndexFile> open_index_file(const std::string& path, const IndexOpen
   std::optional<ReplayedCopy> replayed;
   if (wal) {
     Result<ReplayedCopy> copy = replay_wal_on_copy(path, *lock);
-    if (!copy) return copy.error();
+    if (!copy) return blamed(path, copy.error());
     identity = check_replayed(path, *copy, check_replay);
-    if (!identity) return identity.error();
+    if (!identity) return blamed(path, identity.error());
     replayed = std::move(*copy);
   }
   const std::string unwritable = why_unwritable(path);
@@ -106,12 +153,7 @@ Result<OpenedIndexFile> open_index_file(const std::string& path, const IndexOpen
       options.read_only || (!unwritable.empty() && options.read_only_if_unwritable);
   if (!read_only && !unwritable.empty())
     return make_error("read_only", path + " cannot be written: " + unwritable);
-  if (!read_only) {
-    lock.reset();  // the writer takes the file's own lock
-    Result<SqliteConnection> writer = open_index_connection(path);
-    if (!writer) return writer.error();
-    return OpenedIndexFile{std::move(*writer), false, "", std::nullopt, std::nullopt};
-  }
+  if (!read_only) return open_writer(path, identity->schema_version, lock);
   if (identity->kind == IndexFileKind::empty)
     return make_error("index_not_found", path + " is an empty file, not an index");
   if (identity->schema_version != latest_schema_version())

@@ -81,6 +81,8 @@ Result<WriteOutcome<bool>> delete_collection_write(SqliteConnection& connection,
   Result<CollectionRow> collection = existing_collection(connection, name);
   if (!collection) return collection.error();
   Result<bool> deleted = delete_collection_row(connection, collection->row);
+  // Check rows of its lost models too: a collection made later may get the same row id.
+  if (deleted) deleted = forget_collection_checks(connection, collection->row);
   if (!deleted) return deleted.error();
   return WriteOutcome<bool>{true, index_without_collection(current, name)};
 }

@@ -50,6 +50,13 @@ Result<std::map<std::int64_t, std::int64_t>> lost_models(SqliteConnection& conne
   }
 }
 
+Result<bool> forget_collection_checks(SqliteConnection& connection, std::int64_t collection_row) {
+  Result<SqliteStatement> remove =
+      connection.prepare("DELETE FROM model_checks WHERE collection_id = ?1");
+  if (!remove) return remove.error();
+  return remove->bind_int64(1, collection_row).run();
+}
+
 Result<bool> fill_model_checks(SqliteConnection& connection) {
   Result<SqliteStatement> models =
       connection.prepare("SELECT id, collection_id, external_id, label FROM models");
@@ -65,6 +72,11 @@ Result<bool> fill_model_checks(SqliteConnection& connection) {
     const std::int64_t model_row = models->column_int64(0);
     Result<std::vector<StoredChart>> stored = charts->charts_of(model_row);
     Result<std::vector<double>> spectrum = spectra->spectrum_of(model_row);
+    // A damaged model gets no checksum (and loads as damaged); the file's own failures stop it.
+    for (const Result<bool>& failed :
+         {stored ? Result<bool>(true) : Result<bool>(stored.error()),
+          spectrum ? Result<bool>(true) : Result<bool>(spectrum.error())})
+      if (!failed && failed.error().code != "model_damaged") return failed;
     if (!stored || !spectrum) continue;
     Result<bool> written =
         write_model_check(connection, model_row, models->column_int64(1),

@@ -32,6 +32,10 @@ class ModelCheckReader {
 // Check rows whose model row is gone (a damaged models page), counted by collection row.
 Result<std::map<std::int64_t, std::int64_t>> lost_models(SqliteConnection& connection);
 
+// Every check row of the collection, those of its lost models included (its models' own go with
+// them by ON DELETE CASCADE).
+Result<bool> forget_collection_checks(SqliteConnection& connection, std::int64_t collection_row);
+
 // The version-4 migration's second step: a check row for every model stored before, from its
 // rows as they read now (a model whose charts cannot be read gets none, and loads as damaged).
 Result<bool> fill_model_checks(SqliteConnection& connection);

@@ -32,11 +32,11 @@ Result<bool> replay_and_check(const std::string& copy) {
   sqlite3* db = nullptr;
   int code = sqlite3_open_v2(copy.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
   Result<std::string> check = make_error("storage_error", "cannot open the copy");
-  if (code == SQLITE_OK) check = answer_of(db, "PRAGMA quick_check");
+  if (code == SQLITE_OK) check = answer_of(db, "PRAGMA integrity_check");
   if (check && *check == "ok")
     check = answer_of(db, "PRAGMA wal_checkpoint(TRUNCATE)");
   else if (check)
-    check = make_error("storage_corrupt", "quick_check: " + check->substr(0, 300));
+    check = make_error("storage_corrupt", "integrity_check: " + check->substr(0, 300));
   sqlite3_close_v2(db);
   if (!check) return check.error();
   return true;

@@ -1,7 +1,7 @@
 // Whether the WAL beside an index belongs to it (docs/storage.md, Opening). SQLite replays any WAL
 // whose own checksums hold into whatever file lies beside it: after `cp backup.db idx.db` it
 // would write the old file's pages into the restored copy. So the WAL is first replayed into a
-// private copy of both, and only a copy that comes out a whole index (SQLite's quick_check, the
+// private copy of both, and only a copy that comes out a whole index (SQLite's integrity_check, the
 // same identity, every model's checksum) lets the real file be opened.
 #pragma once
 
@@ -33,7 +33,7 @@ struct ReplayedCopy {
 };
 
 // Copies `path` (read through `lock`, held on it) and `path`-wal into a scratch folder, replays
-// the WAL there and checks the result with quick_check. "storage_stale_wal" when the copy is
+// the WAL there and checks the result with integrity_check. "storage_stale_wal" when the copy is
 // damaged: the message says what to do; the real files are never written.
 Result<ReplayedCopy> replay_wal_on_copy(const std::string& path, IndexFileLock& lock);
 

@@ -46,8 +46,8 @@ std::vector<double> distances_to_all(const ChartSet& query, std::span<const Char
 std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const ChartSet> models, int k,
                                      const ModelDistanceOptions& options, int threads) {
   const std::vector<double> d = distances_to_all(query, models, options, threads);
-  // A distance that is not a number ranks nothing (and would break the sort's ordering): a model
-  // whose charts give one is left out of the answer, which only ever holds numbers.
+  // A distance that is not a finite number ranks nothing (a NaN would break the sort's ordering):
+  // a model whose charts give one is left out of the answer, which only ever holds numbers.
   std::vector<int> order;
   order.reserve(models.size());
   for (std::size_t i = 0; i < models.size(); ++i)

@@ -76,7 +76,9 @@ TEST_F(IndexOpeningTest, SnapshotRestoredBesideAStaleWalIsRefusedAndLeftAsItWas)
   // The file moves on (checkpointed by clean closes), then a daemon dies with writes in its WAL.
   for (const char* id : {"horse0", "david0", "limbs2"}) {
     auto index = open_index();
-    ASSERT_TRUE(index->delete_model("c", "cat0") || true);
+    if (std::string(id) == "horse0") {
+      ASSERT_TRUE(index->delete_model("c", "cat0"));
+    }
     put(*index, id);
   }
   write_and_die(path_, [&](ModelIndex& index) {
@@ -235,7 +237,44 @@ TEST_F(IndexOpeningTest, ReadOnlyOpeningWritesNothingAndKeepsWritersOut) {
   auto index = open_index();
   ASSERT_TRUE(index);
   EXPECT_EQ(ModelIndex::open(path_, read_only()).error().code, "storage_busy");
-  EXPECT_TRUE(index->create_collection("d"));  // the writer's lock survived the refused reader
+  EXPECT_EQ(ModelIndex::open(path_).error().code, "storage_busy");
+  // The refused openings dropped none of the writer's locks (closing a plain descriptor of the
+  // file would have): another process is still kept out.
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    auto other = ModelIndex::open(path_, read_only());
+    _exit(!other && other.error().code == "storage_busy" ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "another process opened a file this process's writer holds";
+  EXPECT_TRUE(index->create_collection("d"));
+}
+
+// Through a symbolic link the file linked to is judged, with the WAL SQLite keeps beside it.
+TEST_F(IndexOpeningTest, ALinkedIndexIsJudgedByTheFileItNames) {
+  const std::string backup = file_for("backup"), link = file_for("link");
+  {
+    auto index = open_index();
+    ASSERT_TRUE(index->create_collection("c"));
+    put(*index, "cat0");
+    ASSERT_TRUE(index->write_copy(backup));
+  }
+  for (const char* id : {"dog0", "horse0"}) {
+    auto index = open_index();
+    put(*index, id);
+  }
+  write_and_die(path_, [&](ModelIndex& index) {
+    return index.delete_model("c", "cat0") && index.delete_model("c", "dog0") &&
+           index.put_model("c", to_store(sample("limbs5")), false);
+  });
+  fs::copy_file(backup, path_, fs::copy_options::overwrite_existing);
+  fs::create_symlink(path_, link);
+  Result<std::unique_ptr<ModelIndex>> opened = ModelIndex::open(link);
+  ASSERT_FALSE(opened) << "the WAL beside the linked file was replayed unchecked";
+  EXPECT_EQ(opened.error().code, "storage_stale_wal");
 }
 
 }  // namespace
