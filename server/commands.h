@@ -18,5 +18,6 @@ int run_restore_command(int argc, char** argv);
 int run_bench_fill_command(int argc, char** argv);
 int run_bench_http_command(int argc, char** argv);
 int run_bench_soak_command(int argc, char** argv);
+int run_bench_open_command(int argc, char** argv);
 
 }  // namespace reebdex

@@ -42,6 +42,8 @@ const Command kCommands[] = {
      reebdex::run_bench_http_command},
     {"bench-soak", "a bounded load of searches and writes on a running daemon",
      reebdex::run_bench_soak_command},
+    {"bench-open", "the time to open an index of N models, and its damage checks' share",
+     reebdex::run_bench_open_command},
     {"serve", "the HTTP daemon", reebdex::run_serve_command},
 };
 

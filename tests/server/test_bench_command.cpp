@@ -1,6 +1,7 @@
 // `reebdex bench` over a folder, as the realworld timing benchmark runs it: every mesh that is
 // accepted gets its row, a refused one is listed with its error code instead of stopping the
-// run, and the totals are summarised (median, p95, the slowest).
+// run, and the totals are summarised (median, p95, the slowest). And `reebdex bench-open`, whose
+// index of N copies must open whole, with every copy in the snapshot.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -40,6 +41,22 @@ TEST(BenchCommand, FilesKeepTheOrderGivenForTheGrowthExponent) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_LT(r.out.find("| horse0.off |"), r.out.find("| cat0.off |")) << r.out;
   EXPECT_NE(r.out.find("growth exponent 1->2"), std::string::npos) << r.out;
+}
+
+TEST(BenchCommand, OpeningBenchmarkMakesAWholeIndexOfNModels) {
+  const fs::path db = fs::path(::testing::TempDir()) / "bench-open-test.db";
+  for (const char* suffix : {"", "-wal"}) fs::remove(db.string() + suffix);
+  const auto r = reebdex::testing::run_reebdex("bench-open " + kTosca + "/cat0.off --db " +
+                                               db.string() + " --models 25 --runs 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("| 25 | "), std::string::npos) << "all 25 copies loaded, none damaged\n"
+                                                      << r.out;
+  // A second run reuses the file.
+  EXPECT_EQ(reebdex::testing::run_reebdex("bench-open " + kTosca + "/cat0.off --db " + db.string() +
+                                          " --models 25 --runs 1")
+                .exit_code,
+            0);
+  fs::remove(db);
 }
 
 }  // namespace

@@ -1,0 +1,111 @@
+// `reebdex bench-open MESH --db FILE --models N`: what opening an index of N models costs, and
+// the share of it spent on the damage checks (docs/storage.md, Damage). The file is made once
+// (MESH analysed and stored, then N - 1 copies of it by SQL: storage/model_copies.h) and reused;
+// each run opens it for writing and read-only, as `serve` and `search` do. The checks alone are
+// timed apart over the same N models, with SHA-256 for comparison.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "core/pipeline/mesh_analysis.h"
+#include "server/command_app.h"
+#include "server/commands.h"
+#include "server/latency_percentile.h"
+#include "server/mesh_files.h"
+#include "storage/model_check.h"
+#include "storage/model_copies.h"
+#include "storage/model_index.h"
+#include "storage/stored_chart.h"
+
+namespace reebdex {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BenchOpenArguments {
+  std::string mesh, db;
+  int models = 10000, runs = 3;
+};
+
+std::optional<int> parse_bench_open_arguments(int argc, char** argv, BenchOpenArguments& args) {
+  CommandApp app("bench-open", "The time to open an index of N models, and its checks' share.");
+  add_required(app, "MESH", args.mesh, "", "the model copied");
+  add_required(app, "--db", args.db, "FILE", "the index file (made if missing, then reused)");
+  add_whole_number(app, "--models", args.models, 1, 10'000'000, "models in the index");
+  add_whole_number(app, "--runs", args.runs, 1, 100, "openings timed, of each kind");
+  return app.parse_line(argc, argv);
+}
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+Result<bool> make_index(const BenchOpenArguments& args, const MeshAnalysis& analysis,
+                        const std::string& bytes) {
+  {
+    auto index = ModelIndex::open(args.db);
+    if (!index) return index.error();
+    if (auto made = (*index)->create_collection("bench"); !made) return made.error();
+    auto put =
+        (*index)->put_model("bench", {"copy", "copy", bytes, MeshFormat::off, &analysis}, false);
+    if (!put) return put.error();
+  }
+  return add_model_copies(args.db, "bench", "copy", args.models - 1);
+}
+
+// Median milliseconds of `runs` openings with `options`; the snapshot's model count in `models`.
+Result<double> opening_ms(const BenchOpenArguments& args, const IndexOpenOptions& options,
+                          std::size_t& models) {
+  std::vector<double> ms;
+  for (int run = 0; run < args.runs; ++run) {
+    const auto start = Clock::now();
+    auto index = ModelIndex::open(args.db, options);
+    if (!index) return index.error();
+    ms.push_back(ms_since(start));
+    models = (*index)->snapshot()->find("bench")->ids.size();
+  }
+  return percentile(ms, 0.5);
+}
+
+}  // namespace
+
+int run_bench_open_command(int argc, char** argv) {
+  BenchOpenArguments args;
+  if (auto exit_code = parse_bench_open_arguments(argc, argv, args)) return *exit_code;
+  auto bytes = file_bytes(args.mesh);
+  if (!bytes) return std::fprintf(stderr, "reebdex: %s\n", bytes.error().message.c_str()), 1;
+  auto analysis = analyse_mesh_bytes(*bytes, mesh_format_from_name(args.mesh));
+  if (!analysis) return std::fprintf(stderr, "reebdex: %s\n", analysis.error().message.c_str()), 1;
+  if (!std::filesystem::exists(args.db))
+    if (auto made = make_index(args, *analysis, *bytes); !made)
+      return std::fprintf(stderr, "reebdex: %s\n", made.error().message.c_str()), 1;
+  std::size_t models = 0;
+  IndexOpenOptions read_only;
+  read_only.read_only = true;
+  auto writer = opening_ms(args, {}, models);
+  auto reader = writer ? opening_ms(args, read_only, models) : writer;
+  if (!reader) return std::fprintf(stderr, "reebdex: %s\n", reader.error().message.c_str()), 1;
+
+  const std::vector<StoredChart> charts = stored_charts(analysis->signature);
+  auto start = Clock::now();
+  std::uint32_t sink = 0;
+  for (std::size_t m = 0; m < models; ++m)
+    sink ^= model_checksum(1, "copy-0000001", "copy", charts, analysis->spectrum) +
+            (implausible_values(charts) ? 1u : 0u);
+  const double checks = ms_since(start);
+  const std::string same_bytes(64 + charts.size() * (96 + 256) + 8 * analysis->spectrum.size(),
+                               'x');
+  start = Clock::now();
+  for (std::size_t m = 0; m < models; ++m) sink ^= std::uint32_t(sha256_hex(same_bytes)[m % 64]);
+  const double sha = ms_since(start);
+  std::printf(
+      "| models | file | open, writer | open, read-only | checks alone | SHA-256 instead |\n"
+      "|---:|---:|---:|---:|---:|---:|\n"
+      "| %zu | %.0f MB | %.0f ms | %.0f ms | %.0f ms (%.0f %%) | %.0f ms |%s\n",
+      models, double(std::filesystem::file_size(args.db)) / 1e6, *writer, *reader, checks,
+      100 * checks / *writer, sha, sink == 42 ? " " : "");
+  return 0;
+}
+
+}  // namespace reebdex

@@ -1,0 +1,56 @@
+#include "storage/model_copies.h"
+
+#include "storage/index_connection.h"
+#include "storage/model_check_table.h"
+#include "storage/sqlite_transaction.h"
+
+namespace reebdex {
+
+Result<bool> add_model_copies(const std::string& path, const std::string& collection,
+                              const std::string& id, int copies) {
+  if (copies <= 0) return true;
+  Result<SqliteConnection> connection = open_index_connection(path);
+  if (!connection) return connection.error();
+  Result<SqliteTransaction> transaction = SqliteTransaction::begin(*connection);
+  if (!transaction) return transaction.error();
+  Result<SqliteStatement> source = connection->prepare(
+      "SELECT m.id FROM models m JOIN collections c ON c.id = m.collection_id "
+      "WHERE c.name = ?1 AND m.external_id = ?2");
+  if (!source) return source.error();
+  Result<bool> found = source->bind_text(1, collection).bind_text(2, id).step();
+  if (!found) return found.error();
+  if (!*found) return make_error("model_not_found", "no model " + id + " in " + collection);
+  const std::string from = std::to_string(source->column_int64(0));
+  source->reset();  // its read of models would lock the table the inserts write
+  const std::string last = std::to_string(copies);
+  // The copies are the rows made after this one.
+  Result<std::string> newest = connection->query_text("SELECT max(id) FROM models");
+  if (!newest) return newest.error();
+  Result<bool> done = connection->execute(
+      "CREATE TEMP TABLE copies AS WITH RECURSIVE n(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM "
+      "n WHERE i < " +
+      last +
+      ") SELECT i FROM n;"
+      "INSERT INTO models (collection_id, external_id, label, vertices, faces, genus, "
+      "surface_area, content_hash, signature_version, mesh_format, mesh_size, created_at, mesh) "
+      "SELECT m.collection_id, m.external_id || printf('-%07d', n.i), m.label, m.vertices, "
+      "m.faces, m.genus, m.surface_area, m.content_hash, m.signature_version, m.mesh_format, 0, "
+      "m.created_at, x'' FROM models m, copies n WHERE m.id = " +
+      from +
+      ";"
+      "INSERT INTO charts SELECT m.id, c.chart_index, c.chart_id, c.type, c.at_minimum, "
+      "c.area_ratio, c.f_span_ratio, c.perimeter_short, c.perimeter_long, c.face_count, "
+      "c.samples FROM models m, charts c WHERE m.id > " +
+      *newest + " AND c.model_id = " + from +
+      ";"
+      "INSERT INTO spectra SELECT m.id, s.eigenvalues FROM models m, spectra s "
+      "WHERE m.id > " +
+      *newest + " AND s.model_id = " + from +
+      ";"
+      "DROP TABLE copies;");
+  if (done) done = fill_model_checks(*connection);
+  if (!done) return done;
+  return transaction->commit();
+}
+
+}  // namespace reebdex
