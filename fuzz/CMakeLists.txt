@@ -17,3 +17,9 @@ target_link_libraries(fuzz_request_json PRIVATE nlohmann_json::nlohmann_json)
 
 # The request heads the daemon judges itself, before cpp-httplib (api/request_head.cpp).
 target_sources(fuzz_request_head PRIVATE ${CMAKE_SOURCE_DIR}/api/request_head.cpp)
+
+# Labels files' CSV through libcsv (server/csv_text.cpp), the command line's one parser of given
+# files besides the mesh readers.
+target_sources(fuzz_csv_text PRIVATE ${CMAKE_SOURCE_DIR}/server/csv_text.cpp)
+target_link_libraries(fuzz_csv_text PRIVATE ${LIBCSV_LIBRARY})
+target_include_directories(fuzz_csv_text PRIVATE ${LIBCSV_INCLUDE_DIR})
