@@ -127,6 +127,22 @@ TEST(EvalCommand, JsonWithALabelThatIsNotUtf8) {
   EXPECT_EQ(j["analyses"][0]["label"], "ch\xef\xbf\xbdvre");
 }
 
+// A file name that is not UTF-8 aborted eval --json the same way: its bytes too are replaced.
+TEST(EvalCommand, JsonWithAFileNameThatIsNotUtf8) {
+  const std::string dir = ::testing::TempDir() + "/latin1-names";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kTosca + "/meshes/cat0.off", dir + "/ch\xe9vre0.off");
+  std::filesystem::copy_file(kTosca + "/meshes/cat1.off", dir + "/cat1.off");
+  std::ofstream(dir + "/labels.csv") << "file,class\nch\xe9vre0.off,cat\ncat1.off,cat\n";
+  const CommandRun r = run("eval " + dir + " --labels " + dir + "/labels.csv --method rcu --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << r.out;
+  EXPECT_EQ(j["models"], 2);
+  EXPECT_NE(r.out.find("ch\xef\xbf\xbdvre0.off"), std::string::npos) << r.out;
+}
+
 TEST(EvalCommand, TableHasThePapersColumns) {
   const CommandRun r = run("eval " + kTosca + "/meshes --labels " + kTosca + "/labels.csv");
   ASSERT_EQ(r.exit_code, 0);
