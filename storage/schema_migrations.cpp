@@ -4,6 +4,7 @@
 
 #include "storage/index_file_identity.h"
 #include "storage/model_check_table.h"
+#include "storage/settings_table.h"
 #include "storage/sqlite_transaction.h"
 
 namespace reebdex {
@@ -103,8 +104,9 @@ CREATE TABLE spectra (
 )sql";
 
 // Version 4. Each model's checksum (storage/model_check.h), checked when the snapshot loads so that
-// a damaged page is never served as if whole. Models stored before get theirs from their rows as
-// they read at migration (fill_model_checks).
+// a damaged page is never served as if whole, and each collection's settings' (a "#checksum" row
+// among them, storage/settings_table.h). What was stored before gets its checksums from its rows
+// as they read at migration (fill_checksums).
 const char* const kVersion4 = R"sql(
 CREATE TABLE model_checks (
   model_id INTEGER PRIMARY KEY REFERENCES models(id) ON DELETE CASCADE,
@@ -112,6 +114,13 @@ CREATE TABLE model_checks (
   checksum INTEGER NOT NULL
 );
 )sql";
+
+// Migration 4's rows: the checksums of what was stored before it.
+Result<bool> fill_checksums(SqliteConnection& connection) {
+  Result<bool> done = fill_model_checks(connection);
+  if (done) done = fill_settings_checksums(connection);
+  return done;
+}
 
 std::string mark_file_sql() {
   return "PRAGMA application_id = " + std::to_string(kReebdexApplicationId);
@@ -150,7 +159,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"collections, models and charts", kVersion1},
       {"the settings of each collection", kVersion2},
       {"the spectrum of each model", kVersion3},
-      {"the checksum of each model", kVersion4, fill_model_checks},
+      {"the checksums of each model and of each collection's settings", kVersion4, fill_checksums},
   };
   return kMigrations;
 }

@@ -1,22 +1,68 @@
 #include "storage/settings_table.h"
 
+#include <zlib.h>
+
+#include <map>
 #include <set>
 
 namespace reebdex {
+namespace {
 
-Result<CollectionSettings> read_settings(SqliteConnection& connection,
-                                         std::int64_t collection_row) {
+// The row that holds the others' checksum: a key no setting can have.
+constexpr const char* kChecksumKey = "#checksum";
+
+using SettingRows = std::map<std::string, std::string>;
+
+// CRC-32 of the collection's row id and its setting rows, in key order.
+std::string rows_checksum(std::int64_t collection_row, const SettingRows& rows) {
+  std::string text = std::to_string(collection_row) + "\n";
+  for (const auto& [key, value] : rows)
+    if (key != kChecksumKey) text += key + "=" + value + "\n";
+  return std::to_string(
+      crc32_z(crc32_z(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(text.data()), text.size()));
+}
+
+Result<SettingRows> setting_rows(SqliteConnection& connection, std::int64_t collection_row) {
   Result<SqliteStatement> select =
       connection.prepare("SELECT key, value FROM collection_settings WHERE collection_id = ?1");
   if (!select) return select.error();
   select->bind_int64(1, collection_row);
-  CollectionSettings settings;
-  std::set<std::string> seen;
+  SettingRows rows;
   for (;;) {
     Result<bool> row = select->step();
     if (!row) return row.error();
-    if (!*row) break;
-    const std::string key = select->column_text(0), value = select->column_text(1);
+    if (!*row) return rows;
+    rows[select->column_text(0)] = select->column_text(1);
+  }
+}
+
+Result<bool> write_checksum(SqliteConnection& connection, std::int64_t collection_row) {
+  Result<SettingRows> rows = setting_rows(connection, collection_row);
+  if (!rows) return rows.error();
+  Result<SqliteStatement> insert = connection.prepare(
+      "INSERT OR REPLACE INTO collection_settings (collection_id, key, value) VALUES (?1, ?2, ?3)");
+  if (!insert) return insert.error();
+  return insert->bind_int64(1, collection_row)
+      .bind_text(2, kChecksumKey)
+      .bind_text(3, rows_checksum(collection_row, *rows))
+      .run();
+}
+
+}  // namespace
+
+Result<CollectionSettings> read_settings(SqliteConnection& connection,
+                                         std::int64_t collection_row) {
+  Result<SettingRows> rows = setting_rows(connection, collection_row);
+  if (!rows) return rows.error();
+  const auto checksum = rows->find(kChecksumKey);
+  if (checksum == rows->end() || checksum->second != rows_checksum(collection_row, *rows))
+    return make_error("storage_corrupt",
+                      "its settings do not match their checksum (a row was changed or lost "
+                      "outside reebdex): restore a snapshot");
+  CollectionSettings settings;
+  std::set<std::string> seen;
+  for (const auto& [key, value] : *rows) {
+    if (key == kChecksumKey) continue;
     if (auto refused = set_setting(settings, key, value, true))
       return make_error("storage_corrupt", "a stored setting: " + refused->message);
     seen.insert(key);
@@ -41,6 +87,21 @@ Result<bool> write_settings(SqliteConnection& connection, std::int64_t collectio
         insert->bind_int64(1, collection_row).bind_text(2, key).bind_text(3, value).run();
     if (!done) return done.error();
   }
+  return write_checksum(connection, collection_row);
+}
+
+Result<bool> fill_settings_checksums(SqliteConnection& connection) {
+  Result<SqliteStatement> collections = connection.prepare("SELECT id FROM collections");
+  if (!collections) return collections.error();
+  std::vector<std::int64_t> rows;
+  for (;;) {
+    Result<bool> row = collections->step();
+    if (!row) return row.error();
+    if (!*row) break;
+    rows.push_back(collections->column_int64(0));
+  }
+  for (std::int64_t row : rows)
+    if (Result<bool> done = write_checksum(connection, row); !done) return done;
   return true;
 }
 

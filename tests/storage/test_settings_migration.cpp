@@ -131,10 +131,12 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
   {
     Result<SqliteConnection> c = SqliteConnection::open(path_);
     ASSERT_TRUE(c);
+    // As a version-3 file without these settings has it (version 4's checksums not yet there).
     ASSERT_TRUE(
         c->execute("DELETE FROM collection_settings WHERE key IN ('simplify_above', 'repair', "
                    "'wrap_resolution', 'eigenvalues', 'spectrum_vertices', 'ranking', "
-                   "'spectral_weight')"));
+                   "'spectral_weight', '#checksum'); DROP TABLE model_checks; "
+                   "PRAGMA user_version = 3"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;
@@ -183,6 +185,27 @@ TEST_F(SettingsMigration, AnIndexFromBeforeTheSpectrumIsReindexedToTheFusedRanki
   EXPECT_LT(after->ranked[1].spectral, 1e300);
   EXPECT_EQ(after->ranked[1].distance,
             fused_distance(after->ranked[1].rcu, after->ranked[1].spectral, 0.95));
+}
+
+// Since version 4 a lost row is damage, not an older file: the `ranking` row gone would otherwise
+// read as its absent value, rcu, and the collection rank differently without a word.
+TEST_F(SettingsMigration, ALostSettingRowIsRefusedAtOpen) {
+  {
+    auto index = ModelIndex::open(path_);
+    ASSERT_TRUE(index);
+    ASSERT_TRUE((*index)->create_collection("c"));
+  }
+  {
+    Result<SqliteConnection> c = SqliteConnection::open(path_);
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(c->execute("DELETE FROM collection_settings WHERE key = 'ranking'"));
+  }
+  auto index = ModelIndex::open(path_);
+  ASSERT_FALSE(index);
+  EXPECT_EQ(index.error().code, "storage_corrupt");
+  EXPECT_NE(index.error().message.find("collection c: its settings do not match their checksum"),
+            std::string::npos)
+      << index.error().message;
 }
 
 TEST_F(SettingsMigration, ADamagedSettingIsRefusedAtOpen) {
