@@ -1,6 +1,8 @@
-// `reebdex bench-ranking DIR`: how long ranking takes once the query's charts exist, against
-// collections of 106 models (the paper's benchmark size) and 10,000 (real TOSCA signatures,
-// copied with each sample perturbed by up to 5 %), on one thread and on all cores.
+// `reebdex bench-ranking DIR [--models N,N,...]`: how long ranking takes once the query's charts
+// exist, against collections of 106 models (the paper's benchmark size) up to 10,000 or more
+// (real signatures, copied with each sample perturbed by up to 5 %; the queries are the real ones,
+// none of them in the fill), pruned (core/matching/ranking.h) and exhaustive, on one thread and on
+// all cores, with the share of models the pruned ranking matched in full.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,6 +25,8 @@ namespace {
 struct BenchRankingArguments {
   std::string dir;
   int runs = 21;
+  std::vector<std::size_t> models = {106, 1000, 10000};
+  int check = 0;  // queries whose pruned answer is compared with the exhaustive one, per size
   SettingTexts settings;
 };
 
@@ -41,36 +45,64 @@ std::vector<ChartSet> real_chart_sets(const std::string& dir, const AnalysisOpti
   return out;
 }
 
-// n models: the real ones, then perturbed copies of them.
-std::vector<ChartSet> collection(const std::vector<ChartSet>& real, std::size_t n) {
-  std::mt19937 rng(42);
+// n models, perturbed copies of the real ones (so no query is in the fill).
+std::vector<ChartSet> collection(const std::vector<ChartSet>& real, std::size_t n,
+                                 unsigned seed = 42) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<float> noise(0.95f, 1.05f);
   std::vector<ChartSet> out;
+  out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     ChartSet s = real[i % real.size()];
-    if (i >= real.size())
-      for (auto* charts : {&s.disks, &s.annuli})
-        for (ChartDescriptor& c : *charts) {
-          for (float& x : c.signature) x *= noise(rng);
-          compute_log_signature(c);
-        }
+    for (auto* charts : {&s.disks, &s.annuli})
+      for (ChartDescriptor& c : *charts) {
+        for (float& x : c.signature) x *= noise(rng);
+        compute_log_signature(c);
+      }
     out.push_back(std::move(s));
   }
   return out;
 }
 
-double median_ms(const ChartSet& query, const std::vector<ChartSet>& models,
-                 const ModelDistanceOptions& options, int threads, int runs) {
-  std::vector<double> ms;
+struct RankingTimes {
+  double ms = 0;
+  double refined = 0;  // share of the models given the full assignment (pruned only)
+};
+
+// Median over `runs` queries, taken in turn from the real sets: top 10 with their matches.
+RankingTimes median_ms(const std::vector<ChartSet>& queries, const std::vector<ChartSet>& models,
+                       const ModelDistanceOptions& options, int threads, int runs, bool pruned) {
+  std::vector<double> ms, refined;
   for (int r = 0; r < runs; ++r) {
+    const ChartSet& query = queries[std::size_t(r) % queries.size()];
+    RankingWork work;
     const auto start = std::chrono::steady_clock::now();
-    const auto ranked = rank_models(query, models, 10, options, threads);
+    const auto ranked = pruned ? rank_models(query, models, 10, options, threads, &work)
+                               : rank_models_exhaustive(query, models, 10, options, threads);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                      .count());
-    if (ranked.empty()) return -1;
+    refined.push_back(work.models ? double(work.refined) / double(work.models) : 1);
+    if (ranked.empty()) return {-1, 0};
   }
   std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  std::sort(refined.begin(), refined.end());
+  return {ms[ms.size() / 2], refined[refined.size() / 2]};
+}
+
+// `queries` perturbed copies of the real sets (a seed of their own: none is in the fill), each
+// ranked pruned and exhaustively: the count whose top 10 differ in an id or a distance.
+int mismatches(const std::vector<ChartSet>& real, const std::vector<ChartSet>& models,
+               const ModelDistanceOptions& options, int queries) {
+  int differ = 0;
+  for (const ChartSet& query : collection(real, std::size_t(queries), 7)) {
+    const auto pruned = rank_models(query, models, 10, options, 0);
+    const auto exhaustive = rank_models_exhaustive(query, models, 10, options, 0);
+    bool same = pruned.size() == exhaustive.size();
+    for (std::size_t r = 0; same && r < pruned.size(); ++r)
+      same = pruned[r].index == exhaustive[r].index && pruned[r].distance == exhaustive[r].distance;
+    differ += !same;
+  }
+  return differ;
 }
 
 std::optional<int> parse_bench_ranking_arguments(int argc, char** argv,
@@ -78,6 +110,13 @@ std::optional<int> parse_bench_ranking_arguments(int argc, char** argv,
   CommandApp app("bench-ranking", "Ranking time against 106, 1,000 and 10,000 models.");
   add_required(app, "DIR", args.dir, "", "a folder of real meshes, copied up to the sizes");
   add_whole_number(app, "--runs", args.runs, 1, 100000, "queries timed per size");
+  app.add_option("--models", args.models, "collection sizes")
+      ->delimiter(',')
+      ->check(CLI::Range(std::size_t(1), std::size_t(10'000'000)))
+      ->type_name("N,N,...")
+      ->capture_default_str();
+  add_whole_number(app, "--check", args.check, 0, 1'000'000,
+                   "queries per size whose pruned answer is compared with the exhaustive one");
   add_setting_flags(app, args.settings);
   return app.parse_line(argc, argv);
 }
@@ -89,17 +128,33 @@ int run_bench_ranking(const BenchRankingArguments& args) {
     std::fprintf(stderr, "reebdex: no mesh in %s could be analysed\n", args.dir.c_str());
     return 1;
   }
-  const int runs = args.runs;
-  std::printf("| models | 1 thread (ms) | %d threads (ms) |\n|---:|---:|---:|\n", worker_count(0));
-  for (std::size_t n : {std::size_t(106), std::size_t(1000), std::size_t(10000)}) {
+  const int runs = args.runs, cores = worker_count(0);
+  int failed = 0;
+  std::printf(
+      "| models | exhaustive, 1 thread | exhaustive, %d | pruned, 1 thread | pruned, %d | "
+      "refined (median) |\n|---:|---:|---:|---:|---:|---:|\n",
+      cores, cores);
+  for (std::size_t n : args.models) {
     const auto models = collection(real, n);
-    const ChartSet& query = real[real.size() / 2];
-    std::printf("| %zu | %.3f | %.3f |\n", n, median_ms(query, models, settings.distance, 1, runs),
-                median_ms(query, models, settings.distance, 0, runs));
+    const ModelDistanceOptions& o = settings.distance;
+    const RankingTimes e1 = median_ms(real, models, o, 1, runs, false),
+                       en = median_ms(real, models, o, 0, runs, false),
+                       p1 = median_ms(real, models, o, 1, runs, true),
+                       pn = median_ms(real, models, o, 0, runs, true);
+    std::printf("| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.1f %% |\n", n, e1.ms, en.ms,
+                p1.ms, pn.ms, 100 * pn.refined);
+    if (args.check > 0) {
+      const int differ = mismatches(real, models, o, args.check);
+      std::printf("%zu models: %d of %d queries ranked differently by the pruned ranking\n", n,
+                  differ, args.check);
+      failed += differ;
+    }
   }
-  std::printf("median of %d queries, top 10 with their matches, query charts already computed\n",
-              runs);
-  return 0;
+  std::printf(
+      "median of %d queries (the real sets in turn), top 10 with their matches, query "
+      "charts already computed\n",
+      runs);
+  return failed == 0 ? 0 : 1;
 }
 
 }  // namespace

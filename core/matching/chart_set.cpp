@@ -10,11 +10,17 @@ namespace reebdex {
 void compute_log_signature(ChartDescriptor& chart) {
   for (int k = 0; k < kSignatureSamples; ++k)
     chart.log_signature[k] = std::log(std::max(chart.signature[k], kLogSignatureFloor));
+  constexpr int kPerBlock = kSignatureSamples / kSignatureBlocks;
+  for (int b = 0; b < kSignatureBlocks; ++b) {
+    float sum = 0;
+    for (int k = 0; k < kPerBlock; ++k) sum += chart.log_signature[b * kPerBlock + k];
+    chart.log_blocks[b] = sum / kPerBlock;
+  }
 }
 
 ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
                                  const Signature& signature) {
-  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}};
+  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}, {}};
   compute_log_signature(d);
   return d;
 }

@@ -4,6 +4,7 @@
 // thousands of models stay in memory.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -11,18 +12,25 @@
 
 namespace reebdex {
 
+// Means of the log signature over blocks of consecutive samples: the cheap lower bound of a
+// chart distance that pruned ranking starts from (core/matching/distance_bound.h).
+constexpr int kSignatureBlocks = 8;
+using SignatureBlocks = std::array<float, kSignatureBlocks>;
+
 struct ChartDescriptor {
   int chart_id = 0;  // id in the shape's own chart list, for reporting matches
   float area_ratio = 0;
   float f_span_ratio = 0;
   Signature signature{};
-  Signature log_signature{};  // log(max(lambda, 1e-3)), computed once: ranking calls no log
+  Signature log_signature{};     // log(max(lambda, 1e-3)), computed once: ranking calls no log
+  SignatureBlocks log_blocks{};  // block means of log_signature, computed with it
 };
 
 // Vanishing charts (a band between saddles at tied levels) have lambda near 0; the floor keeps
 // their logarithm finite and treats every lambda below it as the same.
 constexpr float kLogSignatureFloor = 1e-3f;
 
+// log_signature and log_blocks from signature.
 void compute_log_signature(ChartDescriptor& chart);
 // A chart's descriptor: attributes narrowed to float, the log signature computed.
 ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,

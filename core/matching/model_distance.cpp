@@ -39,20 +39,24 @@ double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartM
 }
 
 double ModelMatcher::unmatched_cost(const ChartDescriptor& c) const {
+  return unmatched_chart_cost(c, options_);
+}
+
+double unmatched_chart_cost(const ChartDescriptor& c, const ModelDistanceOptions& options) {
   double cost = 0;
-  switch (options_.unmatched) {
+  switch (options.unmatched) {
     case UnmatchedCost::free:
       return 0;
     case UnmatchedCost::constant:
-      cost = options_.unmatched_price;
+      cost = options.unmatched_price;
       break;
     case UnmatchedCost::neutral:
-      cost = chart_distance(c, vanishing_chart(), options_.metric) +
-             options_.attribute_weight *
+      cost = chart_distance(c, vanishing_chart(), options.metric) +
+             options.attribute_weight *
                  chart_distance(c, ChartDescriptor{}, ChartMetric::attributes_l1);
       break;
   }
-  return options_.area_weighted ? cost * c.area_ratio : cost;
+  return options.area_weighted ? cost * c.area_ratio : cost;
 }
 
 double ModelMatcher::match_type(std::span<const ChartDescriptor> a,

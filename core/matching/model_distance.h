@@ -64,6 +64,8 @@ struct ModelDistance {
 
 // Chart distance under `metric` (0 for identical charts).
 double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartMetric metric);
+// What a chart left over costs under `options` (its share of the surface when area-weighted).
+double unmatched_chart_cost(const ChartDescriptor& c, const ModelDistanceOptions& options);
 
 // Reusable matcher: keeps its cost matrices and solver between calls (one per thread).
 class ModelMatcher {

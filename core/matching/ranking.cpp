@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "core/base/parallel_for.h"
+#include "core/matching/distance_bound.h"
 
 namespace reebdex {
 namespace {
@@ -43,25 +45,92 @@ std::vector<double> distances_to_all(const ChartSet& query, std::span<const Char
   return out;
 }
 
-std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const ChartSet> models, int k,
-                                     const ModelDistanceOptions& options, int threads) {
+namespace {
+
+// The k-th best (distance, index) so far, kept sorted: the answer's order.
+using Scored = std::pair<double, int>;
+
+// The ranked answer for `top`, matches included.
+std::vector<RankedModel> with_matches(const ChartSet& query, std::span<const ChartSet> models,
+                                      const std::vector<Scored>& top,
+                                      const ModelDistanceOptions& options) {
+  std::vector<RankedModel> out;
+  ModelMatcher matcher(options);
+  for (const auto& [distance, index] : top) {
+    ModelDistance m = matcher.distance_with_matches(query, models[std::size_t(index)]);
+    out.push_back({index, distance, m.rcu, m.spectral, std::move(m.matches)});
+  }
+  return out;
+}
+
+// Candidates refined at a time, per thread: enough to keep the threads busy, few enough that the
+// k-th best tightens between batches.
+constexpr std::size_t kRefinedPerThread = 32;
+
+}  // namespace
+
+std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query,
+                                                std::span<const ChartSet> models, int k,
+                                                const ModelDistanceOptions& options, int threads) {
   const std::vector<double> d = distances_to_all(query, models, options, threads);
   // A distance that is not a finite number ranks nothing (a NaN would break the sort's ordering):
   // a model whose charts give one is left out of the answer, which only ever holds numbers.
-  std::vector<int> order;
-  order.reserve(models.size());
+  std::vector<Scored> scored;
+  scored.reserve(models.size());
   for (std::size_t i = 0; i < models.size(); ++i)
-    if (std::isfinite(d[i])) order.push_back(int(i));
-  const std::size_t top = std::min<std::size_t>(std::max(k, 0), order.size());
-  auto closer = [&](int a, int b) { return d[a] < d[b] || (d[a] == d[b] && a < b); };
-  std::partial_sort(order.begin(), order.begin() + top, order.end(), closer);
-  std::vector<RankedModel> out;
-  ModelMatcher matcher(options);
-  for (std::size_t r = 0; r < top; ++r) {
-    ModelDistance m = matcher.distance_with_matches(query, models[order[r]]);
-    out.push_back({order[r], d[order[r]], m.rcu, m.spectral, std::move(m.matches)});
+    if (std::isfinite(d[i])) scored.push_back({d[i], int(i)});
+  const std::size_t top = std::min<std::size_t>(std::max(k, 0), scored.size());
+  std::partial_sort(scored.begin(), scored.begin() + std::ptrdiff_t(top), scored.end());
+  scored.resize(top);
+  return with_matches(query, models, scored, options);
+}
+
+std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const ChartSet> models, int k,
+                                     const ModelDistanceOptions& options, int threads,
+                                     RankingWork* work) {
+  const std::size_t n = models.size(), top = std::min<std::size_t>(std::max(k, 0), n);
+  const int workers = thread_count(threads, n);
+  std::vector<double> bound(n);
+  in_parallel(n, workers, [&](std::size_t begin, std::size_t end) {
+    DistanceBound bound_of(options);
+    for (std::size_t i = begin; i < end; ++i) {
+      const double b = bound_of(query, models[i]);
+      bound[i] = std::isnan(b) ? -std::numeric_limits<double>::infinity() : b;  // refine it
+    }
+  });
+  std::vector<int> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = int(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return bound[std::size_t(a)] < bound[std::size_t(b)] || (bound[a] == bound[b] && a < b);
+  });
+  // Refined in bound order until the next bound is above the k-th best: every model left has a
+  // distance at least its bound, so none of them can enter the answer, not even on a tie.
+  std::vector<Scored> best;
+  std::vector<int> batch;
+  std::vector<double> exact;
+  std::size_t next = 0, refined = 0;
+  const auto beaten = [&](std::size_t at) {
+    return top == 0 || (best.size() == top && bound[std::size_t(order[at])] > best.back().first);
+  };
+  while (next < n && !beaten(next)) {
+    batch.clear();
+    while (next < n && batch.size() < kRefinedPerThread * std::size_t(workers) && !beaten(next))
+      batch.push_back(order[next++]);
+    exact.assign(batch.size(), 0);
+    in_parallel(batch.size(), std::min<int>(workers, int(batch.size())),
+                [&](std::size_t begin, std::size_t end) {
+                  ModelMatcher matcher(options);
+                  for (std::size_t i = begin; i < end; ++i)
+                    exact[i] = matcher.distance(query, models[std::size_t(batch[i])]);
+                });
+    refined += batch.size();
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      if (std::isfinite(exact[i])) best.push_back({exact[i], batch[i]});
+    std::sort(best.begin(), best.end());
+    if (best.size() > top) best.resize(top);
   }
-  return out;
+  if (work) *work = {n, refined};
+  return with_matches(query, models, best, options);
 }
 
 }  // namespace reebdex

@@ -1,5 +1,8 @@
-// Ranking a query's charts against a collection (docs/matching.md, Ranking): an exact scan,
-// spread over threads, deterministic on ties (equal distances rank by collection index).
+// Ranking a query's charts against a collection (docs/matching.md, Ranking): exact, spread over
+// threads, deterministic on ties (equal distances rank by collection index). It filters and
+// refines: every model gets a cheap lower bound of its distance (core/matching/distance_bound.h)
+// and only those whose bound is not above the k-th best found so far get the full assignment; the
+// answer is that of the exhaustive scan, bit for bit.
 #pragma once
 
 #include <span>
@@ -16,10 +19,23 @@ struct RankedModel {
   std::vector<ChartMatch> matches;
 };
 
+// How much of a collection a ranking matched in full.
+struct RankingWork {
+  std::size_t models = 0;   // bounded
+  std::size_t refined = 0;  // given the full assignment
+};
+
 // The k nearest models with their chart matches. threads = 0 uses the machine's cores; small
 // collections are ranked on the calling thread, where starting threads would cost more.
 std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const ChartSet> models, int k,
-                                     const ModelDistanceOptions& options = {}, int threads = 0);
+                                     const ModelDistanceOptions& options = {}, int threads = 0,
+                                     RankingWork* work = nullptr);
+// The same answer by the full assignment against every model: the reference of the tests and
+// benchmarks.
+std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query,
+                                                std::span<const ChartSet> models, int k,
+                                                const ModelDistanceOptions& options = {},
+                                                int threads = 0);
 
 // The distance from the query to every model, in collection order.
 std::vector<double> distances_to_all(const ChartSet& query, std::span<const ChartSet> models,

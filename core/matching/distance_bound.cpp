@@ -1,0 +1,86 @@
+#include "core/matching/distance_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/matching/spectral_distance.h"
+
+namespace reebdex {
+namespace {
+
+// Relative margin for rounding: the exact distance sums 64 floats, the bound 8 (errors near
+// 1e-6 of the value); the margin is ten times that.
+constexpr double kRoundingMargin = 1e-5;
+
+double block_distance(const SignatureBlocks& a, const SignatureBlocks& b) {
+  float sum = 0;
+  for (int k = 0; k < kSignatureBlocks; ++k) sum += std::abs(a[k] - b[k]);
+  return double(sum) / kSignatureBlocks;
+}
+
+}  // namespace
+
+double DistanceBound::pair_bound(const ChartDescriptor& a, const ChartDescriptor& b) const {
+  double d = options_.metric == ChartMetric::signature_log_l1
+                 ? block_distance(a.log_blocks, b.log_blocks)
+                 : chart_distance(a, b, options_.metric);  // no blocks kept: exact
+  if (options_.attribute_weight > 0)
+    d += options_.attribute_weight * chart_distance(a, b, ChartMetric::attributes_l1);
+  if (options_.area_weighted) d *= 0.5 * (double(a.area_ratio) + b.area_ratio);
+  return d;
+}
+
+double DistanceBound::cheapest_unmatched(std::span<const ChartDescriptor> charts,
+                                         std::size_t count) {
+  if (count == 0) return 0;
+  unmatched_.clear();
+  for (const ChartDescriptor& c : charts) unmatched_.push_back(unmatched_chart_cost(c, options_));
+  std::nth_element(unmatched_.begin(), unmatched_.begin() + std::ptrdiff_t(count - 1),
+                   unmatched_.end());
+  double sum = 0;
+  for (std::size_t i = 0; i < count; ++i) sum += unmatched_[i];
+  return sum;
+}
+
+// Every chart of the smaller side is matched (the assignment pairs min(rows, cols) charts) and
+// pays at least its cheapest pair; the larger side's surplus is left over.
+double DistanceBound::group_bound(std::span<const ChartDescriptor> a,
+                                  std::span<const ChartDescriptor> b) {
+  const bool a_smaller = a.size() <= b.size();
+  const std::span<const ChartDescriptor> small = a_smaller ? a : b, large = a_smaller ? b : a;
+  double sum = 0;
+  for (const ChartDescriptor& s : small) {
+    double cheapest = std::numeric_limits<double>::infinity();
+    for (const ChartDescriptor& l : large)
+      cheapest = std::min(cheapest, a_smaller ? pair_bound(s, l) : pair_bound(l, s));
+    sum += cheapest;
+  }
+  return sum + cheapest_unmatched(large, large.size() - small.size());
+}
+
+double DistanceBound::charts_bound(const ChartSet& query, const ChartSet& model) {
+  double sum = group_bound(query.annuli, model.annuli);
+  if (options_.split_disks_by_extremum) {
+    const std::span<const ChartDescriptor> a(query.disks), b(model.disks);
+    sum += group_bound(a.first(query.minimum_disks), b.first(model.minimum_disks)) +
+           group_bound(a.subspan(query.minimum_disks), b.subspan(model.minimum_disks));
+  } else {
+    sum += group_bound(query.disks, model.disks);
+  }
+  const double charts = double(std::max(query.size(), model.size()));
+  if (options_.normalise_by_charts && charts > 0) sum /= charts;
+  return sum * (1 - kRoundingMargin);
+}
+
+double DistanceBound::operator()(const ChartSet& query, const ChartSet& model) {
+  const double spectral = options_.method == RankingMethod::rcu
+                              ? 0.0
+                              : spectral_distance(query.log_spectrum, model.log_spectrum);
+  if (options_.method == RankingMethod::spectral) return spectral;  // exact, and as cheap
+  const double rcu = charts_bound(query, model);
+  if (options_.method == RankingMethod::rcu || spectral == kNoSpectralDistance) return rcu;
+  return fused_distance(rcu, spectral, options_.spectral_weight);
+}
+
+}  // namespace reebdex

@@ -1,0 +1,157 @@
+// The lower bound of pruned ranking and the ranking it drives: the bound is never above the
+// distance, under every option that shapes the distance, on random chart sets and on real TOSCA
+// ones with spectra; pruned ranking gives the exhaustive answer bit for bit (ids, distances and
+// parts, ties by index) over hundreds of queries on thousands of perturbed real models, while
+// giving far fewer models the full assignment.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "core/matching/distance_bound.h"
+#include "core/matching/ranking.h"
+#include "core/pipeline/mesh_analysis.h"
+
+namespace reebdex {
+namespace {
+
+ChartDescriptor random_chart(std::mt19937& rng, int id) {
+  std::uniform_real_distribution<float> lambda(0.001f, 3.0f);
+  ChartDescriptor c;
+  c.chart_id = id;
+  c.area_ratio = lambda(rng) / 30;
+  c.f_span_ratio = lambda(rng) / 3;
+  for (float& x : c.signature) x = lambda(rng);
+  compute_log_signature(c);
+  return c;
+}
+
+ChartSet random_set(std::mt19937& rng, bool spectrum) {
+  std::uniform_int_distribution<int> count(0, 9);
+  ChartSet s;
+  int id = 0;
+  for (int i = count(rng); i > 0; --i) s.disks.push_back(random_chart(rng, id++));
+  s.minimum_disks = s.disks.size() / 2;
+  for (int i = count(rng) / 2; i > 0; --i) s.annuli.push_back(random_chart(rng, id++));
+  std::uniform_real_distribution<float> log_eigen(0, 6);
+  if (spectrum)
+    for (int k = 0; k < 20; ++k) s.log_spectrum.push_back(log_eigen(rng));
+  return s;
+}
+
+std::vector<ModelDistanceOptions> every_shaping_option() {
+  std::vector<ModelDistanceOptions> all;
+  for (ChartMetric metric :
+       {ChartMetric::signature_log_l1, ChartMetric::signature_l1, ChartMetric::attributes_l1})
+    for (UnmatchedCost unmatched :
+         {UnmatchedCost::constant, UnmatchedCost::free, UnmatchedCost::neutral})
+      for (RankingMethod method :
+           {RankingMethod::fused, RankingMethod::rcu, RankingMethod::spectral})
+        for (int variant = 0; variant < 4; ++variant) {
+          ModelDistanceOptions o;
+          o.metric = metric;
+          o.unmatched = unmatched;
+          o.method = method;
+          o.area_weighted = variant != 1;
+          o.attribute_weight = variant == 2 ? 0.5 : 0;
+          o.normalise_by_charts = variant == 3;
+          o.split_disks_by_extremum = variant >= 2;
+          all.push_back(o);
+        }
+  return all;
+}
+
+TEST(DistanceBound, NeverAboveTheDistanceUnderAnyOption) {
+  std::mt19937 rng(15);
+  std::vector<ChartSet> sets;
+  for (int i = 0; i < 60; ++i) sets.push_back(random_set(rng, i % 7 != 0));
+  int strictly_below = 0, pairs = 0;
+  for (const ModelDistanceOptions& options : every_shaping_option()) {
+    DistanceBound bound(options);
+    ModelMatcher matcher(options);
+    for (const ChartSet& a : sets)
+      for (std::size_t j = 0; j < sets.size(); j += 3) {
+        const double exact = matcher.distance(a, sets[j]), lower = bound(a, sets[j]);
+        ASSERT_LE(lower, exact) << "metric " << int(options.metric) << ", unmatched "
+                                << int(options.unmatched) << ", method " << int(options.method);
+        strictly_below += lower < exact;
+        ++pairs;
+      }
+  }
+  EXPECT_GT(strictly_below, pairs / 4) << "a bound equal to the distance would prune nothing";
+}
+
+// Real chart sets: TOSCA's meshes analysed with the defaults, each copied with every sample
+// perturbed by up to 5 % (as bench-ranking fills its collections).
+std::vector<ChartSet> tosca_collection(std::size_t copies_each, std::vector<ChartSet>& real) {
+  const std::string dir = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes";
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (std::size_t i = 0; i < files.size(); i += 4)  // a quarter of them: the suite's time
+    if (auto a = analyse_mesh_file(files[i])) real.push_back(chart_set(a->signature, a->spectrum));
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> noise(0.95f, 1.05f);
+  std::vector<ChartSet> out;
+  for (std::size_t c = 0; c < copies_each; ++c)
+    for (const ChartSet& r : real) {
+      ChartSet s = r;
+      for (auto* charts : {&s.disks, &s.annuli})
+        for (ChartDescriptor& chart : *charts) {
+          for (float& x : chart.signature) x *= noise(rng);
+          compute_log_signature(chart);
+        }
+      out.push_back(std::move(s));
+    }
+  return out;
+}
+
+TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
+  std::vector<ChartSet> real;
+  const std::vector<ChartSet> models = tosca_collection(80, real);  // 25 x 80 = 2,000
+  ASSERT_GE(models.size(), 2000u);
+  std::size_t refined = 0, bounded = 0;
+  int queries = 0;
+  for (RankingMethod method : {RankingMethod::fused, RankingMethod::rcu}) {
+    ModelDistanceOptions options;
+    options.method = method;
+    for (std::size_t q = 0; q < real.size(); ++q)
+      for (int k : {1, 10, 50}) {
+        RankingWork work;
+        const auto pruned = rank_models(real[q], models, k, options, 2, &work);
+        const auto exhaustive = rank_models_exhaustive(real[q], models, k, options, 2);
+        ASSERT_EQ(pruned.size(), exhaustive.size());
+        for (std::size_t r = 0; r < pruned.size(); ++r) {
+          ASSERT_EQ(pruned[r].index, exhaustive[r].index) << "query " << q << ", rank " << r;
+          ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
+          ASSERT_EQ(pruned[r].rcu, exhaustive[r].rcu);
+          ASSERT_EQ(pruned[r].spectral, exhaustive[r].spectral);
+        }
+        refined += work.refined;
+        bounded += work.models;
+        ++queries;
+      }
+  }
+  std::printf("%d queries on %zu models: %.1f %% of the models refined\n", queries, models.size(),
+              100.0 * double(refined) / double(bounded));
+  EXPECT_LT(refined, bounded / 2) << "pruning should spare most of the assignments";
+}
+
+TEST(PrunedRanking, TiesAndDuplicatesRankAsTheScanRanksThem) {
+  std::mt19937 rng(3);
+  std::vector<ChartSet> models;
+  for (int i = 0; i < 700; ++i) models.push_back(random_set(rng, true));
+  for (int i : {5, 99, 300, 301, 650}) models[std::size_t(i)] = models[42];
+  for (int k : {1, 3, 6, 20}) {
+    const auto pruned = rank_models(models[42], models, k, {}, 2);
+    const auto exhaustive = rank_models_exhaustive(models[42], models, k, {}, 2);
+    ASSERT_EQ(pruned.size(), exhaustive.size());
+    for (std::size_t r = 0; r < pruned.size(); ++r) {
+      EXPECT_EQ(pruned[r].index, exhaustive[r].index) << "k " << k << ", rank " << r;
+      EXPECT_EQ(pruned[r].distance, exhaustive[r].distance);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace reebdex
