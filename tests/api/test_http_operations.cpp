@@ -90,14 +90,17 @@ TEST_F(HttpApi, MetricsCountRequestsModelsAndSignatures) {
   create_collection(*c, "tosca");
   add(*c, "tosca", "cat0", "cat");
   c->Get("/nothing");
-  // A request is counted when its log line is written, just after its response: poll.
+  // A request is counted when its log line is written, just after its response, possibly after a
+  // later request's on another worker (seen under load): poll for both.
   std::string m;
   for (int i = 0; i < 100; ++i) {
     auto r = c->Get("/metrics", bearer(kSearchKey));
     ASSERT_TRUE(r);
     ASSERT_EQ(r->status, 200);
     m = r->body;
-    if (m.find("status=\"404\"") != std::string::npos) break;
+    if (m.find("status=\"404\"") != std::string::npos &&
+        m.find("/v1/collections/{collection}/models\",status=\"201\"") != std::string::npos)
+      break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_NE(m.find("reebdex_requests_total{route=\"/v1/collections/{collection}/models\","
