@@ -66,7 +66,8 @@ std::vector<ChartSet> collection(const std::vector<ChartSet>& real, std::size_t 
 
 struct RankingTimes {
   double ms = 0;
-  double refined = 0;  // share of the models given the full assignment (pruned only)
+  // Shares of the models given the full assignment (pruned only): median, least and most.
+  double refined = 0, least_refined = 0, most_refined = 0;
 };
 
 // Median over `runs` queries, taken in turn from the real sets: top 10 with their matches.
@@ -82,11 +83,11 @@ RankingTimes median_ms(const std::vector<ChartSet>& queries, const std::vector<C
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                      .count());
     refined.push_back(work.models ? double(work.refined) / double(work.models) : 1);
-    if (ranked.empty()) return {-1, 0};
+    if (ranked.empty()) return {-1, 0, 0, 0};
   }
   std::sort(ms.begin(), ms.end());
   std::sort(refined.begin(), refined.end());
-  return {ms[ms.size() / 2], refined[refined.size() / 2]};
+  return {ms[ms.size() / 2], refined[refined.size() / 2], refined.front(), refined.back()};
 }
 
 // `queries` perturbed copies of the real sets (a seed of their own: none is in the fill), each
@@ -132,7 +133,7 @@ int run_bench_ranking(const BenchRankingArguments& args) {
   int failed = 0;
   std::printf(
       "| models | exhaustive, 1 thread | exhaustive, %d | pruned, 1 thread | pruned, %d | "
-      "refined (median) |\n|---:|---:|---:|---:|---:|---:|\n",
+      "refined: median (least-most) |\n|---:|---:|---:|---:|---:|---:|\n",
       cores, cores);
   for (std::size_t n : args.models) {
     const auto models = collection(real, n);
@@ -141,8 +142,9 @@ int run_bench_ranking(const BenchRankingArguments& args) {
                        en = median_ms(real, models, o, 0, runs, false),
                        p1 = median_ms(real, models, o, 1, runs, true),
                        pn = median_ms(real, models, o, 0, runs, true);
-    std::printf("| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.1f %% |\n", n, e1.ms, en.ms,
-                p1.ms, pn.ms, 100 * pn.refined);
+    std::printf("| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.1f %% (%.1f-%.1f) |\n", n, e1.ms,
+                en.ms, p1.ms, pn.ms, 100 * pn.refined, 100 * pn.least_refined,
+                100 * pn.most_refined);
     if (args.check > 0) {
       const int differ = mismatches(real, models, o, args.check);
       std::printf("%zu models: %d of %d queries ranked differently by the pruned ranking\n", n,
