@@ -46,4 +46,13 @@ Result<SettingTexts> parse_settings_request(std::string_view body) {
   return settings_from_json(*settings);
 }
 
+Result<std::string> parse_alias_request(std::string_view body) {
+  Result<json> request = json_object(body, "{\"collection\": \"...\"}");
+  if (!request) return request.error();
+  const auto collection = request->find("collection");
+  if (collection == request->end() || !collection->is_string())
+    return make_error("invalid_name", "\"collection\" must be a string");
+  return collection->get<std::string>();
+}
+
 }  // namespace reebdex

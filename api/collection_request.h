@@ -1,6 +1,6 @@
-// The JSON bodies of POST /v1/collections, {"name": "...", "settings": {...}}, and of
-// PATCH /v1/collections/{c}, {"settings": {...}}, parsed into what the routes need. Other
-// members are ignored. Never throws, whatever the bytes.
+// The JSON bodies of POST /v1/collections, {"name": "...", "settings": {...}}, of
+// PATCH /v1/collections/{c}, {"settings": {...}}, and of PUT /v1/aliases/{a}, parsed into what the
+// routes need. Other members are ignored. Never throws, whatever the bytes.
 #pragma once
 
 #include <string>
@@ -23,5 +23,8 @@ struct CollectionRequest {
 Result<CollectionRequest> parse_collection_request(std::string_view body);
 // "settings" required.
 Result<SettingTexts> parse_settings_request(std::string_view body);
+// The body of PUT /v1/aliases/{name}, {"collection": "..."}: the collection's name
+// ("invalid_name" when missing or not a string).
+Result<std::string> parse_alias_request(std::string_view body);
 
 }  // namespace reebdex

@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 70> kTable{{
+constexpr std::array<CodeStatus, 73> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -39,6 +39,7 @@ constexpr std::array<CodeStatus, 70> kTable{{
     {"not_found", 404},
     {"collection_not_found", 404},
     {"model_not_found", 404},
+    {"alias_not_found", 404},
     {"web_page_not_built", 404},
     {"web_file_not_found", 404},
     {"method_not_allowed", 405},
@@ -46,6 +47,9 @@ constexpr std::array<CodeStatus, 70> kTable{{
     // Already there.
     {"collection_exists", 409},
     {"model_exists", 409},
+    // An alias and a collection of one name; a collection still pointed at by an alias.
+    {"name_in_use", 409},
+    {"collection_aliased", 409},
     // The collection's settings: changed under a write, being changed, or other than asked.
     {"settings_changed", 409},
     {"reindex_running", 409},

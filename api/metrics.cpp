@@ -129,7 +129,7 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const
   header(out, "reebdex_models", "gauge", "models in the in-memory snapshot, by collection");
   for (const auto& c : snapshot.collections)
     out += "reebdex_models{collection=\"" + prometheus_label_value(c->name) + "\"} " +
-           std::to_string(c->ids.size()) + "\n";
+           std::to_string(c->models.size()) + "\n";
   header(out, "reebdex_damaged_models", "gauge",
          "stored models left out of ranking because their rows are damaged, by collection");
   for (const auto& c : snapshot.collections)
@@ -138,7 +138,7 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const
   header(out, "reebdex_charts", "gauge", "Reeb charts in the in-memory snapshot, by collection");
   for (const auto& c : snapshot.collections) {
     std::size_t charts = 0;
-    for (const ChartSet& s : c->charts) charts += s.size();
+    for (std::size_t m = 0; m < c->models.size(); ++m) charts += c->models.charts(m).size();
     out += "reebdex_charts{collection=\"" + prometheus_label_value(c->name) + "\"} " +
            std::to_string(charts) + "\n";
   }

@@ -29,19 +29,18 @@ nlohmann::json model_summary_to_json(const ModelSummary& m) {
           {"created_at", m.created_at}};
 }
 
-nlohmann::json chart_set_to_json(const ChartSet& charts) {
-  std::vector<std::pair<const ChartDescriptor*, const char*>> all;
-  for (const ChartDescriptor& c : charts.disks) all.emplace_back(&c, "disk");
-  for (const ChartDescriptor& c : charts.annuli) all.emplace_back(&c, "annulus");
+nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts) {
+  std::vector<const StoredChart*> all;
+  for (const StoredChart& c : charts) all.push_back(&c);
   std::sort(all.begin(), all.end(),
-            [](const auto& a, const auto& b) { return a.first->chart_id < b.first->chart_id; });
+            [](const StoredChart* a, const StoredChart* b) { return a->chart_id < b->chart_id; });
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& [c, type] : all)
+  for (const StoredChart* c : all)
     out.push_back({{"id", c->chart_id},
-                   {"type", type},
+                   {"type", c->type == ChartType::disk ? "disk" : "annulus"},
                    {"area_ratio", c->area_ratio},
                    {"f_span_ratio", c->f_span_ratio},
-                   {"signature", c->signature}});
+                   {"signature", c->samples}});
   return out;
 }
 
@@ -67,8 +66,8 @@ nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
                          {"distance", m.distance}});
     // The parts of the distance; no spectral part for a model analysed without a spectrum.
     const bool has_spectrum = r.spectral != kNoSpectralDistance;
-    results.push_back({{"id", collection.ids[r.index]},
-                       {"label", collection.labels[r.index]},
+    results.push_back({{"id", collection.models.id(std::size_t(r.index))},
+                       {"label", collection.models.label(std::size_t(r.index))},
                        {"distance", r.distance},
                        {"rcu", r.rcu},
                        {"spectral", has_spectrum ? nlohmann::json(r.spectral) : nlohmann::json()},

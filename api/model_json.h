@@ -17,9 +17,9 @@ nlohmann::json collection_to_json(const CollectionInfo& info);
 // {"id", "label", "vertices", "faces", "genus", "chart_count", "surface_area", "content_hash",
 //  "signature_version", "created_at"}
 nlohmann::json model_summary_to_json(const ModelSummary& model);
-// [{"id", "type", "area_ratio", "f_span_ratio", "signature"}] in chart id order: what ranking
-// keeps of a model (the snapshot's form).
-nlohmann::json chart_set_to_json(const ChartSet& charts);
+// [{"id", "type", "area_ratio", "f_span_ratio", "signature"}] in chart id order: a model's charts
+// as stored (the snapshot keeps their samples in its chart metric's scale).
+nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts);
 // What a search says of its query mesh: {"vertices", "faces", "genus", "surface_area", "charts",
 // "disks", "annuli", "repairs"}.
 nlohmann::json query_to_json(const MeshAnalysis& analysis, const ChartSet& charts);

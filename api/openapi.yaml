@@ -57,6 +57,7 @@ tags:
   - name: collections
   - name: models
   - name: search
+  - name: aliases
   - name: web
 
 paths:
@@ -538,6 +539,84 @@ paths:
         "403": {$ref: "#/components/responses/Error"}
         "500": {$ref: "#/components/responses/Error"}
 
+  /v1/aliases:
+    get:
+      tags: [aliases]
+      summary: list aliases
+      responses:
+        "200":
+          description: every alias, by name
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  aliases: {type: array, items: {$ref: "#/components/schemas/Alias"}}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+
+  /v1/aliases/{alias}:
+    parameters:
+      - name: alias
+        in: path
+        required: true
+        schema: {type: string}
+    get:
+      tags: [aliases]
+      summary: the collection an alias points at
+      responses:
+        "200":
+          description: the alias
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Alias"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+    put:
+      tags: [aliases]
+      summary: point an alias at a collection, or repoint it (admin key)
+      description: |
+        Atomic for readers: a request through the alias acts wholly on the old collection or
+        wholly on the new one. Every collection route takes an alias in place of the collection's
+        name (reads, searches, model writes), except creating, changing and deleting a collection.
+        Aliases and collections share one namespace (409 name_in_use); a collection an alias
+        points at cannot be deleted (409 collection_aliased); an alias points at a collection, not
+        at another alias (404 collection_not_found).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [collection]
+              properties:
+                collection: {type: string}
+      responses:
+        "200":
+          description: repointed
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Alias"}
+        "201":
+          description: made
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Alias"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+    delete:
+      tags: [aliases]
+      summary: delete an alias (admin key); its collection stays
+      responses:
+        "204": {description: deleted}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+
   /:
     get:
       tags: [web]
@@ -634,8 +713,9 @@ components:
         mesh_reader_crashed (the contained reader of glTF/3MF/Collada/FBX crashed on the file);
         401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed, read_only (a write
         to an index served read-only: its file or mount cannot be written); 404 not_found,
-        collection_not_found, model_not_found; 405 method_not_allowed; 408 request_timeout;
-        409 collection_exists, model_exists, settings_changed, reindex_running; 411 length_required; 413 body_too_large;
+        collection_not_found, model_not_found, alias_not_found; 405 method_not_allowed; 408 request_timeout;
+        409 collection_exists, model_exists, name_in_use (an alias and a collection of one name),
+        collection_aliased (deleting a collection an alias points at), settings_changed, reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
         431 headers_too_large;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
@@ -664,6 +744,11 @@ components:
           properties:
             code: {type: string, example: mesh_not_manifold}
             message: {type: string}
+    Alias:
+      type: object
+      properties:
+        name: {type: string}
+        collection: {type: string, description: the collection it points at}
     Collection:
       type: object
       properties:

@@ -24,7 +24,8 @@ std::span<const RouteSpec> route_table() {
   static const std::vector<RouteSpec> table = [] {
     std::vector<RouteSpec> out;
     for (const std::span<const RouteSpec> group :
-         {daemon_routes(), collection_routes(), model_routes(), search_routes(), snapshot_routes()})
+         {daemon_routes(), collection_routes(), model_routes(), search_routes(), snapshot_routes(),
+          alias_routes()})
       out.insert(out.end(), group.begin(), group.end());
     return out;
   }();

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -62,7 +63,7 @@ struct ModelPage {
 
 struct ModelView {
   ModelSummary summary;
-  std::optional<ChartSet> charts;  // as ranking holds them (absent only mid-delete)
+  std::vector<StoredChart> charts;  // as stored, their samples as analysed
 };
 
 // A stored model analysed again with its collection's settings: the charts the index holds.
@@ -149,10 +150,21 @@ class Catalog {
   Result<ReindexReport> reindex(const std::string& collection, const SettingTexts& changes,
                                 const ReindexProgress& progress = {});
 
+  // ---- aliases (catalog/alias_cases.cpp) ----
+  // Reads, searches and model writes take an alias wherever they take a collection's name, and
+  // act on the collection it points at when they start; creating, deleting and reindexing a
+  // collection take its own name only.
+  Result<AliasInfo> put_alias(const std::string& name, const std::string& collection);
+  Result<bool> delete_alias(const std::string& name);
+  std::map<std::string, std::string> aliases() const;        // alias -> collection
+  Result<std::string> alias(const std::string& name) const;  // its collection, "alias_not_found"
+
   // ---- the index as a whole (catalog/catalog.cpp) ----
   Result<bool> write_copy(const std::string& path);
 
  private:
+  // The collection an alias points at now; any other name as it is.
+  std::string resolved(const std::string& name) const;
   // The collection as published now, or "collection_not_found".
   Result<std::shared_ptr<const CollectionSnapshot>> published(const std::string& name) const;
   Result<MeshAnalysis> analyse(std::string_view bytes, MeshFormat format,

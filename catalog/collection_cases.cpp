@@ -47,15 +47,16 @@ Result<std::vector<CollectionInfo>> Catalog::collections() {
   return index_.collections();
 }
 
-Result<CollectionView> Catalog::collection(const std::string& name) {
+Result<CollectionView> Catalog::collection(const std::string& alias_or_name) {
+  const std::string name = resolved(alias_or_name);  // an alias reads its collection
   Result<CollectionInfo> info = index_.collection(name);
   if (!info) return info.error();
   CollectionView view;
   view.info = std::move(*info);
   if (const auto c = index_.snapshot()->find(name)) {
-    for (const ChartSet& s : c->charts) {
-      view.disks += s.disks.size();
-      view.annuli += s.annuli.size();
+    for (std::size_t m = 0; m < c->models.size(); ++m) {
+      view.disks += c->models.charts(m).disks.size();
+      view.annuli += c->models.charts(m).annuli.size();
     }
     view.damaged = c->damage_count();
     view.damaged_models = c->damaged;
@@ -73,8 +74,12 @@ Result<std::shared_ptr<const CollectionSnapshot>> Catalog::published(
   return make_error("collection_not_found", "no collection '" + name + "'");
 }
 
+std::string Catalog::resolved(const std::string& name) const {
+  return index_.snapshot()->resolve(name);
+}
+
 std::optional<Error> Catalog::check_collection(const std::string& name) const {
-  auto collection = published(name);
+  auto collection = published(resolved(name));
   if (collection) return std::nullopt;
   return collection.error();
 }

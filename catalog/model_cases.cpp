@@ -13,8 +13,8 @@ constexpr int kWriteAttempts = 3;
 
 }  // namespace
 
-Result<StoredModel> Catalog::put_model(const std::string& collection, ModelUpload upload,
-                                       bool replace) {
+Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload upload, bool replace) {
+  const std::string collection = resolved(name);  // an alias reads its collection
   const WriteGate::Passage passage(write_gate_);
   for (int attempt = 0;; ++attempt) {
     const auto found = published(collection);
@@ -32,7 +32,8 @@ Result<StoredModel> Catalog::put_model(const std::string& collection, ModelUploa
   }
 }
 
-Result<bool> Catalog::put_model_if_changed(const std::string& collection, ModelUpload upload) {
+Result<bool> Catalog::put_model_if_changed(const std::string& name, ModelUpload upload) {
+  const std::string collection = resolved(name);  // an alias reads its collection
   Result<std::optional<std::string>> stored = index_.content_hash(collection, upload.id);
   if (!stored) return stored.error();
   if (stored->has_value() && **stored == sha256_hex(upload.bytes)) return false;
@@ -41,8 +42,9 @@ Result<bool> Catalog::put_model_if_changed(const std::string& collection, ModelU
   return true;
 }
 
-Result<ModelPage> Catalog::models(const std::string& collection, std::int64_t offset,
+Result<ModelPage> Catalog::models(const std::string& name, std::int64_t offset,
                                   std::int64_t limit) {
+  const std::string collection = resolved(name);  // an alias reads its collection
   ModelPage page;
   Result<std::vector<ModelSummary>> models = index_.models(collection, offset, limit, &page.total);
   if (!models) return models.error();
@@ -50,26 +52,28 @@ Result<ModelPage> Catalog::models(const std::string& collection, std::int64_t of
   return page;
 }
 
-Result<ModelView> Catalog::model(const std::string& collection, const std::string& id) {
+Result<ModelView> Catalog::model(const std::string& name, const std::string& id) {
+  const std::string collection = resolved(name);  // an alias reads its collection
   Result<ModelSummary> summary = index_.model(collection, id);
   if (!summary) return summary.error();
-  ModelView view{std::move(*summary), std::nullopt};
-  if (const auto c = index_.snapshot()->find(collection)) {
-    const auto at = std::find(c->ids.begin(), c->ids.end(), id);
-    if (at != c->ids.end()) view.charts = c->charts[std::size_t(at - c->ids.begin())];
-  }
-  return view;
+  // Read after the summary: a delete in between is a model_not_found, as it would be before.
+  Result<std::vector<StoredChart>> charts = index_.charts(collection, id);
+  if (!charts) return charts.error();
+  return ModelView{std::move(*summary), std::move(*charts)};
 }
 
-Result<bool> Catalog::delete_model(const std::string& collection, const std::string& id) {
+Result<bool> Catalog::delete_model(const std::string& name, const std::string& id) {
+  const std::string collection = resolved(name);  // an alias reads its collection
   return index_.delete_model(collection, id);
 }
 
-Result<StoredMesh> Catalog::mesh(const std::string& collection, const std::string& id) {
+Result<StoredMesh> Catalog::mesh(const std::string& name, const std::string& id) {
+  const std::string collection = resolved(name);  // an alias reads its collection
   return index_.mesh(collection, id);
 }
 
-Result<ChartsView> Catalog::charts_view(const std::string& collection, const std::string& id) {
+Result<ChartsView> Catalog::charts_view(const std::string& name, const std::string& id) {
+  const std::string collection = resolved(name);  // an alias reads its collection
   const auto found = published(collection);
   if (!found) return found.error();
   Result<ModelSummary> summary = index_.model(collection, id);

@@ -67,7 +67,7 @@ Result<ReindexReport> Catalog::reindex(const std::string& collection, const Sett
   ReindexReport report;
   report.changed_settings = differing_settings(before.settings, next);
   RebuiltCollection rebuilt;
-  std::vector<std::string> todo = before.ids;
+  std::vector<std::string> todo = before.models.ids();
   std::optional<WriteGate::Closure> gate_closed;
   for (int round = 0; round < kReindexRounds; ++round) {
     std::vector<std::optional<RebuiltCharts>> fresh(todo.size());

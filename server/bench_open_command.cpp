@@ -2,12 +2,15 @@
 // the share of it spent on the damage checks (docs/storage.md, Damage). The file is made once
 // (MESH analysed and stored, then N - 1 copies of it by SQL: storage/model_copies.h) and reused;
 // each run opens it for writing and read-only, as `serve` and `search` do. The checks alone are
-// timed apart over the same N models, with SHA-256 for comparison.
+// timed apart over the same N models, with SHA-256 for comparison. Then, on the index opened for
+// writing: the resident memory its snapshot takes, and the latency of single writes (a put of a
+// new model, its delete) into a collection of N models (docs/storage.md, Snapshot pages).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 
+#include "api/resident_memory.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "server/command_app.h"
 #include "server/commands.h"
@@ -25,7 +28,7 @@ using Clock = std::chrono::steady_clock;
 
 struct BenchOpenArguments {
   std::string mesh, db;
-  int models = 10000, runs = 3;
+  int models = 10000, runs = 3, writes = 200;
 };
 
 std::optional<int> parse_bench_open_arguments(int argc, char** argv, BenchOpenArguments& args) {
@@ -34,6 +37,7 @@ std::optional<int> parse_bench_open_arguments(int argc, char** argv, BenchOpenAr
   add_required(app, "--db", args.db, "FILE", "the index file (made if missing, then reused)");
   add_whole_number(app, "--models", args.models, 1, 10'000'000, "models in the index");
   add_whole_number(app, "--runs", args.runs, 1, 100, "openings timed, of each kind");
+  add_whole_number(app, "--writes", args.writes, 1, 100000, "puts and deletes timed");
   return app.parse_line(argc, argv);
 }
 
@@ -63,9 +67,41 @@ Result<double> opening_ms(const BenchOpenArguments& args, const IndexOpenOptions
     auto index = ModelIndex::open(args.db, options);
     if (!index) return index.error();
     ms.push_back(ms_since(start));
-    models = (*index)->snapshot()->find("bench")->ids.size();
+    models = (*index)->snapshot()->find("bench")->models.size();
   }
   return percentile(ms, 0.5);
+}
+
+struct WriteCosts {
+  double resident_mb = 0;  // taken by opening the index
+  double put_median = 0, put_p99 = 0, delete_median = 0, delete_p99 = 0;  // ms
+};
+
+// Each write on its own (one transaction, one published snapshot), as a PUT makes it.
+Result<WriteCosts> write_costs(const BenchOpenArguments& args, const MeshAnalysis& analysis,
+                               const std::string& bytes) {
+  WriteCosts costs;
+  const std::size_t before = resident_memory_bytes();
+  auto index = ModelIndex::open(args.db);
+  if (!index) return index.error();
+  costs.resident_mb = double(resident_memory_bytes() - before) / 1e6;
+  std::vector<double> puts, deletes;
+  for (int w = 0; w < args.writes; ++w) {
+    // Ids spread over the collection's id order: "copy-0000001" .. sort among the copies.
+    const std::string id = "copy-" + std::to_string(1000000 + w * 7919 % 999999) + "w";
+    auto start = Clock::now();
+    auto put = (*index)->put_model("bench", {id, "w", bytes, MeshFormat::off, &analysis}, false);
+    if (!put) return put.error();
+    puts.push_back(ms_since(start));
+    start = Clock::now();
+    if (auto gone = (*index)->delete_model("bench", id); !gone) return gone.error();
+    deletes.push_back(ms_since(start));
+  }
+  costs.put_median = percentile(puts, 0.5);
+  costs.put_p99 = percentile(puts, 0.99);
+  costs.delete_median = percentile(deletes, 0.5);
+  costs.delete_p99 = percentile(deletes, 0.99);
+  return costs;
 }
 
 }  // namespace
@@ -80,6 +116,9 @@ int run_bench_open_command(int argc, char** argv) {
   if (!std::filesystem::exists(args.db))
     if (auto made = make_index(args, *analysis, *bytes); !made)
       return std::fprintf(stderr, "reebdex: %s\n", made.error().message.c_str()), 1;
+  // First, while nothing freed is held by the allocator to flatter the resident size.
+  auto writes = write_costs(args, *analysis, *bytes);
+  if (!writes) return std::fprintf(stderr, "reebdex: %s\n", writes.error().message.c_str()), 1;
   std::size_t models = 0;
   IndexOpenOptions read_only;
   read_only.read_only = true;
@@ -105,6 +144,12 @@ int run_bench_open_command(int argc, char** argv) {
       "| %zu | %.0f MB | %.0f ms | %.0f ms | %.0f ms (%.0f %%) | %.0f ms |%s\n",
       models, double(std::filesystem::file_size(args.db)) / 1e6, *writer, *reader, checks,
       100 * checks / *writer, sha, sink == 42 ? " " : "");
+  std::printf(
+      "\n| models | resident after open | per model | put, median (p99) | delete, median (p99) |\n"
+      "|---:|---:|---:|---:|---:|\n"
+      "| %zu | %.0f MB | %.2f KB | %.1f ms (%.1f) | %.1f ms (%.1f) |\n",
+      models, writes->resident_mb, 1e3 * writes->resident_mb / double(models), writes->put_median,
+      writes->put_p99, writes->delete_median, writes->delete_p99);
   return 0;
 }
 

@@ -37,7 +37,7 @@ std::vector<ChartSet> real_chart_sets(const std::string& dir, const AnalysisOpti
   std::vector<std::optional<ChartSet>> sets(files.size());
   parallel_for(files.size(), 0, [&](std::size_t i) {
     if (auto a = analyse_mesh_file(files[i], options))
-      sets[i] = chart_set(a->signature, a->spectrum);
+      sets[i] = chart_set(a->signature, a->spectrum, SampleScale::linear);
   });
   std::vector<ChartSet> out;
   for (auto& s : sets)
@@ -45,22 +45,34 @@ std::vector<ChartSet> real_chart_sets(const std::string& dir, const AnalysisOpti
   return out;
 }
 
+// The set with its linear samples, each times factor(), made again in `scale`.
+template <class Factor>
+ChartSet rescaled(ChartSet s, SampleScale scale, Factor&& factor) {
+  for (auto* charts : {&s.disks, &s.annuli})
+    for (ChartDescriptor& c : *charts) {
+      Signature samples = c.samples;
+      for (float& x : samples) x *= factor();
+      c = chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, samples, scale);
+    }
+  return s;
+}
+
+// The real sets (linear samples) in the metric's scale: the queries.
+std::vector<ChartSet> queries(const std::vector<ChartSet>& real, SampleScale scale) {
+  std::vector<ChartSet> out;
+  for (const ChartSet& s : real) out.push_back(rescaled(s, scale, [] { return 1.0f; }));
+  return out;
+}
+
 // n models, perturbed copies of the real ones (so no query is in the fill).
 std::vector<ChartSet> collection(const std::vector<ChartSet>& real, std::size_t n,
-                                 unsigned seed = 42) {
+                                 SampleScale scale, unsigned seed = 42) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> noise(0.95f, 1.05f);
   std::vector<ChartSet> out;
   out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    ChartSet s = real[i % real.size()];
-    for (auto* charts : {&s.disks, &s.annuli})
-      for (ChartDescriptor& c : *charts) {
-        for (float& x : c.signature) x *= noise(rng);
-        compute_log_signature(c);
-      }
-    out.push_back(std::move(s));
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back(rescaled(real[i % real.size()], scale, [&] { return noise(rng); }));
   return out;
 }
 
@@ -95,7 +107,8 @@ RankingTimes median_ms(const std::vector<ChartSet>& queries, const std::vector<C
 int mismatches(const std::vector<ChartSet>& real, const std::vector<ChartSet>& models,
                const ModelDistanceOptions& options, int queries) {
   int differ = 0;
-  for (const ChartSet& query : collection(real, std::size_t(queries), 7)) {
+  for (const ChartSet& query :
+       collection(real, std::size_t(queries), sample_scale(options.metric), 7)) {
     const auto pruned = rank_models(query, models, 10, options, 0);
     const auto exhaustive = rank_models_exhaustive(query, models, 10, options, 0);
     bool same = pruned.size() == exhaustive.size();
@@ -136,12 +149,13 @@ int run_bench_ranking(const BenchRankingArguments& args) {
       "refined: median (least-most) |\n|---:|---:|---:|---:|---:|---:|\n",
       cores, cores);
   for (std::size_t n : args.models) {
-    const auto models = collection(real, n);
     const ModelDistanceOptions& o = settings.distance;
-    const RankingTimes e1 = median_ms(real, models, o, 1, runs, false),
-                       en = median_ms(real, models, o, 0, runs, false),
-                       p1 = median_ms(real, models, o, 1, runs, true),
-                       pn = median_ms(real, models, o, 0, runs, true);
+    const auto models = collection(real, n, sample_scale(o.metric));
+    const auto asked = queries(real, sample_scale(o.metric));
+    const RankingTimes e1 = median_ms(asked, models, o, 1, runs, false),
+                       en = median_ms(asked, models, o, 0, runs, false),
+                       p1 = median_ms(asked, models, o, 1, runs, true),
+                       pn = median_ms(asked, models, o, 0, runs, true);
     std::printf("| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.1f %% (%.1f-%.1f) |\n", n, e1.ms,
                 en.ms, p1.ms, pn.ms, 100 * pn.refined, 100 * pn.least_refined,
                 100 * pn.most_refined);

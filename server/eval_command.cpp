@@ -60,8 +60,8 @@ struct MethodResult {
 
 std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
                                                const std::map<std::string, std::string>& labels,
-                                               const AnalysisOptions& options, int threads,
-                                               std::vector<std::string>& failures) {
+                                               const AnalysisOptions& options, SampleScale scale,
+                                               int threads, std::vector<std::string>& failures) {
   std::vector<std::pair<std::string, std::string>> entries(labels.begin(), labels.end());
   std::vector<std::optional<EvaluatedModel>> slots(entries.size());
   std::mutex mutex;
@@ -75,7 +75,7 @@ std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
     if (analysis) {
       model = EvaluatedModel{file,
                              label,
-                             chart_set(analysis->signature, analysis->spectrum),
+                             chart_set(analysis->signature, analysis->spectrum, scale),
                              d2_distribution(analysis->clean.mesh),
                              analysis->spectrum,
                              analysis->clean.mesh.vertex_count(),
@@ -292,7 +292,8 @@ int run_eval(const EvalArguments& args) {
   const CollectionSettings settings = settings_with(args.settings);
   const int threads = args.threads;
   std::vector<std::string> failures;
-  const auto models = analyse_collection(args.dir, *labels, settings.analysis, threads, failures);
+  const auto models = analyse_collection(args.dir, *labels, settings.analysis,
+                                         sample_scale(settings.distance.metric), threads, failures);
   if (models.size() < 2) {
     std::fprintf(stderr, "reebdex: fewer than two models could be analysed\n");
     return 1;

@@ -55,7 +55,7 @@ int run_reindex(const ReindexArguments& args) {
   int failed = 0;
   for (const std::string& name : names) {
     const auto collection = (*index)->snapshot()->find(name);
-    ProgressBar progress("reindexing " + name, collection ? collection->ids.size() : 0);
+    ProgressBar progress("reindexing " + name, collection ? collection->models.size() : 0);
     auto report = catalog.reindex(name, args.settings,
                                   [&](std::size_t done, std::size_t) { progress.advance(done); });
     progress.finish();

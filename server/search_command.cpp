@@ -78,9 +78,9 @@ int run_search(const SearchArguments& args) {
   // Analysed and ranked with the collection's own settings.
   auto answer = catalog.search(args.collection, *bytes, mesh_format_from_name(args.mesh), args.k);
   if (!answer) return fail(answer.error());
-  const CollectionSnapshot& models = *answer->collection;
+  const CollectionSnapshot& collection = *answer->collection;
   if (args.json) {
-    std::cout << json_text({{"results", ranked_to_json(answer->ranked, models)}}) << '\n';
+    std::cout << json_text({{"results", ranked_to_json(answer->ranked, collection)}}) << '\n';
     return 0;
   }
   // The distance as the collection ranks, then its two parts (no spectral part without spectra).
@@ -91,8 +91,8 @@ int run_search(const SearchArguments& args) {
     char spectral[32] = "-";
     if (r.spectral != kNoSpectralDistance)
       std::snprintf(spectral, sizeof spectral, "%.5f", r.spectral);
-    std::printf("| %zu | %s | %s | %.5f | %.5f | %s |\n", i + 1, models.ids[at].c_str(),
-                models.labels[at].c_str(), r.distance, r.rcu, spectral);
+    std::printf("| %zu | %s | %s | %.5f | %.5f | %s |\n", i + 1, collection.models.id(at).c_str(),
+                collection.models.label(at).c_str(), r.distance, r.rcu, spectral);
   }
   return 0;
 }

@@ -149,7 +149,7 @@ int run_serve(const ServeArguments& args) {
 
   const auto snapshot = context.index.snapshot();
   std::size_t models = 0;
-  for (const auto& c : snapshot->collections) models += c->ids.size();
+  for (const auto& c : snapshot->collections) models += c->models.size();
   std::fprintf(stderr,
                "reebdex serve: %s: %zu collections, %zu models; %zu threads, body limit %zu "
                "bytes, keys: admin %s, search %s\n",

@@ -9,6 +9,8 @@ constexpr const char* kSelectCollections =
     "SELECT c.id, c.name, c.created_at, "
     "(SELECT COUNT(*) FROM models m WHERE m.collection_id = c.id), c.settings_generation "
     "FROM collections c ";
+constexpr const char* kSelectUncounted =
+    "SELECT c.id, c.name, c.created_at, 0, c.settings_generation FROM collections c ";
 
 CollectionRow read_collection(const SqliteStatement& row) {
   CollectionRow collection;
@@ -33,9 +35,10 @@ Result<CollectionRow> with_settings(SqliteConnection& connection, CollectionRow 
 }  // namespace
 
 Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connection,
-                                                     const std::string& name) {
-  Result<SqliteStatement> select =
-      connection.prepare(std::string(kSelectCollections) + "WHERE c.name = ?1");
+                                                     const std::string& name, ModelCount count) {
+  Result<SqliteStatement> select = connection.prepare(
+      std::string(count == ModelCount::counted ? kSelectCollections : kSelectUncounted) +
+      "WHERE c.name = ?1");
   if (!select) return select.error();
   Result<bool> row = select->bind_text(1, name).step();
   if (!row) return row.error();
@@ -45,8 +48,9 @@ Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connectio
   return std::optional<CollectionRow>(std::move(*found));
 }
 
-Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name) {
-  Result<std::optional<CollectionRow>> found = find_collection(connection, name);
+Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name,
+                                          ModelCount count) {
+  Result<std::optional<CollectionRow>> found = find_collection(connection, name, count);
   if (!found) return found.error();
   if (!*found) return make_error("collection_not_found", "no collection named " + name);
   return **found;

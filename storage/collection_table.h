@@ -17,10 +17,16 @@ struct CollectionRow {
   CollectionInfo info;   // with its model count, settings and their generation
 };
 
+// Counting a collection's models reads its whole index of models (about 30 ms at a million):
+// writes and single-model reads skip it, and their CollectionRow says 0 models.
+enum class ModelCount { counted, skipped };
+
 Result<std::optional<CollectionRow>> find_collection(SqliteConnection& connection,
-                                                     const std::string& name);
+                                                     const std::string& name,
+                                                     ModelCount count = ModelCount::counted);
 // As find_collection, but "collection_not_found" when there is none.
-Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name);
+Result<CollectionRow> existing_collection(SqliteConnection& connection, const std::string& name,
+                                          ModelCount count = ModelCount::counted);
 // By name, as the snapshot sorts them.
 Result<std::vector<CollectionRow>> all_collections(SqliteConnection& connection);
 // With its settings (generation 1).

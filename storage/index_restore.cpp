@@ -51,7 +51,7 @@ Result<RestoreReport> checked_copy(const std::string& snapshot, const std::strin
   RestoreReport report;
   for (const auto& c : loaded->collections) {
     ++report.collections;
-    report.models += std::int64_t(c->ids.size());
+    report.models += std::int64_t(c->models.size());
   }
   if (const std::int64_t damaged = damaged_models(*loaded); damaged > 0)
     return make_error("snapshot_damaged", snapshot + " has " + std::to_string(damaged) +

@@ -12,4 +12,9 @@ std::shared_ptr<const CollectionSnapshot> IndexSnapshot::find(const std::string&
   return *at;
 }
 
+const std::string& IndexSnapshot::resolve(const std::string& name) const {
+  const auto alias = aliases.find(name);
+  return alias == aliases.end() ? name : alias->second;
+}
+
 }  // namespace reebdex

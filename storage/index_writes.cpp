@@ -1,5 +1,6 @@
 #include "storage/index_writes.h"
 
+#include "core/matching/model_distance.h"
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/model_check.h"
@@ -63,9 +64,12 @@ Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& c
                                                              const IndexSnapshot& current,
                                                              const std::string& name,
                                                              const CollectionSettings& settings) {
-  Result<std::optional<CollectionRow>> found = find_collection(connection, name);
+  Result<std::optional<CollectionRow>> found =
+      find_collection(connection, name, ModelCount::skipped);
   if (!found) return found.error();
   if (*found) return make_error("collection_exists", "a collection named " + name + " exists");
+  if (current.aliases.count(name))
+    return make_error("name_in_use", name + " is an alias: a collection cannot take its name");
   CollectionInfo info{name, 0, iso8601_utc_now(), settings, 1};
   Result<std::int64_t> inserted = insert_collection(connection, name, info.created_at, settings);
   if (!inserted) return inserted.error();
@@ -78,8 +82,12 @@ Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& c
 Result<WriteOutcome<bool>> delete_collection_write(SqliteConnection& connection,
                                                    const IndexSnapshot& current,
                                                    const std::string& name) {
-  Result<CollectionRow> collection = existing_collection(connection, name);
+  Result<CollectionRow> collection = existing_collection(connection, name, ModelCount::skipped);
   if (!collection) return collection.error();
+  for (const auto& [alias, target] : current.aliases)
+    if (target == name)
+      return make_error("collection_aliased", "the alias " + alias + " points at collection " +
+                                                  name + ": point it elsewhere or delete it first");
   Result<bool> deleted = delete_collection_row(connection, collection->row);
   // Check rows of its lost models too: a collection made later may get the same row id.
   if (deleted) deleted = forget_collection_checks(connection, collection->row);
@@ -91,7 +99,7 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
                                                    const IndexSnapshot& current,
                                                    const std::string& collection,
                                                    PreparedModel& model, bool replace) {
-  Result<CollectionRow> owner = existing_collection(connection, collection);
+  Result<CollectionRow> owner = existing_collection(connection, collection, ModelCount::skipped);
   if (!owner) return owner.error();
   if (model.settings_generation && *model.settings_generation != owner->info.settings_generation)
     return settings_changed(collection);
@@ -110,8 +118,11 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
   ModelSummary summary = model.row.summary;
   summary.created_at = std::move(*created_at);
   summary.replaced = existing->has_value();
-  auto changed = collection_with_model(*published_collection(current, collection), id,
-                                       summary.label, std::move(model.chart_set));
+  const CollectionSnapshot& before = *published_collection(current, collection);
+  auto changed =
+      collection_with_model(before, id, summary.label,
+                            chart_set_from_stored(model.charts, model.spectrum,
+                                                  sample_scale(before.settings.distance.metric)));
   return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};
 }
 
@@ -150,6 +161,8 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
   auto changed = std::make_shared<CollectionSnapshot>();
   changed->name = collection;
   changed->lost_models = published_collection(current, collection)->lost_models;  // no mesh left
+  std::vector<std::string> ids, labels;
+  std::vector<ChartSet> charts;
   for (const ModelContent& m : *stored) {
     const RebuiltCharts& r = rebuilt.at(m.id);
     Result<bool> done = update_model_analysis(connection, m.row, r);
@@ -160,10 +173,12 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
       done = write_model_check(connection, m.row, owner->row,
                                model_checksum(owner->row, m.id, m.label, r.charts, r.spectrum));
     if (!done) return done.error();
-    changed->ids.push_back(m.id);
-    changed->labels.push_back(m.label);
-    changed->charts.push_back(r.chart_set);
+    ids.push_back(m.id);
+    labels.push_back(m.label);
+    charts.push_back(
+        chart_set_from_stored(r.charts, r.spectrum, sample_scale(settings.distance.metric)));
   }
+  changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts));
   if (Result<bool> done = write_settings(connection, owner->row, settings); !done)
     return done.error();
   if (Result<bool> done = write_settings_generation(connection, owner->row, generation + 1); !done)
@@ -181,7 +196,7 @@ Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,
                                               const IndexSnapshot& current,
                                               const std::string& collection,
                                               const std::string& id) {
-  Result<CollectionRow> owner = existing_collection(connection, collection);
+  Result<CollectionRow> owner = existing_collection(connection, collection, ModelCount::skipped);
   if (!owner) return owner.error();
   Result<std::optional<FoundModel>> existing = find_model(connection, owner->row, id);
   if (!existing) return existing.error();

@@ -1,8 +1,7 @@
 #include "storage/model_check_table.h"
 
-#include "storage/chart_table.h"
 #include "storage/model_check.h"
-#include "storage/spectrum_table.h"
+#include "storage/model_rows.h"
 
 namespace reebdex {
 
@@ -70,18 +69,13 @@ Result<bool> fill_model_checks(SqliteConnection& connection) {
     if (!row) return row.error();
     if (!*row) return true;
     const std::int64_t model_row = models->column_int64(0);
-    Result<std::vector<StoredChart>> stored = charts->charts_of(model_row);
-    Result<std::vector<double>> spectrum = spectra->spectrum_of(model_row);
-    // A damaged model gets no checksum (and loads as damaged); the file's own failures stop it.
-    for (const Result<bool>& failed :
-         {stored ? Result<bool>(true) : Result<bool>(stored.error()),
-          spectrum ? Result<bool>(true) : Result<bool>(spectrum.error())})
-      if (!failed && failed.error().code != "model_damaged") return failed;
-    if (!stored || !spectrum) continue;
+    Result<ModelRows> rows = read_model_rows(*charts, *spectra, model_row);
+    if (!rows) return rows.error();
+    if (rows->damage) continue;  // no checksum: it loads as damaged
     Result<bool> written =
         write_model_check(connection, model_row, models->column_int64(1),
                           model_checksum(models->column_int64(1), models->column_text(2),
-                                         models->column_text(3), *stored, *spectrum));
+                                         models->column_text(3), rows->charts, rows->spectrum));
     if (!written) return written;
   }
 }

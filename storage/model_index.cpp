@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "storage/alias_writes.h"
+#include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/exception_barrier.h"
 #include "storage/index_writes.h"
@@ -138,6 +140,25 @@ Result<bool> ModelIndex::delete_collection(const std::string& name) {
   });
 }
 
+Result<AliasInfo> ModelIndex::put_alias(const std::string& name, const std::string& collection) {
+  return without_exceptions([&]() -> Result<AliasInfo> {
+    if (auto error = check_name(name, "alias name")) return *error;
+    if (auto error = check_names(collection, nullptr)) return *error;
+    return state_->write<AliasInfo>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return put_alias_write(c, current, name, collection);
+    });
+  });
+}
+
+Result<bool> ModelIndex::delete_alias(const std::string& name) {
+  return without_exceptions([&]() -> Result<bool> {
+    if (auto error = check_existing_name(name, "alias name")) return *error;
+    return state_->write<bool>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return delete_alias_write(c, current, name);
+    });
+  });
+}
+
 Result<ModelSummary> ModelIndex::put_model(const std::string& collection, const ModelToStore& model,
                                            bool replace,
                                            std::optional<std::int64_t> settings_generation) {
@@ -209,16 +230,41 @@ Result<std::vector<ModelSummary>> ModelIndex::models(const std::string& collecti
   });
 }
 
+namespace {
+
+// The model's row, "collection_not_found" or "model_not_found"; under the connection's mutex.
+Result<FoundModel> existing_model(SqliteConnection& connection, const std::string& collection,
+                                  const std::string& id) {
+  Result<CollectionRow> row = existing_collection(connection, collection, ModelCount::skipped);
+  if (!row) return row.error();
+  Result<std::optional<FoundModel>> found = find_model(connection, row->row, id);
+  if (!found) return found.error();
+  if (!*found) return model_not_found(collection, id);
+  return std::move(**found);
+}
+
+}  // namespace
+
 Result<ModelSummary> ModelIndex::model(const std::string& collection, const std::string& id) {
   return without_exceptions([&]() -> Result<ModelSummary> {
     if (auto error = check_names(collection, &id)) return *error;
     std::lock_guard<std::mutex> lock(state_->mutex);
-    Result<CollectionRow> row = existing_collection(state_->connection, collection);
-    if (!row) return row.error();
-    Result<std::optional<FoundModel>> found = find_model(state_->connection, row->row, id);
+    Result<FoundModel> found = existing_model(state_->connection, collection, id);
     if (!found) return found.error();
-    if (!*found) return model_not_found(collection, id);
-    return (*found)->summary;
+    return found->summary;
+  });
+}
+
+Result<std::vector<StoredChart>> ModelIndex::charts(const std::string& collection,
+                                                    const std::string& id) {
+  return without_exceptions([&]() -> Result<std::vector<StoredChart>> {
+    if (auto error = check_names(collection, &id)) return *error;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<FoundModel> found = existing_model(state_->connection, collection, id);
+    if (!found) return found.error();
+    Result<ChartReader> reader = ChartReader::prepare(state_->connection);
+    if (!reader) return reader.error();
+    return reader->charts_of(found->row);
   });
 }
 
@@ -228,7 +274,8 @@ Result<StoredMesh> ModelIndex::mesh(const std::string& collection, const std::st
     Result<std::optional<CompressedMesh>> found = std::optional<CompressedMesh>();
     {
       std::lock_guard<std::mutex> lock(state_->mutex);
-      Result<CollectionRow> row = existing_collection(state_->connection, collection);
+      Result<CollectionRow> row =
+          existing_collection(state_->connection, collection, ModelCount::skipped);
       if (!row) return row.error();
       found = find_mesh(state_->connection, row->row, id);
     }

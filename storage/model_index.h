@@ -17,6 +17,7 @@
 #include "core/pipeline/collection_settings.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "storage/index_opening.h"
+#include "storage/model_pages.h"
 #include "storage/stored_chart.h"
 
 namespace reebdex {
@@ -28,14 +29,12 @@ struct DamagedModel {
   std::string reason;  // "checksum mismatch", "chart 3: a sample that is not a finite ratio"
 };
 
-// One collection as searches see it: parallel arrays, immutable once published.
+// One collection as searches see it, immutable once published.
 struct CollectionSnapshot {
   std::string name;
   CollectionSettings settings;  // what every chart of it was made with, and queries must be
   std::int64_t settings_generation = 1;
-  std::vector<std::string> ids;
-  std::vector<std::string> labels;
-  std::vector<ChartSet> charts;
+  ModelPages models;  // in id order, their charts in the scale of settings' chart metric
   std::vector<DamagedModel> damaged;  // in id order, none of them in `ids`
   std::int64_t lost_models = 0;       // models whose row itself is lost: no id to name
   std::int64_t damage_count() const { return std::int64_t(damaged.size()) + lost_models; }
@@ -44,7 +43,16 @@ struct CollectionSnapshot {
 // Every collection at one moment. Shared by readers; never modified after publication.
 struct IndexSnapshot {
   std::vector<std::shared_ptr<const CollectionSnapshot>> collections;  // sorted by name
+  std::map<std::string, std::string> aliases;  // alias -> collection (storage/alias_table.h)
+  // The collection of exactly this name.
   std::shared_ptr<const CollectionSnapshot> find(const std::string& name) const;
+  // The collection an alias points at; any other name as it is.
+  const std::string& resolve(const std::string& name) const;
+};
+
+struct AliasInfo {
+  std::string name, collection;
+  bool created = false;  // false: an existing alias was repointed
 };
 
 struct CollectionInfo {
@@ -84,7 +92,6 @@ struct RebuiltCharts {
   double surface_area = 0;
   std::vector<StoredChart> charts;
   std::vector<double> spectrum;  // the eigenvalues, as stored; empty: none
-  ChartSet chart_set;
 };
 RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
                              const MeshAnalysis& analysis);
@@ -144,12 +151,20 @@ class ModelIndex {
                                         const CollectionSettings& settings, std::int64_t generation,
                                         const RebuiltCollection& rebuilt);
 
+  // Points an alias at a collection (made, or repointed: atomically for readers). Aliases and
+  // collections share one namespace ("name_in_use"); a collection an alias points at cannot be
+  // deleted ("collection_aliased"). Read them from snapshot()->aliases.
+  Result<AliasInfo> put_alias(const std::string& name, const std::string& collection);
+  Result<bool> delete_alias(const std::string& name);  // "alias_not_found"
+
   // Reads (from the writer connection, under its lock; they are rare and small).
   Result<std::vector<CollectionInfo>> collections();
   Result<CollectionInfo> collection(const std::string& name);
   Result<std::vector<ModelSummary>> models(const std::string& collection, std::int64_t offset,
                                            std::int64_t limit, std::int64_t* total);
   Result<ModelSummary> model(const std::string& collection, const std::string& id);
+  // A model's charts as stored, in the shape's chart order.
+  Result<std::vector<StoredChart>> charts(const std::string& collection, const std::string& id);
   Result<StoredMesh> mesh(const std::string& collection, const std::string& id);
   // The content hash of a stored model, if any (for skipping unchanged files).
   Result<std::optional<std::string>> content_hash(const std::string& collection,

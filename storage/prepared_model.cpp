@@ -39,7 +39,6 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   prepared.row.compressed_mesh = std::move(*compressed);
   prepared.charts = std::move(analysed.charts);
   prepared.spectrum = std::move(analysed.spectrum);
-  prepared.chart_set = std::move(analysed.chart_set);
   return prepared;
 }
 
@@ -54,7 +53,6 @@ RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
   rebuilt.surface_area = analysis.signature.surface_area;
   rebuilt.charts = stored_charts(analysis.signature);
   rebuilt.spectrum = analysis.spectrum;
-  rebuilt.chart_set = chart_set_from_stored(rebuilt.charts, rebuilt.spectrum);
   return rebuilt;
 }
 

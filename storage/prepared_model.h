@@ -16,8 +16,7 @@ namespace reebdex {
 struct PreparedModel {
   ModelRow row;
   std::vector<StoredChart> charts;
-  std::vector<double> spectrum;  // the eigenvalues; empty: none
-  ChartSet chart_set;            // what the snapshot will hold, as a load would rebuild it
+  std::vector<double> spectrum;                     // the eigenvalues; empty: none
   std::optional<std::int64_t> settings_generation;  // checked by the write when set
 };
 

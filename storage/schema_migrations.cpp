@@ -115,6 +115,16 @@ CREATE TABLE model_checks (
 );
 )sql";
 
+// Version 5. Aliases: names that point at a collection (storage/alias_table.h). A collection that
+// an alias points at cannot be deleted (the reference holds it), so an alias never dangles.
+const char* const kVersion5 = R"sql(
+CREATE TABLE aliases (
+  name TEXT PRIMARY KEY,
+  collection_id INTEGER NOT NULL REFERENCES collections(id),
+  updated_at TEXT NOT NULL
+) WITHOUT ROWID;
+)sql";
+
 // Migration 4's rows: the checksums of what was stored before it.
 Result<bool> fill_checksums(SqliteConnection& connection) {
   Result<bool> done = fill_model_checks(connection);
@@ -160,6 +170,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"the settings of each collection", kVersion2},
       {"the spectrum of each model", kVersion3},
       {"the checksums of each model and of each collection's settings", kVersion4, fill_checksums},
+      {"aliases of collections", kVersion5},
   };
   return kMigrations;
 }

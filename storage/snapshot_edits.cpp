@@ -5,10 +5,6 @@
 namespace reebdex {
 namespace {
 
-std::size_t model_position(const CollectionSnapshot& c, const std::string& id) {
-  return std::size_t(std::lower_bound(c.ids.begin(), c.ids.end(), id) - c.ids.begin());
-}
-
 std::size_t collection_position(const IndexSnapshot& s, const std::string& name) {
   const auto at = std::lower_bound(s.collections.begin(), s.collections.end(), name,
                                    [](const std::shared_ptr<const CollectionSnapshot>& c,
@@ -57,29 +53,15 @@ std::shared_ptr<const CollectionSnapshot> collection_with_model(const Collection
                                                                 const std::string& id,
                                                                 const std::string& label,
                                                                 ChartSet charts) {
-  const std::size_t at = model_position(before, id);
-  const bool replace = at < before.ids.size() && before.ids[at] == id;
   auto after = shell_of(before, id);
-  after->ids = copy_with(before.ids, at, replace, id);
-  after->labels = copy_with(before.labels, at, replace, label);
-  after->charts = copy_with(before.charts, at, replace, std::move(charts));
+  after->models = before.models.with(id, label, std::move(charts));
   return after;
 }
 
 std::shared_ptr<const CollectionSnapshot> collection_without_model(const CollectionSnapshot& before,
                                                                    const std::string& id) {
-  const std::size_t at = model_position(before, id);
-  if (at == before.ids.size() || before.ids[at] != id) {
-    auto after = shell_of(before, id);
-    after->ids = before.ids;
-    after->labels = before.labels;
-    after->charts = before.charts;
-    return after;
-  }
   auto after = shell_of(before, id);
-  after->ids = copy_without(before.ids, at);
-  after->labels = copy_without(before.labels, at);
-  after->charts = copy_without(before.charts, at);
+  after->models = before.models.without(id);
   return after;
 }
 
@@ -90,6 +72,7 @@ std::shared_ptr<const IndexSnapshot> index_with_collection(
       at < before.collections.size() && before.collections[at]->name == collection->name;
   auto after = std::make_shared<IndexSnapshot>();
   after->collections = copy_with(before.collections, at, replace, std::move(collection));
+  after->aliases = before.aliases;
   return after;
 }
 
@@ -97,11 +80,27 @@ std::shared_ptr<const IndexSnapshot> index_without_collection(const IndexSnapsho
                                                               const std::string& name) {
   const std::size_t at = collection_position(before, name);
   auto after = std::make_shared<IndexSnapshot>();
+  after->aliases = before.aliases;
   if (at == before.collections.size() || before.collections[at]->name != name) {
     after->collections = before.collections;
   } else {
     after->collections = copy_without(before.collections, at);
   }
+  return after;
+}
+
+std::shared_ptr<const IndexSnapshot> index_with_alias(const IndexSnapshot& before,
+                                                      const std::string& name,
+                                                      const std::string& collection) {
+  auto after = std::make_shared<IndexSnapshot>(before);  // shares every collection
+  after->aliases[name] = collection;
+  return after;
+}
+
+std::shared_ptr<const IndexSnapshot> index_without_alias(const IndexSnapshot& before,
+                                                         const std::string& name) {
+  auto after = std::make_shared<IndexSnapshot>(before);
+  after->aliases.erase(name);
   return after;
 }
 

@@ -91,6 +91,10 @@ std::int64_t SqliteConnection::last_insert_rowid() const {
   return sqlite3_last_insert_rowid(db_);
 }
 
+std::int64_t SqliteConnection::changes() const {
+  return sqlite3_changes(db_);
+}
+
 bool SqliteConnection::in_autocommit() const {
   return sqlite3_get_autocommit(db_) != 0;
 }

@@ -38,6 +38,8 @@ class SqliteConnection {
   Result<std::string> query_text(const std::string& sql);
 
   std::int64_t last_insert_rowid() const;
+  // Rows the last INSERT, UPDATE or DELETE changed.
+  std::int64_t changes() const;
   // False while a transaction is open.
   bool in_autocommit() const;
   sqlite3* handle() const { return db_; }

@@ -32,7 +32,7 @@ std::vector<StoredChart> stored_charts(const ShapeSignature& shape) {
 }
 
 ChartSet chart_set_from_stored(std::span<const StoredChart> charts,
-                               const std::vector<double>& eigenvalues) {
+                               const std::vector<double>& eigenvalues, SampleScale scale) {
   std::vector<GroupedChart> grouped;
   grouped.reserve(charts.size());
   for (const StoredChart& c : charts) {
@@ -40,7 +40,7 @@ ChartSet chart_set_from_stored(std::span<const StoredChart> charts,
                              : c.at_minimum               ? ChartGroup::minimum_disk
                                                           : ChartGroup::maximum_disk;
     grouped.push_back(
-        {group, chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, c.samples)});
+        {group, chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, c.samples, scale)});
   }
   ChartSet set = chart_set(grouped);
   set.log_spectrum = log_spectrum(eigenvalues);

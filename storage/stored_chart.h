@@ -29,8 +29,10 @@ std::vector<StoredChart> stored_charts(const ShapeSignature& shape);
 
 // The ChartSet chart_set(shape) gives, bit for bit, from stored_charts(shape) in chart_index
 // order: each chart's group and descriptor passed to core's one ChartSet builder; with the
-// stored eigenvalues, the log spectrum chart_set(shape, eigenvalues) gives.
+// stored eigenvalues, the log spectrum chart_set(shape, eigenvalues) gives; samples in `scale`
+// (the collection's metric's).
 ChartSet chart_set_from_stored(std::span<const StoredChart> charts,
-                               const std::vector<double>& eigenvalues = {});
+                               const std::vector<double>& eigenvalues = {},
+                               SampleScale scale = SampleScale::log);
 
 }  // namespace reebdex

@@ -17,7 +17,7 @@ Result<Reply> ready(Call& call) {
     return make_error("not_ready", "the index is not loaded, or the daemon is stopping");
   const auto snapshot = call.ctx.index.snapshot();
   std::size_t models = 0;
-  for (const auto& c : snapshot->collections) models += c->ids.size();
+  for (const auto& c : snapshot->collections) models += c->models.size();
   return ok(
       {{"status", "ready"}, {"collections", snapshot->collections.size()}, {"models", models}});
 }

@@ -71,7 +71,7 @@ Result<Reply> get_model(Call& call) {
   auto view = call.ctx.catalog.model(call.segment(1), call.segment(2));
   if (!view) return view.error();
   json out = model_summary_to_json(view->summary);
-  if (view->charts) out["charts"] = chart_set_to_json(*view->charts);
+  out["charts"] = stored_charts_to_json(view->charts);
   return ok(out);
 }
 

@@ -18,5 +18,7 @@ std::span<const RouteSpec> model_routes();
 std::span<const RouteSpec> search_routes();
 // /v1/snapshot.
 std::span<const RouteSpec> snapshot_routes();
+// /v1/aliases and /v1/aliases/{alias}.
+std::span<const RouteSpec> alias_routes();
 
 }  // namespace reebdex

@@ -19,13 +19,14 @@ Result<Reply> similar_models(Call& call) {
   if (!answer) return answer.error();
   const CollectionSnapshot& c = *answer->collection;
   const std::size_t at = std::size_t(answer->query);
-  return ok({{"results", ranked_to_json(answer->ranked, c)},
+  return ok({{"collection", c.name},  // the one ranked, when the path names an alias
+             {"results", ranked_to_json(answer->ranked, c)},
              {"query",
-              {{"id", c.ids[at]},
-               {"label", c.labels[at]},
-               {"charts", c.charts[at].size()},
-               {"disks", c.charts[at].disks.size()},
-               {"annuli", c.charts[at].annuli.size()}}},
+              {{"id", c.models.id(at)},
+               {"label", c.models.label(at)},
+               {"charts", c.models.charts(at).size()},
+               {"disks", c.models.charts(at).disks.size()},
+               {"annuli", c.models.charts(at).annuli.size()}}},
              {"timings_ms", {{"ranking", answer->ranking_ms}, {"total", ms_since(start)}}}});
 }
 
@@ -46,7 +47,8 @@ Result<Reply> search(Call& call) {
     if (auto refused =
             add_geometry(query_json, answer->analysis, call.ctx.limits.max_geometry_triangles))
       return *refused;
-  return ok({{"results", ranked_to_json(answer->ranked, *answer->collection)},
+  return ok({{"collection", answer->collection->name},
+             {"results", ranked_to_json(answer->ranked, *answer->collection)},
              {"query", query_json},
              {"timings_ms",
               {{"analysis", answer->analysis_ms},

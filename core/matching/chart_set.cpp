@@ -7,21 +7,17 @@
 
 namespace reebdex {
 
-void compute_log_signature(ChartDescriptor& chart) {
-  for (int k = 0; k < kSignatureSamples; ++k)
-    chart.log_signature[k] = std::log(std::max(chart.signature[k], kLogSignatureFloor));
+ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
+                                 const Signature& signature, SampleScale scale) {
+  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}};
+  if (scale == SampleScale::log)
+    for (float& s : d.samples) s = std::log(std::max(s, kLogSignatureFloor));
   constexpr int kPerBlock = kSignatureSamples / kSignatureBlocks;
   for (int b = 0; b < kSignatureBlocks; ++b) {
     float sum = 0;
-    for (int k = 0; k < kPerBlock; ++k) sum += chart.log_signature[b * kPerBlock + k];
-    chart.log_blocks[b] = sum / kPerBlock;
+    for (int k = 0; k < kPerBlock; ++k) sum += d.samples[b * kPerBlock + k];
+    d.blocks[b] = sum / kPerBlock;
   }
-}
-
-ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
-                                 const Signature& signature) {
-  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}, {}};
-  compute_log_signature(d);
   return d;
 }
 
@@ -48,17 +44,18 @@ ChartGroup chart_group(const ShapeSignature& shape, const ReebChart& chart) {
              : ChartGroup::maximum_disk;
 }
 
-ChartSet chart_set(const ShapeSignature& shape) {
+ChartSet chart_set(const ShapeSignature& shape, SampleScale scale) {
   std::vector<GroupedChart> charts;
   charts.reserve(shape.charts.size());
   for (const ReebChart& c : shape.charts)
-    charts.push_back(
-        {chart_group(shape, c), chart_descriptor(c.id, c.area_ratio, c.f_span_ratio, c.signature)});
+    charts.push_back({chart_group(shape, c),
+                      chart_descriptor(c.id, c.area_ratio, c.f_span_ratio, c.signature, scale)});
   return chart_set(charts);
 }
 
-ChartSet chart_set(const ShapeSignature& shape, const std::vector<double>& eigenvalues) {
-  ChartSet set = chart_set(shape);
+ChartSet chart_set(const ShapeSignature& shape, const std::vector<double>& eigenvalues,
+                   SampleScale scale) {
+  ChartSet set = chart_set(shape, scale);
   set.log_spectrum = log_spectrum(eigenvalues);
   return set;
 }

@@ -21,20 +21,24 @@ struct ChartDescriptor {
   int chart_id = 0;  // id in the shape's own chart list, for reporting matches
   float area_ratio = 0;
   float f_span_ratio = 0;
-  Signature signature{};
-  Signature log_signature{};     // log(max(lambda, 1e-3)), computed once: ranking calls no log
-  SignatureBlocks log_blocks{};  // block means of log_signature, computed with it
+  // The 64 samples as the chart metric compares them (SampleScale): one copy per chart, since a
+  // resident collection holds millions; in log scale, log(max(lambda, 1e-3)) is computed once,
+  // so ranking calls no log.
+  Signature samples{};
+  SignatureBlocks blocks{};  // block means of samples, computed with them (the ranking bound's)
 };
+
+// How a descriptor keeps its samples: lambda itself (the paper's metric) or its logarithm
+// (the default metric). A query is compared only with models of the same scale.
+enum class SampleScale { linear, log };
 
 // Vanishing charts (a band between saddles at tied levels) have lambda near 0; the floor keeps
 // their logarithm finite and treats every lambda below it as the same.
 constexpr float kLogSignatureFloor = 1e-3f;
 
-// log_signature and log_blocks from signature.
-void compute_log_signature(ChartDescriptor& chart);
-// A chart's descriptor: attributes narrowed to float, the log signature computed.
+// A chart's descriptor: attributes narrowed to float, samples in `scale`, their blocks.
 ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
-                                 const Signature& signature);
+                                 const Signature& signature, SampleScale scale = SampleScale::log);
 
 struct ChartSet {
   std::vector<ChartDescriptor> disks;  // those around minima of f (feature points) first
@@ -60,9 +64,10 @@ struct GroupedChart {
 ChartSet chart_set(std::span<const GroupedChart> charts);
 // A disk whose lower node is a minimum of f holds a feature point: a minimum disk.
 ChartGroup chart_group(const ShapeSignature& shape, const ReebChart& chart);
-ChartSet chart_set(const ShapeSignature& shape);
+ChartSet chart_set(const ShapeSignature& shape, SampleScale scale = SampleScale::log);
 // The shape's charts and its spectrum's eigenvalues (MeshAnalysis::spectrum), as ranking keeps
 // them.
-ChartSet chart_set(const ShapeSignature& shape, const std::vector<double>& eigenvalues);
+ChartSet chart_set(const ShapeSignature& shape, const std::vector<double>& eigenvalues,
+                   SampleScale scale = SampleScale::log);
 
 }  // namespace reebdex

@@ -22,9 +22,9 @@ double block_distance(const SignatureBlocks& a, const SignatureBlocks& b) {
 }  // namespace
 
 double DistanceBound::pair_bound(const ChartDescriptor& a, const ChartDescriptor& b) const {
-  double d = options_.metric == ChartMetric::signature_log_l1
-                 ? block_distance(a.log_blocks, b.log_blocks)
-                 : chart_distance(a, b, options_.metric);  // no blocks kept: exact
+  double d = options_.metric == ChartMetric::attributes_l1
+                 ? chart_distance(a, b, options_.metric)  // no samples compared: exact
+                 : block_distance(a.blocks, b.blocks);
   if (options_.attribute_weight > 0)
     d += options_.attribute_weight * chart_distance(a, b, ChartMetric::attributes_l1);
   if (options_.area_weighted) d *= 0.5 * (double(a.area_ratio) + b.area_ratio);

@@ -6,7 +6,7 @@
 // The bound relaxes the assignment as the relaxed word mover's distance does: each chart of the
 // smaller side pays its cheapest pair, ignoring that two of them may want the same partner, and
 // the larger side's surplus pays the cheapest unmatched prices. A pair's signature distance is
-// bounded by the distance between block means of the log signatures (|mean of a - b| <= mean of
+// bounded by the distance between block means of the samples (|mean of a - b| <= mean of
 // |a - b| on each block); the attributes and the spectral part are exact.
 #pragma once
 

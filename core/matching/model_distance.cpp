@@ -16,21 +16,25 @@ double mean_absolute_difference(const Signature& a, const Signature& b) {
   return double(sum) / kSignatureSamples;
 }
 
-// lambda = 0 everywhere, no area, no span.
-ChartDescriptor vanishing_chart() {
-  ChartDescriptor c;
-  compute_log_signature(c);
-  return c;
+// lambda = 0 everywhere, no area, no span, in the metric's scale. Constants, made once: the
+// ranking bound prices unmatched charts for every model.
+const ChartDescriptor& vanishing_chart(ChartMetric metric) {
+  static const ChartDescriptor linear = chart_descriptor(0, 0, 0, Signature{}, SampleScale::linear);
+  static const ChartDescriptor log = chart_descriptor(0, 0, 0, Signature{}, SampleScale::log);
+  return sample_scale(metric) == SampleScale::log ? log : linear;
 }
 
 }  // namespace
 
+SampleScale sample_scale(ChartMetric metric) {
+  return metric == ChartMetric::signature_l1 ? SampleScale::linear : SampleScale::log;
+}
+
 double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartMetric metric) {
   switch (metric) {
-    case ChartMetric::signature_l1:
-      return mean_absolute_difference(a.signature, b.signature);
+    case ChartMetric::signature_l1:  // the samples are in the metric's scale
     case ChartMetric::signature_log_l1:
-      return mean_absolute_difference(a.log_signature, b.log_signature);
+      return mean_absolute_difference(a.samples, b.samples);
     case ChartMetric::attributes_l1:
       return std::abs(double(a.area_ratio) - b.area_ratio) +
              std::abs(double(a.f_span_ratio) - b.f_span_ratio);
@@ -51,7 +55,7 @@ double unmatched_chart_cost(const ChartDescriptor& c, const ModelDistanceOptions
       cost = options.unmatched_price;
       break;
     case UnmatchedCost::neutral:
-      cost = chart_distance(c, vanishing_chart(), options.metric) +
+      cost = chart_distance(c, vanishing_chart(options.metric), options.metric) +
              options.attribute_weight *
                  chart_distance(c, ChartDescriptor{}, ChartMetric::attributes_l1);
       break;

@@ -17,6 +17,9 @@ enum class ChartMetric {
   attributes_l1,     // the paper's HBA row: |area ratio| + |f-span ratio| differences only
 };
 
+// The scale a metric compares samples in: the ChartSets it ranks must be built in it.
+SampleScale sample_scale(ChartMetric metric);
+
 // What a model distance is made of (docs/matching.md, Spectral term).
 enum class RankingMethod {
   rcu,       // the charts' optimal matching alone (the paper)

@@ -33,7 +33,7 @@ void in_parallel(std::size_t n, int threads, const Work& work) {
 
 }  // namespace
 
-std::vector<double> distances_to_all(const ChartSet& query, std::span<const ChartSet> models,
+std::vector<double> distances_to_all(const ChartSet& query, const ChartSetPages& models,
                                      const ModelDistanceOptions& options, int threads) {
   std::vector<double> out(models.size());
   in_parallel(models.size(), thread_count(threads, models.size()),
@@ -51,7 +51,7 @@ namespace {
 using Scored = std::pair<double, int>;
 
 // The ranked answer for `top`, matches included.
-std::vector<RankedModel> with_matches(const ChartSet& query, std::span<const ChartSet> models,
+std::vector<RankedModel> with_matches(const ChartSet& query, const ChartSetPages& models,
                                       const std::vector<Scored>& top,
                                       const ModelDistanceOptions& options) {
   std::vector<RankedModel> out;
@@ -69,9 +69,9 @@ constexpr std::size_t kRefinedPerThread = 32;
 
 }  // namespace
 
-std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query,
-                                                std::span<const ChartSet> models, int k,
-                                                const ModelDistanceOptions& options, int threads) {
+std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query, const ChartSetPages& models,
+                                                int k, const ModelDistanceOptions& options,
+                                                int threads) {
   const std::vector<double> d = distances_to_all(query, models, options, threads);
   // A distance that is not a finite number ranks nothing (a NaN would break the sort's ordering):
   // a model whose charts give one is left out of the answer, which only ever holds numbers.
@@ -85,7 +85,7 @@ std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query,
   return with_matches(query, models, scored, options);
 }
 
-std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const ChartSet> models, int k,
+std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages& models, int k,
                                      const ModelDistanceOptions& options, int threads,
                                      RankingWork* work) {
   const std::size_t n = models.size(), top = std::min<std::size_t>(std::max(k, 0), n);

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/matching/chart_set_pages.h"
 #include "core/matching/model_distance.h"
 
 namespace reebdex {
@@ -27,18 +28,17 @@ struct RankingWork {
 
 // The k nearest models with their chart matches. threads = 0 uses the machine's cores; small
 // collections are ranked on the calling thread, where starting threads would cost more.
-std::vector<RankedModel> rank_models(const ChartSet& query, std::span<const ChartSet> models, int k,
+std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages& models, int k,
                                      const ModelDistanceOptions& options = {}, int threads = 0,
                                      RankingWork* work = nullptr);
 // The same answer by the full assignment against every model: the reference of the tests and
 // benchmarks.
-std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query,
-                                                std::span<const ChartSet> models, int k,
-                                                const ModelDistanceOptions& options = {},
+std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query, const ChartSetPages& models,
+                                                int k, const ModelDistanceOptions& options = {},
                                                 int threads = 0);
 
 // The distance from the query to every model, in collection order.
-std::vector<double> distances_to_all(const ChartSet& query, std::span<const ChartSet> models,
+std::vector<double> distances_to_all(const ChartSet& query, const ChartSetPages& models,
                                      const ModelDistanceOptions& options = {}, int threads = 0);
 
 }  // namespace reebdex

@@ -34,10 +34,9 @@ TEST(Metrics, RequestsErrorsSignaturesAndModels) {
   reebdex::IndexSnapshot snapshot;
   auto c = std::make_shared<reebdex::CollectionSnapshot>();
   c->name = "to\"sca";
-  c->ids = {"a", "b"};
-  c->labels = {"x", "y"};
-  c->charts.resize(2);
-  c->charts[0].disks.resize(3);
+  std::vector<reebdex::ChartSet> charts(2);
+  charts[0].disks.resize(3);
+  c->models = reebdex::ModelPages::from_sorted({"a", "b"}, {"x", "y"}, std::move(charts));
   snapshot.collections.push_back(c);
   const std::string text = m.prometheus(snapshot, true);
   for (const char* line :

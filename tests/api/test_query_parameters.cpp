@@ -80,7 +80,8 @@ class QueryParameters : public ::testing::Test {
     std::string path(route.path);
     for (const auto& [from, to] : {std::pair<std::string, std::string>{"{collection}", "c"},
                                    {"{id}", route.method == "PUT" ? "new" : "m"},
-                                   {"{file}", "app.js"}})
+                                   {"{file}", "app.js"},
+                                   {"{alias}", "live"}})
       if (const auto at = path.find(from); at != std::string::npos)
         path.replace(at, from.size(), to);
     auto c = client();
@@ -89,6 +90,10 @@ class QueryParameters : public ::testing::Test {
     std::string body = mesh_, type = "model/off", needed = "format=off&";
     if (route.path == "/v1/collections") {
       body = R"({"name":"made"})";
+      type = "application/json";
+      needed.clear();
+    } else if (route.path == "/v1/aliases/{alias}") {
+      body = R"({"collection":"c"})";
       type = "application/json";
       needed.clear();
     } else if (route.method == "PATCH") {

@@ -75,8 +75,8 @@ TEST_F(CatalogTest, ModelsAndQueriesAreAnalysedWithTheCollectionsSettings) {
     put("coarse", name);
     put("fine", name);
   }
-  EXPECT_EQ(catalog_->model("coarse", "dog0")->charts->size(), coarse_charts.size());
-  EXPECT_EQ(catalog_->model("fine", "dog0")->charts->size(), fine_charts.size());
+  EXPECT_EQ(catalog_->model("coarse", "dog0")->charts.size(), coarse_charts.size());
+  EXPECT_EQ(catalog_->model("fine", "dog0")->charts.size(), fine_charts.size());
 
   const std::string query = tosca_mesh("dog0");
   for (const auto& [collection, expected] :
@@ -86,23 +86,35 @@ TEST_F(CatalogTest, ModelsAndQueriesAreAnalysedWithTheCollectionsSettings) {
     EXPECT_EQ(answer->query.size(), expected.size()) << collection;
     ASSERT_FALSE(answer->ranked.empty());
     // The same mesh analysed the same way: distance 0 to itself.
-    EXPECT_EQ(answer->collection->ids[answer->ranked[0].index], "dog0") << collection;
+    EXPECT_EQ(answer->collection->models.id(answer->ranked[0].index), "dog0") << collection;
     EXPECT_EQ(answer->ranked[0].distance, 0.0) << collection;
     // The charts view shows the charts the index holds.
     auto view = catalog_->charts_view(collection, "dog0");
     ASSERT_TRUE(view) << view.error().message;
     EXPECT_EQ(view->analysis.signature.charts.size(), expected.size()) << collection;
   }
-  // The coarse collection ranks with its own metric: plain L1, whose distances differ.
+  // The coarse collection ranks with its own metric, plain L1 of lambda itself: its snapshot
+  // keeps the samples as analysed (the log metric's collections keep their logarithms), and the
+  // log metric on the same charts gives other distances.
   auto coarse_similar = catalog_->similar("coarse", "horse0", 2);
   ASSERT_TRUE(coarse_similar);
   const auto& c = *coarse_similar->collection;
   const std::size_t horse = std::size_t(coarse_similar->query);
   const std::size_t other = std::size_t(coarse_similar->ranked[0].index);
-  EXPECT_EQ(coarse_similar->ranked[0].distance,
-            model_distance(c.charts[horse], c.charts[other], coarse.distance).distance);
-  EXPECT_NE(coarse_similar->ranked[0].distance,
-            model_distance(c.charts[horse], c.charts[other], ModelDistanceOptions{}).distance);
+  EXPECT_EQ(
+      coarse_similar->ranked[0].distance,
+      model_distance(c.models.charts(horse), c.models.charts(other), coarse.distance).distance);
+  const auto stored = [&](std::size_t at, SampleScale scale) {
+    return chart_set_from_stored(catalog_->model("coarse", c.models.id(at))->charts, {}, scale);
+  };
+  EXPECT_EQ(c.models.charts(horse).disks[0].samples,
+            stored(horse, SampleScale::linear).disks[0].samples);
+  ModelDistanceOptions log_metric = coarse.distance;
+  log_metric.metric = ChartMetric::signature_log_l1;
+  EXPECT_NE(
+      coarse_similar->ranked[0].rcu,
+      model_distance(stored(horse, SampleScale::log), stored(other, SampleScale::log), log_metric)
+          .rcu);
 }
 
 TEST_F(CatalogTest, OpenOrCreateRefusesOtherSettingsThanTheCollectionsOwn) {
@@ -142,7 +154,7 @@ TEST_F(CatalogTest, AWriteOvertakenByAReindexIsAnalysedAgainWithTheNewSettings) 
   index = index_.get();
   const StoredModel stored = put("c", "cat0");
   EXPECT_EQ(analyses, 2) << "analysed again after the settings changed";
-  EXPECT_EQ(catalog_->model("c", "cat0")->charts->size(), charts_with("cat0", coarse).size());
+  EXPECT_EQ(catalog_->model("c", "cat0")->charts.size(), charts_with("cat0", coarse).size());
   EXPECT_EQ(stored.analysis.signature.charts.size(), charts_with("cat0", coarse).size());
 }
 
@@ -156,7 +168,7 @@ TEST_F(CatalogTest, AStaleWriteIsRefusedInsideItsTransaction) {
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().code, "settings_changed");
   EXPECT_EQ(catalog_->models("c", 0, 10)->total, 0);
-  EXPECT_TRUE(index_->snapshot()->find("c")->ids.empty());
+  EXPECT_TRUE(index_->snapshot()->find("c")->models.size() == 0);
 }
 
 }  // namespace

@@ -35,13 +35,14 @@ class ReindexTest : public testing::CatalogFixture {
   void expect_charts_of_the_settings() {
     const auto c = index_->snapshot()->find("c");
     ASSERT_TRUE(c);
-    for (std::size_t i = 0; i < c->ids.size(); ++i) {
-      auto a = analyse_mesh_bytes(tosca_mesh(c->ids[i]), MeshFormat::off, c->settings.analysis);
+    for (std::size_t i = 0; i < c->models.size(); ++i) {
+      auto a =
+          analyse_mesh_bytes(tosca_mesh(c->models.id(i)), MeshFormat::off, c->settings.analysis);
       ASSERT_TRUE(a);
       const ChartSet expected = chart_set(a->signature);
-      EXPECT_EQ(c->charts[i].size(), expected.size()) << c->ids[i];
-      EXPECT_EQ(model_distance(c->charts[i], expected, c->settings.distance).distance, 0.0)
-          << c->ids[i];
+      EXPECT_EQ(c->models.charts(i).size(), expected.size()) << c->models.id(i);
+      EXPECT_EQ(model_distance(c->models.charts(i), expected, c->settings.distance).distance, 0.0)
+          << c->models.id(i);
     }
   }
 };
@@ -65,7 +66,7 @@ TEST_F(ReindexTest, SearchesDuringAReindexNeverFailNorMixSettings) {
       }
       const auto& c = *answer->collection;
       // Query and collection analysed alike: the mesh finds itself at distance exactly 0.
-      if (answer->ranked.empty() || c.ids[answer->ranked[0].index] != name ||
+      if (answer->ranked.empty() || c.models.id(answer->ranked[0].index) != name ||
           answer->ranked[0].distance != 0.0)
         problems.push_back("a mixed answer for " + name);
       (c.settings.analysis.signature.persistence_fraction == 0.07 ? old_answers : new_answers)++;
@@ -126,16 +127,18 @@ TEST_F(ReindexTest, ModelsWrittenDuringAReindexGetTheNewSettingsCharts) {
   const auto c = index_->snapshot()->find("c");
   auto wolf = analyse_mesh_bytes(tosca_mesh("wolf1"), MeshFormat::off, c->settings.analysis);
   ASSERT_TRUE(wolf);
-  for (std::size_t i = 0; i < c->ids.size(); ++i) {
-    if (c->ids[i].rfind("extra", 0) != 0) continue;
-    EXPECT_EQ(model_distance(c->charts[i], chart_set(wolf->signature)).distance, 0.0);
+  for (std::size_t i = 0; i < c->models.size(); ++i) {
+    if (c->models.id(i).rfind("extra", 0) != 0) continue;
+    EXPECT_EQ(model_distance(c->models.charts(i), chart_set(wolf->signature)).distance, 0.0);
   }
   for (const std::string id : {"cat0", "dog1", "horse0"}) {
     auto stored = catalog_->mesh("c", id);
     ASSERT_TRUE(stored);
     auto a = analyse_mesh_bytes(stored->bytes, stored->format, c->settings.analysis);
     ASSERT_TRUE(a);
-    EXPECT_EQ(model_distance(*catalog_->model("c", id)->charts, chart_set(a->signature)).distance,
+    EXPECT_EQ(model_distance(chart_set_from_stored(catalog_->model("c", id)->charts),
+                             chart_set(a->signature))
+                  .distance,
               0.0)
         << id;
   }

@@ -43,9 +43,9 @@ std::shared_ptr<const IndexSnapshot> snapshot_of(const std::string& db) {
 }
 
 bool same_charts(const CollectionSnapshot& a, const CollectionSnapshot& b) {
-  if (a.ids != b.ids) return false;
-  for (std::size_t m = 0; m < a.charts.size(); ++m)
-    if (!same_set(a.charts[m], b.charts[m])) return false;
+  if (a.models.ids() != b.models.ids()) return false;
+  for (std::size_t m = 0; m < a.models.size(); ++m)
+    if (!same_set(a.models.charts(m), b.models.charts(m))) return false;
   return true;
 }
 

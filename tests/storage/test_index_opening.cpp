@@ -121,7 +121,8 @@ TEST_F(IndexOpeningTest, TheFilesOwnWalIsReplayed) {
     auto reader = ModelIndex::open(path_, read_only());
     ASSERT_TRUE(reader) << reader.error().code << ": " << reader.error().message;
     EXPECT_TRUE((*reader)->read_only());
-    EXPECT_EQ((*reader)->snapshot()->find("c")->ids, (std::vector<std::string>{"cat0", "dog0"}));
+    EXPECT_EQ((*reader)->snapshot()->find("c")->models.ids(),
+              (std::vector<std::string>{"cat0", "dog0"}));
     EXPECT_EQ((*reader)->put_model("c", to_store(sample("sphere")), false).error().code,
               "read_only");
   }
@@ -130,7 +131,7 @@ TEST_F(IndexOpeningTest, TheFilesOwnWalIsReplayed) {
   EXPECT_FALSE(fs::exists(path_ + "-shm"));
   auto index = open_index();
   ASSERT_TRUE(index);
-  EXPECT_EQ(index->snapshot()->find("c")->ids, (std::vector<std::string>{"cat0", "dog0"}));
+  EXPECT_EQ(index->snapshot()->find("c")->models.ids(), (std::vector<std::string>{"cat0", "dog0"}));
   EXPECT_EQ(index->snapshot()->find("c")->damage_count(), 0);
 }
 
@@ -187,7 +188,7 @@ TEST_F(IndexOpeningTest, NewFilesAreMarkedAndUnmarkedIndexesAreAdopted) {
   sql_run(path_, "PRAGMA application_id = 0");
   auto index = open_index();
   ASSERT_TRUE(index);
-  EXPECT_EQ(index->snapshot()->find("c")->ids, std::vector<std::string>{"sphere"});
+  EXPECT_EQ(index->snapshot()->find("c")->models.ids(), std::vector<std::string>{"sphere"});
   index.reset();
   EXPECT_EQ(sql_number(path_, "PRAGMA application_id"), std::int64_t(kReebdexApplicationId));
 }
@@ -206,7 +207,7 @@ TEST_F(IndexOpeningTest, ReadOnlyOpeningNeverCreatesOrConvertsAFile) {
     auto index = open_index();
     ASSERT_TRUE(index->create_collection("c"));
   }
-  sql_run(path_, "DROP TABLE model_checks; PRAGMA user_version = 3");
+  sql_run(path_, "DROP TABLE model_checks; DROP TABLE aliases; PRAGMA user_version = 3");
   const std::string before = bytes_of(path_);
   opened = ModelIndex::open(path_, read_only());
   ASSERT_FALSE(opened);
@@ -224,7 +225,7 @@ TEST_F(IndexOpeningTest, ReadOnlyOpeningWritesNothingAndKeepsWritersOut) {
   const std::string before = bytes_of(path_);
   auto reader = ModelIndex::open(path_, read_only());
   ASSERT_TRUE(reader) << reader.error().message;
-  EXPECT_EQ((*reader)->snapshot()->find("c")->ids.size(), samples().size());
+  EXPECT_EQ((*reader)->snapshot()->find("c")->models.size(), samples().size());
   EXPECT_EQ((*reader)->create_collection("d").error().code, "read_only");
   Result<std::unique_ptr<ModelIndex>> writer = ModelIndex::open(path_);
   ASSERT_FALSE(writer) << "a writer opened a file a reader holds";

@@ -165,7 +165,7 @@ class IoFailures : public ::testing::Test {
       ASSERT_TRUE(retried) << context << ": " << retried.error().message;
       const auto put = index->put_model(kCollection, to_store(sample(3)), false);
       ASSERT_TRUE(put) << context << ": " << put.error().message;
-      EXPECT_EQ(index->snapshot()->find(kCollection)->ids.size(), after.size()) << context;
+      EXPECT_EQ(index->snapshot()->find(kCollection)->models.size(), after.size()) << context;
     }
     expect_file_holds(after, context);
   }
@@ -247,7 +247,7 @@ TEST_F(IoFailures, ProcessDyingAfterAFailedPutLeavesTheModelAbsentOrWhole) {
 
       auto index = open(work_);  // the index itself recovers the file the same way
       ASSERT_TRUE(index) << context;
-      EXPECT_EQ(index->snapshot()->find(kCollection)->ids.size(), ids.size()) << context;
+      EXPECT_EQ(index->snapshot()->find(kCollection)->models.size(), ids.size()) << context;
       if (present) {
         auto mesh = index->mesh(kCollection, "limbs4");
         ASSERT_TRUE(mesh) << context;

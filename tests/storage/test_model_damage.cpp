@@ -71,7 +71,7 @@ class ModelDamageTest : public ModelIndexTest {
 TEST_F(ModelDamageTest, RandomPageDamageIsDetectedOrRefusedNeverServed) {
   store_all();
   const auto whole = open_index()->snapshot()->find("c");
-  ASSERT_EQ(whole->ids.size(), samples().size());
+  ASSERT_EQ(whole->models.size(), samples().size());
   const std::int64_t page_size = sql_number(path_, "PRAGMA page_size");
   std::vector<std::int64_t> pages;
   for (std::int64_t page = 1;; ++page) {
@@ -107,14 +107,16 @@ TEST_F(ModelDamageTest, RandomPageDamageIsDetectedOrRefusedNeverServed) {
     const auto c = (*index)->snapshot()->find("c");
     ASSERT_NE(c, nullptr) << seed;
     // Every model is served exactly as written, or named as damaged.
-    EXPECT_EQ(std::int64_t(c->ids.size()) + c->damage_count(), std::int64_t(whole->ids.size()))
+    EXPECT_EQ(std::int64_t(c->models.size()) + c->damage_count(),
+              std::int64_t(whole->models.size()))
         << seed;
-    for (std::size_t m = 0; m < c->ids.size(); ++m) {
-      const auto at_whole = std::find(whole->ids.begin(), whole->ids.end(), c->ids[m]);
-      ASSERT_NE(at_whole, whole->ids.end()) << seed << ": " << c->ids[m];
-      const std::size_t w = std::size_t(at_whole - whole->ids.begin());
-      EXPECT_TRUE(same_set(c->charts[m], whole->charts[w])) << seed << ": " << c->ids[m];
-      EXPECT_EQ(c->labels[m], whole->labels[w]);
+    for (std::size_t m = 0; m < c->models.size(); ++m) {
+      const auto at_whole = whole->models.position_of(c->models.id(m));
+      ASSERT_TRUE(at_whole) << seed << ": " << c->models.id(m);
+      const std::size_t w = *at_whole;
+      EXPECT_TRUE(same_set(c->models.charts(m), whole->models.charts(w)))
+          << seed << ": " << c->models.id(m);
+      EXPECT_EQ(c->models.label(m), whole->models.label(w));
     }
     (c->damage_count() > 0 ? detected : unharmed)++;
   }
@@ -131,11 +133,12 @@ TEST_F(ModelDamageTest, ANanSampleWithAMatchingChecksumIsLeftOut) {
   ASSERT_EQ(c->damaged.size(), 1u);
   EXPECT_EQ(c->damaged[0].id, "cat0");
   EXPECT_NE(c->damaged[0].reason.find("sample"), std::string::npos) << c->damaged[0].reason;
-  EXPECT_EQ(std::count(c->ids.begin(), c->ids.end(), "cat0"), 0);
+  EXPECT_EQ(int(c->models.position_of("cat0").has_value()), 0);
   // No answer holds a distance that is not a number.
   for (const Sample& query : samples())
     for (const RankedModel& r :
-         rank_models(chart_set(query.analysis.signature, query.analysis.spectrum), c->charts, 20))
+         rank_models(chart_set(query.analysis.signature, query.analysis.spectrum),
+                     c->models.chart_sets(), 20))
       EXPECT_TRUE(std::isfinite(r.distance)) << query.id;
 }
 
@@ -165,7 +168,7 @@ TEST_F(ModelDamageTest, ChangedValuesAndMissingChecksumsAreDetected) {
   EXPECT_NE(damaged["horse0"].find("checksum"), std::string::npos);
   EXPECT_NE(damaged["dog0"].find("checksum"), std::string::npos);
   EXPECT_NE(damaged["sphere"].find("checksum is missing"), std::string::npos);
-  EXPECT_EQ(c->ids.size(), samples().size() - 3);
+  EXPECT_EQ(c->models.size(), samples().size() - 3);
 }
 
 // A models page that loses a row loses the model's id too: it is counted, against its collection.
@@ -176,7 +179,7 @@ TEST_F(ModelDamageTest, ALostModelRowIsCounted) {
   const auto c = index->snapshot()->find("c");
   EXPECT_EQ(c->lost_models, 1);
   EXPECT_EQ(c->damage_count(), 1);
-  EXPECT_EQ(c->ids.size(), samples().size() - 1);
+  EXPECT_EQ(c->models.size(), samples().size() - 1);
 }
 
 TEST_F(ModelDamageTest, ADamagedModelComesBackWhenWrittenAgainAndGoesWhenDeleted) {
@@ -190,11 +193,11 @@ TEST_F(ModelDamageTest, ADamagedModelComesBackWhenWrittenAgainAndGoesWhenDeleted
   ASSERT_TRUE(index->delete_model("c", "genus2"));
   const auto c = index->snapshot()->find("c");
   EXPECT_EQ(c->damage_count(), 0);
-  EXPECT_EQ(std::count(c->ids.begin(), c->ids.end(), "cat0"), 1);
+  EXPECT_EQ(int(c->models.position_of("cat0").has_value()), 1);
   index.reset();
   auto reopened = open_index();
   EXPECT_EQ(reopened->snapshot()->find("c")->damage_count(), 0);
-  EXPECT_EQ(reopened->snapshot()->find("c")->ids.size(), samples().size() - 1);
+  EXPECT_EQ(reopened->snapshot()->find("c")->models.size(), samples().size() - 1);
 }
 
 }  // namespace

@@ -132,7 +132,7 @@ TEST_F(ModelIndexTest, ListsModelsInIdOrderPaged) {
   EXPECT_EQ(total, std::int64_t(ids.size()));
   ASSERT_EQ(all->size(), ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ((*all)[i].id, ids[i]);
-  EXPECT_EQ(index->snapshot()->find("c")->ids, ids);  // the snapshot's order too
+  EXPECT_EQ(index->snapshot()->find("c")->models.ids(), ids);  // the snapshot's order too
 
   std::vector<std::string> paged;
   for (std::int64_t offset = 0; offset < total; offset += 3) {
@@ -160,8 +160,8 @@ TEST_F(ModelIndexTest, DeletesModels) {
   EXPECT_EQ(index->delete_model("c", "dog0").error().code, "model_not_found");
   EXPECT_EQ(index->delete_model("nowhere", "dog0").error().code, "collection_not_found");
   const auto c = index->snapshot()->find("c");
-  EXPECT_EQ(c->ids.size(), samples().size() - 1);
-  EXPECT_EQ(std::find(c->ids.begin(), c->ids.end(), "dog0"), c->ids.end());
+  EXPECT_EQ(c->models.size(), samples().size() - 1);
+  EXPECT_EQ(c->models.position_of("dog0"), std::nullopt);
   EXPECT_EQ(index->collection("c")->models, std::int64_t(samples().size()) - 1);
   index.reset();
   const std::int64_t dog_charts = std::int64_t(sample("dog0").analysis.signature.charts.size());
@@ -189,13 +189,13 @@ TEST_F(ModelIndexTest, ExistingModelIsKeptUnlessReplaced) {
   EXPECT_EQ(replaced->created_at, first->created_at);  // the model's, not the version's
   EXPECT_EQ(replaced->content_hash, sha256_hex(sample("dog0").bytes));
   const auto c = index->snapshot()->find("c");
-  ASSERT_EQ(c->ids.size(), 1u);
-  EXPECT_EQ(c->labels[0], "second");
-  EXPECT_TRUE(same_set(c->charts[0], chart_set(sample("dog0").analysis.signature,
-                                               sample("dog0").analysis.spectrum)));
+  ASSERT_EQ(c->models.size(), 1u);
+  EXPECT_EQ(c->models.label(0), "second");
+  EXPECT_TRUE(same_set(c->models.charts(0), chart_set(sample("dog0").analysis.signature,
+                                                      sample("dog0").analysis.spectrum)));
   EXPECT_EQ(index->mesh("c", "m")->bytes, sample("dog0").bytes);
   // The old version is still what `before` shows: readers holding it are unaffected.
-  EXPECT_EQ(before->find("c")->labels[0], "first");
+  EXPECT_EQ(before->find("c")->models.label(0), "first");
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM charts"),
             std::int64_t(sample("dog0").analysis.signature.charts.size()));  // no leftovers
@@ -205,11 +205,11 @@ TEST_F(ModelIndexTest, SnapshotHoldsTheChartSetsOfTheAnalyses) {
   auto index = open_index();
   put_all(*index, "c");
   const auto c = index->snapshot()->find("c");
-  ASSERT_EQ(c->ids.size(), samples().size());
-  for (std::size_t i = 0; i < c->ids.size(); ++i) {
-    const Sample& s = sample(c->ids[i]);
-    EXPECT_EQ(c->labels[i], s.label);
-    EXPECT_TRUE(same_set(c->charts[i], chart_set(s.analysis.signature, s.analysis.spectrum)))
+  ASSERT_EQ(c->models.size(), samples().size());
+  for (std::size_t i = 0; i < c->models.size(); ++i) {
+    const Sample& s = sample(c->models.id(i));
+    EXPECT_EQ(c->models.label(i), s.label);
+    EXPECT_TRUE(same_set(c->models.charts(i), chart_set(s.analysis.signature, s.analysis.spectrum)))
         << s.id;
   }
 }
@@ -239,11 +239,12 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   index = open_index();
   const auto c = index->snapshot()->find(collection);
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->ids.size(), ids.size() - 1);
+  EXPECT_EQ(c->models.size(), ids.size() - 1);
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM models"), std::int64_t(ids.size()) - 1);
-  // collections, collection_settings, models, charts, spectra: nothing else was made.
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 6);
+  // collections, collection_settings, models, charts, spectra, model_checks, aliases: nothing
+  // else was made.
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 7);
 }
 
 TEST_F(ModelIndexTest, InvalidNamesAreRefusedEverywhere) {

@@ -40,15 +40,16 @@ TEST_F(ModelIndexTest, ReadersNeverSeeATornSnapshot) {
   std::atomic<int> snapshots_checked{0}, problems{0};
   auto check = [&](const IndexSnapshot& s) {
     for (const auto& c : s.collections) {
-      if (c->ids.size() != c->labels.size() || c->ids.size() != c->charts.size()) return false;
-      if (!std::is_sorted(c->ids.begin(), c->ids.end())) return false;
-      for (std::size_t m = 0; m < c->ids.size(); ++m) {
-        const std::size_t which = std::stoul(c->labels[m]);
-        if (which >= n || c->charts[m].size() == 0 || !same_set(c->charts[m], expected[which]))
+      const std::vector<std::string> ids = c->models.ids();
+      if (!std::is_sorted(ids.begin(), ids.end())) return false;
+      for (std::size_t m = 0; m < c->models.size(); ++m) {
+        const std::size_t which = std::stoul(c->models.label(m));
+        if (which >= n || c->models.charts(m).size() == 0 ||
+            !same_set(c->models.charts(m), expected[which]))
           return false;
       }
     }
-    return s.find("quiet") && s.find("quiet")->ids.size() == 1;
+    return s.find("quiet") && s.find("quiet")->models.size() == 1;
   };
   auto reader = [&] {
     while (!done.load()) {
@@ -72,7 +73,7 @@ TEST_F(ModelIndexTest, ReadersNeverSeeATornSnapshot) {
   for (std::thread& t : readers) t.join();
   EXPECT_EQ(problems.load(), 0);
   EXPECT_GT(snapshots_checked.load(), writes);
-  EXPECT_EQ(index->snapshot()->find("busy")->ids.size(), 30u);
+  EXPECT_EQ(index->snapshot()->find("busy")->models.size(), 30u);
 }
 
 TEST_F(ModelIndexTest, ConcurrentWritersAllLand) {
@@ -90,7 +91,7 @@ TEST_F(ModelIndexTest, ConcurrentWritersAllLand) {
     });
   for (std::thread& t : writers) t.join();
   EXPECT_EQ(failures.load(), 0);
-  EXPECT_EQ(index->snapshot()->find("c")->ids.size(), 20u);
+  EXPECT_EQ(index->snapshot()->find("c")->models.size(), 20u);
   const auto before = index->snapshot();
   index.reset();
   index = open_index();

@@ -42,11 +42,11 @@ TEST_F(ModelIndexTest, ReopeningFindsEverythingAsItWas) {
   auto index = open_index();
   ASSERT_TRUE(index);
   // Spectra included: a default collection keeps 20 eigenvalues of each model.
-  ASSERT_FALSE(before->find("first")->charts.empty());
-  EXPECT_EQ(before->find("first")->charts[0].log_spectrum.size(), 20u);
+  ASSERT_GT(before->find("first")->models.size(), 0u);
+  EXPECT_EQ(before->find("first")->models.charts(0).log_spectrum.size(), 20u);
   expect_same_snapshot(*before, *index->snapshot());
   EXPECT_EQ(index->snapshot()->collections.size(), 3u);
-  EXPECT_TRUE(index->snapshot()->find("empty")->ids.empty());
+  EXPECT_TRUE(index->snapshot()->find("empty")->models.size() == 0);
   Result<std::vector<ModelSummary>> after = index->models("first", 0, 1000, nullptr);
   ASSERT_TRUE(after);
   ASSERT_EQ(after->size(), summaries.size());
@@ -123,7 +123,7 @@ TEST_F(ModelIndexTest, DamagedSpectrumLeavesItsModelOut) {
     auto index = open_index();
     ASSERT_TRUE(index) << damage;
     const auto c = index->snapshot()->find("c");
-    EXPECT_EQ(c->ids, std::vector<std::string>{"cat0"}) << damage;
+    EXPECT_EQ(c->models.ids(), std::vector<std::string>{"cat0"}) << damage;
     ASSERT_EQ(c->damaged.size(), 1u) << damage;
     EXPECT_EQ(c->damaged[0].id, "sphere");
     const std::string& reason = c->damaged[0].reason;
@@ -167,7 +167,7 @@ TEST_F(ModelIndexTest, WriteCopyIsAConsistentIndexAndNeverOverwrites) {
   ASSERT_TRUE(copied);
   const auto c = copied->snapshot()->find("c");
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->ids.size(), samples().size());
+  EXPECT_EQ(c->models.size(), samples().size());
   EXPECT_EQ(copied->mesh("c", "cat0")->bytes, sample("cat0").bytes);
 }
 
@@ -191,9 +191,9 @@ TEST_F(ModelIndexTest, CommittedWritesSurviveAProcessThatDies) {
   ASSERT_TRUE(index);
   const auto c = index->snapshot()->find("c");
   ASSERT_NE(c, nullptr);
-  ASSERT_EQ(c->ids.size(), 1u);
-  EXPECT_TRUE(same_set(c->charts[0], chart_set(sample("cat0").analysis.signature,
-                                               sample("cat0").analysis.spectrum)));
+  ASSERT_EQ(c->models.size(), 1u);
+  EXPECT_TRUE(same_set(c->models.charts(0), chart_set(sample("cat0").analysis.signature,
+                                                      sample("cat0").analysis.spectrum)));
   EXPECT_EQ(index->mesh("c", "cat0")->bytes, sample("cat0").bytes);
 }
 
@@ -206,14 +206,14 @@ TEST_F(ModelIndexTest, LoadedCollectionRanksLikeTheFreshCharts) {
   }
   auto index = open_index();
   const auto c = index->snapshot()->find("c");
-  ASSERT_EQ(c->ids.size(), samples().size());
+  ASSERT_EQ(c->models.size(), samples().size());
   std::vector<ChartSet> fresh;
-  for (const std::string& id : c->ids)
+  for (const std::string& id : c->models.ids())
     fresh.push_back(chart_set(sample(id).analysis.signature, sample(id).analysis.spectrum));
   const int k = int(fresh.size());
   for (const Sample& query : samples()) {
     const ChartSet q = chart_set(query.analysis.signature, query.analysis.spectrum);
-    const std::vector<RankedModel> loaded = rank_models(q, c->charts, k);
+    const std::vector<RankedModel> loaded = rank_models(q, c->models.chart_sets(), k);
     const std::vector<RankedModel> expected = rank_models(q, fresh, k);
     ASSERT_EQ(loaded.size(), expected.size());
     for (std::size_t r = 0; r < loaded.size(); ++r) {
@@ -221,7 +221,7 @@ TEST_F(ModelIndexTest, LoadedCollectionRanksLikeTheFreshCharts) {
       EXPECT_EQ(loaded[r].distance, expected[r].distance) << query.id << " rank " << r;
       EXPECT_EQ(loaded[r].matches.size(), expected[r].matches.size());
     }
-    EXPECT_EQ(c->ids[std::size_t(loaded[0].index)], query.id);  // itself first, at distance 0
+    EXPECT_EQ(c->models.id(std::size_t(loaded[0].index)), query.id);  // itself first, at distance 0
     EXPECT_EQ(loaded[0].distance, 0.0);
   }
 }

@@ -27,7 +27,7 @@ using namespace testing;
 TEST_F(ModelIndexTest, NewFileGetsTheLatestSchemaVersion) {
   { ASSERT_TRUE(open_index()); }
   EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 6);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 7);
 }
 
 TEST_F(ModelIndexTest, ShortenedChartBlobLeavesItsModelOut) {
@@ -41,7 +41,7 @@ TEST_F(ModelIndexTest, ShortenedChartBlobLeavesItsModelOut) {
   auto index = open_index();
   ASSERT_TRUE(index);
   const auto c = index->snapshot()->find("c");
-  EXPECT_TRUE(c->ids.empty());
+  EXPECT_TRUE(c->models.size() == 0);
   ASSERT_EQ(c->damaged.size(), 1u);
   EXPECT_EQ(c->damaged[0].id, "horse0");
   EXPECT_NE(c->damaged[0].reason.find("255"), std::string::npos) << c->damaged[0].reason;
@@ -56,7 +56,7 @@ TEST_F(ModelIndexTest, GappedChartIndicesLeaveTheirModelOut) {
   sql_run(path_, "DELETE FROM charts WHERE chart_index = 0");
   auto index = open_index();
   ASSERT_TRUE(index);
-  EXPECT_TRUE(index->snapshot()->find("c")->ids.empty());
+  EXPECT_TRUE(index->snapshot()->find("c")->models.size() == 0);
   EXPECT_EQ(index->snapshot()->find("c")->damage_count(), 1);
 }
 
@@ -181,7 +181,7 @@ TEST_F(ModelIndexTest, WriteFailingHalfWayIsRolledBackWhole) {
   sql_run(path_, "DROP TRIGGER fail_third_chart");
   auto index = open_index();
   EXPECT_TRUE(
-      same_set(index->snapshot()->find("c")->charts[0],
+      same_set(index->snapshot()->find("c")->models.charts(0),
                chart_set(sample("cat0").analysis.signature, sample("cat0").analysis.spectrum)));
 }
 

@@ -137,7 +137,7 @@ TEST_F(ModelIndexScale, PutModelOfToscaMeshes) {
     (void)sha256_hex(*bytes_);
     compress_ms.push_back(ms_since(compress_start));
   }
-  EXPECT_EQ((*index)->snapshot()->find("c")->ids.size(), 100u);
+  EXPECT_EQ((*index)->snapshot()->find("c")->models.size(), 100u);
   std::printf(
       "put_model, cat0.off (%zu bytes, %d vertices, %zu charts), synchronous=FULL: median %.2f ms, "
       "p90 %.2f ms, min %.2f ms; of which compress + SHA-256: median %.2f ms\n",
@@ -154,7 +154,7 @@ TEST_F(ModelIndexScale, OpenWithAThousandModels) {
     auto index = ModelIndex::open(path_);
     open_ms.push_back(ms_since(start));
     ASSERT_TRUE(index) << index.error().message;
-    ASSERT_EQ((*index)->snapshot()->find("c")->ids.size(), 1000u);
+    ASSERT_EQ((*index)->snapshot()->find("c")->models.size(), 1000u);
   }
   std::printf(
       "open() with 1,000 models (%zu charts each, file %.1f MB, page cache warm): "
@@ -175,21 +175,21 @@ TEST_F(ModelIndexScale, SnapshotMemoryPerModel) {
   malloc_trim(0);
   const std::size_t after = resident_bytes();
   const auto c = (*index)->snapshot()->find("c");
-  ASSERT_EQ(c->ids.size(), std::size_t(kModels));
+  ASSERT_EQ(c->models.size(), std::size_t(kModels));
 
   // What the snapshot holds, counted: the three parallel arrays and each ChartSet's heap.
   std::size_t held = 0;
-  for (std::size_t m = 0; m < c->ids.size(); ++m) {
+  for (std::size_t m = 0; m < c->models.size(); ++m) {
     held += sizeof(std::string) * 2 + sizeof(ChartSet);
-    held += c->ids[m].capacity() > 15 ? c->ids[m].capacity() + 1 : 0;
-    held += c->labels[m].capacity() > 15 ? c->labels[m].capacity() + 1 : 0;
-    held +=
-        (c->charts[m].disks.capacity() + c->charts[m].annuli.capacity()) * sizeof(ChartDescriptor);
+    held += c->models.id(m).capacity() > 15 ? c->models.id(m).capacity() + 1 : 0;
+    held += c->models.label(m).capacity() > 15 ? c->models.label(m).capacity() + 1 : 0;
+    held += (c->models.charts(m).disks.capacity() + c->models.charts(m).annuli.capacity()) *
+            sizeof(ChartDescriptor);
   }
   std::printf(
       "snapshot of %d models of %zu charts: RSS +%.0f bytes per model, counted %.0f bytes "
       "per model (sizeof(ChartDescriptor) = %zu); open() %.0f ms\n",
-      kModels, c->charts[0].size(), double(after - before) / kModels, double(held) / kModels,
+      kModels, c->models.charts(0).size(), double(after - before) / kModels, double(held) / kModels,
       sizeof(ChartDescriptor), open_ms);
 
   // A write into this collection copies its arrays (copy-on-write).

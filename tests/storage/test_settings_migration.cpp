@@ -89,7 +89,7 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
   Catalog catalog(**index, {}, {});
   auto answer = catalog.search("old", tosca_mesh("cat0"), MeshFormat::off, 2);
   ASSERT_TRUE(answer) << answer.error().message;
-  EXPECT_EQ(answer->collection->ids[answer->ranked[0].index], "cat0");
+  EXPECT_EQ(answer->collection->models.id(answer->ranked[0].index), "cat0");
   EXPECT_EQ(answer->ranked[0].distance, 0.0);
   auto mesh = catalog.mesh("old", "dog0");
   ASSERT_TRUE(mesh);
@@ -136,7 +136,7 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
         c->execute("DELETE FROM collection_settings WHERE key IN ('simplify_above', 'repair', "
                    "'wrap_resolution', 'eigenvalues', 'spectrum_vertices', 'ranking', "
                    "'spectral_weight', '#checksum'); DROP TABLE model_checks; "
-                   "PRAGMA user_version = 3"));
+                   "DROP TABLE aliases; PRAGMA user_version = 3"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;
@@ -174,11 +174,12 @@ TEST_F(SettingsMigration, AnIndexFromBeforeTheSpectrumIsReindexedToTheFusedRanki
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_EQ(report->changed_settings,
             (std::vector<std::string>{"eigenvalues", "ranking", "signature_version"}));
-  for (const ChartSet& charts : (*index)->snapshot()->find("old")->charts)
-    EXPECT_EQ(charts.log_spectrum.size(), 20u);
+  const auto old = (*index)->snapshot()->find("old");
+  for (std::size_t m = 0; m < old->models.size(); ++m)
+    EXPECT_EQ(old->models.charts(m).log_spectrum.size(), 20u);
   auto after = catalog.search("old", tosca_mesh("cat0"), MeshFormat::off, 2);
   ASSERT_TRUE(after) << after.error().message;
-  EXPECT_EQ(after->collection->ids[after->ranked[0].index], "cat0");
+  EXPECT_EQ(after->collection->models.id(after->ranked[0].index), "cat0");
   EXPECT_EQ(after->ranked[0].distance, 0.0);
   EXPECT_EQ(after->ranked[0].spectral, 0.0);
   EXPECT_GT(after->ranked[1].spectral, 0.0);

@@ -4,18 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "storage/snapshot_edits.h"
+#include "support/tagged_chart_set.h"
 
 namespace reebdex {
 namespace {
 
-// A ChartSet recognisable by its one chart's id.
-ChartSet tagged(int tag) {
-  ChartSet s;
-  s.disks.push_back({});
-  s.disks[0].chart_id = tag;
-  s.minimum_disks = 1;
-  return s;
-}
+using testing::tagged;
 
 std::shared_ptr<const CollectionSnapshot> empty_collection(const std::string& name) {
   auto c = std::make_shared<CollectionSnapshot>();
@@ -28,10 +22,10 @@ TEST(SnapshotEdits, ModelsStayInIdOrderWithTheirLabelsAndCharts) {
   c = collection_with_model(*c, "b", "label b", tagged(2));
   c = collection_with_model(*c, "a", "label a", tagged(1));
   c = collection_with_model(*c, "c", "label c", tagged(3));
-  EXPECT_EQ(c->ids, (std::vector<std::string>{"a", "b", "c"}));
-  EXPECT_EQ(c->labels, (std::vector<std::string>{"label a", "label b", "label c"}));
-  ASSERT_EQ(c->charts.size(), 3u);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(c->charts[std::size_t(i)].disks[0].chart_id, i + 1);
+  EXPECT_EQ(c->models.ids(), (std::vector<std::string>{"a", "b", "c"}));
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(c->models.label(i), "label " + c->models.id(i));
+  ASSERT_EQ(c->models.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(c->models.charts(std::size_t(i)).disks[0].chart_id, i + 1);
   EXPECT_EQ(c->name, "c");
 }
 
@@ -40,22 +34,22 @@ TEST(SnapshotEdits, ReplacingKeepsThePositionAndLeavesTheInputAlone) {
   before = collection_with_model(*before, "a", "old a", tagged(1));
   before = collection_with_model(*before, "b", "old b", tagged(2));
   auto after = collection_with_model(*before, "a", "new a", tagged(9));
-  EXPECT_EQ(after->ids, (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(after->labels[0], "new a");
-  EXPECT_EQ(after->charts[0].disks[0].chart_id, 9);
-  EXPECT_EQ(before->labels[0], "old a");
-  EXPECT_EQ(before->charts[0].disks[0].chart_id, 1);
+  EXPECT_EQ(after->models.ids(), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(after->models.label(0), "new a");
+  EXPECT_EQ(after->models.charts(0).disks[0].chart_id, 9);
+  EXPECT_EQ(before->models.label(0), "old a");
+  EXPECT_EQ(before->models.charts(0).disks[0].chart_id, 1);
 }
 
 TEST(SnapshotEdits, RemovingAModel) {
   auto c = empty_collection("c");
   for (const char* id : {"a", "b", "c"}) c = collection_with_model(*c, id, id, tagged(id[0]));
   auto without_b = collection_without_model(*c, "b");
-  EXPECT_EQ(without_b->ids, (std::vector<std::string>{"a", "c"}));
-  EXPECT_EQ(without_b->charts[1].disks[0].chart_id, 'c');
-  EXPECT_EQ(c->ids.size(), 3u);
+  EXPECT_EQ(without_b->models.ids(), (std::vector<std::string>{"a", "c"}));
+  EXPECT_EQ(without_b->models.charts(1).disks[0].chart_id, 'c');
+  EXPECT_EQ(c->models.size(), 3u);
   auto unchanged = collection_without_model(*c, "zzz");
-  EXPECT_EQ(unchanged->ids, c->ids);
+  EXPECT_EQ(unchanged->models.ids(), c->models.ids());
 }
 
 TEST(SnapshotEdits, IndexEditsShareTheOtherCollections) {
@@ -73,7 +67,7 @@ TEST(SnapshotEdits, IndexEditsShareTheOtherCollections) {
   EXPECT_EQ(after->find("a"), s->find("a"));  // the same object, not a copy
   EXPECT_EQ(after->find("z"), s->find("z"));
   EXPECT_EQ(after->find("m"), changed_m);
-  EXPECT_TRUE(s->find("m")->ids.empty());
+  EXPECT_TRUE(s->find("m")->models.size() == 0);
 
   auto without_a = index_without_collection(*after, "a");
   ASSERT_EQ(without_a->collections.size(), 2u);

@@ -11,16 +11,12 @@
 #include "core/pipeline/mesh_analysis.h"
 #include "storage/stored_chart.h"
 #include "support/shapes.h"
+#include "support/snapshot_equality.h"
 
 namespace reebdex {
 namespace {
 
-bool same_chart(const ChartDescriptor& a, const ChartDescriptor& b) {
-  return a.chart_id == b.chart_id && a.area_ratio == b.area_ratio &&
-         a.f_span_ratio == b.f_span_ratio &&
-         std::memcmp(a.signature.data(), b.signature.data(), sizeof(Signature)) == 0 &&
-         std::memcmp(a.log_signature.data(), b.log_signature.data(), sizeof(Signature)) == 0;
-}
+using testing::same_chart;
 
 void expect_same_set(const ChartSet& a, const ChartSet& b) {
   EXPECT_EQ(a.minimum_disks, b.minimum_disks);
@@ -94,6 +90,9 @@ TEST(StoredChart, RealAnalysesComeBackBitForBit) {
     ASSERT_TRUE(analysis) << analysis.error().message;
     const ChartSet expected = chart_set(analysis->signature);
     expect_same_set(chart_set_from_stored(stored_charts(analysis->signature)), expected);
+    for (SampleScale scale : {SampleScale::log, SampleScale::linear})  // the metric's scale
+      expect_same_set(chart_set_from_stored(stored_charts(analysis->signature), {}, scale),
+                      chart_set(analysis->signature, scale));
     EXPECT_GT(expected.minimum_disks, 0u);
     EXPECT_GT(expected.disks.size(), expected.minimum_disks);  // disks at maxima too
     // The genus-2 surface's Reeb graph has loops, hence annuli.

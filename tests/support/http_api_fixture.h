@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -26,9 +27,12 @@ class HttpApi : public ::testing::Test {
   // A TOSCA mesh's bytes (OFF).
   static std::string mesh(const std::string& name) { return tosca_mesh(name); }
 
-  // Starts the daemon on dir's database with both keys (by file) and `extra` arguments.
+  // Starts the daemon on dir's database with both keys (by file) and `extra` arguments (4
+  // connection threads unless they say).
   std::unique_ptr<Daemon> start(std::vector<std::string> extra = {}, bool keys = true) {
-    std::vector<std::string> args = {"--db", db(), "--listen", "127.0.0.1:0", "--threads", "4"};
+    std::vector<std::string> args = {"--db", db(), "--listen", "127.0.0.1:0"};
+    if (std::find(extra.begin(), extra.end(), "--threads") == extra.end())
+      args.insert(args.end(), {"--threads", "4"});
     if (keys) {
       std::ofstream(dir.file("admin.key")) << kAdminKey << "\n";
       std::ofstream(dir.file("search.key")) << kSearchKey << "\n";

@@ -15,8 +15,8 @@ namespace reebdex::testing {
 inline bool same_chart(const ChartDescriptor& a, const ChartDescriptor& b) {
   return a.chart_id == b.chart_id && a.area_ratio == b.area_ratio &&
          a.f_span_ratio == b.f_span_ratio &&
-         std::memcmp(a.signature.data(), b.signature.data(), sizeof(Signature)) == 0 &&
-         std::memcmp(a.log_signature.data(), b.log_signature.data(), sizeof(Signature)) == 0;
+         std::memcmp(a.samples.data(), b.samples.data(), sizeof(Signature)) == 0 &&
+         std::memcmp(a.blocks.data(), b.blocks.data(), sizeof(SignatureBlocks)) == 0;
 }
 
 inline bool same_set(const ChartSet& a, const ChartSet& b) {
@@ -30,18 +30,20 @@ inline bool same_set(const ChartSet& a, const ChartSet& b) {
   return true;
 }
 
-// Same collections, ids, labels and chart sets, in the same order.
+// Same collections, ids, labels and chart sets, in the same order (however cut into pages).
 inline void expect_same_snapshot(const IndexSnapshot& a, const IndexSnapshot& b) {
   ASSERT_EQ(a.collections.size(), b.collections.size());
   for (std::size_t c = 0; c < a.collections.size(); ++c) {
     const CollectionSnapshot& x = *a.collections[c];
     const CollectionSnapshot& y = *b.collections[c];
     EXPECT_EQ(x.name, y.name);
-    EXPECT_EQ(x.ids, y.ids);
-    EXPECT_EQ(x.labels, y.labels);
-    ASSERT_EQ(x.charts.size(), y.charts.size());
-    for (std::size_t m = 0; m < x.charts.size(); ++m)
-      EXPECT_TRUE(same_set(x.charts[m], y.charts[m])) << x.name << "/" << x.ids[m];
+    ASSERT_EQ(x.models.size(), y.models.size());
+    for (std::size_t m = 0; m < x.models.size(); ++m) {
+      EXPECT_EQ(x.models.id(m), y.models.id(m));
+      EXPECT_EQ(x.models.label(m), y.models.label(m));
+      EXPECT_TRUE(same_set(x.models.charts(m), y.models.charts(m)))
+          << x.name << "/" << x.models.id(m);
+    }
   }
 }
 

@@ -15,24 +15,21 @@
 namespace reebdex {
 namespace {
 
-ChartDescriptor random_chart(std::mt19937& rng, int id) {
+ChartDescriptor random_chart(std::mt19937& rng, int id, SampleScale scale) {
   std::uniform_real_distribution<float> lambda(0.001f, 3.0f);
-  ChartDescriptor c;
-  c.chart_id = id;
-  c.area_ratio = lambda(rng) / 30;
-  c.f_span_ratio = lambda(rng) / 3;
-  for (float& x : c.signature) x = lambda(rng);
-  compute_log_signature(c);
-  return c;
+  const float area = lambda(rng) / 30, span = lambda(rng) / 3;
+  Signature samples;
+  for (float& x : samples) x = lambda(rng);
+  return chart_descriptor(id, area, span, samples, scale);
 }
 
-ChartSet random_set(std::mt19937& rng, bool spectrum) {
+ChartSet random_set(std::mt19937& rng, bool spectrum, SampleScale scale = SampleScale::log) {
   std::uniform_int_distribution<int> count(0, 9);
   ChartSet s;
   int id = 0;
-  for (int i = count(rng); i > 0; --i) s.disks.push_back(random_chart(rng, id++));
+  for (int i = count(rng); i > 0; --i) s.disks.push_back(random_chart(rng, id++, scale));
   s.minimum_disks = s.disks.size() / 2;
-  for (int i = count(rng) / 2; i > 0; --i) s.annuli.push_back(random_chart(rng, id++));
+  for (int i = count(rng) / 2; i > 0; --i) s.annuli.push_back(random_chart(rng, id++, scale));
   std::uniform_real_distribution<float> log_eigen(0, 6);
   if (spectrum)
     for (int k = 0; k < 20; ++k) s.log_spectrum.push_back(log_eigen(rng));
@@ -62,11 +59,17 @@ std::vector<ModelDistanceOptions> every_shaping_option() {
 }
 
 TEST(DistanceBound, NeverAboveTheDistanceUnderAnyOption) {
-  std::mt19937 rng(15);
-  std::vector<ChartSet> sets;
-  for (int i = 0; i < 60; ++i) sets.push_back(random_set(rng, i % 7 != 0));
+  // The same shapes in both scales (the same draws), each metric ranking its own.
+  std::mt19937 linear_rng(15), log_rng(15);
+  std::vector<ChartSet> linear_sets, log_sets;
+  for (int i = 0; i < 60; ++i) {
+    linear_sets.push_back(random_set(linear_rng, i % 7 != 0, SampleScale::linear));
+    log_sets.push_back(random_set(log_rng, i % 7 != 0, SampleScale::log));
+  }
   int strictly_below = 0, pairs = 0;
   for (const ModelDistanceOptions& options : every_shaping_option()) {
+    const std::vector<ChartSet>& sets =
+        sample_scale(options.metric) == SampleScale::log ? log_sets : linear_sets;
     DistanceBound bound(options);
     ModelMatcher matcher(options);
     for (const ChartSet& a : sets)
@@ -88,18 +91,23 @@ std::vector<ChartSet> tosca_collection(std::size_t copies_each, std::vector<Char
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
+  std::vector<ChartSet> linear;  // perturbed before the log is taken, as samples are analysed
   for (std::size_t i = 0; i < files.size(); i += 4)  // a quarter of them: the suite's time
-    if (auto a = analyse_mesh_file(files[i])) real.push_back(chart_set(a->signature, a->spectrum));
+    if (auto a = analyse_mesh_file(files[i])) {
+      real.push_back(chart_set(a->signature, a->spectrum));
+      linear.push_back(chart_set(a->signature, a->spectrum, SampleScale::linear));
+    }
   std::mt19937 rng(42);
   std::uniform_real_distribution<float> noise(0.95f, 1.05f);
   std::vector<ChartSet> out;
   for (std::size_t c = 0; c < copies_each; ++c)
-    for (const ChartSet& r : real) {
+    for (const ChartSet& r : linear) {
       ChartSet s = r;
       for (auto* charts : {&s.disks, &s.annuli})
         for (ChartDescriptor& chart : *charts) {
-          for (float& x : chart.signature) x *= noise(rng);
-          compute_log_signature(chart);
+          Signature samples = chart.samples;
+          for (float& x : samples) x *= noise(rng);
+          chart = chart_descriptor(chart.chart_id, chart.area_ratio, chart.f_span_ratio, samples);
         }
       out.push_back(std::move(s));
     }

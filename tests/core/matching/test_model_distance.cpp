@@ -2,19 +2,23 @@
 // assignment, left-over charts priced, totals normalised by the larger chart count.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/matching/model_distance.h"
 
 namespace reebdex {
 namespace {
 
-ChartDescriptor chart(int id, float lambda, float area = 0.1f, float span = 0.2f) {
-  ChartDescriptor c;
-  c.chart_id = id;
-  c.area_ratio = area;
-  c.f_span_ratio = span;
-  c.signature.fill(lambda);
-  compute_log_signature(c);
-  return c;
+// Linear samples unless asked: the metric of most tests here is the paper's.
+ChartDescriptor chart(int id, float lambda, float area = 0.1f, float span = 0.2f,
+                      SampleScale scale = SampleScale::linear) {
+  Signature samples;
+  samples.fill(lambda);
+  return chart_descriptor(id, area, span, samples, scale);
+}
+
+ChartDescriptor log_chart(int id, float lambda) {
+  return chart(id, lambda, 0.1f, 0.2f, SampleScale::log);
 }
 
 ModelDistanceOptions plain_l1(double price = 1.0) {
@@ -28,9 +32,11 @@ ModelDistanceOptions plain_l1(double price = 1.0) {
 }
 
 TEST(ModelDistance, IdenticalSetsAreAtZero) {
-  ChartSet a{{chart(0, 0.5f), chart(1, 0.8f)}, {chart(2, 3.0f)}};
   for (ChartMetric m :
        {ChartMetric::signature_l1, ChartMetric::signature_log_l1, ChartMetric::attributes_l1}) {
+    const SampleScale s = sample_scale(m);
+    ChartSet a{{chart(0, 0.5f, 0.1f, 0.2f, s), chart(1, 0.8f, 0.1f, 0.2f, s)},
+               {chart(2, 3.0f, 0.1f, 0.2f, s)}};
     ModelDistanceOptions o;
     o.metric = m;
     EXPECT_DOUBLE_EQ(model_distance(a, a, o).distance, 0);
@@ -89,11 +95,12 @@ TEST(ModelDistance, AreaWeightingScalesByMeanArea) {
 
 TEST(ModelDistance, LogMetricCountsRatiosEqually) {
   // lambda 1 -> 2 and 100 -> 200 are the same ratio: equal log distances, very unequal L1.
-  ChartDescriptor one = chart(0, 1), two = chart(0, 2), hundred = chart(0, 100),
-                  two_hundred = chart(0, 200);
+  ChartDescriptor one = log_chart(0, 1), two = log_chart(0, 2), hundred = log_chart(0, 100),
+                  two_hundred = log_chart(0, 200);
   EXPECT_NEAR(chart_distance(one, two, ChartMetric::signature_log_l1),
               chart_distance(hundred, two_hundred, ChartMetric::signature_log_l1), 1e-6);
-  EXPECT_NEAR(chart_distance(hundred, two_hundred, ChartMetric::signature_l1), 100, 1e-4);
+  EXPECT_NEAR(chart_distance(one, two, ChartMetric::signature_log_l1), std::log(2.0), 1e-6);
+  EXPECT_NEAR(chart_distance(chart(0, 100), chart(0, 200), ChartMetric::signature_l1), 100, 1e-4);
 }
 
 TEST(ModelDistance, AttributesMetricIsTheHbaBaseline) {

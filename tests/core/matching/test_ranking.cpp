@@ -11,12 +11,10 @@ namespace {
 
 ChartDescriptor random_chart(std::mt19937& rng, int id) {
   std::uniform_real_distribution<float> lambda(0.1f, 3.0f);
-  ChartDescriptor c;
-  c.chart_id = id;
-  c.area_ratio = lambda(rng) / 30;
-  for (float& x : c.signature) x = lambda(rng);
-  compute_log_signature(c);
-  return c;
+  const float area = lambda(rng) / 30;
+  Signature samples;
+  for (float& x : samples) x = lambda(rng);
+  return chart_descriptor(id, area, 0, samples);
 }
 
 ChartSet random_set(std::mt19937& rng) {
@@ -77,7 +75,7 @@ TEST(Ranking, KLargerThanTheCollectionOrZero) {
   const auto models = collection(5, 4);
   EXPECT_EQ(rank_models(models[0], models, 100).size(), 5u);
   EXPECT_TRUE(rank_models(models[0], models, 0).empty());
-  EXPECT_TRUE(rank_models(models[0], {}, 10).empty());
+  EXPECT_TRUE(rank_models(models[0], std::vector<ChartSet>{}, 10).empty());
 }
 
 TEST(Ranking, ResultsCarryValidChartMatches) {
@@ -89,6 +87,29 @@ TEST(Ranking, ResultsCarryValidChartMatches) {
     for (const ChartMatch& match : r.matches) {
       EXPECT_GE(match.model_chart, 0);
       EXPECT_LT(match.model_chart, int(m.size()));
+    }
+  }
+}
+
+// A paged collection (a snapshot's form) ranks as the one vector of the same sets: positions run
+// across pages, empty pages included, bit for bit, pruned and exhaustive.
+TEST(Ranking, PagesRankAsOneVector) {
+  const auto models = collection(1500, 6);
+  const std::span<const ChartSet> all(models);
+  const ChartSetPages pages({all.subspan(0, 7), all.subspan(7, 0), all.subspan(7, 600),
+                             all.subspan(607, 1), all.subspan(608, 892), all.subspan(1500, 0)});
+  ASSERT_EQ(pages.size(), models.size());
+  for (std::size_t i : {0u, 6u, 7u, 606u, 607u, 608u, 1499u}) EXPECT_EQ(&pages[i], &models[i]);
+  for (std::size_t q : {0u, 7u, 607u, 1499u}) {
+    const auto flat = rank_models(models[q], models, 20, {}, 2);
+    const auto paged = rank_models(models[q], pages, 20, {}, 2);
+    const auto scanned = rank_models_exhaustive(models[q], pages, 20, {}, 2);
+    ASSERT_EQ(flat.size(), paged.size());
+    ASSERT_EQ(flat.size(), scanned.size());
+    for (std::size_t r = 0; r < flat.size(); ++r) {
+      EXPECT_EQ(flat[r].index, paged[r].index);
+      EXPECT_EQ(flat[r].distance, paged[r].distance);
+      EXPECT_EQ(flat[r].index, scanned[r].index);
     }
   }
 }

@@ -1,0 +1,160 @@
+#include "storage/model_pages.h"
+
+#include <algorithm>
+
+namespace reebdex {
+namespace {
+
+std::shared_ptr<SnapshotPage> page_of(const SnapshotPage& from, std::size_t begin,
+                                      std::size_t end) {
+  auto page = std::make_shared<SnapshotPage>();
+  page->ids.assign(from.ids.begin() + std::ptrdiff_t(begin),
+                   from.ids.begin() + std::ptrdiff_t(end));
+  page->labels.assign(from.labels.begin() + std::ptrdiff_t(begin),
+                      from.labels.begin() + std::ptrdiff_t(end));
+  page->charts.assign(from.charts.begin() + std::ptrdiff_t(begin),
+                      from.charts.begin() + std::ptrdiff_t(end));
+  return page;
+}
+
+}  // namespace
+
+ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
+                                   std::vector<ChartSet> charts) {
+  ModelPages out;
+  for (std::size_t begin = 0; begin < ids.size(); begin += kModelsPerPage) {
+    const std::size_t end = std::min(ids.size(), begin + kModelsPerPage);
+    auto page = std::make_shared<SnapshotPage>();
+    for (std::size_t i = begin; i < end; ++i) {
+      page->ids.push_back(std::move(ids[i]));
+      page->labels.push_back(std::move(labels[i]));
+      page->charts.push_back(std::move(charts[i]));
+    }
+    out.pages_.push_back(std::move(page));
+  }
+  out.restart();
+  return out;
+}
+
+void ModelPages::restart() {
+  starts_.assign(1, 0);
+  starts_.reserve(pages_.size() + 1);
+  for (const auto& page : pages_) starts_.push_back(starts_.back() + page->ids.size());
+}
+
+std::pair<const SnapshotPage*, std::size_t> ModelPages::at(std::size_t position) const {
+  const auto after = std::upper_bound(starts_.begin(), starts_.end() - 1, position);
+  const std::size_t page = std::size_t(after - starts_.begin()) - 1;
+  return {pages_[page].get(), position - starts_[page]};
+}
+
+const std::string& ModelPages::id(std::size_t position) const {
+  const auto [page, slot] = at(position);
+  return page->ids[slot];
+}
+
+const std::string& ModelPages::label(std::size_t position) const {
+  const auto [page, slot] = at(position);
+  return page->labels[slot];
+}
+
+const ChartSet& ModelPages::charts(std::size_t position) const {
+  const auto [page, slot] = at(position);
+  return page->charts[slot];
+}
+
+std::size_t ModelPages::page_for(const std::string& id) const {
+  if (pages_.empty()) return 0;
+  const auto found = std::lower_bound(pages_.begin(), pages_.end(), id,
+                                      [](const std::shared_ptr<const SnapshotPage>& p,
+                                         const std::string& i) { return p->ids.back() < i; });
+  return std::min(std::size_t(found - pages_.begin()), pages_.size() - 1);
+}
+
+std::optional<std::size_t> ModelPages::position_of(const std::string& id) const {
+  const std::size_t page = page_for(id);
+  if (page == pages_.size()) return std::nullopt;
+  const std::vector<std::string>& ids = pages_[page]->ids;
+  const auto at = std::lower_bound(ids.begin(), ids.end(), id);
+  if (at == ids.end() || *at != id) return std::nullopt;
+  return starts_[page] + std::size_t(at - ids.begin());
+}
+
+std::vector<std::string> ModelPages::ids() const {
+  std::vector<std::string> out;
+  out.reserve(size());
+  for (const auto& page : pages_) out.insert(out.end(), page->ids.begin(), page->ids.end());
+  return out;
+}
+
+ChartSetPages ModelPages::chart_sets() const {
+  std::vector<std::span<const ChartSet>> spans;
+  spans.reserve(pages_.size());
+  for (const auto& page : pages_) spans.emplace_back(page->charts);
+  return ChartSetPages(std::move(spans));
+}
+
+ModelPages ModelPages::with(const std::string& id, const std::string& label,
+                            ChartSet charts) const {
+  ModelPages out;
+  if (pages_.empty()) {
+    auto page = std::make_shared<SnapshotPage>();
+    page->ids.push_back(id);
+    page->labels.push_back(label);
+    page->charts.push_back(std::move(charts));
+    out.pages_.push_back(std::move(page));
+    out.restart();
+    return out;
+  }
+  const std::size_t p = page_for(id);
+  const SnapshotPage& before = *pages_[p];
+  const std::size_t slot =
+      std::size_t(std::lower_bound(before.ids.begin(), before.ids.end(), id) - before.ids.begin());
+  const bool replace = slot < before.ids.size() && before.ids[slot] == id;
+  auto page = page_of(before, 0, before.ids.size());
+  const auto where = [&](auto& v) { return v.begin() + std::ptrdiff_t(slot); };
+  if (replace) {
+    page->labels[slot] = label;
+    page->charts[slot] = std::move(charts);
+  } else {
+    page->ids.insert(where(page->ids), id);
+    page->labels.insert(where(page->labels), label);
+    page->charts.insert(where(page->charts), std::move(charts));
+  }
+  out.pages_.reserve(pages_.size() + 1);
+  out.pages_.insert(out.pages_.end(), pages_.begin(), pages_.begin() + std::ptrdiff_t(p));
+  if (page->ids.size() >= 2 * kModelsPerPage) {  // split, so that a page's copy stays small
+    const std::size_t half = page->ids.size() / 2;
+    out.pages_.push_back(page_of(*page, 0, half));
+    out.pages_.push_back(page_of(*page, half, page->ids.size()));
+  } else {
+    out.pages_.push_back(std::move(page));
+  }
+  out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
+  out.restart();
+  return out;
+}
+
+ModelPages ModelPages::without(const std::string& id) const {
+  const std::optional<std::size_t> position = position_of(id);
+  if (!position) return *this;
+  const std::size_t p = page_for(id);
+  const SnapshotPage& before = *pages_[p];
+  const std::size_t slot = *position - starts_[p];
+  ModelPages out;
+  out.pages_.reserve(pages_.size());
+  out.pages_.insert(out.pages_.end(), pages_.begin(), pages_.begin() + std::ptrdiff_t(p));
+  if (before.ids.size() > 1) {  // an emptied page is dropped
+    auto page = page_of(before, 0, before.ids.size());
+    const auto where = [&](auto& v) { return v.begin() + std::ptrdiff_t(slot); };
+    page->ids.erase(where(page->ids));
+    page->labels.erase(where(page->labels));
+    page->charts.erase(where(page->charts));
+    out.pages_.push_back(std::move(page));
+  }
+  out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
+  out.restart();
+  return out;
+}
+
+}  // namespace reebdex

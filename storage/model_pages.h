@@ -1,0 +1,59 @@
+// A collection's models as its snapshot holds them (docs/storage.md, Snapshot pages): in id
+// order (bytewise), cut into pages that are never modified once published. An edit copies the
+// one page it changes and the list of page pointers, so a write into a collection of a million
+// models copies a few hundred models, not a million; readers of the old snapshot keep theirs.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/matching/chart_set.h"
+#include "core/matching/chart_set_pages.h"
+
+namespace reebdex {
+
+// Models per page as a load cuts them; an insertion splits a page that reaches twice this.
+constexpr std::size_t kModelsPerPage = 256;
+
+struct SnapshotPage {
+  std::vector<std::string> ids, labels;
+  std::vector<ChartSet> charts;
+};
+
+class ModelPages {
+ public:
+  ModelPages() = default;
+  // Models already in id order, each present once.
+  static ModelPages from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
+                                std::vector<ChartSet> charts);
+
+  std::size_t size() const { return starts_.empty() ? 0 : starts_.back(); }
+  const std::string& id(std::size_t position) const;
+  const std::string& label(std::size_t position) const;
+  const ChartSet& charts(std::size_t position) const;
+  std::optional<std::size_t> position_of(const std::string& id) const;
+  // Every id, in order (a copy: for reindexing and tests).
+  std::vector<std::string> ids() const;
+  // What ranking reads; positions are those of id() and charts().
+  ChartSetPages chart_sets() const;
+  std::size_t page_count() const { return pages_.size(); }
+
+  // Copies that share every page but the one changed: the model inserted (or replacing the one
+  // of the same id), or removed (unchanged if absent).
+  ModelPages with(const std::string& id, const std::string& label, ChartSet charts) const;
+  ModelPages without(const std::string& id) const;
+
+ private:
+  std::pair<const SnapshotPage*, std::size_t> at(std::size_t position) const;
+  // The page that holds id or would: the first whose last id is not below it (the last page
+  // when id is above them all); pages_.size() when there are none.
+  std::size_t page_for(const std::string& id) const;
+  void restart();  // starts_ from pages_
+
+  std::vector<std::shared_ptr<const SnapshotPage>> pages_;  // none empty
+  std::vector<std::size_t> starts_;                         // pages_.size() + 1 entries
+};
+
+}  // namespace reebdex

@@ -1,0 +1,22 @@
+#include "storage/model_rows.h"
+
+namespace reebdex {
+
+Result<ModelRows> read_model_rows(ChartReader& charts, SpectrumReader& spectra,
+                                  std::int64_t model_row) {
+  Result<std::vector<StoredChart>> stored = charts.charts_of(model_row);
+  Result<std::vector<double>> spectrum = spectra.spectrum_of(model_row);
+  ModelRows rows;
+  for (const Error* e :
+       {stored ? nullptr : &stored.error(), spectrum ? nullptr : &spectrum.error()})
+    if (e) {
+      if (e->code != "model_damaged") return *e;
+      rows.damage = e->message;
+      return rows;
+    }
+  rows.charts = std::move(*stored);
+  rows.spectrum = std::move(*spectrum);
+  return rows;
+}
+
+}  // namespace reebdex
