@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 73> kTable{{
+constexpr std::array<CodeStatus, 74> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -40,6 +40,7 @@ constexpr std::array<CodeStatus, 73> kTable{{
     {"collection_not_found", 404},
     {"model_not_found", 404},
     {"alias_not_found", 404},
+    {"task_not_found", 404},
     {"web_page_not_built", 404},
     {"web_file_not_found", 404},
     {"method_not_allowed", 405},

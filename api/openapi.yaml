@@ -539,6 +539,96 @@ paths:
         "403": {$ref: "#/components/responses/Error"}
         "500": {$ref: "#/components/responses/Error"}
 
+  /v1/collections/{collection}/import:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+    post:
+      tags: [models]
+      summary: import many meshes in one request (admin key); answered 202 with a task
+      description: |
+        multipart/form-data: one part named `mesh` per mesh (its file name gives its id, its
+        stem, and its format, by extension or the part's Content-Type), and optional fields
+        `ids` and `labels` of one line per mesh, in order. Up to 10,000 meshes within the body
+        limit (--max-body). The meshes are analysed with the collection's settings and stored in
+        the background, as many at once as there are analysis slots, each in its own
+        transaction: a model counted `done` is committed. An id already there is replaced.
+        400 invalid_id (two meshes of one id, a mesh without a name or id), invalid_parameter
+        (`ids` or `labels` not one line per mesh), mesh_missing; 415 unsupported_media_type
+        (not multipart). A mesh that fails is counted in the task with its code.
+      requestBody:
+        required: true
+        content:
+          multipart/form-data:
+            schema:
+              type: object
+              properties:
+                mesh: {type: array, items: {type: string, format: binary}}
+                ids: {type: string, description: one id per line}
+                labels: {type: string, description: one label per line}
+      responses:
+        "202":
+          description: the task, just started (Location is /v1/tasks/{task})
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Task"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+
+  /v1/tasks:
+    get:
+      tags: [models]
+      summary: the daemon's import tasks, newest first (the last 100 ended ones are kept)
+      responses:
+        "200":
+          description: the tasks
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  tasks: {type: array, items: {$ref: "#/components/schemas/Task"}}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+
+  /v1/tasks/{task}:
+    parameters:
+      - name: task
+        in: path
+        required: true
+        schema: {type: string}
+    get:
+      tags: [models]
+      summary: an import's progress
+      responses:
+        "200":
+          description: the task
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Task"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+    delete:
+      tags: [models]
+      summary: cancel an import (admin key)
+      description: |
+        No further mesh is taken; those being analysed or written finish and count. Answers once
+        the task has stopped, with its final report (state `cancelled`, or `done` if it ended
+        first). Tasks live in the daemon's memory: a restart forgets them, never their models.
+      responses:
+        "200":
+          description: the task as it ended
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Task"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+
   /v1/aliases:
     get:
       tags: [aliases]
@@ -713,7 +803,7 @@ components:
         mesh_reader_crashed (the contained reader of glTF/3MF/Collada/FBX crashed on the file);
         401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed, read_only (a write
         to an index served read-only: its file or mount cannot be written); 404 not_found,
-        collection_not_found, model_not_found, alias_not_found; 405 method_not_allowed; 408 request_timeout;
+        collection_not_found, model_not_found, alias_not_found, task_not_found; 405 method_not_allowed; 408 request_timeout;
         409 collection_exists, model_exists, name_in_use (an alias and a collection of one name),
         collection_aliased (deleting a collection an alias points at), settings_changed, reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
@@ -744,6 +834,26 @@ components:
           properties:
             code: {type: string, example: mesh_not_manifold}
             message: {type: string}
+    Task:
+      type: object
+      properties:
+        id: {type: string}
+        collection: {type: string}
+        state: {type: string, enum: [running, done, cancelled]}
+        total: {type: integer}
+        done: {type: integer, description: models stored (committed)}
+        failed: {type: integer}
+        failures:
+          type: array
+          items:
+            type: object
+            properties:
+              id: {type: string}
+              code: {type: string}
+              message: {type: string}
+        seconds: {type: number}
+        models_per_second: {type: number}
+        eta_seconds: {type: number, nullable: true, description: while running}
     Alias:
       type: object
       properties:

@@ -46,7 +46,8 @@ std::string human_bytes(std::size_t n) {
 
 // The multipart fields kept besides "mesh"; other parts are read and dropped.
 bool is_field(std::string_view name) {
-  return name == "id" || name == "label" || name == "format" || name == "filename";
+  return name == "id" || name == "label" || name == "format" || name == "filename" ||
+         name == "ids" || name == "labels";
 }
 
 Error too_large(const BodyLimits& limits) {
@@ -111,12 +112,15 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
           current_file = nullptr;
           // A second part of a name would be appended to the first (two meshes stored as one
           // file, two ids as one): refused, as is any ambiguity about what was meant.
-          if ((current == "mesh" && have_mesh) ||
+          if ((current == "mesh" && have_mesh && !limits.many_meshes) ||
               (is_field(current) && body.fields.count(current))) {
             field_repeated = current;
             return false;
           }
-          if (current == "mesh") {
+          if (current == "mesh" && limits.many_meshes) {
+            have_mesh = true;
+            body.meshes.push_back({part.filename, part.content_type, {}});
+          } else if (current == "mesh") {
             have_mesh = true;
             body.filename = part.filename;
             body.content_type = part.content_type;
@@ -133,7 +137,9 @@ Result<RequestBody> read_request_body(const httplib::Request& request, httplib::
           bool keep = false;
           if (!budget.take(n, &keep)) return false;
           if (!keep) return true;
-          if (current == "mesh") {
+          if (current == "mesh" && limits.many_meshes) {
+            body.meshes.back().bytes.append(data, n);
+          } else if (current == "mesh") {
             body.bytes.append(data, n);
           } else if (auto field = body.fields.find(current); field != body.fields.end()) {
             if (field->second.size() + n > limits.max_field_bytes) {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/base/result.h"
 #include "core/reading/mesh_format.h"
@@ -26,13 +27,21 @@ struct BodyLimits {
   std::size_t drain_bytes = std::size_t(8) << 20;
   std::size_t max_parts = 16;              // multipart parts
   std::size_t max_field_bytes = 64 << 10;  // a multipart field other than the mesh
+  // An import's body: every part named "mesh" kept, in order, in RequestBody::meshes.
+  bool many_meshes = false;
+};
+
+struct BodyPart {
+  std::string filename, content_type, bytes;
 };
 
 struct RequestBody {
   std::string bytes;         // the raw body, or the multipart part named "mesh"
   std::string filename;      // the multipart part's file name, if any
   std::string content_type;  // the part's Content-Type, or the request's
-  // The multipart fields "id", "label", "format" and "filename", if sent.
+  // With BodyLimits::many_meshes: every "mesh" part, in order (bytes and filename stay empty).
+  std::vector<BodyPart> meshes;
+  // The multipart fields "id", "label", "format", "filename", "ids" and "labels", if sent.
   std::map<std::string, std::string> fields;
   // Every other multipart part, by its file name (its part name if it has none): a .gltf's
   // buffers, sent beside it (read_upload embeds them).

@@ -34,10 +34,11 @@ struct Call {
   std::string query(const char* name) const {
     return req.has_param(name) ? req.get_param_value(name) : std::string();
   }
-  Result<RequestBody> body() {
+  Result<RequestBody> body() { return body(ctx.limits.body); }
+  Result<RequestBody> body(const BodyLimits& limits) {
     body_read = true;
     if (!reader) return RequestBody{};
-    return read_request_body(req, res, *reader, ctx.limits.body);
+    return read_request_body(req, res, *reader, limits);
   }
 };
 

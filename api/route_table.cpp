@@ -25,7 +25,7 @@ std::span<const RouteSpec> route_table() {
     std::vector<RouteSpec> out;
     for (const std::span<const RouteSpec> group :
          {daemon_routes(), collection_routes(), model_routes(), search_routes(), snapshot_routes(),
-          alias_routes()})
+          alias_routes(), import_routes()})
       out.insert(out.end(), group.begin(), group.end());
     return out;
   }();

@@ -138,6 +138,8 @@ ApiContext::ApiContext(ModelIndex& index_, std::string db_path_, int concurrent_
   if (concurrent_analyses <= 0)
     concurrent_analyses = int(std::max(1u, std::thread::hardware_concurrency()));
   analysis_slots = std::make_unique<AdmissionQueue>(concurrent_analyses);
+  // As many meshes at once as there are analysis slots: each import keeps the cores busy.
+  imports = std::make_unique<ImportTasks>(catalog, concurrent_analyses);
 }
 
 void install_routes(httplib::Server& server, ApiContext& ctx) {

@@ -18,6 +18,7 @@
 #include "api/origin_policy.h"
 #include "api/request_body.h"
 #include "catalog/catalog.h"
+#include "catalog/import_tasks.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
@@ -56,6 +57,9 @@ struct ApiContext {
   // Whether the client of the request this thread serves has closed its connection: the
   // analysis is then abandoned (checked about every millisecond of its work, so it must be cheap).
   std::function<bool()> client_gone = [] { return false; };
+  // The import tasks (POST .../import), storing through `catalog`; stopped before the index
+  // closes.
+  std::unique_ptr<ImportTasks> imports;
 };
 
 // Registers every route of route_table(), and the pre-routing, Expect: 100-continue, error,

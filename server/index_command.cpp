@@ -1,9 +1,11 @@
 // `reebdex index --db FILE --collection NAME [--labels CSV] PATH...`: bulk indexing, in parallel
 // over the cores, with a progress line, skipping files whose content is already indexed, and a
 // summary of failures by reason (exit 1 if any file failed, or any path or folder entry could not
-// be read: server/mesh_files.h).
+// be read: server/mesh_files.h). With --url instead of --db, into a running daemon by imports
+// (server/remote_import.h).
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -18,6 +20,7 @@
 #include "server/mesh_files.h"
 #include "server/opening_report.h"
 #include "server/progress_bar.h"
+#include "server/remote_import.h"
 #include "server/setting_flags.h"
 #include "storage/model_index.h"
 
@@ -27,6 +30,7 @@ namespace {
 // What `reebdex index` was asked to store.
 struct IndexArguments {
   std::string db, collection, labels;  // labels: empty for none
+  std::string url, key_file;           // --url: a running daemon instead of --db
   std::vector<std::string> paths;      // files and folders
   int threads = 0;                     // 0: one per core
   SettingTexts settings;               // for the meshes' analysis, and a collection it creates
@@ -70,13 +74,65 @@ std::optional<int> parse_index_arguments(int argc, char** argv, IndexArguments& 
   CommandApp app("index",
                  "Analyse and store meshes (folders recursively), skipping unchanged files.");
   add_required(app, "PATH", args.paths, "", "mesh files and folders of them");
-  add_required(app, "--db", args.db, "FILE", "the index file (created if missing)");
+  auto* db =
+      app.add_option("--db", args.db, "the index file (created if missing)")->type_name("FILE");
+  auto* url =
+      app.add_option("--url", args.url, "a running daemon instead: its meshes are sent as imports")
+          ->type_name("http://HOST:PORT");
+  db->excludes(url);
+  app.add_option("--key-file", args.key_file,
+                 "with --url: the admin key's file (else REEBDEX_ADMIN_KEY)")
+      ->type_name("FILE");
   add_required(app, "--collection", args.collection, "NAME", "the collection (created if missing)");
   app.add_option("--labels", args.labels, "file,class per mesh, by file name")
       ->type_name("labels.csv");
   add_whole_number(app, "--threads", args.threads, 0, 1024, "threads (0: one per core)");
   add_setting_flags(app, args.settings);
-  return app.parse_line(argc, argv);
+  if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
+  if (args.db.empty() == args.url.empty()) {
+    std::fprintf(stderr, "reebdex index: give --db FILE or --url http://HOST:PORT\n");
+    return 2;
+  }
+  if (!args.url.empty() && !args.settings.empty()) {
+    std::fprintf(stderr,
+                 "reebdex index: with --url the daemon's collection keeps its own settings: "
+                 "give them when creating it (POST /v1/collections)\n");
+    return 2;
+  }
+  return std::nullopt;
+}
+
+// The admin key for --url: the file's first line, else REEBDEX_ADMIN_KEY, else none.
+std::optional<std::string> admin_key(const IndexArguments& args) {
+  if (args.key_file.empty()) {
+    const char* env = std::getenv("REEBDEX_ADMIN_KEY");
+    return std::string(env ? env : "");
+  }
+  std::ifstream in(args.key_file);
+  std::string key;
+  if (!in || !std::getline(in, key)) return std::nullopt;
+  while (!key.empty() && (key.back() == '\r' || key.back() == ' ')) key.pop_back();
+  return key;
+}
+
+int run_remote_index(const IndexArguments& args, const std::map<std::string, std::string>& labels) {
+  const std::optional<std::string> key = admin_key(args);
+  if (!key) {
+    std::fprintf(stderr, "reebdex: cannot read the key file %s\n", args.key_file.c_str());
+    return 1;
+  }
+  const MeshFileSearch found = find_mesh_files(args.paths);
+  RemoteTally remote;
+  const int code =
+      import_into_daemon({args.url, *key, args.collection}, found.files, labels, remote);
+  IndexTally tally;
+  tally.added = int(remote.done);
+  for (const UnreadableEntry& entry : found.unreadable)
+    tally.fail(entry.error.code, entry.path + ": " + entry.error.message);
+  for (auto& [reason, list] : remote.failures)
+    for (std::string& what : list) tally.fail(reason, std::move(what));
+  print_summary(tally, found.files.size() + found.unreadable.size());
+  return code != 0 || !tally.failures.empty() ? 1 : 0;
 }
 
 int run_index(const IndexArguments& args) {
@@ -89,6 +145,7 @@ int run_index(const IndexArguments& args) {
     }
     labels = std::move(*read);
   }
+  if (!args.url.empty()) return run_remote_index(args, labels);
   auto index = ModelIndex::open(args.db);
   if (!index) {
     std::fprintf(stderr, "reebdex: %s: %s (%s)\n", args.db.c_str(), index.error().message.c_str(),

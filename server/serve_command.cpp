@@ -166,7 +166,8 @@ int run_serve(const ServeArguments& args) {
   pthread_kill(watcher.native_handle(), SIGUSR1);
   watcher.join();
   context.ready = false;
-  index->reset();  // closes the database (checkpointing its WAL)
+  context.imports->stop();  // the meshes in flight are stored; the rest of each import is not
+  index->reset();           // closes the database (checkpointing its WAL)
   if (stop_signal.load() != 0) {
     log_line("reebdex serve: stopped");
     return 0;

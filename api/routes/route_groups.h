@@ -20,5 +20,7 @@ std::span<const RouteSpec> search_routes();
 std::span<const RouteSpec> snapshot_routes();
 // /v1/aliases and /v1/aliases/{alias}.
 std::span<const RouteSpec> alias_routes();
+// /v1/collections/{collection}/import, /v1/tasks and /v1/tasks/{task}.
+std::span<const RouteSpec> import_routes();
 
 }  // namespace reebdex

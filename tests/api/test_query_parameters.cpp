@@ -81,7 +81,8 @@ class QueryParameters : public ::testing::Test {
     for (const auto& [from, to] : {std::pair<std::string, std::string>{"{collection}", "c"},
                                    {"{id}", route.method == "PUT" ? "new" : "m"},
                                    {"{file}", "app.js"},
-                                   {"{alias}", "live"}})
+                                   {"{alias}", "live"},
+                                   {"{task}", "import-1"}})
       if (const auto at = path.find(from); at != std::string::npos)
         path.replace(at, from.size(), to);
     auto c = client();
@@ -92,6 +93,8 @@ class QueryParameters : public ::testing::Test {
       body = R"({"name":"made"})";
       type = "application/json";
       needed.clear();
+    } else if (route.path == "/v1/collections/{collection}/import") {
+      needed.clear();  // multipart, no query: refused for the parameter before the body matters
     } else if (route.path == "/v1/aliases/{alias}") {
       body = R"({"collection":"c"})";
       type = "application/json";

@@ -1,0 +1,175 @@
+#include "catalog/import_tasks.h"
+
+#include <algorithm>
+#include <condition_variable>
+
+namespace reebdex {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Ended tasks kept for their reports; the oldest go first.
+constexpr std::size_t kKeptTasks = 100;
+
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+const char* task_state_name(TaskState state) {
+  switch (state) {
+    case TaskState::running:
+      return "running";
+    case TaskState::done:
+      return "done";
+    case TaskState::cancelled:
+      return "cancelled";
+  }
+  return "unknown";
+}
+
+struct ImportTasks::Task {
+  std::string id, collection;
+  std::vector<ModelUpload> meshes;
+  Clock::time_point started = Clock::now(), ended;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> cancelled{false};
+  mutable std::mutex mutex;  // guards what follows
+  std::condition_variable finished;
+  TaskState state = TaskState::running;
+  std::size_t done = 0, failed = 0;
+  std::vector<ImportFailure> failures;
+  std::thread runner;
+
+  TaskReport report() const {
+    std::lock_guard<std::mutex> lock(mutex);
+    TaskReport r;
+    r.id = id;
+    r.collection = collection;
+    r.state = state;
+    r.total = meshes.size();
+    r.done = done;
+    r.failed = failed;
+    r.failures = failures;
+    r.seconds = seconds_between(started, state == TaskState::running ? Clock::now() : ended);
+    const std::size_t handled = done + failed;
+    if (r.seconds > 0) r.models_per_second = double(handled) / r.seconds;
+    if (state == TaskState::running && handled > 0 && r.models_per_second > 0)
+      r.eta_seconds = double(r.total - handled) / r.models_per_second;
+    return r;
+  }
+};
+
+ImportTasks::ImportTasks(Catalog& catalog, int workers)
+    : catalog_(catalog), workers_(std::max(1, workers)) {}
+
+ImportTasks::~ImportTasks() {
+  stop();
+}
+
+Result<TaskReport> ImportTasks::start(const std::string& collection,
+                                      std::vector<ModelUpload> meshes) {
+  if (auto missing = catalog_.check_collection(collection)) return *missing;
+  auto task = std::make_shared<Task>();
+  task->collection = collection;
+  task->meshes = std::move(meshes);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    task->id = "import-" + std::to_string(next_number_++);
+    // Ended tasks beyond the kept number go, oldest first.
+    std::vector<std::shared_ptr<Task>> ended;
+    for (const auto& [id, t] : tasks_)
+      if (t->report().state != TaskState::running) ended.push_back(t);
+    std::sort(ended.begin(), ended.end(),
+              [](const auto& a, const auto& b) { return a->started < b->started; });
+    const std::size_t excess = ended.size() >= kKeptTasks ? ended.size() - kKeptTasks + 1 : 0;
+    for (std::size_t i = 0; i < excess; ++i) {
+      ended[i]->runner.join();  // it has ended: this returns at once
+      tasks_.erase(ended[i]->id);
+    }
+    tasks_[task->id] = task;
+    // Started under the lock, so that stop() never sees a task whose thread is not yet set.
+    Task& running = *task;
+    task->runner = std::thread([this, &running] { run(running); });
+  }
+  return task->report();
+}
+
+void ImportTasks::run(Task& task) {
+  const auto work = [&] {
+    for (;;) {
+      if (task.cancelled) return;
+      const std::size_t at = task.next++;
+      if (at >= task.meshes.size()) return;
+      ModelUpload& mesh = task.meshes[at];
+      const std::string id = mesh.id;
+      Result<StoredModel> stored = catalog_.put_model(task.collection, std::move(mesh), true);
+      mesh = ModelUpload{};  // its bytes are no longer needed
+      std::lock_guard<std::mutex> lock(task.mutex);
+      if (stored) {
+        ++task.done;
+      } else {
+        ++task.failed;
+        task.failures.push_back({id, stored.error().code, stored.error().message});
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers_; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  std::lock_guard<std::mutex> lock(task.mutex);
+  task.state = task.cancelled && task.done + task.failed < task.meshes.size() ? TaskState::cancelled
+                                                                              : TaskState::done;
+  task.ended = Clock::now();
+  task.finished.notify_all();
+}
+
+std::shared_ptr<ImportTasks::Task> ImportTasks::find(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = tasks_.find(id);
+  return found == tasks_.end() ? nullptr : found->second;
+}
+
+Result<TaskReport> ImportTasks::report(const std::string& id) const {
+  const auto task = find(id);
+  if (!task) return make_error("task_not_found", "no task " + id);
+  return task->report();
+}
+
+std::vector<TaskReport> ImportTasks::reports() const {
+  std::vector<std::shared_ptr<Task>> all;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [id, t] : tasks_) all.push_back(t);
+  }
+  std::sort(all.begin(), all.end(),
+            [](const auto& a, const auto& b) { return a->started > b->started; });
+  std::vector<TaskReport> out;
+  for (const auto& t : all) out.push_back(t->report());
+  return out;
+}
+
+Result<TaskReport> ImportTasks::cancel(const std::string& id) {
+  const auto task = find(id);
+  if (!task) return make_error("task_not_found", "no task " + id);
+  task->cancelled = true;
+  std::unique_lock<std::mutex> lock(task->mutex);
+  task->finished.wait(lock, [&] { return task->state != TaskState::running; });
+  lock.unlock();
+  return task->report();
+}
+
+void ImportTasks::stop() {
+  std::vector<std::shared_ptr<Task>> all;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [id, t] : tasks_) all.push_back(t);
+  }
+  for (const auto& t : all) t->cancelled = true;
+  for (const auto& t : all)
+    if (t->runner.joinable()) t->runner.join();
+}
+
+}  // namespace reebdex

@@ -1,0 +1,127 @@
+#include "server/remote_import.h"
+
+#include <httplib.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "server/progress_bar.h"
+
+namespace reebdex {
+namespace {
+
+using nlohmann::json;
+
+httplib::Headers headers_for(const RemoteImport& how) {
+  if (how.key.empty()) return {};
+  return {{"Authorization", "Bearer " + how.key}};
+}
+
+std::string said(const httplib::Result& r) {
+  if (!r) return "no answer (" + httplib::to_string(r.error()) + ")";
+  const json body = json::parse(r->body, nullptr, false);
+  if (body.is_object() && body.contains("error"))
+    return std::to_string(r->status) + " " + body["error"].value("code", "") + ": " +
+           body["error"].value("message", "");
+  return std::to_string(r->status) + " " + r->body.substr(0, 200);
+}
+
+bool ensure_collection(httplib::Client& client, const RemoteImport& how) {
+  auto r = client.Post("/v1/collections", headers_for(how), json{{"name", how.collection}}.dump(),
+                       "application/json");
+  if (r && (r->status == 201 || r->status == 409)) return true;  // made, or there already
+  std::fprintf(stderr, "reebdex: cannot create collection %s at %s: %s\n", how.collection.c_str(),
+               how.url.c_str(), said(r).c_str());
+  return false;
+}
+
+// The files [begin, end) as one import's parts; false (said) when one cannot be read.
+httplib::MultipartFormDataItems batch_parts(const std::vector<MeshFile>& files, std::size_t begin,
+                                            std::size_t end,
+                                            const std::map<std::string, std::string>& labels,
+                                            RemoteTally& tally) {
+  httplib::MultipartFormDataItems items;
+  std::string ids, label_lines;
+  for (std::size_t i = begin; i < end; ++i) {
+    auto bytes = file_bytes(files[i].path);
+    if (!bytes) {
+      tally.failures[bytes.error().code].push_back(files[i].path + ": " + bytes.error().message);
+      continue;
+    }
+    const std::string name = std::filesystem::path(files[i].path).filename().string();
+    items.push_back({"mesh", std::move(*bytes), name, "application/octet-stream"});
+    ids += files[i].id + "\n";
+    const auto label = labels.find(name);
+    label_lines += (label == labels.end() ? std::string() : label->second) + "\n";
+  }
+  items.push_back({"ids", ids, "", ""});
+  items.push_back({"labels", label_lines, "", ""});
+  return items;
+}
+
+// Follows the task at `location` until it ends, moving the progress line; its last report.
+json follow(httplib::Client& client, const RemoteImport& how, const std::string& location,
+            ProgressBar& progress, std::size_t before) {
+  for (;;) {
+    auto r = client.Get(location, headers_for(how));
+    const json report = r && r->status == 200 ? json::parse(r->body, nullptr, false) : json();
+    if (!report.is_object()) {
+      std::fprintf(stderr, "reebdex: lost the task %s: %s\n", location.c_str(), said(r).c_str());
+      return json();
+    }
+    progress.advance(before + report.value("done", std::size_t(0)) +
+                     report.value("failed", std::size_t(0)));
+    if (report.value("state", "") != "running") return report;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+}
+
+}  // namespace
+
+int import_into_daemon(const RemoteImport& how, const std::vector<MeshFile>& files,
+                       const std::map<std::string, std::string>& labels, RemoteTally& tally) {
+  httplib::Client client(how.url);
+  client.set_read_timeout(600, 0);
+  client.set_write_timeout(600, 0);
+  if (!client.is_valid()) {
+    std::fprintf(stderr, "reebdex: --url %s: give http://HOST:PORT\n", how.url.c_str());
+    return 1;
+  }
+  if (!ensure_collection(client, how)) return 1;
+  ProgressBar progress("importing", files.size());
+  std::size_t handled = 0;
+  for (std::size_t begin = 0; begin < files.size();) {
+    // A batch ends at batch_files files or once it holds batch_bytes (at least one file).
+    std::size_t end = begin, bytes = 0;
+    while (end < files.size() && end - begin < how.batch_files &&
+           (end == begin || bytes < how.batch_bytes)) {
+      std::error_code error;
+      bytes += std::size_t(std::filesystem::file_size(files[end].path, error));
+      ++end;
+    }
+    httplib::MultipartFormDataItems parts = batch_parts(files, begin, end, labels, tally);
+    const std::size_t unread = (end - begin) - (parts.size() - 2);
+    handled += unread;
+    begin = end;
+    if (parts.size() == 2) continue;  // nothing readable in this batch
+    auto r = client.Post("/v1/collections/" + how.collection + "/import", headers_for(how), parts);
+    if (!r || r->status != 202) {
+      std::fprintf(stderr, "reebdex: the import was refused: %s\n", said(r).c_str());
+      return 1;
+    }
+    const json report = follow(client, how, r->get_header_value("Location"), progress, handled);
+    if (!report.is_object()) return 1;
+    tally.done += report.value("done", std::size_t(0));
+    for (const json& f : report.value("failures", json::array()))
+      tally.failures[f.value("code", "")].push_back(f.value("id", "") + ": " +
+                                                    f.value("message", ""));
+    handled += report.value("total", std::size_t(0));
+  }
+  progress.finish();
+  return tally.failures.empty() ? 0 : 1;
+}
+
+}  // namespace reebdex

@@ -1,0 +1,96 @@
+// `reebdex index --url` (server/remote_import.h) into the real daemon: a folder of meshes with
+// labels is imported, in several batches, with its failures summarised and exit 1; a wrong key,
+// a daemon that is not there and --db with --url are refused with what went wrong.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "support/command_run.h"
+#include "support/http_testing.h"
+
+namespace reebdex::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RemoteImportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::create_directories(dir.path() / "meshes" / "sub");
+    std::ofstream labels(dir.file("labels.csv"));
+    labels << "file,class\n";
+    for (const char* name : {"cat0", "cat1", "horse0", "horse5", "wolf0"}) {
+      const std::string file = std::string(name) + ".off";
+      fs::copy_file(std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/" + file,
+                    dir.path() / "meshes" / (name[0] == 'h' ? "sub/" + file : file));
+      labels << file << ',' << std::string(name).substr(0, std::string(name).size() - 1) << '\n';
+    }
+    std::ofstream(dir.file("meshes/broken.off")) << "OFF\n3 1 0\n0 0 0\n";
+    std::ofstream(dir.file("admin.key")) << kKey << "\n";
+    std::ofstream(dir.file("wrong.key")) << "not-the-key-at-all-0123456789\n";
+    daemon = std::make_unique<Daemon>(
+        std::vector<std::string>{"--db", dir.file("index.db"), "--listen", "127.0.0.1:0",
+                                 "--admin-key-file", dir.file("admin.key")},
+        dir.file("daemon.log"));
+    ASSERT_GT(daemon->port(), 0) << daemon->log();
+    url = "http://127.0.0.1:" + std::to_string(daemon->port());
+  }
+  nlohmann::json get(const std::string& path) {
+    httplib::Client c("127.0.0.1", daemon->port());
+    return body_json(c.Get(path, bearer(kKey)));
+  }
+
+  static inline const std::string kKey = "remote-import-admin-key-0123456789";
+  TempDir dir{"reebdex-remote"};
+  std::unique_ptr<Daemon> daemon;
+  std::string url;
+};
+
+TEST_F(RemoteImportTest, AFolderIsImportedIntoTheRunningDaemon) {
+  const CommandRun run = run_reebdex_with_stderr(
+      "index --url " + url + " --key-file " + dir.file("admin.key") + " --collection tosca " +
+      "--labels " + dir.file("labels.csv") + " " + dir.file("meshes"));
+  EXPECT_EQ(run.exit_code, 1) << run.err;  // broken.off failed
+  EXPECT_NE(run.err.find("6 files: 5 indexed"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("mesh_truncated: 1"), std::string::npos) << run.err;
+  EXPECT_EQ(get("/v1/collections/tosca")["models"], 5);
+  // Ids as `index --db` gives them, the path under the folder; labels from the CSV.
+  std::map<std::string, std::string> labels;
+  const nlohmann::json listed = get("/v1/collections/tosca/models");
+  for (const auto& m : listed["results"]) labels[m["id"]] = m["label"];
+  EXPECT_EQ(labels, (std::map<std::string, std::string>{{"cat0.off", "cat"},
+                                                        {"cat1.off", "cat"},
+                                                        {"sub/horse0.off", "horse"},
+                                                        {"sub/horse5.off", "horse"},
+                                                        {"wolf0.off", "wolf"}}))
+      << listed;
+  // The daemon followed the imports as tasks.
+  EXPECT_GE(get("/v1/tasks")["tasks"].size(), 1u);
+}
+
+TEST_F(RemoteImportTest, RefusalsSayWhatWentWrong) {
+  CommandRun run =
+      run_reebdex_with_stderr("index --url " + url + " --key-file " + dir.file("wrong.key") +
+                              " --collection c " + dir.file("meshes"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("403 forbidden"), std::string::npos) << run.err;
+  run = run_reebdex_with_stderr("index --url http://127.0.0.1:1 --collection c " +
+                                dir.file("meshes"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("cannot create collection c"), std::string::npos) << run.err;
+  run = run_reebdex_with_stderr("index --url " + url + " --db x.db --collection c " +
+                                dir.file("meshes"));
+  EXPECT_NE(run.exit_code, 0);
+  run = run_reebdex_with_stderr("index --url " + url + " --collection c --persistence 0.2 " +
+                                dir.file("meshes"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("keeps its own settings"), std::string::npos) << run.err;
+  EXPECT_TRUE(get("/v1/collections")["collections"].empty());
+}
+
+}  // namespace
+}  // namespace reebdex::testing
