@@ -14,6 +14,7 @@
 #include "server/latency_percentile.h"
 #include "server/mesh_files.h"
 #include "server/setting_flags.h"
+#include "storage/model_copies.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
@@ -25,6 +26,7 @@ struct BenchFillArguments {
   std::size_t models = 0;
   std::vector<std::string> meshes;  // the sources, analysed once each
   SettingTexts settings;
+  bool by_sql = false;  // each source stored once, then copied by SQL with perturbed samples
 };
 
 // What `reebdex bench-http` was asked to measure.
@@ -43,6 +45,9 @@ std::optional<int> parse_bench_fill_arguments(int argc, char** argv, BenchFillAr
       ->required()
       ->default_str("");
   add_setting_flags(app, args.settings);
+  app.add_flag("--copies-by-sql", args.by_sql,
+               "store each mesh once, then copy it by SQL with its samples perturbed by up to 5 %: "
+               "minutes for a million models, where storing each copy takes hours");
   return app.parse_line(argc, argv);
 }
 
@@ -79,6 +84,25 @@ int run_bench_fill(const BenchFillArguments& args) {
     if (a) sources.push_back({std::move(bytes), format, std::move(*a)});
   }
   if (sources.empty()) return std::fprintf(stderr, "reebdex: no mesh could be analysed\n"), 1;
+  if (args.by_sql) {
+    if (sources.size() > models) sources.resize(models);
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const std::string id = "src-" + std::to_string(s);
+      const ModelToStore model{id, "copy", sources[s].bytes, sources[s].format,
+                               &sources[s].analysis};
+      if (auto put = (*index)->put_model(args.collection, model, true); !put)
+        return std::fprintf(stderr, "reebdex: %s\n", put.error().message.c_str()), 1;
+    }
+    index->reset();  // the copies are made on the closed file
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const std::size_t copies = models / sources.size() + (s < models % sources.size()) - 1;
+      auto made =
+          add_model_copies(args.db, args.collection, "src-" + std::to_string(s), int(copies), true);
+      if (!made) return std::fprintf(stderr, "reebdex: %s\n", made.error().message.c_str()), 1;
+    }
+    std::printf("%zu models in %s/%s\n", models, args.db.c_str(), args.collection.c_str());
+    return 0;
+  }
   for (std::size_t i = 0; i < models; ++i) {
     const Source& s = sources[i % sources.size()];
     char id[32];

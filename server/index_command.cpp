@@ -90,13 +90,16 @@ std::optional<int> parse_index_arguments(int argc, char** argv, IndexArguments& 
   add_setting_flags(app, args.settings);
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   if (args.db.empty() == args.url.empty()) {
-    std::fprintf(stderr, "reebdex index: give --db FILE or --url http://HOST:PORT\n");
+    std::fprintf(stderr,
+                 "reebdex index: give --db FILE or --url http://HOST:PORT\n"
+                 "see 'reebdex index --help' for its flags\n");
     return 2;
   }
   if (!args.url.empty() && !args.settings.empty()) {
     std::fprintf(stderr,
                  "reebdex index: with --url the daemon's collection keeps its own settings: "
-                 "give them when creating it (POST /v1/collections)\n");
+                 "give them when creating it (POST /v1/collections)\n"
+                 "see 'reebdex index --help' for its flags\n");
     return 2;
   }
   return std::nullopt;

@@ -57,8 +57,9 @@ Result<bool> forget_collection_checks(SqliteConnection& connection, std::int64_t
 }
 
 Result<bool> fill_model_checks(SqliteConnection& connection) {
-  Result<SqliteStatement> models =
-      connection.prepare("SELECT id, collection_id, external_id, label FROM models");
+  Result<SqliteStatement> models = connection.prepare(
+      "SELECT id, collection_id, external_id, label FROM models "
+      "WHERE id NOT IN (SELECT model_id FROM model_checks)");
   if (!models) return models.error();
   Result<ChartReader> charts = ChartReader::prepare(connection);
   if (!charts) return charts.error();

@@ -1,16 +1,51 @@
 #include "storage/model_copies.h"
 
+#include <sqlite3.h>
+
+#include <cstdint>
+
+#include "storage/chart_blob.h"
 #include "storage/index_connection.h"
 #include "storage/model_check_table.h"
 #include "storage/sqlite_transaction.h"
 
 namespace reebdex {
+namespace {
+
+// perturbed_samples(samples, model_row, chart_index): the 256-byte BLOB with each float times
+// a factor in [0.95, 1.05] from a hash of the three; other BLOBs unchanged.
+void perturbed_samples(sqlite3_context* context, int, sqlite3_value** values) {
+  const int bytes = sqlite3_value_bytes(values[0]);
+  const auto* in = static_cast<const unsigned char*>(sqlite3_value_blob(values[0]));
+  if (bytes != int(kChartBlobBytes) || in == nullptr) {
+    sqlite3_result_value(context, values[0]);
+    return;
+  }
+  std::string blob(reinterpret_cast<const char*>(in), std::size_t(bytes));
+  Result<Signature> samples = decode_chart_samples(blob);
+  std::uint64_t state = std::uint64_t(sqlite3_value_int64(values[1])) * 0x9E3779B97F4A7C15ull ^
+                        std::uint64_t(sqlite3_value_int64(values[2])) * 0xBF58476D1CE4E5B9ull;
+  for (float& x : *samples) {
+    state ^= state >> 31;
+    state *= 0x94D049BB133111EBull;
+    state ^= state >> 29;
+    x *= 0.95f + 0.1f * float(state >> 40) / float(1ull << 24);
+  }
+  blob = encode_chart_samples(*samples);
+  sqlite3_result_blob(context, blob.data(), int(blob.size()), SQLITE_TRANSIENT);
+}
+
+}  // namespace
 
 Result<bool> add_model_copies(const std::string& path, const std::string& collection,
-                              const std::string& id, int copies) {
+                              const std::string& id, int copies, bool perturbed) {
   if (copies <= 0) return true;
   Result<SqliteConnection> connection = open_index_connection(path);
   if (!connection) return connection.error();
+  if (sqlite3_create_function_v2(connection->handle(), "perturbed_samples", 3,
+                                 SQLITE_UTF8 | SQLITE_DETERMINISTIC, nullptr, perturbed_samples,
+                                 nullptr, nullptr, nullptr) != SQLITE_OK)
+    return make_error("storage_error", "cannot register perturbed_samples");
   Result<SqliteTransaction> transaction = SqliteTransaction::begin(*connection);
   if (!transaction) return transaction.error();
   Result<SqliteStatement> source = connection->prepare(
@@ -39,9 +74,9 @@ Result<bool> add_model_copies(const std::string& path, const std::string& collec
       from +
       ";"
       "INSERT INTO charts SELECT m.id, c.chart_index, c.chart_id, c.type, c.at_minimum, "
-      "c.area_ratio, c.f_span_ratio, c.perimeter_short, c.perimeter_long, c.face_count, "
-      "c.samples FROM models m, charts c WHERE m.id > " +
-      *newest + " AND c.model_id = " + from +
+      "c.area_ratio, c.f_span_ratio, c.perimeter_short, c.perimeter_long, c.face_count, " +
+      std::string(perturbed ? "perturbed_samples(c.samples, m.id, c.chart_index)" : "c.samples") +
+      " FROM models m, charts c WHERE m.id > " + *newest + " AND c.model_id = " + from +
       ";"
       "INSERT INTO spectra SELECT m.id, s.eigenvalues FROM models m, spectra s "
       "WHERE m.id > " +

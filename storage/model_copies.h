@@ -10,7 +10,9 @@
 
 namespace reebdex {
 
+// Perturbed: each copy's samples multiplied by factors in [0.95, 1.05], drawn from the copy's row
+// and the sample's place (as bench-ranking perturbs its fills), so that the copies are not ties.
 Result<bool> add_model_copies(const std::string& path, const std::string& collection,
-                              const std::string& id, int copies);
+                              const std::string& id, int copies, bool perturbed = false);
 
 }  // namespace reebdex
