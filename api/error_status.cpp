@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 74> kTable{{
+constexpr std::array<CodeStatus, 76> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -90,6 +90,8 @@ constexpr std::array<CodeStatus, 74> kTable{{
     {"io_error", 500},
     {"storage_error", 500},
     {"storage_corrupt", 500},
+    // A stored model's rows that cannot be read (docs/storage.md, Damage).
+    {"model_damaged", 500},
     {"storage_foreign", 500},
     {"storage_stale_wal", 500},
     {"storage_outdated", 500},
@@ -98,6 +100,7 @@ constexpr std::array<CodeStatus, 74> kTable{{
     {"analysis_timeout", 503},
     {"not_ready", 503},
     {"storage_busy", 503},
+    {"imports_busy", 503},
     {"reindex_contended", 503},
     {"http_version_not_supported", 505},
     {"storage_full", 507},

@@ -301,6 +301,9 @@ paths:
     get:
       tags: [models]
       summary: a model's summary and the charts ranking uses
+      description: |
+        The charts as stored (their samples as analysed). A model whose rows are damaged, and so
+        left out of ranking, has `damaged` (why) instead of `charts`.
       responses:
         "200":
           description: the model
@@ -314,6 +317,7 @@ paths:
                       charts:
                         type: array
                         items: {$ref: "#/components/schemas/RankingChart"}
+                      damaged: {type: string, description: why ranking leaves it out}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
@@ -552,7 +556,9 @@ paths:
         limit (--max-body). The meshes are analysed with the collection's settings and stored in
         the background, as many at once as there are analysis slots, each in its own
         transaction: a model counted `done` is committed. An id already there is replaced.
-        400 invalid_id (two meshes of one id, a mesh without a name or id), invalid_parameter
+        A part without a file name gets the start of its content hash as its id. Through an alias,
+        the whole import goes to the collection it points at when the import begins. 503
+        imports_busy while four imports run. 400 invalid_id (two meshes of one id), invalid_parameter
         (`ids` or `labels` not one line per mesh), mesh_missing; 415 unsupported_media_type
         (not multipart). A mesh that fails is counted in the task with its code.
       requestBody:
@@ -814,8 +820,8 @@ components:
         mesh_too_coarse, spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
         reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
-        triangles); 500 internal_error, io_error, storage_error, storage_corrupt;
-        501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, reindex_contended,
+        triangles); 500 internal_error, io_error, storage_error, storage_corrupt, model_damaged;
+        501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, imports_busy (four imports running), reindex_contended,
         analysis_timeout (the analysis ran longer than --max-analysis-seconds);
         505 http_version_not_supported; 507 storage_full. (An analysis whose client has gone
         ends with analysis_cancelled, 499, which no client receives.) Range and If-Range are

@@ -63,7 +63,8 @@ struct ModelPage {
 
 struct ModelView {
   ModelSummary summary;
-  std::vector<StoredChart> charts;  // as stored, their samples as analysed
+  std::vector<StoredChart> charts;    // as stored, their samples as analysed
+  std::optional<std::string> damage;  // why ranking leaves it out (no charts then)
 };
 
 // A stored model analysed again with its collection's settings: the charts the index holds.
@@ -158,13 +159,13 @@ class Catalog {
   Result<bool> delete_alias(const std::string& name);
   std::map<std::string, std::string> aliases() const;        // alias -> collection
   Result<std::string> alias(const std::string& name) const;  // its collection, "alias_not_found"
+  // The collection an alias points at now; any other name as it is.
+  std::string resolved(const std::string& name) const;
 
   // ---- the index as a whole (catalog/catalog.cpp) ----
   Result<bool> write_copy(const std::string& path);
 
  private:
-  // The collection an alias points at now; any other name as it is.
-  std::string resolved(const std::string& name) const;
   // The collection as published now, or "collection_not_found".
   Result<std::shared_ptr<const CollectionSnapshot>> published(const std::string& name) const;
   Result<MeshAnalysis> analyse(std::string_view bytes, MeshFormat format,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <system_error>
 
 namespace reebdex {
 namespace {
@@ -72,15 +73,18 @@ Result<TaskReport> ImportTasks::start(const std::string& collection,
                                       std::vector<ModelUpload> meshes) {
   if (auto missing = catalog_.check_collection(collection)) return *missing;
   auto task = std::make_shared<Task>();
-  task->collection = collection;
+  task->collection = catalog_.resolved(collection);
   task->meshes = std::move(meshes);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    task->id = "import-" + std::to_string(next_number_++);
     // Ended tasks beyond the kept number go, oldest first.
     std::vector<std::shared_ptr<Task>> ended;
     for (const auto& [id, t] : tasks_)
       if (t->report().state != TaskState::running) ended.push_back(t);
+    if (tasks_.size() - ended.size() >= kMaxRunningImports)
+      return make_error("imports_busy", std::to_string(kMaxRunningImports) +
+                                            " imports are running: wait for one to end");
+    task->id = "import-" + std::to_string(next_number_++);
     std::sort(ended.begin(), ended.end(),
               [](const auto& a, const auto& b) { return a->started < b->started; });
     const std::size_t excess = ended.size() >= kKeptTasks ? ended.size() - kKeptTasks + 1 : 0;
@@ -88,10 +92,15 @@ Result<TaskReport> ImportTasks::start(const std::string& collection,
       ended[i]->runner.join();  // it has ended: this returns at once
       tasks_.erase(ended[i]->id);
     }
-    tasks_[task->id] = task;
-    // Started under the lock, so that stop() never sees a task whose thread is not yet set.
+    // Started under the lock, so that stop() never sees a task whose thread is not yet set; a
+    // thread that cannot start leaves no task behind.
     Task& running = *task;
-    task->runner = std::thread([this, &running] { run(running); });
+    try {
+      task->runner = std::thread([this, &running] { run(running); });
+    } catch (const std::system_error& e) {
+      return make_error("imports_busy", std::string("no thread for the import: ") + e.what());
+    }
+    tasks_[task->id] = task;
   }
   return task->report();
 }
@@ -116,7 +125,11 @@ void ImportTasks::run(Task& task) {
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers_; ++w) pool.emplace_back(work);
+  try {
+    for (int w = 1; w < workers_; ++w) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // Fewer workers than asked (the machine is out of threads): those started do the work.
+  }
   work();
   for (std::thread& t : pool) t.join();
   std::lock_guard<std::mutex> lock(task.mutex);

@@ -37,6 +37,9 @@ struct TaskReport {
   std::optional<double> eta_seconds;    // while running, once a model has been handled
 };
 
+// Imports running at once, at most: each holds its whole body in memory until it is stored.
+constexpr std::size_t kMaxRunningImports = 4;
+
 class ImportTasks {
  public:
   // `workers` meshes at a time per task (each takes an analysis slot of the catalog's analyser).
@@ -45,7 +48,9 @@ class ImportTasks {
   ImportTasks(const ImportTasks&) = delete;
   ImportTasks& operator=(const ImportTasks&) = delete;
 
-  // "collection_not_found" before anything starts; models of an id already there are replaced.
+  // "collection_not_found" before anything starts; an alias is resolved once, here, so that
+  // the whole import goes to one collection. Models of an id already there are replaced.
+  // "imports_busy" while kMaxRunningImports run (each holds its meshes in memory).
   Result<TaskReport> start(const std::string& collection, std::vector<ModelUpload> meshes);
   Result<TaskReport> report(const std::string& id) const;  // "task_not_found"
   std::vector<TaskReport> reports() const;                 // newest first

@@ -56,10 +56,20 @@ Result<ModelView> Catalog::model(const std::string& name, const std::string& id)
   const std::string collection = resolved(name);  // an alias reads its collection
   Result<ModelSummary> summary = index_.model(collection, id);
   if (!summary) return summary.error();
+  ModelView view{std::move(*summary), {}, std::nullopt};
+  // The charts of a model ranking holds; a damaged one (left out of ranking) shows why instead,
+  // and its rows are not read: they may not be readable.
+  const auto c = index_.snapshot()->find(collection);
+  if (c && !c->models.position_of(id)) {
+    for (const DamagedModel& d : c->damaged)
+      if (d.id == id) view.damage = d.reason;
+    if (view.damage) return view;
+  }
   // Read after the summary: a delete in between is a model_not_found, as it would be before.
   Result<std::vector<StoredChart>> charts = index_.charts(collection, id);
   if (!charts) return charts.error();
-  return ModelView{std::move(*summary), std::move(*charts)};
+  view.charts = std::move(*charts);
+  return view;
 }
 
 Result<bool> Catalog::delete_model(const std::string& name, const std::string& id) {

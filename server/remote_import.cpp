@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "api/url_text.h"
 #include "server/progress_bar.h"
 
 namespace reebdex {
@@ -79,11 +80,28 @@ json follow(httplib::Client& client, const RemoteImport& how, const std::string&
   }
 }
 
+// The files [begin, end) refused as a batch (413: larger than the daemon takes, 400): each one
+// a failure with the answer's code, so that the other batches still go.
+void batch_refused(const std::vector<MeshFile>& files, std::size_t begin, std::size_t end,
+                   const httplib::Result& r, RemoteTally& tally) {
+  const json body = json::parse(r->body, nullptr, false);
+  const std::string code = body.is_object() && body.contains("error") && body["error"].is_object()
+                               ? body["error"].value("code", "refused")
+                               : "refused";
+  for (std::size_t i = begin; i < end; ++i)
+    tally.failures[code].push_back(files[i].path + ": the import was refused: " + said(r));
+}
+
+int import_batches(httplib::Client& client, const RemoteImport& how,
+                   const std::vector<MeshFile>& files,
+                   const std::map<std::string, std::string>& labels, RemoteTally& tally);
+
 }  // namespace
 
 int import_into_daemon(const RemoteImport& how, const std::vector<MeshFile>& files,
                        const std::map<std::string, std::string>& labels, RemoteTally& tally) {
   httplib::Client client(how.url);
+  client.set_url_encode(false);  // the paths are encoded here
   client.set_read_timeout(600, 0);
   client.set_write_timeout(600, 0);
   if (!client.is_valid()) {
@@ -91,23 +109,47 @@ int import_into_daemon(const RemoteImport& how, const std::vector<MeshFile>& fil
     return 1;
   }
   if (!ensure_collection(client, how)) return 1;
+  try {
+    return import_batches(client, how, files, labels, tally);
+  } catch (const json::exception& e) {  // an answer of another shape (a proxy's?)
+    std::fprintf(stderr, "reebdex: an answer from %s was not reebdex's: %s\n", how.url.c_str(),
+                 e.what());
+    return 1;
+  }
+}
+
+namespace {
+
+int import_batches(httplib::Client& client, const RemoteImport& how,
+                   const std::vector<MeshFile>& files,
+                   const std::map<std::string, std::string>& labels, RemoteTally& tally) {
   ProgressBar progress("importing", files.size());
   std::size_t handled = 0;
   for (std::size_t begin = 0; begin < files.size();) {
-    // A batch ends at batch_files files or once it holds batch_bytes (at least one file).
+    // A batch takes files while they fit in batch_bytes, up to batch_files (a larger file goes
+    // alone, and the daemon says if it is too large).
     std::size_t end = begin, bytes = 0;
-    while (end < files.size() && end - begin < how.batch_files &&
-           (end == begin || bytes < how.batch_bytes)) {
+    while (end < files.size() && end - begin < how.batch_files) {
       std::error_code error;
-      bytes += std::size_t(std::filesystem::file_size(files[end].path, error));
+      const std::size_t size = std::size_t(std::filesystem::file_size(files[end].path, error));
+      if (end > begin && bytes + size > how.batch_bytes) break;
+      bytes += size;
       ++end;
     }
+    const std::size_t first = begin;
     httplib::MultipartFormDataItems parts = batch_parts(files, begin, end, labels, tally);
     const std::size_t unread = (end - begin) - (parts.size() - 2);
     handled += unread;
     begin = end;
     if (parts.size() == 2) continue;  // nothing readable in this batch
-    auto r = client.Post("/v1/collections/" + how.collection + "/import", headers_for(how), parts);
+    auto r = client.Post("/v1/collections/" + percent_encode_segment(how.collection) + "/import",
+                         headers_for(how), parts);
+    if (r && (r->status == 413 || r->status == 400)) {
+      batch_refused(files, first, end, r, tally);
+      handled += end - first - unread;
+      progress.advance(handled);
+      continue;
+    }
     if (!r || r->status != 202) {
       std::fprintf(stderr, "reebdex: the import was refused: %s\n", said(r).c_str());
       return 1;
@@ -123,5 +165,7 @@ int import_into_daemon(const RemoteImport& how, const std::vector<MeshFile>& fil
   progress.finish();
   return tally.failures.empty() ? 0 : 1;
 }
+
+}  // namespace
 
 }  // namespace reebdex

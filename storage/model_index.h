@@ -35,7 +35,7 @@ struct CollectionSnapshot {
   CollectionSettings settings;  // what every chart of it was made with, and queries must be
   std::int64_t settings_generation = 1;
   ModelPages models;  // in id order, their charts in the scale of settings' chart metric
-  std::vector<DamagedModel> damaged;  // in id order, none of them in `ids`
+  std::vector<DamagedModel> damaged;  // in id order, none of them in `models`
   std::int64_t lost_models = 0;       // models whose row itself is lost: no id to name
   std::int64_t damage_count() const { return std::int64_t(damaged.size()) + lost_models; }
 };

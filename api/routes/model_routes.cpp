@@ -71,7 +71,11 @@ Result<Reply> get_model(Call& call) {
   auto view = call.ctx.catalog.model(call.segment(1), call.segment(2));
   if (!view) return view.error();
   json out = model_summary_to_json(view->summary);
-  out["charts"] = stored_charts_to_json(view->charts);
+  if (view->damage) {
+    out["damaged"] = *view->damage;  // left out of ranking: its charts are not served
+  } else {
+    out["charts"] = stored_charts_to_json(view->charts);
+  }
   return ok(out);
 }
 

@@ -5,6 +5,7 @@
 // reported done survives kill -9.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <map>
 #include <thread>
@@ -140,6 +141,43 @@ TEST_F(ImportRoutes, ACancelledImportStopsTakingMeshes) {
   EXPECT_EQ(body_json(c->Get("/v1/collections/c", bearer(kSearchKey)))["models"], report["done"]);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(body_json(c->Get(location, bearer(kSearchKey)))["done"], report["done"]);
+}
+
+TEST_F(ImportRoutes, AtMostFourRunAtOnceAndAnAliasIsResolvedOnce) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  create_collection(*c, "c");
+  create_collection(*c, "other");
+  auto alias =
+      c->Put("/v1/aliases/live", bearer(kAdminKey), R"({"collection": "c"})", "application/json");
+  ASSERT_TRUE(alias && alias->status == 201);
+  std::vector<std::string> running;
+  for (int i = 0; i < 4; ++i) {
+    auto r = import(*c, many_meshes(30), "live");
+    ASSERT_TRUE(r && r->status == 202) << (r ? r->body : "no response");
+    EXPECT_EQ(body_json(r)["collection"], "c");  // the alias's collection, from the start
+    running.push_back(r->get_header_value("Location"));
+  }
+  auto fifth = import(*c, many_meshes(2));
+  ASSERT_TRUE(fifth);
+  EXPECT_EQ(fifth->status, 503) << fifth->body;
+  EXPECT_EQ(error_code(fifth), "imports_busy");
+  // Repointed midway, the imports still go to the collection they began with.
+  ASSERT_EQ(c->Put("/v1/aliases/live", bearer(kAdminKey), R"({"collection": "other"})",
+                   "application/json")
+                ->status,
+            200);
+  int most_done = 0;  // by one import; the four store the same 30 ids
+  for (const std::string& location : running) {
+    auto cancelled = c->Delete(location, bearer(kAdminKey));
+    ASSERT_TRUE(cancelled && cancelled->status == 200);
+    most_done = std::max(most_done, body_json(cancelled)["done"].get<int>());
+  }
+  EXPECT_EQ(body_json(c->Get("/v1/collections/other", bearer(kSearchKey)))["models"], 0);
+  const int stored = body_json(c->Get("/v1/collections/c", bearer(kSearchKey)))["models"];
+  EXPECT_GE(stored, most_done);
+  EXPECT_LE(stored, 30);
+  EXPECT_EQ(import(*c, many_meshes(2))->status, 202);  // room again
 }
 
 TEST_F(ImportRoutes, EveryModelReportedDoneSurvivesKillNine) {

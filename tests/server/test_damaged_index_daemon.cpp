@@ -50,6 +50,15 @@ TEST(DamagedIndexDaemon, ADamagedModelIsLeftOutCountedAndMendedByAWrite) {
   ASSERT_TRUE(metrics && metrics->status == 200);
   EXPECT_NE(metrics->body.find("reebdex_damaged_models{collection=\"c\"} 1"), std::string::npos);
 
+  // Its summary is served, with why it is left out, and none of its damaged charts (a review
+  // found them served, and a damaged BLOB answered 500).
+  auto model = client.Get("/v1/collections/c/models/cat1.off");
+  ASSERT_TRUE(model && model->status == 200) << (model ? model->body : "");
+  EXPECT_EQ(json::parse(model->body)["damaged"], "its rows do not match their checksum");
+  EXPECT_FALSE(json::parse(model->body).contains("charts"));
+  EXPECT_TRUE(
+      json::parse(client.Get("/v1/collections/c/models/cat0.off")->body).contains("charts"));
+
   const std::string cat1 = read_file(kMeshes + "cat1.off");
   auto search =
       client.Post("/v1/collections/c/search?format=off&k=10", cat1, "application/octet-stream");

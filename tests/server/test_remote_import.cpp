@@ -92,5 +92,22 @@ TEST_F(RemoteImportTest, RefusalsSayWhatWentWrong) {
   EXPECT_TRUE(get("/v1/collections")["collections"].empty());
 }
 
+// A daemon that takes smaller bodies than a batch: each refused batch's files are failures with
+// the daemon's code, and the run goes on to the end instead of stopping at the first.
+TEST_F(RemoteImportTest, BatchesTooLargeForTheDaemonAreFailuresAndTheRestGoOn) {
+  daemon.reset();
+  daemon =
+      std::make_unique<Daemon>(std::vector<std::string>{"--db", dir.file("small.db"), "--listen",
+                                                        "127.0.0.1:0", "--max-body", "200k"},
+                               dir.file("small.log"));
+  ASSERT_GT(daemon->port(), 0) << daemon->log();
+  const CommandRun run =
+      run_reebdex_with_stderr("index --url http://127.0.0.1:" + std::to_string(daemon->port()) +
+                              " --collection c " + dir.file("meshes"));
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find("6 files: 0 indexed"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("body_too_large: 6"), std::string::npos) << run.err;
+}
+
 }  // namespace
 }  // namespace reebdex::testing
