@@ -19,6 +19,7 @@
 #include "storage/model_check.h"
 #include "storage/model_copies.h"
 #include "storage/model_index.h"
+#include "storage/snapshot_file.h"
 #include "storage/stored_chart.h"
 
 namespace reebdex {
@@ -75,7 +76,29 @@ Result<double> opening_ms(const BenchOpenArguments& args, const IndexOpenOptions
 struct WriteCosts {
   double resident_mb = 0;  // taken by opening the index
   double put_median = 0, put_p99 = 0, delete_median = 0, delete_p99 = 0;  // ms
+  // The alternative to loading from SQLite (storage/snapshot_file.h): its size, the median time
+  // to read it back into the snapshot's pages.
+  double binary_mb = 0, binary_read_ms = 0;
 };
+
+// The collection written as a snapshot file beside the index and read back `runs` times.
+Result<bool> binary_costs(const BenchOpenArguments& args, const ModelIndex& index,
+                          WriteCosts& costs) {
+  const std::string path = args.db + ".snapshot-file-bench";
+  auto bytes = write_snapshot_file(index.snapshot()->find("bench")->models, path);
+  if (!bytes) return bytes.error();
+  costs.binary_mb = double(*bytes) / 1e6;
+  std::vector<double> ms;
+  for (int run = 0; run < args.runs; ++run) {
+    const auto start = Clock::now();
+    auto read = read_snapshot_file(path);
+    if (!read) return read.error();
+    ms.push_back(ms_since(start));
+  }
+  std::filesystem::remove(path);
+  costs.binary_read_ms = percentile(ms, 0.5);
+  return true;
+}
 
 // Each write on its own (one transaction, one published snapshot), as a PUT makes it.
 Result<WriteCosts> write_costs(const BenchOpenArguments& args, const MeshAnalysis& analysis,
@@ -101,6 +124,7 @@ Result<WriteCosts> write_costs(const BenchOpenArguments& args, const MeshAnalysi
   costs.put_p99 = percentile(puts, 0.99);
   costs.delete_median = percentile(deletes, 0.5);
   costs.delete_p99 = percentile(deletes, 0.99);
+  if (auto measured = binary_costs(args, **index, costs); !measured) return measured.error();
   return costs;
 }
 
@@ -150,6 +174,11 @@ int run_bench_open_command(int argc, char** argv) {
       "| %zu | %.0f MB | %.2f KB | %.1f ms (%.1f) | %.1f ms (%.1f) |\n",
       models, writes->resident_mb, 1e3 * writes->resident_mb / double(models), writes->put_median,
       writes->put_p99, writes->delete_median, writes->delete_p99);
+  std::printf(
+      "\n| models | snapshot file | read back, median | open from SQLite, writer |\n"
+      "|---:|---:|---:|---:|\n"
+      "| %zu | %.0f MB | %.0f ms | %.0f ms |\n",
+      models, writes->binary_mb, writes->binary_read_ms, *writer);
   return 0;
 }
 

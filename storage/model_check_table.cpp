@@ -17,24 +17,6 @@ Result<bool> write_model_check(SqliteConnection& connection, std::int64_t model_
       .run();
 }
 
-Result<ModelCheckReader> ModelCheckReader::prepare(SqliteConnection& connection) {
-  Result<SqliteStatement> select =
-      connection.prepare("SELECT checksum FROM model_checks WHERE model_id = ?1");
-  if (!select) return select.error();
-  return ModelCheckReader(std::move(*select));
-}
-
-Result<std::optional<std::int64_t>> ModelCheckReader::checksum_of(std::int64_t model_row) {
-  statement_.reset();
-  statement_.bind_int64(1, model_row);
-  Result<bool> row = statement_.step();
-  if (!row) return row.error();
-  std::optional<std::int64_t> checksum;
-  if (*row) checksum = statement_.column_int64(0);
-  statement_.reset();
-  return checksum;
-}
-
 Result<std::map<std::int64_t, std::int64_t>> lost_models(SqliteConnection& connection) {
   Result<SqliteStatement> select = connection.prepare(
       "SELECT collection_id, count(*) FROM model_checks "

@@ -16,19 +16,6 @@ namespace reebdex {
 Result<bool> write_model_check(SqliteConnection& connection, std::int64_t model_row,
                                std::int64_t collection_row, std::uint32_t checksum);
 
-// Reads the checksums of one model after another with one prepared statement.
-class ModelCheckReader {
- public:
-  static Result<ModelCheckReader> prepare(SqliteConnection& connection);
-  // As stored (a damaged one may not fit 32 bits); none when the model has no check row (damage,
-  // since every write adds one).
-  Result<std::optional<std::int64_t>> checksum_of(std::int64_t model_row);
-
- private:
-  explicit ModelCheckReader(SqliteStatement statement) : statement_(std::move(statement)) {}
-  SqliteStatement statement_;
-};
-
 // Check rows whose model row is gone (a damaged models page), counted by collection row.
 Result<std::map<std::int64_t, std::int64_t>> lost_models(SqliteConnection& connection);
 

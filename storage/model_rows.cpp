@@ -4,8 +4,12 @@ namespace reebdex {
 
 Result<ModelRows> read_model_rows(ChartReader& charts, SpectrumReader& spectra,
                                   std::int64_t model_row) {
+  return read_model_rows(charts, model_row, spectra.spectrum_of(model_row));
+}
+
+Result<ModelRows> read_model_rows(ChartReader& charts, std::int64_t model_row,
+                                  Result<std::vector<double>> spectrum) {
   Result<std::vector<StoredChart>> stored = charts.charts_of(model_row);
-  Result<std::vector<double>> spectrum = spectra.spectrum_of(model_row);
   ModelRows rows;
   for (const Error* e :
        {stored ? nullptr : &stored.error(), spectrum ? nullptr : &spectrum.error()})

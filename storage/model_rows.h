@@ -24,5 +24,8 @@ struct ModelRows {
 // Errors are the file's (SQLite cannot read it); a damaged model is a value.
 Result<ModelRows> read_model_rows(ChartReader& charts, SpectrumReader& spectra,
                                   std::int64_t model_row);
+// The same with the spectrum already read (the snapshot's load reads it with the model's key).
+Result<ModelRows> read_model_rows(ChartReader& charts, std::int64_t model_row,
+                                  Result<std::vector<double>> spectrum);
 
 }  // namespace reebdex

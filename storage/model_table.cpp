@@ -70,21 +70,6 @@ Result<std::vector<ModelSummary>> model_page(SqliteConnection& connection,
   }
 }
 
-Result<std::vector<ModelKey>> model_keys(SqliteConnection& connection,
-                                         std::int64_t collection_row) {
-  Result<SqliteStatement> select = connection.prepare(
-      "SELECT id, external_id, label FROM models WHERE collection_id = ?1 ORDER BY external_id");
-  if (!select) return select.error();
-  select->bind_int64(1, collection_row);
-  std::vector<ModelKey> keys;
-  for (;;) {
-    Result<bool> row = select->step();
-    if (!row) return row.error();
-    if (!*row) return keys;
-    keys.push_back({select->column_int64(0), select->column_text(1), select->column_text(2)});
-  }
-}
-
 Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
                                                  std::int64_t collection_row) {
   Result<SqliteStatement> select = connection.prepare(

@@ -45,7 +45,6 @@ Result<std::optional<FoundModel>> find_model(SqliteConnection& connection,
 Result<std::vector<ModelSummary>> model_page(SqliteConnection& connection,
                                              std::int64_t collection_row, std::int64_t offset,
                                              std::int64_t limit);
-Result<std::vector<ModelKey>> model_keys(SqliteConnection& connection, std::int64_t collection_row);
 Result<std::optional<CompressedMesh>> find_mesh(SqliteConnection& connection,
                                                 std::int64_t collection_row, const std::string& id);
 

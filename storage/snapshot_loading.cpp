@@ -9,6 +9,7 @@
 #include "storage/model_check_table.h"
 #include "storage/model_rows.h"
 #include "storage/model_table.h"
+#include "storage/spectrum_table.h"
 
 namespace reebdex {
 namespace {
@@ -18,13 +19,15 @@ namespace {
 // sets) the other half (docs/storage.md, Start).
 constexpr std::size_t kModelsPerBatch = 2048;
 
-struct SnapshotReaders {
-  ChartReader charts;
-  SpectrumReader spectra;
-  ModelCheckReader checks;
-};
+// Each model's key, spectrum and checksum come from one statement over the collection, its
+// charts from one lookup a model: three lookups a model before, the half of a load that reads.
+constexpr const char* kSelectModels =
+    "SELECT m.id, m.external_id, m.label, s.eigenvalues, k.checksum FROM models m "
+    "LEFT JOIN spectra s ON s.model_id = m.id LEFT JOIN model_checks k ON k.model_id = m.id "
+    "WHERE m.collection_id = ?1 ORDER BY m.external_id";
 
 struct ReadModel {
+  ModelKey key;
   ModelRows rows;
   std::optional<std::int64_t> checksum;
 };
@@ -62,47 +65,71 @@ BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const Re
   return built;
 }
 
-// Errors are the file's (SQLite cannot read it), which refuse the whole index.
-Result<std::vector<ReadModel>> read_batch(SnapshotReaders& readers,
-                                          std::span<const ModelKey> keys) {
-  std::vector<ReadModel> out(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    Result<ModelRows> rows = read_model_rows(readers.charts, readers.spectra, keys[i].row);
+// The next models of `models` (at most kModelsPerBatch), `ended` once it has none left: stepping
+// a finished statement again would start it over. Errors are the file's (SQLite cannot read it),
+// which refuse the whole index.
+Result<std::vector<ReadModel>> read_batch(SqliteStatement& models, ChartReader& charts,
+                                          bool& ended) {
+  std::vector<ReadModel> out;
+  while (out.size() < kModelsPerBatch) {
+    Result<bool> row = models.step();
+    if (!row) return row.error();
+    if (!*row) {
+      ended = true;
+      break;
+    }
+    ReadModel m;
+    m.key = {models.column_int64(0), models.column_text(1), models.column_text(2)};
+    Result<std::vector<double>> spectrum = decode_spectrum(
+        models.column_is_null(3) ? std::nullopt
+                                 : std::optional<std::string_view>(models.column_blob(3)),
+        m.key.row);
+    if (!models.column_is_null(4)) m.checksum = models.column_int64(4);
+    Result<ModelRows> rows = read_model_rows(charts, m.key.row, std::move(spectrum));
     if (!rows) return rows.error();
-    Result<std::optional<std::int64_t>> checksum = readers.checks.checksum_of(keys[i].row);
-    if (!checksum) return checksum.error();
-    out[i] = {std::move(*rows), *checksum};
+    m.rows = std::move(*rows);
+    out.push_back(std::move(m));
   }
   return out;
 }
 
-// Every model of the collection built, in key order: batch n+1 is read while batch n is built.
-Result<std::vector<BuiltModel>> read_and_build(SnapshotReaders& readers, const CollectionRow& row,
-                                               const std::vector<ModelKey>& keys) {
-  std::vector<BuiltModel> built(keys.size());
+// Every model of the collection, in id order, checked and built: batch n+1 is read while batch n
+// is built.
+Result<std::vector<std::pair<ModelKey, BuiltModel>>> read_and_build(SqliteConnection& connection,
+                                                                    ChartReader& charts,
+                                                                    const CollectionRow& row) {
+  Result<SqliteStatement> models = connection.prepare(kSelectModels);
+  if (!models) return models.error();
+  models->bind_int64(1, row.row);
+  std::vector<std::vector<std::pair<ModelKey, BuiltModel>>> batches;
   std::future<void> building;
-  const std::span<const ModelKey> all(keys);
-  for (std::size_t begin = 0; begin < keys.size(); begin += kModelsPerBatch) {
-    const std::size_t count = std::min(kModelsPerBatch, keys.size() - begin);
-    Result<std::vector<ReadModel>> batch = read_batch(readers, all.subspan(begin, count));
+  for (bool ended = false; !ended;) {
+    Result<std::vector<ReadModel>> batch = read_batch(*models, charts, ended);
     if (building.valid()) building.get();
     if (!batch) return batch.error();
-    building = std::async(std::launch::async, [&, begin, read = std::move(*batch)] {
-      for (std::size_t i = 0; i < read.size(); ++i)
-        built[begin + i] = build_model(row, keys[begin + i], read[i]);
-    });
+    if (batch->empty()) break;
+    batches.emplace_back(batch->size());
+    building = std::async(std::launch::async,
+                          [&row, &out = batches.back(), read = std::move(*batch)]() mutable {
+                            for (std::size_t i = 0; i < read.size(); ++i) {
+                              BuiltModel built = build_model(row, read[i].key, read[i]);
+                              out[i] = {std::move(read[i].key), std::move(built)};
+                            }
+                          });
   }
   if (building.valid()) building.get();
-  return built;
+  std::vector<std::pair<ModelKey, BuiltModel>> all;
+  for (auto& b : batches)
+    for (auto& m : b) all.push_back(std::move(m));
+  return all;
 }
 
 Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnection& connection,
-                                                                  SnapshotReaders& readers,
+                                                                  ChartReader& chart_reader,
                                                                   const CollectionRow& row,
                                                                   std::int64_t lost) {
-  Result<std::vector<ModelKey>> keys = model_keys(connection, row.row);
-  if (!keys) return keys.error();
-  Result<std::vector<BuiltModel>> built = read_and_build(readers, row, *keys);
+  Result<std::vector<std::pair<ModelKey, BuiltModel>>> built =
+      read_and_build(connection, chart_reader, row);
   if (!built) return built.error();
   auto collection = std::make_shared<CollectionSnapshot>();
   collection->name = row.info.name;
@@ -111,18 +138,17 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
   collection->lost_models = lost;
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;
-  ids.reserve(keys->size());
-  labels.reserve(keys->size());
-  charts.reserve(keys->size());
-  for (std::size_t i = 0; i < keys->size(); ++i) {
-    ModelKey& key = (*keys)[i];
-    if ((*built)[i].damage) {
-      collection->damaged.push_back({std::move(key.id), std::move(*(*built)[i].damage)});
+  ids.reserve(built->size());
+  labels.reserve(built->size());
+  charts.reserve(built->size());
+  for (auto& [key, model] : *built) {
+    if (model.damage) {
+      collection->damaged.push_back({std::move(key.id), std::move(*model.damage)});
       continue;
     }
     ids.push_back(std::move(key.id));
     labels.push_back(std::move(key.label));
-    charts.push_back(std::move((*built)[i].set));
+    charts.push_back(std::move(model.set));
   }
   collection->models =
       ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts));
@@ -136,18 +162,13 @@ Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& con
   if (!rows) return rows.error();
   Result<ChartReader> charts = ChartReader::prepare(connection);
   if (!charts) return charts.error();
-  Result<SpectrumReader> spectra = SpectrumReader::prepare(connection);
-  if (!spectra) return spectra.error();
-  Result<ModelCheckReader> checks = ModelCheckReader::prepare(connection);
-  if (!checks) return checks.error();
   Result<std::map<std::int64_t, std::int64_t>> lost = lost_models(connection);
   if (!lost) return lost.error();
-  SnapshotReaders readers{std::move(*charts), std::move(*spectra), std::move(*checks)};
   auto snapshot = std::make_shared<IndexSnapshot>();
   for (const CollectionRow& row : *rows) {
     const auto lost_here = lost->find(row.row);
     Result<std::shared_ptr<const CollectionSnapshot>> collection =
-        load_collection(connection, readers, row, lost_here == lost->end() ? 0 : lost_here->second);
+        load_collection(connection, *charts, row, lost_here == lost->end() ? 0 : lost_here->second);
     if (!collection) return collection.error();
     snapshot->collections.push_back(std::move(*collection));
   }

@@ -50,6 +50,12 @@ Result<std::vector<double>> decode_eigenvalues(std::string_view blob, std::int64
 
 }  // namespace
 
+Result<std::vector<double>> decode_spectrum(const std::optional<std::string_view>& blob,
+                                            std::int64_t model_row) {
+  if (!blob) return std::vector<double>{};
+  return decode_eigenvalues(*blob, model_row);
+}
+
 Result<bool> write_spectrum(SqliteConnection& connection, std::int64_t model_row,
                             const std::vector<double>& eigenvalues) {
   // What a load would refuse is never written (core gives none such: laplace_spectrum.h).
@@ -80,8 +86,8 @@ Result<std::vector<double>> SpectrumReader::spectrum_of(std::int64_t model_row) 
   statement_.bind_int64(1, model_row);
   Result<bool> row = statement_.step();
   if (!row) return row.error();
-  Result<std::vector<double>> eigenvalues = std::vector<double>{};
-  if (*row) eigenvalues = decode_eigenvalues(statement_.column_blob(0), model_row);
+  Result<std::vector<double>> eigenvalues = decode_spectrum(
+      *row ? std::optional<std::string_view>(statement_.column_blob(0)) : std::nullopt, model_row);
   statement_.reset();  // releases the read of the table
   return eigenvalues;
 }

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "core/base/result.h"
@@ -16,6 +18,12 @@ namespace reebdex {
 // not positive and finite (which a load would refuse).
 Result<bool> write_spectrum(SqliteConnection& connection, std::int64_t model_row,
                             const std::vector<double>& eigenvalues);
+
+// A spectra row's BLOB as eigenvalues (none: the model has no row, an empty spectrum).
+// "model_damaged" for a BLOB whose length is not a multiple of 8 bytes, or a value that is not a
+// positive finite number.
+Result<std::vector<double>> decode_spectrum(const std::optional<std::string_view>& blob,
+                                            std::int64_t model_row);
 
 // Reads the spectra of one model after another with one prepared statement.
 class SpectrumReader {
