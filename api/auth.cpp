@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -94,6 +95,15 @@ Result<std::string> read_key_file(const std::string& path) {
   const std::string key(trim(content.str()));
   if (key.empty()) return make_error("invalid_parameter", "key file " + path + " is empty");
   if (auto problem = check_key(key, "key file " + path)) return *problem;
+  return key;
+}
+
+Result<std::string> key_from(const std::string& file, const char* variable) {
+  if (!file.empty()) return read_key_file(file);
+  const char* env = std::getenv(variable);
+  if (!env) return std::string();
+  const std::string key(trim(env));
+  if (auto problem = check_key(key, variable)) return *problem;
   return key;
 }
 

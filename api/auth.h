@@ -55,5 +55,8 @@ bool constant_time_equal(std::string_view a, std::string_view b);
 // A key file's content without its trailing newline and blanks; an error if it is unreadable or
 // empty.
 Result<std::string> read_key_file(const std::string& path);
+// A key from its file (read_key_file) when one is named, else from the environment variable
+// (surrounding blanks ignored); empty when neither is set.
+Result<std::string> key_from(const std::string& file, const char* variable);
 
 }  // namespace reebdex

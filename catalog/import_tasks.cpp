@@ -43,6 +43,11 @@ struct ImportTasks::Task {
   std::vector<ImportFailure> failures;
   std::thread runner;
 
+  bool has_ended() const {
+    std::lock_guard<std::mutex> lock(mutex);
+    return state != TaskState::running;
+  }
+
   TaskReport report() const {
     std::lock_guard<std::mutex> lock(mutex);
     TaskReport r;
@@ -80,7 +85,7 @@ Result<TaskReport> ImportTasks::start(const std::string& collection,
     // Ended tasks beyond the kept number go, oldest first.
     std::vector<std::shared_ptr<Task>> ended;
     for (const auto& [id, t] : tasks_)
-      if (t->report().state != TaskState::running) ended.push_back(t);
+      if (t->has_ended()) ended.push_back(t);
     if (tasks_.size() - ended.size() >= kMaxRunningImports)
       return make_error("imports_busy", std::to_string(kMaxRunningImports) +
                                             " imports are running: wait for one to end");

@@ -5,13 +5,13 @@
 // (server/remote_import.h).
 #include <atomic>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
+#include "api/auth.h"
 #include "catalog/catalog.h"
 #include "core/base/parallel_for.h"
 #include "server/command_app.h"
@@ -105,23 +105,11 @@ std::optional<int> parse_index_arguments(int argc, char** argv, IndexArguments& 
   return std::nullopt;
 }
 
-// The admin key for --url: the file's first line, else REEBDEX_ADMIN_KEY, else none.
-std::optional<std::string> admin_key(const IndexArguments& args) {
-  if (args.key_file.empty()) {
-    const char* env = std::getenv("REEBDEX_ADMIN_KEY");
-    return std::string(env ? env : "");
-  }
-  std::ifstream in(args.key_file);
-  std::string key;
-  if (!in || !std::getline(in, key)) return std::nullopt;
-  while (!key.empty() && (key.back() == '\r' || key.back() == ' ')) key.pop_back();
-  return key;
-}
-
 int run_remote_index(const IndexArguments& args, const std::map<std::string, std::string>& labels) {
-  const std::optional<std::string> key = admin_key(args);
+  // As `serve` reads its admin key: the file, else REEBDEX_ADMIN_KEY, else none.
+  const Result<std::string> key = key_from(args.key_file, "REEBDEX_ADMIN_KEY");
   if (!key) {
-    std::fprintf(stderr, "reebdex: cannot read the key file %s\n", args.key_file.c_str());
+    std::fprintf(stderr, "reebdex: %s\n", key.error().message.c_str());
     return 1;
   }
   const MeshFileSearch found = find_mesh_files(args.paths);

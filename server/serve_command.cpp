@@ -6,10 +6,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -27,18 +25,6 @@
 
 namespace reebdex {
 namespace {
-
-// A key from its file, or else from the environment; empty when neither is set.
-Result<std::string> key_from(const std::string& file, const char* variable) {
-  if (!file.empty()) return read_key_file(file);
-  const char* env = std::getenv(variable);
-  if (!env) return std::string();
-  std::string key = env;
-  while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
-  while (!key.empty() && std::isspace(static_cast<unsigned char>(key.front()))) key.erase(0, 1);
-  if (auto problem = check_key(key, variable)) return *problem;
-  return key;
-}
 
 void log_line(const std::string& line) {
   std::fprintf(stderr, "%s\n", line.c_str());

@@ -93,15 +93,16 @@ Result<std::vector<ReadModel>> read_batch(SqliteStatement& models, ChartReader& 
   return out;
 }
 
-// Every model of the collection, in id order, checked and built: batch n+1 is read while batch n
-// is built.
-Result<std::vector<std::pair<ModelKey, BuiltModel>>> read_and_build(SqliteConnection& connection,
-                                                                    ChartReader& charts,
-                                                                    const CollectionRow& row) {
+using BuiltBatch = std::vector<std::pair<ModelKey, BuiltModel>>;
+
+// Every model of the collection, in id order in batches, checked and built: batch n+1 is read
+// while batch n is built.
+Result<std::vector<BuiltBatch>> read_and_build(SqliteConnection& connection, ChartReader& charts,
+                                               const CollectionRow& row) {
   Result<SqliteStatement> models = connection.prepare(kSelectModels);
   if (!models) return models.error();
   models->bind_int64(1, row.row);
-  std::vector<std::vector<std::pair<ModelKey, BuiltModel>>> batches;
+  std::vector<BuiltBatch> batches;
   std::future<void> building;
   for (bool ended = false; !ended;) {
     Result<std::vector<ReadModel>> batch = read_batch(*models, charts, ended);
@@ -118,19 +119,17 @@ Result<std::vector<std::pair<ModelKey, BuiltModel>>> read_and_build(SqliteConnec
                           });
   }
   if (building.valid()) building.get();
-  std::vector<std::pair<ModelKey, BuiltModel>> all;
-  for (auto& b : batches)
-    for (auto& m : b) all.push_back(std::move(m));
-  return all;
+  return batches;
 }
 
 Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnection& connection,
                                                                   ChartReader& chart_reader,
                                                                   const CollectionRow& row,
                                                                   std::int64_t lost) {
-  Result<std::vector<std::pair<ModelKey, BuiltModel>>> built =
-      read_and_build(connection, chart_reader, row);
-  if (!built) return built.error();
+  Result<std::vector<BuiltBatch>> batches = read_and_build(connection, chart_reader, row);
+  if (!batches) return batches.error();
+  std::size_t models = 0;
+  for (const BuiltBatch& b : *batches) models += b.size();
   auto collection = std::make_shared<CollectionSnapshot>();
   collection->name = row.info.name;
   collection->settings = row.info.settings;
@@ -138,18 +137,19 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
   collection->lost_models = lost;
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;
-  ids.reserve(built->size());
-  labels.reserve(built->size());
-  charts.reserve(built->size());
-  for (auto& [key, model] : *built) {
-    if (model.damage) {
-      collection->damaged.push_back({std::move(key.id), std::move(*model.damage)});
-      continue;
+  ids.reserve(models);
+  labels.reserve(models);
+  charts.reserve(models);
+  for (BuiltBatch& batch : *batches)
+    for (auto& [key, model] : batch) {
+      if (model.damage) {
+        collection->damaged.push_back({std::move(key.id), std::move(*model.damage)});
+        continue;
+      }
+      ids.push_back(std::move(key.id));
+      labels.push_back(std::move(key.label));
+      charts.push_back(std::move(model.set));
     }
-    ids.push_back(std::move(key.id));
-    labels.push_back(std::move(key.label));
-    charts.push_back(std::move(model.set));
-  }
   collection->models =
       ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts));
   return std::shared_ptr<const CollectionSnapshot>(std::move(collection));
