@@ -100,9 +100,21 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   });
   std::vector<int> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = int(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
+  const auto before = [&](int a, int b) {
     return bound[std::size_t(a)] < bound[std::size_t(b)] || (bound[a] == bound[b] && a < b);
-  });
+  };
+  // Put in bound order as far as the refinement reaches, not whole: it stops after a few percent
+  // of the models, and sorting a million of them took a tenth of a query. order[0, sorted) is
+  // sorted and holds the smallest; each extension at least doubles it.
+  std::size_t sorted = 0;
+  const auto sorted_to = [&](std::size_t at) {
+    if (at < sorted) return;
+    const std::size_t end = std::min(n, std::max(at + 1, 2 * sorted + 1024));
+    std::nth_element(order.begin() + std::ptrdiff_t(sorted),
+                     order.begin() + std::ptrdiff_t(end - 1), order.end(), before);
+    std::sort(order.begin() + std::ptrdiff_t(sorted), order.begin() + std::ptrdiff_t(end), before);
+    sorted = end;
+  };
   // Refined in bound order until the next bound is above the k-th best: every model left has a
   // distance at least its bound, so none of them can enter the answer, not even on a tie.
   std::vector<Scored> best;
@@ -110,6 +122,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::vector<double> exact;
   std::size_t next = 0, refined = 0;
   const auto beaten = [&](std::size_t at) {
+    sorted_to(at);
     return top == 0 || (best.size() == top && bound[std::size_t(order[at])] > best.back().first);
   };
   while (next < n && !beaten(next)) {
