@@ -25,6 +25,7 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)  # the models' thumbnails (core/drawing/png_bytes.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(CLI11 2.1 CONFIG REQUIRED)  # the command line of the reebdex executable
@@ -66,7 +67,7 @@ if(REEBDEX_FUZZ)
 endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
-                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra)
+                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra PNG::PNG)
 
 # storage/: the SQLite index and the in-memory snapshot. No HTTP.
 file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)

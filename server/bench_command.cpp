@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/drawing/chart_thumbnail.h"
 #include "core/mesh/mesh_writing.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "server/command_app.h"
@@ -30,16 +31,23 @@ struct BenchArguments {
   SettingTexts settings;
 };
 
-constexpr int kStages = 13;
-const char* kStageNames[kStages] = {
-    "read",     "simplify",   "clean",  "connectivity", "geodesic setup", "feature pts", "f",
-    "critical", "Reeb graph", "charts", "signatures",   "spectrum",       "total"};
+// The analysis's stages and their total, then the thumbnail a write makes from the analysis
+// (core/drawing/chart_thumbnail.h), which is not part of the analysis.
+constexpr int kStages = 14, kTotal = 12;
+const char* kStageNames[kStages] = {"read",           "simplify",    "clean",      "connectivity",
+                                    "geodesic setup", "feature pts", "f",          "critical",
+                                    "Reeb graph",     "charts",      "signatures", "spectrum",
+                                    "total",          "thumbnail"};
 
 std::array<double, kStages> stage_times(const MeshAnalysis& a) {
   const StageTimings& t = a.signature.timings_ms;
+  const auto start = std::chrono::steady_clock::now();
+  (void)chart_thumbnail_png(a.clean.mesh, a.signature);
+  const double thumbnail_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return {a.read_ms,        a.simplify_ms,    a.clean_ms,        t.connectivity, t.geodesic_setup,
           t.feature_points, t.morse_function, t.critical_points, t.reeb_graph,   t.charts,
-          t.signatures,     a.spectrum_ms,    a.total_ms()};
+          t.signatures,     a.spectrum_ms,    a.total_ms(),      thumbnail_ms};
 }
 
 double median(std::vector<double> v) {
@@ -172,7 +180,7 @@ int run_bench(const BenchArguments& args) {
     std::printf("| %s | %d |", name.c_str(), vertices);
     for (int i = 0; i < kStages; ++i) std::printf(" %.2f |", median(samples[i]));
     std::printf("\n");
-    timed.push_back({name, vertices, median(samples[kStages - 1])});
+    timed.push_back({name, vertices, median(samples[kTotal])});
     if (args.check_gaps) {
       std::printf("longest gap between deadline checks: %.1f ms, ending %.0f ms into a run\n",
                   longest_gap_ms, gap_end_ms);

@@ -1,0 +1,28 @@
+#include "core/drawing/png_bytes.h"
+
+#include <png.h>
+
+namespace reebdex {
+
+Result<std::string> png_bytes(const RgbaImage& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.pixels.size() != std::size_t(4) * std::size_t(image.width) * std::size_t(image.height))
+    return make_error("png_failed", "an image of " + std::to_string(image.width) + " x " +
+                                        std::to_string(image.height) + " pixels without them");
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = png_uint_32(image.width);
+  png.height = png_uint_32(image.height);
+  png.format = PNG_FORMAT_RGBA;
+  // First the size (a null buffer asks for it), then the bytes: libpng's two-call protocol.
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&png, nullptr, &size, 0, image.pixels.data(), 0, nullptr))
+    return make_error("png_failed", std::string("libpng: ") + png.message);
+  std::string out(size, '\0');
+  if (!png_image_write_to_memory(&png, out.data(), &size, 0, image.pixels.data(), 0, nullptr))
+    return make_error("png_failed", std::string("libpng: ") + png.message);
+  out.resize(size);
+  return out;
+}
+
+}  // namespace reebdex
