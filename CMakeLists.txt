@@ -72,7 +72,8 @@ target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} mesh
 # storage/: the SQLite index and the in-memory snapshot. No HTTP.
 file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)
 add_library(reebdex_storage STATIC ${REEBDEX_STORAGE_SOURCES})
-target_link_libraries(reebdex_storage PUBLIC reebdex_core SQLite::SQLite3 ZLIB::ZLIB)
+target_link_libraries(reebdex_storage PUBLIC reebdex_core SQLite::SQLite3 ZLIB::ZLIB
+                      PRIVATE nlohmann_json::nlohmann_json)  # payloads (storage/model_payload)
 
 # catalog/: the use cases (collections, models, searches, reindexing), one call each for the
 # API and the command line. No HTTP.
@@ -82,7 +83,16 @@ target_link_libraries(reebdex_catalog PUBLIC reebdex_core reebdex_storage)
 
 # api/: routes, JSON codecs, auth, limits. Thin: parse, call the catalog, serialise.
 file(GLOB_RECURSE REEBDEX_API_SOURCES CONFIGURE_DEPENDS api/*.cpp)
-add_library(reebdex_api STATIC ${REEBDEX_API_SOURCES})
+# The contract the daemon serves (GET /v1/openapi.yaml, .json), made from api/openapi.yaml.
+find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
+set(REEBDEX_OPENAPI_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/openapi_document.cpp)
+add_custom_command(OUTPUT ${REEBDEX_OPENAPI_SOURCE}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+                   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed-openapi
+                           ${CMAKE_CURRENT_SOURCE_DIR}/api/openapi.yaml ${REEBDEX_OPENAPI_SOURCE}
+                   DEPENDS api/openapi.yaml scripts/embed-openapi
+                   COMMENT "Embedding api/openapi.yaml")
+add_library(reebdex_api STATIC ${REEBDEX_API_SOURCES} ${REEBDEX_OPENAPI_SOURCE})
 target_link_libraries(reebdex_api PUBLIC reebdex_catalog reebdex_core reebdex_storage
                       nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 # cpp-httplib's and nlohmann::json's headers were most of each api/ file's compile time: parsed

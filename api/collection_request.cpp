@@ -55,4 +55,14 @@ Result<std::string> parse_alias_request(std::string_view body) {
   return collection->get<std::string>();
 }
 
+Result<SharedPayload> parse_payload_request(std::string_view body) {
+  Result<json> request = json_object(body, "{\"payload\": {...}}");
+  if (!request) return request.error();
+  const auto payload = request->find("payload");
+  if (payload == request->end() || !(payload->is_object() || payload->is_null()))
+    return make_error("invalid_payload", "\"payload\" must be a JSON object, or null to remove it");
+  if (payload->is_null()) return SharedPayload();
+  return parse_payload(payload->dump());
+}
+
 }  // namespace reebdex

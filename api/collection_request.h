@@ -1,6 +1,7 @@
 // The JSON bodies of POST /v1/collections, {"name": "...", "settings": {...}}, of
-// PATCH /v1/collections/{c}, {"settings": {...}}, and of PUT /v1/aliases/{a}, parsed into what the
-// routes need. Other members are ignored. Never throws, whatever the bytes.
+// PATCH /v1/collections/{c}, {"settings": {...}}, of PUT /v1/aliases/{a} and of
+// PATCH /v1/collections/{c}/models/{id}, {"payload": {...}}, parsed into what the routes need.
+// Other members are ignored. Never throws, whatever the bytes.
 #pragma once
 
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "core/base/result.h"
 #include "core/pipeline/collection_settings.h"
+#include "storage/model_payload.h"
 
 namespace reebdex {
 
@@ -26,5 +28,8 @@ Result<SettingTexts> parse_settings_request(std::string_view body);
 // The body of PUT /v1/aliases/{name}, {"collection": "..."}: the collection's name
 // ("invalid_name" when missing or not a string).
 Result<std::string> parse_alias_request(std::string_view body);
+// The body of PATCH .../models/{id}, {"payload": {...} or null}: the new payload (null: none).
+// "invalid_payload" when "payload" is missing, neither an object nor null, or too large.
+Result<SharedPayload> parse_payload_request(std::string_view body);
 
 }  // namespace reebdex

@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 76> kTable{{
+constexpr std::array<CodeStatus, 78> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -21,6 +21,7 @@ constexpr std::array<CodeStatus, 76> kTable{{
     {"invalid_id", 400},
     {"invalid_path", 400},
     {"invalid_setting", 400},
+    {"invalid_payload", 400},
     {"mesh_missing", 400},
     {"mesh_empty", 400},
     {"mesh_parse_error", 400},
@@ -40,6 +41,7 @@ constexpr std::array<CodeStatus, 76> kTable{{
     {"collection_not_found", 404},
     {"model_not_found", 404},
     {"alias_not_found", 404},
+    {"thumbnail_missing", 404},
     {"task_not_found", 404},
     {"web_page_not_built", 404},
     {"web_file_not_found", 404},

@@ -26,21 +26,37 @@ nlohmann::json model_summary_to_json(const ModelSummary& m) {
           {"surface_area", m.surface_area},
           {"content_hash", m.content_hash},
           {"signature_version", m.signature_version},
-          {"created_at", m.created_at}};
+          {"created_at", m.created_at},
+          {"payload", payload_to_json(m.payload)}};
 }
 
-nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts) {
+nlohmann::json payload_to_json(const SharedPayload& payload) {
+  // Stored as nlohmann::json::dump() wrote it: it parses.
+  return payload ? nlohmann::json::parse(payload->json) : nlohmann::json::object();
+}
+
+nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts, bool signatures) {
   std::vector<const StoredChart*> all;
   for (const StoredChart& c : charts) all.push_back(&c);
   std::sort(all.begin(), all.end(),
             [](const StoredChart* a, const StoredChart* b) { return a->chart_id < b->chart_id; });
   nlohmann::json out = nlohmann::json::array();
-  for (const StoredChart* c : all)
+  for (const StoredChart* c : all) {
+    // As analysis_to_json shows an analysis's charts, from what the index keeps of them.
+    nlohmann::json perimeters = nlohmann::json::array();
+    if (c->perimeter_short) perimeters.push_back(*c->perimeter_short);
+    if (c->perimeter_long) perimeters.push_back(*c->perimeter_long);
+    const bool disk = c->type == ChartType::disk;
     out.push_back({{"id", c->chart_id},
-                   {"type", c->type == ChartType::disk ? "disk" : "annulus"},
+                   {"type", disk ? "disk" : "annulus"},
+                   {"arc", c->chart_id},
                    {"area_ratio", c->area_ratio},
                    {"f_span_ratio", c->f_span_ratio},
-                   {"signature", c->samples}});
+                   {"boundary_perimeters", perimeters},
+                   {"face_count", c->face_count},
+                   {"euler_characteristic", disk ? 1 : 0}});
+    if (signatures) out.back()["signature"] = c->samples;
+  }
   return out;
 }
 
@@ -66,12 +82,14 @@ nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
                          {"distance", m.distance}});
     // The parts of the distance; no spectral part for a model analysed without a spectrum.
     const bool has_spectrum = r.spectral != kNoSpectralDistance;
-    results.push_back({{"id", collection.models.id(std::size_t(r.index))},
-                       {"label", collection.models.label(std::size_t(r.index))},
-                       {"distance", r.distance},
-                       {"rcu", r.rcu},
-                       {"spectral", has_spectrum ? nlohmann::json(r.spectral) : nlohmann::json()},
-                       {"matches", matches}});
+    results.push_back(
+        {{"id", collection.models.id(std::size_t(r.index))},
+         {"label", collection.models.label(std::size_t(r.index))},
+         {"payload", payload_to_json(collection.models.payload(std::size_t(r.index)))},
+         {"distance", r.distance},
+         {"rcu", r.rcu},
+         {"spectral", has_spectrum ? nlohmann::json(r.spectral) : nlohmann::json()},
+         {"matches", matches}});
   }
   return results;
 }

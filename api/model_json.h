@@ -17,9 +17,11 @@ nlohmann::json collection_to_json(const CollectionInfo& info);
 // {"id", "label", "vertices", "faces", "genus", "chart_count", "surface_area", "content_hash",
 //  "signature_version", "created_at"}
 nlohmann::json model_summary_to_json(const ModelSummary& model);
-// [{"id", "type", "area_ratio", "f_span_ratio", "signature"}] in chart id order: a model's charts
-// as stored (the snapshot keeps their samples in its chart metric's scale).
-nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts);
+// The payload object; {} for none.
+nlohmann::json payload_to_json(const SharedPayload& payload);
+// A model's charts as stored, in chart id order, with the fields analysis_to_json gives a chart
+// ("signature", the 64 samples, only when `signatures`: they are most of a model's answer).
+nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts, bool signatures);
 // What a search says of its query mesh: {"vertices", "faces", "genus", "surface_area", "charts",
 // "disks", "annuli", "repairs"}.
 nlohmann::json query_to_json(const MeshAnalysis& analysis, const ChartSet& charts);

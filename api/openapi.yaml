@@ -110,6 +110,29 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
 
+  /v1/openapi.yaml:
+    get:
+      tags: [service]
+      summary: this contract, as YAML (no key needed)
+      security: []
+      responses:
+        "200":
+          description: api/openapi.yaml, as built into the daemon
+          content:
+            application/yaml:
+              schema: {type: string}
+  /v1/openapi.json:
+    get:
+      tags: [service]
+      summary: this contract, as JSON (no key needed)
+      security: []
+      responses:
+        "200":
+          description: the same document as JSON
+          content:
+            application/json:
+              schema: {type: object}
+
   /v1/collections:
     get:
       tags: [collections]
@@ -274,6 +297,8 @@ paths:
       parameters:
         - {name: id, in: query, schema: {type: string}}
         - {name: label, in: query, schema: {type: string}}
+        - $ref: "#/components/parameters/payload"
+        - $ref: "#/components/parameters/signatures"
         - $ref: "#/components/parameters/format"
         - $ref: "#/components/parameters/filename"
       requestBody: {$ref: "#/components/requestBodies/Mesh"}
@@ -302,8 +327,11 @@ paths:
       tags: [models]
       summary: a model's summary and the charts ranking uses
       description: |
-        The charts as stored (their samples as analysed). A model whose rows are damaged, and so
-        left out of ranking, has `damaged` (why) instead of `charts`.
+        The charts as stored (their samples as analysed, with ?signatures=1). A model whose rows
+        are damaged, and so left out of ranking, has `damaged` (why) instead of `charts`. A write's
+        answer and this one agree field for field.
+      parameters:
+        - $ref: "#/components/parameters/signatures"
       responses:
         "200":
           description: the model
@@ -316,7 +344,7 @@ paths:
                     properties:
                       charts:
                         type: array
-                        items: {$ref: "#/components/schemas/RankingChart"}
+                        items: {$ref: "#/components/schemas/Chart"}
                       damaged: {type: string, description: why ranking leaves it out}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
@@ -326,6 +354,8 @@ paths:
       summary: add or replace a mesh (admin key)
       parameters:
         - {name: label, in: query, schema: {type: string}}
+        - $ref: "#/components/parameters/payload"
+        - $ref: "#/components/parameters/signatures"
         - $ref: "#/components/parameters/format"
         - $ref: "#/components/parameters/filename"
       requestBody: {$ref: "#/components/requestBodies/Mesh"}
@@ -349,6 +379,30 @@ paths:
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
+    patch:
+      tags: [models]
+      summary: change a model's payload (admin key)
+      description: Nothing is analysed; the model's charts stay as they are.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [payload]
+              properties:
+                payload: {type: object, nullable: true, description: "the new payload; null removes it"}
+      responses:
+        "200":
+          description: the model with its new payload
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/ModelSummary"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
     delete:
       tags: [models]
       summary: delete a model (admin key)
@@ -384,6 +438,9 @@ paths:
       summary: rank the collection against a stored model (itself left out)
       parameters:
         - $ref: "#/components/parameters/k"
+        - $ref: "#/components/parameters/offset"
+        - $ref: "#/components/parameters/label_filter"
+        - $ref: "#/components/parameters/payload_filter"
       responses:
         "200":
           description: the k nearest models
@@ -392,6 +449,8 @@ paths:
               schema:
                 type: object
                 properties:
+                  collection: {type: string, description: the collection ranked (an alias's target)}
+                  offset: {type: integer}
                   results:
                     type: array
                     items: {$ref: "#/components/schemas/RankedModel"}
@@ -446,14 +505,44 @@ paths:
         "500": {$ref: "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
 
+  /v1/collections/{collection}/models/{id}/thumbnail.png:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+      - $ref: "#/components/parameters/id"
+    get:
+      tags: [models]
+      summary: the model's thumbnail, made when it was stored
+      description: |
+        A 128 x 128 PNG of the model's Reeb charts (each in its colour, transparent around the
+        shape), made from the analysis when the model is stored or reindexed and stored with it:
+        showing it costs no analysis. Models stored before thumbnails existed answer 404
+        thumbnail_missing until a reindex.
+      responses:
+        "200":
+          description: the picture
+          content:
+            image/png:
+              schema: {type: string, format: binary}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "500": {$ref: "#/components/responses/Error"}
+
   /v1/collections/{collection}/search:
     parameters:
       - $ref: "#/components/parameters/collection"
     post:
       tags: [search]
       summary: rank the collection against an uploaded mesh (nothing stored)
+      description: |
+        `offset` and `k` page through the ranking; `label` and `filter` narrow the models ranked
+        before the top k is taken, so a filtered answer is exact: the k nearest of the models
+        admitted. A request without a body (no Content-Length, not chunked) is 400 mesh_missing.
       parameters:
         - $ref: "#/components/parameters/k"
+        - $ref: "#/components/parameters/offset"
+        - $ref: "#/components/parameters/label_filter"
+        - $ref: "#/components/parameters/payload_filter"
         - $ref: "#/components/parameters/format"
         - $ref: "#/components/parameters/filename"
         - $ref: "#/components/parameters/geometry"
@@ -466,6 +555,8 @@ paths:
               schema:
                 type: object
                 properties:
+                  collection: {type: string, description: the collection ranked (an alias's target)}
+                  offset: {type: integer}
                   results:
                     type: array
                     items: {$ref: "#/components/schemas/RankedModel"}
@@ -769,6 +860,41 @@ components:
       name: k
       in: query
       schema: {type: integer, minimum: 1, maximum: 1000, default: 10}
+    offset:
+      name: offset
+      in: query
+      description: ranked answers skipped before the k returned (a search's next page)
+      schema: {type: integer, minimum: 0, maximum: 10000, default: 0}
+    label_filter:
+      name: label
+      in: query
+      description: only models with one of these labels are ranked (repeatable)
+      schema: {type: array, items: {type: string}}
+      style: form
+      explode: true
+    payload_filter:
+      name: filter
+      in: query
+      description: |
+        key:value (split at the first ':'): only models whose payload's top-level member `key`
+        holds `value` are ranked: a string equal to it, or a number, true, false or null written
+        so in JSON (filter=price:4 matches 4 and "4"). Objects and arrays match nothing.
+        Repeatable: every filter must hold.
+      schema: {type: array, items: {type: string}}
+      style: form
+      explode: true
+    signatures:
+      name: signatures
+      in: query
+      description: 1 or true adds each chart's "signature" (its 64 samples, most of the answer)
+      schema: {type: string, enum: ["0", "1", "false", "true"]}
+    payload:
+      name: payload
+      in: query
+      description: |
+        the model's payload, a JSON object of at most 16384 bytes (compact), or the multipart field
+        "payload"; 400 invalid_payload otherwise. Without it a replaced model keeps its payload.
+      schema: {type: string}
     format:
       name: format
       in: query
@@ -804,12 +930,12 @@ components:
     Error:
       description: |
         An error. Codes and statuses (api/error_status.cpp): 400 bad_request, invalid_json,
-        invalid_parameter, invalid_name, invalid_id, invalid_path, invalid_setting, mesh_missing, mesh_empty,
+        invalid_parameter, invalid_name, invalid_id, invalid_path, invalid_setting, invalid_payload, mesh_missing, mesh_empty,
         mesh_parse_error, mesh_truncated, mesh_coordinates_not_finite, mesh_index_out_of_range,
         mesh_reader_crashed (the contained reader of glTF/3MF/Collada/FBX crashed on the file);
         401 unauthorized; 403 forbidden, host_not_allowed, origin_not_allowed, read_only (a write
         to an index served read-only: its file or mount cannot be written); 404 not_found,
-        collection_not_found, model_not_found, alias_not_found, task_not_found; 405 method_not_allowed; 408 request_timeout;
+        collection_not_found, model_not_found, alias_not_found, task_not_found, thumbnail_missing; 405 method_not_allowed; 408 request_timeout;
         409 collection_exists, model_exists, name_in_use (an alias and a collection of one name),
         collection_aliased (deleting a collection an alias points at), settings_changed, reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
@@ -916,17 +1042,24 @@ components:
         content_hash: {type: string, description: hex SHA-256 of the uploaded bytes}
         signature_version: {type: integer}
         created_at: {type: string, format: date-time}
+        payload: {type: object, description: "the model's payload; {} when it has none"}
     StoredModel:
       allOf:
         - $ref: "#/components/schemas/ModelSummary"
         - type: object
           properties:
             format: {type: string}
+            existing:
+              type: boolean
+              description: |
+                true when a POST without an id sent bytes a model of the collection has already:
+                that model is the answer (200) and nothing is added; no repairs or timings then
             repairs:
               type: array
               items: {$ref: "#/components/schemas/Repair"}
             charts:
               type: array
+              description: as the index stores them, equal field for field to a GET's
               items: {$ref: "#/components/schemas/Chart"}
             timings_ms: {type: object, additionalProperties: {type: number}}
     Repair:
@@ -947,19 +1080,12 @@ components:
         face_count: {type: integer}
         euler_characteristic: {type: integer}
         signature: {type: array, items: {type: number}, minItems: 64, maxItems: 64}
-    RankingChart:
-      type: object
-      properties:
-        id: {type: integer}
-        type: {type: string, enum: [disk, annulus]}
-        area_ratio: {type: number}
-        f_span_ratio: {type: number}
-        signature: {type: array, items: {type: number}, minItems: 64, maxItems: 64}
     RankedModel:
       type: object
       properties:
         id: {type: string}
         label: {type: string}
+        payload: {type: object, description: "the model's payload; {} when it has none"}
         distance:
           type: number
           description: as the collection's `ranking` setting ranks (fused by default)

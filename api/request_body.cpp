@@ -46,8 +46,8 @@ std::string human_bytes(std::size_t n) {
 
 // The multipart fields kept besides "mesh"; other parts are read and dropped.
 bool is_field(std::string_view name) {
-  return name == "id" || name == "label" || name == "format" || name == "filename" ||
-         name == "ids" || name == "labels";
+  return name == "id" || name == "label" || name == "payload" || name == "format" ||
+         name == "filename" || name == "ids" || name == "labels";
 }
 
 Error too_large(const BodyLimits& limits) {

@@ -41,7 +41,8 @@ struct RequestBody {
   std::string content_type;  // the part's Content-Type, or the request's
   // With BodyLimits::many_meshes: every "mesh" part, in order (bytes and filename stay empty).
   std::vector<BodyPart> meshes;
-  // The multipart fields "id", "label", "format", "filename", "ids" and "labels", if sent.
+  // The multipart fields "id", "label", "payload", "format", "filename", "ids" and "labels", if
+  // sent.
   std::map<std::string, std::string> fields;
   // Every other multipart part, by its file name (its part name if it has none): a .gltf's
   // buffers, sent beside it (read_upload embeds them).

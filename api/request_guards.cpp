@@ -55,10 +55,13 @@ std::optional<Error> unknown_parameter(const RouteSpec& route, const httplib::Re
   return std::nullopt;
 }
 
-std::optional<std::string> repeated_parameter(const httplib::Request& req) {
+std::optional<std::string> repeated_parameter(const RouteSpec& route, const httplib::Request& req) {
   for (auto it = req.params.begin(); it != req.params.end(); ++it) {
     const auto next = std::next(it);
-    if (next != req.params.end() && next->first == it->first) return it->first;
+    if (next != req.params.end() && next->first == it->first &&
+        std::find(route.repeatable.begin(), route.repeatable.end(), it->first) ==
+            route.repeatable.end())
+      return it->first;
   }
   return std::nullopt;
 }

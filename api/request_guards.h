@@ -28,7 +28,8 @@ bool answer_cors_preflight(const OriginPolicy& policy, const httplib::Request& r
 // as ?lable= would otherwise be ignored), and the ones it does.
 std::optional<Error> unknown_parameter(const RouteSpec& route, const httplib::Request& req);
 
-// The first query parameter given twice (?k=1&k=5: which one was meant?), if any.
-std::optional<std::string> repeated_parameter(const httplib::Request& req);
+// The first query parameter given twice (?k=1&k=5: which one was meant?) that the route does not
+// take repeatedly, if any.
+std::optional<std::string> repeated_parameter(const RouteSpec& route, const httplib::Request& req);
 
 }  // namespace reebdex

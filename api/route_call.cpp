@@ -129,9 +129,13 @@ Result<Upload> read_upload(Call& call) {
 }
 
 // ?geometry=1 (or true): the answer also holds the analysed mesh with its per-face charts.
-bool wants_geometry(const Call& call) {
-  const std::string value = call.query("geometry");
+bool flag_param(const Call& call, const char* name) {
+  const std::string value = call.query(name);
   return value == "1" || value == "true";
+}
+
+bool wants_geometry(const Call& call) {
+  return flag_param(call, "geometry");
 }
 
 }  // namespace reebdex

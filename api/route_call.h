@@ -75,6 +75,8 @@ struct Upload {
 // A query parameter, else the multipart field of that name, else "".
 std::string field_or_query(const Call& call, const RequestBody& body, const char* name);
 Result<Upload> read_upload(Call& call);
+// ?name=1 (or true).
+bool flag_param(const Call& call, const char* name);
 // ?geometry=1 (or true): the answer also holds the analysed mesh with its per-face charts.
 bool wants_geometry(const Call& call);
 

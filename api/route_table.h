@@ -24,8 +24,11 @@ struct RouteSpec {
   std::string_view path;    // OpenAPI template: a {name} parameter is one path segment
   Access access = Access::read;
   bool body = false;  // takes a request body (a mesh, or JSON)
+  bool mesh = false;  // the body is a mesh (or meshes): none at all is "mesh_missing", not 411
   // Every query parameter the handler reads; any other is refused with 400 invalid_parameter.
   std::span<const std::string_view> query = {};
+  // Those of `query` that may be given more than once (filters); any other twice is refused.
+  std::span<const std::string_view> repeatable = {};
   Handler handler = nullptr;
   std::string_view summary;
 };

@@ -57,7 +57,7 @@ void run(ApiContext& ctx, const RouteSpec& spec, const httplib::Request& req,
     if (target_has_encoded_slash(req.target)) return encoded_slash_error();
     // Before the handler, so before any body is read.
     if (auto unknown = unknown_parameter(spec, req)) return *unknown;
-    if (auto repeated = repeated_parameter(req))
+    if (auto repeated = repeated_parameter(spec, req))
       return make_error("invalid_parameter",
                         "the query parameter " + *repeated + " is given more than once");
     try {
@@ -191,7 +191,8 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
     }
     if (expects_body(req.method) && !declares_body(req)) {
       // No body announced. cpp-httplib would read until the connection closes before looking
-      // for a route, so answer here: 404/405 without a route, 411 for a route that needs a body;
+      // for a route, so answer here: 404/405 without a route, mesh_missing for a route that takes a
+      // mesh, 411 for another that needs a body;
       // the others (POST /v1/snapshot) go on with an empty body.
       const RouteSpec* spec = find_route(req.method, req.path);
       if (!spec) {
@@ -202,8 +203,12 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
       if (spec->body) {
         t_request.route = spec;
         send_error(ctx, res,
-                   make_error("length_required",
-                              "send the body with a Content-Length or Transfer-Encoding: chunked"));
+                   spec->mesh ? make_error("mesh_missing",
+                                           "the request has no body: send the mesh as the body "
+                                           "(with a Content-Length, or chunked)")
+                              : make_error("length_required",
+                                           "send the body with a Content-Length or "
+                                           "Transfer-Encoding: chunked"));
         res.set_header("Connection", "close");
         return R::Handled;
       }

@@ -30,23 +30,6 @@ nlohmann::json chart_json(const ReebChart& c) {
           {"signature", c.signature}};
 }
 
-nlohmann::json timings_json(const MeshAnalysis& a) {
-  const StageTimings& t = a.signature.timings_ms;
-  return {{"read", a.read_ms},
-          {"simplify", a.simplify_ms},
-          {"clean", a.clean_ms},
-          {"connectivity", t.connectivity},
-          {"geodesic_setup", t.geodesic_setup},
-          {"feature_points", t.feature_points},
-          {"morse_function", t.morse_function},
-          {"critical_points", t.critical_points},
-          {"reeb_graph", t.reeb_graph},
-          {"charts", t.charts},
-          {"signatures", t.signatures},
-          {"spectrum", a.spectrum_ms},
-          {"total", a.total_ms()}};
-}
-
 }  // namespace
 
 nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
@@ -68,7 +51,7 @@ nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
           {"reeb_graph", graph_json(s.reeb_graph)},
           {"charts", charts},
           {"spectrum", analysis.spectrum},
-          {"timings_ms", timings_json(analysis)}};
+          {"timings_ms", timings_to_json(analysis)}};
 }
 
 nlohmann::json repairs_to_json(const std::vector<Repair>& repairs) {
@@ -80,6 +63,23 @@ nlohmann::json repairs_to_json(const std::vector<Repair>& repairs) {
 
 nlohmann::json error_to_json(const Error& error) {
   return {{"error", {{"code", error.code}, {"message", error.message}}}};
+}
+
+nlohmann::json timings_to_json(const MeshAnalysis& a) {
+  const StageTimings& t = a.signature.timings_ms;
+  return {{"read", a.read_ms},
+          {"simplify", a.simplify_ms},
+          {"clean", a.clean_ms},
+          {"connectivity", t.connectivity},
+          {"geodesic_setup", t.geodesic_setup},
+          {"feature_points", t.feature_points},
+          {"morse_function", t.morse_function},
+          {"critical_points", t.critical_points},
+          {"reeb_graph", t.reeb_graph},
+          {"charts", t.charts},
+          {"signatures", t.signatures},
+          {"spectrum", a.spectrum_ms},
+          {"total", a.total_ms()}};
 }
 
 }  // namespace reebdex

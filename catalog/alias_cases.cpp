@@ -1,6 +1,7 @@
 // The alias use cases: point a name at a collection, repoint it (atomically for the searches that
 // read through it), list and delete (docs/api.md, Aliases).
 #include "catalog/catalog.h"
+#include "storage/not_found_errors.h"
 
 namespace reebdex {
 
@@ -19,8 +20,7 @@ std::map<std::string, std::string> Catalog::aliases() const {
 Result<std::string> Catalog::alias(const std::string& name) const {
   const auto snapshot = index_.snapshot();
   const auto found = snapshot->aliases.find(name);
-  if (found == snapshot->aliases.end())
-    return make_error("alias_not_found", "no alias named " + name);
+  if (found == snapshot->aliases.end()) return alias_not_found(name);
   return found->second;
 }
 

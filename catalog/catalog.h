@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "catalog/search_scope.h"
 #include "catalog/write_gate.h"
 #include "core/base/result.h"
 #include "core/matching/ranking.h"
@@ -49,11 +50,17 @@ struct ModelUpload {
   std::string id, label;
   std::string bytes;
   MeshFormat format = MeshFormat::unknown;
+  std::optional<SharedPayload> payload;  // ModelToStore::payload
+  // False when the id was made from the upload (its file name or bytes), not asked for: a new
+  // upload whose bytes a stored model has then answers with that model instead of a duplicate.
+  bool id_given = true;
 };
 
 struct StoredModel {
   ModelSummary summary;
-  MeshAnalysis analysis;
+  std::vector<StoredChart> charts;       // as the index stores them
+  std::optional<MeshAnalysis> analysis;  // none when `existing`
+  bool existing = false;                 // the bytes were stored already: nothing was added
 };
 
 struct ModelPage {
@@ -129,16 +136,23 @@ class Catalog {
   Result<bool> put_model_if_changed(const std::string& collection, ModelUpload upload);
   Result<ModelPage> models(const std::string& collection, std::int64_t offset, std::int64_t limit);
   Result<ModelView> model(const std::string& collection, const std::string& id);
+  // The model's payload replaced (null: removed); "model_not_found".
+  Result<ModelSummary> set_payload(const std::string& collection, const std::string& id,
+                                   SharedPayload payload);
   Result<bool> delete_model(const std::string& collection, const std::string& id);
   Result<StoredMesh> mesh(const std::string& collection, const std::string& id);
+  // PNG bytes, made when the model was analysed; "thumbnail_missing" for older models.
+  Result<std::string> thumbnail(const std::string& collection, const std::string& id);
   Result<ChartsView> charts_view(const std::string& collection, const std::string& id);
 
   // ---- searches (catalog/search_cases.cpp) ----
   // The upload analysed and ranked with the collection's settings, against its charts of those
   // settings even when a reindex swaps them meanwhile.
+  // The scope's page of the ranking (catalog/search_scope.h): its filters apply before the top k.
   Result<SearchAnswer> search(const std::string& collection, std::string_view bytes,
-                              MeshFormat format, int k);
-  Result<SimilarAnswer> similar(const std::string& collection, const std::string& id, int k);
+                              MeshFormat format, const SearchScope& scope);
+  Result<SimilarAnswer> similar(const std::string& collection, const std::string& id,
+                                const SearchScope& scope);
   // Charts and signatures with the default settings; nothing stored.
   Result<MeshAnalysis> signatures(std::string_view bytes, MeshFormat format, double* ms);
 

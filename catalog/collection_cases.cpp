@@ -1,6 +1,7 @@
 // The collection use cases: create (with settings), open-or-create (the command line's index),
 // list, read with chart counts, delete.
 #include "catalog/catalog.h"
+#include "storage/not_found_errors.h"
 
 namespace reebdex {
 namespace {
@@ -71,7 +72,7 @@ Result<bool> Catalog::delete_collection(const std::string& name) {
 Result<std::shared_ptr<const CollectionSnapshot>> Catalog::published(
     const std::string& name) const {
   if (auto collection = index_.snapshot()->find(name)) return collection;
-  return make_error("collection_not_found", "no collection '" + name + "'");
+  return collection_not_found(name);
 }
 
 std::string Catalog::resolved(const std::string& name) const {

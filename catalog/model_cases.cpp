@@ -15,6 +15,16 @@ constexpr int kWriteAttempts = 3;
 
 Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload upload, bool replace) {
   const std::string collection = resolved(name);  // an alias reads its collection
+  if (!replace && !upload.id_given) {
+    Result<std::optional<std::string>> same =
+        index_.model_with_content(collection, sha256_hex(upload.bytes));
+    if (!same) return same.error();
+    if (*same) {
+      Result<ModelView> view = model(collection, **same);
+      if (!view) return view.error();
+      return StoredModel{std::move(view->summary), std::move(view->charts), std::nullopt, true};
+    }
+  }
   const WriteGate::Passage passage(write_gate_);
   for (int attempt = 0;; ++attempt) {
     const auto found = published(collection);
@@ -23,10 +33,14 @@ Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload uplo
     Result<MeshAnalysis> analysis =
         analyse(upload.bytes, upload.format, snapshot.settings.analysis);
     if (!analysis) return analysis.error();
-    const ModelToStore model{upload.id, upload.label, upload.bytes, upload.format, &*analysis};
+    const ModelToStore model{upload.id,     upload.label, upload.bytes,
+                             upload.format, &*analysis,   upload.payload};
     Result<ModelSummary> summary =
         index_.put_model(collection, model, replace, snapshot.settings_generation);
-    if (summary) return StoredModel{std::move(*summary), std::move(*analysis)};
+    if (summary) {
+      std::vector<StoredChart> charts = stored_charts(analysis->signature);  // what was written
+      return StoredModel{std::move(*summary), std::move(charts), std::move(*analysis), false};
+    }
     if (summary.error().code != "settings_changed" || attempt + 1 == kWriteAttempts)
       return summary.error();
   }
@@ -72,6 +86,12 @@ Result<ModelView> Catalog::model(const std::string& name, const std::string& id)
   return view;
 }
 
+Result<ModelSummary> Catalog::set_payload(const std::string& name, const std::string& id,
+                                          SharedPayload payload) {
+  return index_.set_payload(resolved(name), id,
+                            std::move(payload));  // an alias reads its collection
+}
+
 Result<bool> Catalog::delete_model(const std::string& name, const std::string& id) {
   const std::string collection = resolved(name);  // an alias reads its collection
   return index_.delete_model(collection, id);
@@ -80,6 +100,10 @@ Result<bool> Catalog::delete_model(const std::string& name, const std::string& i
 Result<StoredMesh> Catalog::mesh(const std::string& name, const std::string& id) {
   const std::string collection = resolved(name);  // an alias reads its collection
   return index_.mesh(collection, id);
+}
+
+Result<std::string> Catalog::thumbnail(const std::string& name, const std::string& id) {
+  return index_.thumbnail(resolved(name), id);  // an alias reads its collection
 }
 
 Result<ChartsView> Catalog::charts_view(const std::string& name, const std::string& id) {

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "catalog/catalog.h"
+#include "storage/not_found_errors.h"
 
 namespace reebdex {
 namespace {
@@ -12,10 +13,25 @@ double ms_since(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+// The scope's page of the ranking of `query` against the models it admits; `skip` (a stored
+// model's own position) is left out of the answer.
+std::vector<RankedModel> ranked_page(const ChartSet& query, const CollectionSnapshot& c,
+                                     const SearchScope& scope, int threads, int skip = -1) {
+  const std::vector<std::uint8_t> admitted = admitted_models(c.models, scope);
+  const int wanted = scope.offset + scope.k + (skip >= 0 ? 1 : 0);
+  std::vector<RankedModel> ranked = rank_models(query, c.models.chart_sets(), wanted,
+                                                c.settings.distance, threads, nullptr, admitted);
+  std::erase_if(ranked, [&](const RankedModel& r) { return r.index == skip; });
+  ranked.erase(ranked.begin(), ranked.begin() + std::min<std::ptrdiff_t>(
+                                                    scope.offset, std::ptrdiff_t(ranked.size())));
+  if (ranked.size() > std::size_t(scope.k)) ranked.resize(std::size_t(scope.k));
+  return ranked;
+}
+
 }  // namespace
 
 Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view bytes,
-                                     MeshFormat format, int k) {
+                                     MeshFormat format, const SearchScope& scope) {
   const std::string collection = resolved(name);  // an alias reads its collection
   const auto before = published(collection);
   if (!before) return before.error();
@@ -35,13 +51,13 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
   answer.collection =
       now && (*now)->settings_generation == (*before)->settings_generation ? *now : *before;
   const auto ranking_start = std::chrono::steady_clock::now();
-  answer.ranked = rank_models(answer.query, answer.collection->models.chart_sets(), k,
-                              answer.collection->settings.distance, options.ranking_threads);
+  answer.ranked = ranked_page(answer.query, *answer.collection, scope, options.ranking_threads);
   answer.ranking_ms = ms_since(ranking_start);
   return answer;
 }
 
-Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::string& id, int k) {
+Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::string& id,
+                                       const SearchScope& scope) {
   const std::string collection = resolved(name);  // an alias reads its collection
   SimilarAnswer answer;
   const auto found = published(collection);
@@ -49,13 +65,11 @@ Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::strin
   answer.collection = *found;
   const CollectionSnapshot& c = *answer.collection;
   const std::optional<std::size_t> at = c.models.position_of(id);
-  if (!at) return make_error("model_not_found", "no model '" + id + "' in '" + c.name + "'");
+  if (!at) return model_not_found(c.name, id);
   answer.query = int(*at);
   const auto start = std::chrono::steady_clock::now();
-  answer.ranked = rank_models(c.models.charts(*at), c.models.chart_sets(), k + 1,
-                              c.settings.distance, options.ranking_threads);
-  std::erase_if(answer.ranked, [&](const RankedModel& r) { return r.index == answer.query; });
-  if (answer.ranked.size() > std::size_t(k)) answer.ranked.resize(std::size_t(k));
+  answer.ranked =
+      ranked_page(c.models.charts(*at), c, scope, options.ranking_threads, answer.query);
   answer.ranking_ms = ms_since(start);
   return answer;
 }

@@ -12,7 +12,8 @@ endforeach()
 target_sources(fuzz_request_json PRIVATE ${CMAKE_SOURCE_DIR}/api/collection_request.cpp
                ${CMAKE_SOURCE_DIR}/api/settings_json.cpp
                ${CMAKE_SOURCE_DIR}/api/url_text.cpp
-               ${CMAKE_SOURCE_DIR}/storage/name_validation.cpp)
+               ${CMAKE_SOURCE_DIR}/storage/name_validation.cpp
+               ${CMAKE_SOURCE_DIR}/storage/model_payload.cpp)
 target_link_libraries(fuzz_request_json PRIVATE nlohmann_json::nlohmann_json)
 
 # The request heads the daemon judges itself, before cpp-httplib (api/request_head.cpp).

@@ -52,7 +52,8 @@ void index_one(Catalog& catalog, const std::string& collection, const MeshFile& 
   auto bytes = file_bytes(file.path);
   if (!bytes) return tally.fail(bytes.error().code, file.path + ": " + bytes.error().message);
   auto stored = catalog.put_model_if_changed(
-      collection, {file.id, label, std::move(*bytes), mesh_format_from_name(file.path)});
+      collection,
+      {file.id, label, std::move(*bytes), mesh_format_from_name(file.path), std::nullopt, true});
   if (!stored) return tally.fail(stored.error().code, file.path + ": " + stored.error().message);
   ++(*stored ? tally.added : tally.skipped);
 }

@@ -2,6 +2,7 @@
 
 #include "storage/alias_table.h"
 #include "storage/collection_table.h"
+#include "storage/not_found_errors.h"
 #include "storage/snapshot_edits.h"
 
 namespace reebdex {
@@ -28,7 +29,7 @@ Result<WriteOutcome<bool>> delete_alias_write(SqliteConnection& connection,
                                               const std::string& name) {
   Result<bool> deleted = delete_alias_row(connection, name);
   if (!deleted) return deleted.error();
-  if (!*deleted) return make_error("alias_not_found", "no alias named " + name);
+  if (!*deleted) return alias_not_found(name);
   return WriteOutcome<bool>{true, index_without_alias(current, name)};
 }
 

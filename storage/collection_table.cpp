@@ -1,5 +1,6 @@
 #include "storage/collection_table.h"
 
+#include "storage/not_found_errors.h"
 #include "storage/settings_table.h"
 
 namespace reebdex {
@@ -52,7 +53,7 @@ Result<CollectionRow> existing_collection(SqliteConnection& connection, const st
                                           ModelCount count) {
   Result<std::optional<CollectionRow>> found = find_collection(connection, name, count);
   if (!found) return found.error();
-  if (!*found) return make_error("collection_not_found", "no collection named " + name);
+  if (!*found) return collection_not_found(name);
   return **found;
 }
 

@@ -7,9 +7,12 @@
 #include "storage/model_check_table.h"
 #include "storage/model_table.h"
 #include "storage/name_validation.h"
+#include "storage/not_found_errors.h"
+#include "storage/payload_table.h"
 #include "storage/settings_table.h"
 #include "storage/snapshot_edits.h"
 #include "storage/spectrum_table.h"
+#include "storage/thumbnail_table.h"
 #include "storage/utc_timestamp.h"
 
 namespace reebdex {
@@ -25,10 +28,11 @@ std::shared_ptr<const CollectionSnapshot> published_collection(const IndexSnapsh
   return empty;
 }
 
-// Writes the model's row and charts; returns its created_at (the first write's, on replace).
+// Writes the model's row and charts; returns its created_at (the first write's, on replace), and
+// sets `payload` to the one it has now (given, or kept from the model replaced).
 Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t collection_row,
                                      const std::optional<FoundModel>& existing,
-                                     const PreparedModel& model) {
+                                     const PreparedModel& model, SharedPayload& payload) {
   std::int64_t model_row = 0;
   if (existing) {
     model_row = existing->row;
@@ -44,7 +48,10 @@ Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t 
   Result<bool> charts = insert_charts(connection, model_row, model.charts);
   if (!charts) return charts.error();
   Result<bool> spectrum = write_spectrum(connection, model_row, model.spectrum);
+  if (spectrum) spectrum = write_thumbnail(connection, model_row, model.thumbnail_png);
+  if (spectrum && model.payload) spectrum = write_payload(connection, model_row, *model.payload);
   if (!spectrum) return spectrum.error();
+  payload = model.payload ? *model.payload : existing ? existing->summary.payload : nullptr;
   Result<bool> check =
       write_model_check(connection, model_row, collection_row,
                         model_checksum(collection_row, model.row.summary.id,
@@ -112,17 +119,21 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
     if (auto error = check_name(id, "model id")) return *error;
     if (auto error = check_label(model.row.summary.label)) return *error;
   }
-  Result<std::string> created_at = write_model_rows(connection, owner->row, *existing, model);
+  SharedPayload payload;
+  Result<std::string> created_at =
+      write_model_rows(connection, owner->row, *existing, model, payload);
   if (!created_at) return created_at.error();
 
   ModelSummary summary = model.row.summary;
   summary.created_at = std::move(*created_at);
   summary.replaced = existing->has_value();
+  summary.payload = payload;
   const CollectionSnapshot& before = *published_collection(current, collection);
   auto changed =
       collection_with_model(before, id, summary.label,
                             chart_set_from_stored(model.charts, model.spectrum,
-                                                  sample_scale(before.settings.distance.metric)));
+                                                  sample_scale(before.settings.distance.metric)),
+                            std::move(payload));
   return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};
 }
 
@@ -163,12 +174,14 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
   changed->lost_models = published_collection(current, collection)->lost_models;  // no mesh left
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;
+  std::vector<SharedPayload> payloads;
   for (const ModelContent& m : *stored) {
     const RebuiltCharts& r = rebuilt.at(m.id);
     Result<bool> done = update_model_analysis(connection, m.row, r);
     if (done) done = delete_charts(connection, m.row);
     if (done) done = insert_charts(connection, m.row, r.charts);
     if (done) done = write_spectrum(connection, m.row, r.spectrum);
+    if (done) done = write_thumbnail(connection, m.row, r.thumbnail_png);
     if (done)
       done = write_model_check(connection, m.row, owner->row,
                                model_checksum(owner->row, m.id, m.label, r.charts, r.spectrum));
@@ -177,8 +190,10 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     labels.push_back(m.label);
     charts.push_back(
         chart_set_from_stored(r.charts, r.spectrum, sample_scale(settings.distance.metric)));
+    payloads.push_back(m.payload);
   }
-  changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts));
+  changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
+                                            std::move(payloads));
   if (Result<bool> done = write_settings(connection, owner->row, settings); !done)
     return done.error();
   if (Result<bool> done = write_settings_generation(connection, owner->row, generation + 1); !done)
@@ -200,12 +215,35 @@ Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,
   if (!owner) return owner.error();
   Result<std::optional<FoundModel>> existing = find_model(connection, owner->row, id);
   if (!existing) return existing.error();
-  if (!*existing)
-    return make_error("model_not_found", "collection " + collection + " has no model " + id);
+  if (!*existing) return model_not_found(collection, id);
   Result<bool> deleted = delete_model_row(connection, (*existing)->row);
   if (!deleted) return deleted.error();
   auto changed = collection_without_model(*published_collection(current, collection), id);
   return WriteOutcome<bool>{true, index_with_collection(current, changed)};
+}
+
+Result<WriteOutcome<ModelSummary>> set_payload_write(SqliteConnection& connection,
+                                                     const IndexSnapshot& current,
+                                                     const std::string& collection,
+                                                     const std::string& id,
+                                                     const SharedPayload& payload) {
+  Result<CollectionRow> owner = existing_collection(connection, collection, ModelCount::skipped);
+  if (!owner) return owner.error();
+  Result<std::optional<FoundModel>> existing = find_model(connection, owner->row, id);
+  if (!existing) return existing.error();
+  if (!*existing) return model_not_found(collection, id);
+  Result<bool> written = write_payload(connection, (*existing)->row, payload);
+  if (!written) return written.error();
+  ModelSummary summary = (*existing)->summary;
+  summary.payload = payload;
+  // A damaged model (not in the snapshot) gets its payload stored; ranking still leaves it out.
+  const CollectionSnapshot& before = *published_collection(current, collection);
+  const std::optional<std::size_t> at = before.models.position_of(id);
+  if (!at)
+    return WriteOutcome<ModelSummary>{std::move(summary), std::make_shared<IndexSnapshot>(current)};
+  auto changed = collection_with_model(before, id, before.models.label(*at),
+                                       before.models.charts(*at), payload);
+  return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};
 }
 
 }  // namespace reebdex

@@ -1,4 +1,4 @@
-// The four writes, each run inside a transaction that the caller commits: each changes the rows
+// The writes, each run inside a transaction that the caller commits: each changes the rows
 // and returns, with its answer, the snapshot to publish once the COMMIT has succeeded. Building
 // the snapshot before committing means nothing can fail between COMMIT and publication.
 #pragma once
@@ -37,6 +37,11 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
 Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
     const CollectionSettings& settings, std::int64_t generation, const RebuiltCollection& rebuilt);
+Result<WriteOutcome<ModelSummary>> set_payload_write(SqliteConnection& connection,
+                                                     const IndexSnapshot& current,
+                                                     const std::string& collection,
+                                                     const std::string& id,
+                                                     const SharedPayload& payload);
 Result<WriteOutcome<bool>> delete_model_write(SqliteConnection& connection,
                                               const IndexSnapshot& current,
                                               const std::string& collection, const std::string& id);

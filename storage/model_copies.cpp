@@ -7,6 +7,7 @@
 #include "storage/chart_blob.h"
 #include "storage/index_connection.h"
 #include "storage/model_check_table.h"
+#include "storage/not_found_errors.h"
 #include "storage/sqlite_transaction.h"
 
 namespace reebdex {
@@ -54,7 +55,7 @@ Result<bool> add_model_copies(const std::string& path, const std::string& collec
   if (!source) return source.error();
   Result<bool> found = source->bind_text(1, collection).bind_text(2, id).step();
   if (!found) return found.error();
-  if (!*found) return make_error("model_not_found", "no model " + id + " in " + collection);
+  if (!*found) return model_not_found(collection, id);
   const std::string from = std::to_string(source->column_int64(0));
   source->reset();  // its read of models would lock the table the inserts write
   const std::string last = std::to_string(copies);

@@ -12,11 +12,13 @@
 #include "storage/mesh_compression.h"
 #include "storage/model_table.h"
 #include "storage/name_validation.h"
+#include "storage/not_found_errors.h"
 #include "storage/prepared_model.h"
 #include "storage/published_snapshot.h"
 #include "storage/schema_migrations.h"
 #include "storage/snapshot_loading.h"
 #include "storage/sqlite_transaction.h"
+#include "storage/thumbnail_table.h"
 
 namespace reebdex {
 
@@ -74,10 +76,6 @@ std::optional<Error> check_names(const std::string& collection, const std::strin
   if (auto error = check_existing_name(collection, "collection name")) return error;
   if (id) return check_existing_name(*id, "model id");
   return std::nullopt;
-}
-
-Error model_not_found(const std::string& collection, const std::string& id) {
-  return make_error("model_not_found", "collection " + collection + " has no model " + id);
 }
 
 }  // namespace
@@ -194,6 +192,16 @@ Result<bool> ModelIndex::delete_model(const std::string& collection, const std::
   });
 }
 
+Result<ModelSummary> ModelIndex::set_payload(const std::string& collection, const std::string& id,
+                                             SharedPayload payload) {
+  return without_exceptions([&]() -> Result<ModelSummary> {
+    if (auto error = check_names(collection, &id)) return *error;
+    return state_->write<ModelSummary>([&](SqliteConnection& c, const IndexSnapshot& current) {
+      return set_payload_write(c, current, collection, id, payload);
+    });
+  });
+}
+
 Result<std::vector<CollectionInfo>> ModelIndex::collections() {
   return without_exceptions([&]() -> Result<std::vector<CollectionInfo>> {
     std::lock_guard<std::mutex> lock(state_->mutex);
@@ -286,6 +294,38 @@ Result<StoredMesh> ModelIndex::mesh(const std::string& collection, const std::st
     if (!bytes) return bytes.error();
     return StoredMesh{std::move(*bytes), mesh_format_from_name((*found)->format),
                       std::move((*found)->label)};
+  });
+}
+
+Result<std::string> ModelIndex::thumbnail(const std::string& collection, const std::string& id) {
+  return without_exceptions([&]() -> Result<std::string> {
+    if (auto error = check_names(collection, &id)) return *error;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<CollectionRow> row =
+        existing_collection(state_->connection, collection, ModelCount::skipped);
+    if (!row) return row.error();
+    bool model_found = false;
+    Result<std::optional<std::string>> png =
+        find_thumbnail(state_->connection, row->row, id, &model_found);
+    if (!png) return png.error();
+    if (!model_found) return model_not_found(collection, id);
+    if (!*png)
+      return make_error("thumbnail_missing", "model " + id + " of " + collection +
+                                                 " was stored before thumbnails were made: "
+                                                 "'reebdex reindex' makes them");
+    return std::move(**png);
+  });
+}
+
+Result<std::optional<std::string>> ModelIndex::model_with_content(const std::string& collection,
+                                                                  const std::string& content_hash) {
+  return without_exceptions([&]() -> Result<std::optional<std::string>> {
+    if (auto error = check_names(collection, nullptr)) return *error;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    Result<CollectionRow> row =
+        existing_collection(state_->connection, collection, ModelCount::skipped);
+    if (!row) return row.error();
+    return find_model_with_content(state_->connection, row->row, content_hash);
   });
 }
 

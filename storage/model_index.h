@@ -70,6 +70,7 @@ struct ModelSummary {
   std::string content_hash;  // hex SHA-256 of the uploaded bytes
   int signature_version = 0;
   std::string created_at;
+  SharedPayload payload;  // storage/model_payload.h; null: none
   // Set by put_model, inside its transaction: whether a model of this id was replaced (so that
   // of concurrent first writes of one id exactly one is told it created it).
   bool replaced = false;
@@ -81,6 +82,8 @@ struct ModelToStore {
   std::string mesh_bytes;  // as uploaded
   MeshFormat format = MeshFormat::unknown;
   const MeshAnalysis* analysis = nullptr;
+  // Unset: a replaced model keeps its payload (a new one has none); null: none.
+  std::optional<SharedPayload> payload;
 };
 
 // A stored model's charts made again under new settings (replace_charts): what the index keeps
@@ -92,6 +95,7 @@ struct RebuiltCharts {
   double surface_area = 0;
   std::vector<StoredChart> charts;
   std::vector<double> spectrum;  // the eigenvalues, as stored; empty: none
+  std::string thumbnail_png;     // core/drawing/chart_thumbnail.h; empty if it could not be made
 };
 RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
                              const MeshAnalysis& analysis);
@@ -144,6 +148,9 @@ class ModelIndex {
                                  bool replace,
                                  std::optional<std::int64_t> settings_generation = std::nullopt);
   Result<bool> delete_model(const std::string& collection, const std::string& id);
+  // The model's payload replaced (null: removed); its charts and checksum stay as they are.
+  Result<ModelSummary> set_payload(const std::string& collection, const std::string& id,
+                                   SharedPayload payload);
   // In one transaction: every model's charts replaced by `rebuilt`, the settings written and
   // the generation bumped; or nothing at all when a model changed since (see ReplaceOutcome).
   // "settings_changed" if the generation is no longer `generation`.
@@ -166,6 +173,13 @@ class ModelIndex {
   // A model's charts as stored, in the shape's chart order.
   Result<std::vector<StoredChart>> charts(const std::string& collection, const std::string& id);
   Result<StoredMesh> mesh(const std::string& collection, const std::string& id);
+  // The model's thumbnail (PNG bytes); "thumbnail_missing" for a model stored before thumbnails
+  // were made (a reindex makes them).
+  Result<std::string> thumbnail(const std::string& collection, const std::string& id);
+  // The id of a model of the collection whose uploaded bytes have this hash (the first by id), if
+  // any: an upload without an id is not stored twice.
+  Result<std::optional<std::string>> model_with_content(const std::string& collection,
+                                                        const std::string& content_hash);
   // The content hash of a stored model, if any (for skipping unchanged files).
   Result<std::optional<std::string>> content_hash(const std::string& collection,
                                                   const std::string& id);

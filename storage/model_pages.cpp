@@ -14,13 +14,17 @@ std::shared_ptr<SnapshotPage> page_of(const SnapshotPage& from, std::size_t begi
                       from.labels.begin() + std::ptrdiff_t(end));
   page->charts.assign(from.charts.begin() + std::ptrdiff_t(begin),
                       from.charts.begin() + std::ptrdiff_t(end));
+  page->payloads.assign(from.payloads.begin() + std::ptrdiff_t(begin),
+                        from.payloads.begin() + std::ptrdiff_t(end));
   return page;
 }
 
 }  // namespace
 
 ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
-                                   std::vector<ChartSet> charts) {
+                                   std::vector<ChartSet> charts,
+                                   std::vector<SharedPayload> payloads) {
+  payloads.resize(ids.size());
   ModelPages out;
   for (std::size_t begin = 0; begin < ids.size(); begin += kModelsPerPage) {
     const std::size_t end = std::min(ids.size(), begin + kModelsPerPage);
@@ -29,6 +33,7 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
       page->ids.push_back(std::move(ids[i]));
       page->labels.push_back(std::move(labels[i]));
       page->charts.push_back(std::move(charts[i]));
+      page->payloads.push_back(std::move(payloads[i]));
     }
     out.pages_.push_back(std::move(page));
   }
@@ -63,6 +68,11 @@ const ChartSet& ModelPages::charts(std::size_t position) const {
   return page->charts[slot];
 }
 
+const SharedPayload& ModelPages::payload(std::size_t position) const {
+  const auto [page, slot] = at(position);
+  return page->payloads[slot];
+}
+
 std::size_t ModelPages::page_for(const std::string& id) const {
   if (pages_.empty()) return 0;
   const auto found = std::lower_bound(pages_.begin(), pages_.end(), id,
@@ -94,14 +104,15 @@ ChartSetPages ModelPages::chart_sets() const {
   return ChartSetPages(std::move(spans));
 }
 
-ModelPages ModelPages::with(const std::string& id, const std::string& label,
-                            ChartSet charts) const {
+ModelPages ModelPages::with(const std::string& id, const std::string& label, ChartSet charts,
+                            SharedPayload payload) const {
   ModelPages out;
   if (pages_.empty()) {
     auto page = std::make_shared<SnapshotPage>();
     page->ids.push_back(id);
     page->labels.push_back(label);
     page->charts.push_back(std::move(charts));
+    page->payloads.push_back(std::move(payload));
     out.pages_.push_back(std::move(page));
     out.restart();
     return out;
@@ -116,10 +127,12 @@ ModelPages ModelPages::with(const std::string& id, const std::string& label,
   if (replace) {
     page->labels[slot] = label;
     page->charts[slot] = std::move(charts);
+    page->payloads[slot] = std::move(payload);
   } else {
     page->ids.insert(where(page->ids), id);
     page->labels.insert(where(page->labels), label);
     page->charts.insert(where(page->charts), std::move(charts));
+    page->payloads.insert(where(page->payloads), std::move(payload));
   }
   out.pages_.reserve(pages_.size() + 1);
   out.pages_.insert(out.pages_.end(), pages_.begin(), pages_.begin() + std::ptrdiff_t(p));
@@ -150,6 +163,7 @@ ModelPages ModelPages::without(const std::string& id) const {
     page->ids.erase(where(page->ids));
     page->labels.erase(where(page->labels));
     page->charts.erase(where(page->charts));
+    page->payloads.erase(where(page->payloads));
     out.pages_.push_back(std::move(page));
   }
   out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());

@@ -11,6 +11,7 @@
 
 #include "core/matching/chart_set.h"
 #include "core/matching/chart_set_pages.h"
+#include "storage/model_payload.h"
 
 namespace reebdex {
 
@@ -20,19 +21,22 @@ constexpr std::size_t kModelsPerPage = 256;
 struct SnapshotPage {
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;
+  std::vector<SharedPayload> payloads;  // null where a model has none
 };
 
 class ModelPages {
  public:
   ModelPages() = default;
-  // Models already in id order, each present once.
+  // Models already in id order, each present once; payloads empty when none has one.
   static ModelPages from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
-                                std::vector<ChartSet> charts);
+                                std::vector<ChartSet> charts,
+                                std::vector<SharedPayload> payloads = {});
 
   std::size_t size() const { return starts_.empty() ? 0 : starts_.back(); }
   const std::string& id(std::size_t position) const;
   const std::string& label(std::size_t position) const;
   const ChartSet& charts(std::size_t position) const;
+  const SharedPayload& payload(std::size_t position) const;
   std::optional<std::size_t> position_of(const std::string& id) const;
   // Every id, in order (a copy: for reindexing and tests).
   std::vector<std::string> ids() const;
@@ -42,7 +46,8 @@ class ModelPages {
 
   // Copies that share every page but the one changed: the model inserted (or replacing the one
   // of the same id), or removed (unchanged if absent).
-  ModelPages with(const std::string& id, const std::string& label, ChartSet charts) const;
+  ModelPages with(const std::string& id, const std::string& label, ChartSet charts,
+                  SharedPayload payload = nullptr) const;
   ModelPages without(const std::string& id) const;
 
  private:

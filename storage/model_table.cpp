@@ -6,7 +6,16 @@ namespace {
 constexpr const char* kSelectSummaries =
     "SELECT m.id, m.external_id, m.label, m.vertices, m.faces, m.genus, m.surface_area, "
     "m.content_hash, m.signature_version, m.created_at, "
-    "(SELECT COUNT(*) FROM charts c WHERE c.model_id = m.id) FROM models m ";
+    "(SELECT COUNT(*) FROM charts c WHERE c.model_id = m.id), "
+    "(SELECT payload FROM payloads p WHERE p.model_id = m.id) FROM models m ";
+
+// A stored payload's text parsed; one that does not parse reads as none here (the snapshot's
+// load reports the model damaged for it).
+SharedPayload payload_of(const SqliteStatement& row, int column) {
+  if (row.column_is_null(column)) return nullptr;
+  Result<SharedPayload> payload = parse_payload(row.column_text(column));
+  return payload ? *payload : nullptr;
+}
 
 FoundModel read_summary(const SqliteStatement& row) {
   FoundModel found;
@@ -22,6 +31,7 @@ FoundModel read_summary(const SqliteStatement& row) {
   s.signature_version = static_cast<int>(row.column_int64(8));
   s.created_at = row.column_text(9);
   s.charts = static_cast<int>(row.column_int64(10));
+  s.payload = payload_of(row, 11);
   return found;
 }
 
@@ -70,11 +80,26 @@ Result<std::vector<ModelSummary>> model_page(SqliteConnection& connection,
   }
 }
 
+Result<std::optional<std::string>> find_model_with_content(SqliteConnection& connection,
+                                                           std::int64_t collection_row,
+                                                           const std::string& content_hash) {
+  // Served by the index models_by_content (schema version 6).
+  Result<SqliteStatement> select = connection.prepare(
+      "SELECT external_id FROM models WHERE collection_id = ?1 AND content_hash = ?2 "
+      "ORDER BY external_id LIMIT 1");
+  if (!select) return select.error();
+  Result<bool> row = select->bind_int64(1, collection_row).bind_text(2, content_hash).step();
+  if (!row) return row.error();
+  if (!*row) return std::optional<std::string>();
+  return std::optional<std::string>(select->column_text(0));
+}
+
 Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
                                                  std::int64_t collection_row) {
   Result<SqliteStatement> select = connection.prepare(
-      "SELECT id, external_id, content_hash, label FROM models WHERE collection_id = ?1 "
-      "ORDER BY external_id");
+      "SELECT m.id, m.external_id, m.content_hash, m.label, p.payload FROM models m "
+      "LEFT JOIN payloads p ON p.model_id = m.id WHERE m.collection_id = ?1 "
+      "ORDER BY m.external_id");
   if (!select) return select.error();
   select->bind_int64(1, collection_row);
   std::vector<ModelContent> contents;
@@ -83,7 +108,7 @@ Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
     if (!row) return row.error();
     if (!*row) return contents;
     contents.push_back({select->column_int64(0), select->column_text(1), select->column_text(2),
-                        select->column_text(3)});
+                        select->column_text(3), payload_of(*select, 4)});
   }
 }
 

@@ -51,7 +51,12 @@ Result<std::optional<CompressedMesh>> find_mesh(SqliteConnection& connection,
 struct ModelContent {
   std::int64_t row = 0;
   std::string id, content_hash, label;
+  SharedPayload payload;
 };
+// The first id (bytewise) of the collection's models uploaded with these bytes, if any.
+Result<std::optional<std::string>> find_model_with_content(SqliteConnection& connection,
+                                                           std::int64_t collection_row,
+                                                           const std::string& content_hash);
 // In external-id order.
 Result<std::vector<ModelContent>> model_contents(SqliteConnection& connection,
                                                  std::int64_t collection_row);

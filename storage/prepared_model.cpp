@@ -1,5 +1,6 @@
 #include "storage/prepared_model.h"
 
+#include "core/drawing/chart_thumbnail.h"
 #include "storage/mesh_compression.h"
 #include "storage/model_check.h"
 #include "storage/name_validation.h"
@@ -39,6 +40,8 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   prepared.row.compressed_mesh = std::move(*compressed);
   prepared.charts = std::move(analysed.charts);
   prepared.spectrum = std::move(analysed.spectrum);
+  prepared.thumbnail_png = std::move(analysed.thumbnail_png);
+  prepared.payload = model.payload;
   return prepared;
 }
 
@@ -53,6 +56,9 @@ RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
   rebuilt.surface_area = analysis.signature.surface_area;
   rebuilt.charts = stored_charts(analysis.signature);
   rebuilt.spectrum = analysis.spectrum;
+  // A thumbnail that cannot be made leaves the model without one, not unstored.
+  if (Result<std::string> png = chart_thumbnail_png(analysis.clean.mesh, analysis.signature))
+    rebuilt.thumbnail_png = std::move(*png);
   return rebuilt;
 }
 

@@ -17,6 +17,8 @@ struct PreparedModel {
   ModelRow row;
   std::vector<StoredChart> charts;
   std::vector<double> spectrum;                     // the eigenvalues; empty: none
+  std::string thumbnail_png;                        // empty: none
+  std::optional<SharedPayload> payload;             // ModelToStore::payload
   std::optional<std::int64_t> settings_generation;  // checked by the write when set
 };
 

@@ -125,6 +125,23 @@ CREATE TABLE aliases (
 ) WITHOUT ROWID;
 )sql";
 
+// Version 6. Each model's thumbnail (storage/thumbnail_table.h) and its payload, the JSON object a
+// user keeps with it (storage/payload_table.h): tables of their own, like the spectra, so that
+// loading never reads through the mesh BLOB. Models stored before have neither: a reindex makes
+// their thumbnails. And an index of the models by their bytes' hash, so that an upload without an
+// id finds the model that has its bytes already without a scan of the collection.
+const char* const kVersion6 = R"sql(
+CREATE TABLE thumbnails (
+  model_id INTEGER PRIMARY KEY REFERENCES models(id) ON DELETE CASCADE,
+  png BLOB NOT NULL
+);
+CREATE TABLE payloads (
+  model_id INTEGER PRIMARY KEY REFERENCES models(id) ON DELETE CASCADE,
+  payload TEXT NOT NULL
+);
+CREATE INDEX models_by_content ON models (collection_id, content_hash);
+)sql";
+
 // Migration 4's rows: the checksums of what was stored before it.
 Result<bool> fill_checksums(SqliteConnection& connection) {
   Result<bool> done = fill_model_checks(connection);
@@ -171,6 +188,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"the spectrum of each model", kVersion3},
       {"the checksums of each model and of each collection's settings", kVersion4, fill_checksums},
       {"aliases of collections", kVersion5},
+      {"thumbnails and payloads of models", kVersion6},
   };
   return kMigrations;
 }

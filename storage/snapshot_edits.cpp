@@ -52,9 +52,10 @@ std::shared_ptr<CollectionSnapshot> shell_of(const CollectionSnapshot& before,
 std::shared_ptr<const CollectionSnapshot> collection_with_model(const CollectionSnapshot& before,
                                                                 const std::string& id,
                                                                 const std::string& label,
-                                                                ChartSet charts) {
+                                                                ChartSet charts,
+                                                                SharedPayload payload) {
   auto after = shell_of(before, id);
-  after->models = before.models.with(id, label, std::move(charts));
+  after->models = before.models.with(id, label, std::move(charts), std::move(payload));
   return after;
 }
 

@@ -16,7 +16,8 @@ namespace reebdex {
 std::shared_ptr<const CollectionSnapshot> collection_with_model(const CollectionSnapshot& before,
                                                                 const std::string& id,
                                                                 const std::string& label,
-                                                                ChartSet charts);
+                                                                ChartSet charts,
+                                                                SharedPayload payload = nullptr);
 std::shared_ptr<const CollectionSnapshot> collection_without_model(const CollectionSnapshot& before,
                                                                    const std::string& id);
 

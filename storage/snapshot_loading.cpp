@@ -22,19 +22,22 @@ constexpr std::size_t kModelsPerBatch = 2048;
 // Each model's key, spectrum and checksum come from one statement over the collection, its
 // charts from one lookup a model: three lookups a model before, the half of a load that reads.
 constexpr const char* kSelectModels =
-    "SELECT m.id, m.external_id, m.label, s.eigenvalues, k.checksum FROM models m "
+    "SELECT m.id, m.external_id, m.label, s.eigenvalues, k.checksum, p.payload FROM models m "
     "LEFT JOIN spectra s ON s.model_id = m.id LEFT JOIN model_checks k ON k.model_id = m.id "
+    "LEFT JOIN payloads p ON p.model_id = m.id "
     "WHERE m.collection_id = ?1 ORDER BY m.external_id";
 
 struct ReadModel {
   ModelKey key;
   ModelRows rows;
   std::optional<std::int64_t> checksum;
+  std::optional<std::string> payload;  // its text as stored
 };
 
-// What a loaded model is: its chart set, or why it is damaged.
+// What a loaded model is: its chart set and payload, or why it is damaged.
 struct BuiltModel {
   ChartSet set;
+  SharedPayload payload;
   std::optional<std::string> damage;
 };
 
@@ -59,6 +62,15 @@ std::optional<std::string> damage_of(const CollectionRow& owner, const ModelKey&
 BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const ReadModel& model) {
   BuiltModel built;
   built.damage = damage_of(owner, key, model);
+  if (!built.damage && model.payload) {
+    // Outside the checksum (a payload changes without the charts): checked for what it must be.
+    Result<SharedPayload> payload = parse_payload(*model.payload);
+    if (payload)
+      built.payload = std::move(*payload);
+    else
+      built.damage = "its payload is not a JSON object of at most " +
+                     std::to_string(kMaxPayloadBytes) + " bytes";
+  }
   if (!built.damage)
     built.set = chart_set_from_stored(model.rows.charts, model.rows.spectrum,
                                       sample_scale(owner.info.settings.distance.metric));
@@ -85,6 +97,7 @@ Result<std::vector<ReadModel>> read_batch(SqliteStatement& models, ChartReader& 
                                  : std::optional<std::string_view>(models.column_blob(3)),
         m.key.row);
     if (!models.column_is_null(4)) m.checksum = models.column_int64(4);
+    if (!models.column_is_null(5)) m.payload = models.column_text(5);
     Result<ModelRows> rows = read_model_rows(charts, m.key.row, std::move(spectrum));
     if (!rows) return rows.error();
     m.rows = std::move(*rows);
@@ -137,9 +150,11 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
   collection->lost_models = lost;
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;
+  std::vector<SharedPayload> payloads;
   ids.reserve(models);
   labels.reserve(models);
   charts.reserve(models);
+  payloads.reserve(models);
   for (BuiltBatch& batch : *batches)
     for (auto& [key, model] : batch) {
       if (model.damage) {
@@ -149,9 +164,10 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
       ids.push_back(std::move(key.id));
       labels.push_back(std::move(key.label));
       charts.push_back(std::move(model.set));
+      payloads.push_back(std::move(model.payload));
     }
-  collection->models =
-      ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts));
+  collection->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
+                                               std::move(payloads));
   return std::shared_ptr<const CollectionSnapshot>(std::move(collection));
 }
 

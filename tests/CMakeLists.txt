@@ -56,7 +56,7 @@ foreach(test_file ${REEBDEX_TEST_FILES})
   else()
     target_precompile_headers(${test_name} REUSE_FROM ${REEBDEX_TEST_PCH_OWNER})
   endif()
-  if(test_file MATCHES "/server/|/api/test_(asset_uploads_http|http_api|http_keys|http_operations|bad_input|access_table|web_routes|hostile_requests|cross_site|query_parameters|collection_settings_http)")
+  if(test_file MATCHES "/server/|/api/test_(asset_uploads_http|http_api|http_keys|http_operations|bad_input|access_table|web_routes|hostile_requests|cross_site|query_parameters|collection_settings_http|model_thumbnails_http|search_scope_http|model_answers_http)")
     add_dependencies(${test_name} reebdex reebdex_io_fault_preload)  # runs the real executable
   endif()
   if(test_name STREQUAL "test_labels_csv")

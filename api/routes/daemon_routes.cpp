@@ -1,4 +1,6 @@
-// The routes of the daemon itself: health, readiness, metrics, and the web page's files.
+// The routes of the daemon itself: health, readiness, metrics, the API's contract, and the web
+// page's files.
+#include "api/openapi_document.h"
 #include "api/route_call.h"
 #include "api/routes/route_groups.h"
 #include "api/web_files.h"
@@ -27,6 +29,21 @@ Result<Reply> metrics(Call& call) {
   call.res.set_content(call.ctx.metrics.prometheus(*call.ctx.index.snapshot(), call.ctx.ready),
                        "text/plain; version=0.0.4; charset=utf-8");
   return Reply{200, json(), true};
+}
+
+Result<Reply> openapi_document(Call& call, std::string_view text, const char* type) {
+  call.res.status = 200;
+  call.res.set_header("Cache-Control", "no-cache");
+  call.res.set_content(std::string(text), type);
+  return Reply{200, json(), true};
+}
+
+Result<Reply> openapi_as_yaml(Call& call) {
+  return openapi_document(call, openapi_yaml(), "application/yaml");
+}
+
+Result<Reply> openapi_as_json(Call& call) {
+  return openapi_document(call, openapi_json(), "application/json");
 }
 
 Result<Reply> send_web_file(Call& call, const std::string& name) {
@@ -62,6 +79,16 @@ constexpr RouteSpec kDaemonRoutes[] = {
      .access = Access::read,
      .handler = metrics,
      .summary = "Prometheus metrics"},
+    {.method = "GET",
+     .path = "/v1/openapi.yaml",
+     .access = Access::open,
+     .handler = openapi_as_yaml,
+     .summary = "this contract, as YAML"},
+    {.method = "GET",
+     .path = "/v1/openapi.json",
+     .access = Access::open,
+     .handler = openapi_as_json,
+     .summary = "this contract, as JSON"},
     {.method = "GET",
      .path = "/",
      .access = Access::open,

@@ -125,6 +125,7 @@ constexpr RouteSpec kImportRoutes[] = {
      .path = "/v1/collections/{collection}/import",
      .access = Access::write,
      .body = true,
+     .mesh = true,
      .handler = import_meshes,
      .summary = "import many meshes: answered 202 with a task"},
     {.method = "GET",

@@ -1,4 +1,5 @@
 // The routes of models: list, add, replace, read, delete, the stored mesh and its charts.
+#include "api/collection_request.h"
 #include "api/geometry_json.h"
 #include "api/model_json.h"
 #include "api/route_call.h"
@@ -31,12 +32,19 @@ Result<ModelUpload> model_upload(Call& call, bool replace) {
   Result<Upload> upload = read_upload(call);
   if (!upload) return upload.error();
   std::string id = replace ? call.segment(2) : field_or_query(call, upload->body, "id");
-  if (id.empty()) id = default_model_id(upload->body.filename, upload->body.bytes);
+  const bool id_given = !id.empty();
+  if (!id_given) id = default_model_id(upload->body.filename, upload->body.bytes);
   if (auto problem = invalid_id_reason(id)) return make_error("invalid_id", *problem);
   std::string label = field_or_query(call, upload->body, "label");
   if (auto problem = check_label(label)) return *problem;
-  return ModelUpload{std::move(id), std::move(label), std::move(upload->body.bytes),
-                     upload->format};
+  ModelUpload out{std::move(id),  std::move(label), std::move(upload->body.bytes),
+                  upload->format, std::nullopt,     id_given};
+  if (const std::string payload = field_or_query(call, upload->body, "payload"); !payload.empty()) {
+    Result<SharedPayload> parsed = parse_payload(payload);
+    if (!parsed) return parsed.error();
+    out.payload = std::move(*parsed);
+  }
+  return out;
 }
 
 Result<Reply> store_model(Call& call, bool replace) {
@@ -45,18 +53,22 @@ Result<Reply> store_model(Call& call, bool replace) {
   if (auto missing = call.ctx.catalog.check_collection(collection)) return *missing;
   Result<ModelUpload> upload = model_upload(call, replace);
   if (!upload) return upload.error();
-  const std::string id = upload->id;
   const MeshFormat format = upload->format;
   auto stored = call.ctx.catalog.put_model(collection, std::move(*upload), replace);
   if (!stored) return stored.error();
 
-  const json full = analysis_to_json(stored->analysis);
+  // What a GET of the model answers (its charts as the index stores them, so that both agree bit
+  // for bit), plus what only the write knows.
   json out = model_summary_to_json(stored->summary);
+  out["charts"] = stored_charts_to_json(stored->charts, flag_param(call, "signatures"));
   out["format"] = mesh_format_name(format);
-  out["repairs"] = full["repairs"];
-  out["charts"] = full["charts"];
-  out["timings_ms"] = full["timings_ms"];
-  call.res.set_header("Location", model_location(collection, id));
+  call.res.set_header("Location", model_location(collection, stored->summary.id));
+  if (stored->existing) {  // these bytes were stored already, under that id: nothing added
+    out["existing"] = true;
+    return ok(out, 200);
+  }
+  out["repairs"] = repairs_to_json(stored->analysis->clean.repairs);
+  out["timings_ms"] = timings_to_json(*stored->analysis);
   return ok(out, stored->summary.replaced ? 200 : 201);
 }
 
@@ -74,9 +86,20 @@ Result<Reply> get_model(Call& call) {
   if (view->damage) {
     out["damaged"] = *view->damage;  // left out of ranking: its charts are not served
   } else {
-    out["charts"] = stored_charts_to_json(view->charts);
+    out["charts"] = stored_charts_to_json(view->charts, flag_param(call, "signatures"));
   }
   return ok(out);
+}
+
+// {"payload": {...}}: the model's payload replaced, nothing analysed.
+Result<Reply> patch_model(Call& call) {
+  Result<RequestBody> body = call.body();
+  if (!body) return body.error();
+  Result<SharedPayload> payload = parse_payload_request(body->bytes);
+  if (!payload) return payload.error();
+  auto summary = call.ctx.catalog.set_payload(call.segment(1), call.segment(2), *payload);
+  if (!summary) return summary.error();
+  return ok(model_summary_to_json(*summary));
 }
 
 Result<Reply> delete_model(Call& call) {
@@ -105,6 +128,16 @@ Result<Reply> get_model_mesh(Call& call) {
   return Reply{200, json(), true};
 }
 
+Result<Reply> get_model_thumbnail(Call& call) {
+  auto png = call.ctx.catalog.thumbnail(call.segment(1), call.segment(2));
+  if (!png) return png.error();
+  call.res.status = 200;
+  // Replacing the model replaces its thumbnail under the same URL: browsers ask again each time.
+  call.res.set_header("Cache-Control", "no-cache");
+  call.res.set_content(std::move(*png), "image/png");
+  return Reply{200, json(), true};
+}
+
 // The stored mesh analysed again with its collection's settings, as the page draws it: the
 // cleaned mesh with each triangle's chart, the Reeb graph and every chart's signature; the
 // charts are those the index holds.
@@ -120,8 +153,11 @@ Result<Reply> get_model_charts(Call& call) {
 }
 
 constexpr std::string_view kPage[] = {"offset", "limit"};
-constexpr std::string_view kAddParameters[] = {"id", "label", "format", "filename"};
-constexpr std::string_view kPutParameters[] = {"label", "format", "filename"};
+constexpr std::string_view kAddParameters[] = {"id",     "label",    "payload",
+                                               "format", "filename", "signatures"};
+constexpr std::string_view kPutParameters[] = {"label", "payload", "format", "filename",
+                                               "signatures"};
+constexpr std::string_view kGetParameters[] = {"signatures"};
 
 constexpr RouteSpec kModelRoutes[] = {
     {.method = "GET",
@@ -134,21 +170,30 @@ constexpr RouteSpec kModelRoutes[] = {
      .path = "/v1/collections/{collection}/models",
      .access = Access::write,
      .body = true,
+     .mesh = true,
      .query = kAddParameters,
      .handler = add_model,
      .summary = "add a mesh"},
     {.method = "GET",
      .path = "/v1/collections/{collection}/models/{id}",
      .access = Access::read,
+     .query = kGetParameters,
      .handler = get_model,
      .summary = "a model's summary and charts"},
     {.method = "PUT",
      .path = "/v1/collections/{collection}/models/{id}",
      .access = Access::write,
      .body = true,
+     .mesh = true,
      .query = kPutParameters,
      .handler = put_model,
      .summary = "add or replace a mesh"},
+    {.method = "PATCH",
+     .path = "/v1/collections/{collection}/models/{id}",
+     .access = Access::write,
+     .body = true,
+     .handler = patch_model,
+     .summary = "change a model's payload"},
     {.method = "DELETE",
      .path = "/v1/collections/{collection}/models/{id}",
      .access = Access::write,
@@ -164,6 +209,11 @@ constexpr RouteSpec kModelRoutes[] = {
      .access = Access::read,
      .handler = get_model_charts,
      .summary = "a stored model's analysed mesh, per-face charts, Reeb graph, signatures"},
+    {.method = "GET",
+     .path = "/v1/collections/{collection}/models/{id}/thumbnail.png",
+     .access = Access::read,
+     .handler = get_model_thumbnail,
+     .summary = "the model's thumbnail, made when it was stored"},
 };
 
 }  // namespace

@@ -11,15 +11,41 @@ namespace {
 
 using nlohmann::json;
 
-Result<Reply> similar_models(Call& call) {
-  const auto start = Clock::now();
+// The deepest a search pages: ranking keeps offset + k models in full, matches and all.
+constexpr long long kMaxOffset = 10'000;
+
+// ?k=, ?offset=, every ?label= and every ?filter=key:value (split at the first ':', so a value
+// may hold ':' and a key may not).
+Result<SearchScope> search_scope(const Call& call) {
   const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
   if (!k) return k.error();
-  auto answer = call.ctx.catalog.similar(call.segment(1), call.segment(2), int(*k));
+  const auto offset = int_param(call, "offset", 0, 0, kMaxOffset);
+  if (!offset) return offset.error();
+  SearchScope scope{static_cast<int>(*k)};
+  scope.offset = int(*offset);
+  for (std::size_t i = 0; i < call.req.get_param_value_count("label"); ++i)
+    scope.labels.push_back(call.req.get_param_value("label", i));
+  for (std::size_t i = 0; i < call.req.get_param_value_count("filter"); ++i) {
+    const std::string filter = call.req.get_param_value("filter", i);
+    const std::size_t colon = filter.find(':');
+    if (colon == std::string::npos || colon == 0)
+      return make_error("invalid_parameter",
+                        "?filter= must be key:value (a payload's top-level key, then its value)");
+    scope.filters.emplace_back(filter.substr(0, colon), filter.substr(colon + 1));
+  }
+  return scope;
+}
+
+Result<Reply> similar_models(Call& call) {
+  const auto start = Clock::now();
+  const auto scope = search_scope(call);
+  if (!scope) return scope.error();
+  auto answer = call.ctx.catalog.similar(call.segment(1), call.segment(2), *scope);
   if (!answer) return answer.error();
   const CollectionSnapshot& c = *answer->collection;
   const std::size_t at = std::size_t(answer->query);
   return ok({{"collection", c.name},  // the one ranked, when the path names an alias
+             {"offset", scope->offset},
              {"results", ranked_to_json(answer->ranked, c)},
              {"query",
               {{"id", c.models.id(at)},
@@ -32,14 +58,14 @@ Result<Reply> similar_models(Call& call) {
 
 Result<Reply> search(Call& call) {
   const auto start = Clock::now();
-  const auto k = int_param(call, "k", call.ctx.limits.default_k, 1, call.ctx.limits.max_k);
-  if (!k) return k.error();
+  const auto scope = search_scope(call);
+  if (!scope) return scope.error();
   // Before the body is read: a missing collection costs no upload.
   if (auto missing = call.ctx.catalog.check_collection(call.segment(1))) return *missing;
   Result<Upload> upload = read_upload(call);
   if (!upload) return upload.error();
   auto answer =
-      call.ctx.catalog.search(call.segment(1), upload->body.bytes, upload->format, int(*k));
+      call.ctx.catalog.search(call.segment(1), upload->body.bytes, upload->format, *scope);
   if (!answer) return answer.error();
   json query_json = query_to_json(answer->analysis, answer->query);
   query_json["format"] = mesh_format_name(upload->format);
@@ -48,6 +74,7 @@ Result<Reply> search(Call& call) {
             add_geometry(query_json, answer->analysis, call.ctx.limits.max_geometry_triangles))
       return *refused;
   return ok({{"collection", answer->collection->name},
+             {"offset", scope->offset},
              {"results", ranked_to_json(answer->ranked, *answer->collection)},
              {"query", query_json},
              {"timings_ms",
@@ -71,8 +98,10 @@ Result<Reply> signatures(Call& call) {
   return ok(out);
 }
 
-constexpr std::string_view kSimilarParameters[] = {"k"};
-constexpr std::string_view kSearchParameters[] = {"k", "format", "filename", "geometry"};
+constexpr std::string_view kSimilarParameters[] = {"k", "offset", "label", "filter"};
+constexpr std::string_view kSearchParameters[] = {"k",      "offset",   "label",   "filter",
+                                                  "format", "filename", "geometry"};
+constexpr std::string_view kFilters[] = {"label", "filter"};
 constexpr std::string_view kSignatureParameters[] = {"format", "filename", "geometry"};
 
 constexpr RouteSpec kSearchRoutes[] = {
@@ -80,19 +109,23 @@ constexpr RouteSpec kSearchRoutes[] = {
      .path = "/v1/collections/{collection}/models/{id}/similar",
      .access = Access::read,
      .query = kSimilarParameters,
+     .repeatable = kFilters,
      .handler = similar_models,
      .summary = "rank the collection against a stored model"},
     {.method = "POST",
      .path = "/v1/collections/{collection}/search",
      .access = Access::read,
      .body = true,
+     .mesh = true,
      .query = kSearchParameters,
+     .repeatable = kFilters,
      .handler = search,
      .summary = "rank the collection against an uploaded mesh"},
     {.method = "POST",
      .path = "/v1/signatures",
      .access = Access::read,
      .body = true,
+     .mesh = true,
      .query = kSignatureParameters,
      .handler = signatures,
      .summary = "charts and signatures of a mesh, nothing stored"},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <thread>
 
@@ -71,14 +72,15 @@ constexpr std::size_t kRefinedPerThread = 32;
 
 std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query, const ChartSetPages& models,
                                                 int k, const ModelDistanceOptions& options,
-                                                int threads) {
+                                                int threads,
+                                                std::span<const std::uint8_t> admitted) {
   const std::vector<double> d = distances_to_all(query, models, options, threads);
   // A distance that is not a finite number ranks nothing (a NaN would break the sort's ordering):
   // a model whose charts give one is left out of the answer, which only ever holds numbers.
   std::vector<Scored> scored;
   scored.reserve(models.size());
   for (std::size_t i = 0; i < models.size(); ++i)
-    if (std::isfinite(d[i])) scored.push_back({d[i], int(i)});
+    if (std::isfinite(d[i]) && (admitted.empty() || admitted[i])) scored.push_back({d[i], int(i)});
   const std::size_t top = std::min<std::size_t>(std::max(k, 0), scored.size());
   std::partial_sort(scored.begin(), scored.begin() + std::ptrdiff_t(top), scored.end());
   scored.resize(top);
@@ -87,19 +89,23 @@ std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query, const Cha
 
 std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages& models, int k,
                                      const ModelDistanceOptions& options, int threads,
-                                     RankingWork* work) {
-  const std::size_t n = models.size(), top = std::min<std::size_t>(std::max(k, 0), n);
-  const int workers = thread_count(threads, n);
-  std::vector<double> bound(n);
-  in_parallel(n, workers, [&](std::size_t begin, std::size_t end) {
+                                     RankingWork* work, std::span<const std::uint8_t> admitted) {
+  const int workers = thread_count(threads, models.size());
+  std::vector<double> bound(models.size());
+  in_parallel(models.size(), workers, [&](std::size_t begin, std::size_t end) {
     DistanceBound bound_of(options);
     for (std::size_t i = begin; i < end; ++i) {
+      if (!admitted.empty() && !admitted[i]) continue;  // never bounded, never ordered
       const double b = bound_of(query, models[i]);
       bound[i] = std::isnan(b) ? -std::numeric_limits<double>::infinity() : b;  // refine it
     }
   });
-  std::vector<int> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = int(i);
+  // The models admitted, in collection order; n of them.
+  std::vector<int> order;
+  order.reserve(models.size());
+  for (std::size_t i = 0; i < models.size(); ++i)
+    if (admitted.empty() || admitted[i]) order.push_back(int(i));
+  const std::size_t n = order.size(), top = std::min<std::size_t>(std::max(k, 0), n);
   const auto before = [&](int a, int b) {
     return bound[std::size_t(a)] < bound[std::size_t(b)] || (bound[a] == bound[b] && a < b);
   };

@@ -5,6 +5,7 @@
 // answer is that of the exhaustive scan, bit for bit.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -28,14 +29,18 @@ struct RankingWork {
 
 // The k nearest models with their chart matches. threads = 0 uses the machine's cores; small
 // collections are ranked on the calling thread, where starting threads would cost more.
+// `admitted`, when not empty, has one entry a model: only those with a non-zero entry are ranked
+// (a search's filters, applied before the top k so that the answer stays exact).
 std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages& models, int k,
                                      const ModelDistanceOptions& options = {}, int threads = 0,
-                                     RankingWork* work = nullptr);
+                                     RankingWork* work = nullptr,
+                                     std::span<const std::uint8_t> admitted = {});
 // The same answer by the full assignment against every model: the reference of the tests and
 // benchmarks.
 std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query, const ChartSetPages& models,
                                                 int k, const ModelDistanceOptions& options = {},
-                                                int threads = 0);
+                                                int threads = 0,
+                                                std::span<const std::uint8_t> admitted = {});
 
 // The distance from the query to every model, in collection order.
 std::vector<double> distances_to_all(const ChartSet& query, const ChartSetPages& models,

@@ -138,7 +138,11 @@ TEST_F(HttpApi, IndexSearchSimilarListAndDelete) {
   EXPECT_EQ(m["label"], "dog");
   EXPECT_EQ(m["vertices"], 5000);
   EXPECT_EQ(m["charts"].size(), m["chart_count"].get<std::size_t>());
-  EXPECT_EQ(m["charts"][0]["signature"].size(), 64u);
+  EXPECT_FALSE(m["charts"][0].contains("signature"));  // only when asked for
+  auto with_signatures =
+      c->Get("/v1/collections/tosca/models/dog1?signatures=1", bearer(kSearchKey));
+  ASSERT_TRUE(with_signatures);
+  EXPECT_EQ(body_json(with_signatures)["charts"][0]["signature"].size(), 64u);
 
   auto stored = c->Get("/v1/collections/tosca/models/dog1/mesh", bearer(kSearchKey));
   ASSERT_TRUE(stored);

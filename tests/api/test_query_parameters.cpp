@@ -167,12 +167,12 @@ TEST_F(QueryParameters, EveryRouteRefusesAParameterItDoesNotTake) {
 
 TEST_F(QueryParameters, TheMessageListsWhatTheRouteTakes) {
   auto c = client();
-  auto r = c.Post("/v1/collections/c/search?label=cat&format=off", admin(), mesh_, "model/off");
+  auto r = c.Post("/v1/collections/c/search?limit=5&format=off", admin(), mesh_, "model/off");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 400);
   EXPECT_EQ(message_of(r),
-            "unknown query parameter 'label' for POST /v1/collections/{collection}/search "
-            "(accepted: k, format, filename, geometry)");
+            "unknown query parameter 'limit' for POST /v1/collections/{collection}/search "
+            "(accepted: k, offset, label, filter, format, filename, geometry)");
   r = c.Get("/v1/collections?limit=5", admin());
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 400);
@@ -271,7 +271,8 @@ TEST_F(QueryParameters, TheParametersEachRouteTakesStillWork) {
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 201) << r->body;
   EXPECT_EQ(json::parse(r->body)["label"], "capsule");
-  r = c.Post("/v1/collections/c/models?filename=named.off", admin(), mesh_,
+  // Other bytes (the same ones, without an id, would answer with the model that has them).
+  r = c.Post("/v1/collections/c/models?filename=named.off", admin(), mesh_ + "\n# named\n",
              "application/octet-stream");
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 201) << r->body;

@@ -191,7 +191,7 @@ TEST(RouteTable, RegexesMatchOneSegmentPerParameter) {
   EXPECT_EQ(reebdex::find_route("GET", "/v1/collections//models"), nullptr);
   std::string allow;
   EXPECT_TRUE(reebdex::path_has_other_methods("/v1/collections/c/models/m", &allow));
-  EXPECT_EQ(allow, "GET, PUT, DELETE");
+  EXPECT_EQ(allow, "GET, PUT, PATCH, DELETE");
   // Every (method, path) pair once.
   std::set<std::pair<std::string_view, std::string_view>> unique;
   for (const auto& r : route_table()) {
@@ -405,7 +405,12 @@ TEST_F(Routes, ExpectContinueIsRefusedBeforeTheBody) {
 TEST_F(Routes, RequestsWithoutALengthAreAnsweredAtOnce) {
   start();
   const auto start_time = std::chrono::steady_clock::now();
+  // A route that takes a mesh says what is missing (curl -X POST without -d sends no length)...
   RawResponse r = raw("POST /v1/signatures HTTP/1.1\r\nHost: x\r\n\r\n");
+  EXPECT_EQ(r.status, 400);
+  EXPECT_EQ(code_of(r.body), "mesh_missing");
+  // ...another that needs a body asks for its length.
+  r = raw("POST /v1/collections HTTP/1.1\r\nHost: x\r\n\r\n");
   EXPECT_EQ(r.status, 411);
   EXPECT_EQ(code_of(r.body), "length_required");
   r = raw("POST /v1/nothing HTTP/1.1\r\nHost: x\r\n\r\n");
@@ -465,8 +470,9 @@ TEST_F(Routes, MultipartFieldsGiveIdLabelAndFormat) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 400);
   EXPECT_EQ(code_of(r->body), "mesh_missing");
-  // Without any id: the file name's stem.
-  httplib::MultipartFormDataItems named = {{"mesh", mesh, "wolf0.off", ""}};
+  // Without any id: the file name's stem (other bytes: the same ones would answer with the model
+  // that has them, "wolf zero").
+  httplib::MultipartFormDataItems named = {{"mesh", mesh + "\n# another copy\n", "wolf0.off", ""}};
   r = c.Post("/v1/collections/tosca/models", named);
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 201) << r->body;

@@ -155,7 +155,7 @@ TEST_F(CatalogTest, AWriteOvertakenByAReindexIsAnalysedAgainWithTheNewSettings) 
   const StoredModel stored = put("c", "cat0");
   EXPECT_EQ(analyses, 2) << "analysed again after the settings changed";
   EXPECT_EQ(catalog_->model("c", "cat0")->charts.size(), charts_with("cat0", coarse).size());
-  EXPECT_EQ(stored.analysis.signature.charts.size(), charts_with("cat0", coarse).size());
+  EXPECT_EQ(stored.analysis->signature.charts.size(), charts_with("cat0", coarse).size());
 }
 
 TEST_F(CatalogTest, AStaleWriteIsRefusedInsideItsTransaction) {

@@ -32,7 +32,7 @@ std::vector<std::string> readme_curl_commands() {
   std::stringstream s;
   s << in.rdbuf();
   const std::string text = s.str();
-  const auto section = text.find("With the quick start running:");
+  const auto section = text.find("With the quick start running");
   const auto begin = text.find("```sh\n", section) + 6;
   const auto end = text.find("```", begin);
   std::string block = text.substr(begin, end - begin);
@@ -52,14 +52,14 @@ TEST(ReadmeExamples, EveryCurlExampleSucceeds) {
                                   (dir / "daemon.log").string());
   ASSERT_GT(daemon.port(), 0);
   const auto commands = readme_curl_commands();
-  ASSERT_GE(commands.size(), 18u) << "README lost its examples";
+  ASSERT_GE(commands.size(), 23u) << "README lost its examples";
   for (std::string command : commands) {
     replace_all(command, "127.0.0.1:8080", "127.0.0.1:" + std::to_string(daemon.port()));
     replace_all(command, "../shared", std::string(REEBDEX_SHARED_DIR));
-    command = "cd " + dir.string() + " && curl -o /dev/null -w '%{http_code}' " + command.substr(5);
-    if (command.find(" -o backup.db") != std::string::npos ||
-        command.find(" -o cat0-stored.off") != std::string::npos)
-      replace_all(command, "-o /dev/null ", "");
+    // $tmp is the folder README's block makes for its downloads: this test's own.
+    command = "cd " + dir.string() + " && tmp=" + dir.string() +
+              " && curl -o /dev/null -w '%{http_code}' " + command.substr(5);
+    if (command.find(" -o \"$tmp/") != std::string::npos) replace_all(command, "-o /dev/null ", "");
     FILE* pipe = popen(command.c_str(), "r");
     char status[16] = {0};
     const std::size_t n = fread(status, 1, sizeof status - 1, pipe);
@@ -68,6 +68,8 @@ TEST(ReadmeExamples, EveryCurlExampleSucceeds) {
     EXPECT_EQ(code.substr(0, 1), "2") << command << " -> " << code;
   }
   EXPECT_TRUE(fs::exists(dir / "backup.db"));
+  EXPECT_TRUE(fs::exists(dir / "cat0.png"));
+  EXPECT_TRUE(fs::exists(dir / "openapi.yaml"));
   EXPECT_EQ(fs::file_size(dir / "cat0-stored.off"),
             fs::file_size(std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/cat0.off"));
   EXPECT_EQ(daemon.stop(), 0);

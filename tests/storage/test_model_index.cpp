@@ -242,9 +242,9 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   EXPECT_EQ(c->models.size(), ids.size() - 1);
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM models"), std::int64_t(ids.size()) - 1);
-  // collections, collection_settings, models, charts, spectra, model_checks, aliases: nothing
-  // else was made.
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 7);
+  // collections, collection_settings, models, charts, spectra, model_checks, aliases,
+  // thumbnails, payloads: nothing else was made.
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 9);
 }
 
 TEST_F(ModelIndexTest, InvalidNamesAreRefusedEverywhere) {

@@ -27,7 +27,7 @@ using namespace testing;
 TEST_F(ModelIndexTest, NewFileGetsTheLatestSchemaVersion) {
   { ASSERT_TRUE(open_index()); }
   EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 7);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 9);
 }
 
 TEST_F(ModelIndexTest, ShortenedChartBlobLeavesItsModelOut) {

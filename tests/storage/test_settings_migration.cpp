@@ -136,7 +136,8 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
         c->execute("DELETE FROM collection_settings WHERE key IN ('simplify_above', 'repair', "
                    "'wrap_resolution', 'eigenvalues', 'spectrum_vertices', 'ranking', "
                    "'spectral_weight', '#checksum'); DROP TABLE model_checks; "
-                   "DROP TABLE aliases; PRAGMA user_version = 3"));
+                   "DROP TABLE aliases; DROP TABLE thumbnails; DROP TABLE payloads; "
+                   "DROP INDEX models_by_content; PRAGMA user_version = 3"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;

@@ -1,0 +1,37 @@
+// A model's payload: the JSON object its user keeps with it (a title, a source URL, a licence),
+// returned with the model and its search results, and filterable by equality on its top-level
+// members (docs/storage.md, Payloads). Held in the snapshot parsed once, so that a filter costs a
+// lookup a model, not a JSON parse.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/base/result.h"
+
+namespace reebdex {
+
+// The largest payload stored, as compact JSON text: a payload is metadata, not a document store.
+constexpr std::size_t kMaxPayloadBytes = 16 * 1024;
+
+struct ModelPayload {
+  std::string json;  // a JSON object, compact (as nlohmann::json::dump() writes it)
+  // Its top-level members whose values are not objects or arrays, by key: strings as their text,
+  // numbers, true, false and null as JSON writes them. What filters compare with.
+  std::vector<std::pair<std::string, std::string>> fields;
+
+  // Whether the member `key` holds `value` (a string equal to it, or a scalar written so).
+  bool matches(std::string_view key, std::string_view value) const;
+};
+
+using SharedPayload = std::shared_ptr<const ModelPayload>;  // null: the model has none
+
+// "invalid_payload" for text that is not a JSON object, or is over kMaxPayloadBytes once compact.
+// An empty object is no payload (null).
+Result<SharedPayload> parse_payload(std::string_view text);
+
+}  // namespace reebdex

@@ -1,0 +1,206 @@
+// Searching like a search engine, against the real daemon: ?offset= pages through the ranking,
+// ?label= and ?filter=key:value (a payload's top-level member) narrow the models ranked before the
+// top k, so that a filtered answer is exactly the unfiltered ranking with the others taken out;
+// payloads are given at upload or by PATCH, returned with the model and its results, refused when
+// they are not a JSON object or too large (the index unchanged), and kept across a restart.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "api/url_text.h"
+#include "support/http_api_fixture.h"
+
+namespace {
+
+using namespace reebdex::testing;
+using nlohmann::json;
+
+class SearchScope : public HttpApi {
+ protected:
+  json search(httplib::Client& c, const std::string& query, const std::string& parameters) {
+    auto r = c.Post("/v1/collections/tosca/search?format=off&" + parameters, bearer(kSearchKey),
+                    mesh(query), "application/octet-stream");
+    EXPECT_TRUE(r);
+    if (!r) return {};
+    EXPECT_EQ(r->status, 200) << parameters << ": " << r->body;
+    return body_json(r);
+  }
+
+  static std::vector<std::string> ids(const json& answer) {
+    std::vector<std::string> out;
+    for (const json& r : answer["results"]) out.push_back(r["id"]);
+    return out;
+  }
+
+  // The unfiltered ranking of every model, with those `keep` refuses taken out, first k.
+  template <class Keep>
+  static std::vector<std::string> filtered(const json& everything, Keep keep, std::size_t k) {
+    std::vector<std::string> out;
+    for (const json& r : everything["results"])
+      if (out.size() < k && keep(r)) out.push_back(r["id"]);
+    return out;
+  }
+
+  void set_payload(httplib::Client& c, const std::string& id, const json& payload) {
+    auto r = c.Patch("/v1/collections/tosca/models/" + id, bearer(kAdminKey),
+                     json{{"payload", payload}}.dump(), "application/json");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200) << r->body;
+    EXPECT_EQ(body_json(r)["payload"], payload.is_null() ? json::object() : payload);
+  }
+};
+
+TEST_F(SearchScope, OffsetPagesThroughTheRankingBitForBit) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  index_animals(*c);
+  const json all = search(*c, "cat2", "k=12");
+  ASSERT_EQ(all["results"].size(), 12u);
+  for (const auto& [offset, k] :
+       std::vector<std::pair<int, int>>{{0, 3}, {2, 4}, {9, 3}, {10, 5}}) {
+    const json page =
+        search(*c, "cat2", "k=" + std::to_string(k) + "&offset=" + std::to_string(offset));
+    EXPECT_EQ(page["offset"], offset);
+    const std::size_t expected = std::min<std::size_t>(std::size_t(k), 12 - std::size_t(offset));
+    ASSERT_EQ(page["results"].size(), expected) << offset;
+    for (std::size_t i = 0; i < expected; ++i) {
+      EXPECT_EQ(page["results"][i]["id"], all["results"][std::size_t(offset) + i]["id"]);
+      EXPECT_EQ(page["results"][i]["distance"],
+                all["results"][std::size_t(offset) + i]["distance"]);
+    }
+  }
+  const json past = search(*c, "cat2", "k=3&offset=12");
+  EXPECT_TRUE(past["results"].empty());
+  auto too_deep = c->Post("/v1/collections/tosca/search?format=off&offset=10001",
+                          bearer(kSearchKey), mesh("cat2"), "application/octet-stream");
+  ASSERT_TRUE(too_deep);
+  EXPECT_EQ(too_deep->status, 400);
+  EXPECT_EQ(error_code(too_deep), "invalid_parameter");
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+}
+
+TEST_F(SearchScope, LabelsFilterBeforeTheTopKAndStayExact) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  index_animals(*c);
+  const json all = search(*c, "dog2", "k=12");
+  const auto horse_or_david = [](const json& r) {
+    return r["label"] == "horse" || r["label"] == "david";
+  };
+  const json answer = search(*c, "dog2", "k=4&label=horse&label=david");
+  EXPECT_EQ(ids(answer), filtered(all, horse_or_david, 4));
+  ASSERT_EQ(answer["results"].size(), 4u);  // not the few horses of an unfiltered top 4
+  const json one = search(*c, "dog2", "k=10&label=centaur");
+  const std::vector<std::string> centaurs = ids(one);
+  EXPECT_EQ(std::set<std::string>(centaurs.begin(), centaurs.end()),
+            (std::set<std::string>{"centaur0", "centaur1"}));
+  EXPECT_TRUE(search(*c, "dog2", "label=unicorn")["results"].empty());
+
+  // The same for a stored model's neighbours, which never include itself.
+  auto similar = c->Get("/v1/collections/tosca/models/cat0/similar?k=5&label=cat&label=dog",
+                        bearer(kSearchKey));
+  ASSERT_TRUE(similar);
+  ASSERT_EQ(similar->status, 200);
+  std::set<std::string> got;
+  const json answer_of_similar = body_json(similar);  // held: a temporary's member would dangle
+  for (const json& r : answer_of_similar["results"]) got.insert(r["id"]);
+  EXPECT_EQ(got, (std::set<std::string>{"cat1", "cat4", "dog0", "dog1"}));
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+}
+
+TEST_F(SearchScope, PayloadsAreStoredReturnedFilteredAndKept) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  index_animals(*c);
+  // At upload, as a query parameter; then by PATCH.
+  const json cat3 = {{"shop", "north"}, {"price", 3}, {"tags", {"small"}}};
+  auto put = c->Put("/v1/collections/tosca/models/cat3?format=off&label=cat&payload=" +
+                        reebdex::percent_encode_segment(cat3.dump()),
+                    bearer(kAdminKey), mesh("cat3"), "application/octet-stream");
+  ASSERT_TRUE(put);
+  ASSERT_EQ(put->status, 201) << put->body;
+  EXPECT_EQ(body_json(put)["payload"], cat3);
+  set_payload(*c, "horse0", {{"shop", "south"}, {"price", 4}});
+  set_payload(*c, "dog0", {{"shop", "south"}, {"price", "4"}});
+  set_payload(*c, "david0", {{"shop", "south"}});
+  set_payload(*c, "david0", nullptr);  // removed again
+
+  auto got = c->Get("/v1/collections/tosca/models/cat3", bearer(kSearchKey));
+  ASSERT_TRUE(got);
+  EXPECT_EQ(body_json(got)["payload"], cat3);
+
+  const json all = search(*c, "cat2", "k=13");
+  const auto in_south = [](const json& r) { return r["payload"].value("shop", "") == "south"; };
+  const json south = search(*c, "cat2", "k=5&filter=shop:south");
+  EXPECT_EQ(ids(south), filtered(all, in_south, 5));
+  EXPECT_EQ(ids(south).size(), 2u);
+  for (const json& r : south["results"]) EXPECT_EQ(r["payload"]["shop"], "south");
+  // A number matches as JSON writes it, and so does a string of the same text.
+  const std::vector<std::string> priced_ids = ids(search(*c, "cat2", "filter=price:4"));
+  const std::set<std::string> priced(priced_ids.begin(), priced_ids.end());
+  EXPECT_EQ(priced, (std::set<std::string>{"horse0", "dog0"}));
+  EXPECT_EQ(ids(search(*c, "cat2", "filter=shop:north&filter=price:3")),
+            std::vector<std::string>{"cat3"});
+  EXPECT_TRUE(search(*c, "cat2", "filter=shop:north&label=horse")["results"].empty());
+  EXPECT_TRUE(search(*c, "cat2", "filter=tags:small")["results"].empty());  // arrays: not filtered
+
+  // Refusals leave the index as it was: not an object, over the cap (sent as a multipart field:
+  // in a URL it would be over the request line's limit), and a PATCH body that is no JSON.
+  const std::string big = json{{"big", std::string(17 * 1024, 'x')}}.dump();
+  for (const std::string& bad : {std::string("[1,2]"), big}) {
+    auto r = c->Patch("/v1/collections/tosca/models/cat0", bearer(kAdminKey),
+                      R"({"payload":)" + bad + "}", "application/json");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 400) << bad.substr(0, 20);
+    EXPECT_EQ(error_code(r), "invalid_payload");
+    const httplib::MultipartFormDataItems form = {{"mesh", mesh("cat0"), "cat0.off", ""},
+                                                  {"payload", bad, "", ""}};
+    auto upload = c->Put("/v1/collections/tosca/models/cat0", bearer(kAdminKey), form);
+    ASSERT_TRUE(upload);
+    EXPECT_EQ(error_code(upload), "invalid_payload") << upload->body;
+  }
+  auto broken = c->Put("/v1/collections/tosca/models/cat0?format=off&payload=" +
+                           reebdex::percent_encode_segment("{\"a\":"),
+                       bearer(kAdminKey), mesh("cat0"), "application/octet-stream");
+  ASSERT_TRUE(broken);
+  EXPECT_EQ(error_code(broken), "invalid_payload") << broken->body;
+  auto not_json = c->Patch("/v1/collections/tosca/models/cat0", bearer(kAdminKey),
+                           R"({"payload":{"a":)", "application/json");
+  ASSERT_TRUE(not_json);
+  EXPECT_EQ(error_code(not_json), "invalid_json");
+  auto unchanged = c->Get("/v1/collections/tosca/models/cat0", bearer(kSearchKey));
+  ASSERT_TRUE(unchanged);
+  EXPECT_EQ(body_json(unchanged)["payload"], json::object());
+  auto no_colon = c->Post("/v1/collections/tosca/search?format=off&filter=shop", bearer(kSearchKey),
+                          mesh("cat2"), "application/octet-stream");
+  ASSERT_TRUE(no_colon);
+  EXPECT_EQ(error_code(no_colon), "invalid_parameter");
+  auto unknown = c->Patch("/v1/collections/tosca/models/nope", bearer(kAdminKey),
+                          R"({"payload":{}})", "application/json");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(error_code(unknown), "model_not_found");
+  auto search_key = c->Patch("/v1/collections/tosca/models/cat0", bearer(kSearchKey),
+                             R"({"payload":{}})", "application/json");
+  ASSERT_TRUE(search_key);
+  EXPECT_EQ(search_key->status, 403);
+  // A replacing upload without a payload keeps the one stored.
+  auto replace = c->Put("/v1/collections/tosca/models/cat3?format=off&label=cat", bearer(kAdminKey),
+                        mesh("cat3"), "application/octet-stream");
+  ASSERT_TRUE(replace && replace->status == 200);
+  EXPECT_EQ(body_json(replace)["payload"], cat3);
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+
+  auto again = start();
+  auto d = client(*again);
+  EXPECT_EQ(ids(search(*d, "cat2", "k=5&filter=shop:south")), ids(south));
+  auto kept = d->Get("/v1/collections/tosca/models/dog0", bearer(kSearchKey));
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(body_json(kept)["payload"], (json{{"shop", "south"}, {"price", "4"}}));
+  EXPECT_EQ(again->stop(), 0) << again->log();
+}
+
+}  // namespace
