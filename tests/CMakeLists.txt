@@ -77,7 +77,8 @@ endforeach()
 # The web page in Debian's chromium, driven by playwright-core (web/tests, node's test runner):
 # needs the page built into build/web (scripts/build-web) and web/node_modules.
 add_test(NAME web_page_in_chromium
-         COMMAND node --test ${CMAKE_SOURCE_DIR}/web/tests/page.test.mjs)
+         COMMAND node --test ${CMAKE_SOURCE_DIR}/web/tests/page.test.mjs
+                 ${CMAKE_SOURCE_DIR}/web/tests/api_page.test.mjs)
 set_tests_properties(web_page_in_chromium PROPERTIES TIMEOUT 300 PROCESSORS 2 ENVIRONMENT
     "REEBDEX_BINARY=$<TARGET_FILE:reebdex>;REEBDEX_WEB_ROOT=${CMAKE_BINARY_DIR}/web;REEBDEX_SHARED_DIR=${REEBDEX_SHARED_DIR};REEBDEX_WEB_ARTEFACTS=${CMAKE_BINARY_DIR}/web-test-artefacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
 

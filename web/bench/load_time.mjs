@@ -1,8 +1,9 @@
 // The page's load times against a collection of 1,000 models (README "The web page"): copies of
 // 20 TOSCA meshes (those of scripts/bench-http that exist) made by `reebdex bench-fill`, served by the real daemon, opened in Debian's
-// chromium. Per run, a fresh browser context: the page until its pickers are filled, then a search
+// chromium. Per run, a fresh browser context: the page until its collection picker and the first
+// page of models (with their stored thumbnails) are there, then a search
 // with michael3 (not in the collection) until the 10 results are listed and until their 10
-// thumbnails are drawn. Prints medians. usage: node bench/load_time.mjs [RUNS]
+// stored thumbnails are shown. Prints medians. usage: node bench/load_time.mjs [RUNS]
 import { execFileSync } from "node:child_process";
 import { existsSync } from "node:fs";
 
@@ -47,7 +48,7 @@ try {
 console.log(`| what (${MODELS} models, median of ${RUNS} runs) | ms |`);
 console.log("|---|---:|");
 console.log(`| page opened until its load event | ${median(rows.loadEvent).toFixed(0)} |`);
-console.log(`| page opened until collections and model picker are filled | ${median(rows.page).toFixed(0)} |`);
+console.log(`| page opened until the collection picker and the first page of models are there | ${median(rows.page).toFixed(0)} |`);
 console.log(`| mesh chosen until the 10 ranked results are listed | ${median(rows.results).toFixed(0)} |`);
-console.log(`| mesh chosen until their 10 thumbnails are drawn | ${median(rows.thumbnails).toFixed(0)} |`);
+console.log(`| mesh chosen until their 10 stored thumbnails are shown | ${median(rows.thumbnails).toFixed(0)} |`);
 console.log(JSON.stringify(rows));

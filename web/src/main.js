@@ -1,115 +1,100 @@
-// The page: key field, collection and model pickers, a mesh dropped or chosen -> ranked results
-// with thumbnails, a result -> the match view or its chart view. State lives in this module
-// only; the key is never stored outside page memory.
+// The page: the key, the collection picker, and the panels: search (search_panel.js), the
+// chosen collection (collection_panel.js), a new collection (new_collection_form.js), the match
+// view and a model's chart view. Switching collection clears every view of the previous one;
+// answers that arrive for a collection no longer shown are dropped. The key is never stored
+// outside page memory (api_client.js).
 import { ApiClient } from "./api_client.js";
+import { errorText } from "./api_error.js";
+import { CollectionPanel } from "./collection_panel.js";
 import { MatchView } from "./match_view.js";
 import { ModelCache } from "./model_cache.js";
 import { ModelView } from "./model_view.js";
-import { drawThumbnail, showResults } from "./results_list.js";
+import { NewCollectionForm } from "./new_collection_form.js";
+import { SearchPanel } from "./search_panel.js";
 import { SharedRenderer } from "./shared_renderer.js";
 
-const MODELS_LISTED = 200;
 const $ = (selector) => document.querySelector(selector);
 
 const api = new ApiClient();
 const cache = new ModelCache(api);
-let renderer = null;
-let matchView = null, modelView = null;
-let lastSearch = null;  // {collection, query: geometry}
+let matchView, modelView, searchPanel, collectionPanel;
+let shown = { name: "" };  // replaced on every switch: what an answer was asked for is still shown?
 
 function status(text, isError = false) {
   $("#status").textContent = text;
   $("#status").className = isError ? "error" : "";
 }
 
-function collection() {
-  return $("#collection").value;
-}
-
-async function loadCollections() {
+// Fills the picker; selects `choose` if given, else keeps the current choice if it still exists.
+async function loadCollections(choose) {
+  const picker = $("#collection");
   try {
     const { collections } = await api.collections();
-    const picker = $("#collection"), previous = picker.value;
+    const wanted = choose ?? picker.value;
     picker.replaceChildren(...collections.map((c) => new Option(`${c.name} (${c.models})`, c.name)));
-    if (collections.some((c) => c.name === previous)) picker.value = previous;
-    status(collections.length ? "" : "no collections yet");
-    await loadModels();
+    if (collections.some((c) => c.name === wanted)) picker.value = wanted;
+    status(collections.length ? "" : "no collections yet: create one below (admin key)");
+    const chosen = collections.find((c) => c.name === picker.value) ?? null;
+    if ((chosen?.name ?? "") !== shown.name) await switchCollection(chosen);
+    else if (chosen) collectionPanel.describe(chosen);
   } catch (error) {
-    status(error.message, true);
+    picker.replaceChildren();
+    status(errorText(error), true);
+    await switchCollection(null);
   }
 }
 
-async function loadModels() {
-  if (!collection()) return;
-  const { results, total } = await api.models(collection(), MODELS_LISTED);
-  const picker = $("#model-picker");
-  picker.replaceChildren(new Option(total > MODELS_LISTED ? `first ${MODELS_LISTED} of ${total}` : "choose", ""),
-    ...results.map((m) => new Option(m.label ? `${m.id} (${m.label})` : m.id, m.id)));
-  $("#model-view").hidden = false;
+async function switchCollection(collection) {
+  shown = { name: collection?.name ?? "" };
+  searchPanel.setCollection(shown.name);
+  matchView.clear();
+  modelView.clear();
+  await collectionPanel.open(collection);
 }
 
-async function search(file) {
-  if (!file || !collection()) return;
-  const started = performance.now();
-  status(`searching ${collection()} for ${file.name}…`);
-  document.body.dataset.search = "running";
-  try {
-    const k = Math.max(1, Math.min(100, Number($("#k").value) || 10));
-    const answer = await api.search(collection(), file, k);
-    lastSearch = { collection: collection(), query: answer.query.geometry };
-    const canvases = showResults($("#results"), answer.results, { onCompare: compare, onCharts: showModel });
-    document.body.dataset.search = "shown";
-    document.body.dataset.resultsMs = (performance.now() - started).toFixed(1);
-    status(`${answer.results.length} results in ${answer.timings_ms.total.toFixed(0)} ms (query: ${answer.query.charts} charts)`);
-    await Promise.all(answer.results.map(async (result, i) => {
-      const model = await cache.charts(lastSearch.collection, result.id);
-      drawThumbnail(renderer, canvases[i], model, result);
-    }));
-    document.body.dataset.search = "drawn";
-    document.body.dataset.drawnMs = (performance.now() - started).toFixed(1);
-  } catch (error) {
-    document.body.dataset.search = "failed";
-    status(error.message, true);
-  }
+function isShown(visit) {
+  return visit === shown;
 }
 
 async function compare(result) {
+  const visit = shown, search = searchPanel.last;
+  matchView.loading(result);
+  $("#match-view").scrollIntoView({ behavior: "smooth", block: "start" });
   try {
-    const model = await cache.charts(lastSearch.collection, result.id);
-    matchView.show(lastSearch.query, model, result);
-    $("#match-view").scrollIntoView({ behavior: "smooth" });
+    if (!search.query) throw new Error("the query was too large to send back for drawing");
+    const model = await cache.charts(search.collection, result.id);
+    if (isShown(visit) && searchPanel.last === search) matchView.show(search.query, model, result);
   } catch (error) {
-    status(error.message, true);
+    if (isShown(visit) && searchPanel.last === search) matchView.failed(error);
   }
 }
 
 async function showModel(id) {
-  if (!id) return;
+  const visit = shown, collection = shown.name;
+  modelView.loading(collection, id);
+  $("#model-view").scrollIntoView({ behavior: "smooth", block: "start" });
   try {
-    $("#model-view").dataset.state = "loading";
-    modelView.show(await cache.charts(collection(), id));
-    $("#model-picker").value = id;
+    const model = await cache.charts(collection, id);
+    if (isShown(visit) && modelView.shows(collection, id)) modelView.show(model);
   } catch (error) {
-    status(error.message, true);
+    if (isShown(visit) && modelView.shows(collection, id)) modelView.failed(error);
   }
 }
 
-function wireFileInputs() {
-  $("#mesh-file").addEventListener("change", (e) => search(e.target.files[0]));
-  const zone = $("#drop-zone");
-  zone.addEventListener("dragover", (e) => {
-    e.preventDefault();
-    zone.classList.add("over");
-  });
-  zone.addEventListener("dragleave", () => zone.classList.remove("over"));
-  zone.addEventListener("drop", (e) => {
-    e.preventDefault();
-    zone.classList.remove("over");
-    search(e.dataTransfer.files[0]);
-  });
+function modelDeleted(collection, id) {
+  cache.forget(collection, id);
+  if (modelView.shows(collection, id)) modelView.clear();
+  if ($("#match-view").dataset.id === id) matchView.clear();
+  return loadCollections();
+}
+
+function imported(collection) {
+  cache.forget(collection);  // an import replaces models of the same id
+  return collection === shown.name ? Promise.all([loadCollections(), collectionPanel.browser.load()]) : loadCollections();
 }
 
 function start() {
+  let renderer;
   try {
     renderer = new SharedRenderer();
   } catch (error) {
@@ -118,13 +103,18 @@ function start() {
   }
   matchView = new MatchView(renderer, $("#match-view"));
   modelView = new ModelView(renderer, $("#model-view"));
+  searchPanel = new SearchPanel({ api, renderer, section: $("#search-panel"),
+    onStart: () => matchView.clear(), onCompare: compare, onCharts: showModel });
+  collectionPanel = new CollectionPanel({
+    api, section: $("#collection-panel"), onCharts: showModel, onModelDeleted: modelDeleted, onImported: imported,
+    onDeleted: () => loadCollections(),
+  });
+  new NewCollectionForm({ api, form: $("#new-collection-form"), onCreated: (name) => loadCollections(name) });
   $("#api-key").addEventListener("change", (e) => {
     api.key = e.target.value.trim();
     loadCollections();
   });
-  $("#collection").addEventListener("change", loadModels);
-  $("#model-picker").addEventListener("change", (e) => showModel(e.target.value));
-  wireFileInputs();
+  $("#collection").addEventListener("change", () => loadCollections($("#collection").value));
   loadCollections().then(() => (document.body.dataset.ready = "true"));
 }
 

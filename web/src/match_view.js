@@ -3,7 +3,8 @@
 import { chartMesh } from "./chart_mesh.js";
 import { cssColour, pairColour } from "./chart_colours.js";
 import { matchColours } from "./match_colours.js";
-import { MeshView } from "./mesh_view.js";
+import { blankCanvas, MeshView } from "./mesh_view.js";
+import { clearError, showError } from "./error_line.js";
 
 export class MatchView {
   constructor(renderer, section) {
@@ -12,11 +13,41 @@ export class MatchView {
     this.views = [];
   }
 
-  show(queryGeometry, model, result) {
+  // Shown at once while the result's charts are fetched, so that it can be scrolled into sight.
+  loading(result) {
+    this.#dispose();
+    this.section.hidden = false;
+    this.section.dataset.state = "loading";
+    this.section.dataset.id = result.id;
+    clearError(this.section.querySelector("#match-error"));
+    this.section.querySelector("#match-title").textContent = `${result.id} (loading its charts…)`;
+    this.section.querySelector("#match-legend").replaceChildren();
+  }
+
+  failed(error) {
+    this.section.dataset.state = "failed";
+    showError(this.section.querySelector("#match-error"), error);
+  }
+
+  clear() {
+    this.#dispose();
+    this.section.hidden = true;
+    delete this.section.dataset.state;
+    delete this.section.dataset.id;
+  }
+
+  #dispose() {
     for (const v of this.views) v.dispose();
+    this.views = [];
+    for (const canvas of this.section.querySelectorAll("canvas")) blankCanvas(canvas);
+  }
+
+  show(queryGeometry, model, result) {
+    this.#dispose();
     const colours = matchColours(result.matches);
     const $ = (selector) => this.section.querySelector(selector);
     this.section.hidden = false;
+    this.section.dataset.id = result.id;
     $("#match-title").textContent = `${result.id} (distance ${result.distance.toFixed(4)})`;
     $("#match-result-caption").textContent = `${result.id}${result.label ? ` (${result.label})` : ""}`;
     this.views = [

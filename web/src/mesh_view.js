@@ -49,3 +49,8 @@ function viewDirection(geometry) {
   const axis = (i) => new Vector3().setComponent(i, 1);
   return { view: axis(thinnest), up: axis(thinnest === 2 ? 1 : 2) };
 }
+
+// Wipes what a view drew, so that a canvas never shows a model other than the one named.
+export function blankCanvas(canvas) {
+  canvas.getContext("2d").clearRect(0, 0, canvas.width, canvas.height);
+}

@@ -19,6 +19,14 @@ export class ModelCache {
     return this.entries.get(key);
   }
 
+  // Drops what was fetched of a collection (of one model when id is given): its models changed.
+  forget(collection, id) {
+    for (const key of this.entries.keys()) {
+      const [c, i] = key.split("\u0000");
+      if (c === collection && (id === undefined || i === id)) this.entries.delete(key);
+    }
+  }
+
   #whenFree() {
     if (this.running < this.parallel) {
       ++this.running;

@@ -2,9 +2,10 @@
 // counts, the Reeb graph, a table of charts whose ticks choose the λ(ρ) curves plotted.
 import { chartMesh } from "./chart_mesh.js";
 import { coloursByType, cssColour } from "./chart_colours.js";
-import { MeshView } from "./mesh_view.js";
+import { blankCanvas, MeshView } from "./mesh_view.js";
 import { drawReebGraph } from "./reeb_graph_svg.js";
 import { drawSignatures } from "./signature_plot.js";
+import { clearError, showError } from "./error_line.js";
 
 export class ModelView {
   constructor(renderer, section) {
@@ -13,8 +14,42 @@ export class ModelView {
     this.view = null;
   }
 
-  show(model) {
+  // Shown at once while the model is analysed, so that it can be scrolled into sight.
+  loading(collection, id) {
+    this.#dispose();
+    this.section.hidden = false;
+    Object.assign(this.section.dataset, { state: "loading", collection, id });
+    clearError(this.section.querySelector("#model-error"));
+    this.section.querySelector("#model-title").textContent = `${id} (analysing…)`;
+  }
+
+  failed(error) {
+    this.section.dataset.state = "failed";
+    showError(this.section.querySelector("#model-error"), error);
+  }
+
+  // Whether it shows (or is loading) that model.
+  shows(collection, id) {
+    return !this.section.hidden && this.section.dataset.collection === collection && this.section.dataset.id === id;
+  }
+
+  clear() {
+    this.#dispose();
+    this.section.hidden = true;
+    for (const key of ["state", "collection", "id"]) delete this.section.dataset[key];
+  }
+
+  #dispose() {
     this.view?.dispose();
+    this.view = null;
+    const $ = (selector) => this.section.querySelector(selector);
+    blankCanvas($("#model-canvas"));
+    for (const part of ["#reeb-graph", "#signature-plot", "#chart-table tbody"]) $(part).replaceChildren();
+    $("#chart-counts").textContent = "";
+  }
+
+  show(model) {
+    this.#dispose();
     const $ = (selector) => this.section.querySelector(selector);
     const colours = coloursByType(model.geometry.chart_types);
     this.section.hidden = false;

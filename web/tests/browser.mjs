@@ -26,3 +26,50 @@ export async function canvasInk(page, selector) {
     return { ink: ink / n, coloured: coloured / n };
   });
 }
+
+// Slows the page's uploads to `bytesPerSecond` (chromium's network emulation), so that an
+// upload's progress can be seen on loopback; null lifts it. The emulation lasts as long as its
+// DevTools session, so one session per page is kept.
+const sessions = new WeakMap();
+export async function throttleUploads(page, bytesPerSecond) {
+  if (!sessions.has(page)) {
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send("Network.enable");
+    sessions.set(page, cdp);
+  }
+  await sessions.get(page).send("Network.emulateNetworkConditions",
+    { offline: false, latency: 0, downloadThroughput: -1, uploadThroughput: bytesPerSecond ?? -1 });
+}
+
+// Records every state a progress line (progress_line.js) goes through from now on: its phase,
+// its bar's value (null while it only says "busy") and its words. Read them with progressSeen.
+export async function watchProgress(page, selector) {
+  await page.evaluate((sel) => {
+    const line = document.querySelector(sel), bar = line.querySelector("progress");
+    const seen = ((window.progressSeen ??= {})[sel] = []);
+    const note = () => seen.push({
+      phase: line.dataset.phase ?? null,
+      value: bar.hasAttribute("value") ? bar.value : null,
+      text: line.querySelector(".progress-text").textContent,
+    });
+    new MutationObserver(note).observe(line, { attributes: true, subtree: true, childList: true, characterData: true });
+  }, selector);
+}
+
+export function progressSeen(page, selector) {
+  return page.evaluate((sel) => window.progressSeen[sel], selector);
+}
+
+// The phases in the order first seen.
+export function phasesInOrder(states) {
+  return states.map((s) => s.phase).filter((p, i, all) => p && all.indexOf(p) === i);
+}
+
+// Where an element is against the viewport (a hidden one has no box: null).
+export function boxInViewport(page, selector) {
+  return page.$eval(selector, (element) => {
+    if (!element.offsetParent && element.tagName !== "BODY") return null;
+    const r = element.getBoundingClientRect();
+    return { top: r.top, bottom: r.bottom, viewport: innerHeight, header: document.querySelector("header").getBoundingClientRect().bottom };
+  });
+}

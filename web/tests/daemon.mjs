@@ -17,6 +17,12 @@ export const paths = {
 };
 export const toscaMesh = (name) => join(paths.shared, "datasets", "tosca5k", "meshes", `${name}.off`);
 
+// `reebdex index` of TOSCA meshes (names) with their labels into `collection` of the index `db`.
+export function indexMeshes(db, collection, meshes) {
+  execFileSync(paths.binary, ["index", "--db", db, "--collection", collection, "--labels",
+    join(paths.shared, "datasets", "tosca5k", "labels.csv"), ...meshes.map(toscaMesh)], { stdio: "ignore" });
+}
+
 // Indexes `meshes` (names of TOSCA files) into collection `collection`, or runs `fill(db)` to
 // make the index, then serves it with `env` (keys). Resolves to {url, stop}. The daemon's log
 // goes to this stderr when REEBDEX_DAEMON_LOG is set.
@@ -24,9 +30,7 @@ export async function startDaemon({ collection = "tosca", meshes = [], fill, env
   const dir = mkdtempSync(join(tmpdir(), "reebdex-web-"));
   const db = join(dir, "index.sqlite3");
   if (fill) fill(db);
-  else
-    execFileSync(paths.binary, ["index", "--db", db, "--collection", collection, "--labels",
-      join(paths.shared, "datasets", "tosca5k", "labels.csv"), ...meshes.map(toscaMesh)], { stdio: "ignore" });
+  else indexMeshes(db, collection, meshes);
   const child = spawn(paths.binary, ["serve", "--db", db, "--listen", "127.0.0.1:0", "--web-root", paths.webRoot],
     { env: { ...process.env, ...env }, stdio: ["ignore", "pipe", process.env.REEBDEX_DAEMON_LOG ? "inherit" : "ignore"] });
   const port = await new Promise((resolvePort, reject) => {
