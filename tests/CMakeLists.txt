@@ -82,6 +82,13 @@ add_test(NAME web_page_in_chromium
 set_tests_properties(web_page_in_chromium PROPERTIES TIMEOUT 300 PROCESSORS 2 ENVIRONMENT
     "REEBDEX_BINARY=$<TARGET_FILE:reebdex>;REEBDEX_WEB_ROOT=${CMAKE_BINARY_DIR}/web;REEBDEX_SHARED_DIR=${REEBDEX_SHARED_DIR};REEBDEX_WEB_ARTEFACTS=${CMAKE_BINARY_DIR}/web-test-artefacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
 
+# The Python client (clients/python, standard library only) against the real daemon (Python3 is
+# found by the top CMakeLists.txt, which embeds the API contract with it).
+add_test(NAME python_client
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/clients/python/test_reebdex_client.py)
+set_tests_properties(python_client PROPERTIES TIMEOUT 120 PROCESSORS 2 ENVIRONMENT
+    "REEBDEX_BINARY=$<TARGET_FILE:reebdex>;REEBDEX_SHARED_DIR=${REEBDEX_SHARED_DIR}")
+
 # The layout rules (scripts/check-layout), one test each: file lengths, what each layer
 # includes, no citations of the old design document, tests/core mirroring core/. And the check
 # on a tree of its own, that it catches each kind of violation.
