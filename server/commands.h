@@ -19,5 +19,6 @@ int run_bench_fill_command(int argc, char** argv);
 int run_bench_http_command(int argc, char** argv);
 int run_bench_soak_command(int argc, char** argv);
 int run_bench_open_command(int argc, char** argv);
+int run_cut_parts_command(int argc, char** argv);
 
 }  // namespace reebdex

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -33,6 +34,8 @@ namespace {
 // What `reebdex eval` was asked to evaluate and write.
 struct EvalArguments {
   std::string dir, labels;
+  std::string parts;  // a folder of parts (reebdex cut-parts) to rank instead; empty: none
+  std::string mode = "global";       // with parts: global, or partial beside global
   std::vector<std::string> methods;  // kMethods
   std::string matrix, plot;          // files to write; empty: none
   bool json = false;
@@ -249,6 +252,77 @@ std::string method_title(const std::string& method) {
   return method;
 }
 
+// Ranking parts (docs/matching.md, Partial similarity): each part against every model but its
+// source (the model whose file stem is the part's name before "-part"), scored by the nearest
+// model's class (NN), the share of its class among the first |class| models (first tier) and
+// among the first 10 (precision at 10).
+struct PartScores {
+  double nearest = 0, first_tier = 0, precision_at_10 = 0;
+  std::size_t parts = 0;
+};
+
+std::string source_stem(const std::string& part) {
+  return part.substr(0, part.rfind("-part"));
+}
+
+PartScores score_parts(const std::vector<EvaluatedModel>& parts,
+                       const std::vector<EvaluatedModel>& models,
+                       const ModelDistanceOptions& options, int threads) {
+  std::vector<ChartSet> sets;
+  for (const auto& m : models) sets.push_back(m.charts);
+  std::vector<PartScores> each(parts.size());
+  parallel_for(parts.size(), threads, [&](std::size_t i) {
+    const std::vector<double> d = distances_to_all(parts[i].charts, sets, options, 1);
+    std::vector<std::size_t> order;
+    std::size_t relevant = 0;
+    for (std::size_t j = 0; j < models.size(); ++j) {
+      if (std::filesystem::path(models[j].file).stem().string() == source_stem(parts[i].file))
+        continue;  // its own source
+      order.push_back(j);
+      relevant += models[j].label == parts[i].label;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return d[a] < d[b]; });
+    const auto hits = [&](std::size_t k) {
+      std::size_t n = 0;
+      for (std::size_t r = 0; r < std::min(k, order.size()); ++r)
+        n += models[order[r]].label == parts[i].label;
+      return double(n);
+    };
+    each[i] = {hits(1), relevant ? hits(relevant) / double(relevant) : 0, hits(10) / 10, 1};
+  });
+  PartScores mean;
+  for (const PartScores& p : each) {
+    mean.nearest += p.nearest / double(each.size());
+    mean.first_tier += p.first_tier / double(each.size());
+    mean.precision_at_10 += p.precision_at_10 / double(each.size());
+  }
+  mean.parts = each.size();
+  return mean;
+}
+
+int run_parts_eval(const EvalArguments& args, const std::vector<EvaluatedModel>& models,
+                   const CollectionSettings& settings) {
+  auto part_labels = read_labels_csv(args.parts + "/labels.csv");
+  if (!part_labels)
+    return std::fprintf(stderr, "reebdex: %s\n", part_labels.error().message.c_str()), 1;
+  std::vector<std::string> failures;
+  const auto parts =
+      analyse_collection(args.parts, *part_labels, settings.analysis,
+                         sample_scale(settings.distance.metric), args.threads, failures);
+  std::printf("%zu parts ranked against %zu models, %zu parts refused\n\n", parts.size(),
+              models.size(), failures.size());
+  for (const auto& f : failures) std::printf("  refused: %s\n", f.c_str());
+  std::printf("| mode | NN | 1st tier | precision at 10 |\n|---|---:|---:|---:|\n");
+  std::vector<std::pair<std::string, ModelDistanceOptions>> modes = {{"global", settings.distance}};
+  if (args.mode == "partial") modes.emplace_back("partial", partial_options(settings.distance));
+  for (const auto& [name, options] : modes) {
+    const PartScores s = score_parts(parts, models, options, args.threads);
+    std::printf("| %s | %s | %s | %s |\n", name.c_str(), percent(s.nearest).c_str(),
+                percent(s.first_tier).c_str(), percent(s.precision_at_10).c_str());
+  }
+  return 0;
+}
+
 std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& args) {
   CommandApp app("eval",
                  "Leave-one-out NN, tiers, E-measure and DCG of the methods on a labelled set.");
@@ -276,6 +350,15 @@ std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& ar
       ->type_name("OUT.svg");
   app.add_flag("--json", args.json, "print everything as one JSON object");
   add_whole_number(app, "--threads", args.threads, 0, 1024, "threads (0: one per core)");
+  app.add_option("--parts", args.parts,
+                 "rank the parts of this folder (reebdex cut-parts: SOURCE-partK.off and "
+                 "labels.csv) against DIR's models, each part's source left out")
+      ->type_name("PARTS");
+  app.add_option("--mode", args.mode,
+                 "with --parts: global (the collection's distance), or partial (how well a "
+                 "model contains the part) reported beside global")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"global", "partial"}));
   add_setting_flags(app, args.settings);
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   args.methods = split_list(methods);
@@ -298,6 +381,7 @@ int run_eval(const EvalArguments& args) {
     std::fprintf(stderr, "reebdex: fewer than two models could be analysed\n");
     return 1;
   }
+  if (!args.parts.empty()) return run_parts_eval(args, models, settings);
   std::vector<std::string> model_labels;
   for (const auto& m : models) model_labels.push_back(m.label);
 

@@ -32,6 +32,8 @@ const Command kCommands[] = {
      reebdex::run_bench_command},
     {"chart-stats", "feature points and charts per class, and their stability across poses",
      reebdex::run_chart_stats_command},
+    {"cut-parts", "open parts cut out of labelled meshes, the partial benchmark's queries",
+     reebdex::run_cut_parts_command},
     {"eval", "leave-one-out NN, tiers, E-measure and DCG on a labelled set",
      reebdex::run_eval_command},
     {"bench-ranking", "ranking time against 106, 1,000 and 10,000 models",

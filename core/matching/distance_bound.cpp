@@ -27,7 +27,8 @@ double DistanceBound::pair_bound(const ChartDescriptor& a, const ChartDescriptor
                  : block_distance(a.blocks, b.blocks);
   if (options_.attribute_weight > 0)
     d += options_.attribute_weight * chart_distance(a, b, ChartMetric::attributes_l1);
-  if (options_.area_weighted) d *= 0.5 * (double(a.area_ratio) + b.area_ratio);
+  if (options_.area_weighted)
+    d *= options_.containment ? double(a.area_ratio) : 0.5 * (double(a.area_ratio) + b.area_ratio);
   return d;
 }
 
@@ -56,6 +57,8 @@ double DistanceBound::group_bound(std::span<const ChartDescriptor> a,
       cheapest = std::min(cheapest, a_smaller ? pair_bound(s, l) : pair_bound(l, s));
     sum += cheapest;
   }
+  // Under containment the model's surplus is free (and only the query's costs).
+  if (options_.containment && a_smaller) return sum;
   return sum + cheapest_unmatched(large, large.size() - small.size());
 }
 

@@ -42,6 +42,12 @@ double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartM
   return 0;
 }
 
+ModelDistanceOptions partial_options(ModelDistanceOptions options) {
+  options.containment = true;
+  options.method = RankingMethod::rcu;
+  return options;
+}
+
 double ModelMatcher::unmatched_cost(const ChartDescriptor& c) const {
   return unmatched_chart_cost(c, options_);
 }
@@ -73,7 +79,9 @@ double ModelMatcher::match_type(std::span<const ChartDescriptor> a,
       double d = chart_distance(a[i], b[j], options_.metric);
       if (options_.attribute_weight > 0)
         d += options_.attribute_weight * chart_distance(a[i], b[j], ChartMetric::attributes_l1);
-      if (options_.area_weighted) d *= 0.5 * (double(a[i].area_ratio) + b[j].area_ratio);
+      if (options_.area_weighted)
+        d *= options_.containment ? double(a[i].area_ratio)
+                                  : 0.5 * (double(a[i].area_ratio) + b[j].area_ratio);
       costs_[std::size_t(i) * cols + j] = d;
     }
   double total = solver_.solve(costs_, rows, cols, &pairs_);
@@ -86,8 +94,9 @@ double ModelMatcher::match_type(std::span<const ChartDescriptor> a,
   }
   for (int i = 0; i < rows; ++i)
     if (!used_a_[i]) total += unmatched_cost(a[i]);
-  for (int j = 0; j < cols; ++j)
-    if (!used_b_[j]) total += unmatched_cost(b[j]);
+  if (!options_.containment)  // else the model's charts left over are free
+    for (int j = 0; j < cols; ++j)
+      if (!used_b_[j]) total += unmatched_cost(b[j]);
   return total;
 }
 

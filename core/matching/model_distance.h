@@ -51,7 +51,15 @@ struct ModelDistanceOptions {
   // or last (spectral).
   RankingMethod method = RankingMethod::fused;
   double spectral_weight = 0.95;  // w of fused_distance, chosen on the development sets
+  // Partial similarity (docs/matching.md): how well the model contains the query. A pair costs
+  // its distance weighted by the query chart's area alone, the query's left-over charts their
+  // share of the query, the model's left-over charts nothing (the rest of the model is free).
+  bool containment = false;
 };
+
+// The options of a partial search made from a collection's: containment, and the charts alone
+// (a part's spectrum is not its whole's).
+ModelDistanceOptions partial_options(ModelDistanceOptions options);
 
 struct ChartMatch {
   int query_chart = 0, model_chart = 0;  // ids in each shape's chart list

@@ -44,7 +44,7 @@ std::vector<ModelDistanceOptions> every_shaping_option() {
          {UnmatchedCost::constant, UnmatchedCost::free, UnmatchedCost::neutral})
       for (RankingMethod method :
            {RankingMethod::fused, RankingMethod::rcu, RankingMethod::spectral})
-        for (int variant = 0; variant < 4; ++variant) {
+        for (int variant = 0; variant < 5; ++variant) {
           ModelDistanceOptions o;
           o.metric = metric;
           o.unmatched = unmatched;
@@ -52,7 +52,8 @@ std::vector<ModelDistanceOptions> every_shaping_option() {
           o.area_weighted = variant != 1;
           o.attribute_weight = variant == 2 ? 0.5 : 0;
           o.normalise_by_charts = variant == 3;
-          o.split_disks_by_extremum = variant >= 2;
+          o.split_disks_by_extremum = variant == 2 || variant == 3;
+          o.containment = variant == 4;  // partial similarity
           all.push_back(o);
         }
   return all;

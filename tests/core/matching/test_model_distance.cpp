@@ -118,5 +118,31 @@ TEST(ModelDistance, MatcherReuseGivesTheSameAnswers) {
   EXPECT_DOUBLE_EQ(model_distance(a, b, plain_l1()).distance, first);
 }
 
+// Partial similarity: a query that is a piece of a model (some of its charts) is at zero from it
+// under containment, while the global distance prices the model's other charts; the query's own
+// left-over charts cost their area share; and a pair is weighted by the query chart's area alone.
+TEST(ModelDistance, ContainmentFreesTheRestOfTheModelNotTheRestOfTheQuery) {
+  ModelDistanceOptions global;
+  global.metric = ChartMetric::signature_l1;
+  global.unmatched = UnmatchedCost::constant;
+  global.method = RankingMethod::rcu;
+  const ModelDistanceOptions partial = partial_options(global);
+  EXPECT_TRUE(partial.containment);
+  EXPECT_EQ(partial.method, RankingMethod::rcu);
+  const ChartSet whole{{chart(0, 0.5f, 0.2f), chart(1, 0.9f, 0.3f), chart(2, 1.4f, 0.1f)},
+                       {chart(3, 2.0f, 0.4f)}};
+  const ChartSet piece{{chart(7, 0.9f, 0.6f)}, {chart(8, 2.0f, 0.4f)}};
+  EXPECT_DOUBLE_EQ(model_distance(piece, whole, partial).distance, 0);
+  EXPECT_GT(model_distance(piece, whole, global).distance, 0.25);  // two disks left over
+  // The query's own extra disk (area 0.3) costs its share: price 1 x 0.3.
+  const ChartSet more{{chart(7, 0.9f, 0.3f), chart(9, 0.9f, 0.3f)}, {chart(8, 2.0f, 0.4f)}};
+  const ChartSet two_disks{{chart(0, 0.9f, 0.2f)}, {chart(3, 2.0f, 0.4f)}};
+  EXPECT_NEAR(model_distance(more, two_disks, partial).distance, 0.3, 1e-6);
+  // A pair costs |0.9 - 0.5| x the query chart's area 0.6, whatever the model chart's area.
+  const ChartSet one{{chart(7, 0.9f, 0.6f)}, {}};
+  const ChartSet other{{chart(0, 0.5f, 0.01f), chart(1, 3.0f, 0.5f)}, {}};
+  EXPECT_NEAR(model_distance(one, other, partial).distance, 0.4 * 0.6, 1e-6);
+}
+
 }  // namespace
 }  // namespace reebdex

@@ -1,0 +1,67 @@
+// `reebdex cut-parts` and `reebdex eval --parts` as a user runs them (the partial benchmark,
+// docs/matching.md): open parts cut around the feature points of labelled TOSCA meshes, named
+// after their source and labelled with its class; none refused when analysed; and eval ranks them
+// against the wholes, each part's source left out, in both modes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/pipeline/mesh_analysis.h"
+#include "support/command_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using reebdex::testing::run_reebdex;
+
+const std::string kMeshes = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes";
+
+TEST(CutPartsCommand, PartsAreOpenLabelledAfterTheirSourceAndRankedInBothModes) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "cut-parts";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "wholes");
+  std::ofstream labels(dir / "labels.csv");
+  labels << "file,class\ncat0.off,cat\ncat1.off,cat\ndog0.off,dog\nhorse0.off,horse\n";
+  labels.close();
+  for (const char* name : {"cat0.off", "cat1.off", "dog0.off", "horse0.off"})
+    fs::copy_file(kMeshes + "/" + name, dir / "wholes" / name);
+  const auto cut = run_reebdex("cut-parts " + (dir / "wholes").string() + " --labels " +
+                               (dir / "labels.csv").string() + " --out " +
+                               (dir / "parts").string() + " --parts 2");
+  ASSERT_EQ(cut.exit_code, 0) << cut.out;
+  EXPECT_NE(cut.out.find("8 parts written"), std::string::npos) << cut.out;
+
+  std::ifstream part_labels(dir / "parts" / "labels.csv");
+  std::stringstream rows;
+  rows << part_labels.rdbuf();
+  EXPECT_EQ(rows.str(),
+            "file,class\ncat0-part0.off,cat\ncat0-part1.off,cat\ncat1-part0.off,cat\n"
+            "cat1-part1.off,cat\ndog0-part0.off,dog\ndog0-part1.off,dog\nhorse0-part0.off,horse\n"
+            "horse0-part1.off,horse\n");
+  for (const char* part : {"cat0-part0.off", "dog0-part1.off"}) {
+    SCOPED_TRACE(part);
+    // Open as cut, and analysed all the same (capped or wrapped, never refused).
+    reebdex::AnalysisOptions strict_options;
+    strict_options.repair = reebdex::RepairMode::strict;
+    strict_options.clean.max_hole_area_fraction = 0;  // no cap either: the cut as it is
+    const auto strict = reebdex::analyse_mesh_file((dir / "parts" / part).string(), strict_options);
+    ASSERT_FALSE(strict);
+    EXPECT_EQ(strict.error().code, "mesh_open");
+    EXPECT_TRUE(reebdex::analyse_mesh_file((dir / "parts" / part).string()));
+  }
+
+  const auto eval = run_reebdex("eval " + (dir / "wholes").string() + " --labels " +
+                                (dir / "labels.csv").string() + " --parts " +
+                                (dir / "parts").string() + " --mode partial");
+  ASSERT_EQ(eval.exit_code, 0) << eval.out;
+  EXPECT_NE(eval.out.find("8 parts ranked against 4 models, 0 parts refused"), std::string::npos)
+      << eval.out;
+  EXPECT_NE(eval.out.find("| global | "), std::string::npos) << eval.out;
+  EXPECT_NE(eval.out.find("| partial | "), std::string::npos) << eval.out;
+  fs::remove_all(dir);
+}
+
+}  // namespace
