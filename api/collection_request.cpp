@@ -56,6 +56,10 @@ Result<std::string> parse_alias_request(std::string_view body) {
 }
 
 Result<SharedPayload> parse_payload_request(std::string_view body) {
+  // Before the parse and the dump below: one level more for the body's own object.
+  if (json_nesting_depth(body) > kMaxPayloadDepth + 1)
+    return make_error("invalid_payload", "a payload may nest arrays and objects at most " +
+                                             std::to_string(kMaxPayloadDepth) + " deep");
   Result<json> request = json_object(body, "{\"payload\": {...}}");
   if (!request) return request.error();
   const auto payload = request->find("payload");

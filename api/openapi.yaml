@@ -33,7 +33,8 @@ info:
 
     Bodies are limited (64 MiB by default, `reebdex serve --max-body`) after chunked decoding and
     after Content-Encoding gzip/deflate/br decompression alike: 413 `body_too_large`. A POST or
-    PUT that needs a body and announces none (no Content-Length, not chunked) gets 411.
+    PUT that needs a body and announces none (no Content-Length, not chunked) gets 400
+    mesh_missing on a route that takes a mesh and 411 on the others (after the key is checked).
     `Expect: 100-continue` is answered with the final error at once when the key is refused or
     the Content-Length is over the limit.
 
@@ -303,6 +304,14 @@ paths:
         - $ref: "#/components/parameters/filename"
       requestBody: {$ref: "#/components/requestBodies/Mesh"}
       responses:
+        "200":
+          description: |
+            no id was given (?id= or the field "id") and a model of the collection has these
+            bytes already: that model ("existing": true), nothing added. A label or payload other
+            than that model's is 409 model_exists instead (answering would drop them).
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/StoredModel"}
         "201":
           description: stored; Location gives its path
           content:

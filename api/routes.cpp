@@ -202,6 +202,12 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
       }
       if (spec->body) {
         t_request.route = spec;
+        // The key first, as for any request: without it nothing is said of the route's body.
+        if (auto refused = ctx.keys.check(spec->access, req.get_header_value("Authorization"))) {
+          send_error(ctx, res, *refused);
+          res.set_header("Connection", "close");
+          return R::Handled;
+        }
         send_error(ctx, res,
                    spec->mesh ? make_error("mesh_missing",
                                            "the request has no body: send the mesh as the body "

@@ -50,7 +50,7 @@ struct ModelUpload {
   std::string id, label;
   std::string bytes;
   MeshFormat format = MeshFormat::unknown;
-  std::optional<SharedPayload> payload;  // ModelToStore::payload
+  std::optional<SharedPayload> payload = std::nullopt;  // ModelToStore::payload
   // False when the id was made from the upload (its file name or bytes), not asked for: a new
   // upload whose bytes a stored model has then answers with that model instead of a duplicate.
   bool id_given = true;
@@ -131,6 +131,10 @@ class Catalog {
   // ---- models (catalog/model_cases.cpp) ----
   // Analysed with the collection's settings; "model_exists" unless replace.
   Result<StoredModel> put_model(const std::string& collection, ModelUpload upload, bool replace);
+  // The model (not damaged) that has the upload's bytes, if any; "model_exists" when the upload
+  // asks for another label or payload than it has (answering with it would drop them).
+  Result<std::optional<StoredModel>> model_with_bytes(const std::string& collection,
+                                                      const ModelUpload& upload);
   // As put_model(replace), unless the stored model of that id has the same bytes: then nothing
   // is analysed and the answer is false.
   Result<bool> put_model_if_changed(const std::string& collection, ModelUpload upload);

@@ -15,15 +15,10 @@ constexpr int kWriteAttempts = 3;
 
 Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload upload, bool replace) {
   const std::string collection = resolved(name);  // an alias reads its collection
-  if (!replace && !upload.id_given) {
-    Result<std::optional<std::string>> same =
-        index_.model_with_content(collection, sha256_hex(upload.bytes));
+  if (!replace && !upload.id_given) {  // these bytes stored already? (checked again in the write)
+    Result<std::optional<StoredModel>> same = model_with_bytes(collection, upload);
     if (!same) return same.error();
-    if (*same) {
-      Result<ModelView> view = model(collection, **same);
-      if (!view) return view.error();
-      return StoredModel{std::move(view->summary), std::move(view->charts), std::nullopt, true};
-    }
+    if (*same) return std::move(**same);
   }
   const WriteGate::Passage passage(write_gate_);
   for (int attempt = 0;; ++attempt) {
@@ -33,10 +28,20 @@ Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload uplo
     Result<MeshAnalysis> analysis =
         analyse(upload.bytes, upload.format, snapshot.settings.analysis);
     if (!analysis) return analysis.error();
-    const ModelToStore model{upload.id,     upload.label, upload.bytes,
-                             upload.format, &*analysis,   upload.payload};
+    const ModelToStore model{upload.id,
+                             upload.label,
+                             upload.bytes,
+                             upload.format,
+                             &*analysis,
+                             upload.payload,
+                             !replace && !upload.id_given};
     Result<ModelSummary> summary =
         index_.put_model(collection, model, replace, snapshot.settings_generation);
+    if (summary && summary->existing) {  // another upload of these bytes got there first
+      Result<std::optional<StoredModel>> same = model_with_bytes(collection, upload);
+      if (!same) return same.error();
+      if (*same) return std::move(**same);
+    }
     if (summary) {
       std::vector<StoredChart> charts = stored_charts(analysis->signature);  // what was written
       return StoredModel{std::move(*summary), std::move(charts), std::move(*analysis), false};
@@ -44,6 +49,29 @@ Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload uplo
     if (summary.error().code != "settings_changed" || attempt + 1 == kWriteAttempts)
       return summary.error();
   }
+}
+
+Result<std::optional<StoredModel>> Catalog::model_with_bytes(const std::string& collection,
+                                                             const ModelUpload& upload) {
+  Result<std::optional<std::string>> same =
+      index_.model_with_content(collection, sha256_hex(upload.bytes));
+  if (!same) return same.error();
+  if (!*same) return std::optional<StoredModel>();
+  Result<ModelView> view = model(collection, **same);
+  if (!view) return view.error();
+  if (view->damage) return std::optional<StoredModel>();  // stored anew: the upload can mend it
+  // An answer with the stored model must not drop what the upload asked for silently.
+  const bool other_label = !upload.label.empty() && upload.label != view->summary.label;
+  const SharedPayload& stored = view->summary.payload;
+  const bool other_payload =
+      upload.payload &&
+      (*upload.payload ? !stored || (*upload.payload)->json != stored->json : bool(stored));
+  if (other_label || other_payload)
+    return make_error("model_exists", "model " + **same + " of " + collection +
+                                          " has these bytes already, with another label or "
+                                          "payload: PUT it, or PATCH its payload, to change them");
+  return std::optional<StoredModel>(
+      StoredModel{std::move(view->summary), std::move(view->charts), std::nullopt, true});
 }
 
 Result<bool> Catalog::put_model_if_changed(const std::string& name, ModelUpload upload) {

@@ -89,7 +89,8 @@ int run_bench_fill(const BenchFillArguments& args) {
     for (std::size_t s = 0; s < sources.size(); ++s) {
       const std::string id = "src-" + std::to_string(s);
       const ModelToStore model{
-          id, "copy", sources[s].bytes, sources[s].format, &sources[s].analysis, std::nullopt};
+          id,           "copy", sources[s].bytes, sources[s].format, &sources[s].analysis,
+          std::nullopt, false};
       if (auto put = (*index)->put_model(args.collection, model, true); !put)
         return std::fprintf(stderr, "reebdex: %s\n", put.error().message.c_str()), 1;
     }
@@ -109,8 +110,8 @@ int run_bench_fill(const BenchFillArguments& args) {
     std::snprintf(id, sizeof id, "copy-%06zu", i);
     // Each copy differs by a trailing comment, so content hashes differ as for real files.
     const std::string bytes = s.bytes + "\n# copy " + id + "\n";
-    auto put = (*index)->put_model(args.collection,
-                                   {id, "copy", bytes, s.format, &s.analysis, std::nullopt}, true);
+    auto put = (*index)->put_model(
+        args.collection, {id, "copy", bytes, s.format, &s.analysis, std::nullopt, false}, true);
     if (!put) return std::fprintf(stderr, "reebdex: %s\n", put.error().message.c_str()), 1;
   }
   std::printf("%zu models in %s/%s\n", models, args.db.c_str(), args.collection.c_str());

@@ -53,7 +53,7 @@ Result<bool> make_index(const BenchOpenArguments& args, const MeshAnalysis& anal
     if (!index) return index.error();
     if (auto made = (*index)->create_collection("bench"); !made) return made.error();
     auto put = (*index)->put_model(
-        "bench", {"copy", "copy", bytes, MeshFormat::off, &analysis, std::nullopt}, false);
+        "bench", {"copy", "copy", bytes, MeshFormat::off, &analysis, std::nullopt, false}, false);
     if (!put) return put.error();
   }
   return add_model_copies(args.db, "bench", "copy", args.models - 1);
@@ -114,7 +114,7 @@ Result<WriteCosts> write_costs(const BenchOpenArguments& args, const MeshAnalysi
     const std::string id = "copy-" + std::to_string(1000000 + w * 7919 % 999999) + "w";
     auto start = Clock::now();
     auto put = (*index)->put_model(
-        "bench", {id, "w", bytes, MeshFormat::off, &analysis, std::nullopt}, false);
+        "bench", {id, "w", bytes, MeshFormat::off, &analysis, std::nullopt, false}, false);
     if (!put) return put.error();
     puts.push_back(ms_since(start));
     start = Clock::now();

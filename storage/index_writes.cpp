@@ -115,6 +115,21 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
   if (!existing) return existing.error();
   if (*existing && !replace)
     return make_error("model_exists", "collection " + collection + " already has a model " + id);
+  if (model.unless_content_stored) {  // in the transaction: two such uploads at once add one
+    Result<std::optional<std::string>> same =
+        find_model_with_content(connection, owner->row, model.row.summary.content_hash);
+    if (!same) return same.error();
+    if (*same) {
+      Result<std::optional<FoundModel>> stored = find_model(connection, owner->row, **same);
+      if (!stored) return stored.error();
+      if (*stored) {
+        ModelSummary summary = (*stored)->summary;
+        summary.existing = true;
+        return WriteOutcome<ModelSummary>{std::move(summary),
+                                          std::make_shared<IndexSnapshot>(current)};
+      }
+    }
+  }
   if (!*existing) {
     if (auto error = check_name(id, "model id")) return *error;
     if (auto error = check_label(model.row.summary.label)) return *error;
@@ -182,6 +197,8 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     if (done) done = insert_charts(connection, m.row, r.charts);
     if (done) done = write_spectrum(connection, m.row, r.spectrum);
     if (done) done = write_thumbnail(connection, m.row, r.thumbnail_png);
+    // Rewritten as read: a payload row that does not parse (read as none) is mended to none.
+    if (done) done = write_payload(connection, m.row, m.payload);
     if (done)
       done = write_model_check(connection, m.row, owner->row,
                                model_checksum(owner->row, m.id, m.label, r.charts, r.spectrum));

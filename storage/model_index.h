@@ -74,6 +74,9 @@ struct ModelSummary {
   // Set by put_model, inside its transaction: whether a model of this id was replaced (so that
   // of concurrent first writes of one id exactly one is told it created it).
   bool replaced = false;
+  // Set by put_model when asked `unless_content_stored` and a model of the collection has these
+  // bytes: this is that model, and nothing was written.
+  bool existing = false;
 };
 
 // What a write stores: the analysis of a mesh plus the bytes it came from.
@@ -83,7 +86,10 @@ struct ModelToStore {
   MeshFormat format = MeshFormat::unknown;
   const MeshAnalysis* analysis = nullptr;
   // Unset: a replaced model keeps its payload (a new one has none); null: none.
-  std::optional<SharedPayload> payload;
+  std::optional<SharedPayload> payload = std::nullopt;
+  // A new model whose bytes a model of the collection has already is not written: the write
+  // answers with that one (ModelSummary::existing), checked inside its transaction.
+  bool unless_content_stored = false;
 };
 
 // A stored model's charts made again under new settings (replace_charts): what the index keeps

@@ -12,11 +12,36 @@ bool ModelPayload::matches(std::string_view key, std::string_view value) const {
   return at != fields.end() && at->first == key && at->second == value;
 }
 
+int json_nesting_depth(std::string_view text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 Result<SharedPayload> parse_payload(std::string_view text) {
   // Spaces may make a payload's text longer than its compact form, not many times longer.
   if (text.size() > 4 * kMaxPayloadBytes)
     return make_error("invalid_payload",
                       "a payload may have at most " + std::to_string(kMaxPayloadBytes) + " bytes");
+  if (json_nesting_depth(text) > kMaxPayloadDepth)
+    return make_error("invalid_payload", "a payload may nest arrays and objects at most " +
+                                             std::to_string(kMaxPayloadDepth) + " deep");
   const nlohmann::json parsed = nlohmann::json::parse(text, nullptr, false);
   if (parsed.is_discarded() || !parsed.is_object())
     return make_error("invalid_payload", "a payload must be a JSON object");

@@ -17,6 +17,14 @@ namespace reebdex {
 
 // The largest payload stored, as compact JSON text: a payload is metadata, not a document store.
 constexpr std::size_t kMaxPayloadBytes = 16 * 1024;
+// The deepest nesting of arrays and objects a payload may have: writing JSON back out recurses
+// once a level (nlohmann::json::dump), and a few kilobytes of brackets would otherwise use up a
+// thread's stack.
+constexpr int kMaxPayloadDepth = 32;
+
+// The deepest nesting of arrays and objects in JSON text (brackets inside strings not counted),
+// found without parsing it: what is checked before any parse or dump of a request's JSON.
+int json_nesting_depth(std::string_view text);
 
 struct ModelPayload {
   std::string json;  // a JSON object, compact (as nlohmann::json::dump() writes it)
@@ -30,7 +38,8 @@ struct ModelPayload {
 
 using SharedPayload = std::shared_ptr<const ModelPayload>;  // null: the model has none
 
-// "invalid_payload" for text that is not a JSON object, or is over kMaxPayloadBytes once compact.
+// "invalid_payload" for text that is not a JSON object, is over kMaxPayloadBytes once compact, or
+// nests deeper than kMaxPayloadDepth.
 // An empty object is no payload (null).
 Result<SharedPayload> parse_payload(std::string_view text);
 

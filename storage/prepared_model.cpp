@@ -42,6 +42,7 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   prepared.spectrum = std::move(analysed.spectrum);
   prepared.thumbnail_png = std::move(analysed.thumbnail_png);
   prepared.payload = model.payload;
+  prepared.unless_content_stored = model.unless_content_stored;
   return prepared;
 }
 

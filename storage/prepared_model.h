@@ -19,6 +19,7 @@ struct PreparedModel {
   std::vector<double> spectrum;                     // the eigenvalues; empty: none
   std::string thumbnail_png;                        // empty: none
   std::optional<SharedPayload> payload;             // ModelToStore::payload
+  bool unless_content_stored = false;               // ModelToStore::unless_content_stored
   std::optional<std::int64_t> settings_generation;  // checked by the write when set
 };
 

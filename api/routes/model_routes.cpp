@@ -61,12 +61,12 @@ Result<Reply> store_model(Call& call, bool replace) {
   // for bit), plus what only the write knows.
   json out = model_summary_to_json(stored->summary);
   out["charts"] = stored_charts_to_json(stored->charts, flag_param(call, "signatures"));
-  out["format"] = mesh_format_name(format);
   call.res.set_header("Location", model_location(collection, stored->summary.id));
   if (stored->existing) {  // these bytes were stored already, under that id: nothing added
     out["existing"] = true;
     return ok(out, 200);
   }
+  out["format"] = mesh_format_name(format);
   out["repairs"] = repairs_to_json(stored->analysis->clean.repairs);
   out["timings_ms"] = timings_to_json(*stored->analysis);
   return ok(out, stored->summary.replaced ? 200 : 201);

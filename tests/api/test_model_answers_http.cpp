@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "api/route_table.h"
@@ -53,7 +55,9 @@ TEST_F(ModelAnswers, AWriteAndALaterGetAgreeFieldForField) {
     for (const char* field : {"arc", "boundary_perimeters", "face_count", "area_ratio"})
       EXPECT_TRUE(read["charts"][0].contains(field)) << field;
     EXPECT_EQ(read["charts"][0].contains("signature"), !signatures.empty());
-    if (!signatures.empty()) EXPECT_EQ(read["charts"][0]["signature"].size(), 64u);
+    if (!signatures.empty()) {
+      EXPECT_EQ(read["charts"][0]["signature"].size(), 64u);
+    }
   }
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
@@ -82,9 +86,32 @@ TEST_F(ModelAnswers, AnUploadWithoutAnIdOfBytesStoredAnswersWithTheStoredModel) 
                        mesh("dog0"), "application/octet-stream");
   ASSERT_TRUE(other);
   EXPECT_EQ(other->status, 201) << other->body;
+  // Asking for another label (or payload) than the stored model's is refused, not dropped.
+  auto relabelled = c->Post("/v1/collections/m/models?format=off&filename=kitty.off&label=feline",
+                            bearer(kAdminKey), mesh("cat0"), "application/octet-stream");
+  ASSERT_TRUE(relabelled);
+  EXPECT_EQ(relabelled->status, 409);
+  EXPECT_EQ(error_code(relabelled), "model_exists");
+  EXPECT_NE(relabelled->body.find("cat0"), std::string::npos) << relabelled->body;
+  // Found in review: six uploads of one file at once added six models; the check inside the
+  // write's transaction makes it one.
+  const std::string horse = mesh("horse0");
+  std::vector<std::thread> uploads;
+  std::vector<int> statuses(6, 0);
+  for (int i = 0; i < 6; ++i)
+    uploads.emplace_back([&, i] {
+      auto own = client(*daemon);
+      auto r = own->Post(
+          "/v1/collections/m/models?format=off&filename=race" + std::to_string(i) + ".off",
+          bearer(kAdminKey), horse, "application/octet-stream");
+      statuses[std::size_t(i)] = r ? r->status : -1;
+    });
+  for (std::thread& t : uploads) t.join();
+  EXPECT_EQ(std::count(statuses.begin(), statuses.end(), 201), 1);
+  EXPECT_EQ(std::count(statuses.begin(), statuses.end(), 200), 5);
   auto list = c->Get("/v1/collections/m/models", bearer(kSearchKey));
   ASSERT_TRUE(list);
-  EXPECT_EQ(body_json(list)["total"], 3);
+  EXPECT_EQ(body_json(list)["total"], 4);
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
 
@@ -97,6 +124,10 @@ TEST_F(ModelAnswers, ASearchWithoutABodySaysTheMeshIsMissing) {
                                          kSearchKey + "\r\n\r\n");
   EXPECT_EQ(r.status, 400);
   EXPECT_EQ(json::parse(r.body, nullptr, false)["error"]["code"], "mesh_missing") << r.body;
+  // Without the key, the key is what is missing (found in review: the body was said first).
+  const RawResponse no_key = raw_exchange(
+      daemon->port(), "POST /v1/collections/m/search HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+  EXPECT_EQ(no_key.status, 401);
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
 

@@ -203,4 +203,41 @@ TEST_F(SearchScope, PayloadsAreStoredReturnedFilteredAndKept) {
   EXPECT_EQ(again->stop(), 0) << again->log();
 }
 
+// Found in review: a payload nested 100,000 deep took the daemon's stack (writing it back out
+// recurses a level at a time). Now refused by PATCH and by upload, and the daemon answers on.
+TEST_F(SearchScope, ADeeplyNestedPayloadIsRefusedNotACrash) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  index_animals(*c);
+  const std::string deep = "{\"a\":" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  auto patched = c->Patch("/v1/collections/tosca/models/cat0", bearer(kAdminKey),
+                          "{\"payload\":" + deep + "}", "application/json");
+  ASSERT_TRUE(patched);
+  EXPECT_EQ(patched->status, 400);
+  EXPECT_EQ(error_code(patched), "invalid_payload");
+  const std::string upload_deep =
+      "{\"a\":" + std::string(20000, '[') + std::string(20000, ']') + "}";
+  const httplib::MultipartFormDataItems form = {{"mesh", mesh("cat0"), "cat0.off", ""},
+                                                {"payload", upload_deep, "", ""}};
+  auto uploaded = c->Put("/v1/collections/tosca/models/cat0", bearer(kAdminKey), form);
+  ASSERT_TRUE(uploaded);
+  EXPECT_EQ(error_code(uploaded), "invalid_payload");
+  // 32 deep is allowed, 33 is not.
+  const auto nested = [](int depth) {
+    return std::string(std::size_t(depth - 1), '[') + std::string(std::size_t(depth - 1), ']');
+  };
+  auto ok = c->Patch("/v1/collections/tosca/models/cat0", bearer(kAdminKey),
+                     "{\"payload\":{\"a\":" + nested(32) + "}}", "application/json");
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->status, 200) << ok->body;
+  auto over = c->Patch("/v1/collections/tosca/models/cat0", bearer(kAdminKey),
+                       "{\"payload\":{\"a\":" + nested(33) + "}}", "application/json");
+  ASSERT_TRUE(over);
+  EXPECT_EQ(error_code(over), "invalid_payload");
+  auto health = c->Get("/health");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+}
+
 }  // namespace
