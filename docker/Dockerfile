@@ -1,20 +1,35 @@
 # reebdex on Debian bookworm: built with the project's own setup script, run as a non-root user,
 # the index on a volume. Build from the repository root:
 #   docker build -f docker/Dockerfile -t reebdex .
+# Behind a proxy that inspects TLS with its own CA (npm then fails with SELF_SIGNED_CERT_IN_CHAIN),
+# hand the host's CA bundle to the build as a secret: mounted for the npm step only, in no layer.
+#   docker build --secret id=ca,src=/etc/ssl/certs/ca-certificates.crt -f docker/Dockerfile -t reebdex .
+# Without a Docker engine, scripts/test-image builds it with podman and checks it.
 FROM debian:bookworm AS build
-COPY . /src
 WORKDIR /src
-RUN bash scripts/setup && cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DREEBDEX_BUILD_TESTS=OFF \
-    && cmake --build build -j "$(nproc)" && bash scripts/build-web
+# The packages in a layer of their own, before the sources: a source change does not reinstall them.
+COPY scripts/setup scripts/setup
+RUN bash scripts/setup --build-only && rm -rf /var/lib/apt/lists/*
+COPY . .
+RUN cmake -G Ninja -S . -B build -DCMAKE_BUILD_TYPE=Release -DREEBDEX_BUILD_TESTS=OFF \
+    && cmake --build build
+RUN --mount=type=secret,id=ca,required=false \
+    if [ -f /run/secrets/ca ]; then export NODE_EXTRA_CA_CERTS=/run/secrets/ca; fi \
+    && bash scripts/build-web
+# The packages owning every library the binary links, for the runtime stage to install.
+RUN bash docker/runtime-packages build/reebdex > build/runtime-packages && cat build/runtime-packages
 
 FROM debian:bookworm
+COPY --from=build /src/build/runtime-packages /usr/local/share/reebdex/runtime-packages
 RUN apt-get update -qq \
     && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-       libsqlite3-0 zlib1g curl ca-certificates \
+       $(cat /usr/local/share/reebdex/runtime-packages) curl ca-certificates \
     && rm -rf /var/lib/apt/lists/* \
     && useradd --system --create-home --home-dir /var/lib/reebdex reebdex
 COPY --from=build /src/build/reebdex /usr/local/bin/reebdex
 COPY --from=build /src/build/web /usr/local/share/reebdex/web
+# Fails the build if a library is still missing.
+RUN ! ldd /usr/local/bin/reebdex | grep "not found"
 USER reebdex
 VOLUME /var/lib/reebdex
 EXPOSE 8080
