@@ -1,6 +1,7 @@
 # docker compose -f docker/compose.yaml up -d   (from the repository root)
 services:
   reebdex:
+    image: reebdex  # built here when missing; or by docker build -t reebdex (README, Docker)
     build:
       context: ..
       dockerfile: docker/Dockerfile
