@@ -14,6 +14,7 @@
 #include "core/base/result.h"
 #include "core/cleaning/mesh_cleaning.h"
 #include "core/mesh/edge_table.h"
+#include "core/mesh/hole_cap.h"
 #include "core/mesh/mesh.h"
 
 namespace reebdex {
@@ -26,6 +27,7 @@ struct CleaningState {
   // empty if merging changed nothing.
   std::vector<Triangle> sources;
   std::vector<Repair> repairs;
+  std::vector<HoleCap> caps;  // the holes filled, in state numbering and units
   // Positions are multiplied by 2^scale_exponent once outliers are gone (power_of_two_scale.h);
   // lengths and areas in messages are given back in the file's units.
   int scale_exponent = 0;

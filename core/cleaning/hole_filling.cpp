@@ -62,6 +62,7 @@ void cap(const BoundaryLoop& loop, CleaningState& state) {
   const std::size_t n = loop.vertices.size();
   for (std::size_t i = 0; i < n; ++i)
     state.triangles.push_back({loop.vertices[i], loop.vertices[(i + 1) % n], c});
+  state.caps.push_back({c, loop.perimeter / (2 * std::numbers::pi)});
 }
 
 }  // namespace

@@ -44,9 +44,10 @@ std::optional<Error> check_closed(const CleaningState& state, const EdgeTable& e
   return std::nullopt;
 }
 
-// Drops unreferenced vertices, keeping the relative order of the others.
-TriangleMesh compact(const CleaningState& state) {
-  std::vector<int> new_index(state.positions.size(), -1);
+// Drops unreferenced vertices, keeping the relative order of the others; `new_index` maps the
+// state's vertex ids to the mesh's.
+TriangleMesh compact(const CleaningState& state, std::vector<int>& new_index) {
+  new_index.assign(state.positions.size(), -1);
   for (const Triangle& t : state.triangles)
     for (int v : t) new_index[v] = 0;
   TriangleMesh mesh;
@@ -123,7 +124,10 @@ Result<CleanMesh> run_steps(const PolygonSoup& soup, const CleanOptions& options
   if (auto stop = deadline.reached()) return *stop;
 
   CleanMesh result;
-  result.mesh = compact(state);
+  std::vector<int> new_index;
+  result.mesh = compact(state, new_index);
+  for (const HoleCap& c : state.caps)
+    result.caps.push_back({new_index[c.centre], state.file_length(c.radius)});
   scale_positions(result.mesh.positions, -state.scale_exponent);
   sort_repairs(state.repairs);
   result.repairs = soup.reading_repairs;

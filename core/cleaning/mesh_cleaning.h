@@ -6,9 +6,9 @@
 // "merged_duplicate_vertices", "triangulated_polygons", "removed_outlier_vertices",
 // "dropped_degenerate_faces", "dropped_duplicate_faces", "dropped_components",
 // "reoriented_faces", "split_nonmanifold_vertices", "filled_holes".
-// Error codes: "mesh_no_faces" (vertices only), "mesh_too_many_vertices", "mesh_coordinates_not_finite",
-// "mesh_index_out_of_range", "mesh_not_manifold", "mesh_not_orientable", "mesh_open",
-// "mesh_no_area".
+// Error codes: "mesh_no_faces" (vertices only), "mesh_too_many_vertices",
+// "mesh_coordinates_not_finite", "mesh_index_out_of_range", "mesh_not_manifold",
+// "mesh_not_orientable", "mesh_open", "mesh_no_area".
 #pragma once
 
 #include <cstddef>
@@ -17,6 +17,7 @@
 
 #include "core/base/analysis_deadline.h"
 #include "core/base/result.h"
+#include "core/mesh/hole_cap.h"
 #include "core/mesh/mesh.h"
 #include "core/mesh/repair.h"
 
@@ -37,6 +38,9 @@ struct CleanMesh {
   // The share of the surface's area in the connected components that were dropped (0 if none
   // was): what the pipeline's auto repair mode judges whether a real part was lost by.
   double dropped_area_fraction = 0;
+  // The holes filled (vertex ids of the mesh, the file's units): what a partial search's analysis
+  // leaves out as the cut (AnalysisOptions::holes_are_cuts).
+  std::vector<HoleCap> caps;
 };
 
 // Positions come back in the soup's units (cleaning itself works on them scaled by a power of two).

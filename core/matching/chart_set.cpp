@@ -9,7 +9,7 @@ namespace reebdex {
 
 ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
                                  const Signature& signature, SampleScale scale) {
-  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}};
+  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}, -1, -1, false};
   if (scale == SampleScale::log)
     for (float& s : d.samples) s = std::log(std::max(s, kLogSignatureFloor));
   constexpr int kPerBlock = kSignatureSamples / kSignatureBlocks;
@@ -19,6 +19,13 @@ ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_
     d.blocks[b] = sum / kPerBlock;
   }
   return d;
+}
+
+bool charts_touch(const ChartDescriptor& a, const ChartDescriptor& b) {
+  const auto shared = [](int node, const ChartDescriptor& c) {
+    return node >= 0 && (node == c.lower_node || node == c.upper_node);
+  };
+  return shared(a.lower_node, b) || shared(a.upper_node, b);
 }
 
 ChartSet chart_set(std::span<const GroupedChart> charts) {
@@ -47,9 +54,13 @@ ChartGroup chart_group(const ShapeSignature& shape, const ReebChart& chart) {
 ChartSet chart_set(const ShapeSignature& shape, SampleScale scale) {
   std::vector<GroupedChart> charts;
   charts.reserve(shape.charts.size());
-  for (const ReebChart& c : shape.charts)
-    charts.push_back({chart_group(shape, c),
-                      chart_descriptor(c.id, c.area_ratio, c.f_span_ratio, c.signature, scale)});
+  for (const ReebChart& c : shape.charts) {
+    ChartDescriptor d = chart_descriptor(c.id, c.area_ratio, c.f_span_ratio, c.signature, scale);
+    d.lower_node = c.lower_node;
+    d.upper_node = c.upper_node;
+    d.over_cut = c.over_cut;
+    charts.push_back({chart_group(shape, c), d});
+  }
   return chart_set(charts);
 }
 

@@ -26,7 +26,16 @@ struct ChartDescriptor {
   // so ranking calls no log.
   Signature samples{};
   SignatureBlocks blocks{};  // block means of samples, computed with them (the ranking bound's)
+  // The Reeb graph arc the chart is the preimage of (node ids of its shape's graph): two charts
+  // sharing a node touch, which partial matching's sub-graph constraint reads. -1: not known (a
+  // model stored before nodes were).
+  int lower_node = -1, upper_node = -1;
+  // Over a cut's cap (ReebChart::over_cut): only a partial search's query has such charts.
+  bool over_cut = false;
 };
+
+// Whether two charts of one shape touch: their arcs share a Reeb graph node.
+bool charts_touch(const ChartDescriptor& a, const ChartDescriptor& b);
 
 // How a descriptor keeps its samples: lambda itself (the paper's metric) or its logarithm
 // (the default metric). A query is compared only with models of the same scale.

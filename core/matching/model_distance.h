@@ -8,63 +8,10 @@
 
 #include "core/matching/assignment.h"
 #include "core/matching/chart_set.h"
+#include "core/matching/distance_options.h"
+#include "core/matching/part_matcher.h"
 
 namespace reebdex {
-
-enum class ChartMetric {
-  signature_l1,      // the paper: mean |lambda_a - lambda_b| over the 64 samples
-  signature_log_l1,  // mean |log lambda_a - log lambda_b|: every ratio counts equally
-  attributes_l1,     // the paper's HBA row: |area ratio| + |f-span ratio| differences only
-};
-
-// The scale a metric compares samples in: the ChartSets it ranks must be built in it.
-SampleScale sample_scale(ChartMetric metric);
-
-// What a model distance is made of (docs/matching.md, Spectral term).
-enum class RankingMethod {
-  rcu,       // the charts' optimal matching alone (the paper)
-  spectral,  // the Laplace-Beltrami spectra alone (ShapeDNA)
-  fused,     // fused_distance of the two
-};
-
-enum class UnmatchedCost {
-  free,      // left-over charts cost nothing
-  constant,  // each left-over chart costs unmatched_price
-  neutral,   // each costs its distance to a vanishing chart (lambda = 0, attributes 0)
-};
-
-struct ModelDistanceOptions {
-  ChartMetric metric = ChartMetric::signature_log_l1;
-  UnmatchedCost unmatched = UnmatchedCost::constant;
-  double unmatched_price = 1.0;
-  bool area_weighted = true;  // scale each chart's cost by its (mean) area ratio
-  // Adds this many times the attributes' distance (area and f-span ratios, the HBA descriptor)
-  // to the signature distance of two charts.
-  double attribute_weight = 0;
-  // Divide the total by the larger chart count. Off by default: with area weighting the total
-  // is already a share of the surface, and dividing again penalises finely cut shapes twice.
-  bool normalise_by_charts = false;
-  // Match disks around minima of f (the feature points' tips) only with each other, and disks
-  // around maxima (where geodesic fronts meet) only with each other.
-  bool split_disks_by_extremum = false;
-  // When both shapes have a spectrum; a shape without one is ranked by its charts alone (fused),
-  // or last (spectral).
-  RankingMethod method = RankingMethod::fused;
-  double spectral_weight = 0.95;  // w of fused_distance, chosen on the development sets
-  // Partial similarity (docs/matching.md): how well the model contains the query. A pair costs
-  // its distance weighted by the query chart's area alone, the query's left-over charts their
-  // share of the query, the model's left-over charts nothing (the rest of the model is free).
-  bool containment = false;
-};
-
-// The options of a partial search made from a collection's: containment, and the charts alone
-// (a part's spectrum is not its whole's).
-ModelDistanceOptions partial_options(ModelDistanceOptions options);
-
-struct ChartMatch {
-  int query_chart = 0, model_chart = 0;  // ids in each shape's chart list
-  double distance = 0;
-};
 
 struct ModelDistance {
   double distance = 0;  // as the method ranks
@@ -81,7 +28,7 @@ double unmatched_chart_cost(const ChartDescriptor& c, const ModelDistanceOptions
 // Reusable matcher: keeps its cost matrices and solver between calls (one per thread).
 class ModelMatcher {
  public:
-  explicit ModelMatcher(ModelDistanceOptions options = {}) : options_(options) {}
+  explicit ModelMatcher(ModelDistanceOptions options = {}) : options_(options), parts_(options) {}
 
   // As the method ranks; only the parts the method needs are computed.
   double distance(const ChartSet& query, const ChartSet& model);
@@ -99,6 +46,7 @@ class ModelMatcher {
 
   ModelDistanceOptions options_;
   AssignmentSolver solver_;
+  PartMatcher parts_;
   std::vector<double> costs_;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<char> used_a_, used_b_;

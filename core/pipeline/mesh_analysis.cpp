@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <new>
 #include <optional>
 #include <string>
@@ -155,8 +156,12 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
     }
   }
   out.spectrum_in_parallel = beside.joinable();
+  std::vector<HoleCap> cuts;  // in the scaled mesh's units
+  if (options.holes_are_cuts && !out.wrap)
+    for (const HoleCap& c : out.clean.caps)
+      cuts.push_back({c.centre, std::ldexp(c.radius, exponent)});
   auto signature =
-      compute_shape_signature(mesh, out.clean.genus, options.signature, options.deadline);
+      compute_shape_signature(mesh, out.clean.genus, options.signature, options.deadline, cuts);
   if (beside.joinable())
     beside.join();
   else if (signature)
@@ -177,6 +182,12 @@ Result<MeshAnalysis> analyse_mesh_file(const std::string& path, const AnalysisOp
   read.deadline = &options.deadline;
   auto soup = read_mesh_file(path, read);
   return analyse_read(std::move(soup), elapsed_ms(start), options);
+}
+
+AnalysisOptions part_analysis_options(AnalysisOptions options) {
+  options.clean.max_hole_area_fraction = std::numeric_limits<double>::infinity();
+  options.holes_are_cuts = true;
+  return options;
 }
 
 Result<MeshAnalysis> analyse_mesh_bytes(std::string_view bytes, MeshFormat format,

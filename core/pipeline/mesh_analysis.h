@@ -30,6 +30,9 @@ struct AnalysisOptions {
   bool spectrum_beside_signature = true;
   // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
   int min_vertices = 500;
+  // A partial search's query (part_analysis_options): the holes filled are where the part was
+  // cut, passed to the signature as cuts (compute_shape_signature).
+  bool holes_are_cuts = false;
   // Meshes with more vertices (after merging equal positions) are simplified to this many before
   // cleaning, and the repair "simplified" says so: analysis time grows with the vertex count,
   // charts hardly change past it (docs/choices.md, "Simplification").
@@ -54,6 +57,10 @@ struct MeshAnalysis {
                                  : signature_ms + spectrum_ms);
   }
 };
+
+// How a query of a partial search is analysed (docs/matching.md, Partial similarity): a part is
+// open where it was cut, so every hole is capped, however large, rather than wrapped or refused.
+AnalysisOptions part_analysis_options(AnalysisOptions options);
 
 Result<MeshAnalysis> analyse_mesh_file(const std::string& path,
                                        const AnalysisOptions& options = {});

@@ -129,9 +129,53 @@ Result<bool> check_chart_topology(const std::vector<ReebChart>& charts, const Re
 
 }  // namespace
 
+// The vertices within 1.5 radii of a cut's cap centre: the cut's end, not the shape's.
+std::vector<char> cut_ends(int vertices, const FastMarchingSolver& solver,
+                           std::span<const HoleCap> cuts, const AnalysisDeadline& deadline) {
+  std::vector<char> near(std::size_t(vertices), 0);
+  for (const HoleCap& cap : cuts) {
+    const double reach = 1.5 * cap.radius;
+    const std::vector<double> d = solver.distances(std::span(&cap.centre, 1), reach, deadline);
+    for (std::size_t v = 0; v < near.size(); ++v)
+      if (d[v] <= reach) near[v] = 1;
+  }
+  return near;
+}
+
+// Feature points at a cut's end are dropped, unless fewer than two would be left (a single arc
+// from a minimum to a maximum has no charts to speak of).
+void drop_cut_ends(FeaturePoints& points, const std::vector<char>& near_cut) {
+  std::vector<int> kept;
+  for (int v : points.vertices)
+    if (!near_cut[std::size_t(v)]) kept.push_back(v);
+  if (kept.size() >= 2) points.vertices = std::move(kept);
+}
+
+// Charts holding a piece of a triangle around a cap's centre, but for a tip's disk reaching the
+// cut (its minimum away from the cut): that one is a piece of the tip's chart in the whole.
+void mark_charts_over_cuts(ShapeSignature& s, const TriangleMesh& mesh,
+                           std::span<const HoleCap> cuts, const std::vector<char>& near_cut) {
+  if (cuts.empty()) return;
+  std::vector<char> centre(std::size_t(mesh.vertex_count()), 0);
+  for (const HoleCap& cap : cuts) centre[std::size_t(cap.centre)] = 1;
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const Triangle& tri = mesh.triangles[std::size_t(t)];
+    if (!centre[tri[0]] && !centre[tri[1]] && !centre[tri[2]]) continue;
+    for (int k = s.partition.piece_offsets[t]; k < s.partition.piece_offsets[t + 1]; ++k)
+      s.charts[std::size_t(s.partition.piece_chart[std::size_t(k)])].over_cut = true;
+  }
+  for (ReebChart& chart : s.charts) {
+    const ReebNode& lower = s.reeb_graph.nodes[std::size_t(chart.lower_node)];
+    if (chart.type == ChartType::disk && lower.kind == CriticalKind::minimum &&
+        !near_cut[std::size_t(lower.vertex)])
+      chart.over_cut = false;
+  }
+}
+
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
                                                const SignatureOptions& options,
-                                               const AnalysisDeadline& deadline) {
+                                               const AnalysisDeadline& deadline,
+                                               std::span<const HoleCap> cuts) {
   ShapeSignature s;
   s.genus = genus;
   StageClock clock;
@@ -147,6 +191,9 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
 
   s.feature_points = feature_points(mesh, *connectivity, solver, options.feature_points, deadline);
   if (auto stop = deadline.reached()) return *stop;  // the points of cut-short runs mean nothing
+  const std::vector<char> near_cut =
+      cuts.empty() ? std::vector<char>{} : cut_ends(mesh.vertex_count(), solver, cuts, deadline);
+  if (!cuts.empty()) drop_cut_ends(s.feature_points, near_cut);
   s.timings_ms.feature_points = clock.lap();
 
   std::vector<double> distances = solver.distances(
@@ -198,6 +245,7 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   const std::vector<ChartFrame> frames = chart_frames(s, options.span_floor_fraction * max_f);
   const std::vector<Signature> signatures = stretching_signatures(mesh, s.f, s.partition, frames);
   for (ReebChart& chart : s.charts) chart.signature = signatures[chart.id];
+  mark_charts_over_cuts(s, mesh, cuts, near_cut);
   s.timings_ms.signatures = clock.lap();
   return s;
 }

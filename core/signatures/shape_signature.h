@@ -3,12 +3,14 @@
 // charts with exact level-curve boundaries, and one stretching signature per chart.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/base/analysis_deadline.h"
 #include "core/base/result.h"
 #include "core/geodesics/feature_points.h"
+#include "core/mesh/hole_cap.h"
 #include "core/mesh/mesh.h"
 #include "core/reeb/chart_partition.h"
 #include "core/reeb/reeb_graph.h"
@@ -42,6 +44,9 @@ struct ReebChart {
   int face_count = 0;
   int euler_characteristic = 0;
   Signature signature{};
+  // Covers part of a cut's cap and is not a tip's disk reaching it (only when the analysis was
+  // given cuts: a partial search's query). Not the shape's surface: partial matching leaves it out.
+  bool over_cut = false;
 };
 
 struct StageTimings {
@@ -70,9 +75,14 @@ struct ShapeSignature {
 // the deadline's error once it is reached (checked at every stage and inside the geodesic ones).
 // Fails with "reeb_graph_inconsistent" too if the geodesic distances are not finite (coordinates
 // so large that lengths overflow: analyse_mesh_* scale the mesh first).
+//
+// `cuts` are the caps of a part's cut holes (a partial search's query): feature points within 1.5
+// radii of a cap's centre are not tips of the shape but ends of the cut, and are dropped (unless
+// fewer than two would be left), and the charts over a cap are marked `over_cut`.
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
                                                const SignatureOptions& options = {},
-                                               const AnalysisDeadline& deadline = {});
+                                               const AnalysisDeadline& deadline = {},
+                                               std::span<const HoleCap> cuts = {});
 
 // Every length (f, perimeters, the diameter) multiplied by 2^exponent and every area by
 // 2^(2 × exponent), exactly: the signature of the mesh scaled by 2^exponent (saturating at the

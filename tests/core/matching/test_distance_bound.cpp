@@ -44,7 +44,7 @@ std::vector<ModelDistanceOptions> every_shaping_option() {
          {UnmatchedCost::constant, UnmatchedCost::free, UnmatchedCost::neutral})
       for (RankingMethod method :
            {RankingMethod::fused, RankingMethod::rcu, RankingMethod::spectral})
-        for (int variant = 0; variant < 5; ++variant) {
+        for (int variant = 0; variant < 6; ++variant) {
           ModelDistanceOptions o;
           o.metric = metric;
           o.unmatched = unmatched;
@@ -53,7 +53,8 @@ std::vector<ModelDistanceOptions> every_shaping_option() {
           o.attribute_weight = variant == 2 ? 0.5 : 0;
           o.normalise_by_charts = variant == 3;
           o.split_disks_by_extremum = variant == 2 || variant == 3;
-          o.containment = variant == 4;  // partial similarity
+          o.containment = variant >= 4;  // partial similarity: sub-graph matching, or
+          o.subgraph = variant == 4;     // the plain assignment
           all.push_back(o);
         }
   return all;

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <string>
 
+#include "core/evaluation/part_cutting.h"
+#include "core/geodesics/fast_marching.h"
 #include "core/mesh/mesh_writing.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "support/shapes.h"
@@ -106,6 +108,80 @@ TEST(MeshAnalysis, ReaderErrorsKeepTheirCode) {
   auto a = analyse_mesh_bytes("OFF\n3 1 0\n0 0 0\n1 0 0\n", MeshFormat::off);
   ASSERT_FALSE(a.ok());
   EXPECT_EQ(a.error().code, "mesh_truncated");
+}
+
+}  // namespace
+}  // namespace reebdex
+
+namespace reebdex {
+namespace {
+
+// Parts of shapes as a partial search analyses them (part_analysis_options): TOSCA meshes cut
+// open at 40 % of their geodesic diameter around their first feature point, as reebdex cut-parts
+// does. The cut is capped however large (refused as mesh_open without a cap). A feature point
+// within 1.5 cap radii of the cap's centre is the cut's end, not a tip: dropped, unless fewer
+// than two would be left (then that end's disk is marked over the cut); without the holes read as
+// cuts, the end is a feature point. Charts over the cap are marked, the tips' disks are not.
+TEST(MeshAnalysis, APartIsCappedAndItsCutIsNotTakenForATip) {
+  int dropped = 0;
+  for (const char* name : {"cat0", "david0", "horse0", "centaur0"}) {
+    SCOPED_TRACE(name);
+    auto whole = analyse_mesh_file(std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/" +
+                                   name + ".off");
+    ASSERT_TRUE(whole) << whole.error().message;
+    const TriangleMesh& mesh = whole->clean.mesh;
+    const int tip = whole->signature.feature_points.vertices[0];
+    const int centres[] = {tip};
+    const TriangleMesh part = cut_part(mesh, geodesic_distances(mesh, centres), tip,
+                                       0.4 * whole->signature.feature_points.diameter);
+    const std::string bytes = off_text(part);
+
+    AnalysisOptions strict;
+    strict.repair = RepairMode::strict;
+    strict.clean.max_hole_area_fraction = 0;  // no cap: the cut as it is
+    auto open = analyse_mesh_bytes(bytes, MeshFormat::off, strict);
+    ASSERT_FALSE(open);
+    EXPECT_EQ(open.error().code, "mesh_open");
+    const AnalysisOptions as_part = part_analysis_options(strict);
+    auto a = analyse_mesh_bytes(bytes, MeshFormat::off, as_part);
+    ASSERT_TRUE(a) << a.error().message;
+    ASSERT_GE(a->clean.caps.size(), 1u);
+    std::vector<char> at_cut(a->clean.mesh.positions.size(), 0);
+    for (const HoleCap& cap : a->clean.caps) {
+      const int from[] = {cap.centre};
+      const std::vector<double> d = geodesic_distances(a->clean.mesh, from);
+      for (std::size_t v = 0; v < d.size(); ++v) at_cut[v] |= d[v] <= 1.5 * cap.radius;
+    }
+    const auto ends_at_cut = [&](const MeshAnalysis& m) {
+      int n = 0;
+      for (int v : m.signature.feature_points.vertices) n += at_cut[std::size_t(v)];
+      return n;
+    };
+    AnalysisOptions capped_only = as_part;
+    capped_only.holes_are_cuts = false;
+    auto b = analyse_mesh_bytes(bytes, MeshFormat::off, capped_only);
+    ASSERT_TRUE(b) << b.error().message;
+    EXPECT_GE(ends_at_cut(*b), 1);  // unread, the cut's end is a feature point
+    for (const ReebChart& c : b->signature.charts) EXPECT_FALSE(c.over_cut);
+    const std::size_t points = a->signature.feature_points.vertices.size();
+    if (ends_at_cut(*a) > 0) {
+      EXPECT_EQ(b->signature.feature_points.vertices.size() - std::size_t(ends_at_cut(*b)), 1u)
+          << "an end at the cut is kept only when one feature point would be left";
+      EXPECT_EQ(points, b->signature.feature_points.vertices.size());
+    } else {
+      ++dropped;
+    }
+    int over_cut = 0;
+    for (const ReebChart& c : a->signature.charts) {
+      over_cut += c.over_cut;
+      const ReebNode& lower = a->signature.reeb_graph.nodes[std::size_t(c.lower_node)];
+      if (c.type == ChartType::disk && lower.kind == CriticalKind::minimum)
+        EXPECT_EQ(c.over_cut, bool(at_cut[std::size_t(lower.vertex)])) << "chart " << c.id;
+    }
+    EXPECT_GE(over_cut, 1);
+    EXPECT_LT(over_cut, int(a->signature.charts.size()));
+  }
+  EXPECT_GE(dropped, 1);  // at least one part had enough tips for its cut's end to be dropped
 }
 
 }  // namespace

@@ -1,0 +1,67 @@
+// What a model distance is made of and how it is computed (docs/matching.md): the options every
+// matcher, bound and ranking share, and the chart pairs a match reports.
+#pragma once
+
+#include "core/matching/chart_set.h"
+
+namespace reebdex {
+
+enum class ChartMetric {
+  signature_l1,      // the paper: mean |lambda_a - lambda_b| over the 64 samples
+  signature_log_l1,  // mean |log lambda_a - log lambda_b|: every ratio counts equally
+  attributes_l1,     // the paper's HBA row: |area ratio| + |f-span ratio| differences only
+};
+
+// The scale a metric compares samples in: the ChartSets it ranks must be built in it.
+SampleScale sample_scale(ChartMetric metric);
+
+// What a model distance is made of (docs/matching.md, Spectral term).
+enum class RankingMethod {
+  rcu,       // the charts' optimal matching alone (the paper)
+  spectral,  // the Laplace-Beltrami spectra alone (ShapeDNA)
+  fused,     // fused_distance of the two
+};
+
+enum class UnmatchedCost {
+  free,      // left-over charts cost nothing
+  constant,  // each left-over chart costs unmatched_price
+  neutral,   // each costs its distance to a vanishing chart (lambda = 0, attributes 0)
+};
+
+struct ModelDistanceOptions {
+  ChartMetric metric = ChartMetric::signature_log_l1;
+  UnmatchedCost unmatched = UnmatchedCost::constant;
+  double unmatched_price = 1.0;
+  bool area_weighted = true;  // scale each chart's cost by its (mean) area ratio
+  // Adds this many times the attributes' distance (area and f-span ratios, the HBA descriptor)
+  // to the signature distance of two charts.
+  double attribute_weight = 0;
+  // Divide the total by the larger chart count. Off by default: with area weighting the total
+  // is already a share of the surface, and dividing again penalises finely cut shapes twice.
+  bool normalise_by_charts = false;
+  // Match disks around minima of f (the feature points' tips) only with each other, and disks
+  // around maxima (where geodesic fronts meet) only with each other.
+  bool split_disks_by_extremum = false;
+  // When both shapes have a spectrum; a shape without one is ranked by its charts alone (fused),
+  // or last (spectral).
+  RankingMethod method = RankingMethod::fused;
+  double spectral_weight = 0.95;  // w of fused_distance, chosen on the development sets
+  // Partial similarity (docs/matching.md): how well the model contains the query. A pair costs
+  // its distance weighted by the query chart's area alone, the query's left-over charts their
+  // share of the query, the model's left-over charts nothing (the rest of the model is free).
+  bool containment = false;
+  // With containment: the sub-graph matching of core/matching/part_matcher.h (matched model
+  // charts touching as the query's do, tips compared as pieces). Off: the plain assignment.
+  bool subgraph = true;
+};
+
+// The options of a partial search made from a collection's: containment, and the charts alone
+// (a part's spectrum is not its whole's).
+ModelDistanceOptions partial_options(ModelDistanceOptions options);
+
+struct ChartMatch {
+  int query_chart = 0, model_chart = 0;  // ids in each shape's chart list
+  double distance = 0;
+};
+
+}  // namespace reebdex
