@@ -15,6 +15,14 @@ void bind_optional(SqliteStatement& statement, int index, const std::optional<do
   }
 }
 
+void bind_optional(SqliteStatement& statement, int index, const std::optional<int>& value) {
+  if (value) {
+    statement.bind_int64(index, *value);
+  } else {
+    statement.bind_null(index);
+  }
+}
+
 Error corrupt_chart(std::int64_t model_row, const std::string& why) {
   return make_error("model_damaged",
                     "model row " + std::to_string(model_row) + " has a damaged chart: " + why);
@@ -36,6 +44,8 @@ Result<StoredChart> read_chart(const SqliteStatement& row, std::int64_t model_ro
   Result<Signature> samples = decode_chart_samples(row.column_blob(9));
   if (!samples) return corrupt_chart(model_row, samples.error().message);
   chart.samples = *samples;
+  if (!row.column_is_null(10)) chart.lower_node = static_cast<int>(row.column_int64(10));
+  if (!row.column_is_null(11)) chart.upper_node = static_cast<int>(row.column_int64(11));
   return chart;
 }
 
@@ -45,8 +55,8 @@ Result<bool> insert_charts(SqliteConnection& connection, std::int64_t model_row,
                            std::span<const StoredChart> charts) {
   Result<SqliteStatement> insert = connection.prepare(
       "INSERT INTO charts (model_id, chart_index, chart_id, type, at_minimum, area_ratio, "
-      "f_span_ratio, perimeter_short, perimeter_long, face_count, samples) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
+      "f_span_ratio, perimeter_short, perimeter_long, face_count, samples, lower_node, "
+      "upper_node) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
   if (!insert) return insert.error();
   for (const StoredChart& chart : charts) {
     insert->reset();
@@ -60,6 +70,8 @@ Result<bool> insert_charts(SqliteConnection& connection, std::int64_t model_row,
     bind_optional(*insert, 8, chart.perimeter_short);
     bind_optional(*insert, 9, chart.perimeter_long);
     insert->bind_int64(10, chart.face_count).bind_blob(11, encode_chart_samples(chart.samples));
+    bind_optional(*insert, 12, chart.lower_node);
+    bind_optional(*insert, 13, chart.upper_node);
     Result<bool> done = insert->run();
     if (!done) return done;
   }
@@ -73,10 +85,15 @@ Result<bool> delete_charts(SqliteConnection& connection, std::int64_t model_row)
 }
 
 Result<ChartReader> ChartReader::prepare(SqliteConnection& connection) {
+  // Migration 4 reads the charts of a file older than version 7, which has no node columns.
+  Result<std::string> nodes = connection.query_text(
+      "SELECT count(*) FROM pragma_table_info('charts') WHERE name = 'lower_node'");
+  if (!nodes) return nodes.error();
   Result<SqliteStatement> select = connection.prepare(
       "SELECT chart_index, chart_id, type, at_minimum, area_ratio, f_span_ratio, "
-      "perimeter_short, perimeter_long, face_count, samples "
-      "FROM charts WHERE model_id = ?1 ORDER BY chart_index");
+      "perimeter_short, perimeter_long, face_count, samples, " +
+      std::string(*nodes == "0" ? "NULL, NULL" : "lower_node, upper_node") +
+      " FROM charts WHERE model_id = ?1 ORDER BY chart_index");
   if (!select) return select.error();
   return ChartReader(std::move(*select));
 }

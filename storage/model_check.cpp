@@ -60,6 +60,7 @@ std::optional<std::string> implausible_chart(const StoredChart& c) {
   if (!is_share(c.f_span_ratio)) return "an f-span ratio outside [0, 1]";
   if (!is_length(c.perimeter_short) || !is_length(c.perimeter_long))
     return "a perimeter that is not a length";
+  if (c.lower_node.value_or(0) < 0 || c.upper_node.value_or(0) < 0) return "a negative node id";
   for (float s : c.samples)
     if (!std::isfinite(s) || s < 0) return "a sample that is not a finite ratio";
   return std::nullopt;
@@ -87,6 +88,9 @@ std::uint32_t model_checksum(std::int64_t collection_row, std::string_view id,
     feed_optional(feed, c.perimeter_long);
     feed.integer(c.face_count);
     feed.samples(c.samples);
+    // Only when stored (schema 7 on): the checksums of older rows stay what they were.
+    if (c.lower_node) feed.integer(*c.lower_node);
+    if (c.upper_node) feed.integer(*c.upper_node);
   }
   feed.integer(std::int64_t(eigenvalues.size()));
   for (double e : eigenvalues) feed.real(e);

@@ -77,7 +77,8 @@ Result<bool> add_model_copies(const std::string& path, const std::string& collec
       "INSERT INTO charts SELECT m.id, c.chart_index, c.chart_id, c.type, c.at_minimum, "
       "c.area_ratio, c.f_span_ratio, c.perimeter_short, c.perimeter_long, c.face_count, " +
       std::string(perturbed ? "perturbed_samples(c.samples, m.id, c.chart_index)" : "c.samples") +
-      " FROM models m, charts c WHERE m.id > " + *newest + " AND c.model_id = " + from +
+      ", c.lower_node, c.upper_node FROM models m, charts c WHERE m.id > " + *newest +
+      " AND c.model_id = " + from +
       ";"
       "INSERT INTO spectra SELECT m.id, s.eigenvalues FROM models m, spectra s "
       "WHERE m.id > " +

@@ -142,6 +142,14 @@ CREATE TABLE payloads (
 CREATE INDEX models_by_content ON models (collection_id, content_hash);
 )sql";
 
+// Version 7. Each chart's arc of the Reeb graph (its two nodes), which partial search's sub-graph
+// matching reads (core/matching/part_matcher.h). Charts stored before have none until a reindex:
+// partial search matches them without the adjacency constraint.
+const char* const kVersion7 = R"sql(
+ALTER TABLE charts ADD COLUMN lower_node INTEGER;
+ALTER TABLE charts ADD COLUMN upper_node INTEGER;
+)sql";
+
 // Migration 4's rows: the checksums of what was stored before it.
 Result<bool> fill_checksums(SqliteConnection& connection) {
   Result<bool> done = fill_model_checks(connection);
@@ -189,6 +197,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"the checksums of each model and of each collection's settings", kVersion4, fill_checksums},
       {"aliases of collections", kVersion5},
       {"thumbnails and payloads of models", kVersion6},
+      {"the Reeb graph arc of each chart", kVersion7},
   };
   return kMigrations;
 }

@@ -10,9 +10,9 @@
 namespace reebdex {
 namespace {
 
-// The descriptor's fields one after another, no padding: 4 + 4 + 4 + 256 + 32 bytes.
+// The descriptor's fields one after another, no padding: 4 + 4 + 4 + 256 + 32 + 8 bytes.
 constexpr std::size_t kChartBytes =
-    sizeof(int) + 2 * sizeof(float) + sizeof(Signature) + sizeof(SignatureBlocks);
+    3 * sizeof(int) + 2 * sizeof(float) + sizeof(Signature) + sizeof(SignatureBlocks);
 
 template <class T>
 void put(std::string& out, const T& value) {
@@ -30,6 +30,8 @@ void put_chart(std::string& out, const ChartDescriptor& c) {
   put(out, c.f_span_ratio);
   put(out, c.samples);
   put(out, c.blocks);
+  put(out, c.lower_node);
+  put(out, c.upper_node);
 }
 
 // Reads forward through one record; false once it would read past its end.
@@ -55,7 +57,7 @@ class Reader {
     charts.resize(n);
     for (ChartDescriptor& c : charts)
       if (!get(c.chart_id) || !get(c.area_ratio) || !get(c.f_span_ratio) || !get(c.samples) ||
-          !get(c.blocks))
+          !get(c.blocks) || !get(c.lower_node) || !get(c.upper_node))
         return false;
     return true;
   }

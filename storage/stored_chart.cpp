@@ -18,6 +18,8 @@ StoredChart stored_chart(const ShapeSignature& shape, const ReebChart& chart, in
   if (perimeters.size() > 1) stored.perimeter_long = perimeters[1];
   stored.face_count = chart.face_count;
   stored.samples = chart.signature;
+  stored.lower_node = chart.lower_node;
+  stored.upper_node = chart.upper_node;
   return stored;
 }
 
@@ -39,8 +41,11 @@ ChartSet chart_set_from_stored(std::span<const StoredChart> charts,
     const ChartGroup group = c.type == ChartType::annulus ? ChartGroup::annulus
                              : c.at_minimum               ? ChartGroup::minimum_disk
                                                           : ChartGroup::maximum_disk;
-    grouped.push_back(
-        {group, chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, c.samples, scale)});
+    ChartDescriptor d =
+        chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, c.samples, scale);
+    d.lower_node = c.lower_node.value_or(-1);
+    d.upper_node = c.upper_node.value_or(-1);
+    grouped.push_back({group, d});
   }
   ChartSet set = chart_set(grouped);
   set.log_spectrum = log_spectrum(eigenvalues);

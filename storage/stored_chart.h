@@ -22,6 +22,9 @@ struct StoredChart {
   std::optional<double> perimeter_short, perimeter_long;  // a disk has one boundary
   int face_count = 0;
   Signature samples{};
+  // The chart's arc of the Reeb graph (node ids), which partial matching reads; none for models
+  // stored before schema version 7 (until a reindex).
+  std::optional<int> lower_node, upper_node;
 };
 
 // The shape's charts in their own order, chart_index = position.

@@ -207,7 +207,9 @@ TEST_F(IndexOpeningTest, ReadOnlyOpeningNeverCreatesOrConvertsAFile) {
     auto index = open_index();
     ASSERT_TRUE(index->create_collection("c"));
   }
-  sql_run(path_, "DROP TABLE model_checks; DROP TABLE aliases; PRAGMA user_version = 3");
+  sql_run(path_,
+          "DROP TABLE model_checks; DROP TABLE aliases; ALTER TABLE charts DROP COLUMN lower_node; "
+          "ALTER TABLE charts DROP COLUMN upper_node; PRAGMA user_version = 3");
   const std::string before = bytes_of(path_);
   opened = ModelIndex::open(path_, read_only());
   ASSERT_FALSE(opened);

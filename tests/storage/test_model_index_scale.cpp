@@ -101,7 +101,8 @@ class ModelIndexScale : public ::testing::Test {
                 " FROM models m, n WHERE m.id = 1;"
                 "INSERT INTO charts SELECT m.id, c.chart_index, c.chart_id, c.type, c.at_minimum, "
                 "c.area_ratio, c.f_span_ratio, c.perimeter_short, c.perimeter_long, c.face_count, "
-                "c.samples FROM models m, charts c WHERE m.id > 1 AND c.model_id = 1;"
+                "c.samples, c.lower_node, c.upper_node FROM models m, charts c "
+                "WHERE m.id > 1 AND c.model_id = 1;"
                 "INSERT INTO spectra SELECT m.id, s.eigenvalues FROM models m, spectra s "
                 "WHERE m.id > 1 AND s.model_id = 1;"
                 "COMMIT;");

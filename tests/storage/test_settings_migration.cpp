@@ -12,6 +12,7 @@
 
 #include "catalog/catalog.h"
 #include "core/matching/spectral_distance.h"
+#include "storage/chart_blob.h"
 #include "storage/chart_table.h"
 #include "storage/model_table.h"
 #include "storage/prepared_model.h"
@@ -22,6 +23,35 @@ namespace reebdex {
 namespace {
 
 using testing::tosca_mesh;
+
+// Chart rows as version 1 wrote them: its columns, no Reeb graph nodes (version 7's).
+void insert_version_1_charts(SqliteConnection& c, std::int64_t model_row,
+                             const std::vector<StoredChart>& charts) {
+  auto insert = c.prepare(
+      "INSERT INTO charts (model_id, chart_index, chart_id, type, at_minimum, area_ratio, "
+      "f_span_ratio, perimeter_short, perimeter_long, face_count, samples) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
+  ASSERT_TRUE(insert) << insert.error().message;
+  for (const StoredChart& chart : charts) {
+    insert->reset();
+    insert->bind_int64(1, model_row)
+        .bind_int64(2, chart.chart_index)
+        .bind_int64(3, chart.chart_id)
+        .bind_int64(4, chart.type == ChartType::disk ? 0 : 1)
+        .bind_int64(5, chart.at_minimum ? 1 : 0)
+        .bind_double(6, chart.area_ratio)
+        .bind_double(7, chart.f_span_ratio);
+    for (int i : {8, 9}) {
+      const auto& p = i == 8 ? chart.perimeter_short : chart.perimeter_long;
+      if (p)
+        insert->bind_double(i, *p);
+      else
+        insert->bind_null(i);
+    }
+    insert->bind_int64(10, chart.face_count).bind_blob(11, encode_chart_samples(chart.samples));
+    ASSERT_TRUE(insert->run());
+  }
+}
 
 class SettingsMigration : public ::testing::Test {
  protected:
@@ -54,7 +84,7 @@ class SettingsMigration : public ::testing::Test {
       ASSERT_TRUE(prepared) << prepared.error().message;
       auto row = insert_model(*c, collection, prepared->row);
       ASSERT_TRUE(row) << row.error().message;
-      ASSERT_TRUE(insert_charts(*c, *row, prepared->charts));
+      insert_version_1_charts(*c, *row, prepared->charts);
     }
     ASSERT_TRUE(c->execute("UPDATE models SET signature_version = 1 WHERE external_id = 'dog0'"));
   }
@@ -137,7 +167,8 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
                    "'wrap_resolution', 'eigenvalues', 'spectrum_vertices', 'ranking', "
                    "'spectral_weight', '#checksum'); DROP TABLE model_checks; "
                    "DROP TABLE aliases; DROP TABLE thumbnails; DROP TABLE payloads; "
-                   "DROP INDEX models_by_content; PRAGMA user_version = 3"));
+                   "DROP INDEX models_by_content; ALTER TABLE charts DROP COLUMN lower_node; "
+                   "ALTER TABLE charts DROP COLUMN upper_node; PRAGMA user_version = 3"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;

@@ -16,7 +16,8 @@ inline bool same_chart(const ChartDescriptor& a, const ChartDescriptor& b) {
   return a.chart_id == b.chart_id && a.area_ratio == b.area_ratio &&
          a.f_span_ratio == b.f_span_ratio &&
          std::memcmp(a.samples.data(), b.samples.data(), sizeof(Signature)) == 0 &&
-         std::memcmp(a.blocks.data(), b.blocks.data(), sizeof(SignatureBlocks)) == 0;
+         std::memcmp(a.blocks.data(), b.blocks.data(), sizeof(SignatureBlocks)) == 0 &&
+         a.lower_node == b.lower_node && a.upper_node == b.upper_node;
 }
 
 inline bool same_set(const ChartSet& a, const ChartSet& b) {
