@@ -50,6 +50,11 @@ nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts, boo
     out.push_back({{"id", c->chart_id},
                    {"type", disk ? "disk" : "annulus"},
                    {"arc", c->chart_id},
+                   // The arc's Reeb graph nodes, which partial search's matching reads (charts
+                   // sharing a node touch); null for a model stored before they were.
+                   {"nodes", c->lower_node && c->upper_node
+                                 ? nlohmann::json::array({*c->lower_node, *c->upper_node})
+                                 : nlohmann::json()},
                    {"area_ratio", c->area_ratio},
                    {"f_span_ratio", c->f_span_ratio},
                    {"boundary_perimeters", perimeters},

@@ -450,6 +450,7 @@ paths:
         - $ref: "#/components/parameters/offset"
         - $ref: "#/components/parameters/label_filter"
         - $ref: "#/components/parameters/payload_filter"
+        - $ref: "#/components/parameters/mode"
       responses:
         "200":
           description: the k nearest models
@@ -459,6 +460,7 @@ paths:
                 type: object
                 properties:
                   collection: {type: string, description: the collection ranked (an alias's target)}
+                  mode: {type: string, enum: [global, partial], description: the mode ranked by}
                   offset: {type: integer}
                   results:
                     type: array
@@ -552,6 +554,7 @@ paths:
         - $ref: "#/components/parameters/offset"
         - $ref: "#/components/parameters/label_filter"
         - $ref: "#/components/parameters/payload_filter"
+        - $ref: "#/components/parameters/mode"
         - $ref: "#/components/parameters/format"
         - $ref: "#/components/parameters/filename"
         - $ref: "#/components/parameters/geometry"
@@ -565,6 +568,7 @@ paths:
                 type: object
                 properties:
                   collection: {type: string, description: the collection ranked (an alias's target)}
+                  mode: {type: string, enum: [global, partial], description: the mode ranked by}
                   offset: {type: integer}
                   results:
                     type: array
@@ -874,6 +878,18 @@ components:
       in: query
       description: ranked answers skipped before the k returned (a search's next page)
       schema: {type: integer, minimum: 0, maximum: 10000, default: 0}
+    mode:
+      name: mode
+      in: query
+      description: |
+        global (the default) compares whole shapes with the collection's distance; partial ranks
+        by how well each model contains the query, a part of a shape (a hand, a head): each query
+        chart matched with a model chart of its type, the matched model charts touching as the
+        query's do (a connected piece of the model's Reeb graph), the rest of the model free. An
+        uploaded query is then analysed as a part: every hole (its cut) is capped, never refused
+        as mesh_open, and the charts over the cap are left out. Results' `matches` name the
+        model charts the part matched: where in the model it sits.
+      schema: {type: string, enum: [global, partial], default: global}
     label_filter:
       name: label
       in: query
@@ -1109,6 +1125,9 @@ components:
             model of a collection made without spectra (`eigenvalues` 0)
         matches:
           type: array
+          description: |
+            the chart pairs matched (query chart id, model chart id, the pair's cost); in partial
+            mode the model charts are the region of the model that contains the query
           items:
             type: object
             properties:

@@ -22,6 +22,7 @@ nlohmann::json chart_json(const ReebChart& c) {
   return {{"id", c.id},
           {"type", chart_type_name(c.type)},
           {"arc", c.id},
+          {"nodes", {c.lower_node, c.upper_node}},
           {"area_ratio", c.area_ratio},
           {"f_span_ratio", c.f_span_ratio},
           {"boundary_perimeters", c.boundary_perimeters},

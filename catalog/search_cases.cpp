@@ -19,8 +19,9 @@ std::vector<RankedModel> ranked_page(const ChartSet& query, const CollectionSnap
                                      const SearchScope& scope, int threads, int skip = -1) {
   const std::vector<std::uint8_t> admitted = admitted_models(c.models, scope);
   const int wanted = scope.offset + scope.k + (skip >= 0 ? 1 : 0);
-  std::vector<RankedModel> ranked = rank_models(query, c.models.chart_sets(), wanted,
-                                                c.settings.distance, threads, nullptr, admitted);
+  std::vector<RankedModel> ranked =
+      rank_models(query, c.models.chart_sets(), wanted,
+                  mode_distance(scope.mode, c.settings.distance), threads, nullptr, admitted);
   std::erase_if(ranked, [&](const RankedModel& r) { return r.index == skip; });
   ranked.erase(ranked.begin(), ranked.begin() + std::min<std::ptrdiff_t>(
                                                     scope.offset, std::ptrdiff_t(ranked.size())));
@@ -36,8 +37,10 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
   const auto before = published(collection);
   if (!before) return before.error();
   SearchAnswer answer;
-  Result<MeshAnalysis> analysis =
-      analyse(bytes, format, (*before)->settings.analysis, &answer.analysis_ms);
+  const AnalysisOptions& settings = (*before)->settings.analysis;
+  Result<MeshAnalysis> analysis = analyse(
+      bytes, format, scope.mode == MatchMode::partial ? part_analysis_options(settings) : settings,
+      &answer.analysis_ms);
   if (!analysis) return analysis.error();
   answer.analysis = std::move(*analysis);
   answer.query = chart_set(answer.analysis.signature, answer.analysis.spectrum,

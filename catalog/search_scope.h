@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/matching/match_mode.h"
 #include "storage/model_index.h"
 
 namespace reebdex {
@@ -20,6 +21,9 @@ struct SearchScope {
   std::vector<std::string> labels;  // a model is admitted with any of them; none: every label
   // A model is admitted when its payload has every (key, value) (ModelPayload::matches).
   std::vector<std::pair<std::string, std::string>> filters;
+  // What the ranking measures (core/matching/match_mode.h): partial ranks by how well each model
+  // contains the query, and analyses an uploaded query as a part (part_analysis_options).
+  MatchMode mode = MatchMode::global;
 
   bool filtered() const { return !labels.empty() || !filters.empty(); }
 };

@@ -12,6 +12,7 @@
 
 #include "core/base/parallel_for.h"
 #include "core/matching/chart_set.h"
+#include "core/matching/match_mode.h"
 #include "core/matching/ranking.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "server/command_app.h"
@@ -26,7 +27,8 @@ struct BenchRankingArguments {
   std::string dir;
   int runs = 21;
   std::vector<std::size_t> models = {106, 1000, 10000};
-  int check = 0;  // queries whose pruned answer is compared with the exhaustive one, per size
+  int check = 0;      // queries whose pruned answer is compared with the exhaustive one, per size
+  std::string parts;  // a folder of parts: they are the queries, ranked in partial mode
   SettingTexts settings;
 };
 
@@ -52,7 +54,10 @@ ChartSet rescaled(ChartSet s, SampleScale scale, Factor&& factor) {
     for (ChartDescriptor& c : *charts) {
       Signature samples = c.samples;
       for (float& x : samples) x *= factor();
+      const int lower = c.lower_node, upper = c.upper_node;
       c = chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, samples, scale);
+      c.lower_node = lower;
+      c.upper_node = upper;
     }
   return s;
 }
@@ -131,6 +136,10 @@ std::optional<int> parse_bench_ranking_arguments(int argc, char** argv,
       ->capture_default_str();
   add_whole_number(app, "--check", args.check, 0, 1'000'000,
                    "queries per size whose pruned answer is compared with the exhaustive one");
+  app.add_option("--parts", args.parts,
+                 "a folder of parts (reebdex cut-parts): they are the queries, analysed as parts "
+                 "and ranked in partial mode")
+      ->check(CLI::ExistingDirectory);
   add_setting_flags(app, args.settings);
   return app.parse_line(argc, argv);
 }
@@ -142,6 +151,15 @@ int run_bench_ranking(const BenchRankingArguments& args) {
     std::fprintf(stderr, "reebdex: no mesh in %s could be analysed\n", args.dir.c_str());
     return 1;
   }
+  const auto parts = args.parts.empty()
+                         ? std::vector<ChartSet>{}
+                         : real_chart_sets(args.parts, part_analysis_options(settings.analysis));
+  if (!args.parts.empty() && parts.empty()) {
+    std::fprintf(stderr, "reebdex: no part in %s could be analysed\n", args.parts.c_str());
+    return 1;
+  }
+  const ModelDistanceOptions o =
+      args.parts.empty() ? settings.distance : mode_distance(MatchMode::partial, settings.distance);
   const int runs = args.runs, cores = worker_count(0);
   int failed = 0;
   std::printf(
@@ -149,9 +167,8 @@ int run_bench_ranking(const BenchRankingArguments& args) {
       "refined: median (least-most) |\n|---:|---:|---:|---:|---:|---:|\n",
       cores, cores);
   for (std::size_t n : args.models) {
-    const ModelDistanceOptions& o = settings.distance;
     const auto models = collection(real, n, sample_scale(o.metric));
-    const auto asked = queries(real, sample_scale(o.metric));
+    const auto asked = queries(parts.empty() ? real : parts, sample_scale(o.metric));
     const RankingTimes e1 = median_ms(asked, models, o, 1, runs, false),
                        en = median_ms(asked, models, o, 0, runs, false),
                        p1 = median_ms(asked, models, o, 1, runs, true),
@@ -167,9 +184,9 @@ int run_bench_ranking(const BenchRankingArguments& args) {
     }
   }
   std::printf(
-      "median of %d queries (the real sets in turn), top 10 with their matches, query "
-      "charts already computed\n",
-      runs);
+      "median of %d queries (the %s in turn), top 10 with their matches, query charts already "
+      "computed\n",
+      runs, parts.empty() ? "real sets" : "parts, partial mode,");
   return failed == 0 ? 0 : 1;
 }
 

@@ -306,15 +306,24 @@ int run_parts_eval(const EvalArguments& args, const std::vector<EvaluatedModel>&
   if (!part_labels)
     return std::fprintf(stderr, "reebdex: %s\n", part_labels.error().message.c_str()), 1;
   std::vector<std::string> failures;
+  // In partial mode the parts are analysed as a partial search analyses its query: every cut
+  // capped (part_analysis_options); both rows then rank those same analyses.
+  const AnalysisOptions analysis =
+      args.mode == "partial" ? part_analysis_options(settings.analysis) : settings.analysis;
   const auto parts =
-      analyse_collection(args.parts, *part_labels, settings.analysis,
-                         sample_scale(settings.distance.metric), args.threads, failures);
+      analyse_collection(args.parts, *part_labels, analysis, sample_scale(settings.distance.metric),
+                         args.threads, failures);
   std::printf("%zu parts ranked against %zu models, %zu parts refused\n\n", parts.size(),
               models.size(), failures.size());
   for (const auto& f : failures) std::printf("  refused: %s\n", f.c_str());
   std::printf("| mode | NN | 1st tier | precision at 10 |\n|---|---:|---:|---:|\n");
   std::vector<std::pair<std::string, ModelDistanceOptions>> modes = {{"global", settings.distance}};
-  if (args.mode == "partial") modes.emplace_back("partial", partial_options(settings.distance));
+  if (args.mode == "partial") {
+    modes.emplace_back("partial", partial_options(settings.distance));
+    ModelDistanceOptions assignment = partial_options(settings.distance);
+    assignment.subgraph = false;
+    modes.emplace_back("partial, assignment only", assignment);
+  }
   for (const auto& [name, options] : modes) {
     const PartScores s = score_parts(parts, models, options, args.threads);
     std::printf("| %s | %s | %s | %s |\n", name.c_str(), percent(s.nearest).c_str(),

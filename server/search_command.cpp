@@ -25,6 +25,7 @@ struct SearchArguments {
   std::string db, collection, mesh;
   int k = 10;
   bool json = false;
+  std::string mode = "global";
 };
 
 // What `reebdex models` was asked to list.
@@ -63,6 +64,11 @@ std::optional<int> parse_search_arguments(int argc, char** argv, SearchArguments
   add_collection_flag(app, args.collection);
   add_whole_number(app, "-k", args.k, 1, 1000, "how many results");
   app.add_flag("--json", args.json, "print the results, with their chart matches, as JSON");
+  app.add_option("--mode", args.mode,
+                 "global (whole shapes), or partial: how well each model contains the mesh, "
+                 "analysed as a part (its cuts capped)")
+      ->check(CLI::IsMember({"global", "partial"}))
+      ->capture_default_str();
   refuse_setting_flags(app,
                        "a search is analysed and ranked with its collection's own settings; "
                        "'reebdex reindex --set NAME=VALUE' changes them");
@@ -76,11 +82,15 @@ int run_search(const SearchArguments& args) {
   auto bytes = file_bytes(args.mesh);
   if (!bytes) return fail(bytes.error());
   // Analysed and ranked with the collection's own settings.
-  auto answer = catalog.search(args.collection, *bytes, mesh_format_from_name(args.mesh), args.k);
+  SearchScope scope(args.k);
+  scope.mode = *match_mode_named(args.mode);  // checked by the parser
+  auto answer = catalog.search(args.collection, *bytes, mesh_format_from_name(args.mesh), scope);
   if (!answer) return fail(answer.error());
   const CollectionSnapshot& collection = *answer->collection;
   if (args.json) {
-    std::cout << json_text({{"results", ranked_to_json(answer->ranked, collection)}}) << '\n';
+    std::cout << json_text(
+                     {{"mode", args.mode}, {"results", ranked_to_json(answer->ranked, collection)}})
+              << '\n';
     return 0;
   }
   // The distance as the collection ranks, then its two parts (no spectral part without spectra).

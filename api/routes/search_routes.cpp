@@ -23,6 +23,11 @@ Result<SearchScope> search_scope(const Call& call) {
   if (!offset) return offset.error();
   SearchScope scope{static_cast<int>(*k)};
   scope.offset = int(*offset);
+  if (call.req.has_param("mode")) {
+    const auto mode = match_mode_named(call.req.get_param_value("mode"));
+    if (!mode) return make_error("invalid_parameter", "?mode= must be global or partial");
+    scope.mode = *mode;
+  }
   for (std::size_t i = 0; i < call.req.get_param_value_count("label"); ++i)
     scope.labels.push_back(call.req.get_param_value("label", i));
   for (std::size_t i = 0; i < call.req.get_param_value_count("filter"); ++i) {
@@ -45,6 +50,7 @@ Result<Reply> similar_models(Call& call) {
   const CollectionSnapshot& c = *answer->collection;
   const std::size_t at = std::size_t(answer->query);
   return ok({{"collection", c.name},  // the one ranked, when the path names an alias
+             {"mode", match_mode_name(scope->mode)},
              {"offset", scope->offset},
              {"results", ranked_to_json(answer->ranked, c)},
              {"query",
@@ -74,6 +80,7 @@ Result<Reply> search(Call& call) {
             add_geometry(query_json, answer->analysis, call.ctx.limits.max_geometry_triangles))
       return *refused;
   return ok({{"collection", answer->collection->name},
+             {"mode", match_mode_name(scope->mode)},
              {"offset", scope->offset},
              {"results", ranked_to_json(answer->ranked, *answer->collection)},
              {"query", query_json},
@@ -98,9 +105,9 @@ Result<Reply> signatures(Call& call) {
   return ok(out);
 }
 
-constexpr std::string_view kSimilarParameters[] = {"k", "offset", "label", "filter"};
-constexpr std::string_view kSearchParameters[] = {"k",      "offset",   "label",   "filter",
-                                                  "format", "filename", "geometry"};
+constexpr std::string_view kSimilarParameters[] = {"k", "offset", "label", "filter", "mode"};
+constexpr std::string_view kSearchParameters[] = {"k",    "offset", "label",    "filter",
+                                                  "mode", "format", "filename", "geometry"};
 constexpr std::string_view kFilters[] = {"label", "filter"};
 constexpr std::string_view kSignatureParameters[] = {"format", "filename", "geometry"};
 

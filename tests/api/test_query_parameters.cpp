@@ -172,7 +172,7 @@ TEST_F(QueryParameters, TheMessageListsWhatTheRouteTakes) {
   EXPECT_EQ(r->status, 400);
   EXPECT_EQ(message_of(r),
             "unknown query parameter 'limit' for POST /v1/collections/{collection}/search "
-            "(accepted: k, offset, label, filter, format, filename, geometry)");
+            "(accepted: k, offset, label, filter, mode, format, filename, geometry)");
   r = c.Get("/v1/collections?limit=5", admin());
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 400);

@@ -12,6 +12,10 @@
 #include <vector>
 
 #include "api/url_text.h"
+#include "core/evaluation/part_cutting.h"
+#include "core/geodesics/fast_marching.h"
+#include "core/mesh/mesh_writing.h"
+#include "core/pipeline/mesh_analysis.h"
 #include "support/http_api_fixture.h"
 
 namespace {
@@ -238,6 +242,84 @@ TEST_F(SearchScope, ADeeplyNestedPayloadIsRefusedNotACrash) {
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200);
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+}
+
+}  // namespace
+
+namespace {
+
+// A part as a user would send it: cat0 cut open at 40 % of its geodesic diameter around its first
+// feature point (reebdex cut-parts' cut), as OFF text.
+std::string open_part(const std::string& name) {
+  auto whole =
+      reebdex::analyse_mesh_bytes(reebdex::testing::tosca_mesh(name), reebdex::MeshFormat::off);
+  EXPECT_TRUE(whole);
+  const reebdex::TriangleMesh& mesh = whole->clean.mesh;
+  const int tip = whole->signature.feature_points.vertices[0];
+  const int centres[] = {tip};
+  return reebdex::off_text(reebdex::cut_part(mesh, reebdex::geodesic_distances(mesh, centres), tip,
+                                             0.4 * whole->signature.feature_points.diameter));
+}
+
+// ?mode=partial: the open part is analysed as one (its cut capped, not wrapped or refused), the
+// answer says the mode, and every result's matches name real charts of that model, whose nodes
+// the model's charts show; stored models' charts touch as their nodes say. ?mode= of another
+// value is refused; similar takes the mode too.
+TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatched) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  index_animals(*c);
+  const std::string part = open_part("cat0");
+  auto r = c->Post("/v1/collections/tosca/search?format=off&mode=partial&k=5", bearer(kSearchKey),
+                   part, "application/octet-stream");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const json answer = body_json(r);
+  EXPECT_EQ(answer["mode"], "partial");
+  bool capped = false;
+  for (const json& repair : answer["query"]["repairs"]) {
+    capped |= repair["kind"] == "filled_holes";
+    EXPECT_NE(repair["kind"], "wrapped");
+  }
+  EXPECT_TRUE(capped) << answer["query"].dump();
+  ASSERT_EQ(answer["results"].size(), 5u);
+  for (const json& result : answer["results"]) {
+    const std::string id = result["id"];
+    auto charts = c->Get("/v1/collections/tosca/models/" + id, bearer(kSearchKey));
+    ASSERT_TRUE(charts);
+    ASSERT_EQ(charts->status, 200) << charts->body;
+    std::set<int> chart_ids;
+    const json model = body_json(charts);
+    for (const json& chart : model["charts"]) {
+      chart_ids.insert(chart["id"].get<int>());
+      ASSERT_TRUE(chart["nodes"].is_array()) << chart.dump();  // stored since schema 7
+      EXPECT_EQ(chart["nodes"].size(), 2u);
+    }
+    ASSERT_FALSE(result["matches"].empty()) << id;
+    for (const json& m : result["matches"])
+      EXPECT_TRUE(chart_ids.count(m["model_chart"].get<int>())) << m.dump() << " of " << id;
+  }
+  // The same part in global mode is ranked by the collection's distance: another ranking.
+  auto global = c->Post("/v1/collections/tosca/search?format=off&k=5", bearer(kSearchKey), part,
+                        "application/octet-stream");
+  ASSERT_TRUE(global);
+  ASSERT_EQ(global->status, 200) << global->body;
+  EXPECT_EQ(body_json(global)["mode"], "global");
+  EXPECT_NE(body_json(global)["results"][0]["distance"], answer["results"][0]["distance"]);
+
+  auto bad = c->Post("/v1/collections/tosca/search?format=off&mode=part", bearer(kSearchKey), part,
+                     "application/octet-stream");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_EQ(body_json(bad)["error"]["code"], "invalid_parameter");
+  auto similar =
+      c->Get("/v1/collections/tosca/models/cat1/similar?mode=partial&k=3", bearer(kSearchKey));
+  ASSERT_TRUE(similar);
+  ASSERT_EQ(similar->status, 200) << similar->body;
+  const json similar_answer = body_json(similar);
+  EXPECT_EQ(similar_answer["mode"], "partial");
+  EXPECT_EQ(similar_answer["results"].size(), 3u);
+  for (const json& result : similar_answer["results"]) EXPECT_NE(result["id"], "cat1");
 }
 
 }  // namespace

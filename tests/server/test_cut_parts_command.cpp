@@ -61,6 +61,26 @@ TEST(CutPartsCommand, PartsAreOpenLabelledAfterTheirSourceAndRankedInBothModes) 
       << eval.out;
   EXPECT_NE(eval.out.find("| global | "), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("| partial | "), std::string::npos) << eval.out;
+
+  // `reebdex search --mode partial` with a part: analysed as one (capped, not refused), ranked by
+  // containment, each result naming the model charts it matched. The default stays global.
+  const std::string db = (dir / "index.db").string();
+  ASSERT_EQ(run_reebdex("index --db " + db + " --collection c --labels " +
+                        (dir / "labels.csv").string() + " " + (dir / "wholes").string())
+                .exit_code,
+            0);
+  const std::string part = (dir / "parts" / "dog0-part1.off").string();
+  const auto partial =
+      run_reebdex("search --db " + db + " --collection c --mode partial --json " + "-k 2 " + part);
+  ASSERT_EQ(partial.exit_code, 0) << partial.out;
+  EXPECT_NE(partial.out.find("\"mode\":\"partial\""), std::string::npos) << partial.out;
+  EXPECT_NE(partial.out.find("\"model_chart\""), std::string::npos) << partial.out;
+  const auto global = run_reebdex("search --db " + db + " --collection c --json -k 2 " + part);
+  ASSERT_EQ(global.exit_code, 0) << global.out;
+  EXPECT_NE(global.out.find("\"mode\":\"global\""), std::string::npos) << global.out;
+  EXPECT_NE(global.out, partial.out);
+  const auto bad = run_reebdex("search --db " + db + " --collection c --mode part " + part);
+  EXPECT_NE(bad.exit_code, 0);
   fs::remove_all(dir);
 }
 
