@@ -45,9 +45,12 @@ export class ApiClient {
   }
 
   // Ranks the collection against a mesh file; with geometry, the answer's query.geometry is the
-  // analysed query. onProgress hears the upload and the wait (xhr_upload.js).
-  search(collection, file, k, { geometry = true, onProgress, signal } = {}) {
-    const query = `k=${k}${geometry ? "&geometry=1" : ""}&filename=${encodeURIComponent(file.name)}`;
+  // analysed query. mode "partial" ranks the models by how well they contain the query (a part
+  // of a shape); "global", the daemon's default, is not sent. onProgress hears the upload and
+  // the wait (xhr_upload.js).
+  search(collection, file, k, { geometry = true, mode = "global", onProgress, signal } = {}) {
+    const query = `k=${k}${geometry ? "&geometry=1" : ""}${mode === "partial" ? "&mode=partial" : ""}` +
+      `&filename=${encodeURIComponent(file.name)}`;
     return sendWithProgress("POST", `${collectionPath(collection)}/search?${query}`, file, {
       headers: this.headers({ "Content-Type": "application/octet-stream" }), onProgress, signal,
     });

@@ -1,9 +1,14 @@
 // Colours of charts. In a model's view the type shows in the hue family: disks warm (red to
 // yellow, magenta), annuli cool (green to blue). In a match view each matched pair gets its own
-// distinct hue on both sides, and unmatched charts are grey.
+// distinct hue on both sides, and unmatched charts are grey; in a partial match one colour marks
+// the whole matched region.
 import { Color } from "three";
 
 export const UNMATCHED = new Color(0.72, 0.72, 0.72);
+
+// A partial match's one colour: the region of the model where the part sits, and the part's
+// matched charts.
+export const MATCHED_REGION = new Color().setHSL(0.07, 0.95, 0.5);
 
 const GOLDEN = 0.618033988749895;
 

@@ -1,7 +1,9 @@
 // The search panel: a mesh dropped or chosen is uploaded (a bar while it goes up, then
 // "analysing… N s" while the daemon works), then the query as the daemon analysed it and the
-// ranked results with their stored thumbnails. An error shows here and takes the old results
-// away; a new search or another collection drops the one running.
+// ranked results with their stored thumbnails. The mesh is searched as a whole shape (global, the
+// default) or as a part of a shape (partial: the models that contain it); the choice stays for
+// the next searches and across collections. An error shows here and takes the old results away;
+// a new search or another collection drops the one running.
 import { wireDropZone } from "./drop_zone.js";
 import { clearError, showError } from "./error_line.js";
 import { percent, ProgressLine } from "./progress_line.js";
@@ -21,7 +23,7 @@ export class SearchPanel {
     this.thumbnails = new ThumbnailImages(api);
     this.collection = "";
     this.running = null;  // {aborter, ticker} of the search in flight
-    this.last = null;  // {collection, query: geometry} of the results shown
+    this.last = null;  // {collection, query: geometry, mode} of the results shown
     wireDropZone(this.#part("#drop-zone"), this.#part("#mesh-file"), (files) => this.search(files[0]));
   }
 
@@ -38,6 +40,8 @@ export class SearchPanel {
     this.last = null;
     this.thumbnails.replace();
     this.#part("#results").replaceChildren();
+    delete this.#part("#results").dataset.mode;
+    this.#part("#results-heading").hidden = true;
     this.queryView.clear();
     this.progress.hide();
     clearError(this.#part("#search-error"));
@@ -49,7 +53,7 @@ export class SearchPanel {
     this.clear();
     this.onStart();
     if (!this.collection) return showError(this.#part("#search-error"), new Error("choose a collection first"));
-    const run = { aborter: new AbortController(), ticker: null, collection: this.collection };
+    const run = { aborter: new AbortController(), ticker: null, collection: this.collection, mode: this.#mode() };
     this.running = run;
     const started = performance.now();
     document.body.dataset.search = "running";
@@ -73,13 +77,18 @@ export class SearchPanel {
   // With the query's geometry; a query too large to send it for is asked again without.
   async #ask(run, file) {
     const k = Math.max(1, Math.min(100, Number(this.#part("#k").value) || 10));
-    const options = { onProgress: (p) => this.#onProgress(run, file, p), signal: run.aborter.signal };
+    const options = { mode: run.mode, onProgress: (p) => this.#onProgress(run, file, p), signal: run.aborter.signal };
     try {
       return await this.api.search(run.collection, file, k, options);
     } catch (error) {
       if (error.code !== "geometry_too_large") throw error;
       return this.api.search(run.collection, file, k, { ...options, geometry: false });
     }
+  }
+
+  // "whole shape" (global) or "part of a shape" (partial), as chosen when the search starts.
+  #mode() {
+    return this.section.querySelector("input[name=search-mode]:checked")?.value === "partial" ? "partial" : "global";
   }
 
   #onProgress(run, file, { phase, loaded, total }) {
@@ -100,9 +109,16 @@ export class SearchPanel {
   }
 
   // The results first (their thumbnails are fetched meanwhile), then, once they are painted,
-  // the query's 3D view, which takes a moment to draw.
+  // the query's 3D view, which takes a moment to draw. The mode is the answer's own (a global
+  // answer may not name it).
   async #show(run, file, answer, started) {
-    this.last = { collection: run.collection, query: answer.query.geometry ?? null };
+    const mode = answer.mode === "partial" ? "partial" : "global";
+    this.last = { collection: run.collection, query: answer.query.geometry ?? null, mode };
+    const heading = this.#part("#results-heading");
+    heading.textContent = mode === "partial" ? "models containing the part" : "most similar models";
+    heading.dataset.mode = mode;
+    heading.hidden = false;
+    this.#part("#results").dataset.mode = mode;
     showResults(this.#part("#results"), answer.results, this.handlers);
     document.body.dataset.search = "shown";
     document.body.dataset.resultsMs = (performance.now() - started).toFixed(1);

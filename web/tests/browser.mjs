@@ -27,6 +27,35 @@ export async function canvasInk(page, selector) {
   });
 }
 
+// How a canvas's drawn pixels (not the #f4f4f4 background) are coloured: the share of them that
+// are grey (the unmatched charts' colour, shaded), coloured, and, of the coloured ones, the share
+// whose hue is within `tolerance` (in turns) of `hex`'s: a region in one colour has nearly all.
+export async function canvasColours(page, selector, hex, tolerance = 0.05) {
+  return page.$eval(selector, (canvas, [hex, tolerance]) => {
+    const hue = (r, g, b) => {
+      const max = Math.max(r, g, b), d = max - Math.min(r, g, b);
+      const h = max === r ? (g - b) / d : max === g ? 2 + (b - r) / d : 4 + (r - g) / d;
+      return ((h / 6) % 1 + 1) % 1;
+    };
+    const want = hue(...[1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)));
+    const data = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
+    let ink = 0, grey = 0, coloured = 0, near = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+      if (Math.abs(r - 244) + Math.abs(g - 244) + Math.abs(b - 244) <= 30) continue;
+      ++ink;
+      const chroma = Math.max(r, g, b) - Math.min(r, g, b);
+      if (chroma < 20) ++grey;
+      if (chroma > 60) {
+        ++coloured;
+        const distance = Math.abs(hue(r, g, b) - want);
+        if (Math.min(distance, 1 - distance) <= tolerance) ++near;
+      }
+    }
+    return { ink: ink / (data.length / 4), grey: grey / ink, coloured: coloured / ink, nearHue: near / coloured };
+  }, [hex, tolerance]);
+}
+
 // Slows the page's uploads to `bytesPerSecond` (chromium's network emulation), so that an
 // upload's progress can be seen on loopback; null lifts it. The emulation lasts as long as its
 // DevTools session, so one session per page is kept.

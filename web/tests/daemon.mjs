@@ -1,7 +1,7 @@
 // The real daemon for the browser tests: `reebdex index` puts real TOSCA meshes into a temporary
 // SQLite file, `reebdex serve` serves it (and the built page) on a free loopback port.
 import { execFileSync, spawn } from "node:child_process";
-import { mkdtempSync, rmSync } from "node:fs";
+import { mkdirSync, mkdtempSync, rmSync, symlinkSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -21,6 +21,19 @@ export const toscaMesh = (name) => join(paths.shared, "datasets", "tosca5k", "me
 export function indexMeshes(db, collection, meshes) {
   execFileSync(paths.binary, ["index", "--db", db, "--collection", collection, "--labels",
     join(paths.shared, "datasets", "tosca5k", "labels.csv"), ...meshes.map(toscaMesh)], { stdio: "ignore" });
+}
+
+// A real part of a TOSCA mesh, as the partial benchmark makes its queries: `reebdex cut-parts`
+// over a folder of links to `meshes` (with their labels) cuts one open part of each. Resolves
+// the part of `of` (OUT/of-part0.off); `dir` is made and holds everything.
+export function cutPart(dir, meshes, of) {
+  const input = join(dir, "meshes"), out = join(dir, "parts");
+  mkdirSync(input, { recursive: true });
+  for (const name of meshes) symlinkSync(toscaMesh(name), join(input, `${name}.off`));
+  const labels = join(dir, "labels.csv");
+  writeFileSync(labels, ["file,class", ...meshes.map((name) => `${name}.off,${name.replace(/_?\d+$/, "")}`)].join("\n") + "\n");
+  execFileSync(paths.binary, ["cut-parts", input, "--labels", labels, "--out", out, "--parts", "1"], { stdio: "ignore" });
+  return join(out, `${of}-part0.off`);
 }
 
 // Indexes `meshes` (names of TOSCA files) into collection `collection`, or runs `fill(db)` to

@@ -1,16 +1,18 @@
 // The web page in Debian's chromium against the real daemon (with keys) over real TOSCA meshes,
 // in the order a person would go: the key; the start page; the collection page by page; a
 // search by uploading cat3 (held out), its progress, the query and the results; the match view;
-// a model's chart view; a failed search; another collection; then, with the admin key, a
-// collection made with settings, meshes imported into it, a model and the collection deleted.
+// a model's chart view; a search for a part of a shape (a part cut out of cat3) and its partial
+// match; a failed search; another collection; then, with the admin key, a collection made with
+// settings, meshes imported into it, a model and the collection deleted.
 // Screenshots of each state go to build/web-test-artefacts/ (REEBDEX_WEB_ARTEFACTS).
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync } from "node:fs";
-import { join } from "node:path";
+import { mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { basename, join } from "node:path";
 import { after, before, test } from "node:test";
 
-import { boxInViewport, canvasInk, launchChromium, phasesInOrder, progressSeen, throttleUploads, watchProgress } from "./browser.mjs";
-import { indexMeshes, paths, startDaemon, toscaMesh } from "./daemon.mjs";
+import { boxInViewport, canvasColours, canvasInk, launchChromium, phasesInOrder, progressSeen, throttleUploads, watchProgress } from "./browser.mjs";
+import { cutPart, indexMeshes, paths, startDaemon, toscaMesh } from "./daemon.mjs";
 
 const SEARCH_KEY = "web-test-search-key", ADMIN_KEY = "web-test-admin-key";
 // 15 models: more than the browser's page of 12. cat3, the query, is not among them.
@@ -20,6 +22,10 @@ const OTHER = ["cat10", "wolf1", "dog1"];  // a second collection, to switch to
 const PAGE_SIZE = 12;
 
 let daemon, browser, page, searchAnswer;
+// The part searched for in partial mode: one cut out of cat3 (held out) by `reebdex cut-parts`,
+// beside parts of dog0 and horse0, as the partial benchmark cuts them.
+let partDir, partFile, partialAnswer;
+const searchUrls = [];  // every search request the page made, in order
 
 before(async () => {
   mkdirSync(paths.artefacts, { recursive: true });
@@ -30,15 +36,21 @@ before(async () => {
     },
     env: { REEBDEX_SEARCH_KEY: SEARCH_KEY, REEBDEX_ADMIN_KEY: ADMIN_KEY },
   });
+  partDir = mkdtempSync(join(tmpdir(), "reebdex-web-parts-"));
+  partFile = cutPart(partDir, ["cat3", "dog0", "horse0"], "cat3");
   browser = await launchChromium();
   page = await browser.newPage({ viewport: { width: 1400, height: 1100 } });
   page.setDefaultTimeout(60000);
+  page.on("request", (request) => {
+    if (/\/v1\/collections\/[^/]+\/search\?/.test(request.url())) searchUrls.push(request.url());
+  });
   await page.goto(daemon.url);
 });
 
 after(async () => {
   await browser?.close();
   await daemon?.stop();
+  if (partDir) rmSync(partDir, { recursive: true, force: true });
 });
 
 // A whole-page picture starts from the top, so that the sticky header sits there.
@@ -242,6 +254,99 @@ test("a model's chart view (from the collection's list) has the API's chart, dis
   assert.equal(points.split(" ").length, 64);
   await shotOf("#model-view", "model-view.png");
   await shot("page.png", { fullPage: true });
+});
+
+// What the page says about a canvas's charts (match_view.js): ids drawn in colour and in grey.
+const chartIds = (text) => (text ? text.split(" ").map(Number) : []);
+const sortedSet = (values) => [...new Set(values)].sort((a, b) => a - b);
+const modeOf = (url) => new URL(url).searchParams.get("mode");
+
+test("'part of a shape' sends mode=partial ('whole shape', the default, sends none) and the results say they contain the part; the choice stays across searches and collections", async () => {
+  assert.equal(await page.isChecked("#mode-global"), true, "whole shape is the default");
+  assert.ok(searchUrls.length >= 2, "the searches before were seen");
+  assert.deepEqual(searchUrls.map(modeOf), searchUrls.map(() => null), "a whole-shape search sends no mode");
+  assert.equal(await page.textContent("#results-heading"), "most similar models");
+  await page.check("#mode-partial");
+  const before = searchUrls.length;
+  await page.locator("#drop-zone").scrollIntoViewIfNeeded();
+  await page.setInputFiles("#mesh-file", partFile);
+  await page.waitForSelector("body[data-search=drawn]");
+  assert.equal(searchUrls.length, before + 1);
+  assert.equal(modeOf(searchUrls.at(-1)), "partial", searchUrls.at(-1));
+  assert.equal(await page.textContent("#results-heading"), "models containing the part");
+  assert.equal(await page.getAttribute("#results", "data-mode"), "partial");
+  // Another collection and back: the choice is still "part of a shape", and is sent again.
+  await page.selectOption("#collection", "other");
+  await waitForCollection("other");
+  assert.equal(await page.isChecked("#mode-partial"), true, "a collection switch keeps the choice");
+  await page.selectOption("#collection", "tosca");
+  await waitForCollection("tosca");
+  assert.equal(await page.isChecked("#mode-partial"), true);
+  await page.setInputFiles("#mesh-file", partFile);
+  await page.waitForSelector("body[data-search=drawn]");
+  assert.equal(modeOf(searchUrls.at(-1)), "partial", "the next search is partial too");
+  assert.equal(await page.textContent("#results-heading"), "models containing the part");
+  // The same search from the API, with the page's key: the page lists its ranking.
+  const asked = await fetch(`${daemon.url}/v1/collections/tosca/search?k=10&mode=partial&geometry=1&filename=${basename(partFile)}`,
+    { method: "POST", body: readFileSync(partFile), headers: { Authorization: `Bearer ${SEARCH_KEY}` } });
+  assert.equal(asked.status, 200);
+  partialAnswer = await asked.json();
+  assert.equal(partialAnswer.mode, "partial");
+  assert.ok(partialAnswer.results.length > 0);
+  assert.deepEqual(await ids(".result"), partialAnswer.results.map((r) => r.id));
+  await shotOf("#search-panel", "partial-results.png");
+});
+
+test("the partial match view shows where the part sits: the model's matched charts (the API's model_chart values) in one colour, the rest grey", async (t) => {
+  const top = partialAnswer.results[0];
+  await page.click(".result:nth-child(1) .compare");
+  await page.waitForSelector("#match-view[data-state=ready]");
+  assert.equal(await page.getAttribute("#match-view", "data-mode"), "partial");
+  assert.ok((await page.textContent("#match-title")).startsWith(top.id));
+  const region = sortedSet(top.matches.map((m) => m.model_chart));
+  assert.ok(region.length > 0, "the part matched some charts");
+  const analysed = await apiGet(`/v1/collections/tosca/models/${encodeURIComponent(top.id)}/charts`);
+  const all = analysed.geometry.chart_types.map((_, c) => c);
+  assert.ok(all.length > region.length, `the model has charts outside the region (${region.length} of ${all.length})`);
+  const model = await page.$eval("#match-result", (c) => ({ ...c.dataset }));
+  assert.deepEqual(chartIds(model.matchedCharts), region, "coloured: exactly the matched region");
+  assert.deepEqual(chartIds(model.greyCharts), all.filter((c) => !region.includes(c)), "grey: all the rest");
+  const colours = model.colours.split(" ");
+  assert.equal(colours.length, 1, `the region has one colour (${model.colours})`);
+  const query = await page.$eval("#match-query", (c) => ({ ...c.dataset }));
+  assert.deepEqual(chartIds(query.matchedCharts), sortedSet(top.matches.map((m) => m.query_chart)));
+  assert.equal(query.colours, model.colours, "the part's matched charts in the region's colour");
+  // On screen: the model is drawn, part of it in the region's hue and the rest grey.
+  assert.ok(analysed.geometry.face_charts.some((c) => region.includes(c)), "the region has triangles to draw");
+  const drawn = await canvasColours(page, "#match-result", colours[0]);
+  t.diagnostic(`${top.id}: region ${region.join(" ")} of ${all.length} charts; the canvas ${JSON.stringify(drawn)}`);
+  assert.ok(drawn.ink > 0.05, `the model is drawn (${drawn.ink})`);
+  assert.ok(drawn.coloured > 0.01, `some of it is coloured (${drawn.coloured})`);
+  assert.ok(drawn.grey > 0.2, `the rest is grey (${drawn.grey})`);
+  assert.ok(drawn.nearHue > 0.9, `the coloured pixels are the region's one colour (${drawn.nearHue})`);
+  assert.match(await page.textContent("#match-legend .region"), /^matched region: model charts /);
+  const pairs = await page.$$eval("#match-legend .pair", (items) =>
+    items.map((li) => [Number(li.dataset.queryChart), Number(li.dataset.modelChart)]));
+  assert.deepEqual(pairs, top.matches.map((m) => [m.query_chart, m.model_chart]));
+  await shotOf("#match-view", "partial-match.png");
+});
+
+test("back to 'whole shape' a search is global again: no mode sent, 'most similar models', and matched pairs in their own colours", async () => {
+  await page.check("#mode-global");
+  await page.locator("#drop-zone").scrollIntoViewIfNeeded();
+  await search("cat3");
+  assert.equal(modeOf(searchUrls.at(-1)), null);
+  assert.equal(await page.textContent("#results-heading"), "most similar models");
+  assert.deepEqual(await ids(".result"), searchAnswer.results.map((r) => r.id));
+  await page.click(".result:nth-child(1) .compare");
+  await page.waitForSelector("#match-view[data-state=ready]");
+  assert.equal(await page.getAttribute("#match-view", "data-mode"), "global");
+  assert.equal(await page.locator("#match-legend .region").count(), 0);
+  const top = searchAnswer.results[0];
+  const colours = (await page.getAttribute("#match-result", "data-colours")).split(" ");
+  assert.equal(colours.length, new Set(top.matches.map((m) => m.model_chart)).size, "one colour a matched pair");
+  assert.deepEqual(chartIds(await page.getAttribute("#match-result", "data-matched-charts")),
+    sortedSet(top.matches.map((m) => m.model_chart)));
 });
 
 test("a failed search shows its error in the search panel, in sight, and the old results, query and match go", async () => {
