@@ -58,6 +58,12 @@ struct ModelDistanceOptions {
 // The options of a partial search made from a collection's: containment, and the charts alone
 // (a part's spectrum is not its whole's).
 ModelDistanceOptions partial_options(ModelDistanceOptions options);
+// What a query chart left over costs in partial mode (times its area share), whatever the
+// collection's price: low, so that a chart of the part that is nowhere in a model (a piece the
+// cut changed) costs little rather than forcing a poor match. Chosen on the TOSCA parts (README,
+// Parts): NN 19.9 % at 1 (the global price), 33.3 % at 0.3, 41.8 % at 0.1, 46.8 % at 0.05, 42.1 %
+// at 0.03, 25.9 % at 0.015.
+constexpr double kPartialUnmatchedPrice = 0.05;
 
 struct ChartMatch {
   int query_chart = 0, model_chart = 0;  // ids in each shape's chart list

@@ -45,6 +45,8 @@ double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartM
 ModelDistanceOptions partial_options(ModelDistanceOptions options) {
   options.containment = true;
   options.method = RankingMethod::rcu;
+  options.unmatched = UnmatchedCost::constant;
+  options.unmatched_price = kPartialUnmatchedPrice;
   return options;
 }
 
