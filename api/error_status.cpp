@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 78> kTable{{
+constexpr std::array<CodeStatus, 79> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -75,6 +75,7 @@ constexpr std::array<CodeStatus, 78> kTable{{
     {"mesh_buffer_missing", 422},
     {"mesh_reader_limit", 422},
     {"mesh_too_coarse", 422},
+    {"part_too_complex", 422},
     // The Laplace-Beltrami spectrum of a well-formed mesh could not be computed (the solver did
     // not converge, too few vertices for the eigenvalues asked): the mesh's, not the server's.
     {"spectrum_failed", 422},

@@ -1,13 +1,10 @@
-openapi: 3.0.3
-info:
-  title: reebdex
-  version: 0.1.0
-  description: |
-    Finds 3D shapes by shape, whatever their pose: Reeb chart unfolding signatures (Tierny,
-    Vandeborre, Daoudi 2007) kept in a SQLite index, queries ranked against an in-memory snapshot
-    by an optimal chart matching.
+openapi : 3.0.3 info : title : reebdex version : 0.1.0 description : | Finds 3D shapes by shape,
+    whatever their pose
+    : Reeb chart unfolding signatures(Tierny, Vandeborre, Daoudi 2007) kept in a SQLite index,
+      queries ranked against an in - memory snapshot by an optimal chart matching.
 
-    Every route is in the route table (api/route_table.h, api/routes/); tests/api/test_routes.cpp
+                                     Every route is in the route
+                                     table(api / route_table.h, api / routes /); tests/api/test_routes.cpp
     checks that this file and that table agree, route for route, method for method and query
     parameter for query parameter.
 
@@ -46,7 +43,10 @@ info:
     only listens on loopback, and everything is open.
 
     Every error, unknown routes (404), wrong methods (405) and internal errors (500) included,
-    is `{"error": {"code": "...", "message": "..."}}`.
+    is `{
+  "error" : {
+    "code" : "...", "message" : "..."
+  }}`.
   license:
     name: see the repository
 servers:
@@ -91,7 +91,9 @@ paths:
                 properties:
                   status: {type: string, enum: [ready]}
                   collections: {type: integer}
-                  models: {type: integer}
+                  models: {
+type:
+  integer}
         "503": {$ref: "#/components/responses/Error"}
   /metrics:
     get:
@@ -107,8 +109,12 @@ paths:
           description: text exposition format 0.0.4
           content:
             text/plain:
-              schema: {type: string}
-        "401": {$ref: "#/components/responses/Error"}
+              schema: {
+type:
+  string}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
 
   /v1/openapi.yaml:
@@ -148,8 +154,12 @@ paths:
                 properties:
                   collections:
                     type: array
-                    items: {$ref: "#/components/schemas/Collection"}
-        "401": {$ref: "#/components/responses/Error"}
+                    items: {
+$ref:
+  "#/components/schemas/Collection"}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
     post:
       tags: [collections]
@@ -169,12 +179,24 @@ paths:
           description: created; Location gives its path
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Collection"}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "409": {$ref: "#/components/responses/Error"}
-        "411": {$ref: "#/components/responses/Error"}
+              schema: {
+$ref:
+  "#/components/schemas/Collection"}
+        "400": {
+$ref:
+  "#/components/responses/Error"}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
+        "409": {
+$ref:
+  "#/components/responses/Error"}
+        "411": {
+$ref:
+  "#/components/responses/Error"}
         "413": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}:
@@ -206,9 +228,15 @@ paths:
                           type: object
                           properties:
                             id: {type: string}
-                            reason: {type: string}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+                            reason: {
+type:
+  string}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     patch:
       tags: [collections]
@@ -243,22 +271,49 @@ paths:
                         properties:
                           models: {type: integer}
                           analyses: {type: integer}
-                          changed_settings: {type: array, items: {type: string}}
-                          seconds: {type: number}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "409": {$ref: "#/components/responses/Error"}
-        "422": {$ref: "#/components/responses/Error"}
-        "503": {$ref: "#/components/responses/Error"}
+                          changed_settings: {
+type:
+  array, items : {
+  type:
+    string
+  }}
+                          seconds: {
+type:
+  number}
+        "400": {
+$ref:
+  "#/components/responses/Error"}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
+        "404": {
+$ref:
+  "#/components/responses/Error"}
+        "409": {
+$ref:
+  "#/components/responses/Error"}
+        "422": {
+$ref:
+  "#/components/responses/Error"}
+        "503": {
+$ref:
+  "#/components/responses/Error"}
     delete:
       tags: [collections]
       summary: delete a collection and all its models (admin key)
       responses:
-        "204": {description: deleted}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+        "204": {
+description:
+  deleted}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models:
@@ -269,7 +324,12 @@ paths:
       summary: list models, paged (in the index's order)
       parameters:
         - {name: offset, in: query, schema: {type: integer, minimum: 0, default: 0}}
-        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
+        - {
+name:
+  limit, in : query, schema : {
+  type:
+    integer, minimum : 1, maximum : 1000, default : 100
+  }}
       responses:
         "200":
           description: one page
@@ -283,10 +343,18 @@ paths:
                     items: {$ref: "#/components/schemas/ModelSummary"}
                   offset: {type: integer}
                   limit: {type: integer}
-                  total: {type: integer}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+                  total: {
+type:
+  integer}
+        "400": {
+$ref:
+  "#/components/responses/Error"}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     post:
       tags: [models]
@@ -311,21 +379,43 @@ paths:
             than that model's is 409 model_exists instead (answering would drop them).
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/StoredModel"}
+              schema: {
+$ref:
+  "#/components/schemas/StoredModel"}
         "201":
           description: stored; Location gives its path
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/StoredModel"}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "409": {$ref: "#/components/responses/Error"}
-        "411": {$ref: "#/components/responses/Error"}
-        "413": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
-        "422": {$ref: "#/components/responses/Error"}
+              schema: {
+$ref:
+  "#/components/schemas/StoredModel"}
+        "400": {
+$ref:
+  "#/components/responses/Error"}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
+        "404": {
+$ref:
+  "#/components/responses/Error"}
+        "409": {
+$ref:
+  "#/components/responses/Error"}
+        "411": {
+$ref:
+  "#/components/responses/Error"}
+        "413": {
+$ref:
+  "#/components/responses/Error"}
+        "415": {
+$ref:
+  "#/components/responses/Error"}
+        "422": {
+$ref:
+  "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}:
@@ -354,9 +444,15 @@ paths:
                       charts:
                         type: array
                         items: {$ref: "#/components/schemas/Chart"}
-                      damaged: {type: string, description: why ranking leaves it out}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+                      damaged: {
+type:
+  string, description : why ranking leaves it out}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     put:
       tags: [models]
@@ -373,20 +469,40 @@ paths:
           description: replaced
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/StoredModel"}
+              schema: {
+$ref:
+  "#/components/schemas/StoredModel"}
         "201":
           description: created
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/StoredModel"}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "411": {$ref: "#/components/responses/Error"}
-        "413": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
-        "422": {$ref: "#/components/responses/Error"}
+              schema: {
+$ref:
+  "#/components/schemas/StoredModel"}
+        "400": {
+$ref:
+  "#/components/responses/Error"}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
+        "404": {
+$ref:
+  "#/components/responses/Error"}
+        "411": {
+$ref:
+  "#/components/responses/Error"}
+        "413": {
+$ref:
+  "#/components/responses/Error"}
+        "415": {
+$ref:
+  "#/components/responses/Error"}
+        "422": {
+$ref:
+  "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
     patch:
       tags: [models]
@@ -406,19 +522,37 @@ paths:
           description: the model with its new payload
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/ModelSummary"}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "411": {$ref: "#/components/responses/Error"}
+              schema: {
+$ref:
+  "#/components/schemas/ModelSummary"}
+        "400": {
+$ref:
+  "#/components/responses/Error"}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
+        "404": {
+$ref:
+  "#/components/responses/Error"}
+        "411": {
+$ref:
+  "#/components/responses/Error"}
     delete:
       tags: [models]
       summary: delete a model (admin key)
       responses:
-        "204": {description: deleted}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+        "204": {
+description:
+  deleted}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}/mesh:
@@ -433,9 +567,15 @@ paths:
           description: the mesh file; X-Mesh-Format says off, obj, ply, stl, gltf, glb, 3mf, dae or fbx
           content:
             application/octet-stream:
-              schema: {type: string, format: binary}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+              schema: {
+type:
+  string, format : binary}
+        "401": {
+$ref:
+  "#/components/responses/Error"}
+        "403": {
+$ref:
+  "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}/similar:
@@ -459,7 +599,9 @@ paths:
               schema:
                 type: object
                 properties:
-                  collection: {type: string, description: the collection ranked (an alias's target)}
+                  collection: {
+type:
+  string, description: the collection ranked (an alias's target)}
                   mode: {type: string, enum: [global, partial], description: the mode ranked by}
                   offset: {type: integer}
                   results:
@@ -533,41 +675,47 @@ paths:
           description: the picture
           content:
             image/png:
-              schema: {type: string, format: binary}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "500": {$ref: "#/components/responses/Error"}
+              schema: {
+  type:
+    string, format : binary
+  }
+  "401" : {
+  $ref:
+    "#/components/responses/Error"
+  }
+  "403" : {
+  $ref:
+    "#/components/responses/Error"
+  }
+  "404" : {
+  $ref:
+    "#/components/responses/Error"
+  }
+  "500" : {$ref : "#/components/responses/Error"}
 
-  /v1/collections/{collection}/search:
-    parameters:
-      - $ref: "#/components/parameters/collection"
-    post:
-      tags: [search]
-      summary: rank the collection against an uploaded mesh (nothing stored)
-      description: |
-        `offset` and `k` page through the ranking; `label` and `filter` narrow the models ranked
-        before the top k is taken, so a filtered answer is exact: the k nearest of the models
-        admitted. A request without a body (no Content-Length, not chunked) is 400 mesh_missing.
-      parameters:
-        - $ref: "#/components/parameters/k"
-        - $ref: "#/components/parameters/offset"
-        - $ref: "#/components/parameters/label_filter"
-        - $ref: "#/components/parameters/payload_filter"
-        - $ref: "#/components/parameters/mode"
-        - $ref: "#/components/parameters/format"
-        - $ref: "#/components/parameters/filename"
-        - $ref: "#/components/parameters/geometry"
-      requestBody: {$ref: "#/components/requestBodies/Mesh"}
-      responses:
-        "200":
-          description: the k nearest models
-          content:
-            application/json:
-              schema:
-                type: object
-                properties:
-                  collection: {type: string, description: the collection ranked (an alias's target)}
+          /
+          v1 / collections / {collection} /
+          search : parameters : -$ref : "#/components/parameters/collection" post : tags
+      : [search] summary : rank the collection against an uploaded
+                           mesh(nothing stored) description : |
+        `offset` and `k` page through the ranking;
+  `label` and `filter` narrow the models ranked before the top k is taken,
+      so a filtered answer is exact
+      : the k nearest of the models
+            admitted.A request without a
+            body(no Content - Length, not chunked) is 400 mesh_missing.parameters : -$ref
+      : "#/components/parameters/k" -
+          $ref : "#/components/parameters/offset" - $ref : "#/components/parameters/label_filter" -
+                                                           $ref
+      : "#/components/parameters/payload_filter" -
+        $ref : "#/components/parameters/mode" - $ref : "#/components/parameters/format" -
+                                                       $ref
+      : "#/components/parameters/filename" -
+        $ref : "#/components/parameters/geometry" requestBody
+      : {$ref : "#/components/requestBodies/Mesh"} responses : "200" : description
+      : the k nearest models content : application /
+                                       json : schema : type : object properties : collection : {
+  type: string, description: the collection ranked (an alias's target)}
                   mode: {type: string, enum: [global, partial], description: the mode ranked by}
                   offset: {type: integer}
                   results:
@@ -593,15 +741,33 @@ paths:
                     properties:
                       analysis: {type: number}
                       ranking: {type: number}
-                      total: {type: number}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "411": {$ref: "#/components/responses/Error"}
-        "413": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
-        "422": {$ref: "#/components/responses/Error"}
+                      total: {
+    type:
+      number}
+        "400": {
+    $ref:
+      "#/components/responses/Error"}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
+        "404": {
+    $ref:
+      "#/components/responses/Error"}
+        "411": {
+    $ref:
+      "#/components/responses/Error"}
+        "413": {
+    $ref:
+      "#/components/responses/Error"}
+        "415": {
+    $ref:
+      "#/components/responses/Error"}
+        "422": {
+    $ref:
+      "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
 
   /v1/signatures:
@@ -621,14 +787,30 @@ paths:
           description: the analysis
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Analysis"}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "411": {$ref: "#/components/responses/Error"}
-        "413": {$ref: "#/components/responses/Error"}
-        "415": {$ref: "#/components/responses/Error"}
-        "422": {$ref: "#/components/responses/Error"}
+              schema: {
+    $ref:
+      "#/components/schemas/Analysis"}
+        "400": {
+    $ref:
+      "#/components/responses/Error"}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
+        "411": {
+    $ref:
+      "#/components/responses/Error"}
+        "413": {
+    $ref:
+      "#/components/responses/Error"}
+        "415": {
+    $ref:
+      "#/components/responses/Error"}
+        "422": {
+    $ref:
+      "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
 
   /v1/snapshot:
@@ -642,9 +824,15 @@ paths:
           description: the SQLite database
           content:
             application/vnd.sqlite3:
-              schema: {type: string, format: binary}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+              schema: {
+    type:
+      string, format : binary}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
         "500": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/import:
@@ -672,7 +860,12 @@ paths:
             schema:
               type: object
               properties:
-                mesh: {type: array, items: {type: string, format: binary}}
+                mesh: {
+    type:
+      array, items : {
+      type:
+        string, format : binary
+      }}
                 ids: {type: string, description: one id per line}
                 labels: {type: string, description: one label per line}
       responses:
@@ -680,12 +873,24 @@ paths:
           description: the task, just started (Location is /v1/tasks/{task})
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Task"}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "413": {$ref: "#/components/responses/Error"}
+              schema: {
+    $ref:
+      "#/components/schemas/Task"}
+        "400": {
+    $ref:
+      "#/components/responses/Error"}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
+        "404": {
+    $ref:
+      "#/components/responses/Error"}
+        "413": {
+    $ref:
+      "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
 
   /v1/tasks:
@@ -700,8 +905,15 @@ paths:
               schema:
                 type: object
                 properties:
-                  tasks: {type: array, items: {$ref: "#/components/schemas/Task"}}
-        "401": {$ref: "#/components/responses/Error"}
+                  tasks: {
+    type:
+      array, items : {
+      $ref:
+        "#/components/schemas/Task"
+      }}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
 
   /v1/tasks/{task}:
@@ -718,10 +930,18 @@ paths:
           description: the task
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Task"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
+              schema: {
+    $ref:
+      "#/components/schemas/Task"}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
+        "404": {
+    $ref:
+      "#/components/responses/Error"}
     delete:
       tags: [models]
       summary: cancel an import (admin key)
@@ -734,9 +954,15 @@ paths:
           description: the task as it ended
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Task"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+              schema: {
+    $ref:
+      "#/components/schemas/Task"}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/aliases:
@@ -751,8 +977,15 @@ paths:
               schema:
                 type: object
                 properties:
-                  aliases: {type: array, items: {$ref: "#/components/schemas/Alias"}}
-        "401": {$ref: "#/components/responses/Error"}
+                  aliases: {
+    type:
+      array, items : {
+      $ref:
+        "#/components/schemas/Alias"
+      }}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
 
   /v1/aliases/{alias}:
@@ -769,9 +1002,15 @@ paths:
           description: the alias
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Alias"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+              schema: {
+    $ref:
+      "#/components/schemas/Alias"}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     put:
       tags: [aliases]
@@ -797,24 +1036,44 @@ paths:
           description: repointed
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Alias"}
+              schema: {
+    $ref:
+      "#/components/schemas/Alias"}
         "201":
           description: made
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Alias"}
-        "400": {$ref: "#/components/responses/Error"}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
-        "404": {$ref: "#/components/responses/Error"}
-        "409": {$ref: "#/components/responses/Error"}
+              schema: {
+    $ref:
+      "#/components/schemas/Alias"}
+        "400": {
+    $ref:
+      "#/components/responses/Error"}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
+        "404": {
+    $ref:
+      "#/components/responses/Error"}
+        "409": {
+    $ref:
+      "#/components/responses/Error"}
     delete:
       tags: [aliases]
       summary: delete an alias (admin key); its collection stays
       responses:
-        "204": {description: deleted}
-        "401": {$ref: "#/components/responses/Error"}
-        "403": {$ref: "#/components/responses/Error"}
+        "204": {
+    description:
+      deleted}
+        "401": {
+    $ref:
+      "#/components/responses/Error"}
+        "403": {
+    $ref:
+      "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /:
@@ -831,7 +1090,9 @@ paths:
           description: the page
           content:
             text/html:
-              schema: {type: string}
+              schema: {
+    type:
+      string}
         "404": {$ref: "#/components/responses/Error"}
   /web/{file}:
     parameters:
@@ -850,7 +1111,9 @@ paths:
             text/javascript:
               schema: {type: string}
             text/css:
-              schema: {type: string}
+              schema: {
+    type:
+      string}
         "404": {$ref: "#/components/responses/Error"}
 
 components:
@@ -894,7 +1157,12 @@ components:
       name: label
       in: query
       description: only models with one of these labels are ranked (repeatable)
-      schema: {type: array, items: {type: string}}
+      schema: {
+    type:
+      array, items : {
+      type:
+        string
+      }}
       style: form
       explode: true
     payload_filter:
@@ -905,7 +1173,12 @@ components:
         holds `value` are ranked: a string equal to it, or a number, true, false or null written
         so in JSON (filter=price:4 matches 4 and "4"). Objects and arrays match nothing.
         Repeatable: every filter must hold.
-      schema: {type: array, items: {type: string}}
+      schema: {
+    type:
+      array, items : {
+      type:
+        string
+      }}
       style: form
       explode: true
     signatures:
@@ -968,7 +1241,8 @@ components:
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_no_faces (only points and lines), mesh_buffer_missing (a .gltf
         buffer that is a separate file), mesh_reader_limit (the reader's memory or time limit),
-        mesh_too_coarse, spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
+        mesh_too_coarse, part_too_complex (mode=partial with a query of more than 64 Reeb charts),
+        spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
         reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
         triangles); 500 internal_error, io_error, storage_error, storage_corrupt, model_damaged;
@@ -1010,7 +1284,9 @@ components:
               message: {type: string}
         seconds: {type: number}
         models_per_second: {type: number}
-        eta_seconds: {type: number, nullable: true, description: while running}
+        eta_seconds: {
+    type:
+      number, nullable : true, description : while running}
     Alias:
       type: object
       properties:
@@ -1086,7 +1362,12 @@ components:
               type: array
               description: as the index stores them, equal field for field to a GET's
               items: {$ref: "#/components/schemas/Chart"}
-            timings_ms: {type: object, additionalProperties: {type: number}}
+            timings_ms: {
+    type:
+      object, additionalProperties : {
+      type:
+        number
+      }}
     Repair:
       type: object
       properties:
@@ -1101,7 +1382,12 @@ components:
         arc: {type: integer}
         area_ratio: {type: number}
         f_span_ratio: {type: number}
-        boundary_perimeters: {type: array, items: {type: number}}
+        boundary_perimeters: {
+    type:
+      array, items : {
+      type:
+        number
+      }}
         face_count: {type: integer}
         euler_characteristic: {type: integer}
         signature: {type: array, items: {type: number}, minItems: 64, maxItems: 64}
@@ -1142,10 +1428,30 @@ components:
         positions[3v..3v+2]; face_charts[t] is the chart holding the triangle's mean f (a
         triangle crossed by a chart boundary is split there in the analysis, not here).
       properties:
-        positions: {type: array, items: {type: number}}
-        triangles: {type: array, items: {type: integer}}
-        face_charts: {type: array, items: {type: integer}}
-        chart_types: {type: array, items: {type: string, enum: [disk, annulus]}}
+        positions: {
+    type:
+      array, items : {
+      type:
+        number
+      }}
+        triangles: {
+    type:
+      array, items : {
+      type:
+        integer
+      }}
+        face_charts: {
+    type:
+      array, items : {
+      type:
+        integer
+      }}
+        chart_types: {
+    type:
+      array, items : {
+      type:
+        string, enum : [ disk, annulus ]
+      }}
     Analysis:
       type: object
       properties:
@@ -1159,7 +1465,12 @@ components:
         repairs:
           type: array
           items: {$ref: "#/components/schemas/Repair"}
-        feature_points: {type: array, items: {type: object}}
+        feature_points: {
+    type:
+      array, items : {
+      type:
+        object
+      }}
         critical_points_before_simplification: {type: integer}
         reeb_graph: {type: object}
         charts:
@@ -1171,4 +1482,9 @@ components:
           description: |
             the smallest non-zero Laplace-Beltrami eigenvalues of the analysed mesh scaled to unit
             area, ascending (as many as the collection's eigenvalues setting; none for 0)
-        timings_ms: {type: object, additionalProperties: {type: number}}
+        timings_ms: {
+    type:
+      object, additionalProperties : {
+      type:
+        number
+      }}

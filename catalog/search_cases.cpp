@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "catalog/catalog.h"
+#include "core/matching/part_matcher.h"
 #include "storage/not_found_errors.h"
 
 namespace reebdex {
@@ -53,6 +54,8 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
   const auto now = published(collection);
   answer.collection =
       now && (*now)->settings_generation == (*before)->settings_generation ? *now : *before;
+  if (scope.mode == MatchMode::partial)
+    if (auto refused = part_query_error(answer.query)) return *refused;
   const auto ranking_start = std::chrono::steady_clock::now();
   answer.ranked = ranked_page(answer.query, *answer.collection, scope, options.ranking_threads);
   answer.ranking_ms = ms_since(ranking_start);
@@ -70,6 +73,8 @@ Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::strin
   const std::optional<std::size_t> at = c.models.position_of(id);
   if (!at) return model_not_found(c.name, id);
   answer.query = int(*at);
+  if (scope.mode == MatchMode::partial)
+    if (auto refused = part_query_error(c.models.charts(*at))) return *refused;
   const auto start = std::chrono::steady_clock::now();
   answer.ranked =
       ranked_page(c.models.charts(*at), c, scope, options.ranking_threads, answer.query);

@@ -34,6 +34,7 @@ struct BenchHttpArguments {
   int port = 0;
   std::string collection, mesh;
   int clients = 1, requests = 50;
+  std::string mode = "global";
 };
 
 std::optional<int> parse_bench_fill_arguments(int argc, char** argv, BenchFillArguments& args) {
@@ -60,6 +61,9 @@ std::optional<int> parse_bench_http_arguments(int argc, char** argv, BenchHttpAr
   add_required(app, "--collection", args.collection, "NAME", "the collection searched");
   add_whole_number(app, "--clients", args.clients, 1, 10000, "concurrent clients");
   add_whole_number(app, "--requests", args.requests, 1, 100'000'000, "searches in all");
+  app.add_option("--mode", args.mode, "the searches' ?mode=: global or partial (a part's search)")
+      ->check(CLI::IsMember({"global", "partial"}))
+      ->capture_default_str();
   return app.parse_line(argc, argv);
 }
 
@@ -123,7 +127,8 @@ int run_bench_http(const BenchHttpArguments& args) {
   const auto body = file_bytes(args.mesh);
   if (!body) return std::fprintf(stderr, "reebdex: %s\n", body.error().message.c_str()), 1;
   const std::string format = mesh_format_name(mesh_format_from_name(args.mesh));
-  const std::string path = "/v1/collections/" + args.collection + "/search?k=10&format=" + format;
+  const std::string path = "/v1/collections/" + args.collection + "/search?k=10&format=" + format +
+                           (args.mode == "partial" ? "&mode=partial" : "");
   std::vector<double> latencies;
   std::mutex mutex;
   int errors = 0;

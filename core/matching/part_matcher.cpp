@@ -12,21 +12,33 @@ namespace {
 
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
-// A chart over a cut's cap is not the shape's surface: left out of the query (a tip's disk
-// reaching the cut is not over_cut, but a piece compared as one).
-void add_group(const ChartSet& set, std::vector<const ChartDescriptor*>& charts,
-               std::vector<ChartGroup>& groups) {
+struct GroupedCharts {
+  std::vector<const ChartDescriptor*> charts;
+  std::vector<ChartGroup> groups;
+};
+
+// The set's charts with their groups; `leave_out_cut`: without those over a cut's cap (not the
+// shape's surface; a tip's disk reaching the cut is not over_cut, but a piece compared as one).
+GroupedCharts grouped(const ChartSet& set, bool leave_out_cut) {
+  GroupedCharts out;
   for (std::size_t i = 0; i < set.disks.size(); ++i) {
-    const bool minimum = i < set.minimum_disks;
-    if (set.disks[i].over_cut) continue;
-    charts.push_back(&set.disks[i]);
-    groups.push_back(minimum ? ChartGroup::minimum_disk : ChartGroup::maximum_disk);
+    if (leave_out_cut && set.disks[i].over_cut) continue;
+    out.charts.push_back(&set.disks[i]);
+    out.groups.push_back(i < set.minimum_disks ? ChartGroup::minimum_disk
+                                               : ChartGroup::maximum_disk);
   }
   for (const ChartDescriptor& c : set.annuli) {
-    if (c.over_cut) continue;
-    charts.push_back(&c);
-    groups.push_back(ChartGroup::annulus);
+    if (leave_out_cut && c.over_cut) continue;
+    out.charts.push_back(&c);
+    out.groups.push_back(ChartGroup::annulus);
   }
+  return out;
+}
+
+double area_of(const GroupedCharts& g) {
+  double sum = 0;
+  for (const ChartDescriptor* c : g.charts) sum += c->area_ratio;
+  return sum;
 }
 
 bool has_nodes(const ChartSet& set) {
@@ -39,20 +51,61 @@ bool has_nodes(const ChartSet& set) {
 
 }  // namespace
 
-void PartMatcher::collect(const ChartSet& query, const ChartSet& model) {
+std::optional<Error> part_query_error(const ChartSet& query) {
+  if (query.size() <= kMaxPartCharts) return std::nullopt;
+  return Error{"part_too_complex", "the part has " + std::to_string(query.size()) +
+                                       " Reeb charts; a partial search "
+                                       "takes at most " +
+                                       std::to_string(kMaxPartCharts)};
+}
+
+// Breadth first over touching query charts from the largest, so that each chart after the
+// first of its component is constrained by one already placed.
+void PartMatcher::prepare_query(const ChartSet& query) {
+  const QueryKey key{&query, query.disks.data(), query.annuli.data(), query.disks.size(),
+                     query.annuli.size()};
+  if (key == prepared_) return;
+  prepared_ = key;
+  GroupedCharts charts = grouped(query, true);
+  if (area_of(charts) < kLeastShareAwayFromCut * area_of(grouped(query, false)))
+    charts = grouped(query, false);
+  query_nodes_ = has_nodes(query);
+  const std::size_t n = charts.charts.size();
+  std::vector<int> by_area(n);
+  std::iota(by_area.begin(), by_area.end(), 0);
+  std::stable_sort(by_area.begin(), by_area.end(), [&](int a, int b) {
+    return charts.charts[a]->area_ratio > charts.charts[b]->area_ratio;
+  });
+  std::vector<char> placed(n, 0);
+  std::vector<int> order;
+  for (int start : by_area) {
+    if (placed[start]) continue;
+    placed[start] = 1;
+    order.push_back(start);
+    for (std::size_t head = order.size() - 1; head < order.size(); ++head)
+      for (std::size_t other = 0; other < n; ++other)
+        if (!placed[other] && charts_touch(*charts.charts[order[head]], *charts.charts[other])) {
+          placed[other] = 1;
+          order.push_back(int(other));
+        }
+  }
   query_.clear();
-  model_.clear();
   query_group_.clear();
-  model_group_.clear();
-  add_group(query, query_, query_group_);
-  add_group(model, model_, model_group_);
-  adjacency_ = has_nodes(query) && has_nodes(model);
-  const std::size_t m = model_.size();
-  touch_.assign(m * m, 0);
-  if (adjacency_)
-    for (std::size_t a = 0; a < m; ++a)
-      for (std::size_t b = a + 1; b < m; ++b)
-        touch_[a * m + b] = touch_[b * m + a] = charts_touch(*model_[a], *model_[b]);
+  for (int q : order) {
+    query_.push_back(charts.charts[q]);
+    query_group_.push_back(charts.groups[q]);
+  }
+  earlier_neighbours_.assign(n, {});
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t e = 0; e < p; ++e)
+      if (charts_touch(*query_[p], *query_[e])) earlier_neighbours_[p].push_back(int(e));
+}
+
+void PartMatcher::collect_model(const ChartSet& model) {
+  GroupedCharts charts = grouped(model, false);
+  model_.swap(charts.charts);
+  model_group_.swap(charts.groups);
+  adjacency_ = query_nodes_ && has_nodes(model);
 }
 
 // A query tip's disk against the model's tip disks as a piece of one; other disks against any
@@ -66,17 +119,15 @@ void PartMatcher::price_pairs() {
   for (std::size_t i = 0; i < n; ++i) {
     const ChartDescriptor& q = *query_[i];
     price_[i] = unmatched_chart_cost(q, options_);
+    const ChartGroup qg = query_group_[i];
+    // A pair is a candidate only below the chart's price: pieces need not be priced above it.
+    const double area = options_.area_weighted ? double(q.area_ratio) : 1.0;
+    const double limit = options_.attribute_weight > 0 || area <= 0 ? kNever : price_[i] / area;
     for (std::size_t j = 0; j < m; ++j) {
-      const ChartGroup qg = query_group_[i], mg = model_group_[j];
-      const bool annulus = qg == ChartGroup::annulus;
-      if (annulus != (mg == ChartGroup::annulus)) continue;
+      const ChartGroup mg = model_group_[j];
+      if ((qg == ChartGroup::annulus) != (mg == ChartGroup::annulus)) continue;
       if (qg == ChartGroup::minimum_disk && mg != ChartGroup::minimum_disk) continue;
       const ChartDescriptor& c = *model_[j];
-      // A pair is a candidate only below the chart's price: pieces need not be priced above it.
-      const double area = options_.area_weighted ? double(q.area_ratio) : 1.0;
-      const double limit = options_.attribute_weight > 0 || area <= 0
-                               ? std::numeric_limits<double>::infinity()
-                               : price_[i] / area;
       double d = qg == ChartGroup::minimum_disk && pieces ? piece_distance(q, c, limit)
                                                           : chart_distance(q, c, options_.metric);
       if (options_.attribute_weight > 0)
@@ -87,50 +138,23 @@ void PartMatcher::price_pairs() {
   }
 }
 
-// Breadth first over touching query charts from the largest, so that each chart after the
-// first of its component is constrained by one already placed.
-void PartMatcher::order_query() {
+void PartMatcher::place_candidates() {
   const std::size_t n = query_.size(), m = model_.size();
-  by_area_.resize(n);
-  std::iota(by_area_.begin(), by_area_.end(), 0);
-  std::stable_sort(by_area_.begin(), by_area_.end(),
-                   [&](int a, int b) { return query_[a]->area_ratio > query_[b]->area_ratio; });
-  placed_.assign(n, 0);
-  order_.clear();
-  for (int start : by_area_) {
-    if (placed_[start]) continue;
-    placed_[start] = 1;
-    order_.push_back(start);
-    for (std::size_t head = order_.size() - 1; head < order_.size(); ++head)
-      for (std::size_t other = 0; other < n; ++other)
-        if (!placed_[other] && adjacency_ && charts_touch(*query_[order_[head]], *query_[other])) {
-          placed_[other] = 1;
-          order_.push_back(int(other));
-        }
-  }
   // Resized, not assigned: the inner vectors keep their storage from call to call.
   candidates_.resize(std::max(candidates_.size(), n));
-  earlier_neighbours_.resize(std::max(earlier_neighbours_.size(), n));
-  for (std::size_t p = 0; p < n; ++p) {
-    candidates_[p].clear();
-    earlier_neighbours_[p].clear();
-  }
   rest_bound_.assign(n + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
-    const int q = order_[p];
+    std::vector<int>& c = candidates_[p];
+    c.clear();
     for (std::size_t j = 0; j < m; ++j)
-      if (cost_[q * m + j] < kNever) candidates_[p].push_back(int(j));
-    std::stable_sort(candidates_[p].begin(), candidates_[p].end(),
-                     [&](int a, int b) { return cost_[q * m + a] < cost_[q * m + b]; });
-    if (adjacency_)
-      for (std::size_t e = 0; e < p; ++e)
-        if (charts_touch(*query_[q], *query_[order_[e]])) earlier_neighbours_[p].push_back(int(e));
+      if (cost_[p * m + j] < kNever) c.push_back(int(j));
+    std::stable_sort(c.begin(), c.end(),
+                     [&](int a, int b) { return cost_[p * m + a] < cost_[p * m + b]; });
   }
   for (std::size_t p = n; p-- > 0;) {
-    const int q = order_[p];
     const double cheapest = candidates_[p].empty()
-                                ? price_[q]
-                                : std::min(price_[q], cost_[q * m + candidates_[p].front()]);
+                                ? price_[p]
+                                : std::min(price_[p], cost_[p * m + candidates_[p].front()]);
     rest_bound_[p] = rest_bound_[p + 1] + cheapest;
   }
 }
@@ -138,40 +162,40 @@ void PartMatcher::order_query() {
 // Model chart j may take the chart at `position` if it touches the model charts of every
 // earlier, matched query chart that touches this one.
 bool PartMatcher::allowed(std::size_t position, int model_chart) const {
-  const std::size_t m = model_.size();
+  if (!adjacency_) return true;
   for (int e : earlier_neighbours_[position]) {
     const int other = current_[e];
-    if (other >= 0 && !touch_[std::size_t(model_chart) * m + other]) return false;
+    if (other >= 0 && !charts_touch(*model_[model_chart], *model_[other])) return false;
   }
   return true;
 }
 
 void PartMatcher::search(std::size_t position, double cost) {
   if (cost + rest_bound_[position] >= best_cost_) return;
-  if (position == order_.size()) {
+  if (position == query_.size()) {
     best_cost_ = cost;
     best_ = current_;
     return;
   }
   if (--budget_ < 0 && !best_.empty()) return;
-  const int q = order_[position];
   const std::size_t m = model_.size();
   for (int j : candidates_[position]) {
     if (used_[j] || !allowed(position, j)) continue;
     used_[j] = 1;
     current_[position] = j;
-    search(position + 1, cost + cost_[q * m + j]);
+    search(position + 1, cost + cost_[position * m + j]);
     used_[j] = 0;
     current_[position] = -1;
   }
-  search(position + 1, cost + price_[q]);  // left over
+  search(position + 1, cost + price_[position]);  // left over
 }
 
 double PartMatcher::match(const ChartSet& query, const ChartSet& model,
                           std::vector<ChartMatch>* matches) {
-  collect(query, model);
+  prepare_query(query);
+  collect_model(model);
   price_pairs();
-  order_query();
+  place_candidates();
   const std::size_t n = query_.size(), m = model_.size();
   current_.assign(n, -1);
   used_.assign(m, 0);
@@ -181,10 +205,9 @@ double PartMatcher::match(const ChartSet& query, const ChartSet& model,
   search(0, 0);
   if (matches)
     for (std::size_t p = 0; p < n; ++p)
-      if (best_[p] >= 0) {
-        const int q = order_[p], j = best_[p];
-        matches->push_back({query_[q]->chart_id, model_[j]->chart_id, cost_[q * m + j]});
-      }
+      if (best_[p] >= 0)
+        matches->push_back(
+            {query_[p]->chart_id, model_[best_[p]]->chart_id, cost_[p * m + best_[p]]});
   return best_cost_;
 }
 

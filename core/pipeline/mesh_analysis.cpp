@@ -23,6 +23,16 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
       .count();
 }
 
+// The widest caps, at most kMaxCuts, in the scaled mesh's units: each costs a geodesic run, and a
+// part is cut in a few places (a file of thousands of small holes is a scan's gaps, not cuts).
+std::vector<HoleCap> widest_cuts(std::vector<HoleCap> caps, int exponent) {
+  std::stable_sort(caps.begin(), caps.end(),
+                   [](const HoleCap& a, const HoleCap& b) { return a.radius > b.radius; });
+  if (caps.size() > kMaxCuts) caps.resize(kMaxCuts);
+  for (HoleCap& c : caps) c.radius = std::ldexp(c.radius, exponent);
+  return caps;
+}
+
 // A mesh of a few hundred vertices cannot resolve the level sets of f (on a tetrahedron the two
 // diameter ends are neighbours and the Reeb graph collapses to one arc): refine it first.
 void refine_coarse_mesh(CleanMesh& clean, int min_vertices) {
@@ -156,10 +166,9 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
     }
   }
   out.spectrum_in_parallel = beside.joinable();
-  std::vector<HoleCap> cuts;  // in the scaled mesh's units
-  if (options.holes_are_cuts && !out.wrap)
-    for (const HoleCap& c : out.clean.caps)
-      cuts.push_back({c.centre, std::ldexp(c.radius, exponent)});
+  const std::vector<HoleCap> cuts = options.holes_are_cuts && !out.wrap
+                                        ? widest_cuts(out.clean.caps, exponent)
+                                        : std::vector<HoleCap>{};
   auto signature =
       compute_shape_signature(mesh, out.clean.genus, options.signature, options.deadline, cuts);
   if (beside.joinable())

@@ -31,7 +31,7 @@ struct AnalysisOptions {
   // Cleaned meshes with fewer vertices are midpoint-subdivided until they have this many.
   int min_vertices = 500;
   // A partial search's query (part_analysis_options): the holes filled are where the part was
-  // cut, passed to the signature as cuts (compute_shape_signature).
+  // cut, passed to the signature as cuts (compute_shape_signature), the kMaxCuts widest only.
   bool holes_are_cuts = false;
   // Meshes with more vertices (after merging equal positions) are simplified to this many before
   // cleaning, and the repair "simplified" says so: analysis time grows with the vertex count,
@@ -57,6 +57,9 @@ struct MeshAnalysis {
                                  : signature_ms + spectrum_ms);
   }
 };
+
+// The most holes of a part read as its cuts (the widest).
+constexpr std::size_t kMaxCuts = 16;
 
 // How a query of a partial search is analysed (docs/matching.md, Partial similarity): a part is
 // open where it was cut, so every hole is capped, however large, rather than wrapped or refused.

@@ -134,6 +134,7 @@ std::vector<char> cut_ends(int vertices, const FastMarchingSolver& solver,
                            std::span<const HoleCap> cuts, const AnalysisDeadline& deadline) {
   std::vector<char> near(std::size_t(vertices), 0);
   for (const HoleCap& cap : cuts) {
+    if (deadline.reached()) break;  // the caller checks it: the points then mean nothing
     const double reach = 1.5 * cap.radius;
     const std::vector<double> d = solver.distances(std::span(&cap.centre, 1), reach, deadline);
     for (std::size_t v = 0; v < near.size(); ++v)
@@ -193,6 +194,7 @@ Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int gen
   if (auto stop = deadline.reached()) return *stop;  // the points of cut-short runs mean nothing
   const std::vector<char> near_cut =
       cuts.empty() ? std::vector<char>{} : cut_ends(mesh.vertex_count(), solver, cuts, deadline);
+  if (auto stop = deadline.reached()) return *stop;
   if (!cuts.empty()) drop_cut_ends(s.feature_points, near_cut);
   s.timings_ms.feature_points = clock.lap();
 

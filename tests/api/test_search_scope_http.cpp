@@ -17,6 +17,7 @@
 #include "core/mesh/mesh_writing.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "support/http_api_fixture.h"
+#include "support/shapes.h"
 
 namespace {
 
@@ -320,6 +321,55 @@ TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatch
   EXPECT_EQ(similar_answer["mode"], "partial");
   EXPECT_EQ(similar_answer["results"].size(), 3u);
   for (const json& result : similar_answer["results"]) EXPECT_NE(result["id"], "cat1");
+}
+
+}  // namespace
+
+namespace {
+
+// A ball with 60 needles, far apart: 60 tips, about 160 Reeb charts, nothing a part is.
+std::string sea_urchin() {
+  reebdex::TriangleMesh ball = reebdex::shapes::icosphere(3);
+  std::vector<int> tips = {0};
+  std::vector<double> nearest(ball.positions.size(), 1e9);
+  while (tips.size() < 60) {
+    const reebdex::Vec3 t = ball.positions[std::size_t(tips.back())];
+    int farthest = 0;
+    for (std::size_t v = 0; v < ball.positions.size(); ++v) {
+      nearest[v] = std::min(nearest[v], reebdex::norm(ball.positions[v] - t));
+      if (nearest[v] > nearest[std::size_t(farthest)]) farthest = int(v);
+    }
+    tips.push_back(farthest);
+  }
+  for (int v : tips) ball.positions[std::size_t(v)] = ball.positions[std::size_t(v)] * 2.0;
+  return reebdex::off_text(ball);
+}
+
+// A partial query of more than 64 charts is refused before ranking (422 part_too_complex), by
+// search and by similar alike; the same mesh searched globally is ranked.
+TEST_F(SearchScope, APartialQueryOfTooManyChartsIsRefusedBeforeRanking) {
+  auto daemon = start();
+  auto c = client(*daemon);
+  index_animals(*c);
+  const std::string urchin = sea_urchin();
+  auto r = c->Post("/v1/collections/tosca/search?format=off&mode=partial", bearer(kSearchKey),
+                   urchin, "application/octet-stream");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 422) << r->body;
+  EXPECT_EQ(body_json(r)["error"]["code"], "part_too_complex");
+  auto global = c->Post("/v1/collections/tosca/search?format=off", bearer(kSearchKey), urchin,
+                        "application/octet-stream");
+  ASSERT_TRUE(global);
+  EXPECT_EQ(global->status, 200) << global->body;
+  auto put = c->Put("/v1/collections/tosca/models/urchin?format=off", bearer(kAdminKey), urchin,
+                    "application/octet-stream");
+  ASSERT_TRUE(put);
+  ASSERT_EQ(put->status, 201) << put->body;
+  auto similar =
+      c->Get("/v1/collections/tosca/models/urchin/similar?mode=partial", bearer(kSearchKey));
+  ASSERT_TRUE(similar);
+  EXPECT_EQ(similar->status, 422) << similar->body;
+  EXPECT_EQ(body_json(similar)["error"]["code"], "part_too_complex");
 }
 
 }  // namespace

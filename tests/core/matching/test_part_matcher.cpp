@@ -120,9 +120,36 @@ TEST(PartMatcher, ChartsOverTheCutAreLeftOutAndTheModelsRestIsFree) {
   const ModelDistance d = model_distance(c.query, c.model, partial());
   EXPECT_DOUBLE_EQ(d.distance, before);
   for (const ChartMatch& m : d.matches) EXPECT_NE(m.query_chart, 12);
-  // The same chart not over the cut is the query's own: left over, it costs its area share.
+  // The same chart not over the cut is the query's own: left over, it costs its area share
+  // times the partial price.
   c.query.annuli.back().over_cut = false;
-  EXPECT_NEAR(model_distance(c.query, c.model, partial()).distance, before + 0.5, 1e-6);
+  EXPECT_NEAR(model_distance(c.query, c.model, partial()).distance,
+              before + 0.5 * kPartialUnmatchedPrice, 1e-6);
+}
+
+// A part whose charts are nearly all over the cut (a flat sheet: the cap's fan crosses every
+// level of f) is matched whole, not scored 0 against every model with nothing matched.
+TEST(PartMatcher, APartAlmostAllOverTheCutIsMatchedWhole) {
+  TouchingCase c;
+  for (auto* charts : {&c.query.disks, &c.query.annuli})
+    for (ChartDescriptor& q : *charts) q.over_cut = true;
+  const ModelDistance d = model_distance(c.query, c.model, partial());
+  EXPECT_EQ(d.matches.size(), 2u);
+  EXPECT_GT(d.distance, 0);
+  // One chart of 0.4 of the area away from the cut is enough to be judged by alone.
+  c.query.annuli[0].over_cut = false;
+  const ModelDistance alone = model_distance(c.query, c.model, partial());
+  ASSERT_EQ(alone.matches.size(), 1u);
+  EXPECT_EQ(alone.matches[0].query_chart, 11);
+}
+
+TEST(PartMatcher, AQueryOfTooManyChartsIsRefused) {
+  ChartSet query;
+  for (std::size_t i = 0; i < kMaxPartCharts; ++i) query.annuli.push_back(flat_chart(int(i), 1.0f));
+  EXPECT_FALSE(part_query_error(query));
+  query.annuli.push_back(flat_chart(99, 1.0f));
+  ASSERT_TRUE(part_query_error(query));
+  EXPECT_EQ(part_query_error(query)->code, "part_too_complex");
 }
 
 TEST(PartMatcher, ATipIsNeverMatchedWithADiskAroundAMaximum) {
@@ -133,7 +160,8 @@ TEST(PartMatcher, ATipIsNeverMatchedWithADiskAroundAMaximum) {
   model.minimum_disks = 0;
   const ModelDistance d = model_distance(query, model, partial());
   EXPECT_TRUE(d.matches.empty());
-  EXPECT_NEAR(d.distance, 0.3, 1e-6);  // the tip left over: its share of the query
+  // The tip left over: its share of the query at the partial price.
+  EXPECT_NEAR(d.distance, 0.3 * kPartialUnmatchedPrice, 1e-6);
 }
 
 TEST(PartMatcher, ALargeQueryStaysWithinItsBudgetAndIsRepeatable) {
