@@ -1,10 +1,13 @@
-openapi : 3.0.3 info : title : reebdex version : 0.1.0 description : | Finds 3D shapes by shape,
-    whatever their pose
-    : Reeb chart unfolding signatures(Tierny, Vandeborre, Daoudi 2007) kept in a SQLite index,
-      queries ranked against an in - memory snapshot by an optimal chart matching.
+openapi: 3.0.3
+info:
+  title: reebdex
+  version: 0.1.0
+  description: |
+    Finds 3D shapes by shape, whatever their pose: Reeb chart unfolding signatures (Tierny,
+    Vandeborre, Daoudi 2007) kept in a SQLite index, queries ranked against an in-memory snapshot
+    by an optimal chart matching.
 
-                                     Every route is in the route
-                                     table(api / route_table.h, api / routes /); tests/api/test_routes.cpp
+    Every route is in the route table (api/route_table.h, api/routes/); tests/api/test_routes.cpp
     checks that this file and that table agree, route for route, method for method and query
     parameter for query parameter.
 
@@ -43,10 +46,7 @@ openapi : 3.0.3 info : title : reebdex version : 0.1.0 description : | Finds 3D 
     only listens on loopback, and everything is open.
 
     Every error, unknown routes (404), wrong methods (405) and internal errors (500) included,
-    is `{
-  "error" : {
-    "code" : "...", "message" : "..."
-  }}`.
+    is `{"error": {"code": "...", "message": "..."}}`.
   license:
     name: see the repository
 servers:
@@ -91,9 +91,7 @@ paths:
                 properties:
                   status: {type: string, enum: [ready]}
                   collections: {type: integer}
-                  models: {
-type:
-  integer}
+                  models: {type: integer}
         "503": {$ref: "#/components/responses/Error"}
   /metrics:
     get:
@@ -109,12 +107,8 @@ type:
           description: text exposition format 0.0.4
           content:
             text/plain:
-              schema: {
-type:
-  string}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
+              schema: {type: string}
+        "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
 
   /v1/openapi.yaml:
@@ -154,12 +148,8 @@ $ref:
                 properties:
                   collections:
                     type: array
-                    items: {
-$ref:
-  "#/components/schemas/Collection"}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
+                    items: {$ref: "#/components/schemas/Collection"}
+        "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
     post:
       tags: [collections]
@@ -179,24 +169,12 @@ $ref:
           description: created; Location gives its path
           content:
             application/json:
-              schema: {
-$ref:
-  "#/components/schemas/Collection"}
-        "400": {
-$ref:
-  "#/components/responses/Error"}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
-        "409": {
-$ref:
-  "#/components/responses/Error"}
-        "411": {
-$ref:
-  "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/Collection"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
         "413": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}:
@@ -228,15 +206,9 @@ $ref:
                           type: object
                           properties:
                             id: {type: string}
-                            reason: {
-type:
-  string}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
+                            reason: {type: string}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     patch:
       tags: [collections]
@@ -271,49 +243,22 @@ $ref:
                         properties:
                           models: {type: integer}
                           analyses: {type: integer}
-                          changed_settings: {
-type:
-  array, items : {
-  type:
-    string
-  }}
-                          seconds: {
-type:
-  number}
-        "400": {
-$ref:
-  "#/components/responses/Error"}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
-        "404": {
-$ref:
-  "#/components/responses/Error"}
-        "409": {
-$ref:
-  "#/components/responses/Error"}
-        "422": {
-$ref:
-  "#/components/responses/Error"}
-        "503": {
-$ref:
-  "#/components/responses/Error"}
+                          changed_settings: {type: array, items: {type: string}}
+                          seconds: {type: number}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
     delete:
       tags: [collections]
       summary: delete a collection and all its models (admin key)
       responses:
-        "204": {
-description:
-  deleted}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
+        "204": {description: deleted}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models:
@@ -324,12 +269,7 @@ $ref:
       summary: list models, paged (in the index's order)
       parameters:
         - {name: offset, in: query, schema: {type: integer, minimum: 0, default: 0}}
-        - {
-name:
-  limit, in : query, schema : {
-  type:
-    integer, minimum : 1, maximum : 1000, default : 100
-  }}
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
       responses:
         "200":
           description: one page
@@ -343,18 +283,10 @@ name:
                     items: {$ref: "#/components/schemas/ModelSummary"}
                   offset: {type: integer}
                   limit: {type: integer}
-                  total: {
-type:
-  integer}
-        "400": {
-$ref:
-  "#/components/responses/Error"}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
+                  total: {type: integer}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     post:
       tags: [models]
@@ -379,43 +311,21 @@ $ref:
             than that model's is 409 model_exists instead (answering would drop them).
           content:
             application/json:
-              schema: {
-$ref:
-  "#/components/schemas/StoredModel"}
+              schema: {$ref: "#/components/schemas/StoredModel"}
         "201":
           description: stored; Location gives its path
           content:
             application/json:
-              schema: {
-$ref:
-  "#/components/schemas/StoredModel"}
-        "400": {
-$ref:
-  "#/components/responses/Error"}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
-        "404": {
-$ref:
-  "#/components/responses/Error"}
-        "409": {
-$ref:
-  "#/components/responses/Error"}
-        "411": {
-$ref:
-  "#/components/responses/Error"}
-        "413": {
-$ref:
-  "#/components/responses/Error"}
-        "415": {
-$ref:
-  "#/components/responses/Error"}
-        "422": {
-$ref:
-  "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/StoredModel"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}:
@@ -444,15 +354,9 @@ $ref:
                       charts:
                         type: array
                         items: {$ref: "#/components/schemas/Chart"}
-                      damaged: {
-type:
-  string, description : why ranking leaves it out}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
+                      damaged: {type: string, description: why ranking leaves it out}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     put:
       tags: [models]
@@ -469,40 +373,20 @@ $ref:
           description: replaced
           content:
             application/json:
-              schema: {
-$ref:
-  "#/components/schemas/StoredModel"}
+              schema: {$ref: "#/components/schemas/StoredModel"}
         "201":
           description: created
           content:
             application/json:
-              schema: {
-$ref:
-  "#/components/schemas/StoredModel"}
-        "400": {
-$ref:
-  "#/components/responses/Error"}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
-        "404": {
-$ref:
-  "#/components/responses/Error"}
-        "411": {
-$ref:
-  "#/components/responses/Error"}
-        "413": {
-$ref:
-  "#/components/responses/Error"}
-        "415": {
-$ref:
-  "#/components/responses/Error"}
-        "422": {
-$ref:
-  "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/StoredModel"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
     patch:
       tags: [models]
@@ -522,37 +406,19 @@ $ref:
           description: the model with its new payload
           content:
             application/json:
-              schema: {
-$ref:
-  "#/components/schemas/ModelSummary"}
-        "400": {
-$ref:
-  "#/components/responses/Error"}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
-        "404": {
-$ref:
-  "#/components/responses/Error"}
-        "411": {
-$ref:
-  "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/ModelSummary"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
     delete:
       tags: [models]
       summary: delete a model (admin key)
       responses:
-        "204": {
-description:
-  deleted}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
+        "204": {description: deleted}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}/mesh:
@@ -567,15 +433,9 @@ $ref:
           description: the mesh file; X-Mesh-Format says off, obj, ply, stl, gltf, glb, 3mf, dae or fbx
           content:
             application/octet-stream:
-              schema: {
-type:
-  string, format : binary}
-        "401": {
-$ref:
-  "#/components/responses/Error"}
-        "403": {
-$ref:
-  "#/components/responses/Error"}
+              schema: {type: string, format: binary}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}/similar:
@@ -599,9 +459,7 @@ $ref:
               schema:
                 type: object
                 properties:
-                  collection: {
-type:
-  string, description: the collection ranked (an alias's target)}
+                  collection: {type: string, description: the collection ranked (an alias's target)}
                   mode: {type: string, enum: [global, partial], description: the mode ranked by}
                   offset: {type: integer}
                   results:
@@ -675,47 +533,41 @@ type:
           description: the picture
           content:
             image/png:
-              schema: {
-  type:
-    string, format : binary
-  }
-  "401" : {
-  $ref:
-    "#/components/responses/Error"
-  }
-  "403" : {
-  $ref:
-    "#/components/responses/Error"
-  }
-  "404" : {
-  $ref:
-    "#/components/responses/Error"
-  }
-  "500" : {$ref : "#/components/responses/Error"}
+              schema: {type: string, format: binary}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "500": {$ref: "#/components/responses/Error"}
 
-          /
-          v1 / collections / {collection} /
-          search : parameters : -$ref : "#/components/parameters/collection" post : tags
-      : [search] summary : rank the collection against an uploaded
-                           mesh(nothing stored) description : |
-        `offset` and `k` page through the ranking;
-  `label` and `filter` narrow the models ranked before the top k is taken,
-      so a filtered answer is exact
-      : the k nearest of the models
-            admitted.A request without a
-            body(no Content - Length, not chunked) is 400 mesh_missing.parameters : -$ref
-      : "#/components/parameters/k" -
-          $ref : "#/components/parameters/offset" - $ref : "#/components/parameters/label_filter" -
-                                                           $ref
-      : "#/components/parameters/payload_filter" -
-        $ref : "#/components/parameters/mode" - $ref : "#/components/parameters/format" -
-                                                       $ref
-      : "#/components/parameters/filename" -
-        $ref : "#/components/parameters/geometry" requestBody
-      : {$ref : "#/components/requestBodies/Mesh"} responses : "200" : description
-      : the k nearest models content : application /
-                                       json : schema : type : object properties : collection : {
-  type: string, description: the collection ranked (an alias's target)}
+  /v1/collections/{collection}/search:
+    parameters:
+      - $ref: "#/components/parameters/collection"
+    post:
+      tags: [search]
+      summary: rank the collection against an uploaded mesh (nothing stored)
+      description: |
+        `offset` and `k` page through the ranking; `label` and `filter` narrow the models ranked
+        before the top k is taken, so a filtered answer is exact: the k nearest of the models
+        admitted. A request without a body (no Content-Length, not chunked) is 400 mesh_missing.
+      parameters:
+        - $ref: "#/components/parameters/k"
+        - $ref: "#/components/parameters/offset"
+        - $ref: "#/components/parameters/label_filter"
+        - $ref: "#/components/parameters/payload_filter"
+        - $ref: "#/components/parameters/mode"
+        - $ref: "#/components/parameters/format"
+        - $ref: "#/components/parameters/filename"
+        - $ref: "#/components/parameters/geometry"
+      requestBody: {$ref: "#/components/requestBodies/Mesh"}
+      responses:
+        "200":
+          description: the k nearest models
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  collection: {type: string, description: the collection ranked (an alias's target)}
                   mode: {type: string, enum: [global, partial], description: the mode ranked by}
                   offset: {type: integer}
                   results:
@@ -741,33 +593,15 @@ type:
                     properties:
                       analysis: {type: number}
                       ranking: {type: number}
-                      total: {
-    type:
-      number}
-        "400": {
-    $ref:
-      "#/components/responses/Error"}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
-        "404": {
-    $ref:
-      "#/components/responses/Error"}
-        "411": {
-    $ref:
-      "#/components/responses/Error"}
-        "413": {
-    $ref:
-      "#/components/responses/Error"}
-        "415": {
-    $ref:
-      "#/components/responses/Error"}
-        "422": {
-    $ref:
-      "#/components/responses/Error"}
+                      total: {type: number}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
 
   /v1/signatures:
@@ -787,30 +621,14 @@ type:
           description: the analysis
           content:
             application/json:
-              schema: {
-    $ref:
-      "#/components/schemas/Analysis"}
-        "400": {
-    $ref:
-      "#/components/responses/Error"}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
-        "411": {
-    $ref:
-      "#/components/responses/Error"}
-        "413": {
-    $ref:
-      "#/components/responses/Error"}
-        "415": {
-    $ref:
-      "#/components/responses/Error"}
-        "422": {
-    $ref:
-      "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/Analysis"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "411": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "415": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
 
   /v1/snapshot:
@@ -824,15 +642,9 @@ type:
           description: the SQLite database
           content:
             application/vnd.sqlite3:
-              schema: {
-    type:
-      string, format : binary}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
+              schema: {type: string, format: binary}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "500": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/import:
@@ -860,12 +672,7 @@ type:
             schema:
               type: object
               properties:
-                mesh: {
-    type:
-      array, items : {
-      type:
-        string, format : binary
-      }}
+                mesh: {type: array, items: {type: string, format: binary}}
                 ids: {type: string, description: one id per line}
                 labels: {type: string, description: one label per line}
       responses:
@@ -873,24 +680,12 @@ type:
           description: the task, just started (Location is /v1/tasks/{task})
           content:
             application/json:
-              schema: {
-    $ref:
-      "#/components/schemas/Task"}
-        "400": {
-    $ref:
-      "#/components/responses/Error"}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
-        "404": {
-    $ref:
-      "#/components/responses/Error"}
-        "413": {
-    $ref:
-      "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/Task"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
 
   /v1/tasks:
@@ -905,15 +700,8 @@ type:
               schema:
                 type: object
                 properties:
-                  tasks: {
-    type:
-      array, items : {
-      $ref:
-        "#/components/schemas/Task"
-      }}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
+                  tasks: {type: array, items: {$ref: "#/components/schemas/Task"}}
+        "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
 
   /v1/tasks/{task}:
@@ -930,18 +718,10 @@ type:
           description: the task
           content:
             application/json:
-              schema: {
-    $ref:
-      "#/components/schemas/Task"}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
-        "404": {
-    $ref:
-      "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/Task"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
     delete:
       tags: [models]
       summary: cancel an import (admin key)
@@ -954,15 +734,9 @@ type:
           description: the task as it ended
           content:
             application/json:
-              schema: {
-    $ref:
-      "#/components/schemas/Task"}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/Task"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /v1/aliases:
@@ -977,15 +751,8 @@ type:
               schema:
                 type: object
                 properties:
-                  aliases: {
-    type:
-      array, items : {
-      $ref:
-        "#/components/schemas/Alias"
-      }}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
+                  aliases: {type: array, items: {$ref: "#/components/schemas/Alias"}}
+        "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
 
   /v1/aliases/{alias}:
@@ -1002,15 +769,9 @@ type:
           description: the alias
           content:
             application/json:
-              schema: {
-    $ref:
-      "#/components/schemas/Alias"}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/Alias"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
     put:
       tags: [aliases]
@@ -1036,44 +797,24 @@ type:
           description: repointed
           content:
             application/json:
-              schema: {
-    $ref:
-      "#/components/schemas/Alias"}
+              schema: {$ref: "#/components/schemas/Alias"}
         "201":
           description: made
           content:
             application/json:
-              schema: {
-    $ref:
-      "#/components/schemas/Alias"}
-        "400": {
-    $ref:
-      "#/components/responses/Error"}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
-        "404": {
-    $ref:
-      "#/components/responses/Error"}
-        "409": {
-    $ref:
-      "#/components/responses/Error"}
+              schema: {$ref: "#/components/schemas/Alias"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
     delete:
       tags: [aliases]
       summary: delete an alias (admin key); its collection stays
       responses:
-        "204": {
-    description:
-      deleted}
-        "401": {
-    $ref:
-      "#/components/responses/Error"}
-        "403": {
-    $ref:
-      "#/components/responses/Error"}
+        "204": {description: deleted}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
 
   /:
@@ -1090,9 +831,7 @@ type:
           description: the page
           content:
             text/html:
-              schema: {
-    type:
-      string}
+              schema: {type: string}
         "404": {$ref: "#/components/responses/Error"}
   /web/{file}:
     parameters:
@@ -1111,9 +850,7 @@ type:
             text/javascript:
               schema: {type: string}
             text/css:
-              schema: {
-    type:
-      string}
+              schema: {type: string}
         "404": {$ref: "#/components/responses/Error"}
 
 components:
@@ -1157,12 +894,7 @@ components:
       name: label
       in: query
       description: only models with one of these labels are ranked (repeatable)
-      schema: {
-    type:
-      array, items : {
-      type:
-        string
-      }}
+      schema: {type: array, items: {type: string}}
       style: form
       explode: true
     payload_filter:
@@ -1173,12 +905,7 @@ components:
         holds `value` are ranked: a string equal to it, or a number, true, false or null written
         so in JSON (filter=price:4 matches 4 and "4"). Objects and arrays match nothing.
         Repeatable: every filter must hold.
-      schema: {
-    type:
-      array, items : {
-      type:
-        string
-      }}
+      schema: {type: array, items: {type: string}}
       style: form
       explode: true
     signatures:
@@ -1284,9 +1011,7 @@ components:
               message: {type: string}
         seconds: {type: number}
         models_per_second: {type: number}
-        eta_seconds: {
-    type:
-      number, nullable : true, description : while running}
+        eta_seconds: {type: number, nullable: true, description: while running}
     Alias:
       type: object
       properties:
@@ -1362,12 +1087,7 @@ components:
               type: array
               description: as the index stores them, equal field for field to a GET's
               items: {$ref: "#/components/schemas/Chart"}
-            timings_ms: {
-    type:
-      object, additionalProperties : {
-      type:
-        number
-      }}
+            timings_ms: {type: object, additionalProperties: {type: number}}
     Repair:
       type: object
       properties:
@@ -1382,12 +1102,7 @@ components:
         arc: {type: integer}
         area_ratio: {type: number}
         f_span_ratio: {type: number}
-        boundary_perimeters: {
-    type:
-      array, items : {
-      type:
-        number
-      }}
+        boundary_perimeters: {type: array, items: {type: number}}
         face_count: {type: integer}
         euler_characteristic: {type: integer}
         signature: {type: array, items: {type: number}, minItems: 64, maxItems: 64}
@@ -1428,30 +1143,10 @@ components:
         positions[3v..3v+2]; face_charts[t] is the chart holding the triangle's mean f (a
         triangle crossed by a chart boundary is split there in the analysis, not here).
       properties:
-        positions: {
-    type:
-      array, items : {
-      type:
-        number
-      }}
-        triangles: {
-    type:
-      array, items : {
-      type:
-        integer
-      }}
-        face_charts: {
-    type:
-      array, items : {
-      type:
-        integer
-      }}
-        chart_types: {
-    type:
-      array, items : {
-      type:
-        string, enum : [ disk, annulus ]
-      }}
+        positions: {type: array, items: {type: number}}
+        triangles: {type: array, items: {type: integer}}
+        face_charts: {type: array, items: {type: integer}}
+        chart_types: {type: array, items: {type: string, enum: [disk, annulus]}}
     Analysis:
       type: object
       properties:
@@ -1465,12 +1160,7 @@ components:
         repairs:
           type: array
           items: {$ref: "#/components/schemas/Repair"}
-        feature_points: {
-    type:
-      array, items : {
-      type:
-        object
-      }}
+        feature_points: {type: array, items: {type: object}}
         critical_points_before_simplification: {type: integer}
         reeb_graph: {type: object}
         charts:
@@ -1482,9 +1172,4 @@ components:
           description: |
             the smallest non-zero Laplace-Beltrami eigenvalues of the analysed mesh scaled to unit
             area, ascending (as many as the collection's eigenvalues setting; none for 0)
-        timings_ms: {
-    type:
-      object, additionalProperties : {
-      type:
-        number
-      }}
+        timings_ms: {type: object, additionalProperties: {type: number}}

@@ -296,7 +296,8 @@ TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatch
       ASSERT_TRUE(chart["nodes"].is_array()) << chart.dump();  // stored since schema 7
       EXPECT_EQ(chart["nodes"].size(), 2u);
     }
-    ASSERT_FALSE(result["matches"].empty()) << id;
+    // The nearest contains the part somewhere; a far one may match nothing (all left over).
+    if (&result == &answer["results"][0]) EXPECT_FALSE(result["matches"].empty()) << id;
     for (const json& m : result["matches"])
       EXPECT_TRUE(chart_ids.count(m["model_chart"].get<int>())) << m.dump() << " of " << id;
   }

@@ -134,14 +134,20 @@ TEST(ModelDistance, ContainmentFreesTheRestOfTheModelNotTheRestOfTheQuery) {
   const ChartSet piece{{chart(7, 0.9f, 0.6f)}, {chart(8, 2.0f, 0.4f)}};
   EXPECT_DOUBLE_EQ(model_distance(piece, whole, partial).distance, 0);
   EXPECT_GT(model_distance(piece, whole, global).distance, 0.25);  // two disks left over
-  // The query's own extra disk (area 0.3) costs its share: price 1 x 0.3.
+  // The query's own extra disk (area 0.3) costs its share at the partial price: 0.05 x 0.3.
   const ChartSet more{{chart(7, 0.9f, 0.3f), chart(9, 0.9f, 0.3f)}, {chart(8, 2.0f, 0.4f)}};
   const ChartSet two_disks{{chart(0, 0.9f, 0.2f)}, {chart(3, 2.0f, 0.4f)}};
-  EXPECT_NEAR(model_distance(more, two_disks, partial).distance, 0.3, 1e-6);
-  // A pair costs |0.9 - 0.5| x the query chart's area 0.6, whatever the model chart's area.
+  EXPECT_NEAR(model_distance(more, two_disks, partial).distance, 0.3 * kPartialUnmatchedPrice,
+              1e-6);
+  // A pair costs |0.9 - 0.5| x the query chart's area 0.6, whatever the model chart's area (at a
+  // price that makes the pair worth it).
+  ModelDistanceOptions dear = partial;
+  dear.unmatched_price = 1;
   const ChartSet one{{chart(7, 0.9f, 0.6f)}, {}};
   const ChartSet other{{chart(0, 0.5f, 0.01f), chart(1, 3.0f, 0.5f)}, {}};
-  EXPECT_NEAR(model_distance(one, other, partial).distance, 0.4 * 0.6, 1e-6);
+  EXPECT_NEAR(model_distance(one, other, dear).distance, 0.4 * 0.6, 1e-6);
+  // At the partial price the pair costs more than leaving the chart over: 0.05 x 0.6.
+  EXPECT_NEAR(model_distance(one, other, partial).distance, kPartialUnmatchedPrice * 0.6, 1e-6);
 }
 
 }  // namespace
