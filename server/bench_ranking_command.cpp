@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <random>
 
@@ -124,6 +125,40 @@ int mismatches(const std::vector<ChartSet>& real, const std::vector<ChartSet>& m
   return differ;
 }
 
+// The sub-graph matching's cost per model as the part's chart count grows: every part against
+// the real models once each on one thread, the median over the parts of each count (of all the
+// query's charts, before those over its cut are left out).
+void print_cost_by_chart_count(const std::vector<ChartSet>& parts,
+                               const std::vector<ChartSet>& real,
+                               const ModelDistanceOptions& options) {
+  const SampleScale scale = sample_scale(options.metric);
+  const auto models = queries(real, scale);
+  std::map<std::size_t, std::vector<double>> by_count;
+  for (const ChartSet& part : queries(parts, scale)) {
+    ModelMatcher matcher(options);
+    constexpr int kRounds = 20;
+    const auto start = std::chrono::steady_clock::now();
+    double sink = 0;
+    for (int r = 0; r < kRounds; ++r)
+      for (const ChartSet& m : models) sink += matcher.distance(part, m);
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+            .count() /
+        double(kRounds * models.size());
+    if (sink >= 0) by_count[part.size()].push_back(us);
+  }
+  std::size_t model_charts = 0;
+  for (const ChartSet& m : models) model_charts += m.size();
+  std::printf(
+      "\nsub-graph matching, one part against one model (models of %.1f charts on average), one "
+      "thread:\n\n| part's charts | parts | median µs a model |\n|---:|---:|---:|\n",
+      double(model_charts) / double(models.size()));
+  for (auto& [count, us] : by_count) {
+    std::sort(us.begin(), us.end());
+    std::printf("| %zu | %zu | %.2f |\n", count, us.size(), us[us.size() / 2]);
+  }
+}
+
 std::optional<int> parse_bench_ranking_arguments(int argc, char** argv,
                                                  BenchRankingArguments& args) {
   CommandApp app("bench-ranking", "Ranking time against 106, 1,000 and 10,000 models.");
@@ -187,6 +222,7 @@ int run_bench_ranking(const BenchRankingArguments& args) {
       "median of %d queries (the %s in turn), top 10 with their matches, query charts already "
       "computed\n",
       runs, parts.empty() ? "real sets" : "parts, partial mode,");
+  if (!parts.empty()) print_cost_by_chart_count(parts, real, o);
   return failed == 0 ? 0 : 1;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -265,9 +266,21 @@ std::string source_stem(const std::string& part) {
   return part.substr(0, part.rfind("-part"));
 }
 
-PartScores score_parts(const std::vector<EvaluatedModel>& parts,
+// reebdex cut-parts names part K of a source SOURCE-partK.off and cuts it at 20, 30 or 40 % of
+// the diameter in turn: its radius in percent.
+int cut_percent(const std::string& part) {
+  const std::size_t at = part.rfind("-part");
+  const int k = at == std::string::npos ? 0 : std::atoi(part.c_str() + at + 5);
+  return 20 + 10 * (k % 3);
+}
+
+// `radius_percent` 0: every part; else those cut at that radius.
+PartScores score_parts(const std::vector<EvaluatedModel>& all_parts,
                        const std::vector<EvaluatedModel>& models,
-                       const ModelDistanceOptions& options, int threads) {
+                       const ModelDistanceOptions& options, int threads, int radius_percent = 0) {
+  std::vector<EvaluatedModel> parts;
+  for (const EvaluatedModel& p : all_parts)
+    if (radius_percent == 0 || cut_percent(p.file) == radius_percent) parts.push_back(p);
   std::vector<ChartSet> sets;
   for (const auto& m : models) sets.push_back(m.charts);
   std::vector<PartScores> each(parts.size());
@@ -328,6 +341,17 @@ int run_parts_eval(const EvalArguments& args, const std::vector<EvaluatedModel>&
     const PartScores s = score_parts(parts, models, options, args.threads);
     std::printf("| %s | %s | %s | %s |\n", name.c_str(), percent(s.nearest).c_str(),
                 percent(s.first_tier).c_str(), percent(s.precision_at_10).c_str());
+  }
+  if (args.mode != "partial") return 0;
+  std::printf(
+      "\n| partial mode, parts cut at | parts | NN | 1st tier | precision at 10 |\n"
+      "|---|---:|---:|---:|---:|\n");
+  for (int radius : {20, 30, 40}) {
+    const PartScores s = score_parts(parts, models, modes[1].second, args.threads, radius);
+    if (s.parts == 0) continue;
+    std::printf("| %d %% of the diameter | %zu | %s | %s | %s |\n", radius, s.parts,
+                percent(s.nearest).c_str(), percent(s.first_tier).c_str(),
+                percent(s.precision_at_10).c_str());
   }
   return 0;
 }
