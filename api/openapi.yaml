@@ -1100,6 +1100,13 @@ components:
         id: {type: integer}
         type: {type: string, enum: [disk, annulus]}
         arc: {type: integer}
+        nodes:
+          type: array
+          nullable: true
+          items: {type: integer}
+          description: |
+            the Reeb graph nodes the chart's arc runs between (charts sharing one touch, which
+            partial search reads); null for a model stored before schema 7, until a reindex
         area_ratio: {type: number}
         f_span_ratio: {type: number}
         boundary_perimeters: {type: array, items: {type: number}}

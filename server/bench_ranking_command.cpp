@@ -56,9 +56,11 @@ ChartSet rescaled(ChartSet s, SampleScale scale, Factor&& factor) {
       Signature samples = c.samples;
       for (float& x : samples) x *= factor();
       const int lower = c.lower_node, upper = c.upper_node;
+      const bool over_cut = c.over_cut;
       c = chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, samples, scale);
       c.lower_node = lower;
       c.upper_node = upper;
+      c.over_cut = over_cut;
     }
   return s;
 }

@@ -26,8 +26,6 @@ struct CutPartsArguments {
   int min_triangles = 200;  // smaller cuts (a ball that caught a sliver) are not kept
 };
 
-constexpr double kRadiusFractions[] = {0.2, 0.3, 0.4};  // of the geodesic diameter, in turn
-
 std::optional<int> parse_cut_parts_arguments(int argc, char** argv, CutPartsArguments& args) {
   CommandApp app("cut-parts",
                  "Open parts (geodesic balls around feature points) cut out of labelled meshes.");
@@ -54,7 +52,7 @@ std::vector<std::pair<std::string, TriangleMesh>> parts_of(const std::string& fi
     const int centre = features.vertices[std::size_t(k)];
     const int centres[] = {centre};
     solver.distances(centres, distance);
-    const double radius = kRadiusFractions[k % 3] * features.diameter;
+    const double radius = kPartRadiusFractions[k % 3] * features.diameter;
     TriangleMesh part = cut_part(mesh, distance, centre, radius);
     if (part.triangle_count() >= args.min_triangles)
       out.emplace_back(stem + "-part" + std::to_string(k) + ".off", std::move(part));

@@ -3,6 +3,7 @@
 // labelled set, in the paper's table format.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "api/json_text.h"
 #include "core/base/parallel_for.h"
 #include "core/drawing/precision_recall_svg.h"
+#include "core/evaluation/part_cutting.h"
 #include "core/evaluation/retrieval_metrics.h"
 #include "core/matching/chart_set.h"
 #include "core/matching/ranking.h"
@@ -266,12 +268,12 @@ std::string source_stem(const std::string& part) {
   return part.substr(0, part.rfind("-part"));
 }
 
-// reebdex cut-parts names part K of a source SOURCE-partK.off and cuts it at 20, 30 or 40 % of
-// the diameter in turn: its radius in percent.
+// reebdex cut-parts names part K of a source SOURCE-partK.off and cuts it at
+// kPartRadiusFractions[K % 3] of the diameter: its radius in percent.
 int cut_percent(const std::string& part) {
   const std::size_t at = part.rfind("-part");
   const int k = at == std::string::npos ? 0 : std::atoi(part.c_str() + at + 5);
-  return 20 + 10 * (k % 3);
+  return int(std::lround(100 * kPartRadiusFractions[k % 3]));
 }
 
 // `radius_percent` 0: every part; else those cut at that radius.
@@ -335,7 +337,7 @@ int run_parts_eval(const EvalArguments& args, const std::vector<EvaluatedModel>&
     modes.emplace_back("partial", partial_options(settings.distance));
     ModelDistanceOptions assignment = partial_options(settings.distance);
     assignment.subgraph = false;
-    modes.emplace_back("partial, assignment only", assignment);
+    modes.emplace_back("partial, the plain assignment", assignment);
   }
   for (const auto& [name, options] : modes) {
     const PartScores s = score_parts(parts, models, options, args.threads);

@@ -9,6 +9,10 @@
 
 namespace reebdex {
 
+// The radii reebdex cut-parts cuts part k of a mesh at, as fractions of its geodesic diameter:
+// kPartRadiusFractions[k % 3].
+constexpr double kPartRadiusFractions[] = {0.2, 0.3, 0.4};
+
 // The triangles whose three corners are within `radius` of `centre` by `distance` (geodesic
 // distances from centre, one a vertex), the piece of them that holds centre (triangles joined by
 // an edge), their vertices renumbered. Empty when no triangle qualifies.

@@ -48,10 +48,12 @@ struct ModelDistanceOptions {
   double spectral_weight = 0.95;  // w of fused_distance, chosen on the development sets
   // Partial similarity (docs/matching.md): how well the model contains the query. A pair costs
   // its distance weighted by the query chart's area alone, the query's left-over charts their
-  // share of the query, the model's left-over charts nothing (the rest of the model is free).
+  // unmatched cost (the price times their share of the query), the model's left-over charts
+  // nothing (the rest of the model is free).
   bool containment = false;
   // With containment: the sub-graph matching of core/matching/part_matcher.h (matched model
-  // charts touching as the query's do, tips compared as pieces). Off: the plain assignment.
+  // charts touching as the query's do, tips compared as pieces, charts over a cut left out; it
+  // never normalises by chart counts). Off: the plain assignment, every chart in it.
   bool subgraph = true;
 };
 

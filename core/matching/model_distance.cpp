@@ -44,6 +44,7 @@ double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartM
 
 ModelDistanceOptions partial_options(ModelDistanceOptions options) {
   options.containment = true;
+  options.subgraph = true;
   options.method = RankingMethod::rcu;
   options.unmatched = UnmatchedCost::constant;
   options.unmatched_price = kPartialUnmatchedPrice;

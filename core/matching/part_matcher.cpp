@@ -69,7 +69,7 @@ void PartMatcher::prepare_query(const ChartSet& query) {
   GroupedCharts charts = grouped(query, true);
   if (area_of(charts) < kLeastShareAwayFromCut * area_of(grouped(query, false)))
     charts = grouped(query, false);
-  query_nodes_ = has_nodes(query);
+  query_has_nodes_ = has_nodes(query);
   const std::size_t n = charts.charts.size();
   std::vector<int> by_area(n);
   std::iota(by_area.begin(), by_area.end(), 0);
@@ -105,7 +105,7 @@ void PartMatcher::collect_model(const ChartSet& model) {
   GroupedCharts charts = grouped(model, false);
   model_.swap(charts.charts);
   model_group_.swap(charts.groups);
-  adjacency_ = query_nodes_ && has_nodes(model);
+  use_adjacency_ = query_has_nodes_ && has_nodes(model);
 }
 
 // A query tip's disk against the model's tip disks as a piece of one; other disks against any
@@ -162,7 +162,7 @@ void PartMatcher::place_candidates() {
 // Model chart j may take the chart at `position` if it touches the model charts of every
 // earlier, matched query chart that touches this one.
 bool PartMatcher::allowed(std::size_t position, int model_chart) const {
-  if (!adjacency_) return true;
+  if (!use_adjacency_) return true;
   for (int e : earlier_neighbours_[position]) {
     const int other = current_[e];
     if (other >= 0 && !charts_touch(*model_[model_chart], *model_[other])) return false;

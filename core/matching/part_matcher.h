@@ -69,11 +69,11 @@ class PartMatcher {
   std::vector<const ChartDescriptor*> query_;
   std::vector<ChartGroup> query_group_;
   std::vector<std::vector<int>> earlier_neighbours_;
-  bool query_nodes_ = false;
+  bool query_has_nodes_ = false;
   // The model, per call.
   std::vector<const ChartDescriptor*> model_;
   std::vector<ChartGroup> model_group_;
-  bool adjacency_ = true;
+  bool use_adjacency_ = true;
   std::vector<double> cost_;                  // query position x model chart
   std::vector<double> price_;                 // a query chart left over, per position
   std::vector<std::vector<int>> candidates_;  // per position: model charts, cheapest first

@@ -34,7 +34,7 @@ std::array<SampleLookup, kPieceScales> make_lookups() {
   return out;
 }
 
-// Constant tables, made once.
+// Constant tables, made once: every pair of every ranking reads them, and they depend on nothing.
 const std::array<SampleLookup, kPieceScales>& lookups() {
   static const std::array<SampleLookup, kPieceScales> tables = make_lookups();
   return tables;

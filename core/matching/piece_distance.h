@@ -12,9 +12,9 @@
 
 namespace reebdex {
 
-// The ratios tried: 2^(k/4) from 1/16 to 1. A piece is never longer than its whole: allowing
-// t up to 2 (the piece running on past the whole's end, its samples there at a price) ranked
-// TOSCA's parts worse (NN 17.7 % against 21.6 %, README, Parts).
+// The ratios tried: 2^(k/4) from 1/16 to 1. A piece is never longer than its whole: the range
+// 1/8 to 2 before (the piece running on past the whole's end, its samples there at a price)
+// ranked TOSCA's parts worse (NN 17.7 % against 21.6 %, README, Parts).
 constexpr int kPieceScales = 17;
 
 // min over t of the mean, over the piece's 64 samples, of |piece(rho) - whole(rho t)| (whole's

@@ -90,6 +90,12 @@ std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query, const Cha
 std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages& models, int k,
                                      const ModelDistanceOptions& options, int threads,
                                      RankingWork* work, std::span<const std::uint8_t> admitted) {
+  // The sub-graph matching has no bound but 0 (DistanceBound): every model would be refined, in
+  // batches; the exhaustive scan is the same answer without them.
+  if (options.containment && options.subgraph) {
+    if (work) *work = {models.size(), models.size()};
+    return rank_models_exhaustive(query, models, k, options, threads, admitted);
+  }
   const int workers = thread_count(threads, models.size());
   std::vector<double> bound(models.size());
   in_parallel(models.size(), workers, [&](std::size_t begin, std::size_t end) {

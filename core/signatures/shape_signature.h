@@ -78,7 +78,9 @@ struct ShapeSignature {
 //
 // `cuts` are the caps of a part's cut holes (a partial search's query): feature points within 1.5
 // radii of a cap's centre are not tips of the shape but ends of the cut, and are dropped (unless
-// fewer than two would be left), and the charts over a cap are marked `over_cut`.
+// fewer than two would be left; FeaturePoints::vertices then need not start with the diameter's
+// ends, which diameter_start and diameter_end still name), and the charts over a cap are marked
+// `over_cut`.
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
                                                const SignatureOptions& options = {},
                                                const AnalysisDeadline& deadline = {},

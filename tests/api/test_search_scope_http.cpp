@@ -263,9 +263,10 @@ std::string open_part(const std::string& name) {
 }
 
 // ?mode=partial: the open part is analysed as one (its cut capped, not wrapped or refused), the
-// answer says the mode, and every result's matches name real charts of that model, whose nodes
-// the model's charts show; stored models' charts touch as their nodes say. ?mode= of another
-// value is refused; similar takes the mode too.
+// answer says the mode, the nearest model is of the part's class (its source, cat0, is in the
+// collection) and matches it somewhere, and every result's matches name real charts of that
+// model, whose stored charts show their nodes. ?mode= of another value is refused; similar takes
+// the mode too.
 TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatched) {
   auto daemon = start();
   auto c = client(*daemon);
@@ -284,6 +285,7 @@ TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatch
   }
   EXPECT_TRUE(capped) << answer["query"].dump();
   ASSERT_EQ(answer["results"].size(), 5u);
+  EXPECT_EQ(answer["results"][0]["label"], "cat") << answer["results"].dump();
   for (const json& result : answer["results"]) {
     const std::string id = result["id"];
     auto charts = c->Get("/v1/collections/tosca/models/" + id, bearer(kSearchKey));
@@ -297,7 +299,9 @@ TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatch
       EXPECT_EQ(chart["nodes"].size(), 2u);
     }
     // The nearest contains the part somewhere; a far one may match nothing (all left over).
-    if (&result == &answer["results"][0]) EXPECT_FALSE(result["matches"].empty()) << id;
+    if (&result == &answer["results"][0]) {
+      EXPECT_FALSE(result["matches"].empty()) << id;
+    }
     for (const json& m : result["matches"])
       EXPECT_TRUE(chart_ids.count(m["model_chart"].get<int>())) << m.dump() << " of " << id;
   }

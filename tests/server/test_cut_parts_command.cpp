@@ -6,9 +6,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "core/matching/distance_options.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "support/command_run.h"
 
@@ -62,8 +64,10 @@ TEST(CutPartsCommand, PartsAreOpenLabelledAfterTheirSourceAndRankedInBothModes) 
   EXPECT_NE(eval.out.find("| global | "), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("| partial | "), std::string::npos) << eval.out;
 
-  // `reebdex search --mode partial` with a part: analysed as one (capped, not refused), ranked by
-  // containment, each result naming the model charts it matched. The default stays global.
+  // `reebdex search --mode partial` with a part: analysed as one (capped, not refused) and ranked
+  // by containment: no distance above the partial price (the whole part left over costs 0.05 of
+  // its area, 1), the nearest matching some chart; globally the same part is far from everything
+  // (the models' other charts cost their area). The default stays global.
   const std::string db = (dir / "index.db").string();
   ASSERT_EQ(run_reebdex("index --db " + db + " --collection c --labels " +
                         (dir / "labels.csv").string() + " " + (dir / "wholes").string())
@@ -71,14 +75,20 @@ TEST(CutPartsCommand, PartsAreOpenLabelledAfterTheirSourceAndRankedInBothModes) 
             0);
   const std::string part = (dir / "parts" / "dog0-part1.off").string();
   const auto partial =
-      run_reebdex("search --db " + db + " --collection c --mode partial --json " + "-k 2 " + part);
+      run_reebdex("search --db " + db + " --collection c --mode partial --json -k 4 " + part);
   ASSERT_EQ(partial.exit_code, 0) << partial.out;
-  EXPECT_NE(partial.out.find("\"mode\":\"partial\""), std::string::npos) << partial.out;
-  EXPECT_NE(partial.out.find("\"model_chart\""), std::string::npos) << partial.out;
-  const auto global = run_reebdex("search --db " + db + " --collection c --json -k 2 " + part);
+  const nlohmann::json contained = nlohmann::json::parse(partial.out);
+  EXPECT_EQ(contained["mode"], "partial");
+  ASSERT_EQ(contained["results"].size(), 4u);
+  EXPECT_FALSE(contained["results"][0]["matches"].empty()) << partial.out;
+  for (const nlohmann::json& r : contained["results"])
+    EXPECT_LE(r["distance"].get<double>(), reebdex::kPartialUnmatchedPrice + 1e-9) << partial.out;
+  const auto global = run_reebdex("search --db " + db + " --collection c --json -k 4 " + part);
   ASSERT_EQ(global.exit_code, 0) << global.out;
-  EXPECT_NE(global.out.find("\"mode\":\"global\""), std::string::npos) << global.out;
-  EXPECT_NE(global.out, partial.out);
+  const nlohmann::json whole = nlohmann::json::parse(global.out);
+  EXPECT_EQ(whole["mode"], "global");
+  for (const nlohmann::json& r : whole["results"])
+    EXPECT_GT(r["distance"].get<double>(), 10 * reebdex::kPartialUnmatchedPrice) << global.out;
   const auto bad = run_reebdex("search --db " + db + " --collection c --mode part " + part);
   EXPECT_NE(bad.exit_code, 0);
   fs::remove_all(dir);

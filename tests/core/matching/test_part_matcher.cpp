@@ -171,11 +171,22 @@ TEST(PartMatcher, ALargeQueryStaysWithinItsBudgetAndIsRepeatable) {
     query.annuli.push_back(with_nodes(flat_chart(i, 1.0f + 0.01f * float(i % 5), 0.04f), i, i + 1));
   for (int j = 0; j < 40; ++j)
     model.annuli.push_back(with_nodes(flat_chart(j, 1.0f + 0.01f * float(j % 3)), j, j + 1));
-  const ModelDistance first = model_distance(query, model, partial());
-  const ModelDistance again = model_distance(query, model, partial());
+  ModelMatcher matcher(partial());  // one matcher, as a ranking thread keeps it
+  const ModelDistance first = matcher.distance_with_matches(query, model);
+  const ModelDistance again = matcher.distance_with_matches(query, model);
   EXPECT_DOUBLE_EQ(first.distance, again.distance);
-  EXPECT_EQ(first.matches.size(), again.matches.size());
-  EXPECT_LT(first.distance, 1.0);  // better than leaving the whole query over
+  ASSERT_EQ(first.matches.size(), again.matches.size());
+  for (std::size_t i = 0; i < first.matches.size(); ++i)
+    EXPECT_EQ(first.matches[i].model_chart, again.matches[i].model_chart);
+  // Far better than leaving the whole query over (24 x 0.04 x the price): every chart has a model
+  // chart within 0.02 of it, and the chain of touching charts can follow the model's chain.
+  EXPECT_LT(first.distance, 0.5 * 24 * 0.04 * kPartialUnmatchedPrice);
+  EXPECT_GE(first.matches.size(), 12u);
+  // Another query between, then this one again: the matcher's tables are the query's own.
+  ChartSet other;
+  other.annuli = {flat_chart(0, 5.0f, 1.0f)};
+  EXPECT_NEAR(matcher.distance(other, model), kPartialUnmatchedPrice, 1e-6);
+  EXPECT_DOUBLE_EQ(matcher.distance(query, model), first.distance);
 }
 
 }  // namespace

@@ -175,8 +175,9 @@ TEST(MeshAnalysis, APartIsCappedAndItsCutIsNotTakenForATip) {
     for (const ReebChart& c : a->signature.charts) {
       over_cut += c.over_cut;
       const ReebNode& lower = a->signature.reeb_graph.nodes[std::size_t(c.lower_node)];
-      if (c.type == ChartType::disk && lower.kind == CriticalKind::minimum)
+      if (c.type == ChartType::disk && lower.kind == CriticalKind::minimum) {
         EXPECT_EQ(c.over_cut, bool(at_cut[std::size_t(lower.vertex)])) << "chart " << c.id;
+      }
     }
     EXPECT_GE(over_cut, 1);
     EXPECT_LT(over_cut, int(a->signature.charts.size()));
