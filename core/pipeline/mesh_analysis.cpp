@@ -23,12 +23,8 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
       .count();
 }
 
-// The widest caps, at most kMaxCuts, in the scaled mesh's units: each costs a geodesic run, and a
-// part is cut in a few places (a file of thousands of small holes is a scan's gaps, not cuts).
-std::vector<HoleCap> widest_cuts(std::vector<HoleCap> caps, int exponent) {
-  std::stable_sort(caps.begin(), caps.end(),
-                   [](const HoleCap& a, const HoleCap& b) { return a.radius > b.radius; });
-  if (caps.size() > kMaxCuts) caps.resize(kMaxCuts);
+// The caps in the scaled mesh's units.
+std::vector<HoleCap> scaled_cuts(std::vector<HoleCap> caps, int exponent) {
   for (HoleCap& c : caps) c.radius = std::ldexp(c.radius, exponent);
   return caps;
 }
@@ -167,7 +163,7 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
   }
   out.spectrum_in_parallel = beside.joinable();
   const std::vector<HoleCap> cuts = options.holes_are_cuts && !out.wrap
-                                        ? widest_cuts(out.clean.caps, exponent)
+                                        ? scaled_cuts(widest_cuts(out.clean.caps), exponent)
                                         : std::vector<HoleCap>{};
   auto signature =
       compute_shape_signature(mesh, out.clean.genus, options.signature, options.deadline, cuts);
@@ -191,6 +187,13 @@ Result<MeshAnalysis> analyse_mesh_file(const std::string& path, const AnalysisOp
   read.deadline = &options.deadline;
   auto soup = read_mesh_file(path, read);
   return analyse_read(std::move(soup), elapsed_ms(start), options);
+}
+
+std::vector<HoleCap> widest_cuts(std::vector<HoleCap> caps) {
+  std::stable_sort(caps.begin(), caps.end(),
+                   [](const HoleCap& a, const HoleCap& b) { return a.radius > b.radius; });
+  if (caps.size() > kMaxCuts) caps.resize(kMaxCuts);
+  return caps;
 }
 
 AnalysisOptions part_analysis_options(AnalysisOptions options) {

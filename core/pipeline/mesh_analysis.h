@@ -60,6 +60,10 @@ struct MeshAnalysis {
 
 // The most holes of a part read as its cuts (the widest).
 constexpr std::size_t kMaxCuts = 16;
+// The kMaxCuts widest caps, widest first (ties in the given order): each costs a geodesic run,
+// and a part is cut in a few places (a file of thousands of small holes is a scan's gaps, not
+// cuts).
+std::vector<HoleCap> widest_cuts(std::vector<HoleCap> caps);
 
 // How a query of a partial search is analysed (docs/matching.md, Partial similarity): a part is
 // open where it was cut, so every hole is capped, however large, rather than wrapped or refused.

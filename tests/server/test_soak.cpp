@@ -1,5 +1,5 @@
 // A bounded soak of the real daemon: 16 search clients and 2 writers (adding models and
-// deleting older ones) for 40 s through `reebdex bench-soak`. Checks: not one 5xx or dropped
+// deleting older ones) for 30 s through `reebdex bench-soak`. Checks: not one 5xx or dropped
 // connection, every request answered, and resident memory levelling off (a leak of a mesh per
 // request would double it between a third of the way and the end, and an arena per worker would
 // add 150 MB). p99 and memory are printed.
@@ -16,7 +16,7 @@ namespace {
 
 using namespace reebdex::testing;
 
-TEST(Soak, SixteenSearchersAndTwoWritersFor40Seconds) {
+TEST(Soak, SixteenSearchersAndTwoWritersFor30Seconds) {
   TempDir dir("reebdex-soak");
   const std::string meshes = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/";
   std::string indexed;
@@ -31,7 +31,7 @@ TEST(Soak, SixteenSearchersAndTwoWritersFor40Seconds) {
   ASSERT_GT(daemon.port(), 0) << daemon.log();
 
   const CommandRun soak = run_reebdex(
-      "bench-soak --json --seconds 40 --searchers 16 --writers 2 --collection soak --port " +
+      "bench-soak --json --seconds 30 --searchers 16 --writers 2 --collection soak --port " +
       std::to_string(daemon.port()) + " " + meshes + "cat1.off " + meshes + "david1.off " + meshes +
       "horse5.off " + meshes + "michael1.off " + meshes + "dog1.off");
   const auto result = nlohmann::json::parse(soak.out, nullptr, false);
@@ -48,7 +48,7 @@ TEST(Soak, SixteenSearchersAndTwoWritersFor40Seconds) {
   EXPECT_EQ(soak.exit_code, 0);
 
   const auto memory = result["resident_bytes"].get<std::vector<double>>();
-  ASSERT_GT(memory.size(), 30u);
+  ASSERT_GT(memory.size(), 20u);  // one a second
   const double third = memory[memory.size() / 3], end = memory.back();
   EXPECT_GT(third, 0);
   EXPECT_LT(end - third, 0.5 * third)

@@ -185,5 +185,33 @@ TEST(MeshAnalysis, APartIsCappedAndItsCutIsNotTakenForATip) {
   EXPECT_GE(dropped, 1);  // at least one part had enough tips for its cut's end to be dropped
 }
 
+// Only the widest 16 holes of a part are read as cuts (each costs a geodesic run: 33,000 small
+// holes once took 10.6 s to analyse against 0.46 s globally), widest first, ties in order; a
+// sphere with 25 holes punched is still analysed as a part, every hole capped.
+TEST(MeshAnalysis, APartReadsOnlyItsWidestHolesAsCuts) {
+  std::vector<HoleCap> caps;
+  for (int i = 0; i < 40; ++i) caps.push_back({i, double((i * 7) % 20)});  // radii 0..19, twice
+  const std::vector<HoleCap> cuts = widest_cuts(caps);
+  ASSERT_EQ(cuts.size(), kMaxCuts);
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    EXPECT_GE(cuts[i].radius, 12.0);  // the 16 widest of radii 19, 19, 18, 18, ..., 12, 12
+    if (i == 0) continue;
+    EXPECT_GE(cuts[i - 1].radius, cuts[i].radius);
+    if (cuts[i - 1].radius == cuts[i].radius) {
+      EXPECT_LT(cuts[i - 1].centre, cuts[i].centre);
+    }
+  }
+  EXPECT_EQ(widest_cuts({{3, 1.0}}).size(), 1u);
+
+  TriangleMesh sphere = shapes::icosphere(3);
+  std::vector<Triangle> kept;
+  for (std::size_t t = 0; t < sphere.triangles.size(); ++t)
+    if (t % 32 != 5) kept.push_back(sphere.triangles[t]);  // 40 triangles out: 25 holes
+  sphere.triangles = kept;
+  auto a = analyse_mesh_bytes(off_text(sphere), MeshFormat::off, part_analysis_options({}));
+  ASSERT_TRUE(a) << a.error().message;
+  EXPECT_GT(a->clean.caps.size(), kMaxCuts);  // every hole capped, more than are read as cuts
+}
+
 }  // namespace
 }  // namespace reebdex
