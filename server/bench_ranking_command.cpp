@@ -55,12 +55,11 @@ ChartSet rescaled(ChartSet s, SampleScale scale, Factor&& factor) {
     for (ChartDescriptor& c : *charts) {
       Signature samples = c.samples;
       for (float& x : samples) x *= factor();
-      const int lower = c.lower_node, upper = c.upper_node;
-      const bool over_cut = c.over_cut;
-      c = chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, samples, scale);
-      c.lower_node = lower;
-      c.upper_node = upper;
-      c.over_cut = over_cut;
+      // Only the samples (and their blocks) change: nodes and cut marks stay the chart's.
+      const ChartDescriptor fresh =
+          chart_descriptor(c.chart_id, c.area_ratio, c.f_span_ratio, samples, scale);
+      c.samples = fresh.samples;
+      c.blocks = fresh.blocks;
     }
   return s;
 }

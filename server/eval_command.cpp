@@ -276,13 +276,10 @@ int cut_percent(const std::string& part) {
   return int(std::lround(100 * kPartRadiusFractions[k % 3]));
 }
 
-// `radius_percent` 0: every part; else those cut at that radius.
-PartScores score_parts(const std::vector<EvaluatedModel>& all_parts,
-                       const std::vector<EvaluatedModel>& models,
-                       const ModelDistanceOptions& options, int threads, int radius_percent = 0) {
-  std::vector<EvaluatedModel> parts;
-  for (const EvaluatedModel& p : all_parts)
-    if (radius_percent == 0 || cut_percent(p.file) == radius_percent) parts.push_back(p);
+// Each part's scores, in the parts' order.
+std::vector<PartScores> score_each_part(const std::vector<EvaluatedModel>& parts,
+                                        const std::vector<EvaluatedModel>& models,
+                                        const ModelDistanceOptions& options, int threads) {
   std::vector<ChartSet> sets;
   for (const auto& m : models) sets.push_back(m.charts);
   std::vector<PartScores> each(parts.size());
@@ -305,13 +302,23 @@ PartScores score_parts(const std::vector<EvaluatedModel>& all_parts,
     };
     each[i] = {hits(1), relevant ? hits(relevant) / double(relevant) : 0, hits(10) / 10, 1};
   });
+  return each;
+}
+
+// The mean scores of the parts cut at `radius_percent` (0: of every part).
+PartScores mean_scores(const std::vector<PartScores>& each,
+                       const std::vector<EvaluatedModel>& parts, int radius_percent = 0) {
+  std::vector<const PartScores*> chosen;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (radius_percent == 0 || cut_percent(parts[i].file) == radius_percent)
+      chosen.push_back(&each[i]);
   PartScores mean;
-  for (const PartScores& p : each) {
-    mean.nearest += p.nearest / double(each.size());
-    mean.first_tier += p.first_tier / double(each.size());
-    mean.precision_at_10 += p.precision_at_10 / double(each.size());
+  for (const PartScores* p : chosen) {
+    mean.nearest += p->nearest / double(chosen.size());
+    mean.first_tier += p->first_tier / double(chosen.size());
+    mean.precision_at_10 += p->precision_at_10 / double(chosen.size());
   }
-  mean.parts = each.size();
+  mean.parts = chosen.size();
   return mean;
 }
 
@@ -339,8 +346,10 @@ int run_parts_eval(const EvalArguments& args, const std::vector<EvaluatedModel>&
     assignment.subgraph = false;
     modes.emplace_back("partial, the plain assignment", assignment);
   }
+  std::vector<std::vector<PartScores>> scores;  // per mode, per part
   for (const auto& [name, options] : modes) {
-    const PartScores s = score_parts(parts, models, options, args.threads);
+    scores.push_back(score_each_part(parts, models, options, args.threads));
+    const PartScores s = mean_scores(scores.back(), parts);
     std::printf("| %s | %s | %s | %s |\n", name.c_str(), percent(s.nearest).c_str(),
                 percent(s.first_tier).c_str(), percent(s.precision_at_10).c_str());
   }
@@ -349,7 +358,7 @@ int run_parts_eval(const EvalArguments& args, const std::vector<EvaluatedModel>&
       "\n| partial mode, parts cut at | parts | NN | 1st tier | precision at 10 |\n"
       "|---|---:|---:|---:|---:|\n");
   for (int radius : {20, 30, 40}) {
-    const PartScores s = score_parts(parts, models, modes[1].second, args.threads, radius);
+    const PartScores s = mean_scores(scores[1], parts, radius);
     if (s.parts == 0) continue;
     std::printf("| %d %% of the diameter | %zu | %s | %s | %s |\n", radius, s.parts,
                 percent(s.nearest).c_str(), percent(s.first_tier).c_str(),

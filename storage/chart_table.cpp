@@ -51,6 +51,20 @@ Result<StoredChart> read_chart(const SqliteStatement& row, std::int64_t model_ro
 
 }  // namespace
 
+void bind_chart_columns(SqliteStatement& statement, std::int64_t model_row,
+                        const StoredChart& chart) {
+  statement.bind_int64(1, model_row)
+      .bind_int64(2, chart.chart_index)
+      .bind_int64(3, chart.chart_id)
+      .bind_int64(4, chart.type == ChartType::disk ? 0 : 1)
+      .bind_int64(5, chart.at_minimum ? 1 : 0)
+      .bind_double(6, chart.area_ratio)
+      .bind_double(7, chart.f_span_ratio);
+  bind_optional(statement, 8, chart.perimeter_short);
+  bind_optional(statement, 9, chart.perimeter_long);
+  statement.bind_int64(10, chart.face_count).bind_blob(11, encode_chart_samples(chart.samples));
+}
+
 Result<bool> insert_charts(SqliteConnection& connection, std::int64_t model_row,
                            std::span<const StoredChart> charts) {
   Result<SqliteStatement> insert = connection.prepare(
@@ -60,16 +74,7 @@ Result<bool> insert_charts(SqliteConnection& connection, std::int64_t model_row,
   if (!insert) return insert.error();
   for (const StoredChart& chart : charts) {
     insert->reset();
-    insert->bind_int64(1, model_row)
-        .bind_int64(2, chart.chart_index)
-        .bind_int64(3, chart.chart_id)
-        .bind_int64(4, chart.type == ChartType::disk ? 0 : 1)
-        .bind_int64(5, chart.at_minimum ? 1 : 0)
-        .bind_double(6, chart.area_ratio)
-        .bind_double(7, chart.f_span_ratio);
-    bind_optional(*insert, 8, chart.perimeter_short);
-    bind_optional(*insert, 9, chart.perimeter_long);
-    insert->bind_int64(10, chart.face_count).bind_blob(11, encode_chart_samples(chart.samples));
+    bind_chart_columns(*insert, model_row, chart);
     bind_optional(*insert, 12, chart.lower_node);
     bind_optional(*insert, 13, chart.upper_node);
     Result<bool> done = insert->run();

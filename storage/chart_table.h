@@ -11,6 +11,12 @@
 
 namespace reebdex {
 
+// Binds ?1..?11 to the columns every schema version's charts table has, in its order (model_id,
+// chart_index, chart_id, type, at_minimum, area_ratio, f_span_ratio, perimeter_short,
+// perimeter_long, face_count, samples): insert_charts' first eleven, and a test's version-1 rows.
+void bind_chart_columns(SqliteStatement& statement, std::int64_t model_row,
+                        const StoredChart& chart);
+
 Result<bool> insert_charts(SqliteConnection& connection, std::int64_t model_row,
                            std::span<const StoredChart> charts);
 Result<bool> delete_charts(SqliteConnection& connection, std::int64_t model_row);

@@ -65,7 +65,7 @@ double DistanceBound::group_bound(std::span<const ChartDescriptor> a,
 double DistanceBound::charts_bound(const ChartSet& query, const ChartSet& model) {
   // The sub-graph matching compares tips as pieces, which the block means do not bound: every
   // model is refined (partial search is an exhaustive scan).
-  if (options_.containment && options_.subgraph) return 0;
+  if (options_.part_matching()) return 0;
   double sum = group_bound(query.annuli, model.annuli);
   if (options_.split_disks_by_extremum) {
     const std::span<const ChartDescriptor> a(query.disks), b(model.disks);

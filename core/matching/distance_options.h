@@ -55,6 +55,9 @@ struct ModelDistanceOptions {
   // charts touching as the query's do, tips compared as pieces, charts over a cut left out; it
   // never normalises by chart counts). Off: the plain assignment, every chart in it.
   bool subgraph = true;
+
+  // Whether a distance is the sub-graph matching's (core/matching/part_matcher.h).
+  bool part_matching() const { return containment && subgraph; }
 };
 
 // The options of a partial search made from a collection's: containment, and the charts alone

@@ -105,7 +105,7 @@ double ModelMatcher::match_type(std::span<const ChartDescriptor> a,
 
 double ModelMatcher::total(const ChartSet& query, const ChartSet& model,
                            std::vector<ChartMatch>* matches) {
-  if (options_.containment && options_.subgraph) return parts_.match(query, model, matches);
+  if (options_.part_matching()) return parts_.match(query, model, matches);
   double sum = match_type(query.annuli, model.annuli, matches);
   if (options_.split_disks_by_extremum) {
     const std::span<const ChartDescriptor> a(query.disks), b(model.disks);

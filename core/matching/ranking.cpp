@@ -92,7 +92,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
                                      RankingWork* work, std::span<const std::uint8_t> admitted) {
   // The sub-graph matching has no bound but 0 (DistanceBound): every model would be refined, in
   // batches; the exhaustive scan is the same answer without them.
-  if (options.containment && options.subgraph) {
+  if (options.part_matching()) {
     if (work) *work = {models.size(), models.size()};
     return rank_models_exhaustive(query, models, k, options, threads, admitted);
   }

@@ -127,8 +127,6 @@ Result<bool> check_chart_topology(const std::vector<ReebChart>& charts, const Re
   return true;
 }
 
-}  // namespace
-
 // The vertices within 1.5 radii of a cut's cap centre: the cut's end, not the shape's.
 std::vector<char> cut_ends(int vertices, const FastMarchingSolver& solver,
                            std::span<const HoleCap> cuts, const AnalysisDeadline& deadline) {
@@ -172,6 +170,8 @@ void mark_charts_over_cuts(ShapeSignature& s, const TriangleMesh& mesh,
       chart.over_cut = false;
   }
 }
+
+}  // namespace
 
 Result<ShapeSignature> compute_shape_signature(const TriangleMesh& mesh, int genus,
                                                const SignatureOptions& options,

@@ -12,7 +12,6 @@
 
 #include "catalog/catalog.h"
 #include "core/matching/spectral_distance.h"
-#include "storage/chart_blob.h"
 #include "storage/chart_table.h"
 #include "storage/model_table.h"
 #include "storage/prepared_model.h"
@@ -34,21 +33,7 @@ void insert_version_1_charts(SqliteConnection& c, std::int64_t model_row,
   ASSERT_TRUE(insert) << insert.error().message;
   for (const StoredChart& chart : charts) {
     insert->reset();
-    insert->bind_int64(1, model_row)
-        .bind_int64(2, chart.chart_index)
-        .bind_int64(3, chart.chart_id)
-        .bind_int64(4, chart.type == ChartType::disk ? 0 : 1)
-        .bind_int64(5, chart.at_minimum ? 1 : 0)
-        .bind_double(6, chart.area_ratio)
-        .bind_double(7, chart.f_span_ratio);
-    for (int i : {8, 9}) {
-      const auto& p = i == 8 ? chart.perimeter_short : chart.perimeter_long;
-      if (p)
-        insert->bind_double(i, *p);
-      else
-        insert->bind_null(i);
-    }
-    insert->bind_int64(10, chart.face_count).bind_blob(11, encode_chart_samples(chart.samples));
+    bind_chart_columns(*insert, model_row, chart);
     ASSERT_TRUE(insert->run());
   }
 }
