@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/json_body.h"
 #include "api/settings_json.h"
 #include "api/url_text.h"
 
@@ -9,19 +10,8 @@ namespace reebdex {
 
 using nlohmann::json;
 
-namespace {
-
-Result<json> json_object(std::string_view body, const char* shape) {
-  json request = json::parse(body, nullptr, /*allow_exceptions=*/false);
-  if (request.is_discarded() || !request.is_object())
-    return make_error("invalid_json", std::string("the body must be a JSON object: ") + shape);
-  return request;
-}
-
-}  // namespace
-
 Result<CollectionRequest> parse_collection_request(std::string_view body) {
-  Result<json> request = json_object(body, "{\"name\": \"...\", \"settings\": {...}}");
+  Result<json> request = parse_json_body(body, "{\"name\": \"...\", \"settings\": {...}}");
   if (!request) return request.error();
   const auto name = request->find("name");
   if (name == request->end() || !name->is_string())
@@ -38,7 +28,7 @@ Result<CollectionRequest> parse_collection_request(std::string_view body) {
 }
 
 Result<SettingTexts> parse_settings_request(std::string_view body) {
-  Result<json> request = json_object(body, "{\"settings\": {...}}");
+  Result<json> request = parse_json_body(body, "{\"settings\": {...}}");
   if (!request) return request.error();
   const auto settings = request->find("settings");
   if (settings == request->end())
@@ -47,7 +37,7 @@ Result<SettingTexts> parse_settings_request(std::string_view body) {
 }
 
 Result<std::string> parse_alias_request(std::string_view body) {
-  Result<json> request = json_object(body, "{\"collection\": \"...\"}");
+  Result<json> request = parse_json_body(body, "{\"collection\": \"...\"}");
   if (!request) return request.error();
   const auto collection = request->find("collection");
   if (collection == request->end() || !collection->is_string())
@@ -60,7 +50,7 @@ Result<SharedPayload> parse_payload_request(std::string_view body) {
   if (json_nesting_depth(body) > kMaxPayloadDepth + 1)
     return make_error("invalid_payload", "a payload may nest arrays and objects at most " +
                                              std::to_string(kMaxPayloadDepth) + " deep");
-  Result<json> request = json_object(body, "{\"payload\": {...}}");
+  Result<json> request = parse_json_body(body, "{\"payload\": {...}}");
   if (!request) return request.error();
   const auto payload = request->find("payload");
   if (payload == request->end() || !(payload->is_object() || payload->is_null()))

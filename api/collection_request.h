@@ -1,7 +1,8 @@
 // The JSON bodies of POST /v1/collections, {"name": "...", "settings": {...}}, of
 // PATCH /v1/collections/{c}, {"settings": {...}}, of PUT /v1/aliases/{a} and of
 // PATCH /v1/collections/{c}/models/{id}, {"payload": {...}}, parsed into what the routes need.
-// Other members are ignored. Never throws, whatever the bytes.
+// Other members are ignored. Never throws, whatever the bytes. Each is parsed by parse_json_body
+// (api/json_body.h): "body_too_large" over 1 MiB, "invalid_json" nested deeper than 64.
 #pragma once
 
 #include <string>

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "api/json_body.h"
 #include "api/routes.h"
 #include "core/base/result.h"
 #include "core/pipeline/mesh_analysis.h"
@@ -35,6 +36,8 @@ struct Call {
     return req.has_param(name) ? req.get_param_value(name) : std::string();
   }
   Result<RequestBody> body() { return body(ctx.limits.body); }
+  // A JSON body, read no further than kMaxJsonBodyBytes (api/json_body.h).
+  Result<RequestBody> json_body() { return body(json_body_limits(ctx.limits.body)); }
   Result<RequestBody> body(const BodyLimits& limits) {
     body_read = true;
     if (!reader) return RequestBody{};

@@ -30,7 +30,7 @@ Result<Reply> get_alias(Call& call) {
 
 // {"collection": "..."}: 201 when the alias is new, 200 when it was repointed.
 Result<Reply> put_alias(Call& call) {
-  Result<RequestBody> body = call.body();
+  Result<RequestBody> body = call.json_body();
   if (!body) return body.error();
   Result<std::string> collection = parse_alias_request(body->bytes);
   if (!collection) return collection.error();

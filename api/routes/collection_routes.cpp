@@ -21,7 +21,7 @@ Result<Reply> list_collections(Call& call) {
 
 // {"name", "settings": {...}}: omitted settings take the daemon's defaults.
 Result<Reply> create_collection(Call& call) {
-  Result<RequestBody> body = call.body();
+  Result<RequestBody> body = call.json_body();
   if (!body) return body.error();
   Result<CollectionRequest> request = parse_collection_request(body->bytes);
   if (!request) return request.error();
@@ -51,7 +51,7 @@ Result<Reply> get_collection(Call& call) {
 
 // {"settings": {...}}: the collection reindexed with these changed (searches go on meanwhile).
 Result<Reply> update_collection(Call& call) {
-  Result<RequestBody> body = call.body();
+  Result<RequestBody> body = call.json_body();
   if (!body) return body.error();
   Result<SettingTexts> changes = parse_settings_request(body->bytes);
   if (!changes) return changes.error();

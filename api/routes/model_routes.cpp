@@ -93,7 +93,7 @@ Result<Reply> get_model(Call& call) {
 
 // {"payload": {...}}: the model's payload replaced, nothing analysed.
 Result<Reply> patch_model(Call& call) {
-  Result<RequestBody> body = call.body();
+  Result<RequestBody> body = call.json_body();
   if (!body) return body.error();
   Result<SharedPayload> payload = parse_payload_request(body->bytes);
   if (!payload) return payload.error();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "api/collection_request.h"
+#include "api/json_body.h"
 
 namespace {
 
@@ -77,6 +78,41 @@ TEST(CollectionRequest, ABadSettingIsInvalidSettingNamingIt) {
 TEST(CollectionRequest, DeepNestingIsAnErrorNotACrash) {
   const std::string deep = "{\"name\": \"a\", \"x\": " + std::string(100'000, '[') + "}";
   EXPECT_EQ(code_of(deep), "invalid_json");
+}
+
+// Every JSON body's parser refuses nesting past kMaxJsonBodyDepth before parsing, naming the
+// limit, and takes one at the limit.
+TEST(CollectionRequest, EveryJsonBodyHasOneDepthLimit) {
+  auto nested = [](int depth) {
+    return "{\"name\": \"a\", \"collection\": \"c\", \"settings\": {}, \"x\": " +
+           std::string(std::size_t(depth - 1), '[') + std::string(std::size_t(depth - 1), ']') + "}";
+  };
+  const std::string too_deep = nested(kMaxJsonBodyDepth + 1);
+  auto error_of = [](const auto& result) { return result ? Error{} : result.error(); };
+  for (const Error& e : {error_of(parse_collection_request(too_deep)),
+                         error_of(parse_settings_request(too_deep)),
+                         error_of(parse_alias_request(too_deep))}) {
+    EXPECT_EQ(e.code, "invalid_json");
+    EXPECT_NE(e.message.find(std::to_string(kMaxJsonBodyDepth)), std::string::npos) << e.message;
+  }
+  EXPECT_TRUE(parse_collection_request(nested(kMaxJsonBodyDepth)));
+  EXPECT_TRUE(parse_alias_request(nested(kMaxJsonBodyDepth)));
+  // A payload's own, smaller limit comes first.
+  const Result<SharedPayload> payload =
+      parse_payload_request("{\"payload\": " + nested(kMaxJsonBodyDepth + 1) + "}");
+  ASSERT_FALSE(payload);
+  EXPECT_EQ(payload.error().code, "invalid_payload");
+}
+
+// Many small values are bounded by the size limit, checked before the parse.
+TEST(CollectionRequest, AJsonBodyOverItsSizeLimitIsRefusedUnparsed) {
+  std::string many = "{\"name\": \"a\", \"x\": [";
+  while (many.size() <= kMaxJsonBodyBytes) many += "0,";
+  many += "0]}";
+  const Result<CollectionRequest> request = parse_collection_request(many);
+  ASSERT_FALSE(request);
+  EXPECT_EQ(request.error().code, "body_too_large");
+  EXPECT_EQ(json_body_limits(BodyLimits{}).max_bytes, kMaxJsonBodyBytes);
 }
 
 }  // namespace
