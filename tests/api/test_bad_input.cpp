@@ -236,7 +236,7 @@ std::vector<Case> refused_cases() {
        "body_too_large"},
       {"json nested 100000 deep",
        post("/v1/collections", nested_json(100000), {{"Content-Type", "application/json"}}), 400,
-       "invalid_name"},
+       "invalid_json"},  // refused for its depth before it is parsed (api/json_body.h)
       {"json not an object", create_collection(json::array({"zoo"})), 400, "invalid_json"},
       {"json truncated", post("/v1/collections", R"({"name": "ab)"), 400, "invalid_json"},
       {"json name not a string", create_collection({{"name", 12}}), 400, "invalid_name"},
