@@ -68,6 +68,15 @@ std::optional<Error> ApiKeys::check(Access access, std::string_view authorizatio
   return make_error("forbidden", "the key is not valid for this route");
 }
 
+bool ApiKeys::recognises(std::string_view authorization_header) const {
+  const std::optional<std::string_view> token = bearer_token(authorization_header);
+  if (!token) return false;
+  const std::string presented = key_digest(*token);
+  const bool admin = digest_matches(presented, admin_digest_);
+  const bool search = digest_matches(presented, search_digest_);
+  return admin || search;
+}
+
 std::optional<std::string_view> bearer_token(std::string_view header) {
   header = trim(header);
   constexpr std::string_view kScheme = "bearer";

@@ -41,6 +41,9 @@ class ApiKeys {
 
   // std::nullopt when the request may go on, else the error to answer with.
   std::optional<Error> check(Access access, std::string_view authorization_header) const;
+  // Whether the header holds one of the keys (admin or search): what tells a client with a key
+  // from one without, for the workers each may hold (api/request_workers.h).
+  bool recognises(std::string_view authorization_header) const;
 
  private:
   std::string admin_digest_, search_digest_;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "api/json_body.h"
@@ -41,7 +42,10 @@ struct Call {
   Result<RequestBody> body(const BodyLimits& limits) {
     body_read = true;
     if (!reader) return RequestBody{};
-    return read_request_body(req, res, *reader, limits);
+    Result<RequestBody> read = read_request_body(req, res, *reader, limits);
+    if (!read)
+      if (std::optional<Error> slow = ctx.body_too_slow()) return *slow;
+    return read;
   }
 };
 

@@ -51,9 +51,12 @@ void run(ApiContext& ctx, const RouteSpec& spec, const httplib::Request& req,
   begin_request();
   t_request.route = &spec;
   Call call{ctx, req, res, reader};
+  bool refused_key = false;
   Result<Reply> reply = [&]() -> Result<Reply> {
-    if (auto refused = ctx.keys.check(spec.access, req.get_header_value("Authorization")))
+    if (auto refused = ctx.keys.check(spec.access, req.get_header_value("Authorization"))) {
+      refused_key = true;
       return *refused;
+    }
     if (target_has_encoded_slash(req.target)) return encoded_slash_error();
     // Before the handler, so before any body is read.
     if (auto unknown = unknown_parameter(spec, req)) return *unknown;
@@ -69,7 +72,11 @@ void run(ApiContext& ctx, const RouteSpec& spec, const httplib::Request& req,
       return make_error("internal_error", "an unexpected error occurred");
     }
   }();
-  if (reader && !call.body_read) {
+  if (refused_key && reader) {
+    // Not read at the client's pace: the connection closes once the answer is sent (a moment
+    // of what the client still sends is dropped then, api/waiting_connections.h).
+    res.set_header("Connection", "close");
+  } else if (reader && !call.body_read) {
     try {
       drain_request_body(req, res, *reader, ctx.limits.body);
     } catch (const std::exception&) {
@@ -218,6 +225,12 @@ void install_routes(httplib::Server& server, ApiContext& ctx) {
         res.set_header("Connection", "close");
         return R::Handled;
       }
+    }
+    // No route takes the body: cpp-httplib would read all of it before answering 404.
+    if (declares_body(req) && !find_route(req.method, req.path)) {
+      answer_unrouted(ctx, req, res, 404);
+      res.set_header("Connection", "close");
+      return R::Handled;
     }
     // A Content-Length so large that reading it only to drop it is not worth it: answer now
     // and let the connection close. (Smaller excesses are read and dropped by cpp-httplib, so

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -57,6 +58,9 @@ struct ApiContext {
   // Whether the client of the request this thread serves has closed its connection: the
   // analysis is then abandoned (checked about every millisecond of its work, so it must be cheap).
   std::function<bool()> client_gone = [] { return false; };
+  // request_timeout when the body of the request this thread serves came too slowly and its
+  // reading was given up (api/http_server.h), so that its answer says so.
+  std::function<std::optional<Error>()> body_too_slow = [] { return std::optional<Error>(); };
   // The import tasks (POST .../import), storing through `catalog`; stopped before the index
   // closes.
   std::unique_ptr<ImportTasks> imports;

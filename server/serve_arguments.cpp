@@ -81,6 +81,8 @@ const char* kServeNotes =
     "Keys also come from REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is\n"
     "open and the daemon only listens on a loopback address. Port 0 picks a free port. Analyses\n"
     "are capped by --max-analyses and each stopped after --max-analysis-seconds with a 503.\n"
+    "Requests without a key hold at most --unauthenticated-threads; a body arriving slower than\n"
+    "--min-body-rate after --read-timeout is answered 408.\n"
     "--cors-origin names the origins of pages elsewhere that may call the API from a browser\n"
     "(e.g. https://app.example.org); writes from a page of any other origin are refused.\n"
     "The settings are those of the collections the daemon creates.";
@@ -94,7 +96,7 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
   CommandApp app("serve", "The HTTP daemon: the API of README over an index file.");
   app.footer(kServeNotes);
   add_required(app, "--db", args.db, "FILE", "the index file (created if missing)");
-  std::string listen = "127.0.0.1:8080", max_body = "64m", origins;
+  std::string listen = "127.0.0.1:8080", max_body = "64m", min_body_rate = "10k", origins;
   app.add_option("--listen", listen, "the address to listen on")
       ->capture_default_str()
       ->type_name("HOST:PORT")
@@ -105,6 +107,8 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                    "seconds a connection may wait for a request's next bytes");
   add_whole_number(app, "--write-timeout", args.write_timeout, 1, kMaxCount,
                    "seconds an answer may wait for the client to read");
+  add_whole_number(app, "--unauthenticated-threads", args.unauthenticated_threads, 0, 100'000,
+                   "of the threads, those requests without a key may hold (0: threads/8, >= 2)");
   add_whole_number(app, "--keep-alive-requests", args.keep_alive_requests, 1, kMaxCount,
                    "requests served on one connection");
   add_whole_number(app, "--keep-alive-timeout", args.keep_alive_timeout, 1, kMaxCount,
@@ -116,6 +120,12 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
   add_whole_number(app, "--max-analysis-seconds", args.max_analysis_seconds, 0, kMaxCount,
                    "an analysis running longer is stopped with a 503 (0: never)");
   app.add_option("--max-body", max_body, "the largest request body")
+      ->capture_default_str()
+      ->type_name("BYTES[k|m|g]")
+      ->check(accepting([](const std::string& t) { return bool(parse_bytes(t)); },
+                        "a byte count above 0, optionally with k, m or g"));
+  app.add_option("--min-body-rate", min_body_rate,
+                 "bytes a second a body (sent or received) must average after the timeout")
       ->capture_default_str()
       ->type_name("BYTES[k|m|g]")
       ->check(accepting([](const std::string& t) { return bool(parse_bytes(t)); },
@@ -134,6 +144,7 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   args.listen = *parse_listen(listen);
   args.max_body = *parse_bytes(max_body);
+  args.min_body_rate = *parse_bytes(min_body_rate);
   if (!origins.empty()) args.cors_origins = *parse_origins(origins);
   return std::nullopt;
 }

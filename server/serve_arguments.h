@@ -25,6 +25,12 @@ struct ServeArguments {
   long threads = 128;
   long read_timeout = 10, write_timeout = 10;  // seconds
   long keep_alive_requests = 1, keep_alive_timeout = 2;
+  // Of the threads, the most that requests without a key (on a daemon with keys) hold at once;
+  // 0: threads / 8, at least 2. Past it they are answered 503 at once.
+  long unauthenticated_threads = 0;
+  // Bodies both ways (requests read, answers written) must average this many bytes a second
+  // once the read (write) timeout has passed: a real uplink far exceeds it, a trickle is cut.
+  std::size_t min_body_rate = std::size_t(10) << 10;
   long max_analyses = 0, ranking_threads = 0;  // set to the core count by the parser
   // The largest mesh the caps let in (2M vertices) takes 15-20 s alone on this project's 2-core
   // VM and about twice that with another analysis beside it: 60 s lets every mesh under the caps

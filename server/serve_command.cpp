@@ -93,11 +93,14 @@ int run_serve(const ServeArguments& args) {
   context.web_root = args.web_root;
   context.origins.loopback_hosts_only = !keys.any();
   context.client_gone = serving_client_gone;  // api/http_server: the connection being served
+  context.body_too_slow = serving_body_too_slow;
   context.origins.cors_origins = args.cors_origins;
 
   HttpServer server;
   const std::size_t pool = std::size_t(args.threads);
-  server.new_task_queue = [pool] { return new httplib::ThreadPool(pool); };
+  server.serving.workers = pool;
+  server.serving.unauthenticated_workers = std::size_t(args.unauthenticated_threads);
+  server.serving.min_bytes_per_second = args.min_body_rate;
   server.set_read_timeout(args.read_timeout, 0);
   server.set_write_timeout(args.write_timeout, 0);
   server.set_keep_alive_max_count(std::size_t(args.keep_alive_requests));

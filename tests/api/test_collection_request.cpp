@@ -85,13 +85,14 @@ TEST(CollectionRequest, DeepNestingIsAnErrorNotACrash) {
 TEST(CollectionRequest, EveryJsonBodyHasOneDepthLimit) {
   auto nested = [](int depth) {
     return "{\"name\": \"a\", \"collection\": \"c\", \"settings\": {}, \"x\": " +
-           std::string(std::size_t(depth - 1), '[') + std::string(std::size_t(depth - 1), ']') + "}";
+           std::string(std::size_t(depth - 1), '[') + std::string(std::size_t(depth - 1), ']') +
+           "}";
   };
   const std::string too_deep = nested(kMaxJsonBodyDepth + 1);
   auto error_of = [](const auto& result) { return result ? Error{} : result.error(); };
-  for (const Error& e : {error_of(parse_collection_request(too_deep)),
-                         error_of(parse_settings_request(too_deep)),
-                         error_of(parse_alias_request(too_deep))}) {
+  for (const Error& e :
+       {error_of(parse_collection_request(too_deep)), error_of(parse_settings_request(too_deep)),
+        error_of(parse_alias_request(too_deep))}) {
     EXPECT_EQ(e.code, "invalid_json");
     EXPECT_NE(e.message.find(std::to_string(kMaxJsonBodyDepth)), std::string::npos) << e.message;
   }
