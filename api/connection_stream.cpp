@@ -1,7 +1,9 @@
 #include "api/connection_stream.h"
 
+#include <linux/sockios.h>
 #include <netdb.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 
 #include <algorithm>
@@ -72,7 +74,12 @@ bool ConnectionStream::is_readable() const {
 }
 
 bool ConnectionStream::is_writable() const {
-  const int ms = wait_ms(pace_.write_timeout_ms, written_ ? answering_ : Clock::now(), written_);
+  // What the client has taken: bytes written less those still queued in the kernel unacknowledged
+  // (which may be megabytes, all accepted by the first write).
+  int queued = 0;
+  if (::ioctl(sock_, SIOCOUTQ, &queued) != 0 || queued < 0) queued = 0;
+  const std::uint64_t taken = written_ - std::min<std::uint64_t>(written_, std::uint64_t(queued));
+  const int ms = wait_ms(pace_.write_timeout_ms, written_ ? answering_ : Clock::now(), taken);
   const int ready = wait_for(sock_, POLLOUT, ms);
   if (ready == 0) too_slow_ = true;
   return ready > 0;
