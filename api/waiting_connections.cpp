@@ -80,6 +80,7 @@ void WaitingConnections::stop() {
 
 void WaitingConnections::run() {
   std::vector<epoll_event> events(256);
+  Clock::time_point expired = Clock::now();
   while (true) {
     const int n = ::epoll_wait(epoll_, events.data(), int(events.size()), kTickMs);
     for (int i = 0; i < n; ++i) {
@@ -95,7 +96,11 @@ void WaitingConnections::run() {
       std::lock_guard lock(mutex_);
       if (stopped_) break;
     }
-    expire(Clock::now());
+    // Every tick, not after every event: the scan is over all the connections held.
+    if (const auto now = Clock::now(); now - expired >= std::chrono::milliseconds(kTickMs)) {
+      expire(now);
+      expired = now;
+    }
   }
   take_handovers();  // closed: stopped_ is set, so none comes after these
   while (!held_.empty()) close_held(held_.begin()->first);
