@@ -85,13 +85,14 @@ TEST(HeldConnections, FiftyIdleOrSlowConnectionsDoNotDelayASearch) {
   EXPECT_GT(held_ms, 0) << daemon.log();
   EXPECT_LT(held_ms, 1000) << "a search waited behind held connections";
 
-  // Past the keep-alive timeout the idle sockets are closed; the slow ones are still held
-  // (each byte restarts the read timeout), and a search still gets through.
+  // Past the keep-alive timeout the idle sockets are closed; the slow ones are still held (their
+  // heads have --read-timeout, 10 s, to end), and a search still gets through.
   std::this_thread::sleep_for(std::chrono::seconds(3));
   const double later_ms = timed_search(daemon.port(), query);
   EXPECT_GT(later_ms, 0) << daemon.log();
   EXPECT_LT(later_ms, 1000);
-  // The premise: the slow clients still hold their workers, the idle ones were let go.
+  // The premise: the slow clients are still connected (waiting for their heads on the
+  // connections' thread, api/waiting_connections.h, not on workers), the idle ones were let go.
   for (const auto& s : slow) EXPECT_FALSE(s->closed_by_server());
   for (int fd : idle) {
     char byte;
