@@ -13,7 +13,8 @@ namespace reebdex {
 namespace {
 
 constexpr int kLingerMs = 500;
-constexpr std::size_t kMaxDropped = std::size_t(1) << 20;
+// As much as a refused body is drained (BodyLimits::drain_bytes), but only for kLingerMs.
+constexpr std::size_t kMaxDropped = std::size_t(8) << 20;
 constexpr int kTickMs = 50;  // deadlines are checked this often at least
 
 void close_socket(int fd) {

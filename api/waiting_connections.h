@@ -53,7 +53,7 @@ class WaitingConnections {
   // all of it); closed at once when requests_left is 0 or the thread has stopped.
   void wait_for_head(int fd, std::string received, std::size_t requests_left);
   // From any thread: send `answer` (may be empty), stop sending, and read and drop what the
-  // client still sends, 1 MiB or 500 ms at most, before closing: closing with unread bytes would
+  // client still sends, 8 MiB or 500 ms at most, before closing: closing with unread bytes would
   // reset the connection, and the client might lose the answer.
   void answer_and_close(int fd, std::string answer);
   // Closes every connection held and ends the thread; what is handed over later is closed.
