@@ -345,4 +345,30 @@ TEST(SlowBodies, DeepOrHugeJsonBodiesAreRefusedWithoutMemory) {
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
 
+// A kept-alive connection left idle between requests waits without a worker: on a daemon of one
+// thread, another client is served at once.
+TEST(SlowBodies, AnIdleKeptAliveConnectionHoldsNoWorker) {
+  TempDir dir("reebdex-slow");
+  auto daemon = start_daemon(
+      dir, {"--threads", "1", "--keep-alive-requests", "10", "--keep-alive-timeout", "20"});
+  const int idle = connect_to(daemon->port());
+  const std::string request =
+      "GET /v1/collections HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+      "Authorization: Bearer " +
+      kAdminKey + "\r\n\r\n";
+  ::send(idle, request.data(), request.size(), MSG_NOSIGNAL);
+  const RawResponse first = read_response(idle, milliseconds(3000));
+  ASSERT_EQ(first.status, 200) << first.head;
+  EXPECT_EQ(first.head.find("Connection: close"), std::string::npos) << first.head;
+  const auto t0 = Clock::now();
+  const RawResponse other = raw_exchange(daemon->port(), request, milliseconds(5000));
+  EXPECT_EQ(other.status, 200);
+  EXPECT_LT(ms_since(t0), 1000) << "a request waited behind an idle kept-alive connection";
+  // The idle connection is still served afterwards.
+  ::send(idle, request.data(), request.size(), MSG_NOSIGNAL);
+  EXPECT_EQ(read_response(idle, milliseconds(3000)).status, 200);
+  ::close(idle);
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+}
+
 }  // namespace
