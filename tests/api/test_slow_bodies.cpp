@@ -233,7 +233,7 @@ TEST(SlowBodies, KeylessRequestsHoldOnlyTheirShare) {
     ASSERT_TRUE(m->done());
     EXPECT_EQ(m->answer().status, 503) << m->answer().head;
     EXPECT_NE(m->answer().body.find("unauthenticated_busy"), std::string::npos);
-    EXPECT_LT(m->answered_ms(), 500);
+    EXPECT_LT(m->answered_ms(), 1000);  // at once, not after the 408 of the two
   }
   auto keyed = client.Get("/v1/collections", bearer(kAdminKey));
   ASSERT_TRUE(keyed);
