@@ -29,9 +29,9 @@ find_package(PNG REQUIRED)  # the models' thumbnails (core/drawing/png_bytes.cpp
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(CLI11 2.1 CONFIG REQUIRED)  # the command line of the reebdex executable
-# Asset formats (glTF/GLB with Draco, 3MF, Collada, FBX), read in a child process (core/reading).
+# Asset formats (glTF/GLB with Draco, 3MF, Collada, FBX), read in the reader process (reader/).
 find_package(assimp 5.2 CONFIG REQUIRED)
-# 3MF (core/reading), in the same child process: Assimp 5.2 crashes on real 3MF files. Its
+# 3MF (core/reading), in the same reader process: Assimp 5.2 crashes on real 3MF files. Its
 # pkg-config file asks for libzip, which the library does not need: found directly.
 find_library(LIB3MF_LIBRARY 3MF REQUIRED)
 find_path(LIB3MF_INCLUDE_DIR Model/COM/NMR_DLLInterfaces.h PATH_SUFFIXES lib3mf REQUIRED)
@@ -50,6 +50,8 @@ find_package(spectra 1.0 CONFIG REQUIRED)
 # package has neither a CMake nor a pkg-config file.
 find_library(LIBCSV_LIBRARY NAMES libcsv.a csv REQUIRED)  # static: nothing to install to run
 find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
+# The reader process's system call filter (reader/reader_sandbox.cpp).
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -68,6 +70,22 @@ endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
                       ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra PNG::PNG)
+
+# Where the daemon looks for the reader last (core/reading/reader_location.h): the build's own,
+# for the test executables in build/tests/. On this one file only: the rest of core keeps its
+# flags (and its ccache entries).
+set_source_files_properties(core/reading/reader_location.cpp PROPERTIES COMPILE_DEFINITIONS
+                            REEBDEX_BUILD_READER="$<TARGET_FILE:reebdex-reader>")
+
+# reader/: the reebdex-reader executable, in which Assimp and lib3mf parse the asset formats, one
+# fresh process per read, sandboxed (core/reading/reader_process.h, reader/reader_sandbox.h).
+# Beside the reebdex executable, where the daemon looks for it.
+file(GLOB REEBDEX_READER_SOURCES CONFIGURE_DEPENDS reader/*.cpp)
+add_executable(reebdex-reader ${REEBDEX_READER_SOURCES})
+target_link_libraries(reebdex-reader PRIVATE reebdex_core PkgConfig::SECCOMP)
+# Each read starts it: only the libraries the parse calls are loaded (not OpenVDB's, TBB's, ...).
+target_link_options(reebdex-reader PRIVATE -Wl,--as-needed)
+set_target_properties(reebdex-reader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # storage/: the SQLite index and the in-memory snapshot. No HTTP.
 file(GLOB_RECURSE REEBDEX_STORAGE_SOURCES CONFIGURE_DEPENDS storage/*.cpp)
@@ -113,6 +131,7 @@ list(REMOVE_ITEM REEBDEX_SERVER_SOURCES ${REEBDEX_COMMAND_FILES_SOURCES})
 add_executable(reebdex ${REEBDEX_SERVER_SOURCES})
 target_link_libraries(reebdex PRIVATE reebdex_command_files reebdex_api reebdex_catalog
                       reebdex_storage CLI11::CLI11)
+add_dependencies(reebdex reebdex-reader)  # it reads the asset formats through it
 # The commands are argument parsing and printing around calls into the libraries (-O3): -O1 builds
 # them in about two thirds of the time, and what they time (bench, eval) is library code.
 target_compile_options(reebdex PRIVATE -O1)

@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 79> kTable{{
+constexpr std::array<CodeStatus, 80> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -89,6 +89,8 @@ constexpr std::array<CodeStatus, 79> kTable{{
     {"analysis_cancelled", 499},
     // The server's side.
     {"internal_error", 500},
+    // The asset formats' reader executable is not installed (core/reading/reader_location.h).
+    {"reader_missing", 500},
     {"transfer_encoding_unsupported", 501},
     {"io_error", 500},
     {"storage_error", 500},

@@ -972,7 +972,8 @@ components:
         spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
         reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
-        triangles); 500 internal_error, io_error, storage_error, storage_corrupt, model_damaged;
+        triangles); 500 internal_error, reader_missing (the reader of the asset formats, reebdex-reader,
+        is not installed beside the daemon), io_error, storage_error, storage_corrupt, model_damaged;
         501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, imports_busy (four imports running), reindex_contended,
         analysis_timeout (the analysis ran longer than --max-analysis-seconds);
         505 http_version_not_supported; 507 storage_full. (An analysis whose client has gone

@@ -17,6 +17,7 @@
 #include "api/auth.h"
 #include "api/routes.h"
 #include "api/snapshot_copies.h"
+#include "core/reading/reader_location.h"
 #include "server/commands.h"
 #include "server/opening_report.h"
 #include "server/serve_arguments.h"
@@ -44,6 +45,11 @@ int run_serve(const ServeArguments& args) {
   for (const auto* key : {&admin_key, &search_key})
     if (!*key) return usage_error(key->error().message);
   const ApiKeys keys(*admin_key, *search_key);
+  // Every upload of an asset format would fail without it: said once, before serving anything.
+  if (const Result<std::string> reader = find_reader(); !reader) {
+    std::fprintf(stderr, "reebdex serve: %s\n", reader.error().message.c_str());
+    return 1;
+  }
   if (!keys.any()) {
     if (!is_loopback_address(listen.host))
       return usage_error(

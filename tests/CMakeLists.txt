@@ -36,6 +36,7 @@ foreach(test_file ${REEBDEX_TEST_FILES})
   target_compile_options(${test_name} PRIVATE -O0)
   target_link_libraries(${test_name} PRIVATE reebdex_test_support reebdex_api reebdex_storage
                         GTest::gtest_main)
+  add_dependencies(${test_name} reebdex-reader)  # any read of an asset format runs it
   target_compile_definitions(${test_name} PRIVATE
       REEBDEX_SHARED_DIR="${REEBDEX_SHARED_DIR}"
       REEBDEX_CGAL_MESHES_DIR="${REEBDEX_CGAL_MESHES_DIR}"

@@ -1,7 +1,7 @@
-// The child process's side of reading glTF/GLB, 3MF, Collada and FBX: Assimp parses the bytes
+// The reader process's side of reading glTF/GLB, 3MF, Collada and FBX: Assimp parses the bytes
 // (lib3mf a 3MF, threemf_import.h) and every triangle of every mesh the node tree places is
-// collected, with the node transforms applied. Runs only inside run_in_child (asset_reader.cpp):
-// Assimp is never trusted with hostile bytes in the daemon's own process.
+// collected, with the node transforms applied. Runs only in the reader process (reader/main.cpp,
+// and the fuzz target): Assimp is never trusted with hostile bytes in the daemon's own process.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +21,7 @@ struct AssetGeometry {
   std::uint64_t lines = 0;               // line segments left out
 };
 
-// Errors: "mesh_parse_error" (Assimp's message), "mesh_reader_limit" (the child's memory limit),
+// Errors: "mesh_parse_error" (Assimp's message), "mesh_reader_limit" (the reader's memory limit),
 // "mesh_empty" (no meshes), "mesh_no_faces" (only points and lines), "mesh_too_many_vertices",
 // "mesh_too_many_faces" (counted before anything is copied).
 Result<AssetGeometry> import_asset(std::string_view bytes, MeshFormat format,

@@ -7,15 +7,15 @@
 #include <string>
 
 #include "core/reading/asset_import.h"
-#include "core/reading/contained_child.h"
 #include "core/reading/gltf_buffers.h"
 #include "core/reading/mesh_readers.h"
+#include "core/reading/reader_process.h"
 
 namespace reebdex {
 namespace {
 
-// The child's answer: a kind byte, then either the counts and arrays, or the error's code and
-// message (lengths first). Native byte order: both ends are the same program.
+// The reader's answer: a kind byte, then either the counts and arrays, or the error's code and
+// message (lengths first). Native byte order: both ends are built from this file, together.
 enum : char { kGeometry = 0, kError = 1 };
 constexpr std::size_t kCountsBytes = 4 * sizeof(std::uint64_t);
 constexpr std::size_t kMaxTextBytes = 1 << 16;
@@ -141,11 +141,23 @@ Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
   }
   ChildLimits limits;
   limits.max_answer_bytes = answer_cap(options);
-  Result<std::string> answer = run_in_child(
-      [&] { return encode(import_asset(bytes, format, options.max_vertices, options.max_faces)); },
-      limits, options.deadline);
+  ReaderCommand command;
+  command.task = "read";
+  command.format = mesh_format_name(format);
+  command.max_vertices = options.max_vertices;
+  command.max_faces = options.max_faces;
+  Result<std::string> answer = run_reader(command, bytes, limits, options.deadline);
   if (!answer) return answer.error();
   return decode(*answer, options);
+}
+
+std::string asset_answer(std::string_view bytes, MeshFormat format, std::uint64_t max_vertices,
+                         std::uint64_t max_faces) {
+  return encode(import_asset(bytes, format, max_vertices, max_faces));
+}
+
+Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options) {
+  return decode(answer, options);
 }
 
 }  // namespace reebdex

@@ -1,15 +1,20 @@
 // Reading glTF/GLB (with Draco), Collada and FBX through Assimp and 3MF through lib3mf,
-// contained: the library runs in a forked child process with limited memory and CPU time
-// (contained_child.h), so that a crash, a hang or an allocation without end on hostile bytes is an
-// error value here. Only triangles are kept (strips and fans triangulated, node transforms
-// applied); points and lines are left out and reported in PolygonSoup::reading_repairs
+// contained: the library runs in the reader process (reebdex-reader, started fresh for each read,
+// with limited memory and CPU time and no file system, network or new process: reader_process.h),
+// so that a crash, a hang, an allocation without end or an out-of-bounds read on hostile bytes is
+// an error value here and never touches the daemon's memory. Only triangles are kept (strips and
+// fans triangulated, node transforms applied); points and lines are left out and reported in
+// PolygonSoup::reading_repairs
 // ("ignored_points_and_lines").
 //
 // Error codes: those of read_mesh, and "mesh_no_faces" (only points and lines),
 // "mesh_buffer_missing" (a .gltf whose buffers are separate files), "mesh_reader_crashed",
-// "mesh_reader_limit", "analysis_timeout", "analysis_cancelled".
+// "mesh_reader_limit", "analysis_timeout", "analysis_cancelled", "reader_missing" (the reader
+// executable is not installed).
 #pragma once
 
+#include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "core/base/result.h"
@@ -22,5 +27,14 @@ namespace reebdex {
 // buffers data: URIs, see gltf_buffers.h).
 Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
                                const ReadOptions& options);
+
+// The reader process's side (reader/main.cpp): parses `bytes` in THIS process (import_asset) and
+// encodes the answer that read_asset decodes. Never called in the daemon.
+std::string asset_answer(std::string_view bytes, MeshFormat format, std::uint64_t max_vertices,
+                         std::uint64_t max_faces);
+
+// What read_asset makes of an answer: the counts checked against `options`' caps and the
+// answer's length before anything is allocated (also the fuzz target's, in one process).
+Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options);
 
 }  // namespace reebdex

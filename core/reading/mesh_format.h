@@ -5,8 +5,8 @@
 
 namespace reebdex {
 
-// off..stl are read by reebdex's own parsers; gltf..fbx ("asset formats") by Assimp in a child
-// process (asset_reader.h).
+// off..stl are read by reebdex's own parsers; gltf..fbx ("asset formats") by Assimp or lib3mf in
+// the reader process (asset_reader.h).
 enum class MeshFormat { off, obj, ply, stl, gltf, glb, threemf, dae, fbx, unknown };
 
 // From a file name, a path or a bare extension, case-insensitively: "x/y.OFF", ".off" and "off"
@@ -24,7 +24,8 @@ const char* mesh_format_name(MeshFormat format);
 // ("Kaydara FBX Binary", "; FBX"). MeshFormat::unknown if none fits.
 MeshFormat sniff_mesh_format(std::string_view bytes);
 
-// Whether Assimp reads the format (in a child process) rather than reebdex's own parsers.
+// Whether Assimp or lib3mf reads the format (in the reader process) rather than reebdex's own
+// parsers.
 bool is_asset_format(MeshFormat format);
 
 }  // namespace reebdex

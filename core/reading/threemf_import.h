@@ -1,7 +1,7 @@
-// The child process's side of reading 3MF: lib3mf 1.8 parses the package and every mesh object
+// The reader process's side of reading 3MF: lib3mf 1.8 parses the package and every mesh object
 // the build items place (through components, at any depth up to 32) is collected with its
 // transforms applied. Chosen over Assimp's 3MF importer, which crashes on real files
-// (docs/choices.md, Asset formats). Runs only inside run_in_child, like import_asset.
+// (docs/choices.md, Asset formats). Runs only in the reader process, like import_asset.
 #pragma once
 
 #include <cstddef>

@@ -49,6 +49,8 @@ TEST(ErrorStatus, AnalysisLimitsHaveTheirStatuses) {
 // formats' refusals of well-formed files are 422.
 TEST(ErrorStatus, AssetReaderCodesHaveTheirStatuses) {
   EXPECT_EQ(http_status_for("mesh_reader_crashed"), 400);
+  // The reader executable missing is the server's fault, never the file's.
+  EXPECT_EQ(http_status_for("reader_missing"), 500);
   for (const char* code : {"mesh_no_faces", "mesh_buffer_missing", "mesh_reader_limit"})
     EXPECT_EQ(http_status_for(code), 422) << code;
 }
