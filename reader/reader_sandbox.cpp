@@ -73,21 +73,23 @@ std::optional<std::string> read_input(std::uint64_t bytes) {
   return input;
 }
 
-// What the parse may call, from strace of the reader on the test set's glTF, GLB, 3MF, DAE and
-// FBX files and on the fuzz corpus (docs/pipeline.md, Reading):
-// - memory: brk, mmap, munmap, mremap, mprotect, madvise (malloc, vectors, lib3mf's zip buffers);
-// - futex: locks of libstdc++ and Assimp (single-threaded, but glibc's locks still call it when
-//   contended, and std::call_once);
+// What the parse may call: what strace saw the reader call after the filter's place on every
+// glTF, GLB, 3MF, Collada and FBX file of the formats test set and of the fuzz corpus, and what
+// glibc's own failure paths need (docs/pipeline.md, Reading):
+// - memory: brk, mmap, munmap (seen), mremap, mprotect, madvise (malloc's large reallocs,
+//   trimming and arenas);
+// - futex (seen: libstdc++'s locks and call_once);
 // - write on descriptors 1 (stdout, now /dev/null), 2 (/dev/null) and 3 (the answer) only;
-// - exit, exit_group, rt_sigreturn; rt_sigprocmask, getpid, gettid and tgkill on itself only
-//   (abort(), so that a failed assertion in a library is a SIGABRT rather than a SIGSYS);
-// - clock_gettime, gettimeofday (timing in Assimp's logger and lib3mf, when not in the vDSO);
-// - getrandom (libstdc++'s random_device and hash seeds).
+// - exit, exit_group, rt_sigreturn; rt_sigprocmask and tgkill on itself only (abort() and raise():
+//   a failed assertion in a library is a SIGABRT rather than a SIGSYS);
+// - getpid, gettid, getppid, getuid, getrandom (seen: lib3mf's UUIDs, through libuuid, which
+//   seeds from them); clock_gettime, gettimeofday (when not answered by the vDSO).
 // Denied with EACCES, so that a library asked to open something reports an error: open,
-// openat, openat2, creat, stat-like calls (stat, lstat, newfstatat, statx, access, faccessat,
-// faccessat2, readlink, readlinkat), socket, socketpair, connect. fstat of an own descriptor is
-// allowed (stdio asks it of stdout). Anything else (execve, fork, clone, ptrace, kill, bind,
-// ioctl, ...) kills the process with SIGSYS: no new process, no debugger, no network.
+// openat (seen: a glTF's buffer file, lib3mf's localtime() reading /etc/localtime), openat2,
+// creat, the stat-like calls (stat, lstat, newfstatat, statx, access, faccessat, faccessat2,
+// readlink, readlinkat), socket, socketpair, connect. Anything else (execve, fork, clone,
+// ptrace, kill, bind, ioctl, ...) kills the process with SIGSYS: no new process, no debugger,
+// no network, no descriptor made.
 bool install_syscall_filter() {
   std::unique_ptr<void, FilterReleaser> filter(seccomp_init(SCMP_ACT_KILL_PROCESS));
   if (!filter) return false;
@@ -98,7 +100,7 @@ bool install_syscall_filter() {
            SCMP_SYS(madvise), SCMP_SYS(futex), SCMP_SYS(exit), SCMP_SYS(exit_group),
            SCMP_SYS(rt_sigreturn), SCMP_SYS(rt_sigprocmask), SCMP_SYS(getpid), SCMP_SYS(gettid),
            SCMP_SYS(clock_gettime), SCMP_SYS(gettimeofday), SCMP_SYS(getrandom), SCMP_SYS(getuid),
-           SCMP_SYS(getppid), SCMP_SYS(fstat)}) &&
+           SCMP_SYS(getppid)}) &&
       add(f, SCMP_ACT_ERRNO(EACCES),
           {SCMP_SYS(open), SCMP_SYS(openat), SCMP_SYS(openat2), SCMP_SYS(creat), SCMP_SYS(stat),
            SCMP_SYS(lstat), SCMP_SYS(newfstatat), SCMP_SYS(statx), SCMP_SYS(access),
