@@ -16,8 +16,10 @@ RUN cmake -G Ninja -S . -B build -DCMAKE_BUILD_TYPE=Release -DREEBDEX_BUILD_TEST
 RUN --mount=type=secret,id=ca,required=false \
     if [ -f /run/secrets/ca ]; then export NODE_EXTRA_CA_CERTS=/run/secrets/ca; fi \
     && bash scripts/build-web
-# The packages owning every library the binary links, for the runtime stage to install.
-RUN bash docker/runtime-packages build/reebdex > build/runtime-packages && cat build/runtime-packages
+# The packages owning every library the binaries link, for the runtime stage to install: the
+# daemon's, and the asset formats' reader's (Assimp, lib3mf, libseccomp), which it runs.
+RUN { bash docker/runtime-packages build/reebdex && bash docker/runtime-packages build/reebdex-reader; } \
+    | sort -u > build/runtime-packages && cat build/runtime-packages
 
 FROM debian:bookworm
 COPY --from=build /src/build/runtime-packages /usr/local/share/reebdex/runtime-packages
@@ -27,9 +29,11 @@ RUN apt-get update -qq \
     && rm -rf /var/lib/apt/lists/* \
     && useradd --system --create-home --home-dir /var/lib/reebdex reebdex
 COPY --from=build /src/build/reebdex /usr/local/bin/reebdex
+# Beside the daemon, where it looks for it (core/reading/reader_location.h).
+COPY --from=build /src/build/reebdex-reader /usr/local/bin/reebdex-reader
 COPY --from=build /src/build/web /usr/local/share/reebdex/web
 # Fails the build if a library is still missing.
-RUN ! ldd /usr/local/bin/reebdex | grep "not found"
+RUN ! ldd /usr/local/bin/reebdex /usr/local/bin/reebdex-reader | grep "not found"
 USER reebdex
 VOLUME /var/lib/reebdex
 EXPOSE 8080

@@ -90,6 +90,10 @@ class ReaderSession {
         input_(input),
         limits_(limits),
         deadline_(deadline) {}
+  // Reaped on every way out, an exception included (an answer too large for this process).
+  ~ReaderSession() { (void)stop(Error{}); }
+  ReaderSession(const ReaderSession&) = delete;
+  ReaderSession& operator=(const ReaderSession&) = delete;
 
   Result<std::string> run() {
     const auto give_up_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -173,8 +177,7 @@ class ReaderSession {
 
   Result<std::string> finish(Drained how) {
     if (how == Drained::whole && !too_long_) {
-      kill(pid_, SIGKILL);  // it has answered; whatever it does now does not matter
-      if (!exited_) reap(pid_);
+      (void)stop(Error{});  // it has answered; whatever it does now does not matter
       return std::move(answer_);
     }
     if (too_long_)
@@ -208,6 +211,19 @@ class ReaderSession {
   bool have_length_ = false, too_long_ = false, exited_ = false;
   int status_ = 0;
   std::string answer_;
+};
+
+// A descriptor closed when it goes out of scope.
+class Descriptor {
+ public:
+  explicit Descriptor(int fd) : fd_(fd) {}
+  ~Descriptor() { close(fd_); }
+  Descriptor(const Descriptor&) = delete;
+  Descriptor& operator=(const Descriptor&) = delete;
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
 };
 
 // The reader's descriptors: stdin and stdout are the given ends, stderr /dev/null, nothing else
@@ -252,28 +268,24 @@ Result<std::string> run_reader(ReaderCommand command, std::string_view input,
   command.input_bytes = input.size();
   command.parent = std::uint64_t(getpid());
   // O_CLOEXEC / SOCK_CLOEXEC: a program another thread starts meanwhile inherits neither.
-  int to_reader[2], from_reader[2];
-  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, to_reader) != 0)
+  int sockets[2], pipe_ends[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0)
     return broken_reader(std::string("cannot have a socket pair: ") + std::strerror(errno));
-  if (pipe2(from_reader, O_CLOEXEC) != 0) {
-    const int e = errno;
-    close(to_reader[0]);
-    close(to_reader[1]);
-    return broken_reader(std::string("cannot have a pipe: ") + std::strerror(e));
-  }
-  Result<pid_t> pid = spawn_reader(*path, reader_arguments(command), to_reader[1], from_reader[1]);
-  close(to_reader[1]);
-  close(from_reader[1]);
-  Result<std::string> answer = make_error("internal_error", "");
-  if (pid) {
-    fcntl(from_reader[0], F_SETFL, fcntl(from_reader[0], F_GETFL) | O_NONBLOCK);
-    answer = ReaderSession(*pid, to_reader[0], from_reader[0], input, limits, deadline).run();
-  } else {
-    answer = pid.error();
-  }
-  close(to_reader[0]);
-  close(from_reader[0]);
-  return answer;
+  const Descriptor to_reader(sockets[0]);
+  std::optional<Descriptor> reader_stdin(std::in_place, sockets[1]);
+  if (pipe2(pipe_ends, O_CLOEXEC) != 0)
+    return broken_reader(std::string("cannot have a pipe: ") + std::strerror(errno));
+  const Descriptor from_reader(pipe_ends[0]);
+  std::optional<Descriptor> reader_stdout(std::in_place, pipe_ends[1]);
+  const Result<pid_t> pid =
+      spawn_reader(*path, reader_arguments(command), reader_stdin->get(), reader_stdout->get());
+  // The reader's ends are the reader's alone: with them closed here, its death is the end of
+  // the pipe and an EPIPE on the socket.
+  reader_stdin.reset();
+  reader_stdout.reset();
+  if (!pid) return pid.error();
+  fcntl(from_reader.get(), F_SETFL, fcntl(from_reader.get(), F_GETFL) | O_NONBLOCK);
+  return ReaderSession(*pid, to_reader.get(), from_reader.get(), input, limits, deadline).run();
 }
 
 }  // namespace reebdex
