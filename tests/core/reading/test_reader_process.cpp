@@ -9,7 +9,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "core/reading/reader_location.h"
@@ -143,6 +145,58 @@ TEST(ReaderProcess, ReadsFromManyThreadsAtOnce) {
     });
   for (auto& thread : threads) thread.join();
   EXPECT_EQ(right.load(), 40);
+}
+
+// The pid of a running process named `name` whose parent is `parent`, or 0.
+pid_t child_named(pid_t parent, const std::string& name) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const std::size_t open = line.find('('), close = line.rfind(')');
+    if (open == std::string::npos || close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state = 0;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent && state != 'Z' && line.substr(open + 1, close - open - 1) == name)
+      return pid_t(std::stoi(line));
+  }
+  return 0;
+}
+
+// Whether `pid` has ended (gone, or a zombie waiting for whoever adopted it).
+bool ended(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;
+  return line.substr(line.rfind(')') + 2, 1) == "Z";
+}
+
+// A daemon killed with -9 in the middle of a read takes its reader with it (PR_SET_PDEATHSIG):
+// no parser is left running on hostile bytes for no one.
+TEST(ReaderProcess, TheReaderDiesWithItsDaemon) {
+  const pid_t daemon = fork();
+  ASSERT_GE(daemon, 0);
+  if (daemon == 0) {
+    (void)run_probe("wait");  // a reader that never ends by itself
+    _exit(0);
+  }
+  pid_t reader = 0;
+  for (int i = 0; i < 500 && reader == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    reader = child_named(daemon, kReaderName);
+  }
+  kill(daemon, SIGKILL);
+  waitpid(daemon, nullptr, 0);
+  ASSERT_NE(reader, 0) << "no reader was started";
+  bool gone = false;
+  for (int i = 0; i < 300 && !gone; ++i) {
+    gone = ended(reader);
+    if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(gone) << "reader " << reader << " outlived its daemon";
+  if (!gone) kill(reader, SIGKILL);
 }
 
 TEST(ReaderProcess, AMissingReaderIsAClearError) {
