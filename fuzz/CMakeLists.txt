@@ -7,6 +7,9 @@ foreach(fuzz_file ${REEBDEX_FUZZ_FILES})
   target_link_libraries(${fuzz_name} PRIVATE reebdex_core)
 endforeach()
 
+# The asset formats are read in the reader process: this build's, found by its compiled-in path.
+add_dependencies(fuzz_asset_reader reebdex-reader)
+
 # The request bodies' parsers and the name checks they feed, compiled from their own files: the
 # rest of reebdex_api and reebdex_storage (cpp-httplib, SQLite) would only slow the build.
 target_sources(fuzz_request_json PRIVATE ${CMAKE_SOURCE_DIR}/api/collection_request.cpp

@@ -1,23 +1,20 @@
-// libFuzzer target: what the reader process runs (reader/main.cpp: Assimp or lib3mf through
-// import_asset, the answer encoded by asset_answer) on arbitrary bytes, in THIS process, so that
-// AddressSanitizer sees a memory error of the parse that the reader's sandbox would only contain;
-// then what the daemon makes of the answer (decode_asset_answer, read_mesh's checks of a soup).
-// The first byte picks the format (glTF, GLB, 3MF, Collada, FBX), the rest is the file. The
-// answer must decode to a soup that keeps read_mesh's promises or to one of the documented
-// errors. The process around it (spawn, limits, filter) is tested in tests/core/reading.
+// libFuzzer target: the contained asset reader (Assimp, lib3mf, in the reebdex-reader process,
+// built with the same sanitizers, behind its limits and syscall filter) on arbitrary bytes,
+// through read_mesh as the daemon reads. The first byte picks the format (glTF, GLB, 3MF,
+// Collada, FBX), the rest is the file. Whatever the library does in the reader, this process
+// must get a soup that keeps read_mesh's promises or one of the documented errors, and stay
+// alive. (Parsing in this process instead would let AddressSanitizer report inside the parse, but
+// it reports Debian's Assimp's own faults, contained by the reader: a stack overflow on nested
+// ASCII FBX within two minutes of fuzzing, leaks after parse errors.)
+//
+// REEBDEX_KEEP_READER_CRASHES=DIR saves each input on which the reader crashed into DIR (a crash
+// there is contained, so libFuzzer does not save it): real crashers for the containment tests.
+#include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
 
-#include "core/reading/asset_reader.h"
-#include "core/reading/soup_validation.h"
 #include "fuzz/mesh_reader_target.h"
-
-// Without the reader's RLIMIT_AS (none under AddressSanitizer, nor in this process), a huge
-// allocation must fail (the library sees bad_alloc, import_asset answers mesh_reader_limit)
-// instead of reaching libFuzzer's malloc limit.
-extern "C" const char* __asan_default_options() {
-  return "allocator_may_return_null=1:max_allocation_size_mb=1536";
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace reebdex;
@@ -28,16 +25,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ReadOptions options;
   options.max_vertices = 100'000;
   options.max_faces = 200'000;
-  const std::string answer =
-      asset_answer(bytes, kFormats[data[0] % 5], options.max_vertices, options.max_faces);
-  Result<PolygonSoup> soup = decode_asset_answer(answer, options);
-  if (soup && soup->positions.empty()) return 0;  // read_mesh's mesh_empty
+  const Result<PolygonSoup> soup = read_mesh(bytes, kFormats[data[0] % 5], options);
   if (soup) {
-    if (auto unsound = validate_soup(*soup, options.max_vertices)) soup = *unsound;
-  }
-  if (soup)
     check_read_soup(*soup, options);
-  else
-    check_read_error(soup.error());
+    return 0;
+  }
+  check_read_error(soup.error());
+  const char* keep = std::getenv("REEBDEX_KEEP_READER_CRASHES");
+  if (keep && soup.error().code == "mesh_reader_crashed") {
+    const std::string whole(reinterpret_cast<const char*>(data), size);
+    const std::string path = std::string(keep) + "/crash-" +
+                             std::to_string(std::hash<std::string>{}(whole)) + "." +
+                             mesh_format_name(kFormats[data[0] % 5]);
+    if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+      std::fwrite(whole.data(), 1, whole.size(), f);
+      std::fclose(f);
+    }
+  }
   return 0;
 }

@@ -31,6 +31,30 @@ struct FilterReleaser {
   void operator()(void* filter) const { seccomp_release(filter); }
 };
 
+#ifdef REEBDEX_UNDER_ASAN
+// The sanitizers' runtime (the fuzz build only) tests whether memory is readable by writing it
+// into a pipe of its own (UBSan's vptr checks): it needs descriptors to make, and the calls of
+// add_sanitizer_calls.
+constexpr rlim_t kMaxDescriptors = 16;
+#else
+constexpr rlim_t kMaxDescriptors = kAnswerDescriptor + 1;  // the four it holds, no new one
+#endif
+
+#ifdef REEBDEX_UNDER_ASAN
+}  // namespace
+}  // namespace reebdex
+
+// AddressSanitizer's shadow memory rules RLIMIT_AS out: the memory limit is its allocator's cap
+// instead (1.5 GiB an allocation, as ChildLimits' default), past which an allocation fails at
+// once rather than touching gigabytes.
+extern "C" const char* __asan_default_options() {
+  return "allocator_may_return_null=1:max_allocation_size_mb=1536";
+}
+
+namespace reebdex {
+namespace {
+#endif
+
 bool add(scmp_filter_ctx filter, std::uint32_t action, std::initializer_list<int> calls) {
   for (int call : calls)
     if (seccomp_rule_add(filter, action, call, 0) != 0) return false;
@@ -51,7 +75,7 @@ int contain_process(const ReaderCommand& command) {
       dup2(STDERR_FILENO, STDOUT_FILENO) != STDOUT_FILENO)
     return kReaderExitSandbox;
   bool limited = limit(RLIMIT_CORE, 0, 0) && limit(RLIMIT_FSIZE, 0, 0) &&
-                 limit(RLIMIT_NOFILE, kAnswerDescriptor + 1, kAnswerDescriptor + 1) &&
+                 limit(RLIMIT_NOFILE, kMaxDescriptors, kMaxDescriptors) &&
                  limit(RLIMIT_CPU, command.cpu_seconds, command.cpu_seconds + 1);
 #ifndef REEBDEX_UNDER_ASAN
   if (command.memory_bytes > 0)
@@ -107,12 +131,21 @@ bool install_syscall_filter() {
            SCMP_SYS(faccessat), SCMP_SYS(faccessat2), SCMP_SYS(readlink), SCMP_SYS(readlinkat),
            SCMP_SYS(socket), SCMP_SYS(socketpair), SCMP_SYS(connect)}) &&
       seccomp_rule_add(f, SCMP_ACT_ALLOW, SCMP_SYS(tgkill), 1,
-                       SCMP_A0(SCMP_CMP_EQ, scmp_datum_t(getpid()))) == 0;
+                       SCMP_A0(SCMP_CMP_EQ, scmp_datum_t(getpid()), 0)) == 0;
   if (!rules) return false;
+#ifdef REEBDEX_UNDER_ASAN
+  // Sanitizer builds: the runtime's pipe, written and closed (see kMaxDescriptors).
+  if (!add(f, SCMP_ACT_ALLOW,
+           {SCMP_SYS(pipe), SCMP_SYS(pipe2), SCMP_SYS(close), SCMP_SYS(write),
+            SCMP_SYS(sigaltstack), SCMP_SYS(rt_sigaction), SCMP_SYS(sched_yield),
+            SCMP_SYS(getrlimit), SCMP_SYS(prlimit64)}))
+    return false;
+#else
   for (int fd : {STDOUT_FILENO, STDERR_FILENO, kAnswerDescriptor})
     if (seccomp_rule_add(f, SCMP_ACT_ALLOW, SCMP_SYS(write), 1,
-                         SCMP_A0(SCMP_CMP_EQ, scmp_datum_t(fd))) != 0)
+                         SCMP_A0(SCMP_CMP_EQ, scmp_datum_t(fd), 0)) != 0)
       return false;
+#endif
   return seccomp_load(f) == 0;  // also sets PR_SET_NO_NEW_PRIVS (libseccomp's default)
 }
 
