@@ -3,7 +3,8 @@
 //      before, an orphan exits), the answer moved to descriptor 3 and stdout pointed at stderr
 //      (/dev/null: a library that prints cannot garble the answer), and the limits: RLIMIT_AS
 //      from the command (not under AddressSanitizer), RLIMIT_CPU, RLIMIT_FSIZE 0 (no file can
-//      grow), RLIMIT_NOFILE 4 (no descriptor beyond the four it holds), RLIMIT_CORE 0.
+//      grow), RLIMIT_NOFILE 4 (no descriptor beyond the four it holds; 16 in sanitizer builds),
+//      RLIMIT_CORE 0.
 //   2. read_input: exactly the command's input_bytes from stdin.
 //   3. install_syscall_filter: a seccomp filter (libseccomp) of the few system calls a parse
 //      makes; opening a file or a socket fails with EACCES (libraries then report an error), any
