@@ -32,8 +32,8 @@ struct ReaderCommand {
   std::uint64_t cpu_seconds = 0;
   std::uint64_t input_bytes = 0;
   std::uint64_t parent = 0;  // the daemon's pid
-  std::string task;    // "read" or "probe"
-  std::string format;  // task=read: a mesh_format_name of an asset format
+  std::string task;          // "read" or "probe"
+  std::string format;        // task=read: a mesh_format_name of an asset format
   std::uint64_t max_vertices = 0, max_faces = 0;
   std::string probe;  // task=probe
 };
