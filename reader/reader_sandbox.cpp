@@ -19,6 +19,15 @@
 #endif
 #endif
 
+#ifdef REEBDEX_UNDER_ASAN
+// AddressSanitizer's shadow memory rules RLIMIT_AS out: the memory limit is its allocator's cap
+// instead (1.5 GiB an allocation, as ChildLimits' default), past which an allocation fails at
+// once rather than touching gigabytes.
+extern "C" const char* __asan_default_options() {
+  return "allocator_may_return_null=1:max_allocation_size_mb=1536";
+}
+#endif
+
 namespace reebdex {
 namespace {
 
@@ -33,26 +42,11 @@ struct FilterReleaser {
 
 #ifdef REEBDEX_UNDER_ASAN
 // The sanitizers' runtime (the fuzz build only) tests whether memory is readable by writing it
-// into a pipe of its own (UBSan's vptr checks): it needs descriptors to make, and the calls of
-// add_sanitizer_calls.
+// into a pipe of its own (UBSan's vptr checks): it needs descriptors to make (and the calls that
+// install_syscall_filter allows it).
 constexpr rlim_t kMaxDescriptors = 16;
 #else
 constexpr rlim_t kMaxDescriptors = kAnswerDescriptor + 1;  // the four it holds, no new one
-#endif
-
-#ifdef REEBDEX_UNDER_ASAN
-}  // namespace
-}  // namespace reebdex
-
-// AddressSanitizer's shadow memory rules RLIMIT_AS out: the memory limit is its allocator's cap
-// instead (1.5 GiB an allocation, as ChildLimits' default), past which an allocation fails at
-// once rather than touching gigabytes.
-extern "C" const char* __asan_default_options() {
-  return "allocator_may_return_null=1:max_allocation_size_mb=1536";
-}
-
-namespace reebdex {
-namespace {
 #endif
 
 bool add(scmp_filter_ctx filter, std::uint32_t action, std::initializer_list<int> calls) {

@@ -1,7 +1,7 @@
 // The reader process's side of reading glTF/GLB, 3MF, Collada and FBX: Assimp parses the bytes
 // (lib3mf a 3MF, threemf_import.h) and every triangle of every mesh the node tree places is
-// collected, with the node transforms applied. Runs only in the reader process (reader/main.cpp,
-// and the fuzz target): Assimp is never trusted with hostile bytes in the daemon's own process.
+// collected, with the node transforms applied. Runs only in the reader process (reader/main.cpp):
+// Assimp is never trusted with hostile bytes in the daemon's own process.
 #pragma once
 
 #include <cstddef>

@@ -34,7 +34,7 @@ std::string asset_answer(std::string_view bytes, MeshFormat format, std::uint64_
                          std::uint64_t max_faces);
 
 // What read_asset makes of an answer: the counts checked against `options`' caps and the
-// answer's length before anything is allocated (also the fuzz target's, in one process).
+// answer's length before anything is allocated (also for the tests that run the reader directly).
 Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options);
 
 }  // namespace reebdex
