@@ -18,8 +18,10 @@ RUN --mount=type=secret,id=ca,required=false \
     && bash scripts/build-web
 # The packages owning every library the binaries link, for the runtime stage to install: the
 # daemon's, and the asset formats' reader's (Assimp, lib3mf, libseccomp), which it runs.
-RUN { bash docker/runtime-packages build/reebdex && bash docker/runtime-packages build/reebdex-reader; } \
-    | sort -u > build/runtime-packages && cat build/runtime-packages
+RUN bash docker/runtime-packages build/reebdex > build/daemon-packages \
+    && bash docker/runtime-packages build/reebdex-reader > build/reader-packages \
+    && sort -u build/daemon-packages build/reader-packages > build/runtime-packages \
+    && cat build/runtime-packages
 
 FROM debian:bookworm
 COPY --from=build /src/build/runtime-packages /usr/local/share/reebdex/runtime-packages
