@@ -89,6 +89,8 @@ constexpr std::array<CodeStatus, 80> kTable{{
     {"analysis_cancelled", 499},
     // The server's side.
     {"internal_error", 500},
+    // The asset formats' reader executable is not installed (core/reading/reader_location.h).
+    {"reader_missing", 500},
     {"transfer_encoding_unsupported", 501},
     {"io_error", 500},
     {"storage_error", 500},

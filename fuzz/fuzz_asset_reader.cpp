@@ -1,9 +1,13 @@
-// libFuzzer target: the contained asset reader (Assimp, lib3mf, in a child process) on arbitrary
-// bytes. The first byte picks the format (glTF, GLB, 3MF, Collada, FBX), the rest is the file.
-// Whatever the library does in the child, the parent must return a soup that keeps read_mesh's
-// promises or one of the documented errors, and stay alive.
+// libFuzzer target: the contained asset reader (Assimp, lib3mf, in the reebdex-reader process,
+// built with the same sanitizers, behind its limits and syscall filter) on arbitrary bytes,
+// through read_mesh as the daemon reads. The first byte picks the format (glTF, GLB, 3MF,
+// Collada, FBX), the rest is the file. Whatever the library does in the reader, this process
+// must get a soup that keeps read_mesh's promises or one of the documented errors, and stay
+// alive. (Parsing in this process instead would let AddressSanitizer report inside the parse, but
+// it reports Debian's Assimp's own faults, contained by the reader: a stack overflow on nested
+// ASCII FBX within two minutes of fuzzing, leaks after parse errors.)
 //
-// REEBDEX_KEEP_READER_CRASHES=DIR saves each input on which the child crashed into DIR (a crash
+// REEBDEX_KEEP_READER_CRASHES=DIR saves each input on which the reader crashed into DIR (a crash
 // there is contained, so libFuzzer does not save it): real crashers for the containment tests.
 #include <cstdio>
 #include <cstdlib>
@@ -11,13 +15,6 @@
 #include <string>
 
 #include "fuzz/mesh_reader_target.h"
-
-// In the reader's child there is no RLIMIT_AS under AddressSanitizer: a huge allocation fails
-// (the library sees bad_alloc) instead of reaching libFuzzer's malloc limit, whose report would
-// come from the child.
-extern "C" const char* __asan_default_options() {
-  return "allocator_may_return_null=1:max_allocation_size_mb=1536";
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace reebdex;
