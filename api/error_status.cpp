@@ -1,6 +1,5 @@
 #include "api/error_status.h"
 
-#include <array>
 #include <utility>
 
 namespace reebdex {
@@ -12,7 +11,8 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 80> kTable{{
+// A plain array: its size follows the list, so adding a code never means counting.
+constexpr CodeStatus kTable[] = {
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -111,7 +111,7 @@ constexpr std::array<CodeStatus, 80> kTable{{
     {"reindex_contended", 503},
     {"http_version_not_supported", 505},
     {"storage_full", 507},
-}};
+};
 
 }  // namespace
 
