@@ -40,18 +40,12 @@ bool target_has_encoded_slash(std::string_view target) {
 }
 
 std::optional<std::string> invalid_segment_reason(std::string_view segment, std::string_view what) {
-  const std::string name(what);
-  if (segment.empty()) return name + " is empty";
-  if (segment.find('/') != std::string_view::npos) return name + " cannot contain '/'";
-  if (segment == "." || segment == "..")
-    return name + " cannot be '.' or '..': URLs resolve those away";
+  if (auto error = check_name(segment, what)) return error->message;
   return std::nullopt;
 }
 
 std::optional<std::string> invalid_id_reason(std::string_view id) {
-  if (auto reason = invalid_segment_reason(id, "a model id")) return reason;
-  if (auto error = check_name(id, "the model id")) return error->message;
-  return std::nullopt;
+  return invalid_segment_reason(id, "the model id");
 }
 
 std::string printable(std::string_view text, std::size_t max_bytes) {

@@ -15,12 +15,11 @@ std::string percent_encode_segment(std::string_view segment);
 // decodes the path before matching routes, so an encoded '/' would split a segment in two.
 bool target_has_encoded_slash(std::string_view target);
 
-// Why a collection name or model id (`what`) cannot be one path segment, or nullopt: empty,
-// holding '/', or "." or ".." (which clients resolve away, RFC 3986 §5.2.4).
+// Why a collection name or model id (`what`) cannot be a new one, or nullopt: storage's one rule
+// for names (storage/name_validation.h: printable UTF-8, one path segment), asked at the edge so
+// that a bad name is refused before a body is read or a mesh analysed; the index's writes check
+// it again whichever way the name came.
 std::optional<std::string> invalid_segment_reason(std::string_view segment, std::string_view what);
-
-// Why an id cannot be a model id, or nullopt: not a path segment (above), or not a name storage
-// takes (printable UTF-8, at most kMaxNameBytes); checked before a mesh is analysed.
 std::optional<std::string> invalid_id_reason(std::string_view id);
 
 // At most max_bytes of text with control and non-ASCII bytes as %XX, for log lines.

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <filesystem>
 
+#include "storage/name_validation.h"
+
 namespace reebdex {
 
 Result<MeshAnalysis> analyse_at_once(std::string_view bytes, MeshFormat format,
@@ -32,7 +34,10 @@ Result<bool> Catalog::write_copy(const std::string& path) {
 
 std::string default_model_id(const std::string& filename, std::string_view bytes) {
   std::string id = std::filesystem::path(filename).stem().string();
-  if (id.empty() && !bytes.empty()) id = sha256_hex(bytes).substr(0, 16);
+  // A stem no model may be named by ("." of "..off", a control character) is not asked for: the
+  // bytes name the model instead.
+  if ((id.empty() || check_name(id, "model id")) && !bytes.empty())
+    id = sha256_hex(bytes).substr(0, 16);
   return id;
 }
 

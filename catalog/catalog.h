@@ -196,7 +196,8 @@ class Catalog {
   std::set<std::string> reindexing_;  // collections being reindexed
 };
 
-// The id of an upload given none: its file name's stem, else the start of its content hash.
+// The id of an upload given none: its file name's stem if that can name a model, else the
+// start of its content hash.
 std::string default_model_id(const std::string& filename, std::string_view bytes);
 
 }  // namespace reebdex

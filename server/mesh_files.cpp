@@ -11,6 +11,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A model id is one URL path segment (storage/name_validation.h): the folders of a file's
+// relative path are joined with ':' rather than '/'.
+std::string model_id_of(const fs::path& relative) {
+  std::string id;
+  for (const fs::path& part : relative) {
+    if (!id.empty()) id += ':';
+    id += part.string();
+  }
+  return id;
+}
+
 bool has_mesh_name(const fs::path& path) {
   return mesh_format_from_name(path.filename().string()) != MeshFormat::unknown;
 }
@@ -47,7 +58,7 @@ class MeshFolderWalk {
       return unreadable(entry.path(), "broken symbolic link");
     if (error) return unreadable(entry.path(), "cannot follow the link: " + error.message());
     if (fs::is_regular_file(target))
-      found.files.push_back({entry.path().string(), id.generic_string()});
+      found.files.push_back({entry.path().string(), model_id_of(id)});
     else if (!fs::is_directory(target))  // a link to a folder is not followed
       unreadable(entry.path(), "not a regular file");
   }

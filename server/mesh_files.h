@@ -10,7 +10,9 @@ namespace reebdex {
 
 struct MeshFile {
   std::string path;  // as found on disk
-  std::string id;    // the model id: the path relative to the folder given, or the file name
+  // The model id: the path relative to the folder given with ':' between its folders
+  // ("sub:cat0.off"), or the file name.
+  std::string id;
 };
 
 // A path given, or an entry met in a folder, that could not be looked at: `io_error`, its

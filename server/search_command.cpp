@@ -31,6 +31,7 @@ struct SearchArguments {
 // What `reebdex models` was asked to list.
 struct ModelsArguments {
   std::string db, collection;
+  std::optional<std::string> remove;  // --delete ID
   std::int64_t offset = 0, limit = 1000;
 };
 
@@ -39,12 +40,14 @@ int fail(const Error& e) {
   return 1;
 }
 
-// These commands only read: the file is never created, converted or written.
-Result<std::unique_ptr<ModelIndex>> open_index(const std::string& db, const std::string& command) {
-  IndexOpenOptions read_only;
-  read_only.create = false;
-  read_only.read_only = true;
-  auto index = ModelIndex::open(db, read_only);
+// These commands only read (but `models --delete`): the file is never created, converted or
+// written.
+Result<std::unique_ptr<ModelIndex>> open_index(const std::string& db, const std::string& command,
+                                               bool writes = false) {
+  IndexOpenOptions options;
+  options.create = false;
+  options.read_only = !writes;
+  auto index = ModelIndex::open(db, options);
   if (index) report_opening(**index, db, command);
   return index;
 }
@@ -130,14 +133,22 @@ std::optional<int> parse_models_arguments(int argc, char** argv, ModelsArguments
   add_collection_flag(app, args.collection);
   add_whole_number(app, "--offset", args.offset, 0, 1'000'000'000'000, "models skipped");
   add_whole_number(app, "--limit", args.limit, 1, 1'000'000'000, "models listed at most");
+  // For ids stored by an earlier version that no URL can name ("a/b", "..": docs/storage.md,
+  // Names); the daemon must be stopped, since it holds the index.
+  app.add_option("--delete", args.remove, "delete the model of this id first")->type_name("ID");
   return app.parse_line(argc, argv);
 }
 
 int run_models(const ModelsArguments& args) {
-  auto index = open_index(args.db, "models");
+  auto index = open_index(args.db, "models", args.remove.has_value());
   if (!index) return fail(index.error());
-  auto page =
-      Catalog(**index, {}, analyse_at_once).models(args.collection, args.offset, args.limit);
+  Catalog catalog(**index, {}, analyse_at_once);
+  if (args.remove) {
+    if (auto deleted = catalog.delete_model(args.collection, *args.remove); !deleted)
+      return fail(deleted.error());
+    std::fprintf(stderr, "deleted model %s\n", args.remove->c_str());
+  }
+  auto page = catalog.models(args.collection, args.offset, args.limit);
   if (!page) return fail(page.error());
   for (const ModelSummary& m : page->models)
     std::printf("%s\t%s\t%d vertices\t%d charts\tgenus %d\n", m.id.c_str(), m.label.c_str(),

@@ -130,10 +130,12 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
       }
     }
   }
-  if (!*existing) {
+  // Only what a replaced model already has may follow the older rule (storage/name_validation.h):
+  // its id, and its label if it keeps it.
+  if (!*existing)
     if (auto error = check_name(id, "model id")) return *error;
+  if (!*existing || (*existing)->summary.label != model.row.summary.label)
     if (auto error = check_label(model.row.summary.label)) return *error;
-  }
   SharedPayload payload;
   Result<std::string> created_at =
       write_model_rows(connection, owner->row, *existing, model, payload);

@@ -94,18 +94,30 @@ std::optional<Error> check_existing_name(std::string_view name, std::string_view
   return std::nullopt;
 }
 
-std::optional<Error> check_name(std::string_view name, std::string_view what) {
-  if (auto error = check_length(name, what)) return error;
-  if (!is_printable_utf8(name))
+namespace {
+
+std::optional<Error> check_printable(std::string_view text, std::string_view what) {
+  if (auto error = check_length(text, what)) return error;
+  if (!is_printable_utf8(text))
     return invalid(what,
                    "is not UTF-8 text without control characters, bidirectional controls, line "
                    "separators, byte order marks or noncharacters");
   return std::nullopt;
 }
 
+}  // namespace
+
+std::optional<Error> check_name(std::string_view name, std::string_view what) {
+  if (auto error = check_printable(name, what)) return error;
+  if (name.find('/') != std::string_view::npos) return invalid(what, "cannot contain '/'");
+  if (name == "." || name == "..")
+    return invalid(what, "cannot be '.' or '..': URLs resolve those away");
+  return std::nullopt;
+}
+
 std::optional<Error> check_label(std::string_view label) {
   if (label.empty()) return std::nullopt;
-  return check_name(label, "label");
+  return check_printable(label, "label");
 }
 
 std::optional<Error> check_existing_label(std::string_view label) {

@@ -1,6 +1,8 @@
-// What may name a collection or a model, and what a label may be: well-formed UTF-8 without
-// control characters or characters that disguise text, of bounded length. Anything else (slashes,
-// quotes, SQL) is allowed: names only ever reach SQLite as bound parameters.
+// What may name a collection, an alias or a model, and what a label may be: well-formed UTF-8
+// without control characters or characters that disguise text, of bounded length; a name is also
+// one segment of a URL path (no '/', not '.' or '..'), since every name is one in the API. The
+// one rule for every way a name enters (API, imports, command line): the index's writes check
+// it. Anything else (quotes, SQL) is allowed: names only ever reach SQLite as bound parameters.
 #pragma once
 
 #include <optional>
@@ -21,16 +23,16 @@ bool is_utf8(std::string_view text);
 // U+xFFFF).
 bool is_printable_utf8(std::string_view text);
 
-// "invalid_name" unless 1..kMaxNameBytes bytes of printable UTF-8; `what` names the thing in
-// the message ("collection name", "model id").
+// "invalid_name" unless 1..kMaxNameBytes bytes of printable UTF-8, without '/', and neither "."
+// nor ".."; `what` names the thing in the message ("collection name", "model id").
 std::optional<Error> check_name(std::string_view name, std::string_view what);
-// Labels may be empty; otherwise as names, "invalid_name".
+// Labels may be empty; otherwise printable UTF-8 as names, slashes and dots allowed.
 std::optional<Error> check_label(std::string_view label);
 
-// The rule names and labels had before the disguising characters were refused (well-formed
-// UTF-8 without control characters, 1..kMaxNameBytes bytes): for what may already be stored, so
-// that such a collection or model can still be read, deleted, replaced and reindexed; anything
-// new is held to check_name and check_label.
+// The rule names and labels had before the disguising characters, slashes and dot segments were
+// refused (well-formed UTF-8 without control characters, 1..kMaxNameBytes bytes): for what may
+// already be stored, so that such a collection or model can still be read, deleted, replaced and
+// reindexed; anything new is held to check_name and check_label.
 std::optional<Error> check_existing_name(std::string_view name, std::string_view what);
 std::optional<Error> check_existing_label(std::string_view label);
 

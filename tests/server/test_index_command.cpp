@@ -115,7 +115,7 @@ TEST_F(IndexCommand, RerunSkipsUnchangedFilesAndIdsAreRelativePaths) {
   ASSERT_EQ(run_reebdex(index_args()).exit_code, 0);
   const auto models = run_reebdex("models --db " + db_ + " --collection tosca");
   EXPECT_EQ(models.exit_code, 0);
-  EXPECT_NE(models.out.find("sub/horse0.off\thorse"), std::string::npos) << models.out;
+  EXPECT_NE(models.out.find("sub:horse0.off\thorse"), std::string::npos) << models.out;
   EXPECT_NE(models.out.find("cat0.off\tcat"), std::string::npos);
   const auto collections = run_reebdex("collections --db " + db_);
   EXPECT_NE(collections.out.find("tosca\t9 models"), std::string::npos) << collections.out;

@@ -64,8 +64,8 @@ TEST_F(RemoteImportTest, AFolderIsImportedIntoTheRunningDaemon) {
   for (const auto& m : listed["results"]) labels[m["id"]] = m["label"];
   EXPECT_EQ(labels, (std::map<std::string, std::string>{{"cat0.off", "cat"},
                                                         {"cat1.off", "cat"},
-                                                        {"sub/horse0.off", "horse"},
-                                                        {"sub/horse5.off", "horse"},
+                                                        {"sub:horse0.off", "horse"},
+                                                        {"sub:horse5.off", "horse"},
                                                         {"wolf0.off", "wolf"}}))
       << listed;
   // The daemon followed the imports as tasks.

@@ -220,7 +220,7 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   auto index = open_index();
   const std::string collection = "it's \"a\" collection; --";
   ASSERT_TRUE(index->create_collection(collection));
-  const std::vector<std::string> ids = {"a/b", "x'; DROP TABLE models; --", "日本語", "%_*?",
+  const std::vector<std::string> ids = {"a\\b", "x'; DROP TABLE models; --", "日本語", "%_*?",
                                         "Robert'); DELETE FROM charts; --"};
   for (const std::string& id : ids) {
     Result<ModelSummary> put =
@@ -234,7 +234,7 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   EXPECT_EQ(index->collection(collection)->models, std::int64_t(ids.size()));
   // LIKE-style characters are not patterns: "%_*?" matches only itself.
   EXPECT_EQ(index->model(collection, "%").error().code, "model_not_found");
-  ASSERT_TRUE(index->delete_model(collection, "a/b"));
+  ASSERT_TRUE(index->delete_model(collection, "a\\b"));
   index.reset();
   index = open_index();
   const auto c = index->snapshot()->find(collection);

@@ -1,6 +1,7 @@
-// Names of collections and models: 1..128 bytes of well-formed UTF-8 without control
-// characters; slashes, quotes and SQL are fine (they are only ever bound parameters). Labels
-// follow the same rules but may be empty.
+// Names of collections, aliases and models: 1..128 bytes of well-formed UTF-8 without control
+// characters, one URL path segment (no '/', not "." or ".."); quotes, backslashes and SQL are
+// fine (they are only ever bound parameters). Labels are printable UTF-8 as names, may be empty,
+// and may hold slashes and dots.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -13,9 +14,21 @@ namespace {
 
 TEST(NameValidation, AcceptsOrdinaryAndAwkwardNames) {
   for (const std::string& name : std::vector<std::string>{
-           "a", "cat0", "a/b", "../../etc/passwd", "x'; DROP TABLE models; --", "日本語", "🐈 cat",
+           "a", "cat0", "a\\b", "...", ".hidden", "x'; DROP TABLE models; --", "日本語", "🐈 cat",
            "with space", "\"quoted\"", std::string(128, 'n')})
     EXPECT_FALSE(check_name(name, "model id")) << name;
+}
+
+TEST(NameValidation, ANameIsOnePathSegment) {
+  for (const char* name : {"a/b", "/", "../../etc/passwd", ".", "..", "x/"}) {
+    std::optional<Error> refused = check_name(name, "alias name");
+    ASSERT_TRUE(refused) << name;
+    EXPECT_EQ(refused->code, "invalid_name");
+    EXPECT_NE(refused->message.find("alias name"), std::string::npos) << refused->message;
+    // Stored by an earlier version: still usable (read, deleted).
+    EXPECT_FALSE(check_existing_name(name, "alias name")) << name;
+  }
+  for (const char* label : {"a/b", ".", "..", "../x"}) EXPECT_FALSE(check_label(label)) << label;
 }
 
 TEST(NameValidation, RefusesEmptyAndLongNames) {
