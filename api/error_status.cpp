@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 79> kTable{{
+constexpr std::array<CodeStatus, 80> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -55,6 +55,7 @@ constexpr std::array<CodeStatus, 79> kTable{{
     {"collection_aliased", 409},
     // The collection's settings: changed under a write, being changed, or other than asked.
     {"settings_changed", 409},
+    {"collection_replaced", 409},
     {"reindex_running", 409},
     {"settings_differ", 409},
     // Body limits.

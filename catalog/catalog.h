@@ -129,8 +129,11 @@ class Catalog {
   std::optional<Error> check_collection(const std::string& name) const;
 
   // ---- models (catalog/model_cases.cpp) ----
-  // Analysed with the collection's settings; "model_exists" unless replace.
-  Result<StoredModel> put_model(const std::string& collection, ModelUpload upload, bool replace);
+  // Analysed with the collection's settings; "model_exists" unless replace. With a uid (an
+  // import's, taken when it started), "collection_replaced" unless the collection of that name
+  // is still the one of that uid, checked inside the write.
+  Result<StoredModel> put_model(const std::string& collection, ModelUpload upload, bool replace,
+                                const std::optional<std::string>& uid = std::nullopt);
   // The model (not damaged) that has the upload's bytes, if any; "model_exists" when the upload
   // asks for another label or payload than it has (answering with it would drop them).
   Result<std::optional<StoredModel>> model_with_bytes(const std::string& collection,

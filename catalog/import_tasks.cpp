@@ -1,8 +1,14 @@
 #include "catalog/import_tasks.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <condition_variable>
+#include <cstdio>
+#include <random>
 #include <system_error>
+
+#include "storage/not_found_errors.h"
 
 namespace reebdex {
 namespace {
@@ -11,9 +17,28 @@ using Clock = std::chrono::steady_clock;
 
 // Ended tasks kept for their reports; the oldest go first.
 constexpr std::size_t kKeptTasks = 100;
+// Meshes freed at a task's end are given back to the system from this many bytes on.
+constexpr std::size_t kTrimAfterBytes = std::size_t(1) << 20;
 
 double seconds_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+// 64 random bits (std::random_device reads the system's randomness): tasks live only as long as
+// their daemon, so a counter would start again after a restart and give a client that follows
+// an old task's URL another import's report.
+std::string random_task_id() {
+  std::random_device device;
+  const std::uint64_t bits = std::uint64_t(device()) << 32 | device();
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(bits));
+  return std::string("import-") + hex;
+}
+
+std::size_t bytes_of(const std::vector<ModelUpload>& meshes) {
+  std::size_t bytes = 0;
+  for (const ModelUpload& m : meshes) bytes += m.bytes.size();
+  return bytes;
 }
 
 }  // namespace
@@ -31,8 +56,10 @@ const char* task_state_name(TaskState state) {
 }
 
 struct ImportTasks::Task {
-  std::string id, collection;
-  std::vector<ModelUpload> meshes;
+  std::string id, collection, collection_uid;
+  std::vector<ModelUpload> meshes;   // emptied when the task ends
+  std::size_t total = 0;             // meshes.size() when it began
+  std::atomic<std::size_t> held{0};  // bytes of the meshes not yet stored nor released
   Clock::time_point started = Clock::now(), ended;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> cancelled{false};
@@ -54,7 +81,7 @@ struct ImportTasks::Task {
     r.id = id;
     r.collection = collection;
     r.state = state;
-    r.total = meshes.size();
+    r.total = total;
     r.done = done;
     r.failed = failed;
     r.failures = failures;
@@ -79,7 +106,14 @@ Result<TaskReport> ImportTasks::start(const std::string& collection,
   if (auto missing = catalog_.check_collection(collection)) return *missing;
   auto task = std::make_shared<Task>();
   task->collection = catalog_.resolved(collection);
+  // The collection it writes to, named by its identity: should it be deleted and another made
+  // with its name, every write left is refused rather than landing in the new one.
+  const auto target = catalog_.index().snapshot()->find(task->collection);
+  if (!target) return collection_not_found(task->collection);
+  task->collection_uid = target->uid;
   task->meshes = std::move(meshes);
+  task->total = task->meshes.size();
+  task->held = bytes_of(task->meshes);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     // Ended tasks beyond the kept number go, oldest first.
@@ -89,7 +123,8 @@ Result<TaskReport> ImportTasks::start(const std::string& collection,
     if (tasks_.size() - ended.size() >= kMaxRunningImports)
       return make_error("imports_busy", std::to_string(kMaxRunningImports) +
                                             " imports are running: wait for one to end");
-    task->id = "import-" + std::to_string(next_number_++);
+    do task->id = random_task_id();
+    while (tasks_.count(task->id));
     std::sort(ended.begin(), ended.end(),
               [](const auto& a, const auto& b) { return a->started < b->started; });
     const std::size_t excess = ended.size() >= kKeptTasks ? ended.size() - kKeptTasks + 1 : 0;
@@ -118,8 +153,11 @@ void ImportTasks::run(Task& task) {
       if (at >= task.meshes.size()) return;
       ModelUpload& mesh = task.meshes[at];
       const std::string id = mesh.id;
-      Result<StoredModel> stored = catalog_.put_model(task.collection, std::move(mesh), true);
+      const std::size_t bytes = mesh.bytes.size();
+      Result<StoredModel> stored =
+          catalog_.put_model(task.collection, std::move(mesh), true, task.collection_uid);
       mesh = ModelUpload{};  // its bytes are no longer needed
+      task.held -= bytes;
       std::lock_guard<std::mutex> lock(task.mutex);
       if (stored) {
         ++task.done;
@@ -137,9 +175,17 @@ void ImportTasks::run(Task& task) {
   }
   work();
   for (std::thread& t : pool) t.join();
+  // The meshes no worker took (all of them but a few, for a task cancelled early) go now: an
+  // ended task is kept for its report only, and the last kKeptTasks of them must not keep their
+  // bodies. Handed back to the system at once, since the daemon's malloc keeps up to 1 GiB of
+  // freed memory otherwise (server/main.cpp).
+  const std::size_t released = bytes_of(task.meshes);
+  std::vector<ModelUpload>().swap(task.meshes);
+  task.held = 0;
+  if (released >= kTrimAfterBytes) malloc_trim(0);
   std::lock_guard<std::mutex> lock(task.mutex);
-  task.state = task.cancelled && task.done + task.failed < task.meshes.size() ? TaskState::cancelled
-                                                                              : TaskState::done;
+  task.state = task.cancelled && task.done + task.failed < task.total ? TaskState::cancelled
+                                                                      : TaskState::done;
   task.ended = Clock::now();
   task.finished.notify_all();
 }
@@ -177,6 +223,13 @@ Result<TaskReport> ImportTasks::cancel(const std::string& id) {
   task->finished.wait(lock, [&] { return task->state != TaskState::running; });
   lock.unlock();
   return task->report();
+}
+
+std::size_t ImportTasks::held_bytes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::size_t bytes = 0;
+  for (const auto& [id, t] : tasks_) bytes += t->held;
+  return bytes;
 }
 
 void ImportTasks::stop() {

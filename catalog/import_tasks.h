@@ -52,6 +52,7 @@ class ImportTasks {
   // the whole import goes to one collection. Models of an id already there are replaced.
   // "imports_busy" while kMaxRunningImports run (each holds its meshes in memory).
   Result<TaskReport> start(const std::string& collection, std::vector<ModelUpload> meshes);
+  // Ids are "import-" and 16 random hex digits, never those of a task of an earlier daemon.
   Result<TaskReport> report(const std::string& id) const;  // "task_not_found"
   std::vector<TaskReport> reports() const;                 // newest first
   // Takes no further mesh; those being analysed or written finish (and count). The task's report
@@ -59,6 +60,10 @@ class ImportTasks {
   Result<TaskReport> cancel(const std::string& id);
   // Cancels every task and waits for them (before the index closes).
   void stop();
+  // Bytes of meshes the tasks hold: those not yet stored of running tasks. An ended task holds
+  // none (a cancelled one lets go of the meshes it did not take), though it is kept for its
+  // report.
+  std::size_t held_bytes() const;
 
  private:
   struct Task;
@@ -69,7 +74,6 @@ class ImportTasks {
   const int workers_;
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<Task>> tasks_;  // by id; the last kKeptTasks ended kept
-  std::uint64_t next_number_ = 1;
 };
 
 }  // namespace reebdex

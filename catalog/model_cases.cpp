@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "catalog/catalog.h"
+#include "storage/not_found_errors.h"
 
 namespace reebdex {
 namespace {
@@ -13,7 +14,8 @@ constexpr int kWriteAttempts = 3;
 
 }  // namespace
 
-Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload upload, bool replace) {
+Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload upload, bool replace,
+                                       const std::optional<std::string>& uid) {
   const std::string collection = resolved(name);  // an alias reads its collection
   if (!replace && !upload.id_given) {  // these bytes stored already? (checked again in the write)
     Result<std::optional<StoredModel>> same = model_with_bytes(collection, upload);
@@ -25,6 +27,11 @@ Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload uplo
     const auto found = published(collection);
     if (!found) return found.error();
     const CollectionSnapshot& snapshot = **found;
+    // Prepared against this collection, or the one of that uid, refused at once if it has gone
+    // (an import's meshes are not analysed for nothing) and in the write if it goes meanwhile.
+    CollectionVersion version = version_of(snapshot);
+    if (uid) version.uid = *uid;
+    if (version.uid != snapshot.uid) return collection_replaced(collection);
     Result<MeshAnalysis> analysis =
         analyse(upload.bytes, upload.format, snapshot.settings.analysis);
     if (!analysis) return analysis.error();
@@ -35,8 +42,7 @@ Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload uplo
                              &*analysis,
                              upload.payload,
                              !replace && !upload.id_given};
-    Result<ModelSummary> summary =
-        index_.put_model(collection, model, replace, snapshot.settings_generation);
+    Result<ModelSummary> summary = index_.put_model(collection, model, replace, version);
     if (summary && summary->existing) {  // another upload of these bytes got there first
       Result<std::optional<StoredModel>> same = model_with_bytes(collection, upload);
       if (!same) return same.error();

@@ -99,7 +99,7 @@ Result<ReindexReport> Catalog::reindex(const std::string& collection, const Sett
     for (auto& r : fresh)
       if (r) rebuilt[r->id] = std::move(*r);
     Result<ReplaceOutcome> outcome =
-        index_.replace_charts(collection, next, before.settings_generation, rebuilt);
+        index_.replace_charts(collection, next, version_of(before), rebuilt);
     if (!outcome) return outcome.error();
     if (outcome->replaced) {
       report.info = std::move(outcome->info);

@@ -49,11 +49,13 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
   // Ranked against the collection as it is now, so that a write during the analysis is seen;
   // unless a reindex changed its settings meanwhile (the query's charts are those of the old
   // settings, and so are the charts of the snapshot taken before), or the collection was deleted
-  // meanwhile (an alias repointed, then its old collection dropped): the answer is then that of
+  // meanwhile (an alias repointed, then its old collection dropped; or another made with its
+  // name, which has a settings generation of its own): the answer is then that of
   // the collection as it was when the search began.
   const auto now = published(collection);
-  answer.collection =
-      now && (*now)->settings_generation == (*before)->settings_generation ? *now : *before;
+  const bool same = now && (*now)->uid == (*before)->uid &&
+                    (*now)->settings_generation == (*before)->settings_generation;
+  answer.collection = same ? *now : *before;
   if (scope.mode == MatchMode::partial)
     if (auto refused = part_query_error(answer.query)) return *refused;
   const auto ranking_start = std::chrono::steady_clock::now();

@@ -8,10 +8,12 @@ namespace {
 
 constexpr const char* kSelectCollections =
     "SELECT c.id, c.name, c.created_at, "
-    "(SELECT COUNT(*) FROM models m WHERE m.collection_id = c.id), c.settings_generation "
+    "(SELECT COUNT(*) FROM models m WHERE m.collection_id = c.id), c.settings_generation, "
+    "COALESCE(c.uid, '') "
     "FROM collections c ";
 constexpr const char* kSelectUncounted =
-    "SELECT c.id, c.name, c.created_at, 0, c.settings_generation FROM collections c ";
+    "SELECT c.id, c.name, c.created_at, 0, c.settings_generation, COALESCE(c.uid, '') "
+    "FROM collections c ";
 
 CollectionRow read_collection(const SqliteStatement& row) {
   CollectionRow collection;
@@ -20,6 +22,7 @@ CollectionRow read_collection(const SqliteStatement& row) {
   collection.info.created_at = row.column_text(2);
   collection.info.models = row.column_int64(3);
   collection.info.settings_generation = row.column_int64(4);
+  collection.info.uid = row.column_text(5);
   return collection;
 }
 
@@ -76,16 +79,22 @@ Result<std::vector<CollectionRow>> all_collections(SqliteConnection& connection)
   return collections;
 }
 
-Result<std::int64_t> insert_collection(SqliteConnection& connection, const std::string& name,
-                                       const std::string& created_at,
-                                       const CollectionSettings& settings) {
-  Result<SqliteStatement> insert =
-      connection.prepare("INSERT INTO collections (name, created_at) VALUES (?1, ?2)");
+Result<CollectionRow> insert_collection(SqliteConnection& connection, const std::string& name,
+                                        const std::string& created_at,
+                                        const CollectionSettings& settings) {
+  Result<SqliteStatement> insert = connection.prepare(
+      "INSERT INTO collections (name, created_at, uid) "
+      "VALUES (?1, ?2, lower(hex(randomblob(16)))) RETURNING id, uid");
   if (!insert) return insert.error();
-  Result<bool> done = insert->bind_text(1, name).bind_text(2, created_at).run();
+  Result<bool> done = insert->bind_text(1, name).bind_text(2, created_at).step();
   if (!done) return done.error();
-  const std::int64_t row = connection.last_insert_rowid();
-  Result<bool> written = write_settings(connection, row, settings);
+  if (!*done) return make_error("storage_error", "inserting collection " + name + " gave no row");
+  CollectionRow row;
+  row.row = insert->column_int64(0);
+  row.info = CollectionInfo{name, 0, created_at, settings, 1, insert->column_text(1)};
+  Result<bool> finished = insert->step();  // RETURNING's statement ends on its next step
+  if (!finished) return finished.error();
+  Result<bool> written = write_settings(connection, row.row, settings);
   if (!written) return written.error();
   return row;
 }

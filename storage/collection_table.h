@@ -29,10 +29,10 @@ Result<CollectionRow> existing_collection(SqliteConnection& connection, const st
                                           ModelCount count = ModelCount::counted);
 // By name, as the snapshot sorts them.
 Result<std::vector<CollectionRow>> all_collections(SqliteConnection& connection);
-// With its settings (generation 1).
-Result<std::int64_t> insert_collection(SqliteConnection& connection, const std::string& name,
-                                       const std::string& created_at,
-                                       const CollectionSettings& settings);
+// With its settings (generation 1) and a new uid, never given to another collection.
+Result<CollectionRow> insert_collection(SqliteConnection& connection, const std::string& name,
+                                        const std::string& created_at,
+                                        const CollectionSettings& settings);
 // Its models and their charts go with it (ON DELETE CASCADE).
 Result<bool> delete_collection_row(SqliteConnection& connection, std::int64_t row);
 

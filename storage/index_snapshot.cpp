@@ -17,4 +17,8 @@ const std::string& IndexSnapshot::resolve(const std::string& name) const {
   return alias == aliases.end() ? name : alias->second;
 }
 
+CollectionVersion version_of(const CollectionSnapshot& collection) {
+  return {collection.uid, collection.settings_generation};
+}
+
 }  // namespace reebdex

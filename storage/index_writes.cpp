@@ -60,9 +60,16 @@ Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t 
   return existing ? existing->summary.created_at : model.row.summary.created_at;
 }
 
-Error settings_changed(const std::string& collection) {
-  return make_error("settings_changed", "the settings of collection " + collection +
-                                            " changed while the mesh was analysed");
+// Whether the collection is still the one a write was prepared against: same identity (its
+// name may have passed to another collection since), same settings.
+std::optional<Error> prepared_elsewhere(const CollectionRow& owner,
+                                        const CollectionVersion& version) {
+  const std::string& name = owner.info.name;
+  if (owner.info.uid != version.uid) return collection_replaced(name);
+  if (owner.info.settings_generation != version.settings_generation)
+    return make_error("settings_changed", "the settings of collection " + name +
+                                              " changed while the mesh was analysed");
+  return std::nullopt;
 }
 
 }  // namespace
@@ -77,13 +84,14 @@ Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& c
   if (*found) return make_error("collection_exists", "a collection named " + name + " exists");
   if (current.aliases.count(name))
     return make_error("name_in_use", name + " is an alias: a collection cannot take its name");
-  CollectionInfo info{name, 0, iso8601_utc_now(), settings, 1};
-  Result<std::int64_t> inserted = insert_collection(connection, name, info.created_at, settings);
+  Result<CollectionRow> inserted = insert_collection(connection, name, iso8601_utc_now(), settings);
   if (!inserted) return inserted.error();
   auto empty = std::make_shared<CollectionSnapshot>();
   empty->name = name;
+  empty->uid = inserted->info.uid;
   empty->settings = settings;
-  return WriteOutcome<CollectionInfo>{std::move(info), index_with_collection(current, empty)};
+  return WriteOutcome<CollectionInfo>{std::move(inserted->info),
+                                      index_with_collection(current, empty)};
 }
 
 Result<WriteOutcome<bool>> delete_collection_write(SqliteConnection& connection,
@@ -108,8 +116,8 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
                                                    PreparedModel& model, bool replace) {
   Result<CollectionRow> owner = existing_collection(connection, collection, ModelCount::skipped);
   if (!owner) return owner.error();
-  if (model.settings_generation && *model.settings_generation != owner->info.settings_generation)
-    return settings_changed(collection);
+  if (model.prepared_against)
+    if (auto refused = prepared_elsewhere(*owner, *model.prepared_against)) return *refused;
   const std::string& id = model.row.summary.id;
   Result<std::optional<FoundModel>> existing = find_model(connection, owner->row, id);
   if (!existing) return existing.error();
@@ -169,12 +177,16 @@ std::vector<std::string> changed_models(const std::vector<ModelContent>& stored,
 
 }  // namespace
 
-Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
-    SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
-    const CollectionSettings& settings, std::int64_t generation, const RebuiltCollection& rebuilt) {
+Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(SqliteConnection& connection,
+                                                          const IndexSnapshot& current,
+                                                          const std::string& collection,
+                                                          const CollectionSettings& settings,
+                                                          const CollectionVersion& version,
+                                                          const RebuiltCollection& rebuilt) {
   Result<CollectionRow> owner = existing_collection(connection, collection);
   if (!owner) return owner.error();
-  if (owner->info.settings_generation != generation) return settings_changed(collection);
+  if (auto refused = prepared_elsewhere(*owner, version)) return *refused;
+  const std::int64_t generation = version.settings_generation;
   Result<std::vector<ModelContent>> stored = model_contents(connection, owner->row);
   if (!stored) return stored.error();
   ReplaceOutcome outcome;
@@ -188,6 +200,7 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
   // whole, rebuilt from their meshes.
   auto changed = std::make_shared<CollectionSnapshot>();
   changed->name = collection;
+  changed->uid = owner->info.uid;
   changed->lost_models = published_collection(current, collection)->lost_models;  // no mesh left
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;

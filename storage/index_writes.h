@@ -27,16 +27,19 @@ Result<WriteOutcome<CollectionInfo>> insert_collection_write(SqliteConnection& c
 Result<WriteOutcome<bool>> delete_collection_write(SqliteConnection& connection,
                                                    const IndexSnapshot& current,
                                                    const std::string& name);
-// "settings_changed" when the model carries a settings generation that is no longer the
-// collection's. Replacing keeps the model's row (and its created_at) and replaces all of its
-// charts.
+// "collection_replaced" or "settings_changed" when the model was prepared against another
+// collection of that name or under other settings (PreparedModel::prepared_against). Replacing
+// keeps the model's row (and its created_at) and replaces all of its charts.
 Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
                                                    const IndexSnapshot& current,
                                                    const std::string& collection,
                                                    PreparedModel& model, bool replace);
-Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
-    SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
-    const CollectionSettings& settings, std::int64_t generation, const RebuiltCollection& rebuilt);
+Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(SqliteConnection& connection,
+                                                          const IndexSnapshot& current,
+                                                          const std::string& collection,
+                                                          const CollectionSettings& settings,
+                                                          const CollectionVersion& version,
+                                                          const RebuiltCollection& rebuilt);
 Result<WriteOutcome<ModelSummary>> set_payload_write(SqliteConnection& connection,
                                                      const IndexSnapshot& current,
                                                      const std::string& collection,

@@ -159,12 +159,12 @@ Result<bool> ModelIndex::delete_alias(const std::string& name) {
 
 Result<ModelSummary> ModelIndex::put_model(const std::string& collection, const ModelToStore& model,
                                            bool replace,
-                                           std::optional<std::int64_t> settings_generation) {
+                                           std::optional<CollectionVersion> prepared_against) {
   return without_exceptions([&]() -> Result<ModelSummary> {
     if (auto error = check_names(collection, nullptr)) return *error;
     Result<PreparedModel> prepared = prepare_model(model);
     if (!prepared) return prepared.error();
-    prepared->settings_generation = settings_generation;
+    prepared->prepared_against = std::move(prepared_against);
     return state_->write<ModelSummary>([&](SqliteConnection& c, const IndexSnapshot& current) {
       return put_model_write(c, current, collection, *prepared, replace);
     });
@@ -173,12 +173,12 @@ Result<ModelSummary> ModelIndex::put_model(const std::string& collection, const 
 
 Result<ReplaceOutcome> ModelIndex::replace_charts(const std::string& collection,
                                                   const CollectionSettings& settings,
-                                                  std::int64_t generation,
+                                                  const CollectionVersion& version,
                                                   const RebuiltCollection& rebuilt) {
   return without_exceptions([&]() -> Result<ReplaceOutcome> {
     if (auto error = check_names(collection, nullptr)) return *error;
     return state_->write<ReplaceOutcome>([&](SqliteConnection& c, const IndexSnapshot& current) {
-      return replace_charts_write(c, current, collection, settings, generation, rebuilt);
+      return replace_charts_write(c, current, collection, settings, version, rebuilt);
     });
   });
 }

@@ -32,6 +32,7 @@ struct DamagedModel {
 // One collection as searches see it, immutable once published.
 struct CollectionSnapshot {
   std::string name;
+  std::string uid;              // CollectionInfo::uid
   CollectionSettings settings;  // what every chart of it was made with, and queries must be
   std::int64_t settings_generation = 1;
   ModelPages models;  // in id order, their charts in the scale of settings' chart metric
@@ -61,7 +62,19 @@ struct CollectionInfo {
   std::string created_at;  // ISO 8601, UTC
   CollectionSettings settings;
   std::int64_t settings_generation = 1;  // bumped by every change of the settings
+  // 32 hex digits given at creation, never to another collection (names and generations are
+  // reused once a collection is deleted and another made with its name).
+  std::string uid;
 };
+
+// The collection a write was prepared against (its mesh analysed, its charts rebuilt): checked
+// inside the write's transaction, "collection_replaced" when the collection of that name is
+// another one now, "settings_changed" when its settings changed since.
+struct CollectionVersion {
+  std::string uid;
+  std::int64_t settings_generation = 1;
+};
+CollectionVersion version_of(const CollectionSnapshot& collection);
 
 struct ModelSummary {
   std::string id, label;
@@ -123,6 +136,8 @@ struct StoredMesh {
 };
 
 // Error codes: "settings_changed" (a write analysed under settings a reindex has replaced),
+// "collection_replaced" (a write prepared against a collection since deleted, whose name another
+// collection has taken),
 // "storage_error" (SQLite failed; message has its text), "storage_full" (no
 // space left for a write), "storage_corrupt"
 // (a chart BLOB of the wrong length, an unknown schema version), "collection_not_found",
@@ -147,21 +162,22 @@ class ModelIndex {
   Result<CollectionInfo> create_collection(const std::string& name,
                                            const CollectionSettings& settings = {});
   Result<bool> delete_collection(const std::string& name);
-  // A model and its charts in one transaction; "model_exists" unless replace is true. With a
-  // settings generation (the collection's when the mesh was analysed), "settings_changed" if the
-  // collection's settings have changed since.
+  // A model and its charts in one transaction; "model_exists" unless replace is true. With the
+  // collection's version when the mesh was analysed, "collection_replaced" or "settings_changed"
+  // if the collection is no longer that one or its settings have changed since.
   Result<ModelSummary> put_model(const std::string& collection, const ModelToStore& model,
                                  bool replace,
-                                 std::optional<std::int64_t> settings_generation = std::nullopt);
+                                 std::optional<CollectionVersion> prepared_against = std::nullopt);
   Result<bool> delete_model(const std::string& collection, const std::string& id);
   // The model's payload replaced (null: removed); its charts and checksum stay as they are.
   Result<ModelSummary> set_payload(const std::string& collection, const std::string& id,
                                    SharedPayload payload);
   // In one transaction: every model's charts replaced by `rebuilt`, the settings written and
   // the generation bumped; or nothing at all when a model changed since (see ReplaceOutcome).
-  // "settings_changed" if the generation is no longer `generation`.
+  // "collection_replaced" or "settings_changed" if the collection is no longer at `version`.
   Result<ReplaceOutcome> replace_charts(const std::string& collection,
-                                        const CollectionSettings& settings, std::int64_t generation,
+                                        const CollectionSettings& settings,
+                                        const CollectionVersion& version,
                                         const RebuiltCollection& rebuilt);
 
   // Points an alias at a collection (made, or repointed: atomically for readers). Aliases and

@@ -16,11 +16,11 @@ namespace reebdex {
 struct PreparedModel {
   ModelRow row;
   std::vector<StoredChart> charts;
-  std::vector<double> spectrum;                     // the eigenvalues; empty: none
-  std::string thumbnail_png;                        // empty: none
-  std::optional<SharedPayload> payload;             // ModelToStore::payload
-  bool unless_content_stored = false;               // ModelToStore::unless_content_stored
-  std::optional<std::int64_t> settings_generation;  // checked by the write when set
+  std::vector<double> spectrum;                       // the eigenvalues; empty: none
+  std::string thumbnail_png;                          // empty: none
+  std::optional<SharedPayload> payload;               // ModelToStore::payload
+  bool unless_content_stored = false;                 // ModelToStore::unless_content_stored
+  std::optional<CollectionVersion> prepared_against;  // checked by the write when set
 };
 
 // "invalid_name" for a bad id or label, "mesh_too_large", "storage_error" without an analysis.

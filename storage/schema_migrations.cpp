@@ -150,6 +150,17 @@ ALTER TABLE charts ADD COLUMN lower_node INTEGER;
 ALTER TABLE charts ADD COLUMN upper_node INTEGER;
 )sql";
 
+// Version 8. Each collection's identity, never reused (storage/collection_table.h): names and
+// row ids are reused once a collection is deleted, and settings generations start at 1 for every
+// new collection, so a write, reindex or import prepared against a deleted collection could not
+// tell a new one of the same name from it. 128 random bits from SQLite's generator, which is
+// seeded from the system's randomness; collections stored before get theirs here.
+const char* const kVersion8 = R"sql(
+ALTER TABLE collections ADD COLUMN uid TEXT;
+UPDATE collections SET uid = lower(hex(randomblob(16)));
+CREATE UNIQUE INDEX collections_by_uid ON collections (uid);
+)sql";
+
 // Migration 4's rows: the checksums of what was stored before it.
 Result<bool> fill_checksums(SqliteConnection& connection) {
   Result<bool> done = fill_model_checks(connection);
@@ -198,6 +209,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"aliases of collections", kVersion5},
       {"thumbnails and payloads of models", kVersion6},
       {"the Reeb graph arc of each chart", kVersion7},
+      {"an identity of each collection, never reused", kVersion8},
   };
   return kMigrations;
 }

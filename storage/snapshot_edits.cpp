@@ -39,6 +39,7 @@ std::shared_ptr<CollectionSnapshot> shell_of(const CollectionSnapshot& before,
                                              const std::string& id) {
   auto after = std::make_shared<CollectionSnapshot>();
   after->name = before.name;
+  after->uid = before.uid;
   after->settings = before.settings;
   after->settings_generation = before.settings_generation;
   after->lost_models = before.lost_models;

@@ -145,6 +145,7 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
   for (const BuiltBatch& b : *batches) models += b.size();
   auto collection = std::make_shared<CollectionSnapshot>();
   collection->name = row.info.name;
+  collection->uid = row.info.uid;
   collection->settings = row.info.settings;
   collection->settings_generation = row.info.settings_generation;
   collection->lost_models = lost;

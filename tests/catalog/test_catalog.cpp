@@ -146,7 +146,7 @@ TEST_F(CatalogTest, AWriteOvertakenByAReindexIsAnalysedAgainWithTheNewSettings) 
       auto a = analyse_mesh_bytes(mesh->bytes, mesh->format, coarse.analysis);
       const RebuiltCollection rebuilt{
           {"dog0", rebuilt_charts("dog0", sha256_hex(mesh->bytes), *a)}};
-      auto swapped = index->replace_charts("c", coarse, before->settings_generation, rebuilt);
+      auto swapped = index->replace_charts("c", coarse, version_of(*before), rebuilt);
       EXPECT_TRUE(swapped && swapped->replaced);
     }
     return analysis;
@@ -163,8 +163,9 @@ TEST_F(CatalogTest, AStaleWriteIsRefusedInsideItsTransaction) {
   const auto mesh = tosca_mesh("cat0");
   auto a = analyse_mesh_bytes(mesh, MeshFormat::off);
   ASSERT_TRUE(a);
-  ASSERT_TRUE(index_->replace_charts("c", CollectionSettings{}, 1, {}));  // generation 1 -> 2
-  auto refused = index_->put_model("c", {"cat0", "", mesh, MeshFormat::off, &*a}, false, 1);
+  const CollectionVersion first = version_of(*index_->snapshot()->find("c"));
+  ASSERT_TRUE(index_->replace_charts("c", CollectionSettings{}, first, {}));  // generation 1 -> 2
+  auto refused = index_->put_model("c", {"cat0", "", mesh, MeshFormat::off, &*a}, false, first);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().code, "settings_changed");
   EXPECT_EQ(catalog_->models("c", 0, 10)->total, 0);

@@ -96,6 +96,44 @@ TEST_F(SchemaMigrations, LaterMigrationKeepsEarlierRows) {
   EXPECT_EQ(*note, "none");
 }
 
+// Migration 8 on a file of version 7 (a file of this version with its uids taken out, as version
+// 7 wrote it): each collection gets an identity of 32 hex digits, its own, which the index keeps
+// as it opens; a collection made afterwards gets a new one.
+TEST_F(SchemaMigrations, Version7CollectionsGetUidsOfTheirOwn) {
+  {
+    auto index = ModelIndex::open(path_);
+    ASSERT_TRUE(index) << index.error().message;
+    ASSERT_TRUE((*index)->create_collection("a"));
+    ASSERT_TRUE((*index)->create_collection("b"));
+  }
+  {
+    SqliteConnection c = connect();
+    ASSERT_TRUE(
+        c.execute("DROP INDEX collections_by_uid; ALTER TABLE collections DROP COLUMN uid; "
+                  "PRAGMA user_version = 7"));
+    Result<int> found = migrate_schema(c, schema_migrations());
+    ASSERT_TRUE(found) << found.error().message;
+    EXPECT_EQ(*found, 7);
+    EXPECT_EQ(number(c, "PRAGMA user_version"), 8);
+    EXPECT_EQ(number(c,
+                     "SELECT COUNT(DISTINCT uid) FROM collections WHERE length(uid) = 32 AND "
+                     "uid NOT GLOB '*[^0-9a-f]*'"),
+              2);
+  }
+  auto index = ModelIndex::open(path_);
+  ASSERT_TRUE(index) << index.error().message;
+  const std::string a = (*index)->collection("a")->uid, b = (*index)->collection("b")->uid;
+  EXPECT_EQ(a.size(), 32u);
+  EXPECT_NE(a, b);
+  EXPECT_EQ((*index)->snapshot()->find("a")->uid, a);
+  ASSERT_TRUE((*index)->delete_collection("a"));
+  ASSERT_TRUE((*index)->create_collection("a"));
+  const std::string again = (*index)->collection("a")->uid;
+  EXPECT_EQ(again.size(), 32u);
+  EXPECT_NE(again, a);
+  EXPECT_NE(again, b);
+}
+
 TEST_F(SchemaMigrations, FailingMigrationIsRolledBackWhole) {
   std::vector<SchemaMigration> migrations(schema_migrations().begin(), schema_migrations().end());
   SqliteConnection c = connect();
