@@ -63,14 +63,33 @@ httplib::MultipartFormDataItems batch_parts(const std::vector<MeshFile>& files, 
   return items;
 }
 
-// Follows the task at `location` until it ends, moving the progress line; its last report.
-json follow(httplib::Client& client, const RemoteImport& how, const std::string& location,
+// Why `report` is not of the task `started` describes, or empty: a daemon started again gives
+// other ids, and a report of another import (another collection's) must not be taken for ours.
+std::string other_task(const json& started, const json& report) {
+  for (const char* key : {"id", "collection", "total"}) {
+    const json want = started.contains(key) ? started[key] : json();
+    const json got = report.contains(key) ? report[key] : json();
+    if (got != want)
+      return std::string("its ") + key + " is " + got.dump() + ", not " + want.dump();
+  }
+  return "";
+}
+
+// Follows the task `started` (the import's answer) until it ends, moving the progress line; its
+// last report, or null when the task is lost or the daemon answers for another one.
+json follow(httplib::Client& client, const RemoteImport& how, const json& started,
             ProgressBar& progress, std::size_t before) {
+  const std::string location = "/v1/tasks/" + percent_encode_segment(started.value("id", ""));
   for (;;) {
     auto r = client.Get(location, headers_for(how));
     const json report = r && r->status == 200 ? json::parse(r->body, nullptr, false) : json();
     if (!report.is_object()) {
       std::fprintf(stderr, "reebdex: lost the task %s: %s\n", location.c_str(), said(r).c_str());
+      return json();
+    }
+    if (const std::string why = other_task(started, report); !why.empty()) {
+      std::fprintf(stderr, "reebdex: %s answers for another task than the import started (%s)\n",
+                   location.c_str(), why.c_str());
       return json();
     }
     progress.advance(before + report.value("done", std::size_t(0)) +
@@ -154,7 +173,12 @@ int import_batches(httplib::Client& client, const RemoteImport& how,
       std::fprintf(stderr, "reebdex: the import was refused: %s\n", said(r).c_str());
       return 1;
     }
-    const json report = follow(client, how, r->get_header_value("Location"), progress, handled);
+    const json started = json::parse(r->body, nullptr, false);
+    if (!started.is_object() || !started.contains("id") || !started["id"].is_string()) {
+      std::fprintf(stderr, "reebdex: the import's answer names no task: %s\n", said(r).c_str());
+      return 1;
+    }
+    const json report = follow(client, how, started, progress, handled);
     if (!report.is_object()) return 1;
     tally.done += report.value("done", std::size_t(0));
     for (const json& f : report.value("failures", json::array()))

@@ -44,6 +44,15 @@ class ReebdexError(Exception):
         self.message = message
 
 
+def _check_same_task(started, report):
+    """ReebdexError "task_mismatch" unless `report` is of the task `started` describes."""
+    for key in ("id", "collection", "total"):
+        if key in started and report.get(key) != started[key]:
+            raise ReebdexError(200, "task_mismatch",
+                               f"the report read for task {started['id']} has {key} "
+                               f"{report.get(key)!r}, not {started[key]!r}: it is another task's")
+
+
 def _segment(name):
     """One path segment, percent-encoded ('/' too, which the daemon refuses: invalid_path)."""
     return urllib.parse.quote(str(name), safe="")
@@ -376,11 +385,18 @@ class Client:
 
     def wait_for_task(self, task, timeout=3600.0, interval=0.2):
         """Polls a task (its id, or the dict `import_meshes` returned) until it is no longer
-        running, and returns its final report; TimeoutError after `timeout` seconds."""
+        running, and returns its final report; TimeoutError after `timeout` seconds.
+
+        Given the dict, every report read must be of that task (same id, collection and total):
+        anything else (a daemon answering for another task) raises ReebdexError with the code
+        "task_mismatch" rather than being taken for it. A daemon started again has forgotten
+        its tasks: that is 404 `task_not_found`."""
         id = task["id"] if isinstance(task, dict) else task
         deadline = time.monotonic() + timeout
         while True:
             report = self.task(id)
+            if isinstance(task, dict):
+                _check_same_task(task, report)
             if report["state"] != "running":
                 return report
             if time.monotonic() >= deadline:

@@ -333,6 +333,15 @@ class ImportTest(Case):
         if final["state"] == "cancelled":
             self.assertLess(final["done"], len(names))
 
+    def test_a_report_of_another_task_is_not_followed(self):
+        self.admin.create_collection("followed")
+        task = self.admin.import_meshes("followed", [mesh("cat5")])
+        # As if the daemon had given this id to another collection's import.
+        other = dict(task, collection="tosca")
+        self.assertRaisesCode(200, "task_mismatch", self.admin.wait_for_task, other, timeout=60)
+        self.assertEqual(self.admin.wait_for_task(task, timeout=60)["done"], 1)
+        self.assertRegex(task["id"], r"^import-[0-9a-f]{16}$")
+
     def test_refusals(self):
         self.assertRaisesCode(400, "invalid_parameter", self.admin.import_meshes, "tosca",
                               [mesh("cat9")], labels=["cat", "dog"])
