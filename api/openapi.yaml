@@ -962,7 +962,9 @@ components:
         to an index served read-only: its file or mount cannot be written); 404 not_found,
         collection_not_found, model_not_found, alias_not_found, task_not_found, thumbnail_missing; 405 method_not_allowed; 408 request_timeout;
         409 collection_exists, model_exists, name_in_use (an alias and a collection of one name),
-        collection_aliased (deleting a collection an alias points at), settings_changed, reindex_running; 411 length_required; 413 body_too_large;
+        collection_aliased (deleting a collection an alias points at), settings_changed,
+        collection_replaced (a write, reindex or import prepared against a collection since deleted
+        and made again under its name), reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
         431 headers_too_large;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
@@ -995,7 +997,10 @@ components:
     Task:
       type: object
       properties:
-        id: {type: string}
+        id:
+          type: string
+          description: import- and 16 random hex digits, never an earlier daemon's task's
+          example: import-3f9c2a17d04be865
         collection: {type: string}
         state: {type: string, enum: [running, done, cancelled]}
         total: {type: integer}
