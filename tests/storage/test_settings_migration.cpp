@@ -153,7 +153,8 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
                    "'spectral_weight', '#checksum'); DROP TABLE model_checks; "
                    "DROP TABLE aliases; DROP TABLE thumbnails; DROP TABLE payloads; "
                    "DROP INDEX models_by_content; ALTER TABLE charts DROP COLUMN lower_node; "
-                   "ALTER TABLE charts DROP COLUMN upper_node; PRAGMA user_version = 3"));
+                   "ALTER TABLE charts DROP COLUMN upper_node; DROP INDEX collections_by_uid; "
+                   "ALTER TABLE collections DROP COLUMN uid; PRAGMA user_version = 3"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;
