@@ -2,6 +2,7 @@
 // multipart, then its task followed until done), in batches small enough for the daemon's body
 // limit. One bar shows the bytes going up, then the models stored; failures are listed by id.
 import { wireDropZone } from "./drop_zone.js";
+import { ApiError } from "./api_error.js";
 import { clearError, showError } from "./error_line.js";
 import { percent, ProgressLine } from "./progress_line.js";
 
@@ -57,8 +58,10 @@ export class MeshImport {
     this.progress.set("uploading", `uploading ${totals.files} files (${(totals.bytes / 1e6).toFixed(1)} MB): ${percent(fraction)}`, fraction);
   }
 
-  // Polls the task until it has ended; its models count as they are committed.
+  // Polls the task until it has ended; its models count as they are committed. A report of
+  // another task than the one started (another id, collection or total) is not taken for it.
   async #follow(task, totals) {
+    const started = task;
     for (;;) {
       const settled = totals.stored + totals.failed + task.done + task.failed;
       this.progress.set("storing", `analysed and stored ${totals.stored + task.done} of ${totals.files}` +
@@ -66,6 +69,11 @@ export class MeshImport {
       if (task.state !== "running") return task;
       await new Promise((resolve) => setTimeout(resolve, POLL_MS));
       task = await this.api.task(task.id);
+      const other = ["id", "collection", "total"].find((key) => task[key] !== started[key]);
+      if (other) {
+        throw new ApiError(200, "task_mismatch", `the daemon answered for another task than the import started ` +
+          `(its ${other} is ${JSON.stringify(task[other])}, not ${JSON.stringify(started[other])})`);
+      }
     }
   }
 

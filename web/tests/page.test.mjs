@@ -461,6 +461,22 @@ test("several files uploaded at once go through an import with a progress bar, a
   await shotOf("#collection-panel", "import-done.png");
 });
 
+test("an import follows only its own task: a report of another collection's task is an error", async () => {
+  // As a daemon that gave the task's id to another import would answer; the mesh fails, so the
+  // collection is left as it was.
+  await page.route("**/v1/tasks/*", async (route) => {
+    const answer = await route.fetch();
+    await route.fulfill({ response: answer, json: { ...(await answer.json()), collection: "another" } });
+  });
+  const broken = { name: "broken.off", mimeType: "application/octet-stream", buffer: readFileSync(toscaMesh("cat5")).subarray(0, 4000) };
+  await page.setInputFiles("#mesh-import .import-files", [broken]);
+  await page.waitForSelector("#mesh-import .import-error:not([hidden])");
+  assert.equal(await page.getAttribute("#mesh-import .import-error", "data-code"), "task_mismatch");
+  assert.match(await page.textContent("#mesh-import .import-error"), /another task .*"another"/);
+  await page.unroute("**/v1/tasks/*");
+  await page.waitForFunction(() => !document.querySelector("#mesh-import .import-files").disabled);
+});
+
 test("deleting a model asks first, then it is gone from the list and from the API", async () => {
   let asked = "";
   page.once("dialog", (dialog) => {
