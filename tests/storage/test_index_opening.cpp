@@ -209,7 +209,8 @@ TEST_F(IndexOpeningTest, ReadOnlyOpeningNeverCreatesOrConvertsAFile) {
   }
   sql_run(path_,
           "DROP TABLE model_checks; DROP TABLE aliases; ALTER TABLE charts DROP COLUMN lower_node; "
-          "ALTER TABLE charts DROP COLUMN upper_node; PRAGMA user_version = 3");
+          "ALTER TABLE charts DROP COLUMN upper_node; DROP INDEX collections_by_uid; "
+          "ALTER TABLE collections DROP COLUMN uid; PRAGMA user_version = 3");
   const std::string before = bytes_of(path_);
   opened = ModelIndex::open(path_, read_only());
   ASSERT_FALSE(opened);
