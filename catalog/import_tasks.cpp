@@ -17,7 +17,7 @@ using Clock = std::chrono::steady_clock;
 
 // Ended tasks kept for their reports; the oldest go first.
 constexpr std::size_t kKeptTasks = 100;
-// Meshes freed at a task's end are given back to the system from this many bytes on.
+// The memory of a task's meshes is given back to the system at its end from this many bytes on.
 constexpr std::size_t kTrimAfterBytes = std::size_t(1) << 20;
 
 double seconds_between(Clock::time_point a, Clock::time_point b) {
@@ -58,7 +58,7 @@ const char* task_state_name(TaskState state) {
 struct ImportTasks::Task {
   std::string id, collection, collection_uid;
   std::vector<ModelUpload> meshes;   // emptied when the task ends
-  std::size_t total = 0;             // meshes.size() when it began
+  std::size_t total = 0, bytes = 0;  // meshes.size() and their bytes when it began
   std::atomic<std::size_t> held{0};  // bytes of the meshes not yet stored nor released
   Clock::time_point started = Clock::now(), ended;
   std::atomic<std::size_t> next{0};
@@ -113,7 +113,8 @@ Result<TaskReport> ImportTasks::start(const std::string& collection,
   task->collection_uid = target->uid;
   task->meshes = std::move(meshes);
   task->total = task->meshes.size();
-  task->held = bytes_of(task->meshes);
+  task->bytes = bytes_of(task->meshes);
+  task->held = task->bytes;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     // Ended tasks beyond the kept number go, oldest first.
@@ -177,12 +178,11 @@ void ImportTasks::run(Task& task) {
   for (std::thread& t : pool) t.join();
   // The meshes no worker took (all of them but a few, for a task cancelled early) go now: an
   // ended task is kept for its report only, and the last kKeptTasks of them must not keep their
-  // bodies. Handed back to the system at once, since the daemon's malloc keeps up to 1 GiB of
-  // freed memory otherwise (server/main.cpp).
-  const std::size_t released = bytes_of(task.meshes);
+  // bodies. The memory of a large import goes back to the system at once, since the daemon's
+  // malloc keeps up to 1 GiB of freed memory otherwise (server/main.cpp).
   std::vector<ModelUpload>().swap(task.meshes);
   task.held = 0;
-  if (released >= kTrimAfterBytes) malloc_trim(0);
+  if (task.bytes >= kTrimAfterBytes) malloc_trim(0);
   std::lock_guard<std::mutex> lock(task.mutex);
   task.state = task.cancelled && task.done + task.failed < task.total ? TaskState::cancelled
                                                                       : TaskState::done;
