@@ -9,8 +9,10 @@
 #include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
+#include "api/json_body.h"
 #include "api/routes.h"
 #include "core/base/result.h"
 #include "core/pipeline/mesh_analysis.h"
@@ -35,10 +37,15 @@ struct Call {
     return req.has_param(name) ? req.get_param_value(name) : std::string();
   }
   Result<RequestBody> body() { return body(ctx.limits.body); }
+  // A JSON body, read no further than kMaxJsonBodyBytes (api/json_body.h).
+  Result<RequestBody> json_body() { return body(json_body_limits(ctx.limits.body)); }
   Result<RequestBody> body(const BodyLimits& limits) {
     body_read = true;
     if (!reader) return RequestBody{};
-    return read_request_body(req, res, *reader, limits);
+    Result<RequestBody> read = read_request_body(req, res, *reader, limits);
+    if (!read)
+      if (std::optional<Error> slow = ctx.body_too_slow()) return *slow;
+    return read;
   }
 };
 
