@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 80> kTable{{
+constexpr std::array<CodeStatus, 81> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
