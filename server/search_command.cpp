@@ -110,14 +110,41 @@ int run_search(const SearchArguments& args) {
   return 0;
 }
 
-std::optional<int> parse_collections_arguments(int argc, char** argv, std::string& db) {
+// For names stored by an earlier version that no URL can name ("a/b": docs/storage.md, Names); the
+// daemon must be stopped, since it holds the index.
+void add_delete_flag(CLI::App& app, std::optional<std::string>& name, const std::string& what) {
+  app.add_option("--delete", name, "delete the " + what + " of this name first")->type_name("NAME");
+}
+
+// Opens the index (for writing only to delete) and deletes `name` with `remove` if asked.
+template <class Remove>
+Result<std::unique_ptr<ModelIndex>> open_deleting(const std::string& db, const std::string& command,
+                                                  const std::optional<std::string>& name,
+                                                  const std::string& what, Remove remove) {
+  auto index = open_index(db, command, name.has_value());
+  if (!index || !name) return index;
+  Catalog catalog(**index, {}, analyse_at_once);
+  if (Result<bool> deleted = remove(catalog, *name); !deleted) return deleted.error();
+  std::fprintf(stderr, "deleted %s %s\n", what.c_str(), name->c_str());
+  return index;
+}
+
+struct CollectionsArguments {
+  std::string db;
+  std::optional<std::string> remove;  // --delete NAME
+};
+
+std::optional<int> parse_collections_arguments(int argc, char** argv, CollectionsArguments& args) {
   CommandApp app("collections", "The collections of an index, with their model counts.");
-  add_db_flag(app, db);
+  add_db_flag(app, args.db);
+  add_delete_flag(app, args.remove, "collection");
   return app.parse_line(argc, argv);
 }
 
-int run_collections(const std::string& db) {
-  auto index = open_index(db, "collections");
+int run_collections(const CollectionsArguments& args) {
+  auto index =
+      open_deleting(args.db, "collections", args.remove, "collection",
+                    [](Catalog& c, const std::string& name) { return c.delete_collection(name); });
   if (!index) return fail(index.error());
   auto list = Catalog(**index, {}, analyse_at_once).collections();
   if (!list) return fail(list.error());
@@ -133,21 +160,16 @@ std::optional<int> parse_models_arguments(int argc, char** argv, ModelsArguments
   add_collection_flag(app, args.collection);
   add_whole_number(app, "--offset", args.offset, 0, 1'000'000'000'000, "models skipped");
   add_whole_number(app, "--limit", args.limit, 1, 1'000'000'000, "models listed at most");
-  // For ids stored by an earlier version that no URL can name ("a/b", "..": docs/storage.md,
-  // Names); the daemon must be stopped, since it holds the index.
-  app.add_option("--delete", args.remove, "delete the model of this id first")->type_name("ID");
+  add_delete_flag(app, args.remove, "model");
   return app.parse_line(argc, argv);
 }
 
 int run_models(const ModelsArguments& args) {
-  auto index = open_index(args.db, "models", args.remove.has_value());
+  auto index = open_deleting(
+      args.db, "models", args.remove, "model",
+      [&](Catalog& c, const std::string& id) { return c.delete_model(args.collection, id); });
   if (!index) return fail(index.error());
   Catalog catalog(**index, {}, analyse_at_once);
-  if (args.remove) {
-    if (auto deleted = catalog.delete_model(args.collection, *args.remove); !deleted)
-      return fail(deleted.error());
-    std::fprintf(stderr, "deleted model %s\n", args.remove->c_str());
-  }
   auto page = catalog.models(args.collection, args.offset, args.limit);
   if (!page) return fail(page.error());
   for (const ModelSummary& m : page->models)
@@ -167,9 +189,9 @@ int run_search_command(int argc, char** argv) {
 }
 
 int run_collections_command(int argc, char** argv) {
-  std::string db;
-  if (auto exit_code = parse_collections_arguments(argc, argv, db)) return *exit_code;
-  return run_collections(db);
+  CollectionsArguments args;
+  if (auto exit_code = parse_collections_arguments(argc, argv, args)) return *exit_code;
+  return run_collections(args);
 }
 
 int run_models_command(int argc, char** argv) {

@@ -1,7 +1,7 @@
 // Model ids an earlier version stored that no URL can name ("a/b", ".", ".."; imports took them
-// before ids were held to one path segment): they stay readable, and `reebdex models --delete`
-// deletes them from the index file. The old ids are written with raw SQL, as the previous
-// version would have stored them.
+// before ids were held to one path segment), and such collection names: they stay readable, and
+// `reebdex models --delete` and `reebdex collections --delete` delete them from the index file. The
+// old ids are written with raw SQL, as the previous version would have stored them.
 #include <gtest/gtest.h>
 
 #include "storage/model_index.h"
@@ -42,6 +42,13 @@ TEST(LegacyIdsCommand, IdsNoURLCanNameAreListedAndDeletedFromTheCommandLine) {
   run = run_reebdex_with_stderr(listing + " --delete a/b");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("model_not_found"), std::string::npos) << run.err;
+  // A collection name of that kind (`reebdex index --collection a/b` took it) goes the same way.
+  sql_run(db, "UPDATE collections SET name = 'x/y' WHERE name = 'c'");
+  run = run_reebdex_with_stderr("collections --db " + db + " --delete x/y");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("deleted collection x/y"), std::string::npos) << run.err;
+  EXPECT_EQ(sql_number(db, "SELECT COUNT(*) FROM collections"), 0);
+  EXPECT_EQ(sql_number(db, "SELECT COUNT(*) FROM models"), 0);
 }
 
 }  // namespace
