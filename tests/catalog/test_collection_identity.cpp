@@ -1,6 +1,7 @@
 // A collection deleted and made again under its name is another collection (its uid, never
 // reused): a model write, a reindex (PATCH of the settings) or an import task prepared against
-// the old one is refused with "collection_replaced" and writes nothing into the new one. Each race
+// the old one is refused with "collection_replaced" and writes nothing into the new one, and a
+// search ranks against the collection its query was analysed for. Each race
 // is made deterministic by an analyser that deletes and re-creates the collection while the
 // mesh is being analysed, inside the window between the preparation and the write.
 #include <gtest/gtest.h>
@@ -106,6 +107,18 @@ TEST_F(CollectionIdentity, AnImportTaskStopsWritingOnceItsCollectionIsReplaced) 
   ASSERT_EQ(report->failed, 3u);
   for (const ImportFailure& f : report->failures)
     EXPECT_EQ(f.code, "collection_replaced") << f.id << ": " << f.message;
+  expect_the_new_collection_untouched();
+}
+
+// The query was analysed with the old collection's settings: it is ranked against the collection
+// it began with, not against the new one (of the same generation, 1).
+TEST_F(CollectionIdentity, ASearchWhoseCollectionIsReplacedRanksAgainstTheOneItBeganWith) {
+  replace_during_the_first_analysis();
+  auto answer = catalog_->search("c", tosca_mesh("dog0"), MeshFormat::off, 3);
+  ASSERT_TRUE(answer) << answer.error().message;
+  EXPECT_EQ(answer->collection->uid, old_uid_);
+  ASSERT_EQ(answer->ranked.size(), 1u);
+  EXPECT_EQ(answer->collection->models.id(answer->ranked[0].index), "dog0");
   expect_the_new_collection_untouched();
 }
 
