@@ -55,6 +55,7 @@ constexpr CodeStatus kTable[] = {
     {"collection_aliased", 409},
     // The collection's settings: changed under a write, being changed, or other than asked.
     {"settings_changed", 409},
+    {"collection_replaced", 409},
     {"reindex_running", 409},
     {"settings_differ", 409},
     // Body limits.

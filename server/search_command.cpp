@@ -31,6 +31,7 @@ struct SearchArguments {
 // What `reebdex models` was asked to list.
 struct ModelsArguments {
   std::string db, collection;
+  std::optional<std::string> remove;  // --delete ID
   std::int64_t offset = 0, limit = 1000;
 };
 
@@ -39,12 +40,14 @@ int fail(const Error& e) {
   return 1;
 }
 
-// These commands only read: the file is never created, converted or written.
-Result<std::unique_ptr<ModelIndex>> open_index(const std::string& db, const std::string& command) {
-  IndexOpenOptions read_only;
-  read_only.create = false;
-  read_only.read_only = true;
-  auto index = ModelIndex::open(db, read_only);
+// These commands only read (but `models --delete`): the file is never created, converted or
+// written.
+Result<std::unique_ptr<ModelIndex>> open_index(const std::string& db, const std::string& command,
+                                               bool writes = false) {
+  IndexOpenOptions options;
+  options.create = false;
+  options.read_only = !writes;
+  auto index = ModelIndex::open(db, options);
   if (index) report_opening(**index, db, command);
   return index;
 }
@@ -107,14 +110,41 @@ int run_search(const SearchArguments& args) {
   return 0;
 }
 
-std::optional<int> parse_collections_arguments(int argc, char** argv, std::string& db) {
+// For names stored by an earlier version that no URL can name ("a/b": docs/storage.md, Names); the
+// daemon must be stopped, since it holds the index.
+void add_delete_flag(CLI::App& app, std::optional<std::string>& name, const std::string& what) {
+  app.add_option("--delete", name, "delete the " + what + " of this name first")->type_name("NAME");
+}
+
+// Opens the index (for writing only to delete) and deletes `name` with `remove` if asked.
+template <class Remove>
+Result<std::unique_ptr<ModelIndex>> open_deleting(const std::string& db, const std::string& command,
+                                                  const std::optional<std::string>& name,
+                                                  const std::string& what, Remove remove) {
+  auto index = open_index(db, command, name.has_value());
+  if (!index || !name) return index;
+  Catalog catalog(**index, {}, analyse_at_once);
+  if (Result<bool> deleted = remove(catalog, *name); !deleted) return deleted.error();
+  std::fprintf(stderr, "deleted %s %s\n", what.c_str(), name->c_str());
+  return index;
+}
+
+struct CollectionsArguments {
+  std::string db;
+  std::optional<std::string> remove;  // --delete NAME
+};
+
+std::optional<int> parse_collections_arguments(int argc, char** argv, CollectionsArguments& args) {
   CommandApp app("collections", "The collections of an index, with their model counts.");
-  add_db_flag(app, db);
+  add_db_flag(app, args.db);
+  add_delete_flag(app, args.remove, "collection");
   return app.parse_line(argc, argv);
 }
 
-int run_collections(const std::string& db) {
-  auto index = open_index(db, "collections");
+int run_collections(const CollectionsArguments& args) {
+  auto index =
+      open_deleting(args.db, "collections", args.remove, "collection",
+                    [](Catalog& c, const std::string& name) { return c.delete_collection(name); });
   if (!index) return fail(index.error());
   auto list = Catalog(**index, {}, analyse_at_once).collections();
   if (!list) return fail(list.error());
@@ -130,14 +160,17 @@ std::optional<int> parse_models_arguments(int argc, char** argv, ModelsArguments
   add_collection_flag(app, args.collection);
   add_whole_number(app, "--offset", args.offset, 0, 1'000'000'000'000, "models skipped");
   add_whole_number(app, "--limit", args.limit, 1, 1'000'000'000, "models listed at most");
+  add_delete_flag(app, args.remove, "model");
   return app.parse_line(argc, argv);
 }
 
 int run_models(const ModelsArguments& args) {
-  auto index = open_index(args.db, "models");
+  auto index = open_deleting(
+      args.db, "models", args.remove, "model",
+      [&](Catalog& c, const std::string& id) { return c.delete_model(args.collection, id); });
   if (!index) return fail(index.error());
-  auto page =
-      Catalog(**index, {}, analyse_at_once).models(args.collection, args.offset, args.limit);
+  Catalog catalog(**index, {}, analyse_at_once);
+  auto page = catalog.models(args.collection, args.offset, args.limit);
   if (!page) return fail(page.error());
   for (const ModelSummary& m : page->models)
     std::printf("%s\t%s\t%d vertices\t%d charts\tgenus %d\n", m.id.c_str(), m.label.c_str(),
@@ -156,9 +189,9 @@ int run_search_command(int argc, char** argv) {
 }
 
 int run_collections_command(int argc, char** argv) {
-  std::string db;
-  if (auto exit_code = parse_collections_arguments(argc, argv, db)) return *exit_code;
-  return run_collections(db);
+  CollectionsArguments args;
+  if (auto exit_code = parse_collections_arguments(argc, argv, args)) return *exit_code;
+  return run_collections(args);
 }
 
 int run_models_command(int argc, char** argv) {
