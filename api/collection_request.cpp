@@ -4,6 +4,7 @@
 
 #include "api/settings_json.h"
 #include "api/url_text.h"
+#include "core/base/json_nesting_depth.h"
 
 namespace reebdex {
 

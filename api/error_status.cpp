@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 79> kTable{{
+constexpr std::array<CodeStatus, 81> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -73,6 +73,8 @@ constexpr std::array<CodeStatus, 79> kTable{{
     {"mesh_no_area", 422},
     {"mesh_no_faces", 422},
     {"mesh_buffer_missing", 422},
+    {"mesh_external_reference", 422},
+    {"mesh_expansion_limit", 422},
     {"mesh_reader_limit", 422},
     {"mesh_too_coarse", 422},
     {"part_too_complex", 422},

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "core/base/json_nesting_depth.h"
+
 namespace reebdex {
 
 bool ModelPayload::matches(std::string_view key, std::string_view value) const {
@@ -10,28 +12,6 @@ bool ModelPayload::matches(std::string_view key, std::string_view value) const {
       std::lower_bound(fields.begin(), fields.end(), key,
                        [](const auto& field, std::string_view k) { return field.first < k; });
   return at != fields.end() && at->first == key && at->second == value;
-}
-
-int json_nesting_depth(std::string_view text) {
-  int depth = 0, deepest = 0;
-  bool in_string = false, escaped = false;
-  for (const char c : text) {
-    if (in_string) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      deepest = std::max(deepest, ++depth);
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return deepest;
 }
 
 Result<SharedPayload> parse_payload(std::string_view text) {

@@ -22,10 +22,6 @@ constexpr std::size_t kMaxPayloadBytes = 16 * 1024;
 // thread's stack.
 constexpr int kMaxPayloadDepth = 32;
 
-// The deepest nesting of arrays and objects in JSON text (brackets inside strings not counted),
-// found without parsing it: what is checked before any parse or dump of a request's JSON.
-int json_nesting_depth(std::string_view text);
-
 struct ModelPayload {
   std::string json;  // a JSON object, compact (as nlohmann::json::dump() writes it)
   // Its top-level members whose values are not objects or arrays, by key: strings as their text,

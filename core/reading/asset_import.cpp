@@ -11,6 +11,8 @@
 
 #include "core/reading/gltf_reordering.h"
 #include "core/reading/mesh_readers.h"
+#include "core/reading/no_file_io_system.h"
+#include "core/reading/placed_geometry_bound.h"
 #include "core/reading/threemf_import.h"
 
 namespace reebdex {
@@ -73,7 +75,7 @@ std::uint64_t triangles_of(const aiFace& face) {
 }
 
 Result<AssetGeometry> collect(const std::vector<Placement>& placements, std::size_t max_vertices,
-                              std::size_t max_faces) {
+                              std::size_t max_faces, std::size_t input_bytes) {
   AssetGeometry out;
   std::uint64_t vertices = 0, triangles = 0;
   for (const Placement& p : placements) {
@@ -90,6 +92,7 @@ Result<AssetGeometry> collect(const std::vector<Placement>& placements, std::siz
   }
   if (vertices > max_vertices) return too_many_vertices_error(vertices, max_vertices);
   if (triangles > max_faces) return too_many_faces_error(triangles, max_faces);
+  if (auto error = check_placed_geometry(vertices, triangles, input_bytes)) return *error;
   if (triangles == 0) {
     if (out.points + out.lines == 0) return empty_error("the file has no meshes");
     return make_error("mesh_no_faces", "the file has " + std::to_string(out.points) +
@@ -134,8 +137,10 @@ Error memory_limit_error() {
 Result<AssetGeometry> import_asset(std::string_view bytes, MeshFormat format,
                                    std::size_t max_vertices, std::size_t max_faces) {
   if (format == MeshFormat::threemf) return import_3mf(bytes, max_vertices, max_faces);
+  const std::size_t input_bytes = bytes.size();
   try {
-    Assimp::Importer importer;  // one per read: no state shared between reads
+    Assimp::Importer importer;                  // one per read: no state shared between reads
+    importer.SetIOHandler(new NoFileIOSystem);  // owned by the importer; opens no file at all
     // The format's name is Assimp's extension hint. Triangulate turns polygons (and what strips and
     // fans became) into triangles; points and lines stay faces of one and two indices, counted and
     // left out.
@@ -154,7 +159,7 @@ Result<AssetGeometry> import_asset(std::string_view bytes, MeshFormat format,
     }
     auto placements = place_meshes(*scene);
     if (!placements) return placements.error();
-    return collect(*placements, max_vertices, max_faces);
+    return collect(*placements, max_vertices, max_faces, input_bytes);
   } catch (const std::bad_alloc&) {
     return memory_limit_error();
   }

@@ -7,9 +7,11 @@
 #include <string>
 
 #include "core/reading/asset_import.h"
+#include "core/reading/collada_references.h"
 #include "core/reading/contained_child.h"
-#include "core/reading/gltf_buffers.h"
+#include "core/reading/gltf_preflight.h"
 #include "core/reading/mesh_readers.h"
+#include "core/reading/reader_memory_limit.h"
 
 namespace reebdex {
 namespace {
@@ -130,17 +132,19 @@ std::size_t answer_cap(const ReadOptions& options) {
 
 Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
                                const ReadOptions& options) {
-  if (format == MeshFormat::gltf) {
-    // Refused here, with advice, rather than by Assimp failing to open a file in the child.
-    if (auto missing = first_external_gltf_uri(bytes))
-      return make_error("mesh_buffer_missing",
-                        "the glTF buffer \"" + *missing +
-                            "\" is a separate file, which was not sent: upload a .glb, a .gltf "
-                            "whose buffers are data: URIs, or a multipart upload with the buffer "
-                            "as another part named by its uri");
+  // Refused here, before any library sees the bytes: external references, JSON our checks
+  // cannot read as Assimp does, accessors outside their buffers.
+  if (format == MeshFormat::gltf || format == MeshFormat::glb) {
+    if (auto refused = check_gltf_before_reading(bytes, format == MeshFormat::glb)) return *refused;
+  }
+  if (format == MeshFormat::dae) {
+    if (auto refused = refuse_collada_external_references(bytes)) return *refused;
   }
   ChildLimits limits;
   limits.max_answer_bytes = answer_cap(options);
+  // Relative to the input; a forked child starts with this process's address space.
+  limits.memory_bytes =
+      std::min(limits.memory_bytes, mapped_bytes_now() + reader_memory_allowance(bytes.size()));
   Result<std::string> answer = run_in_child(
       [&] { return encode(import_asset(bytes, format, options.max_vertices, options.max_faces)); },
       limits, options.deadline);

@@ -3,7 +3,10 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <utility>
+
+#include "core/reading/gltf_json.h"
 
 namespace reebdex {
 namespace {
@@ -12,11 +15,6 @@ using nlohmann::json;
 
 bool is_data_uri(const json& uri) {
   return uri.is_string() && uri.get_ref<const std::string&>().rfind("data:", 0) == 0;
-}
-
-// Parsed without exceptions: a discarded value for anything that is not JSON.
-json parse(std::string_view gltf) {
-  return json::parse(gltf.begin(), gltf.end(), nullptr, /*allow_exceptions=*/false);
 }
 
 const json* external_buffer_uri(const json& buffer) {
@@ -81,6 +79,16 @@ void drop_texture_references(json& value, int depth = 0) {
   }
 }
 
+// An image that is a separate file: it is dropped with the others (reebdex reads geometry only),
+// rather than the whole file refused by the reader (gltf_external_references.h).
+bool names_external_image(const json& root) {
+  const auto images = root.find("images");
+  if (images == root.end() || !images->is_array()) return false;
+  for (const json& image : *images)
+    if (external_buffer_uri(image)) return true;
+  return false;
+}
+
 Error refused(const std::string& uri, const std::string& why) {
   return make_error("mesh_buffer_missing", "the glTF buffer \"" + uri + "\" " + why);
 }
@@ -91,33 +99,29 @@ struct FileCloser {
 
 }  // namespace
 
-std::optional<std::string> first_external_gltf_uri(std::string_view gltf) {
-  const json root = parse(gltf);
-  if (!root.is_object()) return std::nullopt;
-  auto buffers = root.find("buffers");
-  if (buffers == root.end() || !buffers->is_array()) return std::nullopt;
-  for (const json& buffer : *buffers)
-    if (const json* uri = external_buffer_uri(buffer)) return uri->get<std::string>();
-  return std::nullopt;
-}
-
 Result<std::string> embed_gltf_buffers(std::string_view gltf, const GltfBufferLoader& load) {
-  json root = parse(gltf);
-  if (!root.is_object())
-    return make_error("mesh_parse_error", "the glTF file is not a JSON object");
+  Result<json> parsed = parse_gltf_json(gltf);
+  if (!parsed) return parsed.error();
+  json& root = *parsed;
   auto buffers = root.find("buffers");
-  bool embedded = false;
+  std::set<std::string> embedded;
   if (buffers != root.end() && buffers->is_array()) {
     for (json& buffer : *buffers) {
       const json* uri = external_buffer_uri(buffer);
       if (!uri) continue;
-      Result<std::string> bytes = load(percent_decoded(uri->get<std::string>()));
+      const std::string name = percent_decoded(uri->get<std::string>());
+      // Once each: the embedded bytes are then at most the files' (or parts') own.
+      if (!embedded.insert(name).second)
+        return make_error("mesh_expansion_limit",
+                          "the glTF names the buffer file \"" + name +
+                              "\" more than once: each file is embedded once; make the buffers "
+                              "that share it one buffer");
+      Result<std::string> bytes = load(name);
       if (!bytes) return bytes.error();
       buffer["uri"] = "data:application/octet-stream;base64," + base64(*bytes);
-      embedded = true;
     }
   }
-  if (!embedded) return std::string(gltf);
+  if (embedded.empty() && !names_external_image(root)) return std::string(gltf);
   for (const char* key : {"images", "textures", "samplers"}) root.erase(key);
   if (auto materials = root.find("materials"); materials != root.end())
     drop_texture_references(*materials);
@@ -134,6 +138,9 @@ GltfBufferLoader folder_buffer_loader(std::string folder) {
       if (end == std::string::npos) end = uri.size();
       if (uri.compare(begin, end - begin, "..") == 0)
         return refused(uri, "leaves the .gltf's folder (\"..\"): only files beside it are read");
+      // One spelling per file, so that a file named twice is seen as such (embedded once).
+      if (end == begin || uri.compare(begin, end - begin, ".") == 0)
+        return refused(uri, "has an empty or \".\" segment: name the file plainly");
       begin = end + 1;
     }
     const std::string path = (folder.empty() ? std::string(".") : folder) + "/" + uri;

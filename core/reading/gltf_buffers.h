@@ -5,7 +5,6 @@
 #pragma once
 
 #include <functional>
-#include <optional>
 #include <string>
 #include <string_view>
 
@@ -16,16 +15,14 @@ namespace reebdex {
 // The bytes a buffer's (percent-decoded) uri names, or an error naming it.
 using GltfBufferLoader = std::function<Result<std::string>(const std::string& uri)>;
 
-// The uri of the first buffer that is not a data: URI; none if every buffer is embedded, or if
-// the bytes are not JSON (the reader reports that).
-std::optional<std::string> first_external_gltf_uri(std::string_view gltf);
-
 // The glTF with every external buffer embedded (and images, textures and samplers dropped);
-// the bytes unchanged when no buffer is external. Errors: "mesh_parse_error" (not JSON), and the
-// loader's.
+// the bytes unchanged when no buffer is external. Each file is embedded once, so that the
+// embedded bytes are at most the files' own: 200 buffers naming one 1 MiB part would otherwise
+// be 270 MB of base64. Errors: "mesh_parse_error" (JSON refused by parse_gltf_json, gltf_json.h),
+// "mesh_expansion_limit" (a file named by two buffers), and the loader's.
 Result<std::string> embed_gltf_buffers(std::string_view gltf, const GltfBufferLoader& load);
 
-// Loads uris relative to `folder`; refuses absolute paths, schemes and ".." segments
+// Loads uris relative to `folder`; refuses absolute paths, schemes, "..", "." and empty segments
 // ("mesh_buffer_missing", naming the uri), and files that cannot be read (the same code).
 GltfBufferLoader folder_buffer_loader(std::string folder);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/reading/mesh_readers.h"
+#include "core/reading/placed_geometry_bound.h"
 
 namespace reebdex {
 namespace {
@@ -51,8 +52,8 @@ using Handle = std::unique_ptr<PLib3MFBase, Released>;
 
 class Collector {
  public:
-  Collector(std::size_t max_vertices, std::size_t max_faces)
-      : max_vertices_(max_vertices), max_faces_(max_faces) {}
+  Collector(std::size_t max_vertices, std::size_t max_faces, std::size_t input_bytes)
+      : max_vertices_(max_vertices), max_faces_(max_faces), input_bytes_(input_bytes) {}
 
   std::optional<Error> add_object(PLib3MFBase* object, const Affine& transform, int depth) {
     if (depth > 32) return make_error("mesh_parse_error", "the 3MF components nest deeper than 32");
@@ -91,6 +92,8 @@ class Collector {
     if (total_vertices > max_vertices_)
       return too_many_vertices_error(total_vertices, max_vertices_);
     if (total_triangles > max_faces_) return too_many_faces_error(total_triangles, max_faces_);
+    if (auto error = check_placed_geometry(total_vertices, total_triangles, input_bytes_))
+      return error;
     std::vector<MODELMESHVERTEX> v(vertices);
     std::vector<MODELMESHTRIANGLE> f(triangles);
     DWORD got = 0;
@@ -108,7 +111,7 @@ class Collector {
     return std::nullopt;
   }
 
-  std::size_t max_vertices_, max_faces_;
+  std::size_t max_vertices_, max_faces_, input_bytes_;
   AssetGeometry geometry_;
 };
 
@@ -135,7 +138,7 @@ Result<AssetGeometry> import_3mf(std::string_view bytes, std::size_t max_vertice
     if (lib3mf_model_getbuilditems(model.get(), &raw_items) != LIB3MF_OK)
       return make_error("mesh_parse_error", "the 3MF file has no build items");
     Handle items(raw_items);
-    Collector collector(max_vertices, max_faces);
+    Collector collector(max_vertices, max_faces, bytes.size());
     BOOL has_next = false;
     while (lib3mf_builditemiterator_movenext(items.get(), &has_next) == LIB3MF_OK && has_next) {
       PLib3MFBase* raw_item = nullptr;

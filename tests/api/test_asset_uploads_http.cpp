@@ -101,8 +101,8 @@ TEST_F(AssetUploads, AGltfWithItsBufferAsAnotherPartIsIndexed) {
   EXPECT_EQ(body_json(missing)["error"]["code"], "mesh_buffer_missing");
 }
 
-// A 530-byte glTF on which Assimp allocates 4.8 GB: its child stops at 1.5 GiB, the daemon
-// answers and goes on serving.
+// A 530-byte glTF on which Assimp would allocate 4.8 GB: refused from its accessor's count before
+// the reader, the daemon answers and goes on serving.
 TEST_F(AssetUploads, AHostileGltfLeavesTheDaemonServing) {
   auto daemon = start();
   auto c = client(*daemon);
@@ -110,7 +110,7 @@ TEST_F(AssetUploads, AHostileGltfLeavesTheDaemonServing) {
                    gltf_with_huge_sparse_accessor(), "application/octet-stream");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 422) << r->body;
-  EXPECT_EQ(body_json(r)["error"]["code"], "mesh_reader_limit");
+  EXPECT_EQ(body_json(r)["error"]["code"], "mesh_expansion_limit");
   auto health = c->Get("/health");
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200);

@@ -1,10 +1,13 @@
 // Collada (.dae) through the contained Assimp reader: a file the test writes (one triangle list
 // of a tetrahedron under a translated node; Y up, which Assimp keeps, where a Z-up file is
-// rotated by its root node) and a cube from the formats test set.
+// rotated by its root node) and a cube from the formats test set. A file whose instance names
+// another document, one that exists, is refused before Assimp (issue 28).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
+#include "core/reading/collada_references.h"
 #include "core/reading/mesh_reader.h"
 
 namespace reebdex {
@@ -59,6 +62,34 @@ TEST(DaeReader, FormatFromName) {
   EXPECT_STREQ(mesh_format_name(MeshFormat::fbx), "fbx");
   EXPECT_EQ(sniff_mesh_format("; FBX 7.4.0 project file\n"), MeshFormat::fbx);
   EXPECT_EQ(sniff_mesh_format(std::string("Kaydara FBX Binary  \0", 21)), MeshFormat::fbx);
+}
+
+// The tetrahedron with its node's instance_geometry url replaced.
+std::string tetrahedron_instancing(const std::string& url) {
+  std::string text = kTetrahedron;
+  const std::string local = "<instance_geometry url=\"#tet\"/>";
+  return text.replace(text.find(local), local.size(), "<instance_geometry url=\"" + url + "\"/>");
+}
+
+TEST(DaeReader, AnInstanceOfAnotherFileIsRefused) {
+  const auto other = std::filesystem::temp_directory_path() /
+                     ("reebdex-other-" + std::to_string(::getpid()) + ".dae");
+  std::ofstream(other) << kTetrahedron;
+  for (const std::string& url : {other.string() + "#tet", "file://" + other.string() + "#tet",
+                                 other.filename().string() + "#tet"}) {
+    auto soup = read_mesh(tetrahedron_instancing(url), MeshFormat::dae);
+    ASSERT_FALSE(soup) << url;
+    EXPECT_EQ(soup.error().code, "mesh_external_reference") << url;
+    EXPECT_NE(soup.error().message.find(url), std::string::npos) << soup.error().message;
+  }
+  std::filesystem::remove(other);
+  EXPECT_TRUE(read_mesh(tetrahedron_instancing("#tet"), MeshFormat::dae));
+}
+
+TEST(DaeReader, OnlyReferenceAttributesAreLookedAt) {
+  EXPECT_FALSE(refuse_collada_external_references("<source id=\"x\"/><p>url = 3</p>"));
+  EXPECT_TRUE(refuse_collada_external_references("<include url = 'x.fx'/>"));
+  EXPECT_TRUE(refuse_collada_external_references("<input\nsource=\"other.dae#a\"/>"));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "core/reading/asset_reader.h"
 #include "core/reading/gltf_buffers.h"
+#include "core/reading/gltf_preflight.h"
 #include "core/reading/mesh_reader.h"
 #include "support/asset_files.h"
 
@@ -114,7 +115,7 @@ TEST_F(GltfFolder, BufferFilesBesideTheGltfAreEmbedded) {
   // The bytes reebdex stores read again on their own (a reindex has nothing else).
   auto bytes = read_mesh_file_bytes(path);
   ASSERT_TRUE(bytes);
-  EXPECT_FALSE(first_external_gltf_uri(*bytes));
+  EXPECT_FALSE(check_gltf_before_reading(*bytes, false));  // no uri left but data: URIs
   std::filesystem::remove_all(dir_ / "sub");
   auto again = read_mesh(*bytes, MeshFormat::gltf);
   ASSERT_TRUE(again) << again.error().message;
@@ -135,15 +136,12 @@ TEST_F(GltfFolder, BufferUrisOutsideTheFolderAreRefused) {
   EXPECT_EQ(missing.error().code, "mesh_buffer_missing");
 }
 
-// Hostile bytes that would make the daemon itself allocate 4.8 GB: the child hits its limit.
-TEST(GltfReader, AHugeSparseAccessorStopsAtTheChildsMemoryLimit) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "RLIMIT_AS is not set under AddressSanitizer";
-#endif
+// Hostile bytes that would make the reader allocate 4.8 GB of zeros: refused from the accessor's
+// count before any library sees them (gltf_accessor_bounds.h).
+TEST(GltfReader, AHugeSparseAccessorIsRefusedBeforeTheReader) {
   auto soup = read_mesh(testing::gltf_with_huge_sparse_accessor(), MeshFormat::gltf);
   ASSERT_FALSE(soup);
-  EXPECT_EQ(soup.error().code, "mesh_reader_limit") << soup.error().message;
-  EXPECT_NE(soup.error().message.find("memory"), std::string::npos);
+  EXPECT_EQ(soup.error().code, "mesh_expansion_limit") << soup.error().message;
   // and this process goes on reading
   EXPECT_TRUE(read_mesh(testing::gltf_text(two_primitives()), MeshFormat::gltf));
 }
