@@ -967,7 +967,10 @@ components:
         431 headers_too_large;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_no_faces (only points and lines), mesh_buffer_missing (a .gltf
-        buffer that is a separate file), mesh_reader_limit (the reader's memory or time limit),
+        buffer that is a separate file), mesh_external_reference (a glTF image or extension uri, or
+        a Collada url, naming another file or address), mesh_expansion_limit (instancing, zeros or
+        embedding past what the file's size allows), mesh_reader_limit (the reader's memory or time
+        limit),
         mesh_too_coarse, part_too_complex (mode=partial with a query of more than 64 Reeb charts),
         spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
         reeb_graph_inconsistent, reeb_loops_mismatch,
