@@ -23,7 +23,8 @@ struct AssetGeometry {
 
 // Errors: "mesh_parse_error" (Assimp's message), "mesh_reader_limit" (the child's memory limit),
 // "mesh_empty" (no meshes), "mesh_no_faces" (only points and lines), "mesh_too_many_vertices",
-// "mesh_too_many_faces" (counted before anything is copied).
+// "mesh_too_many_faces", "mesh_expansion_limit" (placed_geometry_bound.h; all counted before
+// anything is copied). Assimp opens no file (no_file_io_system.h).
 Result<AssetGeometry> import_asset(std::string_view bytes, MeshFormat format,
                                    std::size_t max_vertices, std::size_t max_faces);
 

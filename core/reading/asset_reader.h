@@ -5,9 +5,15 @@
 // applied); points and lines are left out and reported in PolygonSoup::reading_repairs
 // ("ignored_points_and_lines").
 //
+// Before the child: a glTF or GLB is checked (gltf_preflight.h), a Collada file's references
+// (collada_references.h); the child's memory limit is relative to the input
+// (reader_memory_limit.h).
+//
 // Error codes: those of read_mesh, and "mesh_no_faces" (only points and lines),
-// "mesh_buffer_missing" (a .gltf whose buffers are separate files), "mesh_reader_crashed",
-// "mesh_reader_limit", "analysis_timeout", "analysis_cancelled".
+// "mesh_buffer_missing" (a .gltf whose buffers are separate files), "mesh_external_reference"
+// (another file or address named), "mesh_expansion_limit" (more geometry placed or allocated
+// than the file's size allows), "mesh_reader_crashed", "mesh_reader_limit", "analysis_timeout",
+// "analysis_cancelled".
 #pragma once
 
 #include <string_view>

@@ -1,8 +1,6 @@
 #include "core/reading/gltf_json.h"
 
-#include <set>
 #include <string>
-#include <vector>
 
 #include "core/base/json_nesting_depth.h"
 
@@ -21,14 +19,53 @@ std::uint32_t u32_at(std::string_view bytes, std::size_t at) {
   return v;
 }
 
-// What the parse callback saw besides the DOM: the keys of each object still open, and how many
-// values were parsed.
-struct Strictness {
-  std::vector<std::set<std::string>> open_objects;
-  std::size_t values = 0;
-  std::optional<std::string> duplicate_key;
+// A first pass over the text that builds nothing: it counts, and stops at a cap. (nlohmann's
+// parser callback cannot serve: with one, every object's end searches its parent for a discarded
+// value, quadratic in an array of objects.)
+class Counting : public nlohmann::json_sax<json> {
+ public:
+  std::size_t keys = 0;
   bool too_many = false;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return container(); }
+  bool key(string_t&) override {
+    ++keys;
+    return value();
+  }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return container(); }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+
+ private:
+  bool value() {
+    too_many = too_many || ++values_ > kMaxGltfJsonValues;
+    return !too_many;
+  }
+  bool container() {
+    too_many = too_many || ++containers_ > kMaxGltfJsonContainers;
+    return value();
+  }
+  std::size_t values_ = 0, containers_ = 0;
 };
+
+// The members of every object in the DOM: fewer than the keys read when a key came twice in one
+// object (nlohmann kept the last).
+std::size_t members(const json& value) {
+  std::size_t n = value.is_object() ? value.size() : 0;
+  if (value.is_structured())
+    for (const json& item : value) n += members(item);
+  return n;
+}
 
 }  // namespace
 
@@ -38,39 +75,17 @@ Result<json> parse_gltf_json(std::string_view text) {
                        " levels");
   // nlohmann's lexer takes a NUL byte for the end of the input, and JSON never holds one.
   if (text.find('\0') != std::string_view::npos) return parse_error("holds a NUL byte");
-  Strictness seen;
-  const json::parser_callback_t callback = [&seen](int, json::parse_event_t event, json& parsed) {
-    // Past the cap every value is discarded: the DOM stops growing, and the parse is refused.
-    if (seen.too_many || ++seen.values > kMaxGltfJsonValues) {
-      seen.too_many = true;
-      return false;
-    }
-    switch (event) {
-      case json::parse_event_t::object_start:
-        seen.open_objects.emplace_back();
-        break;
-      case json::parse_event_t::object_end:
-        if (!seen.open_objects.empty()) seen.open_objects.pop_back();
-        break;
-      case json::parse_event_t::key:
-        if (!seen.open_objects.empty() &&
-            !seen.open_objects.back().insert(parsed.get<std::string>()).second &&
-            !seen.duplicate_key)
-          seen.duplicate_key = parsed.get<std::string>();
-        break;
-      default:
-        break;
-    }
-    return true;
-  };
-  json root = json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/false);
-  if (seen.too_many)
-    return parse_error("has more than " + std::to_string(kMaxGltfJsonValues) + " values");
-  if (root.is_discarded())
+  Counting counted;
+  const bool valid = json::sax_parse(text.begin(), text.end(), &counted);
+  if (counted.too_many)
+    return parse_error("has more than " + std::to_string(kMaxGltfJsonValues) + " values or " +
+                       std::to_string(kMaxGltfJsonContainers) + " arrays and objects");
+  if (!valid)
     return parse_error(
         "is not valid JSON (invalid UTF-8, a comment, a syntax error or bytes after the end)");
-  if (seen.duplicate_key)
-    return parse_error("has the key \"" + *seen.duplicate_key + "\" twice in one object");
+  json root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  if (root.is_discarded()) return parse_error("is not valid JSON");
+  if (members(root) != counted.keys) return parse_error("has a key twice in one object");
   if (!root.is_object()) return parse_error("is not an object");
   return root;
 }

@@ -2,9 +2,10 @@
 // before any library sees the bytes (gltf_preflight.h): what our parser cannot read the same way
 // as Assimp's rapidjson is refused, never passed on unchecked. Refused: text nesting deeper than
 // kMaxGltfJsonDepth (checked by a scan before the parse: a DOM costs memory for every level),
-// more than kMaxGltfJsonValues values (the DOM stops growing there), invalid UTF-8, comments,
-// bytes after the document, a NUL byte (nlohmann's lexer takes it for the end), a key twice in
-// one object (nlohmann keeps the last, rapidjson finds the first), a root that is not an object.
+// more values or containers than the caps below (the DOM stops growing there), invalid UTF-8,
+// comments, bytes after the document, a NUL byte (nlohmann's lexer takes it for the end), a key
+// twice in one object (nlohmann keeps the last, rapidjson finds the first), a root that is not an
+// object.
 #pragma once
 
 #include <cstddef>
@@ -19,9 +20,12 @@ namespace reebdex {
 // Real glTF files nest fewer than 20 levels (root, meshes, a mesh, primitives, a primitive,
 // extensions, an extension, attributes: 8).
 constexpr int kMaxGltfJsonDepth = 64;
-// Values of every kind (each key, number, string, array and object counts one): a scene of
-// 100,000 nodes with matrices holds about 2 million.
-constexpr std::size_t kMaxGltfJsonValues = 8'000'000;
+// Values of every kind (each key, number, string, array and object counts one), and arrays and
+// objects among them: a scene of 100,000 nodes with matrices holds about 2 million values and
+// 300,000 containers. The DOM of the worst text within both (empty objects, then small numbers)
+// is about 200 MB, where 64 MiB of "{}," would have been 2 GB.
+constexpr std::size_t kMaxGltfJsonValues = 4'000'000;
+constexpr std::size_t kMaxGltfJsonContainers = 1'000'000;
 
 // "mesh_parse_error" naming what is wrong.
 Result<nlohmann::json> parse_gltf_json(std::string_view text);

@@ -5,8 +5,8 @@
 // Error codes: "mesh_empty", "mesh_format_unknown", "mesh_parse_error" (with the line),
 // "mesh_truncated", "mesh_too_many_vertices", "mesh_too_many_faces",
 // "mesh_coordinates_not_finite", "mesh_index_out_of_range", "io_error", "out_of_memory"; for the
-// asset formats also "mesh_no_faces", "mesh_buffer_missing", "mesh_reader_crashed",
-// "mesh_reader_limit".
+// asset formats also "mesh_no_faces", "mesh_buffer_missing", "mesh_external_reference",
+// "mesh_expansion_limit", "mesh_reader_crashed", "mesh_reader_limit" (asset_reader.h).
 #pragma once
 
 #include <cstddef>
@@ -35,7 +35,8 @@ Result<PolygonSoup> read_mesh(std::string_view bytes, MeshFormat format,
 
 // A file's bytes as reebdex stores them: as on disk, except that a .gltf's buffer files (named
 // by relative uris) are embedded, so that the bytes alone read again (gltf_buffers.h).
-// "io_error", "mesh_buffer_missing", "mesh_parse_error" (a .gltf that is not JSON).
+// "io_error", "mesh_buffer_missing", "mesh_parse_error" (a .gltf that is not JSON),
+// "mesh_expansion_limit" (a buffer file named twice).
 Result<std::string> read_mesh_file_bytes(const std::string& path);
 
 // Reads a file (read_mesh_file_bytes), the format given by its extension or, if that is

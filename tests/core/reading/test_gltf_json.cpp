@@ -41,6 +41,27 @@ TEST(GltfJson, RealNestingParses) {
   EXPECT_FALSE(parse_gltf_json(nested));
 }
 
+// Shallow but dense: a DOM of empty objects costs about 100 bytes each.
+TEST(GltfJson, TooManyContainersAreRefused) {
+  std::string dense = "{\"asset\":{\"version\":\"2.0\"},\"extras\":[";
+  for (std::size_t i = 0; i < kMaxGltfJsonContainers; ++i) dense += "{},";
+  dense += "{}]}";
+  auto root = parse_gltf_json(dense);
+  ASSERT_FALSE(root);
+  EXPECT_NE(root.error().message.find("arrays and objects"), std::string::npos);
+}
+
+// nlohmann's parser callback would be quadratic here (each object's end searches its parent):
+// 200,000 objects in one array parse in linear time (quadratic: minutes).
+TEST(GltfJson, AnArrayOfManyObjectsParsesInLinearTime) {
+  std::string many = "{\"asset\":{\"version\":\"2.0\"},\"extras\":[";
+  for (int i = 0; i < 200'000; ++i) many += "{\"a\":1},";
+  many += "{}]}";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(parse_gltf_json(many));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
 TEST(GltfJson, AGlbOfAnotherVersionOrLayoutIsRefused) {
   std::string glb = glb_container(triangle_gltf().dump(), "");
   glb[4] = 1;  // version 1

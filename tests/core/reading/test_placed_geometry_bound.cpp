@@ -2,8 +2,11 @@
 // became a 1.93M-vertex analysis; now refused from the counts before any vertex is copied.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/reading/mesh_reader.h"
 #include "core/reading/placed_geometry_bound.h"
+#include "support/asset_files.h"
 #include "support/hostile_gltf.h"
 
 namespace reebdex::testing {
@@ -19,6 +22,22 @@ TEST(PlacedGeometryBound, OneMeshPlacedThreeThousandTimesIsRefused) {
   auto few = read_mesh(glb_instancing(600, 4), MeshFormat::glb);
   ASSERT_TRUE(few) << few.error().message;
   EXPECT_EQ(few->positions.size(), 2400u);
+}
+
+// The same with 3MF build items: one object placed 3,000 times.
+TEST(PlacedGeometryBound, A3mfObjectBuiltThreeThousandTimesIsRefused) {
+  TriangleMesh fan;
+  for (int i = 0; i < 600; ++i)
+    fan.positions.push_back({std::cos(i * 0.01), std::sin(i * 0.01), 0.001 * i});
+  for (int i = 1; i + 1 < 600; ++i) fan.triangles.push_back({0, i, i + 1});
+  std::string more_items;  // closes the last item and opens the next, up to 3,000
+  for (int i = 1; i < 3000; ++i) more_items += "/><item objectid=\"1\" ";
+  const std::string package = threemf_bytes({fan}, more_items);
+  ASSERT_LT(package.size(), 300'000u);
+  auto soup = read_mesh(package, MeshFormat::threemf);
+  ASSERT_FALSE(soup);
+  EXPECT_EQ(soup.error().code, "mesh_expansion_limit") << soup.error().message;
+  EXPECT_TRUE(read_mesh(threemf_bytes({fan}), MeshFormat::threemf));
 }
 
 TEST(PlacedGeometryBound, TheBoundGrowsWithTheFile) {
