@@ -32,8 +32,7 @@ inline void check_read_error(const Error& error) {
                           "mesh_coordinates_not_finite", "mesh_index_out_of_range", "out_of_memory",
                           // the asset formats' (asset_reader.h)
                           "mesh_no_faces", "mesh_buffer_missing", "mesh_reader_crashed",
-                          "mesh_reader_limit", "mesh_external_reference",
-                          "mesh_expansion_limit"}),
+                          "mesh_reader_limit", "mesh_external_reference", "mesh_expansion_limit"}),
                "read_mesh fails only with its documented codes");
   fuzz_require(!error.message.empty(), "every error has a message");
 }
