@@ -5,6 +5,7 @@
 #include "api/json_body.h"
 #include "api/settings_json.h"
 #include "api/url_text.h"
+#include "core/base/json_nesting_depth.h"
 
 namespace reebdex {
 

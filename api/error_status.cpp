@@ -74,6 +74,8 @@ constexpr CodeStatus kTable[] = {
     {"mesh_no_area", 422},
     {"mesh_no_faces", 422},
     {"mesh_buffer_missing", 422},
+    {"mesh_external_reference", 422},
+    {"mesh_expansion_limit", 422},
     {"mesh_reader_limit", 422},
     {"mesh_too_coarse", 422},
     {"part_too_complex", 422},

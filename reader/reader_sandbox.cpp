@@ -8,8 +8,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <initializer_list>
 #include <memory>
+
+#include "core/reading/reader_memory_limit.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define REEBDEX_UNDER_ASAN 1
@@ -72,8 +75,12 @@ int contain_process(const ReaderCommand& command) {
                  limit(RLIMIT_NOFILE, kMaxDescriptors, kMaxDescriptors) &&
                  limit(RLIMIT_CPU, command.cpu_seconds, command.cpu_seconds + 1);
 #ifndef REEBDEX_UNDER_ASAN
-  if (command.memory_bytes > 0)
-    limited = limited && limit(RLIMIT_AS, command.memory_bytes, command.memory_bytes);
+  // On top of what this process maps now (its code and libraries, which do not grow with the
+  // input), so that the allowance the daemon gives is the parse's own.
+  if (command.memory_bytes > 0) {
+    const std::uint64_t address_space = mapped_bytes_now() + command.memory_bytes;
+    limited = limited && limit(RLIMIT_AS, address_space, address_space);
+  }
 #endif
   return limited ? 0 : kReaderExitSandbox;
 }

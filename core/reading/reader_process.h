@@ -30,8 +30,9 @@
 namespace reebdex {
 
 struct ChildLimits {
-  // RLIMIT_AS of the reader (which the reader skips when built with AddressSanitizer, whose
-  // shadow memory alone is larger); an allocation past it fails inside the reader.
+  // What the reader may map on top of what it maps when it starts (its code and libraries): its
+  // RLIMIT_AS is the two together (skipped when built with AddressSanitizer, whose shadow memory
+  // alone is larger); an allocation past it fails inside the reader.
   std::size_t memory_bytes = std::size_t(3) << 29;  // 1.5 GiB
   // RLIMIT_CPU, then SIGKILL one second later; the wall time limit covers a reader that waits
   // on a lock.
