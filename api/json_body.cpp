@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "storage/model_payload.h"
+#include "core/base/json_nesting_depth.h"
 
 namespace reebdex {
 
