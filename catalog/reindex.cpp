@@ -92,10 +92,11 @@ Result<ReindexReport> Catalog::reindex(const std::string& collection, const Sett
     });
     report.analyses += todo.size();
     if (failures.count > 0)
-      return make_error("reindex_failed",
-                        std::to_string(failures.count) + " of " + std::to_string(todo.size()) +
-                            " models cannot be analysed with these settings, so collection " +
-                            collection + " is unchanged: " + failures.named);
+      return make_error("reindex_failed", std::to_string(failures.count) + " of " +
+                                              std::to_string(todo.size()) +
+                                              " models cannot be read (model_damaged) or analysed "
+                                              "with these settings, so collection " +
+                                              collection + " is unchanged: " + failures.named);
     for (auto& r : fresh)
       if (r) rebuilt[r->id] = std::move(*r);
     Result<ReplaceOutcome> outcome =

@@ -13,6 +13,9 @@ void report_opening(const ModelIndex& index, const std::string& db, const std::s
   if (index.read_only() && !index.unwritable().empty())
     std::fprintf(stderr, "reebdex %s: %s cannot be written (%s): serving it read-only\n",
                  command.c_str(), db.c_str(), index.unwritable().c_str());
+  if (!index.mended().empty())
+    std::fprintf(stderr, "reebdex %s: %s: %s\n", command.c_str(), db.c_str(),
+                 index.mended().c_str());
   std::size_t named = 0;
   for (const auto& collection : index.snapshot()->collections) {
     if (collection->damage_count() == 0) continue;

@@ -3,12 +3,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include "storage/index_connection.h"
 #include "storage/index_file_identity.h"
@@ -57,33 +59,79 @@ Error outdated(const std::string& path, int version) {
                         "'reebdex serve' or 'reebdex reindex', which upgrade it");
 }
 
+// The damage of the replay that the file alone has not (as many lost rows, the same models):
+// what the WAL brings in.
+std::vector<std::string> brought_in(const ModelDamage& replayed, const ModelDamage& alone) {
+  std::vector<std::string> named;
+  for (const auto& [what, count] : replayed) {
+    const auto there = alone.find(what);
+    if (there == alone.end() || there->second < count) named.push_back(what);
+  }
+  return named;
+}
+
+// A file that is damaged with or without its WAL: the WAL is not to blame, and moving it away,
+// as storage_stale_wal advises, would lose its writes for nothing.
+Error damaged_itself(const std::string& path, const std::string& why) {
+  return make_error("storage_corrupt",
+                    path + " is damaged itself, with or without its WAL (" + why +
+                        "); neither file was changed: restore a snapshot, and keep " + path +
+                        "-wal, which holds the writes since the last checkpoint");
+}
+
+// Whether the replayed copy's damage is the WAL's. Damage the file has without its WAL is its
+// own, served as documented (Damage); a file that cannot be loaded without its WAL at this
+// schema (a crash in the middle of a checkpoint copies some of the WAL's pages, not all) needs
+// it, so the replay's damage is taken for the file's too. Only damage the WAL adds to a file
+// that is whole without it, or a copy that cannot be loaded where the file alone can, is stale.
+std::optional<Error> judge_replay(const std::string& path, SqliteConnection& copy,
+                                  int alone_version, const ReplayCheck& check_replay) {
+  Result<ModelDamage> replayed = check_replay(copy);
+  if (replayed && replayed->empty()) return std::nullopt;
+  if (alone_version != latest_schema_version())  // nothing to compare with: the WAL's doing
+    return stale_wal(
+        path, replayed ? std::to_string(replayed->size()) + " damaged models after the replay"
+                       : replayed.error().message);
+  Result<SqliteConnection> file = SqliteConnection::open_immutable(path);
+  Result<ModelDamage> alone = file ? check_replay(*file) : Result<ModelDamage>(file.error());
+  if (!replayed && !alone) return damaged_itself(path, replayed.error().message);
+  if (!replayed) return stale_wal(path, replayed.error().message);
+  if (!alone) return std::nullopt;
+  const std::vector<std::string> named = brought_in(*replayed, *alone);
+  if (named.empty()) return std::nullopt;
+  std::string first;
+  for (std::size_t i = 0; i < std::min<std::size_t>(named.size(), 5); ++i)
+    first += (i ? ", " : "") + named[i];
+  return stale_wal(path, std::to_string(named.size()) +
+                             " models would be damaged that are whole without it: " + first);
+}
+
 // The replayed copy must come out an index as whole as a file is opened: same checks.
 Result<IndexFileIdentity> check_replayed(const std::string& path, const ReplayedCopy& copy,
-                                         const ReplayCheck& check_replay) {
+                                         int alone_version, const ReplayCheck& check_replay) {
   Result<IndexFileIdentity> identity = identity_of_copy(copy.path);
   if (!identity) return stale_wal(path, identity.error().message);
   if (auto refused = refusal_of(*identity, path)) return stale_wal(path, refused->message);
   if (identity->schema_version == latest_schema_version() && check_replay) {
     Result<SqliteConnection> connection = SqliteConnection::open_immutable(copy.path);
     if (!connection) return stale_wal(path, connection.error().message);
-    if (auto damage = check_replay(*connection)) return stale_wal(path, *damage);
+    if (auto refused = judge_replay(path, *connection, alone_version, check_replay))
+      return *refused;
   }
   return identity;
 }
 
-// A replay that fails because the file itself is damaged is not the WAL's fault: moving the WAL
-// away, as storage_stale_wal advises, would lose its writes for nothing.
+// A replay that fails because the file itself is damaged is not the WAL's fault. The same check
+// as the replay's (integrity_check: an index out of step with its table, which quick_check does
+// not look for, fails the replay as much as the file); only on this path of refusal.
 Error blamed(const std::string& path, Error error) {
   if (error.code != "storage_stale_wal") return error;
   Result<SqliteConnection> alone = SqliteConnection::open_immutable(path);
   Result<std::string> check =
-      alone ? alone->query_text("PRAGMA quick_check") : Result<std::string>(alone.error());
+      alone ? alone->query_text("PRAGMA integrity_check") : Result<std::string>(alone.error());
   if (check && *check == "ok") return error;
-  return make_error("storage_corrupt",
-                    path + " is damaged itself, with or without its WAL (" +
-                        (check ? "quick_check: " + check->substr(0, 300) : check.error().message) +
-                        "); neither file was changed: restore a snapshot, and keep " + path +
-                        "-wal, which holds the writes since the last checkpoint");
+  return damaged_itself(
+      path, check ? "integrity_check: " + check->substr(0, 300) : check.error().message);
 }
 
 // The inode the path names now (0: none), to tell a file replaced meanwhile.
@@ -144,7 +192,7 @@ Result<OpenedIndexFile> open_index_file(const std::string& given, const IndexOpe
   if (wal) {
     Result<ReplayedCopy> copy = replay_wal_on_copy(path, *lock);
     if (!copy) return blamed(path, copy.error());
-    identity = check_replayed(path, *copy, check_replay);
+    identity = check_replayed(path, *copy, identity->schema_version, check_replay);
     if (!identity) return blamed(path, identity.error());
     replayed = std::move(*copy);
   }

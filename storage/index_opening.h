@@ -6,7 +6,9 @@
 // one that writes nothing at all.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -31,9 +33,15 @@ struct OpenedIndexFile {
   std::optional<ReplayedCopy> replayed;  // what a read-only opening of a file with a WAL reads
 };
 
-// Checks a replayed copy whose schema is this build's as a whole index would be loaded (every
-// model's checksum); an error refuses the WAL.
-using ReplayCheck = std::function<std::optional<std::string>(SqliteConnection& copy)>;
+// The damaged models of an index as a load finds them: "collection/id" -> 1 for each named one,
+// "collection" -> n for n lost rows (docs/storage.md, Damage).
+using ModelDamage = std::map<std::string, std::int64_t>;
+
+// Loads a file whose schema is this build's as a whole index would be loaded (every model's
+// checksum) and answers its damage; an error is a file that cannot be loaded. Run on the
+// replayed copy, and, when that has damage, on the file alone: only damage the WAL brings in
+// refuses it (Opening, step 3).
+using ReplayCheck = std::function<Result<ModelDamage>(SqliteConnection& file)>;
 
 // "index_not_found" (missing, and not to be created), "storage_busy", "storage_foreign",
 // "storage_corrupt" (no SQLite file, a newer schema), "storage_stale_wal", "storage_outdated"

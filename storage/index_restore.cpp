@@ -1,14 +1,18 @@
 #include "storage/index_restore.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <system_error>
 
 #include "storage/index_file_lock.h"
 #include "storage/model_index.h"
+#include "storage/sidecar_name.h"
 #include "storage/snapshot_loading.h"
 #include "storage/utc_timestamp.h"
 
@@ -35,12 +39,28 @@ std::string folder_of(const std::string& path) {
   return parent.empty() ? std::string(".") : parent.string();
 }
 
+// `db`'s folder and the stem of the names made beside it (storage/sidecar_name.h).
+std::string beside(const std::string& db) {
+  return (fs::path(folder_of(db)) / sidecar_stem(fs::path(db).filename().string())).string();
+}
+
 // The snapshot copied beside `db`, opened there as an index (older schemas are migrated on the
 // copy, never on the snapshot) and checked whole.
 Result<RestoreReport> checked_copy(const std::string& snapshot, const std::string& copy) {
   std::error_code error;
   fs::copy_file(snapshot, copy, fs::copy_options::overwrite_existing, error);
   if (error) return make_error("storage_error", "cannot copy " + snapshot + ": " + error.message());
+  // The whole file, indexes against their tables too (a stale page of the models' unique index
+  // hides models that quick_check and a load never miss): an opening would mend such an index,
+  // a snapshot that needs mending is not restored.
+  Result<SqliteConnection> raw = SqliteConnection::open_immutable(copy);
+  Result<std::string> integrity =
+      raw ? raw->query_text("PRAGMA integrity_check") : Result<std::string>(raw.error());
+  if (!integrity || *integrity != "ok")
+    return make_error("snapshot_damaged",
+                      snapshot + " is damaged (integrity_check: " +
+                          (integrity ? integrity->substr(0, 300) : integrity.error().message) +
+                          "): restore another snapshot");
   IndexOpenOptions existing;
   existing.create = false;
   Result<std::unique_ptr<ModelIndex>> index = ModelIndex::open(copy, existing);
@@ -62,15 +82,32 @@ Result<RestoreReport> checked_copy(const std::string& snapshot, const std::strin
   return report;
 }
 
+// `db`.replaced-STAMP, or -STAMP-2, -3, ...: a name none of whose sidecars exists either (two
+// restores in one second are no reason to refuse the second).
+Result<std::string> aside_name(const std::string& db) {
+  std::string stamp = iso8601_utc_now();
+  std::erase(stamp, ':');
+  const std::string base = beside(db) + ".replaced-" + stamp;
+  std::error_code error;
+  for (int n = 1; n <= 1000; ++n) {
+    const std::string name = n == 1 ? base : base + "-" + std::to_string(n);
+    bool taken = false;
+    for (const std::string suffix : kFileAndSidecars)
+      taken = taken || fs::exists(fs::symlink_status(name + suffix, error));
+    if (!taken) return name;
+  }
+  return make_error("storage_error", "no free name " + base + "-N for the file replaced");
+}
+
 // Swaps the checked copy in: `db` and its sidecars hard-linked to `db`.replaced-STAMP (keeping
 // SQLite's naming, so the pair can still be opened together), the copy renamed over `db` (one
 // atomic step: `db` never goes missing), then the old sidecars unlinked. A kill between the last
 // two leaves the old WAL beside the new file, which opening then judges (docs/storage.md,
 // Opening).
 Result<std::vector<std::string>> swap_in(const std::string& copy, const std::string& db) {
-  std::string stamp = iso8601_utc_now();
-  std::erase(stamp, ':');
-  const std::string aside = db + ".replaced-" + stamp;
+  Result<std::string> found = aside_name(db);
+  if (!found) return found.error();
+  const std::string& aside = *found;
   std::vector<std::string> kept;
   std::error_code error;
   for (const std::string suffix : kFileAndSidecars) {
@@ -94,11 +131,32 @@ Result<std::vector<std::string>> swap_in(const std::string& copy, const std::str
 
 // A name beside `db` that nothing else has: the copy is made there, on the same file system.
 Result<std::string> unique_copy_name(const std::string& db) {
-  std::string name = db + ".restoring-XXXXXX";
+  std::string name = beside(db) + ".restoring-XXXXXX";
   const int fd = ::mkstemp(name.data());
   if (fd < 0) return make_error("storage_error", "cannot create a file beside " + db);
   ::close(fd);
   return name;
+}
+
+// The owner and group of the file it replaces: a restore run as root over a service user's index
+// must leave it that user's, or its daemon, started again as that user, serves it read-only.
+Result<bool> take_owner(const std::string& copy, const std::string& db) {
+  struct stat wanted {};
+  if (::stat(db.c_str(), &wanted) != 0) return true;  // a new index: the restorer's
+  const int fd = ::open(copy.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  struct stat now {};
+  bool kept = fd >= 0 && ::fstat(fd, &now) == 0;
+  if (kept && (now.st_uid != wanted.st_uid || now.st_gid != wanted.st_gid))
+    kept = ::fchown(fd, wanted.st_uid, wanted.st_gid) == 0;
+  const int why = errno;
+  if (fd >= 0) ::close(fd);
+  if (!kept)
+    return make_error("storage_error",
+                      "cannot give the restored file the owner and group of " + db + " (" +
+                          std::to_string(wanted.st_uid) + ":" + std::to_string(wanted.st_gid) +
+                          "): " + std::strerror(why) +
+                          "; run the restore as root or as that owner; nothing was changed");
+  return true;
 }
 
 // The mode of the file it replaces (a 0444 snapshot would make the index read-only).
@@ -142,8 +200,11 @@ Result<RestoreReport> restore_index(const std::string& snapshot, const std::stri
   if (!copy) return copy.error();
   Result<RestoreReport> report = checked_copy(snapshot, *copy);
   Result<std::vector<std::string>> kept = std::vector<std::string>();
-  if (report) take_mode(*copy, db);
-  if (report) kept = swap_in(*copy, db);
+  if (report) {
+    Result<bool> owned = take_owner(*copy, db);
+    if (owned) take_mode(*copy, db);
+    kept = owned ? swap_in(*copy, db) : Result<std::vector<std::string>>(owned.error());
+  }
   for (const std::string suffix : kFileAndSidecars) fs::remove(*copy + suffix, error);
   if (!report) return report.error();
   if (!kept) return kept.error();

@@ -18,6 +18,7 @@
 #include "storage/schema_migrations.h"
 #include "storage/snapshot_loading.h"
 #include "storage/sqlite_transaction.h"
+#include "storage/table_index_agreement.h"
 #include "storage/thumbnail_table.h"
 
 namespace reebdex {
@@ -54,6 +55,7 @@ struct ModelIndex::State {
   PublishedSnapshot published;
   const bool read_only;
   const std::string unwritable;
+  std::string mended;  // by the opening, before any other use
   // A read-only index keeps writers out of its file, and reads a replayed copy when the file has
   // a WAL beside it (storage/index_opening.h).
   std::optional<IndexFileLock> lock;
@@ -85,13 +87,11 @@ ModelIndex::~ModelIndex() = default;
 Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
                                                      const IndexOpenOptions& options) {
   return without_exceptions([&]() -> Result<std::unique_ptr<ModelIndex>> {
-    // A WAL replayed on a copy must leave every model whole, as the load below requires.
-    const ReplayCheck whole = [](SqliteConnection& copy) -> std::optional<std::string> {
-      Result<std::shared_ptr<const IndexSnapshot>> loaded = load_snapshot(copy);
-      if (!loaded) return loaded.error().message;
-      if (const std::int64_t n = damaged_models(**loaded); n > 0)
-        return std::to_string(n) + " models would be damaged";
-      return std::nullopt;
+    // A WAL replayed on a copy may bring in no damage the file has not without it.
+    const ReplayCheck whole = [](SqliteConnection& file) -> Result<ModelDamage> {
+      Result<std::shared_ptr<const IndexSnapshot>> loaded = load_snapshot(file);
+      if (!loaded) return loaded.error();
+      return damage_of(**loaded);
     };
     Result<OpenedIndexFile> file = open_index_file(path, options, whole);
     if (!file) return file.error();
@@ -99,10 +99,14 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
       Result<int> migrated = migrate_schema(file->connection, schema_migrations());
       if (!migrated) return migrated.error();
     }
+    // The load reads models through their unique index: it must hold every row.
+    Result<std::string> mended = mend_out_of_step_indexes(file->connection, path, !file->read_only);
+    if (!mended) return mended.error();
     Result<std::shared_ptr<const IndexSnapshot>> first = load_snapshot(file->connection);
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
     index->state_ = std::make_unique<State>(std::move(*file), std::move(*first));
+    index->state_->mended = std::move(*mended);
     return index;
   });
 }
@@ -113,6 +117,10 @@ bool ModelIndex::read_only() const {
 
 const std::string& ModelIndex::unwritable() const {
   return state_->unwritable;
+}
+
+const std::string& ModelIndex::mended() const {
+  return state_->mended;
 }
 
 std::shared_ptr<const IndexSnapshot> ModelIndex::snapshot() const {
@@ -289,9 +297,17 @@ Result<StoredMesh> ModelIndex::mesh(const std::string& collection, const std::st
     }
     if (!found) return found.error();
     if (!*found) return model_not_found(collection, id);
-    // Decompressed outside the lock: it takes milliseconds the other users need not wait.
+    // Decompressed and hashed outside the lock: milliseconds the other users need not wait.
+    // zlib's own check misses a whole BLOB of another model written in its place (a stale or
+    // misplaced page): only the content hash tells the bytes are this model's.
     Result<std::string> bytes = decompress_mesh((*found)->data, (*found)->size);
-    if (!bytes) return bytes.error();
+    if (!bytes && bytes.error().code != "storage_corrupt") return bytes.error();
+    if (!bytes || sha256_hex(*bytes) != (*found)->content_hash)
+      return make_error("model_damaged",
+                        "model " + id + " of " + collection + ": its stored mesh " +
+                            (bytes ? "does not match its content hash"
+                                   : "cannot be read (" + bytes.error().message + ")") +
+                            "; storing the mesh again (PUT) mends it");
     return StoredMesh{std::move(*bytes), mesh_format_from_name((*found)->format),
                       std::move((*found)->label)};
   });

@@ -196,6 +196,9 @@ class ModelIndex {
   // Opened read-only (asked, or the file cannot be written: then `unwritable` says why).
   bool read_only() const;
   const std::string& unwritable() const;
+  // What the opening mended, "" for nothing: indexes out of step with their tables, rebuilt
+  // from them (storage/table_index_agreement.h).
+  const std::string& mended() const;
 
  private:
   ModelIndex() = default;

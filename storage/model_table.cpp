@@ -116,14 +116,14 @@ Result<std::optional<CompressedMesh>> find_mesh(SqliteConnection& connection,
                                                 std::int64_t collection_row,
                                                 const std::string& id) {
   Result<SqliteStatement> select = connection.prepare(
-      "SELECT mesh_format, label, mesh_size, mesh FROM models "
+      "SELECT mesh_format, label, mesh_size, mesh, content_hash FROM models "
       "WHERE collection_id = ?1 AND external_id = ?2");
   if (!select) return select.error();
   Result<bool> row = select->bind_int64(1, collection_row).bind_text(2, id).step();
   if (!row) return row.error();
   if (!*row) return std::optional<CompressedMesh>();
   CompressedMesh mesh{select->column_text(0), select->column_text(1), select->column_int64(2),
-                      std::string(select->column_blob(3))};
+                      std::string(select->column_blob(3)), select->column_text(4)};
   return std::optional<CompressedMesh>(std::move(mesh));
 }
 

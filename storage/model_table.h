@@ -38,6 +38,7 @@ struct CompressedMesh {
   std::string format, label;
   std::int64_t size = 0;
   std::string data;
+  std::string content_hash;  // of the uploaded bytes, which the data must decompress to
 };
 
 Result<std::optional<FoundModel>> find_model(SqliteConnection& connection,

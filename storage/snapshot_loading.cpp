@@ -200,4 +200,13 @@ std::int64_t damaged_models(const IndexSnapshot& snapshot) {
   return n;
 }
 
+ModelDamage damage_of(const IndexSnapshot& snapshot) {
+  ModelDamage damage;
+  for (const auto& c : snapshot.collections) {
+    for (const DamagedModel& d : c->damaged) damage[c->name + "/" + d.id] = 1;
+    if (c->lost_models > 0) damage[c->name] = c->lost_models;
+  }
+  return damage;
+}
+
 }  // namespace reebdex

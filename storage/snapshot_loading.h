@@ -19,4 +19,7 @@ Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& con
 // Damaged and lost models of every collection.
 std::int64_t damaged_models(const IndexSnapshot& snapshot);
 
+// Which models are damaged, and how many rows are lost, by collection (storage/index_opening.h).
+ModelDamage damage_of(const IndexSnapshot& snapshot);
+
 }  // namespace reebdex

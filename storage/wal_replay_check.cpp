@@ -77,15 +77,17 @@ void ScratchFolder::remove() {
 }
 
 Error stale_wal(const std::string& path, const std::string& why) {
-  return make_error("storage_stale_wal",
-                    path + "-wal does not belong to " + path +
-                        ": replaying it would damage the "
-                        "index (" +
-                        why + "). Neither file was changed. If " + path +
-                        " was restored from a snapshot, restore it with 'reebdex restore SNAPSHOT "
-                        "--db " +
-                        path + "', which moves the WAL aside; otherwise move " + path +
-                        "-wal away yourself (the writes it holds are then lost)");
+  // Every way out keeps the WAL's writes unless it says it drops them: the WAL may be this file's
+  // own after all, and it holds every write since the last checkpoint.
+  return make_error(
+      "storage_stale_wal",
+      path + "-wal does not belong to " + path + ": replaying it would damage the index (" + why +
+          "). Neither file was changed. First keep both: copy " + path + " and " + path +
+          "-wal elsewhere, together. If " + path +
+          " was restored from a snapshot, restore it with 'reebdex restore SNAPSHOT "
+          "--db " +
+          path + "', which keeps the WAL beside the file it replaces (" + path +
+          ".replaced-STAMP-wal); moving " + path + "-wal away yourself drops the writes it holds");
 }
 
 Result<ReplayedCopy> replay_wal_on_copy(const std::string& path, IndexFileLock& lock) {

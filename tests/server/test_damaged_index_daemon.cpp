@@ -1,9 +1,13 @@
 // A daemon on an index with a damaged model, the real binary on a loopback port: the model is left
 // out of every answer (searches rank the others, every distance a number), named at start in the
-// log, counted by GET /v1/collections/{c} and /metrics, and whole again once written anew.
+// log, counted by GET /v1/collections/{c} and /metrics, and whole again once written anew. With
+// such a model, a daemon killed after acknowledged writes starts again with them (its WAL is its
+// own: the damage is the file's, not the WAL's). A model whose stored mesh is another's is named
+// by GET .../mesh and .../charts and by a reindex, which fails rather than retrying forever.
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -20,13 +24,16 @@ using nlohmann::json;
 
 const std::string kMeshes = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/";
 
+int index_three(const std::string& db) {
+  return run_reebdex("index --db " + db + " --collection c " + kMeshes + "cat0.off " + kMeshes +
+                     "cat1.off " + kMeshes + "dog0.off")
+      .exit_code;
+}
+
 TEST(DamagedIndexDaemon, ADamagedModelIsLeftOutCountedAndMendedByAWrite) {
   TempDir dir("reebdex-damaged");
   const std::string db = dir.file("idx.db");
-  ASSERT_EQ(run_reebdex("index --db " + db + " --collection c " + kMeshes + "cat0.off " + kMeshes +
-                        "cat1.off " + kMeshes + "dog0.off")
-                .exit_code,
-            0);
+  ASSERT_EQ(index_three(db), 0);
   // One value changed behind reebdex's back: its checksum no longer matches.
   sql_run(db,
           "UPDATE charts SET area_ratio = area_ratio * 0.9 WHERE chart_index = 0 AND "
@@ -81,6 +88,71 @@ TEST(DamagedIndexDaemon, ADamagedModelIsLeftOutCountedAndMendedByAWrite) {
           ->body)["results"];
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(results[0]["id"], "cat1.off");
+}
+
+// The review's start refused as a stale WAL, whose advice (move the WAL aside) lost three models.
+TEST(DamagedIndexDaemon, ADamagedModelAndAKillKeepTheAcknowledgedWrites) {
+  TempDir dir("reebdex-damaged");
+  const std::string db = dir.file("idx.db");
+  ASSERT_EQ(index_three(db), 0);
+  sql_run(db,
+          "UPDATE charts SET area_ratio = area_ratio * 0.9 WHERE chart_index = 0 AND "
+          "model_id = (SELECT id FROM models WHERE external_id = 'cat1.off')");
+  {
+    Daemon daemon({"--db", db, "--listen", "127.0.0.1:0"}, dir.file("first.log"));
+    ASSERT_GT(daemon.port(), 0) << daemon.log();
+    httplib::Client client("127.0.0.1", daemon.port());
+    for (const char* id : {"dog1", "horse0", "david0"}) {
+      auto put = client.Put("/v1/collections/c/models/" + std::string(id) + "?format=off",
+                            read_file(kMeshes + id + ".off"), "application/octet-stream");
+      ASSERT_TRUE(put && put->status == 201) << id << ": " << (put ? put->body : "");
+    }
+    daemon.stop(SIGKILL);
+  }
+  ASSERT_GT(std::filesystem::file_size(db + "-wal"), 0u) << "the writes are in the WAL only";
+  Daemon daemon({"--db", db, "--listen", "127.0.0.1:0"}, dir.file("second.log"));
+  ASSERT_GT(daemon.port(), 0) << daemon.log();
+  httplib::Client client("127.0.0.1", daemon.port());
+  for (const char* id : {"dog1", "horse0", "david0"}) {
+    auto got = client.Get("/v1/collections/c/models/" + std::string(id));
+    EXPECT_TRUE(got && got->status == 200) << id << ": " << (got ? got->body : "");
+  }
+  const json info = json::parse(client.Get("/v1/collections/c")->body);
+  EXPECT_EQ(info["damaged_models"], 1);
+  EXPECT_EQ(info["models"], 6);
+  EXPECT_NE(daemon.log().find("cat1.off: its rows do not match their checksum"), std::string::npos)
+      << daemon.log();
+}
+
+// The review's GET of B's mesh answered C's bytes, and every reindex ended in reindex_contended.
+TEST(DamagedIndexDaemon, AMeshThatIsAnothersIsNamedByEveryReadAndFailsAReindex) {
+  TempDir dir("reebdex-damaged");
+  const std::string db = dir.file("idx.db");
+  ASSERT_EQ(index_three(db), 0);
+  sql_run(db,
+          "UPDATE models SET mesh = (SELECT mesh FROM models WHERE external_id = 'dog0.off'), "
+          "mesh_size = (SELECT mesh_size FROM models WHERE external_id = 'dog0.off') "
+          "WHERE external_id = 'cat1.off'");
+  {
+    Daemon daemon({"--db", db, "--listen", "127.0.0.1:0"}, dir.file("daemon.log"));
+    ASSERT_GT(daemon.port(), 0) << daemon.log();
+    httplib::Client client("127.0.0.1", daemon.port());
+    for (const char* view : {"mesh", "charts"}) {
+      auto got = client.Get("/v1/collections/c/models/cat1.off/" + std::string(view));
+      ASSERT_TRUE(got);
+      EXPECT_EQ(got->status, 500) << view << ": " << got->body;
+      EXPECT_NE(got->body.find("model_damaged"), std::string::npos) << got->body;
+      EXPECT_NE(got->body.find("model cat1.off of c"), std::string::npos) << got->body;
+    }
+    auto whole = client.Get("/v1/collections/c/models/dog0.off/mesh");
+    ASSERT_TRUE(whole);
+    EXPECT_EQ(whole->status, 200);
+    EXPECT_EQ(whole->body, read_file(kMeshes + "dog0.off"));
+  }
+  const CommandRun reindex = run_reebdex_with_stderr("reindex --db " + db, 120);
+  EXPECT_EQ(reindex.exit_code, 1) << reindex.err;
+  EXPECT_NE(reindex.err.find("reindex_failed"), std::string::npos) << reindex.err;
+  EXPECT_NE(reindex.err.find("cat1.off: model_damaged"), std::string::npos) << reindex.err;
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 // damaged model detected (left out, named with a reason) or the file refused, and every model
 // served exactly as written; values that no analysis gives (a NaN sample, a negative area) are
 // left out even with a checksum made to match; a lost model row is counted; and a damaged model
-// comes back whole when it is written again, and goes when it is deleted.
+// comes back whole when it is written again, and goes when it is deleted. A stale page of the
+// models' unique index (written back as it was before a model was added) is mended at opening
+// (rebuilt from the table), refused by a read-only opening and by a restore, and refused when the
+// table holds two rows of one id that the stale index let in.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +20,7 @@
 
 #include "core/matching/ranking.h"
 #include "storage/chart_blob.h"
+#include "storage/index_restore.h"
 #include "storage/model_check.h"
 #include "storage/model_index.h"
 #include "support/model_index_fixture.h"
@@ -64,6 +68,36 @@ class ModelDamageTest : public ModelIndexTest {
   void store_all() {
     auto index = open_index();
     put_all(*index, "c");
+  }
+
+  // Every sample in "c", then "extra" added, and the unique index's one page written back as it
+  // was before: the table has "extra", its index does not (a stale page, as a lost write leaves).
+  void store_with_stale_unique_index() {
+    store_all();
+    const std::string index = "sqlite_autoindex_models_1";
+    ASSERT_EQ(sql_number(path_, "SELECT count(*) FROM dbstat WHERE name = '" + index + "'"), 1);
+    const std::int64_t page_size = sql_number(path_, "PRAGMA page_size");
+    const std::int64_t page =
+        sql_number(path_, "SELECT rootpage FROM sqlite_schema WHERE name = '" + index + "'");
+    std::string old(std::size_t(page_size), '\0');
+    {
+      std::ifstream file(path_, std::ios::binary);
+      file.seekg((page - 1) * page_size);
+      file.read(old.data(), page_size);
+    }
+    {
+      auto opened = open_index();
+      ASSERT_TRUE(opened->put_model("c", to_store(sample("cat0"), "extra", "x"), false));
+    }
+    ASSERT_FALSE(fs::exists(path_ + "-wal"));
+    std::fstream file(path_, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp((page - 1) * page_size);
+    file.write(old.data(), page_size);
+  }
+
+  std::int64_t rows_of(const std::string& id) {
+    return sql_number(path_,
+                      "SELECT count(*) FROM models NOT INDEXED WHERE external_id = '" + id + "'");
   }
 };
 
@@ -198,6 +232,79 @@ TEST_F(ModelDamageTest, ADamagedModelComesBackWhenWrittenAgainAndGoesWhenDeleted
   auto reopened = open_index();
   EXPECT_EQ(reopened->snapshot()->find("c")->damage_count(), 0);
   EXPECT_EQ(reopened->snapshot()->find("c")->models.size(), samples().size() - 1);
+}
+
+// The review's stale index page: "extra" vanished from listing and GET while the count had it,
+// and a PUT of it made a second row. The opening finds the index out of step and rebuilds it.
+TEST_F(ModelDamageTest, AStaleUniqueIndexPageIsRebuiltAtOpening) {
+  store_with_stale_unique_index();
+  auto index = open_index();
+  ASSERT_NE(index, nullptr);
+  EXPECT_NE(index->mended().find("sqlite_autoindex_models_1 of models is out of step"),
+            std::string::npos)
+      << index->mended();
+  EXPECT_NE(index->mended().find("rebuilt from the table"), std::string::npos);
+  EXPECT_TRUE(index->snapshot()->find("c")->models.position_of("extra"));
+  EXPECT_TRUE(index->model("c", "extra"));
+  ASSERT_TRUE(index->put_model("c", to_store(sample("cat0"), "extra", "y"), true));
+  index.reset();
+  EXPECT_EQ(rows_of("extra"), 1);
+  EXPECT_EQ(sql_number(path_, "PRAGMA integrity_check"), 0) << "\"ok\" reads as the number 0";
+  EXPECT_TRUE(open_index()->mended().empty());
+}
+
+TEST_F(ModelDamageTest, AStaleUniqueIndexPageIsRefusedReadOnlyAndByARestore) {
+  store_with_stale_unique_index();
+  IndexOpenOptions read_only;
+  read_only.read_only = true;
+  auto opened = ModelIndex::open(path_, read_only);
+  ASSERT_FALSE(opened) << "served with a model missing from its index";
+  EXPECT_EQ(opened.error().code, "storage_corrupt");
+  EXPECT_NE(opened.error().message.find("out of step"), std::string::npos);
+  const std::string target = file_for("restored");
+  made_.push_back(target);
+  auto restored = restore_index(path_, target);
+  ASSERT_FALSE(restored) << "a snapshot that is no whole index was restored";
+  EXPECT_EQ(restored.error().code, "snapshot_damaged");
+  EXPECT_NE(restored.error().message.find("integrity_check"), std::string::npos)
+      << restored.error().message;
+  EXPECT_FALSE(fs::exists(target));
+}
+
+// What the stale index let in: a second row of "extra". Rebuilding the index cannot hold both:
+// the file is refused, and left as it was.
+TEST_F(ModelDamageTest, TwoRowsOfOneIdLetInByAStaleIndexAreRefused) {
+  store_with_stale_unique_index();
+  sql_run(path_,
+          "INSERT INTO models (collection_id, external_id, label, vertices, faces, genus, "
+          "surface_area, content_hash, signature_version, mesh_format, mesh_size, created_at, "
+          "mesh) SELECT collection_id, external_id, 'twin', vertices, faces, genus, "
+          "surface_area, content_hash, signature_version, mesh_format, mesh_size, created_at, "
+          "mesh FROM models NOT INDEXED WHERE external_id = 'extra'");
+  ASSERT_EQ(rows_of("extra"), 2);
+  auto opened = ModelIndex::open(path_);
+  ASSERT_FALSE(opened);
+  EXPECT_EQ(opened.error().code, "storage_corrupt");
+  EXPECT_NE(opened.error().message.find("rebuilding it failed"), std::string::npos)
+      << opened.error().message;
+  EXPECT_EQ(rows_of("extra"), 2);
+}
+
+// A stored mesh is checked against its content hash when read: another model's BLOB in its place
+// (zlib finds nothing wrong with it) is named as damage, not served as this model's bytes.
+TEST_F(ModelDamageTest, AnotherModelsMeshInItsPlaceIsNamedNotServed) {
+  store_all();
+  sql_run(path_,
+          "UPDATE models SET mesh = (SELECT mesh FROM models WHERE external_id = 'genus2'), "
+          "mesh_size = (SELECT mesh_size FROM models WHERE external_id = 'genus2') "
+          "WHERE external_id = 'cat0'");
+  auto index = open_index();
+  auto mesh = index->mesh("c", "cat0");
+  ASSERT_FALSE(mesh) << "another model's bytes served as cat0's";
+  EXPECT_EQ(mesh.error().code, "model_damaged");
+  EXPECT_NE(mesh.error().message.find("model cat0 of c"), std::string::npos);
+  EXPECT_NE(mesh.error().message.find("content hash"), std::string::npos);
+  EXPECT_TRUE(index->mesh("c", "genus2"));
 }
 
 }  // namespace
