@@ -9,6 +9,8 @@
 #include <optional>
 #include <string_view>
 
+#include "storage/sidecar_name.h"
+
 namespace reebdex {
 namespace {
 
@@ -20,7 +22,9 @@ std::filesystem::path folder_of(const std::string& db_path) {
 }
 
 std::string own_prefix(const std::string& db_path) {
-  return std::string(kPrefix) + std::filesystem::path(db_path).filename().string() + ".";
+  // Bounded: a long index name must not make the copy's name pass the file system's limit.
+  return std::string(kPrefix) + sidecar_stem(std::filesystem::path(db_path).filename().string()) +
+         ".";
 }
 
 // "PID-N.sqlite3..." with decimal PID and N: the PID, else nullopt.

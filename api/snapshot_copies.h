@@ -1,6 +1,7 @@
 // The temporary copies that POST /v1/snapshot writes beside the index file, named after it
-// (".reebdex-snapshot-INDEX.PID-N.sqlite3"): each is unlinked as soon as it is open for sending,
-// but a daemon killed while writing one leaves it (and its journal) behind.
+// (".reebdex-snapshot-INDEX.PID-N.sqlite3", INDEX cut and hashed when long:
+// storage/sidecar_name.h): each is unlinked as soon as it is open for sending, but a daemon killed
+// while writing one leaves it (and its journal) behind.
 #pragma once
 
 #include <cstddef>

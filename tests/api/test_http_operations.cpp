@@ -52,6 +52,21 @@ TEST_F(HttpApi, RestartFindsTheModelsAgain) {
   EXPECT_EQ(daemon->stop(), 0);
 }
 
+// The copy POST /v1/snapshot writes beside the index is named after it: with an index name of 228
+// bytes the review's copy name passed the file system's 255 and the snapshot answered 500.
+TEST_F(HttpApi, ASnapshotOfAnIndexWithALongNameIsServed) {
+  const std::string db = dir.file(std::string(220, 'i') + ".sqlite3");
+  std::ofstream(dir.file("admin.key")) << kAdminKey << "\n";
+  Daemon daemon({"--db", db, "--listen", "127.0.0.1:0", "--admin-key-file", dir.file("admin.key")},
+                dir.file("long.log"));
+  ASSERT_GT(daemon.port(), 0) << daemon.log();
+  auto c = client(daemon);
+  auto r = c->Post("/v1/snapshot", bearer(kAdminKey), "", "application/octet-stream");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(r->body.substr(0, 16), std::string("SQLite format 3\0", 16));
+}
+
 TEST_F(HttpApi, SnapshotIsAnIndexOfItsOwn) {
   auto daemon = start();
   auto c = client(*daemon);

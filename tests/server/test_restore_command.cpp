@@ -3,9 +3,12 @@
 // refused by every command with both files left as they were, and `reebdex restore` does it
 // safely: the old file and its WAL moved aside, the snapshot's models served. A restore is
 // refused while a daemon holds the file, and for a snapshot that is no index, and then changes
-// nothing.
+// nothing. Run as root over a service user's file, it keeps the file that user's; two restores in
+// one second both keep what they replace; an index name near the file system's limit is restored.
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -164,6 +167,55 @@ TEST(RestoreCommand, ALinkedIndexIsRestoredWhereItsFileIs) {
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_FALSE(fs::exists(files.db + "-wal")) << "the linked file's WAL was left beside it";
   EXPECT_NE(collections(link).find("c\t3 models"), std::string::npos) << collections(link);
+}
+
+// The review's restore as root left the index root's, and its daemon, started again as its user,
+// served it read-only.
+TEST(RestoreCommand, TheReplacedFilesOwnerAndGroupAreKept) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root, to give the index to another user";
+  TempDir dir("reebdex-restore");
+  const std::string db = dir.file("idx.db"), backup = dir.file("backup.db");
+  ASSERT_EQ(index_meshes(db, "cat0 dog0"), 0);
+  fs::copy_file(db, backup);
+  ASSERT_EQ(::chown(db.c_str(), 65534, 65533), 0);
+  const CommandRun restore = run_reebdex_with_stderr("restore " + backup + " --db " + db);
+  ASSERT_EQ(restore.exit_code, 0) << restore.err;
+  struct stat status {};
+  ASSERT_EQ(::stat(db.c_str(), &status), 0);
+  EXPECT_EQ(status.st_uid, 65534u);
+  EXPECT_EQ(status.st_gid, 65533u);
+}
+
+// Each restore keeps the file it replaces under a name of its own: the review's second restore
+// in one second was refused ("File exists").
+TEST(RestoreCommand, TwoRestoresInOneSecondBothKeepWhatTheyReplace) {
+  TempDir dir("reebdex-restore");
+  const std::string db = dir.file("idx.db"), backup = dir.file("backup.db");
+  ASSERT_EQ(index_meshes(db, "cat0 dog0"), 0);
+  fs::copy_file(db, backup);
+  for (int i = 0; i < 3; ++i) {
+    const CommandRun restore = run_reebdex_with_stderr("restore " + backup + " --db " + db);
+    EXPECT_EQ(restore.exit_code, 0) << i << ": " << restore.err;
+  }
+  int aside = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path()))
+    aside += entry.path().filename().string().rfind("idx.db.replaced-", 0) == 0;
+  EXPECT_EQ(aside, 3);
+}
+
+// 240 bytes of name: ".restoring-XXXXXX" and ".replaced-STAMP" after it would pass 255.
+TEST(RestoreCommand, AnIndexWithALongNameIsRestored) {
+  TempDir dir("reebdex-restore");
+  const std::string db = dir.file(std::string(236, 'i') + ".db"), backup = dir.file("backup.db");
+  ASSERT_EQ(index_meshes(db, "cat0 dog0"), 0);
+  fs::copy_file(db, backup);
+  const CommandRun restore = run_reebdex_with_stderr("restore " + backup + " --db " + db);
+  ASSERT_EQ(restore.exit_code, 0) << restore.err;
+  EXPECT_NE(collections(db).find("c\t2 models"), std::string::npos) << collections(db);
+  int names = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path()))
+    names += entry.path().filename().string().find(".replaced-") != std::string::npos;
+  EXPECT_EQ(names, 1);
 }
 
 }  // namespace
