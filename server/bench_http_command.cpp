@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "catalog/catalog.h"
 #include "server/command_app.h"
 #include "server/commands.h"
 #include "server/latency_percentile.h"
@@ -71,8 +72,20 @@ int run_bench_fill(const BenchFillArguments& args) {
   const std::size_t models = args.models;
   auto index = ModelIndex::open(args.db);
   if (!index) return std::fprintf(stderr, "reebdex: %s\n", index.error().message.c_str()), 1;
-  if (!(*index)->collection(args.collection)) (*index)->create_collection(args.collection);
-  const AnalysisOptions options = settings_with(args.settings).analysis;
+  // A new collection gets the settings given; an existing one must already have them, or the
+  // copies would be analysed unlike the collection's other models.
+  AnalysisOptions options;
+  {
+    CatalogOptions defaults;
+    defaults.defaults = settings_with(args.settings);
+    Catalog catalog(**index, defaults, analyse_at_once);
+    auto opened = catalog.open_or_create_collection(args.collection, args.settings);
+    if (!opened)
+      return std::fprintf(stderr, "reebdex: %s (%s)\n", opened.error().message.c_str(),
+                          opened.error().code.c_str()),
+             1;
+    options = opened->settings.analysis;
+  }
   struct Source {
     std::string bytes;
     MeshFormat format;

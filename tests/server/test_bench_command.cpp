@@ -1,7 +1,9 @@
 // `reebdex bench` over a folder, as the realworld timing benchmark runs it: every mesh that is
 // accepted gets its row, a refused one is listed with its error code instead of stopping the
 // run, and the totals are summarised (median, p95, the slowest). And `reebdex bench-open`, whose
-// index of N copies must open whole, with every copy in the snapshot.
+// index of N copies must open whole, with every copy in the snapshot. And `reebdex bench-fill`,
+// whose collection gets the settings its copies are analysed with, and which writes into an
+// existing collection only if it has them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <string>
 
 #include "support/command_run.h"
+#include "support/raw_sql.h"
 
 namespace {
 
@@ -56,6 +59,27 @@ TEST(BenchCommand, OpeningBenchmarkMakesAWholeIndexOfNModels) {
                                           " --models 25 --runs 1")
                 .exit_code,
             0);
+  fs::remove(db);
+}
+
+// The review's bench-fill created the collection with the defaults, analysed with the flags, and
+// wrote into a collection of other settings without a word.
+TEST(BenchCommand, FillMakesItsCollectionWithItsSettingsAndRefusesOtherSettings) {
+  const fs::path db = fs::path(::testing::TempDir()) / "bench-fill-settings.db";
+  for (const char* suffix : {"", "-wal"}) fs::remove(db.string() + suffix);
+  const std::string fill = "bench-fill " + kTosca + "/cat0.off --db " + db.string() +
+                           " --collection c --models 2 --persistence ";
+  const auto first = reebdex::testing::run_reebdex(fill + "0.1");
+  ASSERT_EQ(first.exit_code, 0) << first.out;
+  EXPECT_EQ(reebdex::testing::sql_number(db.string(),
+                                         "SELECT CAST(value * 1000 AS INTEGER) FROM "
+                                         "collection_settings WHERE key = 'persistence'"),
+            100);
+  const auto refused = reebdex::testing::run_reebdex_with_stderr(fill + "0.2");
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("settings_differ"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("persistence = 0.1"), std::string::npos) << refused.err;
+  EXPECT_EQ(reebdex::testing::run_reebdex(fill + "0.1").exit_code, 0) << "the same settings";
   fs::remove(db);
 }
 
