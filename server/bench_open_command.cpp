@@ -19,6 +19,7 @@
 #include "storage/model_check.h"
 #include "storage/model_copies.h"
 #include "storage/model_index.h"
+#include "storage/sidecar_name.h"
 #include "storage/snapshot_file.h"
 #include "storage/stored_chart.h"
 
@@ -84,7 +85,10 @@ struct WriteCosts {
 // The collection written as a snapshot file beside the index and read back `runs` times.
 Result<bool> binary_costs(const BenchOpenArguments& args, const ModelIndex& index,
                           WriteCosts& costs) {
-  const std::string path = args.db + ".snapshot-file-bench";
+  // Bounded, as every name made beside an index (storage/sidecar_name.h).
+  const std::filesystem::path db(args.db);
+  const std::string path =
+      (db.parent_path() / (sidecar_stem(db.filename().string()) + ".snapshot-file-bench")).string();
   auto bytes = write_snapshot_file(index.snapshot()->find("bench")->models, path);
   if (!bytes) return bytes.error();
   costs.binary_mb = double(*bytes) / 1e6;
