@@ -218,7 +218,8 @@ paths:
         are answered from the old charts; then all charts, the settings and their generation are
         swapped in one transaction. Answers once the swap is done. 400 invalid_setting (unknown
         setting, bad value), 409 reindex_running, 422 reindex_failed (a model the new settings
-        refuse: nothing changed), 503 reindex_contended.
+        refuse, or whose stored mesh is damaged, named with model_damaged: nothing changed),
+        503 reindex_contended.
       requestBody:
         required: true
         content:
@@ -428,6 +429,10 @@ paths:
     get:
       tags: [models]
       summary: the stored mesh, byte for byte as uploaded
+      description: |
+        The bytes are checked against the model's content hash (SHA-256 of the upload) before
+        they are sent: a stored mesh that does not match, or does not decompress, is 500
+        model_damaged naming the model (docs/storage.md, Stored meshes); a PUT of the mesh mends it.
       responses:
         "200":
           description: the mesh file; X-Mesh-Format says off, obj, ply, stl, gltf, glb, 3mf, dae or fbx

@@ -1,6 +1,7 @@
 #include "storage/table_index_agreement.h"
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 namespace reebdex {
@@ -57,8 +58,9 @@ Result<std::vector<IndexColumns>> comparable_indexes(SqliteConnection& connectio
 std::uint64_t entry_digest(const SqliteStatement& row, std::size_t first, std::size_t count) {
   std::uint64_t h = 14695981039346656037ull;
   for (std::size_t c = first; c < first + count; ++c) {
-    const std::string value =
-        row.column_is_null(int(c)) ? std::string("\x01null") : row.column_text(int(c));
+    // The value's bytes as SQLite gives them (an integer as its text), read in place.
+    const std::string_view value =
+        row.column_is_null(int(c)) ? std::string_view("\x01null") : row.column_blob(int(c));
     for (unsigned char b : value) h = (h ^ b) * 1099511628211ull;
     h = (h ^ 0xff) * 1099511628211ull;
   }

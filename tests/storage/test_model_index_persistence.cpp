@@ -99,7 +99,13 @@ TEST_F(ModelIndexTest, DamagedStoredMeshIsCorrupt) {
   }
   sql_run(path_, "UPDATE models SET mesh_size = mesh_size + 1");
   auto index = open_index();
-  EXPECT_EQ(index->mesh("c", "sphere").error().code, "storage_corrupt");
+  // The model's damage, named (docs/storage.md, Stored meshes), not the whole file's.
+  auto mesh = index->mesh("c", "sphere");
+  ASSERT_FALSE(mesh);
+  EXPECT_EQ(mesh.error().code, "model_damaged");
+  EXPECT_NE(mesh.error().message.find("model sphere of c: its stored mesh cannot be read"),
+            std::string::npos)
+      << mesh.error().message;
 }
 
 // A spectrum BLOB cut short (mid-value, or by a whole value), holding a value that no spectrum
