@@ -102,6 +102,23 @@ std::string joined(const std::vector<std::string>& columns) {
   return out;
 }
 
+// The ids a stale unique index let in twice (a write checks uniqueness through the index), with
+// their row ids, for the operator to choose from; "" for another table or none.
+std::string twin_rows(SqliteConnection& connection, const std::string& table) {
+  if (table != "models") return "";
+  Result<SqliteStatement> twins = connection.prepare(
+      "SELECT c.name || '/' || m.external_id || ' (rows ' || group_concat(m.id, ', ') || ')' "
+      "FROM models AS m NOT INDEXED JOIN collections AS c ON c.id = m.collection_id "
+      "GROUP BY m.collection_id, m.external_id HAVING count(*) > 1 LIMIT 5");
+  std::string named;
+  while (twins) {
+    Result<bool> row = twins->step();
+    if (!row || !*row) break;
+    named += (named.empty() ? "" : ", ") + twins->column_text(0);
+  }
+  return named.empty() ? "" : "; more than one row of " + named;
+}
+
 }  // namespace
 
 Result<std::string> indexes_out_of_step(SqliteConnection& connection, const std::string& table) {
@@ -152,9 +169,13 @@ Result<std::string> mend_out_of_step_indexes(SqliteConnection& connection, const
     Result<std::string> after =
         rebuilt ? indexes_out_of_step(connection, table) : Result<std::string>(rebuilt.error());
     if (!after || !after->empty())
-      return make_error("storage_corrupt", path + ": " + *why + ", and rebuilding it failed (" +
-                                               (after ? *after : after.error().message) +
-                                               "); nothing was changed: restore a snapshot");
+      return make_error("storage_corrupt",
+                        path + ": " + *why + ", and rebuilding it failed (" +
+                            (after ? *after : after.error().message) + ")" +
+                            twin_rows(connection, table) +
+                            "; nothing was changed: keep a copy of the file, then restore a "
+                            "snapshot ('reebdex restore' keeps the file it replaces) or delete "
+                            "the rows that should not be there");
     mended += (mended.empty() ? "" : "; ") + *why + ": rebuilt from the table";
   }
   return mended;

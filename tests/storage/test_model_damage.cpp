@@ -287,6 +287,8 @@ TEST_F(ModelDamageTest, TwoRowsOfOneIdLetInByAStaleIndexAreRefused) {
   EXPECT_EQ(opened.error().code, "storage_corrupt");
   EXPECT_NE(opened.error().message.find("rebuilding it failed"), std::string::npos)
       << opened.error().message;
+  EXPECT_NE(opened.error().message.find("more than one row of c/extra (rows "), std::string::npos)
+      << opened.error().message;
   EXPECT_EQ(rows_of("extra"), 2);
 }
 
