@@ -3,8 +3,11 @@
 // both files left byte for byte (and a WAL of the file itself is still replayed), another
 // program's SQLite file and a newer schema are refused untouched (no WAL switch, no -wal file),
 // an index of before the application id is accepted and marked, and the read-only opening of the
-// commands that only read never creates, converts or writes a file, not even a -shm.
+// commands that only read never creates, converts or writes a file, not even a -shm. A model
+// damaged in the file is the file's own (its WAL is replayed); a WAL that damages a model the
+// file has whole is refused.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -107,6 +110,60 @@ TEST_F(IndexOpeningTest, SnapshotRestoredBesideAStaleWalIsRefusedAndLeftAsItWas)
 
 // The WAL of a daemon that died belongs to its file: it is replayed, and the writes it holds
 // are found, by the writer and by the read-only opening alike (the latter writing nothing).
+constexpr const char* kDamageCat0 =
+    "UPDATE charts SET area_ratio = area_ratio * 0.9 WHERE chart_index = 0 AND model_id = "
+    "(SELECT id FROM models WHERE external_id = 'cat0')";
+
+// The damage the file has without its WAL is its own: the WAL's writes are replayed, the model
+// served as damaged (the review's start was refused, and its advice lost the writes).
+TEST_F(IndexOpeningTest, AModelDamagedInTheFileDoesNotRefuseItsWal) {
+  {
+    auto index = open_index();
+    ASSERT_TRUE(index->create_collection("c"));
+    put(*index, "cat0");
+  }
+  sql_run(path_, kDamageCat0);
+  write_and_die(path_, [&](ModelIndex& index) {
+    return bool(index.put_model("c", to_store(sample("dog0")), false));
+  });
+  auto index = ModelIndex::open(path_);
+  ASSERT_TRUE(index) << index.error().code << ": " << index.error().message;
+  const auto c = (*index)->snapshot()->find("c");
+  EXPECT_EQ(c->models.ids(), (std::vector<std::string>{"dog0"}));
+  ASSERT_EQ(c->damaged.size(), 1u);
+  EXPECT_EQ(c->damaged[0].id, "cat0");
+}
+
+// A WAL whose replay damages a model that is whole in the file alone does not belong to it.
+TEST_F(IndexOpeningTest, AWalThatDamagesAWholeModelIsRefused) {
+  {
+    auto index = open_index();
+    ASSERT_TRUE(index->create_collection("c"));
+    put(*index, "cat0");
+  }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {  // the damage committed to the WAL, and the process gone without a checkpoint
+    sqlite3* db = nullptr;
+    if (sqlite3_open(path_.c_str(), &db) != SQLITE_OK) _exit(1);
+    sqlite3_db_config(db, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
+    _exit(sqlite3_exec(db, kDamageCat0, nullptr, nullptr, nullptr) == SQLITE_OK ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ASSERT_GT(fs::file_size(path_ + "-wal"), 0u);
+  const std::string file = bytes_of(path_), wal = bytes_of(path_ + "-wal");
+  auto opened = ModelIndex::open(path_);
+  ASSERT_FALSE(opened);
+  EXPECT_EQ(opened.error().code, "storage_stale_wal");
+  EXPECT_NE(opened.error().message.find("whole without it: c/cat0"), std::string::npos)
+      << opened.error().message;
+  EXPECT_NE(opened.error().message.find("First keep both"), std::string::npos);
+  EXPECT_EQ(bytes_of(path_), file);
+  EXPECT_EQ(bytes_of(path_ + "-wal"), wal);
+}
+
 TEST_F(IndexOpeningTest, TheFilesOwnWalIsReplayed) {
   {
     auto index = open_index();
