@@ -95,13 +95,14 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
     };
     Result<OpenedIndexFile> file = open_index_file(path, options, whole);
     if (!file) return file.error();
+    // The load, and a migration's fill, read models through their unique index: it must hold
+    // every row.
+    Result<std::string> mended = mend_out_of_step_indexes(file->connection, path, !file->read_only);
+    if (!mended) return mended.error();
     if (!file->read_only) {
       Result<int> migrated = migrate_schema(file->connection, schema_migrations());
       if (!migrated) return migrated.error();
     }
-    // The load reads models through their unique index: it must hold every row.
-    Result<std::string> mended = mend_out_of_step_indexes(file->connection, path, !file->read_only);
-    if (!mended) return mended.error();
     Result<std::shared_ptr<const IndexSnapshot>> first = load_snapshot(file->connection);
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
