@@ -131,6 +131,10 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
       ->check(accepting([](const std::string& t) { return bool(parse_origins(t)); },
                         "origins (scheme://host[:port], no path) separated by commas"));
   add_setting_flags(app, args.settings);
+  app.add_flag("--accept-wal", args.accept_wal,
+               "replay a WAL that the opening takes for another file's, after a crash when it is "
+               "this file's own: the models it damages are served as damaged, none of its writes "
+               "lost (docs/storage.md, Opening)");
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   args.listen = *parse_listen(listen);
   args.max_body = *parse_bytes(max_body);

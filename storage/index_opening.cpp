@@ -89,9 +89,12 @@ std::optional<Error> judge_replay(const std::string& path, SqliteConnection& cop
   Result<ModelDamage> replayed = check_replay(copy);
   if (replayed && replayed->empty()) return std::nullopt;
   if (alone_version != latest_schema_version())  // nothing to compare with: the WAL's doing
-    return stale_wal(
-        path, replayed ? std::to_string(replayed->size()) + " damaged models after the replay"
-                       : replayed.error().message);
+    return replayed ? stale_wal(path,
+                                std::to_string(replayed->size()) +
+                                    " damaged models after "
+                                    "the replay",
+                                true)
+                    : stale_wal(path, replayed.error().message);
   Result<SqliteConnection> file = SqliteConnection::open_immutable(path);
   Result<ModelDamage> alone = file ? check_replay(*file) : Result<ModelDamage>(file.error());
   if (!replayed && !alone) return damaged_itself(path, replayed.error().message);
@@ -102,8 +105,10 @@ std::optional<Error> judge_replay(const std::string& path, SqliteConnection& cop
   std::string first;
   for (std::size_t i = 0; i < std::min<std::size_t>(named.size(), 5); ++i)
     first += (i ? ", " : "") + named[i];
-  return stale_wal(path, std::to_string(named.size()) +
-                             " models would be damaged that are whole without it: " + first);
+  return stale_wal(
+      path,
+      std::to_string(named.size()) + " models would be damaged that are whole without it: " + first,
+      true);
 }
 
 // The replayed copy must come out an index as whole as a file is opened: same checks.
@@ -192,7 +197,8 @@ Result<OpenedIndexFile> open_index_file(const std::string& given, const IndexOpe
   if (wal) {
     Result<ReplayedCopy> copy = replay_wal_on_copy(path, *lock);
     if (!copy) return blamed(path, copy.error());
-    identity = check_replayed(path, *copy, identity->schema_version, check_replay);
+    identity = check_replayed(path, *copy, identity->schema_version,
+                              options.accept_wal ? ReplayCheck() : check_replay);
     if (!identity) return blamed(path, identity.error());
     replayed = std::move(*copy);
   }

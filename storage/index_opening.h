@@ -23,6 +23,10 @@ struct IndexOpenOptions {
   bool create = true;                    // a missing file becomes a new index
   bool read_only = false;                // never write: the commands that only read
   bool read_only_if_unwritable = false;  // a file that cannot be written is opened read-only
+  // A WAL whose replay damages models the file has whole is replayed all the same (the operator
+  // knows it is this file's own): those models are served as damaged. A replay that fails
+  // integrity_check or gives no index is still refused.
+  bool accept_wal = false;
 };
 
 struct OpenedIndexFile {

@@ -76,7 +76,7 @@ void ScratchFolder::remove() {
   path_.clear();
 }
 
-Error stale_wal(const std::string& path, const std::string& why) {
+Error stale_wal(const std::string& path, const std::string& why, bool models_only) {
   // Every way out keeps the WAL's writes unless it says it drops them: the WAL may be this file's
   // own after all, and it holds every write since the last checkpoint.
   return make_error(
@@ -87,7 +87,11 @@ Error stale_wal(const std::string& path, const std::string& why) {
           " was restored from a snapshot, restore it with 'reebdex restore SNAPSHOT "
           "--db " +
           path + "', which keeps the WAL beside the file it replaces (" + path +
-          ".replaced-STAMP-wal); moving " + path + "-wal away yourself drops the writes it holds");
+          ".replaced-STAMP-wal); " +
+          (models_only ? "if the WAL is this file's own (a crash), 'reebdex serve --accept-wal' "
+                         "replays it and serves the models it damages as damaged; "
+                       : "") +
+          "moving " + path + "-wal away yourself drops the writes it holds");
 }
 
 Result<ReplayedCopy> replay_wal_on_copy(const std::string& path, IndexFileLock& lock) {

@@ -37,7 +37,8 @@ struct ReplayedCopy {
 // damaged: the message says what to do; the real files are never written.
 Result<ReplayedCopy> replay_wal_on_copy(const std::string& path, IndexFileLock& lock);
 
-// The refusal for a WAL whose replay damages the index, `why` saying how.
-Error stale_wal(const std::string& path, const std::string& why);
+// The refusal for a WAL whose replay damages the index, `why` saying how; `models_only` when
+// the replay is a whole index but for damaged models (which --accept-wal may take).
+Error stale_wal(const std::string& path, const std::string& why, bool models_only = false);
 
 }  // namespace reebdex

@@ -160,8 +160,17 @@ TEST_F(IndexOpeningTest, AWalThatDamagesAWholeModelIsRefused) {
   EXPECT_NE(opened.error().message.find("whole without it: c/cat0"), std::string::npos)
       << opened.error().message;
   EXPECT_NE(opened.error().message.find("First keep both"), std::string::npos);
+  EXPECT_NE(opened.error().message.find("--accept-wal"), std::string::npos);
   EXPECT_EQ(bytes_of(path_), file);
   EXPECT_EQ(bytes_of(path_ + "-wal"), wal);
+  // The operator's way to keep the WAL's writes when it is the file's own after all.
+  IndexOpenOptions accepting;
+  accepting.accept_wal = true;
+  auto accepted = ModelIndex::open(path_, accepting);
+  ASSERT_TRUE(accepted) << accepted.error().message;
+  const auto c = (*accepted)->snapshot()->find("c");
+  ASSERT_EQ(c->damaged.size(), 1u);
+  EXPECT_EQ(c->damaged[0].id, "cat0");
 }
 
 TEST_F(IndexOpeningTest, TheFilesOwnWalIsReplayed) {
