@@ -2,7 +2,8 @@
 // whose own checksums hold into whatever file lies beside it: after `cp backup.db idx.db` it
 // would write the old file's pages into the restored copy. So the WAL is first replayed into a
 // private copy of both, and only a copy that comes out a whole index (SQLite's integrity_check, the
-// same identity, every model's checksum) lets the real file be opened.
+// same identity, and no damaged model that the file alone has whole: storage/index_opening.h)
+// lets the real file be opened.
 #pragma once
 
 #include <string>
