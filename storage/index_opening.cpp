@@ -89,10 +89,7 @@ std::optional<Error> judge_replay(const std::string& path, SqliteConnection& cop
   Result<ModelDamage> replayed = check_replay(copy);
   if (replayed && replayed->empty()) return std::nullopt;
   if (alone_version != latest_schema_version())  // nothing to compare with: the WAL's doing
-    return replayed ? stale_wal(path,
-                                std::to_string(replayed->size()) +
-                                    " damaged models after "
-                                    "the replay",
+    return replayed ? stale_wal(path, std::to_string(replayed->size()) + " damaged models after it",
                                 true)
                     : stale_wal(path, replayed.error().message);
   Result<SqliteConnection> file = SqliteConnection::open_immutable(path);
