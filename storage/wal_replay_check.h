@@ -2,7 +2,8 @@
 // whose own checksums hold into whatever file lies beside it: after `cp backup.db idx.db` it
 // would write the old file's pages into the restored copy. So the WAL is first replayed into a
 // private copy of both, and only a copy that comes out a whole index (SQLite's integrity_check, the
-// same identity, every model's checksum) lets the real file be opened.
+// same identity, and no damaged model that the file alone has whole: storage/index_opening.h)
+// lets the real file be opened.
 #pragma once
 
 #include <string>
@@ -37,7 +38,8 @@ struct ReplayedCopy {
 // damaged: the message says what to do; the real files are never written.
 Result<ReplayedCopy> replay_wal_on_copy(const std::string& path, IndexFileLock& lock);
 
-// The refusal for a WAL whose replay damages the index, `why` saying how.
-Error stale_wal(const std::string& path, const std::string& why);
+// The refusal for a WAL whose replay damages the index, `why` saying how; `models_only` when
+// the replay is a whole index but for damaged models (which --accept-wal may take).
+Error stale_wal(const std::string& path, const std::string& why, bool models_only = false);
 
 }  // namespace reebdex
