@@ -177,7 +177,8 @@ std::string HttpServer::refusal_answer(int fd, const HeadCheck& check) {
       "\r\nConnection: close\r\n";
   if (!allow.empty()) answer += "Allow: " + allow + "\r\n";
   if (status == 503) answer += "Retry-After: 1\r\n";
-  answer += "\r\n" + body;
+  // An answer to HEAD has no body (its Content-Length says what GET's would be).
+  answer += "\r\n" + (check.head.method == "HEAD" ? std::string() : body);
   if (on_refusal) {
     HeadRefusal refusal{{}, check.head.method, check.head.target, status, error};
     int port = 0;

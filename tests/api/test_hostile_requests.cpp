@@ -198,6 +198,20 @@ TEST_F(HostileRequests, Item7UnservedMethodsAre405WithAllow) {
   EXPECT_EQ(error_code(unknown.body), "not_found");
 }
 
+// A refusal made from the head (here a repeated Host, a TRACE-like method, a NUL) answers HEAD
+// with its status and Content-Length but no body: one would be read as the start of the next
+// answer by a client that pipelines.
+TEST_F(HostileRequests, ARefusedHeadRequestIsAnsweredWithoutABody) {
+  for (const char* extra : {"Host: 127.0.0.1\r\n", ""}) {
+    const std::string target = *extra ? "/v1/collections" : "/v1/collections%00";
+    const RawResponse r =
+        send("HEAD " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n" + extra + "\r\n");
+    EXPECT_EQ(r.status, 400) << r.head;
+    EXPECT_NE(header_value(r.head, "Content-Length"), "") << r.head;
+    EXPECT_EQ(r.body, "") << r.head;
+  }
+}
+
 // Item 7: "/web/index.html%00.js" served index.html.
 TEST_F(HostileRequests, Item7NulInAPathIs400) {
   for (const char* target : {"/web/index.html%00.js", "/%00", "/v1/collections/c%00x"}) {
