@@ -117,7 +117,7 @@ void WaitingConnections::take_handovers() {
 }
 
 void WaitingConnections::adopt(Handover handover) {
-  if (held_.size() >= timing_.max_connections) make_room();
+  if (held_.size() >= timing_.max_connections) make_room(false);
   const auto now = Clock::now();
   const int fd = handover.fd;
   Held& held = held_[fd];
@@ -126,12 +126,14 @@ void WaitingConnections::adopt(Handover handover) {
   if (handover.closing) {
     held.state = State::answering;
     held.bytes = std::move(handover.bytes);
+    buffered_ += held.bytes.size();
     held.deadline = now + std::chrono::milliseconds(timing_.head_ms);
     watch(fd, EPOLLIN | EPOLLOUT, true);
     send_answer(fd, held);
     return;
   }
   held.bytes = std::move(handover.bytes);
+  buffered_ += held.bytes.size();
   held.requests_left = handover.requests_left;
   held.head_begun = !held.bytes.empty();
   held.deadline =
@@ -165,23 +167,14 @@ void WaitingConnections::read_head(int fd, Held& held) {
   while (true) {
     const std::size_t end = request_head_end(held.bytes, &held.scan);
     if (end != std::string::npos) {
-      Arrival arrival{fd, std::move(held.bytes), end, held.requests_left, std::nullopt};
-      ::epoll_ctl(epoll_, EPOLL_CTL_DEL, fd, nullptr);
-      held_.erase(fd);
-      on_arrival_(std::move(arrival));
+      hand_on(fd, held, end, std::nullopt);
       return;
     }
     if (held.bytes.size() > timing_.max_head_bytes) {
-      Arrival arrival{
-          fd,
-          {},
-          0,
-          held.requests_left,
+      hand_on(
+          fd, held, 0,
           make_error("headers_too_large", "the request head is larger than " +
-                                              std::to_string(timing_.max_head_bytes) + " bytes")};
-      ::epoll_ctl(epoll_, EPOLL_CTL_DEL, fd, nullptr);
-      held_.erase(fd);
-      on_arrival_(std::move(arrival));
+                                              std::to_string(timing_.max_head_bytes) + " bytes"));
       return;
     }
     const ssize_t n = ::recv(fd, chunk, sizeof chunk, MSG_DONTWAIT);
@@ -196,7 +189,20 @@ void WaitingConnections::read_head(int fd, Held& held) {
       held.deadline = Clock::now() + std::chrono::milliseconds(timing_.head_ms);
     }
     held.bytes.append(chunk, std::size_t(n));
+    buffered_ += std::size_t(n);
+    while (buffered_ > timing_.max_buffered_bytes) {
+      const int closed = make_room(true);
+      if (closed == fd || closed < 0) return;
+    }
   }
+}
+
+void WaitingConnections::hand_on(int fd, Held& held, std::size_t head_end,
+                                 std::optional<Error> refusal) {
+  Arrival arrival{fd, {}, head_end, held.requests_left, std::move(refusal)};
+  if (!arrival.refusal) arrival.bytes.swap(held.bytes);
+  forget(fd);
+  on_arrival_(std::move(arrival));
 }
 
 void WaitingConnections::send_answer(int fd, Held& held) {
@@ -211,6 +217,7 @@ void WaitingConnections::send_answer(int fd, Held& held) {
     }
     held.sent += std::size_t(n);
   }
+  buffered_ -= held.bytes.size();
   held.bytes.clear();
   ::shutdown(fd, SHUT_WR);
   held.state = State::lingering;
@@ -224,6 +231,11 @@ void WaitingConnections::drop_input(int fd, Held& held) {
     const ssize_t n = ::recv(fd, chunk, sizeof chunk, MSG_DONTWAIT);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
+    // A client that has stopped sending (shutdown(SHUT_WR)) may still read the answer.
+    if (n == 0 && held.state == State::answering) {
+      watch(fd, EPOLLOUT, false);
+      return;
+    }
     held.dropped += n > 0 ? std::size_t(n) : 0;
     // The client has closed, or sent more than is worth reading: done.
     if (n <= 0 || (held.state == State::lingering && held.dropped > kMaxDropped)) {
@@ -243,23 +255,17 @@ void WaitingConnections::expire(Clock::time_point now) {
       close_held(fd);  // an idle connection, or a closing one whose time is up
       continue;
     }
-    Arrival arrival{
-        fd,
-        {},
-        0,
-        held.requests_left,
-        make_error("request_timeout", "the request head did not arrive within " +
-                                          std::to_string(timing_.head_ms / 1000) + " s")};
-    ::epoll_ctl(epoll_, EPOLL_CTL_DEL, fd, nullptr);
-    held_.erase(fd);
-    on_arrival_(std::move(arrival));
+    hand_on(fd, held, 0,
+            make_error("request_timeout", "the request head did not arrive within " +
+                                              std::to_string(timing_.head_ms / 1000) + " s"));
   }
 }
 
-void WaitingConnections::make_room() {
+int WaitingConnections::make_room(bool with_bytes) {
   // The longest waiting: a connection still waiting for its head first, else a closing one.
   auto oldest = held_.end();
   for (auto it = held_.begin(); it != held_.end(); ++it) {
+    if (with_bytes && (it->second.state != State::head || it->second.bytes.empty())) continue;
     if (oldest == held_.end()) {
       oldest = it;
       continue;
@@ -269,12 +275,22 @@ void WaitingConnections::make_room() {
     if ((head && !oldest_head) || (head == oldest_head && it->second.since < oldest->second.since))
       oldest = it;
   }
-  if (oldest != held_.end()) close_held(oldest->first);
+  if (oldest == held_.end()) return -1;
+  const int fd = oldest->first;
+  close_held(fd);
+  return fd;
+}
+
+void WaitingConnections::forget(int fd) {
+  const auto it = held_.find(fd);
+  if (it == held_.end()) return;
+  buffered_ -= it->second.bytes.size();
+  ::epoll_ctl(epoll_, EPOLL_CTL_DEL, fd, nullptr);
+  held_.erase(it);
 }
 
 void WaitingConnections::close_held(int fd) {
-  ::epoll_ctl(epoll_, EPOLL_CTL_DEL, fd, nullptr);
-  held_.erase(fd);
+  forget(fd);
   close_socket(fd);
 }
 

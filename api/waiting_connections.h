@@ -30,6 +30,10 @@ class WaitingConnections {
     // Connections held at once; past it, the one waiting longest for its head is closed, so
     // that sockets opened and never used cannot use up the daemon's file descriptors.
     std::size_t max_connections = 4096;
+    // Bytes of heads held at once, all connections together: the cap above follows the file
+    // descriptor limit, which may be a million, and each connection may hold a whole head. Past
+    // it, the connection with bytes that has waited longest is closed.
+    std::size_t max_buffered_bytes = std::size_t(64) << 20;
   };
 
   // A head that has ended (bytes: the head and what came after it; head_end: its length), or one
@@ -83,10 +87,16 @@ class WaitingConnections {
   void adopt(Handover handover);
   void on_ready(int fd, unsigned events);
   void read_head(int fd, Held& held);
+  // Hands the connection, its head received or refused, to on_arrival_: it is no longer held.
+  void hand_on(int fd, Held& held, std::size_t head_end, std::optional<Error> refusal);
   void send_answer(int fd, Held& held);
   void drop_input(int fd, Held& held);
   void expire(Clock::time_point now);
-  void make_room();
+  // Closes the connection waiting longest for its head (with some of it received, when
+  // `with_bytes`), else the closing one waiting longest; the descriptor closed, or -1.
+  int make_room(bool with_bytes);
+  // Takes `fd` out of epoll and the held connections (and their bytes out of buffered_).
+  void forget(int fd);
   void close_held(int fd);
   void watch(int fd, unsigned events, bool added);
 
@@ -94,6 +104,7 @@ class WaitingConnections {
   const OnArrival on_arrival_;
   int epoll_ = -1, wake_ = -1;
   std::map<int, Held> held_;  // touched by the waiting thread only
+  std::size_t buffered_ = 0;  // the bytes of held_, for max_buffered_bytes
   std::mutex mutex_;          // guards the two below
   std::vector<Handover> handovers_;
   bool stopped_ = false;

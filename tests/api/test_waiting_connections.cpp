@@ -179,4 +179,60 @@ TEST(WaitingConnections, PastTheCapTheLongestWaitingIsClosed) {
   for (int c : clients) ::close(c);
 }
 
+// The heads held are bounded in bytes, not only in connections (whose cap follows the file
+// descriptor limit, which may be a million): past the budget, the oldest partial head is closed,
+// an idle connection is kept.
+TEST(WaitingConnections, PastTheByteBudgetTheOldestPartialHeadIsClosed) {
+  Listener listener;
+  Arrivals arrivals;
+  WaitingConnections::Timing t = timing();
+  t.first_byte_ms = t.head_ms = 10'000;
+  t.max_head_bytes = 32 << 10;
+  t.max_buffered_bytes = 31'000;  // three of the partial heads below
+  WaitingConnections waiting(t, arrivals.callback());
+  const int idle = listener.connect();
+  waiting.wait_for_head(listener.accept_one(), {}, 1);
+  const std::string part = "GET / HTTP/1.1\r\nX: " + std::string(10'000, 'a');
+  std::vector<int> clients;
+  for (int i = 0; i < 5; ++i) {
+    clients.push_back(listener.connect());
+    waiting.wait_for_head(listener.accept_one(), {}, 1);
+    ::send(clients.back(), part.data(), part.size(), MSG_NOSIGNAL);
+    std::this_thread::sleep_for(milliseconds(50));
+  }
+  EXPECT_TRUE(closed_by_peer(clients[0], milliseconds(1000)));
+  EXPECT_TRUE(closed_by_peer(clients[1], milliseconds(1000)));
+  for (int i = 2; i < 5; ++i)
+    EXPECT_FALSE(closed_by_peer(clients[std::size_t(i)], milliseconds(50))) << i;
+  EXPECT_FALSE(closed_by_peer(idle, milliseconds(50)));
+  EXPECT_FALSE(arrivals.next(milliseconds(10)));
+  for (int c : clients) ::close(c);
+  ::close(idle);
+}
+
+// A client that has sent its request and shut its side (shutdown(SHUT_WR), as `nc -N` does)
+// still reads the whole answer, however long it takes to send: its end of stream is not a close.
+TEST(WaitingConnections, AHalfClosedClientGetsTheWholeAnswer) {
+  Listener listener;
+  Arrivals arrivals;
+  WaitingConnections::Timing t = timing();
+  t.head_ms = 5'000;
+  WaitingConnections waiting(t, arrivals.callback());
+  const int client = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int small = 4096;  // so that the answer cannot sit whole in the socket buffers
+  ::setsockopt(client, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  ::connect(client, reinterpret_cast<const sockaddr*>(&listener.address), sizeof listener.address);
+  const int server = listener.accept_one();
+  ::setsockopt(server, SOL_SOCKET, SO_SNDBUF, &small, sizeof small);
+  ::shutdown(client, SHUT_WR);
+  const std::string body(8 << 20, 'b');
+  waiting.answer_and_close(server, "HTTP/1.1 200 OK\r\nContent-Length: " +
+                                       std::to_string(body.size()) + "\r\n\r\n" + body);
+  std::this_thread::sleep_for(milliseconds(200));  // the waiting thread has seen the end of stream
+  const auto r = read_response(client, milliseconds(4000));
+  EXPECT_EQ(r.status, 200);
+  EXPECT_EQ(r.body.size(), body.size());
+  ::close(client);
+}
+
 }  // namespace
