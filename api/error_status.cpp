@@ -12,7 +12,7 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 80> kTable{{
+constexpr std::array<CodeStatus, 81> kTable{{
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -106,6 +106,8 @@ constexpr std::array<CodeStatus, 80> kTable{{
     {"imports_busy", 503},
     // The workers that requests without a key may hold are all taken (api/request_workers.h).
     {"unauthenticated_busy", 503},
+    // As many keyed requests wait for a worker as may (api/request_workers.h).
+    {"workers_busy", 503},
     {"reindex_contended", 503},
     {"http_version_not_supported", 505},
     {"storage_full", 507},

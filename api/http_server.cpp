@@ -60,7 +60,8 @@ std::size_t waiting_capacity(const ServingLimits& limits) {
   if (limits.max_waiting) return limits.max_waiting;
   rlimit files{};
   if (::getrlimit(RLIMIT_NOFILE, &files) != 0 || files.rlim_cur == RLIM_INFINITY) return 4096;
-  const std::size_t reserved = limits.workers + limits.health_workers + 256;
+  const std::size_t reserved =
+      limits.workers + HttpServer::queue_limit(limits) + limits.health_workers + 256;
   return files.rlim_cur > reserved + 64 ? std::size_t(files.rlim_cur) - reserved : 64;
 }
 
@@ -77,7 +78,7 @@ class HttpServer::Connections final : public httplib::TaskQueue {
               timeout_ms(server.write_timeout_sec_, server.write_timeout_usec_),
               server.serving.min_bytes_per_second},
         workers_(server.serving.workers, unauthenticated_share(server.serving),
-                 server.serving.health_workers),
+                 queue_limit(server.serving), server.serving.health_workers),
         waiting_(WaitingConnections::Timing{timeout_ms(server.keep_alive_timeout_sec_, 0),
                                             pace_.read_timeout_ms, server.head_limits.max_bytes,
                                             waiting_capacity(server.serving)},
@@ -109,6 +110,10 @@ class HttpServer::Connections final : public httplib::TaskQueue {
   WaitingConnections waiting_;  // last: stopped and destroyed first, so it hands nothing on late
 };
 
+std::size_t HttpServer::queue_limit(const ServingLimits& limits) {
+  return limits.max_queued ? limits.max_queued : std::max<std::size_t>(1, limits.workers);
+}
+
 HttpServer::HttpServer() {
   new_task_queue = [this] { return new Connections(*this); };
 }
@@ -137,10 +142,16 @@ void HttpServer::arrived(WaitingConnections::Arrival arrival) {
     serve(fd, std::move(received), end, head, left);
   };
   if (connections.workers_.submit(kind, std::move(job))) return;
-  busy.refusal = make_error("unauthenticated_busy",
-                            "the workers for requests without a key are all busy (" +
-                                std::to_string(Connections::unauthenticated_share(serving)) +
-                                "): send a key, or try again later");
+  if (kind == RequestClass::keyed)
+    busy.refusal = make_error("workers_busy", "the " + std::to_string(serving.workers) +
+                                                  " workers are busy and " +
+                                                  std::to_string(queue_limit(serving)) +
+                                                  " requests wait for them: try again later");
+  else
+    busy.refusal = make_error("unauthenticated_busy",
+                              "the workers for requests without a key are all busy (" +
+                                  std::to_string(Connections::unauthenticated_share(serving)) +
+                                  "): send a key, or try again later");
   connections.waiting_.answer_and_close(arrival.fd, refusal_answer(arrival.fd, busy));
 }
 

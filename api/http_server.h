@@ -34,7 +34,10 @@ struct ServingLimits {
   // Of those, the most that requests without a key (on a daemon with keys) hold at once; past
   // it they are answered 503 unauthenticated_busy at once. 0: workers / 8, at least 2.
   std::size_t unauthenticated_workers = 0;
-  std::size_t health_workers = 2;               // threads of their own for /health and /ready
+  std::size_t health_workers = 2;  // threads of their own for /health and /ready
+  // Keyed requests waiting for a worker; past it they are answered 503 workers_busy at once.
+  // 0: as many as the workers.
+  std::size_t max_queued = 0;
   std::size_t min_bytes_per_second = 10 << 10;  // TransferPace
   // Connections waiting between requests; 0: from the file descriptor limit.
   std::size_t max_waiting = 0;
@@ -52,6 +55,9 @@ class HttpServer : public httplib::Server {
   std::function<void(const HeadRefusal&)> on_refusal;
   // Who sends a judged head, for the workers it may take; every request is keyed without it.
   std::function<RequestClass(const RequestHead&)> classify;
+
+  // Keyed requests that may wait for a worker: ServingLimits::max_queued, or the workers.
+  static std::size_t queue_limit(const ServingLimits& limits);
 
  private:
   class Connections;

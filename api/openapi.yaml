@@ -975,6 +975,7 @@ components:
         triangles); 500 internal_error, io_error, storage_error, storage_corrupt, model_damaged;
         501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, imports_busy (four imports running), reindex_contended,
         unauthenticated_busy (the workers that requests without a key may hold are all taken),
+        workers_busy (every worker is busy and as many requests wait for one as may),
         analysis_timeout (the analysis ran longer than --max-analysis-seconds);
         505 http_version_not_supported; 507 storage_full. (An analysis whose client has gone
         ends with analysis_cancelled, 499, which no client receives.) Range and If-Range are

@@ -4,11 +4,14 @@
 
 namespace reebdex {
 
-RequestWorkers::RequestWorkers(std::size_t workers, std::size_t unauthenticated, std::size_t health)
+RequestWorkers::RequestWorkers(std::size_t workers, std::size_t unauthenticated, std::size_t queued,
+                               std::size_t health)
     : workers_(std::make_unique<httplib::ThreadPool>(std::max<std::size_t>(1, workers))),
       health_(std::make_unique<httplib::ThreadPool>(std::max<std::size_t>(1, health))),
       unauthenticated_(std::max<std::size_t>(1, unauthenticated)),
-      unauthenticated_held_(std::make_shared<std::atomic<std::size_t>>(0)) {}
+      queued_(std::max<std::size_t>(1, queued)),
+      unauthenticated_held_(std::make_shared<std::atomic<std::size_t>>(0)),
+      keyed_waiting_(std::make_shared<std::atomic<std::size_t>>(0)) {}
 
 bool RequestWorkers::submit(RequestClass kind, std::function<void()> job) {
   if (kind == RequestClass::health) {
@@ -16,7 +19,16 @@ bool RequestWorkers::submit(RequestClass kind, std::function<void()> job) {
     return true;
   }
   if (kind == RequestClass::keyed) {
-    workers_->enqueue(std::move(job));
+    // Counted from the queueing to the start: the workers serving keyed requests are not bounded
+    // here (they are the pool), those waiting for them are.
+    if (keyed_waiting_->fetch_add(1) >= queued_) {
+      keyed_waiting_->fetch_sub(1);
+      return false;
+    }
+    workers_->enqueue([waiting = keyed_waiting_, job = std::move(job)] {
+      waiting->fetch_sub(1);
+      job();
+    });
     return true;
   }
   // A place is taken when the request is queued and given back when it has been served.

@@ -371,4 +371,29 @@ TEST(SlowBodies, AnIdleKeptAliveConnectionHoldsNoWorker) {
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
 
+// Requests that have a worker's class but find them all busy wait for one, as many as the workers
+// at most: the rest are 503 workers_busy at once. Each waiting request holds a descriptor, and
+// 1,000 held heads on a daemon without keys had used them all, /health unable to connect.
+TEST(SlowBodies, KeyedRequestsPastTheQueueAreRefusedAtOnce) {
+  TempDir dir("reebdex-slow");
+  auto daemon = start_daemon(dir, {"--threads", "2", "--read-timeout", "3"}, false);
+  const std::string head = head_of("POST /v1/collections/c/search", "", 100'000);
+  std::vector<int> held;
+  for (int i = 0; i < 24; ++i) {
+    held.push_back(connect_to(daemon->port()));
+    ::send(held.back(), head.data(), head.size(), MSG_NOSIGNAL);
+  }
+  std::this_thread::sleep_for(milliseconds(1000));  // the refusals are sent at once
+  int busy = 0;
+  for (const int fd : held) {
+    const RawResponse r = read_response(fd, milliseconds(50));
+    busy += r.status == 503 && r.body.find("workers_busy") != std::string::npos;
+  }
+  // 2 served, 2 waiting (a refused one's worker may free a place while the others come).
+  EXPECT_GE(busy, 18) << daemon->log();
+  EXPECT_GE(health_ms(daemon->port()), 0);
+  for (const int fd : held) ::close(fd);
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+}
+
 }  // namespace
