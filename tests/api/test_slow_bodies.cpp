@@ -396,4 +396,39 @@ TEST(SlowBodies, KeyedRequestsPastTheQueueAreRefusedAtOnce) {
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
 
+// SIGTERM while connections wait on the connections' thread (silent, half a head, idle after an
+// answer) and a keyed upload is in flight: the daemon closes the waiting ones, finishes the
+// upload's request (408 here, its body stopped) and exits 0 with its index closed.
+TEST(SlowBodies, SigtermWithConnectionsWaitingStopsCleanly) {
+  TempDir dir("reebdex-slow");
+  auto daemon = start_daemon(dir, {"--threads", "4", "--read-timeout", "2", "--keep-alive-requests",
+                                   "5", "--keep-alive-timeout", "20"});
+  httplib::Client client("127.0.0.1", daemon->port());
+  ASSERT_TRUE(
+      client.Post("/v1/collections", bearer(kAdminKey), R"({"name": "c"})", "application/json"));
+  std::vector<int> waiting;
+  for (int i = 0; i < 30; ++i) waiting.push_back(connect_to(daemon->port()));
+  for (int i = 0; i < 10; ++i) {
+    waiting.push_back(connect_to(daemon->port()));
+    ::send(waiting.back(), "GET /health HTTP/1.1\r\nX: ", 26, MSG_NOSIGNAL);
+  }
+  const int kept = connect_to(daemon->port());
+  const std::string health = "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  ::send(kept, health.data(), health.size(), MSG_NOSIGNAL);
+  ASSERT_EQ(read_response(kept, milliseconds(3000)).status, 200);
+  const int upload = connect_to(daemon->port());
+  const std::string head = head_of("PUT /v1/collections/c/models/m", kAdminKey, 100'000);
+  ::send(upload, head.data(), head.size(), MSG_NOSIGNAL);
+  std::this_thread::sleep_for(milliseconds(300));
+  const auto t0 = Clock::now();
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+  EXPECT_LT(ms_since(t0), 6000) << daemon->log();
+  EXPECT_NE(daemon->log().find("reebdex serve: stopped"), std::string::npos) << daemon->log();
+  EXPECT_EQ(read_response(upload, milliseconds(1000)).status, 408);
+  for (const int fd : waiting) EXPECT_EQ(read_response(fd, milliseconds(100)).status, 0);
+  for (const int fd : waiting) ::close(fd);
+  ::close(kept);
+  ::close(upload);
+}
+
 }  // namespace
