@@ -1,6 +1,5 @@
 #include "api/error_status.h"
 
-#include <array>
 #include <utility>
 
 namespace reebdex {
@@ -12,7 +11,8 @@ struct CodeStatus {
 };
 
 // Keep in step with api/openapi.yaml (components/responses/Error).
-constexpr std::array<CodeStatus, 81> kTable{{
+// A plain array: its size follows the list, so adding a code never means counting.
+constexpr CodeStatus kTable[] = {
     // The request itself is malformed.
     {"bad_request", 400},
     {"invalid_json", 400},
@@ -55,6 +55,7 @@ constexpr std::array<CodeStatus, 81> kTable{{
     {"collection_aliased", 409},
     // The collection's settings: changed under a write, being changed, or other than asked.
     {"settings_changed", 409},
+    {"collection_replaced", 409},
     {"reindex_running", 409},
     {"settings_differ", 409},
     // Body limits.
@@ -73,6 +74,8 @@ constexpr std::array<CodeStatus, 81> kTable{{
     {"mesh_no_area", 422},
     {"mesh_no_faces", 422},
     {"mesh_buffer_missing", 422},
+    {"mesh_external_reference", 422},
+    {"mesh_expansion_limit", 422},
     {"mesh_reader_limit", 422},
     {"mesh_too_coarse", 422},
     {"part_too_complex", 422},
@@ -89,6 +92,8 @@ constexpr std::array<CodeStatus, 81> kTable{{
     {"analysis_cancelled", 499},
     // The server's side.
     {"internal_error", 500},
+    // The asset formats' reader executable is not installed (core/reading/reader_location.h).
+    {"reader_missing", 500},
     {"transfer_encoding_unsupported", 501},
     {"io_error", 500},
     {"storage_error", 500},
@@ -111,7 +116,7 @@ constexpr std::array<CodeStatus, 81> kTable{{
     {"reindex_contended", 503},
     {"http_version_not_supported", 505},
     {"storage_full", 507},
-}};
+};
 
 }  // namespace
 

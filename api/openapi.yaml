@@ -218,7 +218,8 @@ paths:
         are answered from the old charts; then all charts, the settings and their generation are
         swapped in one transaction. Answers once the swap is done. 400 invalid_setting (unknown
         setting, bad value), 409 reindex_running, 422 reindex_failed (a model the new settings
-        refuse: nothing changed), 503 reindex_contended.
+        refuse, or whose stored mesh is damaged, named with model_damaged: nothing changed),
+        503 reindex_contended.
       requestBody:
         required: true
         content:
@@ -428,6 +429,10 @@ paths:
     get:
       tags: [models]
       summary: the stored mesh, byte for byte as uploaded
+      description: |
+        The bytes are checked against the model's content hash (SHA-256 of the upload) before
+        they are sent: a stored mesh that does not match, or does not decompress, is 500
+        model_damaged naming the model (docs/storage.md, Stored meshes); a PUT of the mesh mends it.
       responses:
         "200":
           description: the mesh file; X-Mesh-Format says off, obj, ply, stl, gltf, glb, 3mf, dae or fbx
@@ -962,17 +967,23 @@ components:
         to an index served read-only: its file or mount cannot be written); 404 not_found,
         collection_not_found, model_not_found, alias_not_found, task_not_found, thumbnail_missing; 405 method_not_allowed; 408 request_timeout;
         409 collection_exists, model_exists, name_in_use (an alias and a collection of one name),
-        collection_aliased (deleting a collection an alias points at), settings_changed, reindex_running; 411 length_required; 413 body_too_large;
+        collection_aliased (deleting a collection an alias points at), settings_changed,
+        collection_replaced (a write, reindex or import prepared against a collection since deleted
+        and made again under its name), reindex_running; 411 length_required; 413 body_too_large;
         414 uri_too_long; 415 mesh_format_unknown, unsupported_media_type;
         431 headers_too_large;
         422 mesh_too_many_vertices, mesh_too_many_faces, mesh_not_manifold, mesh_not_orientable,
         mesh_open, mesh_no_area, mesh_no_faces (only points and lines), mesh_buffer_missing (a .gltf
-        buffer that is a separate file), mesh_reader_limit (the reader's memory or time limit),
+        buffer that is a separate file), mesh_external_reference (a glTF image or extension uri, or
+        a Collada url, naming another file or address), mesh_expansion_limit (instancing, zeros or
+        embedding past what the file's size allows), mesh_reader_limit (the reader's memory or time
+        limit),
         mesh_too_coarse, part_too_complex (mode=partial with a query of more than 64 Reeb charts),
         spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
         reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
-        triangles); 500 internal_error, io_error, storage_error, storage_corrupt, model_damaged;
+        triangles); 500 internal_error, reader_missing (the reader of the asset formats, reebdex-reader,
+        is not installed beside the daemon), io_error, storage_error, storage_corrupt, model_damaged;
         501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, imports_busy (four imports running), reindex_contended,
         unauthenticated_busy (the workers that requests without a key may hold are all taken),
         workers_busy (every worker is busy and as many requests wait for one as may),
@@ -997,7 +1008,10 @@ components:
     Task:
       type: object
       properties:
-        id: {type: string}
+        id:
+          type: string
+          description: import- and 16 random hex digits, never an earlier daemon's task's
+          example: import-3f9c2a17d04be865
         collection: {type: string}
         state: {type: string, enum: [running, done, cancelled]}
         total: {type: integer}

@@ -145,6 +145,7 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
   for (const BuiltBatch& b : *batches) models += b.size();
   auto collection = std::make_shared<CollectionSnapshot>();
   collection->name = row.info.name;
+  collection->uid = row.info.uid;
   collection->settings = row.info.settings;
   collection->settings_generation = row.info.settings_generation;
   collection->lost_models = lost;
@@ -198,6 +199,15 @@ std::int64_t damaged_models(const IndexSnapshot& snapshot) {
   std::int64_t n = 0;
   for (const auto& c : snapshot.collections) n += c->damage_count();
   return n;
+}
+
+ModelDamage damage_of(const IndexSnapshot& snapshot) {
+  ModelDamage damage;
+  for (const auto& c : snapshot.collections) {
+    for (const DamagedModel& d : c->damaged) damage[c->name + "/" + d.id] = 1;
+    if (c->lost_models > 0) damage[c->name] = c->lost_models;
+  }
+  return damage;
 }
 
 }  // namespace reebdex

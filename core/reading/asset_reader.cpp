@@ -7,15 +7,17 @@
 #include <string>
 
 #include "core/reading/asset_import.h"
-#include "core/reading/contained_child.h"
-#include "core/reading/gltf_buffers.h"
+#include "core/reading/collada_references.h"
+#include "core/reading/gltf_preflight.h"
 #include "core/reading/mesh_readers.h"
+#include "core/reading/reader_memory_limit.h"
+#include "core/reading/reader_process.h"
 
 namespace reebdex {
 namespace {
 
-// The child's answer: a kind byte, then either the counts and arrays, or the error's code and
-// message (lengths first). Native byte order: both ends are the same program.
+// The reader's answer: a kind byte, then either the counts and arrays, or the error's code and
+// message (lengths first). Native byte order: both ends are built from this file, together.
 enum : char { kGeometry = 0, kError = 1 };
 constexpr std::size_t kCountsBytes = 4 * sizeof(std::uint64_t);
 constexpr std::size_t kMaxTextBytes = 1 << 16;
@@ -130,22 +132,35 @@ std::size_t answer_cap(const ReadOptions& options) {
 
 Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
                                const ReadOptions& options) {
-  if (format == MeshFormat::gltf) {
-    // Refused here, with advice, rather than by Assimp failing to open a file in the child.
-    if (auto missing = first_external_gltf_uri(bytes))
-      return make_error("mesh_buffer_missing",
-                        "the glTF buffer \"" + *missing +
-                            "\" is a separate file, which was not sent: upload a .glb, a .gltf "
-                            "whose buffers are data: URIs, or a multipart upload with the buffer "
-                            "as another part named by its uri");
+  // Refused here, before any library sees the bytes: external references, JSON our checks
+  // cannot read as Assimp does, accessors outside their buffers.
+  if (format == MeshFormat::gltf || format == MeshFormat::glb) {
+    if (auto refused = check_gltf_before_reading(bytes, format == MeshFormat::glb)) return *refused;
+  }
+  if (format == MeshFormat::dae) {
+    if (auto refused = refuse_collada_external_references(bytes)) return *refused;
   }
   ChildLimits limits;
   limits.max_answer_bytes = answer_cap(options);
-  Result<std::string> answer = run_in_child(
-      [&] { return encode(import_asset(bytes, format, options.max_vertices, options.max_faces)); },
-      limits, options.deadline);
+  // Relative to the input, on top of what the reader maps when it starts (reader_process.h).
+  limits.memory_bytes = std::min(limits.memory_bytes, reader_memory_allowance(bytes.size()));
+  ReaderCommand command;
+  command.task = "read";
+  command.format = mesh_format_name(format);
+  command.max_vertices = options.max_vertices;
+  command.max_faces = options.max_faces;
+  Result<std::string> answer = run_reader(command, bytes, limits, options.deadline);
   if (!answer) return answer.error();
   return decode(*answer, options);
+}
+
+std::string asset_answer(std::string_view bytes, MeshFormat format, std::uint64_t max_vertices,
+                         std::uint64_t max_faces) {
+  return encode(import_asset(bytes, format, max_vertices, max_faces));
+}
+
+Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options) {
+  return decode(answer, options);
 }
 
 }  // namespace reebdex
