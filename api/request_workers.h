@@ -36,9 +36,9 @@ class RequestWorkers {
 
  private:
   std::unique_ptr<httplib::ThreadPool> workers_, health_;
-  const std::size_t unauthenticated_, queued_;
+  const std::size_t unauthenticated_, keyed_;  // requests of each class queued or served at once
   bool stopped_ = false;
-  std::shared_ptr<std::atomic<std::size_t>> unauthenticated_held_, keyed_waiting_;
+  std::shared_ptr<std::atomic<std::size_t>> unauthenticated_held_, keyed_held_;
 };
 
 }  // namespace reebdex
