@@ -111,6 +111,8 @@ constexpr CodeStatus kTable[] = {
     {"imports_busy", 503},
     // The workers that requests without a key may hold are all taken (api/request_workers.h).
     {"unauthenticated_busy", 503},
+    // As many keyed requests wait for a worker as may (api/request_workers.h).
+    {"workers_busy", 503},
     {"reindex_contended", 503},
     {"http_version_not_supported", 505},
     {"storage_full", 507},

@@ -371,4 +371,64 @@ TEST(SlowBodies, AnIdleKeptAliveConnectionHoldsNoWorker) {
   EXPECT_EQ(daemon->stop(), 0) << daemon->log();
 }
 
+// Requests that have a worker's class but find them all busy wait for one, as many as the workers
+// at most: the rest are 503 workers_busy at once. Each waiting request holds a descriptor, and
+// 1,000 held heads on a daemon without keys had used them all, /health unable to connect.
+TEST(SlowBodies, KeyedRequestsPastTheQueueAreRefusedAtOnce) {
+  TempDir dir("reebdex-slow");
+  auto daemon = start_daemon(dir, {"--threads", "2", "--read-timeout", "3"}, false);
+  const std::string head = head_of("POST /v1/collections/c/search", "", 100'000);
+  std::vector<int> held;
+  for (int i = 0; i < 24; ++i) {
+    held.push_back(connect_to(daemon->port()));
+    ::send(held.back(), head.data(), head.size(), MSG_NOSIGNAL);
+  }
+  std::this_thread::sleep_for(milliseconds(1000));  // the refusals are sent at once
+  int busy = 0;
+  for (const int fd : held) {
+    const RawResponse r = read_response(fd, milliseconds(50));
+    busy += r.status == 503 && r.body.find("workers_busy") != std::string::npos;
+  }
+  // 2 served, 2 waiting (a refused one's worker may free a place while the others come).
+  EXPECT_GE(busy, 18) << daemon->log();
+  EXPECT_GE(health_ms(daemon->port()), 0);
+  for (const int fd : held) ::close(fd);
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+}
+
+// SIGTERM while connections wait on the connections' thread (silent, half a head, idle after an
+// answer) and a keyed upload is in flight: the daemon closes the waiting ones, finishes the
+// upload's request (408 here, its body stopped) and exits 0 with its index closed.
+TEST(SlowBodies, SigtermWithConnectionsWaitingStopsCleanly) {
+  TempDir dir("reebdex-slow");
+  auto daemon = start_daemon(dir, {"--threads", "4", "--read-timeout", "2", "--keep-alive-requests",
+                                   "5", "--keep-alive-timeout", "20"});
+  httplib::Client client("127.0.0.1", daemon->port());
+  ASSERT_TRUE(
+      client.Post("/v1/collections", bearer(kAdminKey), R"({"name": "c"})", "application/json"));
+  std::vector<int> waiting;
+  for (int i = 0; i < 30; ++i) waiting.push_back(connect_to(daemon->port()));
+  for (int i = 0; i < 10; ++i) {
+    waiting.push_back(connect_to(daemon->port()));
+    ::send(waiting.back(), "GET /health HTTP/1.1\r\nX: ", 26, MSG_NOSIGNAL);
+  }
+  const int kept = connect_to(daemon->port());
+  const std::string health = "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  ::send(kept, health.data(), health.size(), MSG_NOSIGNAL);
+  ASSERT_EQ(read_response(kept, milliseconds(3000)).status, 200);
+  const int upload = connect_to(daemon->port());
+  const std::string head = head_of("PUT /v1/collections/c/models/m", kAdminKey, 100'000);
+  ::send(upload, head.data(), head.size(), MSG_NOSIGNAL);
+  std::this_thread::sleep_for(milliseconds(300));
+  const auto t0 = Clock::now();
+  EXPECT_EQ(daemon->stop(), 0) << daemon->log();
+  EXPECT_LT(ms_since(t0), 6000) << daemon->log();
+  EXPECT_NE(daemon->log().find("reebdex serve: stopped"), std::string::npos) << daemon->log();
+  EXPECT_EQ(read_response(upload, milliseconds(1000)).status, 408);
+  for (const int fd : waiting) EXPECT_EQ(read_response(fd, milliseconds(100)).status, 0);
+  for (const int fd : waiting) ::close(fd);
+  ::close(kept);
+  ::close(upload);
+}
+
 }  // namespace
