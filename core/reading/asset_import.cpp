@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "core/reading/assimp_importer_choice.h"
 #include "core/reading/gltf_reordering.h"
 #include "core/reading/mesh_readers.h"
 #include "core/reading/no_file_io_system.h"
@@ -141,6 +142,7 @@ Result<AssetGeometry> import_asset(std::string_view bytes, MeshFormat format,
   try {
     Assimp::Importer importer;                  // one per read: no state shared between reads
     importer.SetIOHandler(new NoFileIOSystem);  // owned by the importer; opens no file at all
+    if (auto error = keep_only_importer_of(importer, format)) return *error;
     // The format's name is Assimp's extension hint. Triangulate turns polygons (and what strips and
     // fans became) into triangles; points and lines stay faces of one and two indices, counted and
     // left out.
