@@ -10,6 +10,7 @@
 #include "core/reading/collada_references.h"
 #include "core/reading/gltf_preflight.h"
 #include "core/reading/mesh_readers.h"
+#include "core/reading/placed_geometry_bound.h"
 #include "core/reading/reader_memory_limit.h"
 #include "core/reading/reader_process.h"
 
@@ -85,9 +86,11 @@ Repair ignored_repair(std::uint64_t points, std::uint64_t lines) {
               " line segments (only triangles are analysed)"};
 }
 
-// Every count is checked against the caps and against the answer's length before anything is
-// allocated.
-Result<PolygonSoup> decode(std::string_view in, const ReadOptions& options) {
+// Every count is checked against the caps, against what a file of `input_bytes` may place (the
+// reader checked it too, but a reader a hostile file took over would not) and against the
+// answer's length before anything is allocated.
+Result<PolygonSoup> decode(std::string_view in, const ReadOptions& options,
+                           std::size_t input_bytes) {
   if (in.empty()) return garbled();
   if (in[0] == kError) return decode_error(in);
   std::size_t at = 1;
@@ -98,6 +101,7 @@ Result<PolygonSoup> decode(std::string_view in, const ReadOptions& options) {
   if (vertices > options.max_vertices)
     return too_many_vertices_error(vertices, options.max_vertices);
   if (triangles > options.max_faces) return too_many_faces_error(triangles, options.max_faces);
+  if (auto error = check_placed_geometry(vertices, triangles, input_bytes)) return *error;
   if (in.size() - at != vertices * 3 * sizeof(double) + triangles * 3 * sizeof(std::uint32_t))
     return garbled();
   PolygonSoup soup;
@@ -119,9 +123,13 @@ Result<PolygonSoup> decode(std::string_view in, const ReadOptions& options) {
   return soup;
 }
 
-// The longest answer the caps allow: what the parent accepts before reading it.
-std::size_t answer_cap(const ReadOptions& options) {
-  const std::uint64_t v = options.max_vertices, f = options.max_faces;
+// The longest answer the caps and the input's size allow: what the parent accepts before
+// reading it (a few MB for a small file, where the caps alone would let 144 MB in).
+std::size_t answer_cap(const ReadOptions& options, std::size_t input_bytes) {
+  const std::uint64_t v =
+      std::min<std::uint64_t>(options.max_vertices, placed_vertex_bound(input_bytes));
+  const std::uint64_t f =
+      std::min<std::uint64_t>(options.max_faces, placed_triangle_bound(input_bytes));
   const std::uint64_t limit = std::numeric_limits<std::size_t>::max() / 64;
   if (v > limit || f > limit) return std::numeric_limits<std::size_t>::max();
   return 1 + kCountsBytes + v * 3 * sizeof(double) + f * 3 * sizeof(std::uint32_t) +
@@ -141,7 +149,7 @@ Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
     if (auto refused = refuse_collada_external_references(bytes)) return *refused;
   }
   ChildLimits limits;
-  limits.max_answer_bytes = answer_cap(options);
+  limits.max_answer_bytes = answer_cap(options, bytes.size());
   // Relative to the input, on top of what the reader maps when it starts (reader_process.h).
   limits.memory_bytes = std::min(limits.memory_bytes, reader_memory_allowance(bytes.size()));
   ReaderCommand command;
@@ -151,7 +159,7 @@ Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
   command.max_faces = options.max_faces;
   Result<std::string> answer = run_reader(command, bytes, limits, options.deadline);
   if (!answer) return answer.error();
-  return decode(*answer, options);
+  return decode(*answer, options, bytes.size());
 }
 
 std::string asset_answer(std::string_view bytes, MeshFormat format, std::uint64_t max_vertices,
@@ -159,8 +167,9 @@ std::string asset_answer(std::string_view bytes, MeshFormat format, std::uint64_
   return encode(import_asset(bytes, format, max_vertices, max_faces));
 }
 
-Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options) {
-  return decode(answer, options);
+Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options,
+                                        std::size_t input_bytes) {
+  return decode(answer, options, input_bytes);
 }
 
 }  // namespace reebdex

@@ -18,6 +18,7 @@
 // "analysis_cancelled", "reader_missing" (the reader executable is not installed).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -38,8 +39,10 @@ Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
 std::string asset_answer(std::string_view bytes, MeshFormat format, std::uint64_t max_vertices,
                          std::uint64_t max_faces);
 
-// What read_asset makes of an answer: the counts checked against `options`' caps and the
-// answer's length before anything is allocated (also for the tests that run the reader directly).
-Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options);
+// What read_asset makes of an answer to a read of `input_bytes`: the counts checked against
+// `options`' caps, the input's placed-geometry bound (placed_geometry_bound.h) and the answer's
+// length before anything is allocated (also for the tests that run the reader directly).
+Result<PolygonSoup> decode_asset_answer(std::string_view answer, const ReadOptions& options,
+                                        std::size_t input_bytes);
 
 }  // namespace reebdex

@@ -16,13 +16,18 @@ Error over(std::uint64_t placed, std::uint64_t bound, const char* what, std::siz
 
 }  // namespace
 
+std::uint64_t placed_vertex_bound(std::size_t input_bytes) {
+  return std::max(kMinPlacedVertices, kPlacedVerticesPerInputByte * std::uint64_t(input_bytes));
+}
+
+std::uint64_t placed_triangle_bound(std::size_t input_bytes) {
+  return std::max(kMinPlacedTriangles, kPlacedTrianglesPerInputByte * std::uint64_t(input_bytes));
+}
+
 std::optional<Error> check_placed_geometry(std::uint64_t vertices, std::uint64_t triangles,
                                            std::size_t input_bytes) {
-  const std::uint64_t bytes = input_bytes;
-  const std::uint64_t vertex_bound =
-      std::max(kMinPlacedVertices, kPlacedVerticesPerInputByte * bytes);
-  const std::uint64_t triangle_bound =
-      std::max(kMinPlacedTriangles, kPlacedTrianglesPerInputByte * bytes);
+  const std::uint64_t vertex_bound = placed_vertex_bound(input_bytes);
+  const std::uint64_t triangle_bound = placed_triangle_bound(input_bytes);
   if (vertices > vertex_bound) return over(vertices, vertex_bound, "vertices", input_bytes);
   if (triangles > triangle_bound) return over(triangles, triangle_bound, "triangles", input_bytes);
   return std::nullopt;

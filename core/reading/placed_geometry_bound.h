@@ -20,6 +20,10 @@ constexpr std::uint64_t kPlacedVerticesPerInputByte = 1;
 constexpr std::uint64_t kMinPlacedTriangles = 400'000;
 constexpr std::uint64_t kPlacedTrianglesPerInputByte = 2;
 
+// The most vertices and triangles a file of `input_bytes` may place.
+std::uint64_t placed_vertex_bound(std::size_t input_bytes);
+std::uint64_t placed_triangle_bound(std::size_t input_bytes);
+
 // "mesh_expansion_limit" when the placed vertices or triangles are over the bound.
 std::optional<Error> check_placed_geometry(std::uint64_t vertices, std::uint64_t triangles,
                                            std::size_t input_bytes);

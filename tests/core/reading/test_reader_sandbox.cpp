@@ -69,7 +69,7 @@ Result<PolygonSoup> read_in_reader(const std::string& bytes, MeshFormat format) 
   options.max_faces = 1000;
   auto answer = run_reader(command, bytes, {}, nullptr);
   if (!answer) return answer.error();
-  return decode_asset_answer(*answer, options);
+  return decode_asset_answer(*answer, options, bytes.size());
 }
 
 // Sent straight to the reader, past read_asset's checks of the URIs: the buffer named by an
