@@ -71,6 +71,11 @@ int contain_process(const ReaderCommand& command) {
   if (dup2(STDOUT_FILENO, kAnswerDescriptor) != kAnswerDescriptor ||
       dup2(STDERR_FILENO, STDOUT_FILENO) != STDOUT_FILENO)
     return kReaderExitSandbox;
+#ifndef REEBDEX_UNDER_ASAN
+  // Measured before RLIMIT_NOFILE: reading /proc/self/statm takes a fifth descriptor, which that
+  // limit refuses (measured after it, it read 0, and the limit was the allowance alone).
+  const std::uint64_t mapped = mapped_bytes_now();
+#endif
   bool limited = limit(RLIMIT_CORE, 0, 0) && limit(RLIMIT_FSIZE, 0, 0) &&
                  limit(RLIMIT_NOFILE, kMaxDescriptors, kMaxDescriptors) &&
                  limit(RLIMIT_CPU, command.cpu_seconds, command.cpu_seconds + 1);
@@ -78,7 +83,7 @@ int contain_process(const ReaderCommand& command) {
   // On top of what this process maps now (its code and libraries, which do not grow with the
   // input), so that the allowance the daemon gives is the parse's own.
   if (command.memory_bytes > 0) {
-    const std::uint64_t address_space = mapped_bytes_now() + command.memory_bytes;
+    const std::uint64_t address_space = mapped + command.memory_bytes;
     limited = limited && limit(RLIMIT_AS, address_space, address_space);
   }
 #endif

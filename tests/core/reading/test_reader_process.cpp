@@ -113,6 +113,19 @@ TEST(ReaderProcess, TheReadersMemoryIsLimited) {
   EXPECT_EQ(*within, "allocated " + std::to_string(std::size_t(64) << 20));
 }
 
+// The allowance is on top of what the reader maps when it starts (its code and libraries, some
+// 25 MB): nearly all of it can be allocated, not much more.
+TEST(ReaderProcess, TheMemoryAllowanceIsTheParsesOwn) {
+  ChildLimits limits;
+  limits.memory_bytes = std::size_t(64) << 20;
+  auto within = run_probe("allocate", std::to_string(limits.memory_bytes - (4 << 20)), limits);
+  ASSERT_TRUE(within) << within.error().message;
+  EXPECT_EQ(*within, "allocated " + std::to_string(limits.memory_bytes - (4 << 20)));
+  auto past = run_probe("allocate", std::to_string(limits.memory_bytes + (64 << 20)), limits);
+  ASSERT_TRUE(past) << past.error().message;
+  EXPECT_EQ(*past, "bad_alloc");
+}
+
 TEST(ReaderProcess, AnAnswerLongerThanTheCapIsRefused) {
   ChildLimits limits;
   limits.max_answer_bytes = 1000;
