@@ -57,6 +57,15 @@ class Collector {
 
   std::optional<Error> add_object(PLib3MFBase* object, const Affine& transform, int depth) {
     if (depth > 32) return make_error("mesh_parse_error", "the 3MF components nest deeper than 32");
+    // Components may name one object many times at each of the 32 levels: a few kB of them are
+    // 2^32 visits of objects without triangles, which the placed-geometry bound never sees
+    // (lib3mf's own validation walks such a tree once while reading, not bounded here: the CPU
+    // limit is). Legitimate trees visit a few objects per mesh placed.
+    if (++visits_ > kVisitsPerPlacedTriangle * placed_triangle_bound(input_bytes_))
+      return make_error("mesh_expansion_limit", "the 3MF's components visit objects more than " +
+                                                    std::to_string(visits_ - 1) +
+                                                    " times for a file of " +
+                                                    std::to_string(input_bytes_) + " bytes");
     BOOL is_mesh = false, is_components = false;
     lib3mf_object_ismeshobject(object, &is_mesh);
     lib3mf_object_iscomponentsobject(object, &is_components);
@@ -111,7 +120,9 @@ class Collector {
     return std::nullopt;
   }
 
+  static constexpr std::uint64_t kVisitsPerPlacedTriangle = 4;
   std::size_t max_vertices_, max_faces_, input_bytes_;
+  std::uint64_t visits_ = 0;
   AssetGeometry geometry_;
 };
 

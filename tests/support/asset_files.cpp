@@ -183,6 +183,10 @@ std::string threemf_bytes(const std::vector<TriangleMesh>& objects,
     model << "<item objectid=\"" << i + 1 << "\" "
           << (i + 1 == objects.size() ? last_item_attributes : "") << "/>\n";
   model << "</build>\n</model>\n";
+  return threemf_package(model.str());
+}
+
+std::string threemf_package(const std::string& model) {
   const std::string types =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Types "
       "xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\"><Default "
@@ -196,7 +200,7 @@ std::string threemf_bytes(const std::vector<TriangleMesh>& objects,
       "Target=\"/3D/3dmodel.model\" Id=\"rel0\" "
       "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/></Relationships>\n";
   return stored_zip(
-      {{"[Content_Types].xml", types}, {"_rels/.rels", rels}, {"3D/3dmodel.model", model.str()}});
+      {{"[Content_Types].xml", types}, {"_rels/.rels", rels}, {"3D/3dmodel.model", model}});
 }
 
 }  // namespace reebdex::testing

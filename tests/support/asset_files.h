@@ -48,5 +48,7 @@ std::string stored_zip(const std::vector<std::pair<std::string, std::string>>& e
 // `last_item_attributes` (a transform="..." say).
 std::string threemf_bytes(const std::vector<TriangleMesh>& objects,
                           const std::string& last_item_attributes = "");
+// A 3MF package (content types, relationships) holding `model` as its 3D/3dmodel.model.
+std::string threemf_package(const std::string& model);
 
 }  // namespace reebdex::testing
