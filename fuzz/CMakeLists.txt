@@ -13,6 +13,7 @@ add_dependencies(fuzz_asset_reader reebdex-reader)
 # The request bodies' parsers and the name checks they feed, compiled from their own files: the
 # rest of reebdex_api and reebdex_storage (cpp-httplib, SQLite) would only slow the build.
 target_sources(fuzz_request_json PRIVATE ${CMAKE_SOURCE_DIR}/api/collection_request.cpp
+               ${CMAKE_SOURCE_DIR}/api/json_body.cpp
                ${CMAKE_SOURCE_DIR}/api/settings_json.cpp
                ${CMAKE_SOURCE_DIR}/api/url_text.cpp
                ${CMAKE_SOURCE_DIR}/storage/name_validation.cpp
