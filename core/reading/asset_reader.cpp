@@ -11,6 +11,7 @@
 #include "core/reading/gltf_preflight.h"
 #include "core/reading/mesh_readers.h"
 #include "core/reading/placed_geometry_bound.h"
+#include "core/reading/reader_cpu_limit.h"
 #include "core/reading/reader_memory_limit.h"
 #include "core/reading/reader_process.h"
 
@@ -152,6 +153,7 @@ Result<PolygonSoup> read_asset(std::string_view bytes, MeshFormat format,
   limits.max_answer_bytes = answer_cap(options, bytes.size());
   // Relative to the input, on top of what the reader maps when it starts (reader_process.h).
   limits.memory_bytes = std::min(limits.memory_bytes, reader_memory_allowance(bytes.size()));
+  limits.cpu_seconds = std::min(limits.cpu_seconds, reader_cpu_seconds(bytes.size()));
   ReaderCommand command;
   command.task = "read";
   command.format = mesh_format_name(format);

@@ -203,4 +203,22 @@ std::string threemf_package(const std::string& model) {
       {{"[Content_Types].xml", types}, {"_rels/.rels", rels}, {"3D/3dmodel.model", model}});
 }
 
+std::string threemf_component_tree(int levels) {
+  std::string model =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"millimeter\" "
+      "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\"><resources>"
+      "<object id=\"1\" type=\"model\"><mesh><vertices><vertex x=\"0\" y=\"0\" z=\"0\"/>"
+      "<vertex x=\"1\" y=\"0\" z=\"0\"/><vertex x=\"0\" y=\"1\" z=\"0\"/></vertices>"
+      "<triangles></triangles></mesh></object>";
+  for (int id = 2; id <= levels + 1; ++id) {
+    const std::string below = std::to_string(id - 1);
+    model += "<object id=\"" + std::to_string(id) + "\" type=\"model\"><components>" +
+             "<component objectid=\"" + below + "\"/><component objectid=\"" + below +
+             "\"/></components></object>";
+  }
+  model +=
+      "</resources><build><item objectid=\"" + std::to_string(levels + 1) + "\"/></build></model>";
+  return threemf_package(model);
+}
+
 }  // namespace reebdex::testing

@@ -50,5 +50,9 @@ std::string threemf_bytes(const std::vector<TriangleMesh>& objects,
                           const std::string& last_item_attributes = "");
 // A 3MF package (content types, relationships) holding `model` as its 3D/3dmodel.model.
 std::string threemf_package(const std::string& model);
+// A 3MF object whose components name the one below twice, `levels` deep, over a mesh without
+// triangles: 2^levels visits that place nothing. (lib3mf's own validation while reading walks the
+// tree too, in about 1 s at 24 levels but past any limit at 32.)
+std::string threemf_component_tree(int levels);
 
 }  // namespace reebdex::testing

@@ -40,27 +40,6 @@ TEST(PlacedGeometryBound, A3mfObjectBuiltThreeThousandTimesIsRefused) {
   EXPECT_TRUE(read_mesh(threemf_bytes({fan}), MeshFormat::threemf));
 }
 
-// A 3MF object whose components name the one below twice, `levels` deep, over a mesh without
-// triangles: 2^levels visits that place nothing. (lib3mf's own validation while reading walks the
-// tree too, in about 1 s at 24 levels but a minute, the reader's CPU limit, at 32: not ours.)
-std::string threemf_component_tree(int levels) {
-  std::string model =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"millimeter\" "
-      "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\"><resources>"
-      "<object id=\"1\" type=\"model\"><mesh><vertices><vertex x=\"0\" y=\"0\" z=\"0\"/>"
-      "<vertex x=\"1\" y=\"0\" z=\"0\"/><vertex x=\"0\" y=\"1\" z=\"0\"/></vertices>"
-      "<triangles></triangles></mesh></object>";
-  for (int id = 2; id <= levels + 1; ++id) {
-    const std::string below = std::to_string(id - 1);
-    model += "<object id=\"" + std::to_string(id) + "\" type=\"model\"><components>" +
-             "<component objectid=\"" + below + "\"/><component objectid=\"" + below +
-             "\"/></components></object>";
-  }
-  model +=
-      "</resources><build><item objectid=\"" + std::to_string(levels + 1) + "\"/></build></model>";
-  return threemf_package(model);
-}
-
 TEST(PlacedGeometryBound, A3mfComponentTreeOfObjectsWithoutTrianglesIsRefused) {
   // 2^24 visits from 4 kB: 8 s of walking before, then "mesh_empty".
   const std::string package = threemf_component_tree(24);
