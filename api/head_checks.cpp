@@ -29,6 +29,25 @@ RequestClass request_class(const ApiContext& ctx, const RequestHead& head) {
   return RequestClass::unauthenticated;
 }
 
+// A request without a known key to a route that needs one, from a page of no origin: the refusal
+// (401, 403) the worker would give, decided from the head. With an Origin the worker answers, so
+// that an allowed page's refusal carries its CORS headers.
+std::optional<Error> refusal_without_key(const ApiContext& ctx, const RequestHead& head) {
+  std::string_view authorization;
+  bool seen = false;
+  for (const auto& [name, value] : head.fields) {
+    if (same_name(name, "Origin")) return std::nullopt;
+    if (!seen && same_name(name, "Authorization")) {
+      authorization = value;
+      seen = true;
+    }
+  }
+  const std::string_view target = head.target;
+  const RouteSpec* spec = find_route(head.method, std::string(target.substr(0, target.find('?'))));
+  if (!spec) return std::nullopt;  // 404, 405, a preflight: the worker's
+  return ctx.keys.check(spec->access, authorization);
+}
+
 }  // namespace
 
 void install_head_checks(HttpServer& server, ApiContext& ctx) {
@@ -37,6 +56,9 @@ void install_head_checks(HttpServer& server, ApiContext& ctx) {
     return path_has_other_methods(path, &allow) ? allow : std::string();
   };
   server.classify = [&ctx](const RequestHead& head) { return request_class(ctx, head); };
+  server.refuse_without_key = [&ctx](const RequestHead& head) {
+    return refusal_without_key(ctx, head);
+  };
   server.on_refusal = [&ctx](const HeadRefusal& refusal) {
     ctx.metrics.record_error(refusal.error.code);
     ctx.metrics.record_request("unmatched", refusal.status, 0);

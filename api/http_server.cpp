@@ -137,6 +137,15 @@ void HttpServer::arrived(WaitingConnections::Arrival arrival) {
   const RequestClass kind = classify ? classify(check.head) : RequestClass::keyed;
   HeadCheck busy{check.head, std::nullopt};  // what the log says if the request is refused
   busy.head.forwarded.clear();
+  // Refused for its key: answered here, so that a keyless client asking in turn never finds its
+  // share still held by its previous refusal's worker, nor holds one.
+  if (kind == RequestClass::unauthenticated && refuse_without_key) {
+    if (auto refused = refuse_without_key(check.head)) {
+      busy.refusal = std::move(refused);
+      connections.waiting_.answer_and_close(arrival.fd, refusal_answer(arrival.fd, busy));
+      return;
+    }
+  }
   auto job = [this, fd = arrival.fd, received = std::move(arrival.bytes), end = arrival.head_end,
               head = std::move(check.head), left = arrival.requests_left]() mutable {
     serve(fd, std::move(received), end, head, left);
@@ -188,6 +197,7 @@ std::string HttpServer::refusal_answer(int fd, const HeadCheck& check) {
       "\r\nConnection: close\r\n";
   if (!allow.empty()) answer += "Allow: " + allow + "\r\n";
   if (status == 503) answer += "Retry-After: 1\r\n";
+  if (status == 401) answer += "WWW-Authenticate: Bearer\r\n";
   // An answer to HEAD has no body (its Content-Length says what GET's would be).
   answer += "\r\n" + (check.head.method == "HEAD" ? std::string() : body);
   if (on_refusal) {

@@ -55,6 +55,9 @@ class HttpServer : public httplib::Server {
   std::function<void(const HeadRefusal&)> on_refusal;
   // Who sends a judged head, for the workers it may take; every request is keyed without it.
   std::function<RequestClass(const RequestHead&)> classify;
+  // For a request without a key: the refusal its head alone decides (a route that needs a key),
+  // answered by the waiting thread, so that it takes no worker and its body is never read.
+  std::function<std::optional<Error>(const RequestHead&)> refuse_without_key;
 
   // Keyed requests that may wait for a worker: ServingLimits::max_queued, or the workers.
   static std::size_t queue_limit(const ServingLimits& limits);

@@ -239,6 +239,15 @@ TEST(SlowBodies, KeylessRequestsHoldOnlyTheirShare) {
   ASSERT_TRUE(keyed);
   EXPECT_EQ(keyed->status, 200);
   EXPECT_GT(health_ms(port), 0);
+  // A refusal for the key needs no worker: with the share held, a keyless write is still told
+  // 401, not 503 (a keyless client asking in turn had found its share held by its previous
+  // refusal's worker, and got 503).
+  for (int i = 0; i < 3; ++i) {
+    auto anonymous = client.Post("/v1/collections", R"({"name": "d"})", "application/json");
+    ASSERT_TRUE(anonymous);
+    EXPECT_EQ(anonymous->status, 401) << anonymous->body;
+    EXPECT_EQ(anonymous->get_header_value("WWW-Authenticate"), "Bearer");
+  }
 
   wait_until_done(searches, milliseconds(5000));
   for (const auto& s : searches) {
