@@ -1,4 +1,4 @@
-// The reader attacks of issue 28 as a client sends them to the real daemon: a GLB whose buffer
+// Attacks on the readers as a client sends them to the real daemon: a GLB whose buffer
 // names a key file on the server (its answer must not depend on the file's bytes: the file is
 // never opened), a .gltf whose 200 buffers name one multipart part, a small GLB instancing one
 // mesh 3,000 times, 1 MB of '[' as a .gltf. Each is refused with its code and the daemon serves.

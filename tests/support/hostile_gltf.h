@@ -1,4 +1,4 @@
-// glTF and GLB files built to attack the readers (issue 28): buffers naming files on the
+// glTF and GLB files built to attack the readers: buffers naming files on the
 // machine, accessors outside their buffers, one mesh placed thousands of times. Built from a
 // known triangle, so that a read that should have been refused would succeed visibly.
 #pragma once

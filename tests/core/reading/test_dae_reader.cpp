@@ -1,7 +1,7 @@
 // Collada (.dae) through the contained Assimp reader: a file the test writes (one triangle list
 // of a tetrahedron under a translated node; Y up, which Assimp keeps, where a Z-up file is
 // rotated by its root node) and a cube from the formats test set. A file whose instance names
-// another document, one that exists, is refused before Assimp (issue 28).
+// another document, one that exists, is refused before Assimp.
 #include <gtest/gtest.h>
 
 #include <filesystem>

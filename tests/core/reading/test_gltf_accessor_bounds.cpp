@@ -1,5 +1,5 @@
 // The bounds of every buffer, bufferView and accessor of a glTF are checked before Assimp reads
-// it (issue 28): a sparse accessor whose values lie past its buffer read the reader's memory,
+// it: a sparse accessor whose values lie past its buffer read the reader's memory,
 // an accessor offset past its view read past it; each is refused with the member named.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Embedding a .gltf's buffer files is bounded by the files (issue 28): 200 buffers naming one
+// Embedding a .gltf's buffer files is bounded by the files: 200 buffers naming one
 // 1 MiB multipart part grew the daemon by 765 MB; each file is now embedded once, a second
 // naming refused before anything is loaded.
 #include <gtest/gtest.h>

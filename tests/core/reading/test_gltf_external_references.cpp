@@ -1,4 +1,4 @@
-// No reader opens a file a glTF or GLB names (issue 28): a buffer uri naming a file that exists
+// No reader opens a file a glTF or GLB names: a buffer uri naming a file that exists
 // and holds a valid buffer is refused before any library, whatever its spelling, and Assimp
 // itself cannot open it either (its file system opens nothing). JSON our parser cannot read as
 // Assimp's would (invalid UTF-8, duplicate keys, comments) is refused, never passed on.

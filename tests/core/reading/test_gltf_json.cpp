@@ -1,4 +1,4 @@
-// A glTF's JSON is parsed with bounds (issue 28): 8 MiB of '[' as a .gltf grew the daemon by
+// A glTF's JSON is parsed with bounds: 8 MiB of '[' as a .gltf grew the daemon by
 // ~616 MB in our own parse; now refused by the depth scan before any parse, as a .gltf, as a
 // GLB's JSON chunk and as a .gltf whose buffers are embedded from other parts.
 #include <gtest/gtest.h>

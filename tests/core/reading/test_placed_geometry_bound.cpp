@@ -1,4 +1,4 @@
-// Instancing is bounded by the file's size (issue 28): a small GLB placing one mesh 3,000 times
+// Instancing is bounded by the file's size: a small GLB placing one mesh 3,000 times
 // became a 1.93M-vertex analysis; now refused from the counts before any vertex is copied.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The reader's CPU time limit grows with the file (issue 28): a 3MF of a few kB whose component
+// The reader's CPU time limit grows with the file: a 3MF of a few kB whose component
 // tree lib3mf walks 2^32 times while reading held its reader for the whole former 60 s.
 #include <gtest/gtest.h>
 
