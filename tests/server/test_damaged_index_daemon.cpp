@@ -30,14 +30,18 @@ int index_three(const std::string& db) {
       .exit_code;
 }
 
+// One value of cat1.off changed behind reebdex's back: its checksum no longer matches.
+void damage_cat1(const std::string& db) {
+  sql_run(db,
+          "UPDATE charts SET area_ratio = area_ratio * 0.9 WHERE chart_index = 0 AND "
+          "model_id = (SELECT id FROM models WHERE external_id = 'cat1.off')");
+}
+
 TEST(DamagedIndexDaemon, ADamagedModelIsLeftOutCountedAndMendedByAWrite) {
   TempDir dir("reebdex-damaged");
   const std::string db = dir.file("idx.db");
   ASSERT_EQ(index_three(db), 0);
-  // One value changed behind reebdex's back: its checksum no longer matches.
-  sql_run(db,
-          "UPDATE charts SET area_ratio = area_ratio * 0.9 WHERE chart_index = 0 AND "
-          "model_id = (SELECT id FROM models WHERE external_id = 'cat1.off')");
+  damage_cat1(db);
   Daemon daemon({"--db", db, "--listen", "127.0.0.1:0"}, dir.file("daemon.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
   EXPECT_NE(daemon.log().find("collection c: 1 damaged models left out of ranking"),
@@ -95,9 +99,7 @@ TEST(DamagedIndexDaemon, ADamagedModelAndAKillKeepTheAcknowledgedWrites) {
   TempDir dir("reebdex-damaged");
   const std::string db = dir.file("idx.db");
   ASSERT_EQ(index_three(db), 0);
-  sql_run(db,
-          "UPDATE charts SET area_ratio = area_ratio * 0.9 WHERE chart_index = 0 AND "
-          "model_id = (SELECT id FROM models WHERE external_id = 'cat1.off')");
+  damage_cat1(db);
   {
     Daemon daemon({"--db", db, "--listen", "127.0.0.1:0"}, dir.file("first.log"));
     ASSERT_GT(daemon.port(), 0) << daemon.log();
