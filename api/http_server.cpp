@@ -135,8 +135,11 @@ void HttpServer::arrived(WaitingConnections::Arrival arrival) {
     return;
   }
   const RequestClass kind = classify ? classify(check.head) : RequestClass::keyed;
-  HeadCheck busy{check.head, std::nullopt};  // what the log says if the request is refused
-  busy.head.forwarded.clear();
+  // What a refusal's answer and log line read of the head: its method and target, not a copy of
+  // every field (the head itself goes on to the worker).
+  HeadCheck busy;
+  busy.head.method = check.head.method;
+  busy.head.target = check.head.target;
   // Refused for its key: answered here, so that a keyless client asking in turn never finds its
   // share still held by its previous refusal's worker, nor holds one.
   if (kind == RequestClass::unauthenticated && refuse_without_key) {

@@ -155,7 +155,7 @@ void WaitingConnections::on_ready(int fd, unsigned events) {
     close_held(fd);
     return;
   }
-  if ((events & EPOLLIN) && held.state != State::head) {
+  if (events & EPOLLIN) {
     drop_input(fd, held);
     if (!held_.count(fd)) return;
   }

@@ -29,9 +29,8 @@ Result<StoredModel> Catalog::put_model(const std::string& name, ModelUpload uplo
     const CollectionSnapshot& snapshot = **found;
     // Prepared against this collection, or the one of that uid, refused at once if it has gone
     // (an import's meshes are not analysed for nothing) and in the write if it goes meanwhile.
-    CollectionVersion version = version_of(snapshot);
-    if (uid) version.uid = *uid;
-    if (version.uid != snapshot.uid) return collection_replaced(collection);
+    if (uid && *uid != snapshot.uid) return collection_replaced(collection);
+    const CollectionVersion version = version_of(snapshot);
     Result<MeshAnalysis> analysis =
         analyse(upload.bytes, upload.format, snapshot.settings.analysis);
     if (!analysis) return analysis.error();

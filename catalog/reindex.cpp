@@ -83,7 +83,7 @@ Result<ReindexReport> Catalog::reindex(const std::string& collection, const Sett
       } else if (Result<MeshAnalysis> a = analyse(mesh->bytes, mesh->format, next.analysis); !a) {
         failure = a.error();
       } else {
-        fresh[i] = rebuilt_charts(todo[i], sha256_hex(mesh->bytes), *a);
+        fresh[i] = rebuilt_charts(todo[i], mesh->content_hash, *a);
       }
       std::lock_guard<std::mutex> lock(mutex);
       if (failure) failures.add(todo[i], *failure);

@@ -53,8 +53,7 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
   // name, which has a settings generation of its own): the answer is then that of
   // the collection as it was when the search began.
   const auto now = published(collection);
-  const bool same = now && (*now)->uid == (*before)->uid &&
-                    (*now)->settings_generation == (*before)->settings_generation;
+  const bool same = now && version_of(**now) == version_of(**before);
   answer.collection = same ? *now : *before;
   if (scope.mode == MatchMode::partial)
     if (auto refused = part_query_error(answer.query)) return *refused;

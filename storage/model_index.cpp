@@ -310,7 +310,7 @@ Result<StoredMesh> ModelIndex::mesh(const std::string& collection, const std::st
                                    : "cannot be read (" + bytes.error().message + ")") +
                             "; storing the mesh again (PUT) mends it");
     return StoredMesh{std::move(*bytes), mesh_format_from_name((*found)->format),
-                      std::move((*found)->label)};
+                      std::move((*found)->label), std::move((*found)->content_hash)};
   });
 }
 

@@ -73,6 +73,7 @@ struct CollectionInfo {
 struct CollectionVersion {
   std::string uid;
   std::int64_t settings_generation = 1;
+  bool operator==(const CollectionVersion&) const = default;
 };
 CollectionVersion version_of(const CollectionSnapshot& collection);
 
@@ -133,6 +134,7 @@ struct StoredMesh {
   std::string bytes;  // decompressed, as uploaded
   MeshFormat format = MeshFormat::unknown;
   std::string label;
+  std::string content_hash;  // hex SHA-256 of `bytes`, checked when it was read
 };
 
 // Error codes: "settings_changed" (a write analysed under settings a reindex has replaced),
