@@ -52,6 +52,11 @@ find_library(LIBCSV_LIBRARY NAMES libcsv.a csv REQUIRED)  # static: nothing to i
 find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 # The reader process's system call filter (reader/reader_sandbox.cpp).
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+# The rigid term's transforms (FFTW; its thread-safe planner lives in fftw3_threads) and its rays
+# (Embree 3): core/signatures/panoramic_views.cpp.
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
+find_package(embree 3.13 CONFIG REQUIRED)
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -69,7 +74,8 @@ if(REEBDEX_FUZZ)
 endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
-                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra PNG::PNG)
+                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra PNG::PNG
+                      embree ${FFTW3_THREADS_LIBRARY} PkgConfig::FFTW3)
 
 # Where the daemon looks for the reader last (core/reading/reader_location.h): the build's own,
 # for the test executables in build/tests/. On this one file only: the rest of core keeps its

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "catalog/catalog.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "core/matching/part_matcher.h"
 #include "storage/not_found_errors.h"
 
@@ -44,8 +45,8 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
       &answer.analysis_ms);
   if (!analysis) return analysis.error();
   answer.analysis = std::move(*analysis);
-  answer.query = chart_set(answer.analysis.signature, answer.analysis.spectrum,
-                           sample_scale((*before)->settings.distance.metric));
+  answer.query =
+      analysis_chart_set(answer.analysis, sample_scale((*before)->settings.distance.metric));
   // Ranked against the collection as it is now, so that a write during the analysis is seen;
   // unless a reindex changed its settings meanwhile (the query's charts are those of the old
   // settings, and so are the charts of the snapshot taken before), or the collection was deleted

@@ -15,6 +15,7 @@
 #include "core/matching/chart_set.h"
 #include "core/matching/match_mode.h"
 #include "core/matching/ranking.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "server/command_app.h"
 #include "server/commands.h"
@@ -40,7 +41,7 @@ std::vector<ChartSet> real_chart_sets(const std::string& dir, const AnalysisOpti
   std::vector<std::optional<ChartSet>> sets(files.size());
   parallel_for(files.size(), 0, [&](std::size_t i) {
     if (auto a = analyse_mesh_file(files[i], options))
-      sets[i] = chart_set(a->signature, a->spectrum, SampleScale::linear);
+      sets[i] = analysis_chart_set(*a, SampleScale::linear);
   });
   std::vector<ChartSet> out;
   for (auto& s : sets)

@@ -22,6 +22,8 @@
 #include "core/evaluation/retrieval_metrics.h"
 #include "core/matching/chart_set.h"
 #include "core/matching/ranking.h"
+#include "core/matching/term_agreement.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "core/signatures/d2_distribution.h"
 #include "server/command_app.h"
@@ -60,6 +62,7 @@ struct EvaluatedModel {
 
 struct MethodResult {
   std::string name;
+  nlohmann::json weights;  // fused: the weights it ranked with, and where they came from
   std::vector<double> distances;  // n x n
   RetrievalEvaluation evaluation;
 };
@@ -81,7 +84,7 @@ std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
     if (analysis) {
       model = EvaluatedModel{file,
                              label,
-                             chart_set(analysis->signature, analysis->spectrum, scale),
+                             analysis_chart_set(*analysis, scale),
                              d2_distribution(analysis->clean.mesh),
                              analysis->spectrum,
                              analysis->clean.mesh.vertex_count(),
@@ -125,6 +128,26 @@ std::vector<double> d2_matrix(const std::vector<EvaluatedModel>& models) {
   return d;
 }
 
+// The fused ranking's rigid weight: the collection's own under ranking auto, from the agreement
+// of the evaluated models' terms as the daemon measures a collection's; else the setting's.
+double fused_rigid_weight(const std::vector<EvaluatedModel>& models,
+                          const CollectionSettings& settings, int threads, nlohmann::json& out) {
+  if (!settings.automatic_rigid_weight) {
+    out["rigid_weight"] = settings.distance.rigid_weight;
+    return settings.distance.rigid_weight;
+  }
+  std::vector<const ChartSet*> sample;
+  for (std::size_t i : agreement_sample(models.size())) sample.push_back(&models[i].charts);
+  const TermAgreement agreement = term_agreement(sample, settings.distance, threads);
+  const double weight = automatic_rigid_weight(agreement);
+  out = {{"rigid_weight", weight},
+         {"agreement",
+          {{"intrinsic", agreement.intrinsic},
+           {"extrinsic", agreement.extrinsic},
+           {"models", agreement.models}}}};
+  return weight;
+}
+
 std::string percent(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f %%", 100 * x);
@@ -144,6 +167,8 @@ void print_report(const std::vector<MethodResult>& results,
   std::printf(
       "| method | NN | 1st tier | 2nd tier | E-measure | DCG |\n|---|---:|---:|---:|---:|---:|\n");
   for (const auto& r : results) print_scores_row(r.name, r.evaluation.mean);
+  for (const auto& r : results)
+    if (!r.weights.is_null()) std::printf("\n%s weights: %s\n", r.name.c_str(), r.weights.dump().c_str());
   const RetrievalEvaluation& first = results.front().evaluation;
   std::printf(
       "\nper class (%s):\n\n| class | models | NN | 1st tier | 2nd tier | E-measure | DCG |\n"
@@ -208,6 +233,7 @@ nlohmann::json report_json(const std::vector<MethodResult>& results,
     for (const auto& p : r.evaluation.precision_recall)
       curve.push_back({{"recall", p.recall}, {"precision", p.precision}});
     methods.push_back({{"method", r.name},
+                       {"weights", r.weights},
                        {"scores", scores_json(r.evaluation.mean)},
                        {"per_class", classes},
                        {"wrong_first_results", confusions},
@@ -244,7 +270,7 @@ std::vector<std::string> split_list(const std::string& text) {
 }
 
 // Every method eval knows, in the order `--method all` reports them.
-const std::vector<std::string> kMethods = {"fused", "rcu", "spectral", "hba", "d2"};
+const std::vector<std::string> kMethods = {"fused", "rcu", "spectral", "rigid", "hba", "d2"};
 
 std::string method_title(const std::string& method) {
   if (method == "rcu" || method == "hba" || method == "d2") {
@@ -374,11 +400,12 @@ std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& ar
   add_required(app, "--labels", args.labels, "labels.csv", "file,class per mesh of DIR");
   std::string methods = "fused";
   app.add_option("--method", methods,
-                 "fused (the default ranking: Reeb charts and spectrum), rcu (Reeb charts), "
-                 "spectral (Laplace-Beltrami spectrum), hba (chart areas and f-spans), d2 (shape "
+                 "fused (the default ranking: Reeb charts, spectrum and panoramic views), rcu (Reeb charts), "
+                 "spectral (Laplace-Beltrami spectrum), rigid (panoramic views), hba (chart areas and "
+                 "f-spans), d2 (shape "
                  "distribution), several separated by commas, or all")
       ->capture_default_str()
-      ->type_name("fused|rcu|spectral|hba|d2|all")
+      ->type_name("fused|rcu|spectral|rigid|hba|d2|all")
       ->check(accepting(
           [](const std::string& text) {
             const auto list = split_list(text);
@@ -387,7 +414,7 @@ std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& ar
               if (std::find(kMethods.begin(), kMethods.end(), m) == kMethods.end()) return false;
             return !list.empty();
           },
-          "fused, rcu, spectral, hba, d2 (several separated by commas) or all"));
+          "fused, rcu, spectral, rigid, hba, d2 (several separated by commas) or all"));
   app.add_option("--matrix", args.matrix, "write the first method's distance matrix")
       ->type_name("OUT.csv");
   app.add_option("--plot", args.plot, "write the methods' precision-recall curves")
@@ -440,8 +467,13 @@ int run_eval(const EvalArguments& args) {
       ModelDistanceOptions o = settings.distance;
       o.method = method == "fused"      ? RankingMethod::fused
                  : method == "spectral" ? RankingMethod::spectral
+                 : method == "rigid"    ? RankingMethod::rigid
                                         : RankingMethod::rcu;
       if (method == "hba") o.metric = ChartMetric::attributes_l1;
+      if (method == "fused") {
+        o.rigid_weight = fused_rigid_weight(models, settings, threads, r.weights);
+        r.weights["spectral_weight"] = o.spectral_weight;
+      }
       r.distances = chart_matrix(models, o, threads);
     }
     auto evaluation = evaluate_retrieval(r.distances, model_labels);

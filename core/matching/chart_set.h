@@ -56,6 +56,10 @@ struct ChartSet {
   // log_spectrum() of the shape's eigenvalues; empty for a model analysed without (collections
   // made before the spectrum, whose ranking is by charts alone).
   std::vector<float> log_spectrum{};
+  // panoramic_descriptor() of the shape (the rigid term) and its D2 histogram (a second rigid
+  // view that only term_agreement reads); empty for a model indexed before the rigid term.
+  std::vector<float> rigid{};
+  std::vector<float> d2{};
 
   std::size_t size() const { return disks.size() + annuli.size(); }
 };

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/matching/model_distance.h"
+#include "core/matching/rigid_distance.h"
 #include "core/matching/spectral_distance.h"
 
 namespace reebdex {
@@ -79,14 +81,17 @@ double DistanceBound::charts_bound(const ChartSet& query, const ChartSet& model)
   return sum * (1 - kRoundingMargin);
 }
 
+// The spectral and rigid parts are exact (and cheap); the charts' is bounded. The fusion grows
+// with its chart part, so the fused bound is the fusion of the chart bound.
 double DistanceBound::operator()(const ChartSet& query, const ChartSet& model) {
-  const double spectral = options_.method == RankingMethod::rcu
-                              ? 0.0
-                              : spectral_distance(query.log_spectrum, model.log_spectrum);
-  if (options_.method == RankingMethod::spectral) return spectral;  // exact, and as cheap
-  const double rcu = charts_bound(query, model);
-  if (options_.method == RankingMethod::rcu || spectral == kNoSpectralDistance) return rcu;
-  return fused_distance(rcu, spectral, options_.spectral_weight);
+  const double spectral = uses_spectrum(options_)
+                              ? spectral_distance(query.log_spectrum, model.log_spectrum)
+                              : 0.0;
+  const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
+  const bool charts =
+      options_.method == RankingMethod::rcu || options_.method == RankingMethod::fused;
+  const double rcu = charts ? charts_bound(query, model) : 0.0;
+  return method_distance(options_, rcu, spectral, rigid);
 }
 
 }  // namespace reebdex

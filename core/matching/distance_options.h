@@ -19,7 +19,8 @@ SampleScale sample_scale(ChartMetric metric);
 enum class RankingMethod {
   rcu,       // the charts' optimal matching alone (the paper)
   spectral,  // the Laplace-Beltrami spectra alone (ShapeDNA)
-  fused,     // fused_distance of the two
+  rigid,     // the panoramic views alone (core/signatures/panoramic_views.h): extrinsic
+  fused,     // fused_distance of the three
 };
 
 enum class UnmatchedCost {
@@ -46,6 +47,9 @@ struct ModelDistanceOptions {
   // or last (spectral).
   RankingMethod method = RankingMethod::fused;
   double spectral_weight = 0.95;  // w of fused_distance, chosen on the development sets
+  // The rigid term's share of fused_distance: fixed by a collection's `rigid_weight` setting, or
+  // chosen from the collection's term agreement (core/matching/term_agreement.h) under `auto`.
+  double rigid_weight = 0;
   // Partial similarity (docs/matching.md): how well the model contains the query. A pair costs
   // its distance weighted by the query chart's area alone, the query's left-over charts their
   // unmatched cost (the price times their share of the query), the model's left-over charts

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/matching/rigid_distance.h"
 #include "core/matching/spectral_distance.h"
 
 namespace reebdex {
@@ -118,28 +119,47 @@ double ModelMatcher::total(const ChartSet& query, const ChartSet& model,
   return options_.normalise_by_charts && charts > 0 ? sum / charts : sum;
 }
 
-double ModelMatcher::combined(double rcu, double spectral) const {
-  if (options_.method == RankingMethod::rcu) return rcu;
-  if (options_.method == RankingMethod::spectral) return spectral;
-  // Without a spectrum on either side there is nothing to fuse: the charts alone.
-  if (spectral == kNoSpectralDistance) return rcu;
-  return fused_distance(rcu, spectral, options_.spectral_weight);
+bool uses_spectrum(const ModelDistanceOptions& options) {
+  return options.method == RankingMethod::spectral || options.method == RankingMethod::fused;
+}
+
+bool uses_rigid(const ModelDistanceOptions& options) {
+  return options.method == RankingMethod::rigid ||
+         (options.method == RankingMethod::fused && options.rigid_weight > 0);
+}
+
+double method_distance(const ModelDistanceOptions& options, double rcu, double spectral,
+                       double rigid) {
+  switch (options.method) {
+    case RankingMethod::rcu: return rcu;
+    case RankingMethod::spectral: return spectral;
+    case RankingMethod::rigid: return rigid;
+    case RankingMethod::fused: break;
+  }
+  return fused_distance(rcu, spectral, rigid, options.spectral_weight, options.rigid_weight);
+}
+
+double ModelMatcher::combined(double rcu, double spectral, double rigid) const {
+  return method_distance(options_, rcu, spectral, rigid);
 }
 
 double ModelMatcher::distance(const ChartSet& query, const ChartSet& model) {
-  const double spectral = options_.method == RankingMethod::rcu
-                              ? 0.0
-                              : spectral_distance(query.log_spectrum, model.log_spectrum);
-  const double rcu =
-      options_.method == RankingMethod::spectral ? 0.0 : total(query, model, nullptr);
-  return combined(rcu, spectral);
+  const RankingMethod method = options_.method;
+  const double spectral = uses_spectrum(options_)
+                              ? spectral_distance(query.log_spectrum, model.log_spectrum)
+                              : 0.0;
+  const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
+  const bool charts = method == RankingMethod::rcu || method == RankingMethod::fused;
+  const double rcu = charts ? total(query, model, nullptr) : 0.0;
+  return combined(rcu, spectral, rigid);
 }
 
 ModelDistance ModelMatcher::distance_with_matches(const ChartSet& query, const ChartSet& model) {
   ModelDistance out;
   out.rcu = total(query, model, &out.matches);
   out.spectral = spectral_distance(query.log_spectrum, model.log_spectrum);
-  out.distance = combined(out.rcu, out.spectral);
+  out.rigid = rigid_distance(query.rigid, model.rigid);
+  out.distance = combined(out.rcu, out.spectral, out.rigid);
   return out;
 }
 

@@ -15,10 +15,19 @@ namespace reebdex {
 
 struct ModelDistance {
   double distance = 0;  // as the method ranks
-  double rcu = 0;       // the parts: the charts' matching and the spectra's distance
-  double spectral = 0;
+  double rcu = 0;       // the parts: the charts' matching, the spectra's distance and the
+  double spectral = 0;  // panoramic views' (kNoSpectralDistance, kNoRigidDistance: none)
+  double rigid = 0;
   std::vector<ChartMatch> matches;
 };
+
+// Whether the method reads the spectra, the panoramic views.
+bool uses_spectrum(const ModelDistanceOptions& options);
+bool uses_rigid(const ModelDistanceOptions& options);
+// The distance the method ranks by, from the parts it reads. A term one side lacks: `fused`
+// leaves it out, a method of that term alone ranks the model last (its kNo... value).
+double method_distance(const ModelDistanceOptions& options, double rcu, double spectral,
+                       double rigid);
 
 // Chart distance under `metric` (0 for identical charts).
 double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartMetric metric);
@@ -39,7 +48,7 @@ class ModelMatcher {
 
  private:
   double total(const ChartSet& query, const ChartSet& model, std::vector<ChartMatch>* matches);
-  double combined(double rcu, double spectral) const;
+  double combined(double rcu, double spectral, double rigid) const;
   double match_type(std::span<const ChartDescriptor> a, std::span<const ChartDescriptor> b,
                     std::vector<ChartMatch>* matches);
   double unmatched_cost(const ChartDescriptor& c) const;

@@ -59,7 +59,7 @@ std::vector<RankedModel> with_matches(const ChartSet& query, const ChartSetPages
   ModelMatcher matcher(options);
   for (const auto& [distance, index] : top) {
     ModelDistance m = matcher.distance_with_matches(query, models[std::size_t(index)]);
-    out.push_back({index, distance, m.rcu, m.spectral, std::move(m.matches)});
+    out.push_back({index, distance, m.rcu, m.spectral, m.rigid, std::move(m.matches)});
   }
   return out;
 }

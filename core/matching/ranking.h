@@ -17,7 +17,7 @@ namespace reebdex {
 struct RankedModel {
   int index = 0;  // position in the collection
   double distance = 0;
-  double rcu = 0, spectral = 0;  // the parts of the distance (ModelDistance)
+  double rcu = 0, spectral = 0, rigid = 0;  // the parts of the distance (ModelDistance)
   std::vector<ChartMatch> matches;
 };
 

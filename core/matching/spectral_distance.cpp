@@ -1,5 +1,7 @@
 #include "core/matching/spectral_distance.h"
 
+#include "core/matching/rigid_distance.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,6 +30,15 @@ double fused_distance(double rcu, double spectral, double spectral_weight) {
   if (spectral_weight <= 0) return rcu;
   if (spectral_weight >= 1) return spectral;
   return std::pow(rcu, 1 - spectral_weight) * std::pow(spectral, spectral_weight);
+}
+
+double fused_distance(double rcu, double spectral, double rigid, double spectral_weight,
+                      double rigid_weight) {
+  const double intrinsic =
+      spectral == kNoSpectralDistance ? rcu : fused_distance(rcu, spectral, spectral_weight);
+  if (rigid == kNoRigidDistance || rigid_weight <= 0) return intrinsic;
+  if (rigid_weight >= 1) return rigid;
+  return std::pow(intrinsic, 1 - rigid_weight) * std::pow(rigid, rigid_weight);
 }
 
 }  // namespace reebdex

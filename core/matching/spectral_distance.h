@@ -25,5 +25,10 @@ double spectral_distance(const std::vector<float>& a, const std::vector<float>& 
 // either distance, so it needs no normalising constant from the collection (docs/choices.md,
 // "Fusion").
 double fused_distance(double rcu, double spectral, double spectral_weight);
+// With the rigid term: fused_distance(rcu, spectral, w)^(1 - r) * rigid^r, a weighted geometric
+// mean of the three, r = rigid_weight. A term one side lacks (kNoSpectralDistance,
+// kNoRigidDistance) is left out and the others keep their proportions.
+double fused_distance(double rcu, double spectral, double rigid, double spectral_weight,
+                      double rigid_weight);
 
 }  // namespace reebdex

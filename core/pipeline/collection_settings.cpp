@@ -1,5 +1,7 @@
 #include "core/pipeline/collection_settings.h"
 
+#include "core/matching/model_distance.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -12,7 +14,7 @@ struct SettingField {
   SettingSpec spec;
   double min = 0, max = 0;
   bool min_open = false;  // min itself is refused (a persistence of 0 would keep every branch)
-  std::array<std::string_view, 3> choices{};
+  std::array<std::string_view, 5> choices{};
   double (*get)(const CollectionSettings&);  // a choice's index, a boolean's 0 or 1
   void (*set)(CollectionSettings&, double);
 };
@@ -20,7 +22,7 @@ struct SettingField {
 using S = CollectionSettings;
 constexpr double kCount = 1e9;  // caps and counts: whatever an int64 and a size_t both hold
 
-const std::array<SettingField, 22> kFields{{
+const std::array<SettingField, 23> kFields{{
     {{"persistence", SettingKind::real,
       "Reeb graph branches with an f-span below this fraction of max f are cancelled"},
      0,
@@ -184,14 +186,18 @@ const std::array<SettingField, 22> kFields{{
      [](S& s, double v) { s.distance.split_disks_by_extremum = v != 0; }},
     // Indexes written before the spectrum ranked by charts alone.
     {{"ranking", SettingKind::choice,
-      "ranking: rcu (Reeb charts), spectral (Laplace-Beltrami spectrum) or fused (both)", true,
-      "rcu"},
+      "ranking: rcu (Reeb charts), spectral (Laplace-Beltrami spectrum), rigid (panoramic "
+      "views), fused (the three, rigid_weight fixed) or auto (rigid_weight from the collection)",
+      true, "rcu"},
      0,
      0,
      false,
-     {"rcu", "spectral", "fused"},
-     [](const S& s) { return double(int(s.distance.method)); },
-     [](S& s, double v) { s.distance.method = RankingMethod(int(v)); }},
+     {"rcu", "spectral", "rigid", "fused", "auto"},
+     [](const S& s) { return s.automatic_rigid_weight ? 4.0 : double(int(s.distance.method)); },
+     [](S& s, double v) {
+       s.automatic_rigid_weight = int(v) == 4;
+       s.distance.method = s.automatic_rigid_weight ? RankingMethod::fused : RankingMethod(int(v));
+     }},
     {{"spectral_weight", SettingKind::real, "w of the fused distance rcu^(1-w) * spectral^w", true,
       "0.95"},
      0,
@@ -200,6 +206,16 @@ const std::array<SettingField, 22> kFields{{
      {},
      [](const S& s) { return s.distance.spectral_weight; },
      [](S& s, double v) { s.distance.spectral_weight = v; }},
+    // Indexes written before the rigid term fused the charts and the spectrum alone.
+    {{"rigid_weight", SettingKind::real,
+      "r of the fused distance intrinsic^(1-r) * rigid^r under ranking fused (auto chooses it)",
+      true, "0"},
+     0,
+     1,
+     false,
+     {},
+     [](const S& s) { return s.distance.rigid_weight; },
+     [](S& s, double v) { s.distance.rigid_weight = v; }},
     {{"signature_version", SettingKind::integer,
       "the version of the signature code that made the charts (set by reebdex)", false},
      1,
@@ -343,7 +359,7 @@ std::optional<Error> set_settings(CollectionSettings& settings, const SettingTex
                                   bool internal) {
   for (const auto& [name, text] : changes)
     if (auto refused = set_setting(settings, name, text, internal)) return refused;
-  if (settings.distance.method != RankingMethod::rcu && settings.analysis.spectrum.eigenvalues == 0)
+  if (uses_spectrum(settings.distance) && settings.analysis.spectrum.eigenvalues == 0)
     return make_error("invalid_setting", "ranking " + setting_text(settings, "ranking") +
                                              " ranks by the spectrum: eigenvalues must be at "
                                              "least 1");

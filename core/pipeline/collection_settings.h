@@ -21,6 +21,10 @@ namespace reebdex {
 struct CollectionSettings {
   AnalysisOptions analysis;  // its deadline is never part of the settings
   ModelDistanceOptions distance;
+  // Ranking `auto` (the default): distance.method is fused and distance.rigid_weight is chosen
+  // for the collection from its term agreement (core/matching/term_agreement.h) when it ranks;
+  // the stored rigid_weight is then unused.
+  bool automatic_rigid_weight = true;
   // The version of the signature code the collection's charts were made with. Set by reebdex
   // (at creation, and by a reindex), never by a user.
   int signature_version = kSignatureVersion;

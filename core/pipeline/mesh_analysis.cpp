@@ -1,5 +1,6 @@
 #include "core/pipeline/mesh_analysis.h"
 
+
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -80,6 +81,23 @@ std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget) {
   }
 }
 
+struct RigidTerms {
+  std::vector<float> panorama;
+  D2Histogram d2{};
+};
+
+// The analysed mesh's rigid descriptors. Both read nothing but its triangles; a wrap's are the
+// wrap's, which the ranking compares with other wraps and clean meshes alike.
+Result<RigidTerms> rigid_terms(const TriangleMesh& mesh, const PanoramaOptions& options) {
+  try {
+    auto panorama = panoramic_descriptor(mesh, options);
+    if (!panorama) return panorama.error();
+    return RigidTerms{std::move(*panorama), d2_distribution(mesh)};
+  } catch (const std::bad_alloc&) {
+    return make_error("out_of_memory", "not enough memory for the mesh's panoramic views");
+  }
+}
+
 // The spectrum of the analysed mesh, of its simplification when it has more vertices than the
 // spectrum's budget; none when no eigenvalues are asked for (collections made before the spectrum).
 Result<std::vector<double>> analysed_spectrum(const TriangleMesh& mesh,
@@ -145,6 +163,16 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
       spectrum_error = make_error("out_of_memory", "not enough memory for the mesh's spectrum");
     }
     out.spectrum_ms = elapsed_ms(spectrum_start);
+    if (spectrum_error) return;
+    const auto rigid_start = std::chrono::steady_clock::now();
+    auto rigid = rigid_terms(analysed, options.panorama);
+    if (rigid) {
+      out.rigid.swap(rigid->panorama);
+      out.d2 = rigid->d2;
+    } else {
+      spectrum_error = rigid.error();
+    }
+    out.rigid_ms = elapsed_ms(rigid_start);
   };
   std::thread beside;
   // Joined on every way out, a throw included: a joinable thread's destructor would terminate.

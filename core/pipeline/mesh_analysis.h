@@ -12,7 +12,9 @@
 #include "core/pipeline/surface_repair.h"
 #include "core/reading/mesh_format.h"
 #include "core/reading/mesh_reader.h"
+#include "core/signatures/d2_distribution.h"
 #include "core/signatures/laplace_spectrum.h"
+#include "core/signatures/panoramic_views.h"
 #include "core/signatures/shape_signature.h"
 
 namespace reebdex {
@@ -25,6 +27,7 @@ struct AnalysisOptions {
   WrapOptions wrap;
   SignatureOptions signature;
   SpectrumOptions spectrum;
+  PanoramaOptions panorama;
   // The spectrum on a second thread, beside the signature (off: after it, on the caller's thread,
   // as `reebdex bench` times the stages one thread).
   bool spectrum_beside_signature = true;
@@ -47,14 +50,18 @@ struct MeshAnalysis {
   std::optional<WrapDeviation> wrap;  // the wrap's, when the wrap was analysed
   ShapeSignature signature;
   std::vector<double> spectrum;  // laplace_beltrami_spectrum of the analysed mesh
-  double read_ms = 0, simplify_ms = 0, clean_ms = 0, spectrum_ms = 0;
+  // The rigid term: panoramic_descriptor of the analysed mesh, and its D2 histogram (read by
+  // term_agreement only). Computed beside the signature, after the spectrum.
+  std::vector<float> rigid;
+  D2Histogram d2{};
+  double read_ms = 0, simplify_ms = 0, clean_ms = 0, spectrum_ms = 0, rigid_ms = 0;
   bool spectrum_in_parallel = false;  // computed beside the signature, on its own thread
   // The analysis's wall time: the signature and the spectrum overlap when computed side by side.
   double total_ms() const {
     const double signature_ms = signature.timings_ms.total();
+    const double beside_ms = spectrum_ms + rigid_ms;
     return read_ms + simplify_ms + clean_ms +
-           (spectrum_in_parallel ? std::max(signature_ms, spectrum_ms)
-                                 : signature_ms + spectrum_ms);
+           (spectrum_in_parallel ? std::max(signature_ms, beside_ms) : signature_ms + beside_ms);
   }
 };
 

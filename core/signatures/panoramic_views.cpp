@@ -1,0 +1,211 @@
+#include "core/signatures/panoramic_views.h"
+
+#include <embree3/rtcore.h>
+#include <fftw3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+
+#include "core/signatures/principal_frame.h"
+
+namespace reebdex {
+namespace {
+
+struct DeviceRelease {
+  void operator()(RTCDevice d) const { rtcReleaseDevice(d); }
+};
+struct SceneRelease {
+  void operator()(RTCScene s) const { rtcReleaseScene(s); }
+};
+using Device = std::unique_ptr<RTCDeviceTy, DeviceRelease>;
+using Scene = std::unique_ptr<RTCSceneTy, SceneRelease>;
+
+// The surface in its principal frame (in mean radii), as Embree's triangles.
+Scene framed_scene(RTCDevice device, const TriangleMesh& mesh, const PrincipalFrame& frame) {
+  Scene scene(rtcNewScene(device));
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               mesh.positions.size()));
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Vec3 p = frame_coordinates(frame, mesh.positions[i]);
+    vertices[3 * i] = static_cast<float>(p.x);
+    vertices[3 * i + 1] = static_cast<float>(p.y);
+    vertices[3 * i + 2] = static_cast<float>(p.z);
+  }
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(unsigned), mesh.triangles.size()));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene.get(), geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene.get());
+  return scene;
+}
+
+double component(Vec3 p, int axis) {
+  return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+}
+
+// The largest distance of a vertex from the axis, in the frame.
+double outer_radius(const TriangleMesh& mesh, const PrincipalFrame& frame, int axis) {
+  double largest = 0;
+  for (Vec3 p : mesh.positions) {
+    const Vec3 q = frame_coordinates(frame, p);
+    const double along = component(q, axis);
+    largest = std::max(largest, std::sqrt(std::max(0.0, dot(q, q) - along * along)));
+  }
+  return largest;
+}
+
+struct CylinderMaps {
+  std::vector<double> distance, alignment;  // heights × angles, row-major
+};
+
+// One cylinder's two panoramas: at each (height, angle), the distance to the axis of the
+// outermost surface point and |cos| of the angle at which the ray meets it (0 and 0 on a miss).
+CylinderMaps cylinder_maps(RTCScene scene, double radius, int axis,
+                           const PanoramaOptions& options) {
+  const int n = options.heights * options.angles;
+  CylinderMaps maps{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const double start = radius * 1.001 + 1e-6;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (int h = 0; h < options.heights; ++h) {
+    const double along = options.half_height * (2.0 * (h + 0.5) / options.heights - 1.0);
+    for (int a = 0; a < options.angles; ++a) {
+      const double phi = 2 * std::numbers::pi * a / options.angles;
+      float origin[3], direction[3] = {0, 0, 0};
+      origin[axis] = static_cast<float>(along);
+      origin[u] = static_cast<float>(start * std::cos(phi));
+      origin[v] = static_cast<float>(start * std::sin(phi));
+      direction[u] = static_cast<float>(-std::cos(phi));
+      direction[v] = static_cast<float>(-std::sin(phi));
+      RTCRayHit hit{};
+      hit.ray.org_x = origin[0], hit.ray.org_y = origin[1], hit.ray.org_z = origin[2];
+      hit.ray.dir_x = direction[0], hit.ray.dir_y = direction[1], hit.ray.dir_z = direction[2];
+      hit.ray.tnear = 0;
+      hit.ray.tfar = static_cast<float>(start);
+      hit.ray.mask = ~0u;
+      hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(scene, &context, &hit);
+      if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      const int cell = h * options.angles + a;
+      maps.distance[cell] = start - hit.ray.tfar;
+      const double nx = hit.hit.Ng_x, ny = hit.hit.Ng_y, nz = hit.hit.Ng_z;
+      const double length = std::sqrt(nx * nx + ny * ny + nz * nz);
+      if (length > 0)
+        maps.alignment[cell] =
+            std::pow(std::abs(nx * direction[0] + ny * direction[1] + nz * direction[2]) / length,
+                     options.alignment_power);
+    }
+  }
+  return maps;
+}
+
+// FFTW's planner is not thread-safe; fftw_make_planner_thread_safe makes plan creation safe
+// from several analyses at once (executing a plan always is).
+class PanoramaTransform {
+ public:
+  explicit PanoramaTransform(const PanoramaOptions& options)
+      : options_(options), columns_(options.angles / 2 + 1) {
+    fftw_make_planner_thread_safe();
+    in_ = fftw_alloc_real(options.heights * options.angles);
+    out_ = fftw_alloc_complex(options.heights * columns_);
+    plan_ = fftw_plan_dft_r2c_2d(options.heights, options.angles, in_, out_, FFTW_ESTIMATE);
+  }
+  ~PanoramaTransform() {
+    fftw_destroy_plan(plan_);
+    fftw_free(in_);
+    fftw_free(out_);
+  }
+  PanoramaTransform(const PanoramaTransform&) = delete;
+  PanoramaTransform& operator=(const PanoramaTransform&) = delete;
+
+  // The low coefficients' magnitudes of one map, appended to `out`, scaled to sum 1 (a map of
+  // nothing but misses stays 0).
+  void append_magnitudes(const std::vector<double>& map, std::vector<float>& out) {
+    std::copy(map.begin(), map.end(), in_);
+    fftw_execute(plan_);
+    const std::size_t first = out.size();
+    double sum = 0;
+    for (int l = -options_.height_frequencies; l <= options_.height_frequencies; ++l) {
+      const int row = (l + options_.heights) % options_.heights;
+      for (int k = 0; k <= options_.angular_frequencies; ++k) {
+        const fftw_complex& c = out_[row * columns_ + k];
+        const double magnitude = std::hypot(c[0], c[1]);
+        out.push_back(static_cast<float>(magnitude));
+        sum += magnitude;
+      }
+    }
+    if (sum > 0)
+      for (std::size_t i = first; i < out.size(); ++i) out[i] = static_cast<float>(out[i] / sum);
+  }
+
+ private:
+  PanoramaOptions options_;
+  int columns_;
+  double* in_;
+  fftw_complex* out_;
+  fftw_plan plan_;
+};
+
+}  // namespace
+
+std::size_t panorama_size(const PanoramaOptions& options) {
+  return static_cast<std::size_t>(3 * 2 * (2 * options.height_frequencies + 1) *
+                                  (options.angular_frequencies + 1));
+}
+
+Result<std::vector<float>> panoramic_descriptor(const TriangleMesh& mesh,
+                                                const PanoramaOptions& options) {
+  auto frame = principal_frame(mesh);
+  if (!frame) return frame.error();
+  Device device(rtcNewDevice("threads=1,verbose=0"));
+  if (!device)
+    return make_error("rigid_descriptor_failed", "the ray caster (Embree) could not start");
+  const Scene scene = framed_scene(device.get(), mesh, *frame);
+  if (rtcGetDeviceError(device.get()) != RTC_ERROR_NONE)
+    return make_error("rigid_descriptor_failed", "the ray caster (Embree) refused the surface");
+  PanoramaTransform transform(options);
+  std::vector<float> out;
+  out.reserve(panorama_size(options));
+  for (int axis = 0; axis < 3; ++axis) {
+    const CylinderMaps maps =
+        cylinder_maps(scene.get(), outer_radius(mesh, *frame, axis), axis, options);
+    transform.append_magnitudes(maps.distance, out);
+    transform.append_magnitudes(maps.alignment, out);
+  }
+  return out;
+}
+
+double panoramic_distance(std::span<const float> a, std::span<const float> b) {
+  if (a.size() != b.size() || a.size() % 3 != 0) return std::numeric_limits<double>::infinity();
+  // Which principal axis is which is a guess when two variances are close (a square table, a
+  // cylinder): every cylinder of one is compared with every cylinder of the other, and the
+  // distance is the best of the six ways to pair them (9 block distances, not 6 full ones).
+  const std::size_t block = a.size() / 3;
+  double cylinder[3][3];
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) {
+      double sum = 0;
+      for (std::size_t i = 0; i < block; ++i) sum += std::abs(a[p * block + i] - b[q * block + i]);
+      cylinder[p][q] = sum;
+    }
+  std::array<int, 3> pairing = {0, 1, 2};
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    best =
+        std::min(best, cylinder[0][pairing[0]] + cylinder[1][pairing[1]] + cylinder[2][pairing[2]]);
+  } while (std::next_permutation(pairing.begin(), pairing.end()));
+  return best;
+}
+
+}  // namespace reebdex
