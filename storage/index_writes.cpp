@@ -9,6 +9,7 @@
 #include "storage/name_validation.h"
 #include "storage/not_found_errors.h"
 #include "storage/payload_table.h"
+#include "storage/rigid_table.h"
 #include "storage/settings_table.h"
 #include "storage/snapshot_edits.h"
 #include "storage/spectrum_table.h"
@@ -48,14 +49,15 @@ Result<std::string> write_model_rows(SqliteConnection& connection, std::int64_t 
   Result<bool> charts = insert_charts(connection, model_row, model.charts);
   if (!charts) return charts.error();
   Result<bool> spectrum = write_spectrum(connection, model_row, model.spectrum);
+  if (spectrum) spectrum = write_rigid_terms(connection, model_row, model.rigid);
   if (spectrum) spectrum = write_thumbnail(connection, model_row, model.thumbnail_png);
   if (spectrum && model.payload) spectrum = write_payload(connection, model_row, *model.payload);
   if (!spectrum) return spectrum.error();
   payload = model.payload ? *model.payload : existing ? existing->summary.payload : nullptr;
-  Result<bool> check =
-      write_model_check(connection, model_row, collection_row,
-                        model_checksum(collection_row, model.row.summary.id,
-                                       model.row.summary.label, model.charts, model.spectrum));
+  Result<bool> check = write_model_check(
+      connection, model_row, collection_row,
+      model_checksum(collection_row, model.row.summary.id, model.row.summary.label, model.charts,
+                     model.spectrum, model.rigid));
   if (!check) return check.error();
   return existing ? existing->summary.created_at : model.row.summary.created_at;
 }
@@ -154,11 +156,12 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
   summary.replaced = existing->has_value();
   summary.payload = payload;
   const CollectionSnapshot& before = *published_collection(current, collection);
-  auto changed =
-      collection_with_model(before, id, summary.label,
-                            chart_set_from_stored(model.charts, model.spectrum,
-                                                  sample_scale(before.settings.distance.metric)),
-                            std::move(payload));
+  auto changed = collection_with_model(
+      before, id, summary.label,
+      with_rigid_terms(chart_set_from_stored(model.charts, model.spectrum,
+                                             sample_scale(before.settings.distance.metric)),
+                       model.rigid),
+      std::move(payload));
   return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};
 }
 
@@ -211,17 +214,20 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(SqliteConnection& conn
     if (done) done = delete_charts(connection, m.row);
     if (done) done = insert_charts(connection, m.row, r.charts);
     if (done) done = write_spectrum(connection, m.row, r.spectrum);
+    if (done) done = write_rigid_terms(connection, m.row, r.rigid);
     if (done) done = write_thumbnail(connection, m.row, r.thumbnail_png);
     // Rewritten as read: a payload row that does not parse (read as none) is mended to none.
     if (done) done = write_payload(connection, m.row, m.payload);
     if (done)
-      done = write_model_check(connection, m.row, owner->row,
-                               model_checksum(owner->row, m.id, m.label, r.charts, r.spectrum));
+      done = write_model_check(
+          connection, m.row, owner->row,
+          model_checksum(owner->row, m.id, m.label, r.charts, r.spectrum, r.rigid));
     if (!done) return done.error();
     ids.push_back(m.id);
     labels.push_back(m.label);
-    charts.push_back(
-        chart_set_from_stored(r.charts, r.spectrum, sample_scale(settings.distance.metric)));
+    charts.push_back(with_rigid_terms(
+        chart_set_from_stored(r.charts, r.spectrum, sample_scale(settings.distance.metric)),
+        r.rigid));
     payloads.push_back(m.payload);
   }
   changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),

@@ -15,6 +15,9 @@ class ChecksumFeed {
   explicit ChecksumFeed(std::size_t bytes) { buffer_.reserve(bytes); }
   void integer(std::int64_t v) { bytes(std::bit_cast<std::uint64_t>(v)); }
   void real(double v) { bytes(std::bit_cast<std::uint64_t>(v)); }
+  void floats(std::span<const float> values) {
+    for (float v : values) bytes(std::bit_cast<std::uint32_t>(v), 4);
+  }
   void samples(const Signature& samples) {
     if constexpr (std::endian::native == std::endian::little) {
       buffer_.append(reinterpret_cast<const char*>(samples.data()), sizeof(Signature));
@@ -70,9 +73,10 @@ std::optional<std::string> implausible_chart(const StoredChart& c) {
 
 std::uint32_t model_checksum(std::int64_t collection_row, std::string_view id,
                              std::string_view label, std::span<const StoredChart> charts,
-                             const std::vector<double>& eigenvalues) {
+                             const std::vector<double>& eigenvalues,
+                             const StoredRigidTerms& rigid) {
   ChecksumFeed feed(64 + id.size() + label.size() + charts.size() * (96 + 4 * kSignatureSamples) +
-                    8 * eigenvalues.size());
+                    8 * eigenvalues.size() + 4 * (rigid.panorama.size() + rigid.d2.size()));
   feed.integer(collection_row);
   feed.text(id);
   feed.text(label);
@@ -94,6 +98,13 @@ std::uint32_t model_checksum(std::int64_t collection_row, std::string_view id,
   }
   feed.integer(std::int64_t(eigenvalues.size()));
   for (double e : eigenvalues) feed.real(e);
+  if (!rigid.empty()) {
+    feed.integer(rigid.version);
+    feed.integer(std::int64_t(rigid.panorama.size()));
+    feed.floats(rigid.panorama);
+    feed.integer(std::int64_t(rigid.d2.size()));
+    feed.floats(rigid.d2);
+  }
   return feed.value();
 }
 

@@ -38,7 +38,7 @@ Result<bool> forget_collection_checks(SqliteConnection& connection, std::int64_t
   return remove->bind_int64(1, collection_row).run();
 }
 
-Result<bool> fill_model_checks(SqliteConnection& connection) {
+Result<bool> fill_model_checks(SqliteConnection& connection, RigidTermsTable rigid_terms) {
   Result<SqliteStatement> models = connection.prepare(
       "SELECT id, collection_id, external_id, label FROM models "
       "WHERE id NOT IN (SELECT model_id FROM model_checks)");
@@ -47,18 +47,25 @@ Result<bool> fill_model_checks(SqliteConnection& connection) {
   if (!charts) return charts.error();
   Result<SpectrumReader> spectra = SpectrumReader::prepare(connection);
   if (!spectra) return spectra.error();
+  std::optional<RigidTermsReader> rigid;
+  if (rigid_terms == RigidTermsTable::present) {
+    Result<RigidTermsReader> reader = RigidTermsReader::prepare(connection);
+    if (!reader) return reader.error();
+    rigid.emplace(std::move(*reader));
+  }
   for (;;) {
     Result<bool> row = models->step();
     if (!row) return row.error();
     if (!*row) return true;
     const std::int64_t model_row = models->column_int64(0);
-    Result<ModelRows> rows = read_model_rows(*charts, *spectra, model_row);
+    Result<ModelRows> rows =
+        read_model_rows(*charts, *spectra, rigid ? &*rigid : nullptr, model_row);
     if (!rows) return rows.error();
     if (rows->damage) continue;  // no checksum: it loads as damaged
-    Result<bool> written =
-        write_model_check(connection, model_row, models->column_int64(1),
-                          model_checksum(models->column_int64(1), models->column_text(2),
-                                         models->column_text(3), rows->charts, rows->spectrum));
+    Result<bool> written = write_model_check(
+        connection, model_row, models->column_int64(1),
+        model_checksum(models->column_int64(1), models->column_text(2), models->column_text(3),
+                       rows->charts, rows->spectrum, rows->rigid));
     if (!written) return written;
   }
 }

@@ -23,9 +23,13 @@ Result<std::map<std::int64_t, std::int64_t>> lost_models(SqliteConnection& conne
 // them by ON DELETE CASCADE).
 Result<bool> forget_collection_checks(SqliteConnection& connection, std::int64_t collection_row);
 
+// Whether the file has the rigid_terms table yet (version 9): migration 4 runs before it is made.
+enum class RigidTermsTable { absent, present };
+
 // The version-4 migration's second step: a check row for every model that has none (all of them
 // then; bench copies later), from its rows as they read now (a model whose charts cannot be read
 // gets none, and loads as damaged).
-Result<bool> fill_model_checks(SqliteConnection& connection);
+Result<bool> fill_model_checks(SqliteConnection& connection,
+                               RigidTermsTable rigid_terms = RigidTermsTable::present);
 
 }  // namespace reebdex

@@ -84,6 +84,10 @@ Result<bool> add_model_copies(const std::string& path, const std::string& collec
       "WHERE m.id > " +
       *newest + " AND s.model_id = " + from +
       ";"
+      "INSERT INTO rigid_terms SELECT m.id, r.version, r.panorama, r.d2 FROM models m, "
+      "rigid_terms r WHERE m.id > " +
+      *newest + " AND r.model_id = " + from +
+      ";"
       "DROP TABLE copies;");
   if (done) done = fill_model_checks(*connection);
   if (!done) return done;

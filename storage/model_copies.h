@@ -1,6 +1,6 @@
 // Copies of one stored model, made by SQL on a closed index file: how the benchmarks of opening
 // a large index get 10^5 to 10^6 models in minutes (bench-fill's put_model would take hours).
-// The copies are whole models of the index (rows, charts, spectrum, checksum) with ids
+// The copies are whole models of the index (rows, charts, spectrum, rigid terms, checksum) with ids
 // ID-0000001, ... and no stored mesh. Not for serving data: nothing else uses it.
 #pragma once
 

@@ -19,6 +19,7 @@
 #include "storage/index_opening.h"
 #include "storage/model_pages.h"
 #include "storage/stored_chart.h"
+#include "storage/stored_rigid_terms.h"
 
 namespace reebdex {
 
@@ -115,6 +116,7 @@ struct RebuiltCharts {
   double surface_area = 0;
   std::vector<StoredChart> charts;
   std::vector<double> spectrum;  // the eigenvalues, as stored; empty: none
+  StoredRigidTerms rigid;        // the panoramic views and D2 histogram; empty: none
   std::string thumbnail_png;     // core/drawing/chart_thumbnail.h; empty if it could not be made
 };
 RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,

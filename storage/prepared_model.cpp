@@ -40,6 +40,7 @@ Result<PreparedModel> prepare_model(const ModelToStore& model) {
   prepared.row.compressed_mesh = std::move(*compressed);
   prepared.charts = std::move(analysed.charts);
   prepared.spectrum = std::move(analysed.spectrum);
+  prepared.rigid = std::move(analysed.rigid);
   prepared.thumbnail_png = std::move(analysed.thumbnail_png);
   prepared.payload = model.payload;
   prepared.unless_content_stored = model.unless_content_stored;
@@ -57,6 +58,7 @@ RebuiltCharts rebuilt_charts(std::string id, std::string content_hash,
   rebuilt.surface_area = analysis.signature.surface_area;
   rebuilt.charts = stored_charts(analysis.signature);
   rebuilt.spectrum = analysis.spectrum;
+  rebuilt.rigid = stored_rigid_terms(analysis);
   // A thumbnail that cannot be made leaves the model without one, not unstored.
   if (Result<std::string> png = chart_thumbnail_png(analysis.clean.mesh, analysis.signature))
     rebuilt.thumbnail_png = std::move(*png);

@@ -17,6 +17,7 @@ struct PreparedModel {
   ModelRow row;
   std::vector<StoredChart> charts;
   std::vector<double> spectrum;                       // the eigenvalues; empty: none
+  StoredRigidTerms rigid;                             // empty: none
   std::string thumbnail_png;                          // empty: none
   std::optional<SharedPayload> payload;               // ModelToStore::payload
   bool unless_content_stored = false;                 // ModelToStore::unless_content_stored

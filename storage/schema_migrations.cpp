@@ -161,9 +161,22 @@ UPDATE collections SET uid = lower(hex(randomblob(16)));
 CREATE UNIQUE INDEX collections_by_uid ON collections (uid);
 )sql";
 
+// Version 9. Each model's rigid terms (storage/rigid_table.h): its panoramic views and D2
+// histogram, with the version of the descriptor that made them, in a table of their own like the
+// spectra. Models stored before have no row: ranked without the rigid term (fused leaves it out,
+// rigid alone ranks them last) until a reindex, which analyses their stored meshes again.
+const char* const kVersion9 = R"sql(
+CREATE TABLE rigid_terms (
+  model_id INTEGER PRIMARY KEY REFERENCES models(id) ON DELETE CASCADE,
+  version INTEGER NOT NULL,
+  panorama BLOB NOT NULL,
+  d2 BLOB NOT NULL
+);
+)sql";
+
 // Migration 4's rows: the checksums of what was stored before it.
 Result<bool> fill_checksums(SqliteConnection& connection) {
-  Result<bool> done = fill_model_checks(connection);
+  Result<bool> done = fill_model_checks(connection, RigidTermsTable::absent);
   if (done) done = fill_settings_checksums(connection);
   return done;
 }
@@ -210,6 +223,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"thumbnails and payloads of models", kVersion6},
       {"the Reeb graph arc of each chart", kVersion7},
       {"an identity of each collection, never reused", kVersion8},
+      {"the rigid terms of each model", kVersion9},
   };
   return kMigrations;
 }

@@ -10,6 +10,12 @@
 namespace reebdex {
 namespace {
 
+// The file starts with these 8 bytes and its format; a file of another format (made before the
+// rigid terms, format 1 had no header) is refused whole, to be written again, never misread.
+constexpr char kMagic[8] = {'R', 'B', 'X', 'S', 'N', 'A', 'P', '\0'};
+constexpr std::uint32_t kFormat = 2;
+constexpr std::size_t kHeaderBytes = sizeof kMagic + sizeof kFormat;
+
 // The descriptor's fields one after another, no padding: 4 + 4 + 4 + 256 + 32 + 8 bytes.
 constexpr std::size_t kChartBytes =
     3 * sizeof(int) + 2 * sizeof(float) + sizeof(Signature) + sizeof(SignatureBlocks);
@@ -52,6 +58,13 @@ class Reader {
     at_ += n;
     return true;
   }
+  bool get_floats(std::vector<float>& values, std::uint32_t n) {
+    if (std::size_t(end_ - at_) / sizeof(float) < n) return false;
+    values.resize(n);
+    for (float& x : values)
+      if (!get(x)) return false;
+    return true;
+  }
   bool get_charts(std::vector<ChartDescriptor>& charts, std::uint32_t n) {
     if (std::size_t(end_ - at_) / kChartBytes < n) return false;
     charts.resize(n);
@@ -67,13 +80,23 @@ class Reader {
   const char* end_;
 };
 
+bool has_header(const std::string& file) {
+  std::uint32_t format = 0;
+  if (file.size() < kHeaderBytes || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0)
+    return false;
+  std::memcpy(&format, file.data() + sizeof kMagic, sizeof format);
+  return format == kFormat;
+}
+
 }  // namespace
 
 Result<std::size_t> write_snapshot_file(const ModelPages& models, const std::string& path) {
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
   if (!file) return make_error("io_error", "cannot write " + path);
+  file.write(kMagic, sizeof kMagic);
+  file.write(reinterpret_cast<const char*>(&kFormat), sizeof kFormat);
   std::string record;
-  std::size_t bytes = 0;
+  std::size_t bytes = kHeaderBytes;
   for (std::size_t m = 0; m < models.size(); ++m) {
     const ChartSet& s = models.charts(m);
     record.clear();
@@ -82,8 +105,10 @@ Result<std::size_t> write_snapshot_file(const ModelPages& models, const std::str
     put(record, std::uint32_t(s.minimum_disks));
     put(record, std::uint32_t(s.disks.size()));
     put(record, std::uint32_t(s.annuli.size()));
-    put(record, std::uint32_t(s.log_spectrum.size()));
-    for (float x : s.log_spectrum) put(record, x);
+    for (const std::vector<float>* values : {&s.log_spectrum, &s.rigid, &s.d2}) {
+      put(record, std::uint32_t(values->size()));
+      for (float x : *values) put(record, x);
+    }
     for (const ChartDescriptor& c : s.disks) put_chart(record, c);
     for (const ChartDescriptor& c : s.annuli) put_chart(record, c);
     const auto crc =
@@ -107,7 +132,10 @@ Result<ModelPages> read_snapshot_file(const std::string& path) {
   const auto corrupt = [&](std::size_t at) {
     return make_error("storage_corrupt", path + ": a damaged record at byte " + std::to_string(at));
   };
-  for (std::size_t at = 0; at < all.size();) {
+  if (!has_header(all))
+    return make_error("storage_corrupt", path + ": not a snapshot file of format " +
+                                             std::to_string(kFormat) + " (write it again)");
+  for (std::size_t at = kHeaderBytes; at < all.size();) {
     std::uint32_t length = 0, crc = 0;
     if (all.size() - at < 8) return corrupt(at);
     std::memcpy(&length, all.data() + at, 4);
@@ -118,14 +146,12 @@ Result<ModelPages> read_snapshot_file(const std::string& path) {
       return corrupt(at);
     Reader in(record, length);
     std::string id, label;
-    std::uint32_t minimum = 0, disks = 0, annuli = 0, spectrum = 0;
+    std::uint32_t minimum = 0, disks = 0, annuli = 0, spectrum = 0, rigid = 0, d2 = 0;
     ChartSet s;
     bool whole = in.get_text(id) && in.get_text(label) && in.get(minimum) && in.get(disks) &&
-                 in.get(annuli) && in.get(spectrum) && spectrum <= length / 4;
-    if (whole) {
-      s.log_spectrum.resize(spectrum);
-      for (float& x : s.log_spectrum) whole = whole && in.get(x);
-    }
+                 in.get(annuli) && in.get(spectrum) && in.get_floats(s.log_spectrum, spectrum) &&
+                 in.get(rigid) && in.get_floats(s.rigid, rigid) && in.get(d2) &&
+                 in.get_floats(s.d2, d2);
     whole = whole && in.get_charts(s.disks, disks) && in.get_charts(s.annuli, annuli) &&
             minimum <= disks;
     if (!whole) return corrupt(at);

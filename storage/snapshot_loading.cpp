@@ -9,6 +9,7 @@
 #include "storage/model_check_table.h"
 #include "storage/model_rows.h"
 #include "storage/model_table.h"
+#include "storage/rigid_table.h"
 #include "storage/spectrum_table.h"
 
 namespace reebdex {
@@ -19,12 +20,14 @@ namespace {
 // sets) the other half (docs/storage.md, Start).
 constexpr std::size_t kModelsPerBatch = 2048;
 
-// Each model's key, spectrum and checksum come from one statement over the collection, its
-// charts from one lookup a model: three lookups a model before, the half of a load that reads.
+// Each model's key, spectrum, rigid terms and checksum come from one statement over the
+// collection, its charts from one lookup a model: three lookups a model before, the half of a
+// load that reads.
 constexpr const char* kSelectModels =
-    "SELECT m.id, m.external_id, m.label, s.eigenvalues, k.checksum, p.payload FROM models m "
+    "SELECT m.id, m.external_id, m.label, s.eigenvalues, k.checksum, p.payload, r.version, "
+    "r.panorama, r.d2 FROM models m "
     "LEFT JOIN spectra s ON s.model_id = m.id LEFT JOIN model_checks k ON k.model_id = m.id "
-    "LEFT JOIN payloads p ON p.model_id = m.id "
+    "LEFT JOIN payloads p ON p.model_id = m.id LEFT JOIN rigid_terms r ON r.model_id = m.id "
     "WHERE m.collection_id = ?1 ORDER BY m.external_id";
 
 struct ReadModel {
@@ -46,8 +49,8 @@ std::optional<std::string> damage_of(const CollectionRow& owner, const ModelKey&
   const ModelRows& rows = model.rows;
   if (rows.damage) return rows.damage;
   if (!model.checksum) return "its checksum is missing";
-  if (*model.checksum !=
-      std::int64_t(model_checksum(owner.row, key.id, key.label, rows.charts, rows.spectrum)))
+  if (*model.checksum != std::int64_t(model_checksum(owner.row, key.id, key.label, rows.charts,
+                                                     rows.spectrum, rows.rigid)))
     return "its rows do not match their checksum";
   if (auto why = implausible_values(rows.charts)) return why;
   // Every model of a collection has as many eigenvalues as it keeps (none when it keeps 0): a
@@ -72,8 +75,10 @@ BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const Re
                      std::to_string(kMaxPayloadBytes) + " bytes";
   }
   if (!built.damage)
-    built.set = chart_set_from_stored(model.rows.charts, model.rows.spectrum,
-                                      sample_scale(owner.info.settings.distance.metric));
+    built.set =
+        with_rigid_terms(chart_set_from_stored(model.rows.charts, model.rows.spectrum,
+                                               sample_scale(owner.info.settings.distance.metric)),
+                         model.rows.rigid);
   return built;
 }
 
@@ -98,7 +103,12 @@ Result<std::vector<ReadModel>> read_batch(SqliteStatement& models, ChartReader& 
         m.key.row);
     if (!models.column_is_null(4)) m.checksum = models.column_int64(4);
     if (!models.column_is_null(5)) m.payload = models.column_text(5);
-    Result<ModelRows> rows = read_model_rows(charts, m.key.row, std::move(spectrum));
+    std::optional<RigidTermsColumns> rigid;
+    if (!models.column_is_null(6))
+      rigid =
+          RigidTermsColumns{models.column_int64(6), models.column_blob(7), models.column_blob(8)};
+    Result<ModelRows> rows = read_model_rows(charts, m.key.row, std::move(spectrum),
+                                             decode_rigid_terms(rigid, m.key.row));
     if (!rows) return rows.error();
     m.rows = std::move(*rows);
     out.push_back(std::move(m));

@@ -71,11 +71,12 @@ TEST_F(AliasWrites, ASchemaFourFileGetsTheAliasesTable) {
     auto index = open_index();
     ASSERT_TRUE(index->create_collection("c"));
   }
-  sql_run(path_,
-          "DROP TABLE aliases; DROP TABLE thumbnails; DROP TABLE payloads; "
-          "DROP INDEX models_by_content; ALTER TABLE charts DROP COLUMN lower_node; "
-          "ALTER TABLE charts DROP COLUMN upper_node; DROP INDEX collections_by_uid; "
-          "ALTER TABLE collections DROP COLUMN uid; PRAGMA user_version = 4");
+  sql_run(
+      path_,
+      "DROP TABLE aliases; DROP TABLE thumbnails; DROP TABLE payloads; "
+      "DROP INDEX models_by_content; ALTER TABLE charts DROP COLUMN lower_node; "
+      "ALTER TABLE charts DROP COLUMN upper_node; DROP INDEX collections_by_uid; "
+      "ALTER TABLE collections DROP COLUMN uid; DROP TABLE rigid_terms; PRAGMA user_version = 4");
   {
     auto index = open_index();
     ASSERT_TRUE(index);

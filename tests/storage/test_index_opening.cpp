@@ -273,10 +273,11 @@ TEST_F(IndexOpeningTest, ReadOnlyOpeningNeverCreatesOrConvertsAFile) {
     auto index = open_index();
     ASSERT_TRUE(index->create_collection("c"));
   }
-  sql_run(path_,
-          "DROP TABLE model_checks; DROP TABLE aliases; ALTER TABLE charts DROP COLUMN lower_node; "
-          "ALTER TABLE charts DROP COLUMN upper_node; DROP INDEX collections_by_uid; "
-          "ALTER TABLE collections DROP COLUMN uid; PRAGMA user_version = 3");
+  sql_run(
+      path_,
+      "DROP TABLE model_checks; DROP TABLE aliases; ALTER TABLE charts DROP COLUMN lower_node; "
+      "ALTER TABLE charts DROP COLUMN upper_node; DROP INDEX collections_by_uid; "
+      "ALTER TABLE collections DROP COLUMN uid; DROP TABLE rigid_terms; PRAGMA user_version = 3");
   const std::string before = bytes_of(path_);
   opened = ModelIndex::open(path_, read_only());
   ASSERT_FALSE(opened);

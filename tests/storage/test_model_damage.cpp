@@ -19,6 +19,7 @@
 #include <string>
 
 #include "core/matching/ranking.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "storage/chart_blob.h"
 #include "storage/index_restore.h"
 #include "storage/model_check.h"
@@ -60,7 +61,8 @@ class ModelDamageTest : public ModelIndexTest {
     sql << "UPDATE charts SET area_ratio = " << c.area_ratio << ", samples = X'"
         << hex(encode_chart_samples(c.samples)) << "' WHERE chart_index = " << chart
         << " AND model_id = " << model << "; UPDATE model_checks SET checksum = "
-        << std::int64_t(model_checksum(collection, id, s.label, charts, s.analysis.spectrum))
+        << std::int64_t(model_checksum(collection, id, s.label, charts, s.analysis.spectrum,
+                                       stored_rigid_terms(s.analysis)))
         << " WHERE model_id = " << model;
     sql_run(path_, sql.str());
   }
@@ -171,8 +173,7 @@ TEST_F(ModelDamageTest, ANanSampleWithAMatchingChecksumIsLeftOut) {
   // No answer holds a distance that is not a number.
   for (const Sample& query : samples())
     for (const RankedModel& r :
-         rank_models(chart_set(query.analysis.signature, query.analysis.spectrum),
-                     c->models.chart_sets(), 20))
+         rank_models(analysis_chart_set(query.analysis), c->models.chart_sets(), 20))
       EXPECT_TRUE(std::isfinite(r.distance)) << query.id;
 }
 

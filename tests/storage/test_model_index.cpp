@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pipeline/analysis_chart_set.h"
 #include "storage/model_index.h"
 #include "support/model_index_fixture.h"
 #include "support/raw_sql.h"
@@ -191,8 +192,7 @@ TEST_F(ModelIndexTest, ExistingModelIsKeptUnlessReplaced) {
   const auto c = index->snapshot()->find("c");
   ASSERT_EQ(c->models.size(), 1u);
   EXPECT_EQ(c->models.label(0), "second");
-  EXPECT_TRUE(same_set(c->models.charts(0), chart_set(sample("dog0").analysis.signature,
-                                                      sample("dog0").analysis.spectrum)));
+  EXPECT_TRUE(same_set(c->models.charts(0), analysis_chart_set(sample("dog0").analysis)));
   EXPECT_EQ(index->mesh("c", "m")->bytes, sample("dog0").bytes);
   // The old version is still what `before` shows: readers holding it are unaffected.
   EXPECT_EQ(before->find("c")->models.label(0), "first");
@@ -209,8 +209,7 @@ TEST_F(ModelIndexTest, SnapshotHoldsTheChartSetsOfTheAnalyses) {
   for (std::size_t i = 0; i < c->models.size(); ++i) {
     const Sample& s = sample(c->models.id(i));
     EXPECT_EQ(c->models.label(i), s.label);
-    EXPECT_TRUE(same_set(c->models.charts(i), chart_set(s.analysis.signature, s.analysis.spectrum)))
-        << s.id;
+    EXPECT_TRUE(same_set(c->models.charts(i), analysis_chart_set(s.analysis))) << s.id;
   }
 }
 
@@ -243,8 +242,8 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM models"), std::int64_t(ids.size()) - 1);
   // collections, collection_settings, models, charts, spectra, model_checks, aliases,
-  // thumbnails, payloads: nothing else was made.
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 9);
+  // thumbnails, payloads, rigid_terms: nothing else was made.
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 10);
 }
 
 TEST_F(ModelIndexTest, InvalidNamesAreRefusedEverywhere) {

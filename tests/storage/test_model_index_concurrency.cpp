@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/pipeline/analysis_chart_set.h"
 #include "storage/model_index.h"
 #include "support/model_index_fixture.h"
 #include "support/snapshot_equality.h"
@@ -29,8 +30,7 @@ std::string numbered_id(const char* prefix, int i) {
 TEST_F(ModelIndexTest, ReadersNeverSeeATornSnapshot) {
   const std::size_t n = samples().size();
   std::vector<ChartSet> expected;
-  for (const Sample& s : samples())
-    expected.push_back(chart_set(s.analysis.signature, s.analysis.spectrum));
+  for (const Sample& s : samples()) expected.push_back(analysis_chart_set(s.analysis));
   auto index = open_index();
   ASSERT_TRUE(index->create_collection("busy"));
   ASSERT_TRUE(index->create_collection("quiet"));

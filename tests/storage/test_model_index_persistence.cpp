@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/matching/ranking.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "storage/model_index.h"
 #include "support/model_index_fixture.h"
 #include "support/raw_sql.h"
@@ -198,8 +199,7 @@ TEST_F(ModelIndexTest, CommittedWritesSurviveAProcessThatDies) {
   const auto c = index->snapshot()->find("c");
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->models.size(), 1u);
-  EXPECT_TRUE(same_set(c->models.charts(0), chart_set(sample("cat0").analysis.signature,
-                                                      sample("cat0").analysis.spectrum)));
+  EXPECT_TRUE(same_set(c->models.charts(0), analysis_chart_set(sample("cat0").analysis)));
   EXPECT_EQ(index->mesh("c", "cat0")->bytes, sample("cat0").bytes);
 }
 
@@ -215,10 +215,10 @@ TEST_F(ModelIndexTest, LoadedCollectionRanksLikeTheFreshCharts) {
   ASSERT_EQ(c->models.size(), samples().size());
   std::vector<ChartSet> fresh;
   for (const std::string& id : c->models.ids())
-    fresh.push_back(chart_set(sample(id).analysis.signature, sample(id).analysis.spectrum));
+    fresh.push_back(analysis_chart_set(sample(id).analysis));
   const int k = int(fresh.size());
   for (const Sample& query : samples()) {
-    const ChartSet q = chart_set(query.analysis.signature, query.analysis.spectrum);
+    const ChartSet q = analysis_chart_set(query.analysis);
     const std::vector<RankedModel> loaded = rank_models(q, c->models.chart_sets(), k);
     const std::vector<RankedModel> expected = rank_models(q, fresh, k);
     ASSERT_EQ(loaded.size(), expected.size());

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "core/pipeline/analysis_chart_set.h"
 #include "storage/model_index.h"
 #include "storage/schema_migrations.h"
 #include "support/model_index_fixture.h"
@@ -27,7 +28,7 @@ using namespace testing;
 TEST_F(ModelIndexTest, NewFileGetsTheLatestSchemaVersion) {
   { ASSERT_TRUE(open_index()); }
   EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 9);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 10);
 }
 
 TEST_F(ModelIndexTest, ShortenedChartBlobLeavesItsModelOut) {
@@ -180,9 +181,8 @@ TEST_F(ModelIndexTest, WriteFailingHalfWayIsRolledBackWhole) {
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM charts"), charts_before);
   sql_run(path_, "DROP TRIGGER fail_third_chart");
   auto index = open_index();
-  EXPECT_TRUE(
-      same_set(index->snapshot()->find("c")->models.charts(0),
-               chart_set(sample("cat0").analysis.signature, sample("cat0").analysis.spectrum)));
+  EXPECT_TRUE(same_set(index->snapshot()->find("c")->models.charts(0),
+                       analysis_chart_set(sample("cat0").analysis)));
 }
 
 }  // namespace

@@ -96,9 +96,9 @@ TEST_F(SchemaMigrations, LaterMigrationKeepsEarlierRows) {
   EXPECT_EQ(*note, "none");
 }
 
-// Migration 8 on a file of version 7 (a file of this version with its uids taken out, as version
-// 7 wrote it): each collection gets an identity of 32 hex digits, its own, which the index keeps
-// as it opens; a collection made afterwards gets a new one.
+// Migration 8 on a file of version 7 (a file of this version with its uids and rigid terms taken
+// out, as version 7 wrote it): each collection gets an identity of 32 hex digits, its own, which
+// the index keeps as it opens; a collection made afterwards gets a new one.
 TEST_F(SchemaMigrations, Version7CollectionsGetUidsOfTheirOwn) {
   {
     auto index = ModelIndex::open(path_);
@@ -110,11 +110,12 @@ TEST_F(SchemaMigrations, Version7CollectionsGetUidsOfTheirOwn) {
     SqliteConnection c = connect();
     ASSERT_TRUE(
         c.execute("DROP INDEX collections_by_uid; ALTER TABLE collections DROP COLUMN uid; "
-                  "PRAGMA user_version = 7"));
+                  "DROP TABLE rigid_terms; PRAGMA user_version = 7"));
     Result<int> found = migrate_schema(c, schema_migrations());
     ASSERT_TRUE(found) << found.error().message;
     EXPECT_EQ(*found, 7);
-    EXPECT_EQ(number(c, "PRAGMA user_version"), 8);
+    EXPECT_EQ(number(c, "PRAGMA user_version"), latest_schema_version());
+    EXPECT_TRUE(has_table(c, "rigid_terms"));
     EXPECT_EQ(number(c,
                      "SELECT COUNT(DISTINCT uid) FROM collections WHERE length(uid) = 32 AND "
                      "uid NOT GLOB '*[^0-9a-f]*'"),

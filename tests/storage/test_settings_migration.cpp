@@ -92,6 +92,7 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
   expected.analysis.repair = RepairMode::strict;
   expected.analysis.spectrum.eigenvalues = 0;
   expected.distance.method = RankingMethod::rcu;
+  expected.automatic_rigid_weight = false;  // ranking rcu, as it was made
   EXPECT_EQ(setting_texts(old->settings), setting_texts(expected));
   EXPECT_EQ(old->settings_generation, 1);
   EXPECT_EQ(old->models, 2);
@@ -154,7 +155,8 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
                    "DROP TABLE aliases; DROP TABLE thumbnails; DROP TABLE payloads; "
                    "DROP INDEX models_by_content; ALTER TABLE charts DROP COLUMN lower_node; "
                    "ALTER TABLE charts DROP COLUMN upper_node; DROP INDEX collections_by_uid; "
-                   "ALTER TABLE collections DROP COLUMN uid; PRAGMA user_version = 3"));
+                   "ALTER TABLE collections DROP COLUMN uid; DROP TABLE rigid_terms; PRAGMA "
+                   "user_version = 3"));
   }
   auto index = ModelIndex::open(path_);
   ASSERT_TRUE(index) << index.error().message;

@@ -1,12 +1,14 @@
 // The binary snapshot file (storage/snapshot_file.h), measured against SQLite by bench-open:
-// real chart sets come back bit for bit in the same pages' order, and a flipped byte or a cut
-// file is refused as storage_corrupt instead of read as other charts.
+// real chart sets (with their rigid terms) come back bit for bit in the same pages' order, and a
+// flipped byte or a cut file is refused as storage_corrupt instead of read as other charts, and
+// so is a file of the format before the rigid terms.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/mesh/mesh_writing.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "storage/snapshot_file.h"
 #include "support/http_testing.h"
@@ -27,7 +29,7 @@ ModelPages real_models() {
     for (SampleScale scale : {SampleScale::log, SampleScale::linear}) {
       ids.push_back("m" + std::to_string(n++));
       labels.push_back(n % 2 ? "label é" : "");
-      charts.push_back(chart_set(a->signature, a->spectrum, scale));
+      charts.push_back(analysis_chart_set(*a, scale));
     }
   }
   return ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts));
@@ -44,6 +46,8 @@ TEST(SnapshotFile, ChartSetsComeBackBitForBitAndDamageIsRefused) {
   ASSERT_TRUE(read) << read.error().message;
   ASSERT_EQ(read->size(), models.size());
   for (std::size_t m = 0; m < models.size(); ++m) {
+    EXPECT_EQ(read->charts(m).rigid.size(), panorama_size()) << models.id(m);
+    EXPECT_EQ(read->charts(m).d2.size(), std::size_t(kD2Bins)) << models.id(m);
     EXPECT_EQ(read->id(m), models.id(m));
     EXPECT_EQ(read->label(m), models.label(m));
     EXPECT_TRUE(same_set(read->charts(m), models.charts(m))) << models.id(m);
@@ -57,6 +61,20 @@ TEST(SnapshotFile, ChartSetsComeBackBitForBitAndDamageIsRefused) {
   }
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 7);
   EXPECT_EQ(read_snapshot_file(path).error().code, "storage_corrupt");
+}
+
+// A file of the format before the rigid terms (records only, no header) is refused whole, to be
+// written again, never read as other charts.
+TEST(SnapshotFile, AFileOfTheFormerFormatIsRefused) {
+  TempDir dir;
+  const std::string path = dir.file("snapshot.bin");
+  ASSERT_TRUE(write_snapshot_file(real_models(), path));
+  const std::string records = read_file(path).substr(12);  // the 8-byte mark and the format
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << records;
+  auto read = read_snapshot_file(path);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().code, "storage_corrupt");
+  EXPECT_NE(read.error().message.find("format 2"), std::string::npos) << read.error().message;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-// Bit-for-bit equality of charts, chart sets (with their log spectra; equal floats compare equal,
-// and no spectrum holds a NaN) and whole index snapshots, for tests that compare
-// what an index holds with what was written or freshly computed.
+// Bit-for-bit equality of charts, chart sets (with their log spectra and rigid terms; equal floats
+// compare equal, and no spectrum or rigid term holds a NaN) and whole index snapshots, for tests
+// that compare what an index holds with what was written or freshly computed.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -22,7 +22,8 @@ inline bool same_chart(const ChartDescriptor& a, const ChartDescriptor& b) {
 
 inline bool same_set(const ChartSet& a, const ChartSet& b) {
   if (a.minimum_disks != b.minimum_disks || a.disks.size() != b.disks.size() ||
-      a.annuli.size() != b.annuli.size() || a.log_spectrum != b.log_spectrum)
+      a.annuli.size() != b.annuli.size() || a.log_spectrum != b.log_spectrum ||
+      a.rigid != b.rigid || a.d2 != b.d2)
     return false;
   for (std::size_t i = 0; i < a.disks.size(); ++i)
     if (!same_chart(a.disks[i], b.disks[i])) return false;
