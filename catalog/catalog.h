@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "catalog/search_scope.h"
+#include "catalog/term_weights.h"
 #include "catalog/write_gate.h"
 #include "core/base/result.h"
 #include "core/matching/ranking.h"
@@ -44,6 +45,7 @@ struct CollectionView {
   // Stored models left out of ranking because their rows are damaged (docs/storage.md, Damage).
   std::int64_t damaged = 0;
   std::vector<DamagedModel> damaged_models;  // the named ones (a lost row has no name)
+  TermWeights weights;                       // what its searches rank with now
 };
 
 struct ModelUpload {
@@ -85,6 +87,7 @@ struct SearchAnswer {
   ChartSet query;
   std::vector<RankedModel> ranked;
   std::shared_ptr<const CollectionSnapshot> collection;  // what `ranked` indexes into
+  TermWeights weights;                                   // what it was ranked with
   double analysis_ms = 0, ranking_ms = 0;
 };
 
@@ -92,6 +95,7 @@ struct SimilarAnswer {
   std::shared_ptr<const CollectionSnapshot> collection;
   int query = 0;  // the stored model's position in `collection`
   std::vector<RankedModel> ranked;
+  TermWeights weights;  // what it was ranked with
   double ranking_ms = 0;
 };
 
@@ -187,6 +191,9 @@ class Catalog {
   Result<bool> write_copy(const std::string& path);
 
  private:
+  // The distance options `c` ranks with: its settings', with the rigid weight chosen for it under
+  // ranking auto (catalog/term_weights.h).
+  ModelDistanceOptions ranking_distance(const CollectionSnapshot& c, TermWeights& weights);
   // The collection as published now, or "collection_not_found".
   Result<std::shared_ptr<const CollectionSnapshot>> published(const std::string& name) const;
   Result<MeshAnalysis> analyse(std::string_view bytes, MeshFormat format,
@@ -197,6 +204,7 @@ class Catalog {
   WriteGate write_gate_;  // closed by a reindex for its last catch-up
   std::mutex reindexing_mutex_;
   std::set<std::string> reindexing_;  // collections being reindexed
+  TermWeightCache term_weights_;      // ranking auto's measured weights, by collection
 };
 
 // The id of an upload given none: its file name's stem if that can name a model, else the

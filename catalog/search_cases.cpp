@@ -3,8 +3,8 @@
 #include <chrono>
 
 #include "catalog/catalog.h"
-#include "core/pipeline/analysis_chart_set.h"
 #include "core/matching/part_matcher.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "storage/not_found_errors.h"
 
 namespace reebdex {
@@ -18,12 +18,13 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 // The scope's page of the ranking of `query` against the models it admits; `skip` (a stored
 // model's own position) is left out of the answer.
 std::vector<RankedModel> ranked_page(const ChartSet& query, const CollectionSnapshot& c,
-                                     const SearchScope& scope, int threads, int skip = -1) {
+                                     const ModelDistanceOptions& distance, const SearchScope& scope,
+                                     int threads, int skip = -1) {
   const std::vector<std::uint8_t> admitted = admitted_models(c.models, scope);
   const int wanted = scope.offset + scope.k + (skip >= 0 ? 1 : 0);
   std::vector<RankedModel> ranked =
-      rank_models(query, c.models.chart_sets(), wanted,
-                  mode_distance(scope.mode, c.settings.distance), threads, nullptr, admitted);
+      rank_models(query, c.models.chart_sets(), wanted, mode_distance(scope.mode, distance),
+                  threads, nullptr, admitted);
   std::erase_if(ranked, [&](const RankedModel& r) { return r.index == skip; });
   ranked.erase(ranked.begin(), ranked.begin() + std::min<std::ptrdiff_t>(
                                                     scope.offset, std::ptrdiff_t(ranked.size())));
@@ -32,6 +33,13 @@ std::vector<RankedModel> ranked_page(const ChartSet& query, const CollectionSnap
 }
 
 }  // namespace
+
+ModelDistanceOptions Catalog::ranking_distance(const CollectionSnapshot& c, TermWeights& weights) {
+  weights = term_weights_.weights(c, options.ranking_threads);
+  ModelDistanceOptions distance = c.settings.distance;
+  distance.rigid_weight = weights.rigid_weight;
+  return distance;
+}
 
 Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view bytes,
                                      MeshFormat format, const SearchScope& scope) {
@@ -58,8 +66,11 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
   answer.collection = same ? *now : *before;
   if (scope.mode == MatchMode::partial)
     if (auto refused = part_query_error(answer.query)) return *refused;
+  // The weights' measure (under ranking auto, now and then) is part of the ranking's time.
   const auto ranking_start = std::chrono::steady_clock::now();
-  answer.ranked = ranked_page(answer.query, *answer.collection, scope, options.ranking_threads);
+  const ModelDistanceOptions distance = ranking_distance(*answer.collection, answer.weights);
+  answer.ranked =
+      ranked_page(answer.query, *answer.collection, distance, scope, options.ranking_threads);
   answer.ranking_ms = ms_since(ranking_start);
   return answer;
 }
@@ -78,8 +89,9 @@ Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::strin
   if (scope.mode == MatchMode::partial)
     if (auto refused = part_query_error(c.models.charts(*at))) return *refused;
   const auto start = std::chrono::steady_clock::now();
+  const ModelDistanceOptions distance = ranking_distance(c, answer.weights);
   answer.ranked =
-      ranked_page(c.models.charts(*at), c, scope, options.ranking_threads, answer.query);
+      ranked_page(c.models.charts(*at), c, distance, scope, options.ranking_threads, answer.query);
   answer.ranking_ms = ms_since(start);
   return answer;
 }

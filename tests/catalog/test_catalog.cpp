@@ -101,9 +101,11 @@ TEST_F(CatalogTest, ModelsAndQueriesAreAnalysedWithTheCollectionsSettings) {
   const auto& c = *coarse_similar->collection;
   const std::size_t horse = std::size_t(coarse_similar->query);
   const std::size_t other = std::size_t(coarse_similar->ranked[0].index);
-  EXPECT_EQ(
-      coarse_similar->ranked[0].distance,
-      model_distance(c.models.charts(horse), c.models.charts(other), coarse.distance).distance);
+  // With the rigid weight ranking auto chose for the collection (catalog/term_weights.h).
+  ModelDistanceOptions ranked_with = coarse.distance;
+  ranked_with.rigid_weight = coarse_similar->weights.rigid_weight;
+  EXPECT_EQ(coarse_similar->ranked[0].distance,
+            model_distance(c.models.charts(horse), c.models.charts(other), ranked_with).distance);
   const auto stored = [&](std::size_t at, SampleScale scale) {
     return chart_set_from_stored(catalog_->model("coarse", c.models.id(at))->charts, {}, scale);
   };
