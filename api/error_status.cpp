@@ -82,6 +82,9 @@ constexpr CodeStatus kTable[] = {
     // The Laplace-Beltrami spectrum of a well-formed mesh could not be computed (the solver did
     // not converge, too few vertices for the eigenvalues asked): the mesh's, not the server's.
     {"spectrum_failed", 422},
+    // The panoramic views of a well-formed mesh could not be made (no pose to align it by, or
+    // the ray caster could not start on it): the mesh's, as the spectrum's failure is.
+    {"rigid_descriptor_failed", 422},
     {"reeb_graph_inconsistent", 422},
     {"reeb_loops_mismatch", 422},
     {"reeb_chart_topology", 422},

@@ -5,6 +5,7 @@
 
 #include "api/settings_json.h"
 #include "api/signature_json.h"
+#include "core/matching/rigid_distance.h"
 #include "core/matching/spectral_distance.h"
 
 namespace reebdex {
@@ -85,8 +86,10 @@ nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
       matches.push_back({{"query_chart", m.query_chart},
                          {"model_chart", m.model_chart},
                          {"distance", m.distance}});
-    // The parts of the distance; no spectral part for a model analysed without a spectrum.
+    // The parts of the distance; no spectral (rigid) part for a model analysed without a
+    // spectrum (stored before the rigid term).
     const bool has_spectrum = r.spectral != kNoSpectralDistance;
+    const bool has_rigid = r.rigid != kNoRigidDistance;
     results.push_back(
         {{"id", collection.models.id(std::size_t(r.index))},
          {"label", collection.models.label(std::size_t(r.index))},
@@ -94,9 +97,23 @@ nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
          {"distance", r.distance},
          {"rcu", r.rcu},
          {"spectral", has_spectrum ? nlohmann::json(r.spectral) : nlohmann::json()},
+         {"rigid", has_rigid ? nlohmann::json(r.rigid) : nlohmann::json()},
          {"matches", matches}});
   }
   return results;
+}
+
+nlohmann::json term_weights_to_json(const TermWeights& weights) {
+  nlohmann::json agreement;  // null: the weights are the collection's settings
+  if (weights.agreement)
+    agreement = {{"intrinsic", weights.agreement->intrinsic},
+                 {"extrinsic", weights.agreement->extrinsic},
+                 {"models", weights.agreement->models}};
+  return {{"rigid_weight", weights.rigid_weight},
+          {"spectral_weight", weights.spectral_weight},
+          {"agreement", agreement},
+          {"measured_at_models",
+           weights.agreement ? nlohmann::json(weights.measured_at_models) : nlohmann::json()}};
 }
 
 }  // namespace reebdex

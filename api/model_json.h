@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 
+#include "catalog/term_weights.h"
 #include "core/matching/chart_set.h"
 #include "core/matching/ranking.h"
 #include "core/pipeline/mesh_analysis.h"
@@ -25,9 +26,13 @@ nlohmann::json stored_charts_to_json(const std::vector<StoredChart>& charts, boo
 // What a search says of its query mesh: {"vertices", "faces", "genus", "surface_area", "charts",
 // "disks", "annuli", "repairs"}.
 nlohmann::json query_to_json(const MeshAnalysis& analysis, const ChartSet& charts);
-// {"results": [{"id", "label", "distance", "matches": [{"query_chart", "model_chart",
-//  "distance"}]}]}'s array.
+// {"results": [{"id", "label", "distance", "rcu", "spectral", "rigid", "matches":
+//  [{"query_chart", "model_chart", "distance"}]}]}'s array (spectral, rigid: null for a model
+//  without that term).
 nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
                               const CollectionSnapshot& collection);
+// {"rigid_weight", "spectral_weight", "agreement": {"intrinsic", "extrinsic", "models"} or null,
+//  "measured_at_models": n or null}: what a collection ranks with (null: not ranking auto).
+nlohmann::json term_weights_to_json(const TermWeights& weights);
 
 }  // namespace reebdex

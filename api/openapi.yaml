@@ -207,6 +207,11 @@ paths:
                           properties:
                             id: {type: string}
                             reason: {type: string}
+                      ranking:
+                        type: string
+                        enum: [rcu, spectral, rigid, fused, auto]
+                        description: the collection's `ranking` setting
+                      term_weights: {$ref: "#/components/schemas/TermWeights"}
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
@@ -470,6 +475,7 @@ paths:
                   results:
                     type: array
                     items: {$ref: "#/components/schemas/RankedModel"}
+                  weights: {$ref: "#/components/schemas/TermWeights"}
                   query:
                     type: object
                     properties:
@@ -578,6 +584,7 @@ paths:
                   results:
                     type: array
                     items: {$ref: "#/components/schemas/RankedModel"}
+                  weights: {$ref: "#/components/schemas/TermWeights"}
                   query:
                     type: object
                     properties:
@@ -980,6 +987,7 @@ components:
         limit),
         mesh_too_coarse, part_too_complex (mode=partial with a query of more than 64 Reeb charts),
         spectrum_failed (the Laplace-Beltrami spectrum could not be computed),
+        rigid_descriptor_failed (the panoramic views could not be made: no area or pose),
         reeb_graph_inconsistent, reeb_loops_mismatch,
         reeb_chart_topology, reindex_failed, geometry_too_large (?geometry=1 on a mesh of more than 1,000,000
         triangles); 500 internal_error, reader_missing (the reader of the asset formats, reebdex-reader,
@@ -1068,8 +1076,21 @@ components:
         attribute_weight: {type: number, minimum: 0, default: 0}
         normalise: {type: boolean, default: false}
         split_disks: {type: boolean, default: false}
-        ranking: {type: string, enum: [rcu, spectral, fused], default: fused}
+        ranking:
+          type: string
+          enum: [rcu, spectral, rigid, fused, auto]
+          default: auto
+          description: |
+            rcu (Reeb charts), spectral (Laplace-Beltrami spectrum), rigid (panoramic views),
+            fused (the three, with rigid_weight as set) or auto (fused, rigid_weight chosen from
+            the collection's own term agreement: TermWeights)
         spectral_weight: {type: number, minimum: 0, maximum: 1, default: 0.95}
+        rigid_weight:
+          type: number
+          minimum: 0
+          maximum: 1
+          default: 0
+          description: r of the fused distance under ranking fused (unused under auto)
         signature_version: {type: integer}
     ModelSummary:
       type: object
@@ -1145,8 +1166,14 @@ components:
           type: number
           nullable: true
           description: |
-            the distance between the log Laplace-Beltrami spectra (the other part); null for a
-            model of a collection made without spectra (`eigenvalues` 0)
+            the distance between the log Laplace-Beltrami spectra (a part); null for a model of a
+            collection made without spectra (`eigenvalues` 0)
+        rigid:
+          type: number
+          nullable: true
+          description: |
+            the distance between the panoramic views (the rigid part); null for a model stored
+            before the rigid term (schema 9), until a reindex
         matches:
           type: array
           description: |
@@ -1158,6 +1185,27 @@ components:
               query_chart: {type: integer}
               model_chart: {type: integer}
               distance: {type: number}
+    TermWeights:
+      type: object
+      description: |
+        The weights a collection ranks with (docs/api.md, Ranking weights): its settings' own, or
+        under ranking auto the rigid weight chosen from its term agreement, measured on a sample
+        of at most 256 of its models and kept until its model count moves by 10 % or a reindex.
+      properties:
+        rigid_weight: {type: number}
+        spectral_weight: {type: number}
+        agreement:
+          type: object
+          nullable: true
+          description: under ranking auto, the agreement measured; null otherwise
+          properties:
+            intrinsic: {type: number, description: "charts and spectrum: shared share of 5 nearest"}
+            extrinsic: {type: number, description: "panoramic views and D2: the same"}
+            models: {type: integer, description: the sampled models that have every term}
+        measured_at_models:
+          type: integer
+          nullable: true
+          description: the collection's model count when the agreement was measured
     Geometry:
       type: object
       description: |
@@ -1195,4 +1243,16 @@ components:
           description: |
             the smallest non-zero Laplace-Beltrami eigenvalues of the analysed mesh scaled to unit
             area, ascending (as many as the collection's eigenvalues setting; none for 0)
-        timings_ms: {type: object, additionalProperties: {type: number}}
+        rigid:
+          type: object
+          nullable: true
+          description: the rigid terms, raw like the spectrum (what the index stores)
+          properties:
+            version: {type: integer, description: the descriptor's version}
+            size: {type: integer, description: the panorama's values (486)}
+            panorama: {type: array, items: {type: number}}
+            d2: {type: array, items: {type: number}, minItems: 64, maxItems: 64}
+        timings_ms:
+          type: object
+          description: the stages' milliseconds; `rigid` is the panoramic views and D2
+          additionalProperties: {type: number}

@@ -31,6 +31,15 @@ nlohmann::json chart_json(const ReebChart& c) {
           {"signature", c.signature}};
 }
 
+// The rigid terms as the index stores them, raw like the spectrum; null when there are none.
+nlohmann::json rigid_terms_json(const MeshAnalysis& analysis) {
+  if (analysis.rigid.empty()) return nullptr;
+  return {{"version", kPanoramaVersion},
+          {"size", analysis.rigid.size()},
+          {"panorama", analysis.rigid},
+          {"d2", analysis.d2}};
+}
+
 }  // namespace
 
 nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
@@ -52,6 +61,7 @@ nlohmann::json analysis_to_json(const MeshAnalysis& analysis) {
           {"reeb_graph", graph_json(s.reeb_graph)},
           {"charts", charts},
           {"spectrum", analysis.spectrum},
+          {"rigid", rigid_terms_json(analysis)},
           {"timings_ms", timings_to_json(analysis)}};
 }
 
@@ -80,6 +90,7 @@ nlohmann::json timings_to_json(const MeshAnalysis& a) {
           {"charts", t.charts},
           {"signatures", t.signatures},
           {"spectrum", a.spectrum_ms},
+          {"rigid", a.rigid_ms},
           {"total", a.total_ms()}};
 }
 

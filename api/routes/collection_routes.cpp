@@ -46,6 +46,8 @@ Result<Reply> get_collection(Call& call) {
   for (const DamagedModel& d : view->damaged_models)
     if (damaged.size() < kDamagedListed) damaged.push_back({{"id", d.id}, {"reason", d.reason}});
   out["damaged"] = std::move(damaged);
+  out["ranking"] = setting_text(view->info.settings, "ranking");
+  out["term_weights"] = term_weights_to_json(view->weights);
   return ok(out);
 }
 

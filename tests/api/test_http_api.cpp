@@ -62,14 +62,24 @@ TEST_F(HttpApi, IndexSearchSimilarListAndDelete) {
     const json j = body_json(r);
     ASSERT_EQ(j["results"].size(), 5u);
     EXPECT_EQ(j["results"][0]["label"], label) << query << ": " << j["results"].dump();
+    // The default ranking, auto, says what it ranked with: the rigid weight the collection's
+    // term agreement chose, measured on its 12 models (docs/api.md, Ranking terms and weights).
+    const json& weights = j["weights"];
+    EXPECT_EQ(weights["spectral_weight"], 0.95);
+    EXPECT_EQ(weights["measured_at_models"], 12);
+    EXPECT_EQ(weights["agreement"]["models"], 12);
+    const double rw = weights["rigid_weight"];
+    EXPECT_GT(rw, 0);
+    EXPECT_LT(rw, 1);
     double previous = -1;
     for (const auto& result : j["results"]) {
-      for (const char* key : {"id", "label", "distance", "rcu", "spectral", "matches"})
+      for (const char* key : {"id", "label", "distance", "rcu", "spectral", "rigid", "matches"})
         EXPECT_TRUE(result.contains(key)) << key;
-      // The default ranking fuses its two parts, both given (docs/matching.md, Spectral term).
-      const double rcu = result["rcu"], spectral = result["spectral"];
-      EXPECT_NEAR(result["distance"].get<double>(), std::pow(rcu, 0.05) * std::pow(spectral, 0.95),
-                  1e-9);
+      // It fuses its three parts, all given (docs/matching.md).
+      const double rcu = result["rcu"], spectral = result["spectral"], rigid = result["rigid"];
+      const double intrinsic = std::pow(rcu, 0.05) * std::pow(spectral, 0.95);
+      EXPECT_NEAR(result["distance"].get<double>(),
+                  std::pow(intrinsic, 1 - rw) * std::pow(rigid, rw), 1e-9);
       EXPECT_GE(result["distance"].get<double>(), previous);
       previous = result["distance"];
       ASSERT_FALSE(result["matches"].empty());
@@ -94,6 +104,12 @@ TEST_F(HttpApi, IndexSearchSimilarListAndDelete) {
     EXPECT_GT(spectrum.front(), 0);
     EXPECT_TRUE(std::is_sorted(spectrum.begin(), spectrum.end()));
     EXPECT_GT(j["timings_ms"]["spectrum"].get<double>(), 0);
+    // And its rigid terms, raw like the spectrum: 486 panorama values and 64 D2 bins.
+    EXPECT_EQ(j["rigid"]["version"], 1);
+    EXPECT_EQ(j["rigid"]["size"], 486);
+    EXPECT_EQ(j["rigid"]["panorama"].size(), 486u);
+    EXPECT_EQ(j["rigid"]["d2"].size(), 64u);
+    EXPECT_GT(j["timings_ms"]["rigid"].get<double>(), 0);
   }
 
   // Multipart upload of a query, the format from the part's file name.
@@ -114,6 +130,24 @@ TEST_F(HttpApi, IndexSearchSimilarListAndDelete) {
   for (const auto& r : s["results"]) EXPECT_NE(r["id"], "horse0");
   EXPECT_EQ(s["results"][0]["label"], "horse");
   EXPECT_EQ(s["query"]["id"], "horse0");
+  EXPECT_EQ(s["weights"]["measured_at_models"], 12);
+  for (const auto& r : s["results"]) EXPECT_GE(r["rigid"].get<double>(), 0);
+
+  // The collection says how it ranks, with the weights its searches use now.
+  {
+    auto got = c->Get("/v1/collections/tosca", bearer(kSearchKey));
+    ASSERT_TRUE(got);
+    ASSERT_EQ(got->status, 200) << got->body;
+    const json g = body_json(got);
+    EXPECT_EQ(g["ranking"], "auto");
+    EXPECT_EQ(g["settings"]["ranking"], "auto");
+    EXPECT_EQ(g["term_weights"]["rigid_weight"], s["weights"]["rigid_weight"]);
+    EXPECT_EQ(g["term_weights"]["measured_at_models"], 12);
+    for (const char* key : {"intrinsic", "extrinsic"}) {
+      EXPECT_GE(g["term_weights"]["agreement"][key].get<double>(), 0) << key;
+      EXPECT_LE(g["term_weights"]["agreement"][key].get<double>(), 1) << key;
+    }
+  }
 
   // Paging: three pages of 5, 5 and 2 cover the 12 models exactly once.
   std::set<std::string> seen;
