@@ -9,6 +9,7 @@
 #include "api/json_text.h"
 #include "api/model_json.h"
 #include "catalog/catalog.h"
+#include "core/matching/rigid_distance.h"
 #include "core/matching/spectral_distance.h"
 #include "server/command_app.h"
 #include "server/commands.h"
@@ -78,6 +79,25 @@ std::optional<int> parse_search_arguments(int argc, char** argv, SearchArguments
   return app.parse_line(argc, argv);
 }
 
+// A part of a distance to 5 decimals, or "-" when the model has none (`none`).
+std::string distance_part(double part, double none) {
+  if (part == none) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.5f", part);
+  return text;
+}
+
+// What the table was ranked with: under ranking auto, the agreement that chose the rigid weight.
+void print_weights(const std::string& ranking, const TermWeights& w) {
+  std::printf("\nranking %s: rigid_weight %.4f, spectral_weight %.4f", ranking.c_str(),
+              w.rigid_weight, w.spectral_weight);
+  if (w.agreement)
+    std::printf(" (agreement intrinsic %.4f, extrinsic %.4f over %zu models; measured at %zu)",
+                w.agreement->intrinsic, w.agreement->extrinsic, w.agreement->models,
+                w.measured_at_models);
+  std::printf("\n");
+}
+
 int run_search(const SearchArguments& args) {
   auto index = open_index(args.db, "search");
   if (!index) return fail(index.error());
@@ -91,22 +111,25 @@ int run_search(const SearchArguments& args) {
   if (!answer) return fail(answer.error());
   const CollectionSnapshot& collection = *answer->collection;
   if (args.json) {
-    std::cout << json_text(
-                     {{"mode", args.mode}, {"results", ranked_to_json(answer->ranked, collection)}})
+    std::cout << json_text({{"mode", args.mode},
+                            {"results", ranked_to_json(answer->ranked, collection)},
+                            {"weights", term_weights_to_json(answer->weights)}})
               << '\n';
     return 0;
   }
-  // The distance as the collection ranks, then its two parts (no spectral part without spectra).
-  std::printf("| rank | id | label | distance | rcu | spectral |\n|---:|---|---|---:|---:|---:|\n");
+  // The distance as the collection ranks, then its three parts ("-": a model without that term).
+  std::printf(
+      "| rank | id | label | distance | rcu | spectral | rigid |\n"
+      "|---:|---|---|---:|---:|---:|---:|\n");
   for (std::size_t i = 0; i < answer->ranked.size(); ++i) {
     const RankedModel& r = answer->ranked[i];
     const std::size_t at = std::size_t(r.index);
-    char spectral[32] = "-";
-    if (r.spectral != kNoSpectralDistance)
-      std::snprintf(spectral, sizeof spectral, "%.5f", r.spectral);
-    std::printf("| %zu | %s | %s | %.5f | %.5f | %s |\n", i + 1, collection.models.id(at).c_str(),
-                collection.models.label(at).c_str(), r.distance, r.rcu, spectral);
+    std::printf("| %zu | %s | %s | %.5f | %.5f | %s | %s |\n", i + 1,
+                collection.models.id(at).c_str(), collection.models.label(at).c_str(), r.distance,
+                r.rcu, distance_part(r.spectral, kNoSpectralDistance).c_str(),
+                distance_part(r.rigid, kNoRigidDistance).c_str());
   }
+  print_weights(setting_text(collection.settings, "ranking"), answer->weights);
   return 0;
 }
 
@@ -135,7 +158,8 @@ struct CollectionsArguments {
 };
 
 std::optional<int> parse_collections_arguments(int argc, char** argv, CollectionsArguments& args) {
-  CommandApp app("collections", "The collections of an index, with their model counts.");
+  CommandApp app("collections",
+                 "The collections of an index, with their model counts and rankings.");
   add_db_flag(app, args.db);
   add_delete_flag(app, args.remove, "collection");
   return app.parse_line(argc, argv);
@@ -149,8 +173,9 @@ int run_collections(const CollectionsArguments& args) {
   auto list = Catalog(**index, {}, analyse_at_once).collections();
   if (!list) return fail(list.error());
   for (const CollectionInfo& c : *list)
-    std::printf("%s\t%lld models\tcreated %s\n", c.name.c_str(), static_cast<long long>(c.models),
-                c.created_at.c_str());
+    std::printf("%s\t%lld models\tcreated %s\tranking %s\n", c.name.c_str(),
+                static_cast<long long>(c.models), c.created_at.c_str(),
+                setting_text(c.settings, "ranking").c_str());
   return 0;
 }
 

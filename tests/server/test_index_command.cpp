@@ -74,14 +74,36 @@ TEST_F(IndexCommand, HeldBackPosesFindTheirClassFirst) {
     ASSERT_EQ(j["results"].size(), 3u);
     EXPECT_EQ(j["results"][0]["label"], class_of(query)) << query;
     EXPECT_FALSE(j["results"][0]["matches"].empty());
+    EXPECT_GT(j["results"][0]["rigid"].get<double>(), 0) << query;
+    EXPECT_GT(j["weights"]["rigid_weight"].get<double>(), 0) << query;
+    EXPECT_FALSE(j["weights"]["agreement"].is_null()) << query;
   }
-  // The table gives the distance and its two parts, the spectral one a number.
+  // The table gives the distance and its three parts, the spectral and rigid ones numbers, and
+  // what it was ranked with (the default ranking, auto, with the agreement that chose it).
   const auto table =
       run_reebdex("search --db " + db_ + " --collection tosca -k 1 " + kMeshes + "/cat3.off");
   ASSERT_EQ(table.exit_code, 0);
-  EXPECT_NE(table.out.find("| rank | id | label | distance | rcu | spectral |"), std::string::npos)
+  EXPECT_NE(table.out.find("| rank | id | label | distance | rcu | spectral | rigid |"),
+            std::string::npos)
       << table.out;
   EXPECT_EQ(table.out.find(" - |"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("ranking auto: rigid_weight "), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("(agreement intrinsic "), std::string::npos) << table.out;
+}
+
+// Issue 29: a collection made with ranking fused and its own rigid weight ranks with that weight
+// (no agreement measured), and the listing says how each collection ranks.
+TEST_F(IndexCommand, FusedWithARigidWeightOfItsOwn) {
+  ASSERT_EQ(run_reebdex(index_args() + " --ranking fused --rigid-weight 0.3").exit_code, 0);
+  const auto r = run_reebdex("search --db " + db_ + " --collection tosca -k 2 --json " + kMeshes +
+                             "/cat3.off");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["weights"]["rigid_weight"], 0.3);
+  EXPECT_TRUE(j["weights"]["agreement"].is_null());
+  const auto collections = run_reebdex("collections --db " + db_);
+  EXPECT_NE(collections.out.find("tosca\t9 models"), std::string::npos) << collections.out;
+  EXPECT_NE(collections.out.find("\tranking fused\n"), std::string::npos) << collections.out;
 }
 
 // A stored label that is not UTF-8 (new labels must be UTF-8, but an index written before that
