@@ -7,6 +7,7 @@
 #include "api/signature_json.h"
 #include "core/matching/rigid_distance.h"
 #include "core/matching/spectral_distance.h"
+#include "core/matching/term_agreement.h"
 
 namespace reebdex {
 
@@ -108,7 +109,9 @@ nlohmann::json term_weights_to_json(const TermWeights& weights) {
   if (weights.agreement)
     agreement = {{"intrinsic", weights.agreement->intrinsic},
                  {"extrinsic", weights.agreement->extrinsic},
-                 {"models", weights.agreement->models}};
+                 {"models", weights.agreement->models},
+                 // Below it, the agreement is not measured and counts as even.
+                 {"minimum", kAgreementMinimum}};
   return {{"rigid_weight", weights.rigid_weight},
           {"spectral_weight", weights.spectral_weight},
           {"agreement", agreement},

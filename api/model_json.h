@@ -31,7 +31,8 @@ nlohmann::json query_to_json(const MeshAnalysis& analysis, const ChartSet& chart
 //  without that term).
 nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
                               const CollectionSnapshot& collection);
-// {"rigid_weight", "spectral_weight", "agreement": {"intrinsic", "extrinsic", "models"} or null,
+// {"rigid_weight", "spectral_weight", "agreement": {"intrinsic", "extrinsic", "models",
+//  "minimum"} or null,
 //  "measured_at_models": n or null}: what a collection ranks with (null: not ranking auto).
 nlohmann::json term_weights_to_json(const TermWeights& weights);
 

@@ -1202,6 +1202,11 @@ components:
             intrinsic: {type: number, description: "charts and spectrum: shared share of 5 nearest"}
             extrinsic: {type: number, description: "panoramic views and D2: the same"}
             models: {type: integer, description: the sampled models that have every term}
+            minimum:
+              type: integer
+              description: |
+                the fewest models measured (20); with fewer the agreement is not measured (0 and
+                0) and counts as even: rigid_weight 0.45
         measured_at_models:
           type: integer
           nullable: true

@@ -68,9 +68,10 @@ TEST_F(HttpApi, IndexSearchSimilarListAndDelete) {
     EXPECT_EQ(weights["spectral_weight"], 0.95);
     EXPECT_EQ(weights["measured_at_models"], 12);
     EXPECT_EQ(weights["agreement"]["models"], 12);
+    // Fewer than the agreement's minimum: not measured, counted as even (half of 0.9).
+    EXPECT_EQ(weights["agreement"]["minimum"], 20);
     const double rw = weights["rigid_weight"];
-    EXPECT_GT(rw, 0);
-    EXPECT_LT(rw, 1);
+    EXPECT_EQ(rw, 0.45);
     double previous = -1;
     for (const auto& result : j["results"]) {
       for (const char* key : {"id", "label", "distance", "rcu", "spectral", "rigid", "matches"})

@@ -5,8 +5,9 @@
 export const MAIN_SETTINGS = [
   { name: "persistence", kind: "number", shown: 0.07, step: 0.01, hint: "Reeb graph branches below this fraction of max f are cancelled" },
   { name: "feature_radius", kind: "number", shown: 0.1, step: 0.01, hint: "feature point neighbourhood, fraction of the geodesic diameter" },
-  { name: "ranking", kind: "choice", shown: "fused", choices: ["fused", "rcu", "spectral"], hint: "what ranks: the charts, the spectrum, or both" },
+  { name: "ranking", kind: "choice", shown: "auto", choices: ["auto", "fused", "rcu", "spectral", "rigid"], hint: "what ranks: the charts, the spectrum, the rigid shape (panoramic views), the three fused with rigid_weight, or fused with a rigid weight chosen for the collection (auto)" },
   { name: "spectral_weight", kind: "number", shown: 0.95, step: 0.05, hint: "w of the fused distance rcu^(1−w) · spectral^w" },
+  { name: "rigid_weight", kind: "number", shown: 0, step: 0.05, hint: "r of the fused distance intrinsic^(1−r) · rigid^r under ranking fused (auto chooses it)" },
   { name: "eigenvalues", kind: "integer", shown: 20, step: 1, hint: "Laplace–Beltrami eigenvalues kept (0: none)" },
   { name: "chart_metric", kind: "choice", shown: "log", choices: ["log", "l1", "attributes"], hint: "the distance between two charts" },
   { name: "repair", kind: "choice", shown: "auto", choices: ["auto", "strict", "wrap"], hint: "what to do with meshes cleaning cannot mend" },

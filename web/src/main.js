@@ -63,7 +63,7 @@ async function compare(result) {
   try {
     if (!search.query) throw new Error("the query was too large to send back for drawing");
     const model = await cache.charts(search.collection, result.id);
-    if (isShown(visit) && searchPanel.last === search) matchView.show(search.query, model, result, search.mode);
+    if (isShown(visit) && searchPanel.last === search) matchView.show(search.query, model, result, search.mode, search.weights);
   } catch (error) {
     if (isShown(visit) && searchPanel.last === search) matchView.failed(error);
   }

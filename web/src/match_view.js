@@ -2,12 +2,14 @@
 // on both, unmatched charts grey, and a legend of the matched pairs with their distances. After a
 // partial search (the query is a part of a shape) it shows where the part sits in the model: the
 // matched region (every model chart of a match) in one colour, the rest of the model grey, and
-// the part's matched charts in that colour too.
+// the part's matched charts in that colour too. Beside the charts, the parts of the distance
+// (charts, spectrum, rigid shape) and the weights the search fused them with.
 import { chartMesh } from "./chart_mesh.js";
 import { cssColour, MATCHED_REGION, pairColour, UNMATCHED } from "./chart_colours.js";
 import { matchColours, regionColours } from "./match_colours.js";
 import { blankCanvas, MeshView } from "./mesh_view.js";
 import { clearError, showError } from "./error_line.js";
+import { distanceParts, weightsText } from "./distance_parts.js";
 
 const HINTS = {
   global: "Matched charts have the same colour on both sides; unmatched charts are grey. Drag to turn.",
@@ -32,6 +34,7 @@ export class MatchView {
     clearError(this.section.querySelector("#match-error"));
     this.section.querySelector("#match-title").textContent = `${result.id} (loading its charts…)`;
     this.section.querySelector("#match-legend").replaceChildren();
+    this.section.querySelector("#match-terms").replaceChildren();
   }
 
   failed(error) {
@@ -56,8 +59,8 @@ export class MatchView {
     }
   }
 
-  // mode: the search's, "global" or "partial".
-  show(queryGeometry, model, result, mode = "global") {
+  // mode: the search's, "global" or "partial"; weights: the answer's (what it ranked with).
+  show(queryGeometry, model, result, mode = "global", weights = null) {
     this.#dispose();
     const partial = mode === "partial";
     const colours = partial ? regionColours(result.matches) : matchColours(result.matches);
@@ -85,6 +88,7 @@ export class MatchView {
         `query ${m.query_chart} ↔ ${m.model_chart} ${type}, ${m.distance.toFixed(4)}`);
       return item;
     });
+    $("#match-terms").replaceChildren(...termItems(result, weights));
     $("#match-legend").replaceChildren(...(partial ? [regionItem(result.matches)] : []), ...pairs);
     this.section.dataset.state = "ready";
   }
@@ -98,6 +102,25 @@ function describeColours(canvas, geometry, colourOf) {
   canvas.dataset.matchedCharts = matched.join(" ");
   canvas.dataset.greyCharts = charts.filter((c) => colourOf(c).equals(UNMATCHED)).join(" ");
   canvas.dataset.colours = [...new Set(matched.map((c) => cssColour(colourOf(c))))].join(" ");
+}
+
+// One line a part of the distance ("rigid 0.0123"), then the weights they were fused with.
+function termItems(result, weights) {
+  const items = distanceParts(result).map((p) => {
+    const item = document.createElement("li");
+    item.className = "term";
+    item.dataset.term = p.name;
+    item.dataset.value = p.value;
+    item.textContent = `${p.shown} ${p.value.toFixed(4)}`;
+    return item;
+  });
+  if (weights) {
+    const item = document.createElement("li");
+    item.className = "weights";
+    item.textContent = weightsText(weights);
+    items.push(item);
+  }
+  return items;
 }
 
 // The partial match's first legend line: the matched region and the model charts it is made of.

@@ -1,8 +1,9 @@
-// The ranked results of a search: rank, stored thumbnail, id, label, distance with its two parts
-// (the charts' matching, and the spectra's distance when the collection has spectra), and
-// buttons for the match and chart views. The thumbnails are the daemon's stored pictures: no
+// The ranked results of a search: rank, stored thumbnail, id, label, distance with its parts
+// (the charts' matching, the spectra's and the panoramic views' distances when the model has
+// them: distance_parts.js), and buttons for the match and chart views. The thumbnails are the daemon's stored pictures: no
 // analysis per result.
 import { button } from "./button.js";
+import { partsText } from "./distance_parts.js";
 import { thumbnailImage } from "./thumbnail_images.js";
 
 export function showResults(list, results, { onCompare, onCharts }) {
@@ -21,8 +22,7 @@ export function showResults(list, results, { onCompare, onCharts }) {
     text.querySelector(".label").textContent = result.label ? `(${result.label})` : "";
     text.querySelector(".distance").textContent = `distance ${result.distance.toFixed(4)}`;
     text.querySelector(".distance").dataset.value = result.distance;
-    const spectral = result.spectral == null ? "" : ` · spectral ${result.spectral.toFixed(4)}`;
-    text.querySelector(".parts").textContent = `rcu ${result.rcu.toFixed(4)}${spectral}`;
+    text.querySelector(".parts").textContent = partsText(result);
     text.append(button("compare", "compare", () => onCompare(result, rank)),
       button("charts", "charts", () => onCharts(result.id)));
     item.append(img, text);

@@ -8,6 +8,7 @@ import { wireDropZone } from "./drop_zone.js";
 import { clearError, showError } from "./error_line.js";
 import { percent, ProgressLine } from "./progress_line.js";
 import { QueryView } from "./query_view.js";
+import { weightsText } from "./distance_parts.js";
 import { showResults } from "./results_list.js";
 import { ThumbnailImages } from "./thumbnail_images.js";
 
@@ -23,7 +24,7 @@ export class SearchPanel {
     this.thumbnails = new ThumbnailImages(api);
     this.collection = "";
     this.running = null;  // {aborter, ticker} of the search in flight
-    this.last = null;  // {collection, query: geometry, mode} of the results shown
+    this.last = null;  // {collection, query: geometry, mode, weights} of the results shown
     wireDropZone(this.#part("#drop-zone"), this.#part("#mesh-file"), (files) => this.search(files[0]));
   }
 
@@ -42,6 +43,7 @@ export class SearchPanel {
     this.#part("#results").replaceChildren();
     delete this.#part("#results").dataset.mode;
     this.#part("#results-heading").hidden = true;
+    this.#part("#results-weights").hidden = true;
     this.queryView.clear();
     this.progress.hide();
     clearError(this.#part("#search-error"));
@@ -113,11 +115,14 @@ export class SearchPanel {
   // answer may not name it).
   async #show(run, file, answer, started) {
     const mode = answer.mode === "partial" ? "partial" : "global";
-    this.last = { collection: run.collection, query: answer.query.geometry ?? null, mode };
+    this.last = { collection: run.collection, query: answer.query.geometry ?? null, mode, weights: answer.weights };
     const heading = this.#part("#results-heading");
     heading.textContent = mode === "partial" ? "models containing the part" : "most similar models";
     heading.dataset.mode = mode;
     heading.hidden = false;
+    const weights = this.#part("#results-weights");
+    weights.textContent = answer.weights ? `ranked with ${weightsText(answer.weights)}` : "";
+    weights.hidden = !answer.weights;
     this.#part("#results").dataset.mode = mode;
     showResults(this.#part("#results"), answer.results, this.handlers);
     document.body.dataset.search = "shown";

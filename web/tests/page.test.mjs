@@ -174,11 +174,21 @@ test("uploading a mesh shows ranked results: the API's order, distances ascendin
     parts: li.querySelector(".parts").textContent,
   })));
   assert.equal(rows.length, 10);
-  // Each result shows why it ranked there: the two parts of its distance, as the API gives them.
+  // Each result shows why it ranked there: the three parts of its distance, as the API gives them,
+  // and the list the weights it was ranked with (ranking auto: the agreement that chose them).
   for (let i = 0; i < rows.length; ++i) {
     const r = searchAnswer.results[i];
-    assert.equal(rows[i].parts, `rcu ${r.rcu.toFixed(4)} · spectral ${r.spectral.toFixed(4)}`);
+    assert.equal(typeof r.rigid, "number", "every model has its rigid term");
+    assert.equal(rows[i].parts,
+      `rcu ${r.rcu.toFixed(4)} · spectral ${r.spectral.toFixed(4)} · rigid ${r.rigid.toFixed(4)}`);
   }
+  // (The page's collection has fewer models than the agreement measures: counted as even.)
+  const w = searchAnswer.weights;
+  assert.ok(w.agreement.models < w.agreement.minimum);
+  assert.equal(w.rigid_weight, 0.45);
+  assert.equal(await page.textContent("#results-weights"),
+    `ranked with rigid weight 0.45, spectral weight ${w.spectral_weight.toFixed(2)} ` +
+    `(auto: ${w.agreement.models} models, too few to measure: even)`);
   assert.deepEqual(rows.map((r) => r.id), searchAnswer.results.map((r) => r.id));
   for (let i = 1; i < rows.length; ++i) assert.ok(rows[i - 1].distance <= rows[i].distance, "ascending distances");
   assert.equal(rows[0].label, "(cat)");
@@ -212,6 +222,12 @@ test("the match view draws query and result in 3D, matched charts coloured, and 
   const top = searchAnswer.results[0];
   assert.ok(pairs.length > 0);
   assert.deepEqual(pairs, top.matches.map((m) => [m.query_chart, m.model_chart]));
+  // Beside the charts, each part of the distance, the rigid one included, and the weights.
+  const terms = await page.$$eval("#match-terms .term", (items) =>
+    items.map((li) => [li.dataset.term, Number(li.dataset.value), li.textContent]));
+  assert.deepEqual(terms, ["rcu", "spectral", "rigid"].map((t) => [t, top[t], `${t} ${top[t].toFixed(4)}`]));
+  assert.match(await page.textContent("#match-terms .weights"),
+    new RegExp(`^rigid weight ${searchAnswer.weights.rigid_weight.toFixed(2)}, spectral weight 0\\.95 \\(auto: `));
   await shotOf("#match-view", "match-view.png");
 });
 
