@@ -120,3 +120,11 @@ nlohmann::json term_weights_to_json(const TermWeights& weights) {
 }
 
 }  // namespace reebdex
+
+namespace reebdex {
+
+nlohmann::json term_weights_to_json(const std::optional<TermWeights>& weights) {
+  return weights ? term_weights_to_json(*weights) : nlohmann::json();
+}
+
+}  // namespace reebdex

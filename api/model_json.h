@@ -35,5 +35,7 @@ nlohmann::json ranked_to_json(std::span<const RankedModel> ranked,
 //  "minimum"} or null,
 //  "measured_at_models": n or null}: what a collection ranks with (null: not ranking auto).
 nlohmann::json term_weights_to_json(const TermWeights& weights);
+// The same, null for none (a partial search's, ranked by the charts alone).
+nlohmann::json term_weights_to_json(const std::optional<TermWeights>& weights);
 
 }  // namespace reebdex

@@ -475,7 +475,10 @@ paths:
                   results:
                     type: array
                     items: {$ref: "#/components/schemas/RankedModel"}
-                  weights: {$ref: "#/components/schemas/TermWeights"}
+                  weights:
+                    allOf: [{$ref: "#/components/schemas/TermWeights"}]
+                    nullable: true
+                    description: what it ranked with; null in partial mode (the charts alone)
                   query:
                     type: object
                     properties:
@@ -584,7 +587,10 @@ paths:
                   results:
                     type: array
                     items: {$ref: "#/components/schemas/RankedModel"}
-                  weights: {$ref: "#/components/schemas/TermWeights"}
+                  weights:
+                    allOf: [{$ref: "#/components/schemas/TermWeights"}]
+                    nullable: true
+                    description: what it ranked with; null in partial mode (the charts alone)
                   query:
                     type: object
                     properties:

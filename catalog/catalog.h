@@ -87,7 +87,8 @@ struct SearchAnswer {
   ChartSet query;
   std::vector<RankedModel> ranked;
   std::shared_ptr<const CollectionSnapshot> collection;  // what `ranked` indexes into
-  TermWeights weights;                                   // what it was ranked with
+  // What it was ranked with; none in partial mode, which ranks by the charts alone.
+  std::optional<TermWeights> weights;
   double analysis_ms = 0, ranking_ms = 0;
 };
 
@@ -95,7 +96,7 @@ struct SimilarAnswer {
   std::shared_ptr<const CollectionSnapshot> collection;
   int query = 0;  // the stored model's position in `collection`
   std::vector<RankedModel> ranked;
-  TermWeights weights;  // what it was ranked with
+  std::optional<TermWeights> weights;  // as SearchAnswer's
   double ranking_ms = 0;
 };
 
@@ -191,9 +192,11 @@ class Catalog {
   Result<bool> write_copy(const std::string& path);
 
  private:
-  // The distance options `c` ranks with: its settings', with the rigid weight chosen for it under
-  // ranking auto (catalog/term_weights.h).
-  ModelDistanceOptions ranking_distance(const CollectionSnapshot& c, TermWeights& weights);
+  // The distance options `c` ranks with in `mode`: its settings', with the rigid weight chosen
+  // for it under ranking auto (catalog/term_weights.h); partial mode measures nothing (it ranks
+  // by the charts alone) and has no weights.
+  ModelDistanceOptions ranking_distance(const CollectionSnapshot& c, MatchMode mode,
+                                        std::optional<TermWeights>& weights);
   // The collection as published now, or "collection_not_found".
   Result<std::shared_ptr<const CollectionSnapshot>> published(const std::string& name) const;
   Result<MeshAnalysis> analyse(std::string_view bytes, MeshFormat format,

@@ -34,10 +34,12 @@ std::vector<RankedModel> ranked_page(const ChartSet& query, const CollectionSnap
 
 }  // namespace
 
-ModelDistanceOptions Catalog::ranking_distance(const CollectionSnapshot& c, TermWeights& weights) {
-  weights = term_weights_.weights(c, options.ranking_threads);
+ModelDistanceOptions Catalog::ranking_distance(const CollectionSnapshot& c, MatchMode mode,
+                                               std::optional<TermWeights>& weights) {
   ModelDistanceOptions distance = c.settings.distance;
-  distance.rigid_weight = weights.rigid_weight;
+  if (mode == MatchMode::partial) return distance;
+  weights = term_weights_.weights(c, options.ranking_threads);
+  distance.rigid_weight = weights->rigid_weight;
   return distance;
 }
 
@@ -68,7 +70,8 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
     if (auto refused = part_query_error(answer.query)) return *refused;
   // The weights' measure (under ranking auto, now and then) is part of the ranking's time.
   const auto ranking_start = std::chrono::steady_clock::now();
-  const ModelDistanceOptions distance = ranking_distance(*answer.collection, answer.weights);
+  const ModelDistanceOptions distance =
+      ranking_distance(*answer.collection, scope.mode, answer.weights);
   answer.ranked =
       ranked_page(answer.query, *answer.collection, distance, scope, options.ranking_threads);
   answer.ranking_ms = ms_since(ranking_start);
@@ -89,7 +92,7 @@ Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::strin
   if (scope.mode == MatchMode::partial)
     if (auto refused = part_query_error(c.models.charts(*at))) return *refused;
   const auto start = std::chrono::steady_clock::now();
-  const ModelDistanceOptions distance = ranking_distance(c, answer.weights);
+  const ModelDistanceOptions distance = ranking_distance(c, scope.mode, answer.weights);
   answer.ranked =
       ranked_page(c.models.charts(*at), c, distance, scope, options.ranking_threads, answer.query);
   answer.ranking_ms = ms_since(start);

@@ -87,8 +87,11 @@ std::string distance_part(double part, double none) {
   return text;
 }
 
-// What the table was ranked with: under ranking auto, the agreement that chose the rigid weight.
-void print_weights(const std::string& ranking, const TermWeights& w) {
+// What the table was ranked with: under ranking auto, the agreement that chose the rigid weight
+// (partial mode: the charts alone, no weights).
+void print_weights(const std::string& ranking, const std::optional<TermWeights>& weights) {
+  if (!weights) return;
+  const TermWeights& w = *weights;
   std::printf("\nranking %s: rigid_weight %.4f, spectral_weight %.4f", ranking.c_str(),
               w.rigid_weight, w.spectral_weight);
   if (w.agreement)

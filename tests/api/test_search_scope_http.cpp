@@ -278,6 +278,9 @@ TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatch
   ASSERT_EQ(r->status, 200) << r->body;
   const json answer = body_json(r);
   EXPECT_EQ(answer["mode"], "partial");
+  // Ranked by the charts alone: no weights (docs/api.md, Ranking terms and weights).
+  EXPECT_TRUE(answer.contains("weights"));
+  EXPECT_TRUE(answer["weights"].is_null());
   bool capped = false;
   for (const json& repair : answer["query"]["repairs"]) {
     capped |= repair["kind"] == "filled_holes";
@@ -324,6 +327,7 @@ TEST_F(SearchScope, APartialSearchAcceptsAnOpenPartAndNamesTheModelChartsItMatch
   ASSERT_EQ(similar->status, 200) << similar->body;
   const json similar_answer = body_json(similar);
   EXPECT_EQ(similar_answer["mode"], "partial");
+  EXPECT_TRUE(similar_answer["weights"].is_null());
   EXPECT_EQ(similar_answer["results"].size(), 3u);
   for (const json& result : similar_answer["results"]) EXPECT_NE(result["id"], "cat1");
 }

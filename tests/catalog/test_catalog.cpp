@@ -103,7 +103,7 @@ TEST_F(CatalogTest, ModelsAndQueriesAreAnalysedWithTheCollectionsSettings) {
   const std::size_t other = std::size_t(coarse_similar->ranked[0].index);
   // With the rigid weight ranking auto chose for the collection (catalog/term_weights.h).
   ModelDistanceOptions ranked_with = coarse.distance;
-  ranked_with.rigid_weight = coarse_similar->weights.rigid_weight;
+  ranked_with.rigid_weight = coarse_similar->weights->rigid_weight;
   EXPECT_EQ(coarse_similar->ranked[0].distance,
             model_distance(c.models.charts(horse), c.models.charts(other), ranked_with).distance);
   const auto stored = [&](std::size_t at, SampleScale scale) {

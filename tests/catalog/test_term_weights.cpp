@@ -89,7 +89,8 @@ TEST_F(TermWeightsTest, AutoRanksWithTheWeightItsOwnAgreementChooses) {
   ASSERT_EQ(expected.models, 22u);
   auto answer = catalog_->search("c", bytes_of("cat0"), MeshFormat::off, 22);
   ASSERT_TRUE(answer) << answer.error().message;
-  const TermWeights& w = answer->weights;
+  ASSERT_TRUE(answer->weights);
+  const TermWeights& w = *answer->weights;
   ASSERT_TRUE(w.agreement);
   EXPECT_EQ(w.agreement->intrinsic, expected.intrinsic);
   EXPECT_EQ(w.agreement->extrinsic, expected.extrinsic);
@@ -109,7 +110,7 @@ TEST_F(TermWeightsTest, AutoRanksWithTheWeightItsOwnAgreementChooses) {
   // A similar and the collection's view rank with (and show) the same kept weights.
   auto similar = catalog_->similar("c", "dog0", 5);
   ASSERT_TRUE(similar) << similar.error().message;
-  EXPECT_EQ(similar->weights.rigid_weight, w.rigid_weight);
+  EXPECT_EQ(similar->weights->rigid_weight, w.rigid_weight);
   auto view = catalog_->collection("c");
   ASSERT_TRUE(view);
   EXPECT_EQ(view->weights.rigid_weight, w.rigid_weight);
@@ -120,24 +121,24 @@ TEST_F(TermWeightsTest, TheWeightIsKeptUntilTheCountMovesByATenth) {
   fill("c", 20);
   auto first = catalog_->search("c", bytes_of("cat0"), MeshFormat::off, 3);
   ASSERT_TRUE(first) << first.error().message;
-  EXPECT_EQ(first->weights.measured_at_models, 20u);
+  EXPECT_EQ(first->weights->measured_at_models, 20u);
   fill("c", 21);  // 5 %: kept
   auto kept = catalog_->search("c", bytes_of("cat0"), MeshFormat::off, 3);
   ASSERT_TRUE(kept);
-  EXPECT_EQ(kept->weights.measured_at_models, 20u);
-  EXPECT_EQ(kept->weights.rigid_weight, first->weights.rigid_weight);
+  EXPECT_EQ(kept->weights->measured_at_models, 20u);
+  EXPECT_EQ(kept->weights->rigid_weight, first->weights->rigid_weight);
   fill("c", 22);  // 10 %: measured again, on the collection as it is
   const TermAgreement now = agreement_now("c");
   auto again = catalog_->search("c", bytes_of("cat0"), MeshFormat::off, 3);
   ASSERT_TRUE(again);
-  EXPECT_EQ(again->weights.measured_at_models, 22u);
-  EXPECT_EQ(again->weights.rigid_weight, automatic_rigid_weight(now));
+  EXPECT_EQ(again->weights->measured_at_models, 22u);
+  EXPECT_EQ(again->weights->rigid_weight, automatic_rigid_weight(now));
   // A reindex (new charts, new generation) measures again even at the same count.
   ASSERT_TRUE(catalog_->reindex("c", {{"spectral_weight", "0.9"}}));
   auto reindexed = catalog_->search("c", bytes_of("cat0"), MeshFormat::off, 3);
   ASSERT_TRUE(reindexed);
-  EXPECT_EQ(reindexed->weights.spectral_weight, 0.9);
-  EXPECT_EQ(reindexed->weights.rigid_weight, automatic_rigid_weight(agreement_now("c")));
+  EXPECT_EQ(reindexed->weights->spectral_weight, 0.9);
+  EXPECT_EQ(reindexed->weights->rigid_weight, automatic_rigid_weight(agreement_now("c")));
 }
 
 TEST_F(TermWeightsTest, SearchesAtOnceGetTheSameWeights) {
@@ -158,13 +159,27 @@ TEST_F(TermWeightsTest, SearchesAtOnceGetTheSameWeights) {
   }
 }
 
+// Partial search ranks by the charts alone: it has no weights, and measures nothing.
+TEST_F(TermWeightsTest, APartialSearchHasNoWeights) {
+  fill("c", 22);
+  SearchScope scope(3);
+  scope.mode = MatchMode::partial;
+  auto similar = catalog_->similar("c", "cat0", scope);
+  ASSERT_TRUE(similar) << similar.error().message;
+  EXPECT_FALSE(similar->weights);
+  auto global = catalog_->similar("c", "cat0", 3);
+  ASSERT_TRUE(global) << global.error().message;
+  ASSERT_TRUE(global->weights);
+  EXPECT_EQ(global->weights->measured_at_models, 22u);
+}
+
 TEST_F(TermWeightsTest, FusedRanksWithItsOwnRigidWeight) {
   fill("c", 6, {{"ranking", "fused"}, {"rigid_weight", "0.3"}});
   auto answer = catalog_->search("c", bytes_of("cat0"), MeshFormat::off, 6);
   ASSERT_TRUE(answer) << answer.error().message;
-  EXPECT_EQ(answer->weights.rigid_weight, 0.3);
-  EXPECT_FALSE(answer->weights.agreement);
-  EXPECT_EQ(answer->weights.measured_at_models, 0u);
+  EXPECT_EQ(answer->weights->rigid_weight, 0.3);
+  EXPECT_FALSE(answer->weights->agreement);
+  EXPECT_EQ(answer->weights->measured_at_models, 0u);
   ModelDistanceOptions options;
   options.rigid_weight = 0.3;
   for (const RankedModel& r : answer->ranked)
