@@ -1,7 +1,8 @@
 // Each model's rigid terms in the index (storage/rigid_table.h, schema version 9), against real
 // index files: written with every model and read back bit for bit into its chart set; a BLOB of
 // the wrong length, a value that is not finite, a lost row or a changed version leave the model
-// out as damaged, named, never served; and an index of schema version 8 (its rigid_terms table
+// out as damaged, named, never served; terms of another version with a whole checksum load
+// without the term; and an index of schema version 8 (its rigid_terms table
 // taken out, its checksums and settings as version 8 wrote them) opens, ranks its models as
 // models without the term, and a reindex gives them their terms.
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "catalog/catalog.h"
 #include "core/matching/rigid_distance.h"
 #include "core/pipeline/analysis_chart_set.h"
+#include "storage/model_check.h"
 #include "storage/model_check_table.h"
 #include "storage/schema_migrations.h"
 #include "storage/settings_table.h"
@@ -98,6 +100,31 @@ TEST_F(RigidTermsTest, ALostRowOrAnotherVersionDoesNotMatchTheChecksum) {
             std::string::npos);
   // The others are served whole.
   EXPECT_EQ(damage_after("limbs2", "UPDATE rigid_terms SET version = version"), "");
+}
+
+// Terms of another descriptor version, their checksum whole (as a later reebdex would write them),
+// load with the model but are not ranked with: not comparable with this version's queries.
+TEST_F(RigidTermsTest, TermsOfAnotherVersionLoadWithoutTheTerm) {
+  store_all();
+  const Sample& s = sample("dog0");
+  StoredRigidTerms later = stored_rigid_terms(s.analysis);
+  later.version = kPanoramaVersion + 1;
+  const std::int64_t collection = sql_number(path_, "SELECT id FROM collections");
+  const std::string model = "(SELECT id FROM models WHERE external_id = 'dog0')";
+  sql_run(path_, "UPDATE rigid_terms SET version = " + std::to_string(later.version) +
+                     " WHERE model_id = " + model + "; UPDATE model_checks SET checksum = " +
+                     std::to_string(std::int64_t(model_checksum(collection, s.id, s.label,
+                                                                stored_charts(s.analysis.signature),
+                                                                s.analysis.spectrum, later))) +
+                     " WHERE model_id = " + model);
+  auto index = open_index();
+  const auto c = index->snapshot()->find("c");
+  ASSERT_TRUE(c->damaged.empty()) << c->damaged[0].reason;
+  const auto at = c->models.position_of("dog0");
+  ASSERT_TRUE(at);
+  EXPECT_TRUE(c->models.charts(*at).rigid.empty());
+  EXPECT_TRUE(c->models.charts(*at).d2.empty());
+  EXPECT_EQ(c->models.charts(*c->models.position_of("cat0")).rigid.size(), panorama_size());
 }
 
 TEST_F(RigidTermsTest, ASchema8IndexOpensRanksWithoutTheTermAndAReindexGivesIt) {
