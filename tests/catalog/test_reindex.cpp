@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "catalog/catalog.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "support/catalog_fixture.h"
 #include "support/http_testing.h"
 
@@ -39,8 +40,12 @@ class ReindexTest : public testing::CatalogFixture {
       auto a =
           analyse_mesh_bytes(tosca_mesh(c->models.id(i)), MeshFormat::off, c->settings.analysis);
       ASSERT_TRUE(a);
-      const ChartSet expected = chart_set(a->signature);
+      const ChartSet expected = analysis_chart_set(*a, sample_scale(c->settings.distance.metric));
       EXPECT_EQ(c->models.charts(i).size(), expected.size()) << c->models.id(i);
+      // The spectrum and the rigid terms are rewritten with the charts.
+      EXPECT_EQ(c->models.charts(i).log_spectrum, expected.log_spectrum) << c->models.id(i);
+      EXPECT_EQ(c->models.charts(i).rigid, expected.rigid) << c->models.id(i);
+      EXPECT_EQ(c->models.charts(i).d2, expected.d2) << c->models.id(i);
       EXPECT_EQ(model_distance(c->models.charts(i), expected, c->settings.distance).distance, 0.0)
           << c->models.id(i);
     }
