@@ -67,7 +67,10 @@ Result<CollectionView> Catalog::collection(const std::string& alias_or_name) {
 }
 
 Result<bool> Catalog::delete_collection(const std::string& name) {
-  return index_.delete_collection(name);
+  const auto before = index_.snapshot()->find(name);
+  Result<bool> deleted = index_.delete_collection(name);
+  if (deleted && before) term_weights_.forget(before->uid);
+  return deleted;
 }
 
 Result<std::shared_ptr<const CollectionSnapshot>> Catalog::published(

@@ -69,6 +69,11 @@ TermWeightCache::Measure TermWeightCache::measure_and_keep(const CollectionSnaps
   return m;
 }
 
+void TermWeightCache::forget(const std::string& uid) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  entries_.erase(uid);
+}
+
 TermWeights TermWeightCache::weights(const CollectionSnapshot& collection, int threads) {
   const ModelDistanceOptions& distance = collection.settings.distance;
   TermWeights out{distance.rigid_weight, distance.spectral_weight, std::nullopt, 0};

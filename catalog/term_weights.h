@@ -36,6 +36,8 @@ bool agreement_still_stands(std::size_t measured, std::size_t models);
 class TermWeightCache {
  public:
   TermWeights weights(const CollectionSnapshot& collection, int threads);
+  // Drops what is kept of a deleted collection (its uid is never another's).
+  void forget(const std::string& uid);
 
  private:
   struct Measure {

@@ -141,6 +141,20 @@ TEST_F(TermWeightsTest, TheWeightIsKeptUntilTheCountMovesByATenth) {
   EXPECT_EQ(reindexed->weights->rigid_weight, automatic_rigid_weight(agreement_now("c")));
 }
 
+// What is kept goes with forget (a deleted collection's): the next call measures afresh.
+TEST_F(TermWeightsTest, AForgottenCollectionIsMeasuredAfresh) {
+  fill("c", 20);
+  const auto at_20 = index_->snapshot()->find("c");
+  fill("c", 21);
+  const auto at_21 = index_->snapshot()->find("c");
+  ASSERT_EQ(at_20->uid, at_21->uid);
+  TermWeightCache cache;
+  EXPECT_EQ(cache.weights(*at_20, 1).measured_at_models, 20u);
+  EXPECT_EQ(cache.weights(*at_21, 1).measured_at_models, 20u);  // kept: 5 %
+  cache.forget(at_21->uid);
+  EXPECT_EQ(cache.weights(*at_21, 1).measured_at_models, 21u);
+}
+
 TEST_F(TermWeightsTest, SearchesAtOnceGetTheSameWeights) {
   fill("c", 24);
   std::vector<std::optional<TermWeights>> got(6);
