@@ -33,11 +33,11 @@ struct BenchArguments {
 
 // The analysis's stages and their total, then the thumbnail a write makes from the analysis
 // (core/drawing/chart_thumbnail.h), which is not part of the analysis.
-constexpr int kStages = 14, kTotal = 12;
+constexpr int kStages = 15, kTotal = 13;
 const char* kStageNames[kStages] = {"read",           "simplify",    "clean",      "connectivity",
                                     "geodesic setup", "feature pts", "f",          "critical",
                                     "Reeb graph",     "charts",      "signatures", "spectrum",
-                                    "total",          "thumbnail"};
+                                    "rigid",          "total",       "thumbnail"};
 
 std::array<double, kStages> stage_times(const MeshAnalysis& a) {
   const StageTimings& t = a.signature.timings_ms;
@@ -47,7 +47,7 @@ std::array<double, kStages> stage_times(const MeshAnalysis& a) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return {a.read_ms,        a.simplify_ms,    a.clean_ms,        t.connectivity, t.geodesic_setup,
           t.feature_points, t.morse_function, t.critical_points, t.reeb_graph,   t.charts,
-          t.signatures,     a.spectrum_ms,    a.total_ms(),      thumbnail_ms};
+          t.signatures,     a.spectrum_ms,    a.rigid_ms,        a.total_ms(),   thumbnail_ms};
 }
 
 double median(std::vector<double> v) {

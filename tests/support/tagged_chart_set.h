@@ -1,5 +1,5 @@
-// A ChartSet recognisable by its one chart's id, for tests of where sets go (snapshot edits,
-// pages) rather than of what they hold.
+// ChartSets of one chart: recognisable by its id, for tests of where sets go (snapshot edits,
+// pages) rather than of what they hold, or by its samples, for tests of the other terms.
 #pragma once
 
 #include "core/matching/chart_set.h"
@@ -10,6 +10,18 @@ inline ChartSet tagged(int tag) {
   ChartSet s;
   s.disks.push_back({});
   s.disks[0].chart_id = tag;
+  s.minimum_disks = 1;
+  return s;
+}
+
+// One disk covering the whole surface whose samples all hold `value`: two such sets are as far
+// apart under the charts as their values.
+inline ChartSet constant_disk(float value) {
+  ChartSet s;
+  ChartDescriptor disk;
+  disk.area_ratio = 1;
+  disk.samples.fill(value);
+  s.disks.push_back(disk);
   s.minimum_disks = 1;
   return s;
 }

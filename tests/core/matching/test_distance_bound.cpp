@@ -10,6 +10,7 @@
 
 #include "core/matching/distance_bound.h"
 #include "core/matching/ranking.h"
+#include "core/pipeline/analysis_chart_set.h"
 #include "core/pipeline/mesh_analysis.h"
 
 namespace reebdex {
@@ -33,6 +34,9 @@ ChartSet random_set(std::mt19937& rng, bool spectrum, SampleScale scale = Sample
   std::uniform_real_distribution<float> log_eigen(0, 6);
   if (spectrum)
     for (int k = 0; k < 20; ++k) s.log_spectrum.push_back(log_eigen(rng));
+  std::uniform_real_distribution<float> coefficient(0, 1);
+  if (spectrum)  // the panoramic views: three cylinders of two values
+    for (int k = 0; k < 6; ++k) s.rigid.push_back(coefficient(rng));
   return s;
 }
 
@@ -42,13 +46,14 @@ std::vector<ModelDistanceOptions> every_shaping_option() {
        {ChartMetric::signature_log_l1, ChartMetric::signature_l1, ChartMetric::attributes_l1})
     for (UnmatchedCost unmatched :
          {UnmatchedCost::constant, UnmatchedCost::free, UnmatchedCost::neutral})
-      for (RankingMethod method :
-           {RankingMethod::fused, RankingMethod::rcu, RankingMethod::spectral})
+      for (RankingMethod method : {RankingMethod::fused, RankingMethod::rcu,
+                                   RankingMethod::spectral, RankingMethod::rigid})
         for (int variant = 0; variant < 6; ++variant) {
           ModelDistanceOptions o;
           o.metric = metric;
           o.unmatched = unmatched;
           o.method = method;
+          o.rigid_weight = variant % 2 == 0 ? 0.5 : 0;  // the rigid term fused, or not
           o.area_weighted = variant != 1;
           o.attribute_weight = variant == 2 ? 0.5 : 0;
           o.normalise_by_charts = variant == 3;
@@ -96,8 +101,8 @@ std::vector<ChartSet> tosca_collection(std::size_t copies_each, std::vector<Char
   std::vector<ChartSet> linear;  // perturbed before the log is taken, as samples are analysed
   for (std::size_t i = 0; i < files.size(); i += 4)  // a quarter of them: the suite's time
     if (auto a = analyse_mesh_file(files[i])) {
-      real.push_back(chart_set(a->signature, a->spectrum));
-      linear.push_back(chart_set(a->signature, a->spectrum, SampleScale::linear));
+      real.push_back(analysis_chart_set(*a));
+      linear.push_back(analysis_chart_set(*a, SampleScale::linear));
     }
   std::mt19937 rng(42);
   std::uniform_real_distribution<float> noise(0.95f, 1.05f);
@@ -122,9 +127,13 @@ TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
   ASSERT_GE(models.size(), 2000u);
   std::size_t refined = 0, bounded = 0;
   int queries = 0;
-  for (RankingMethod method : {RankingMethod::fused, RankingMethod::rcu}) {
+  // fused as ranking auto makes it of an asset library (mostly rigid), and of a posed set.
+  const std::pair<RankingMethod, double> methods[] = {
+      {RankingMethod::fused, 0.0}, {RankingMethod::fused, 0.885}, {RankingMethod::rcu, 0.0}};
+  for (auto [method, rigid_weight] : methods) {
     ModelDistanceOptions options;
     options.method = method;
+    options.rigid_weight = rigid_weight;
     for (std::size_t q = 0; q < real.size(); ++q)
       for (int k : {1, 10, 50}) {
         RankingWork work;
@@ -136,6 +145,7 @@ TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
           ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
           ASSERT_EQ(pruned[r].rcu, exhaustive[r].rcu);
           ASSERT_EQ(pruned[r].spectral, exhaustive[r].spectral);
+          ASSERT_EQ(pruned[r].rigid, exhaustive[r].rigid);
         }
         refined += work.refined;
         bounded += work.models;

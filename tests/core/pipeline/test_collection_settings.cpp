@@ -31,7 +31,8 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
        {"wrap_resolution", "96"},   {"eigenvalues", "10"},       {"spectrum_vertices", "3000"},
        {"chart_metric", "l1"},      {"unmatched", "neutral"},    {"unmatched_price", "2.5"},
        {"area_weight", "false"},    {"attribute_weight", "0.5"}, {"normalise", "true"},
-       {"split_disks", "1"},        {"ranking", "spectral"},     {"spectral_weight", "0.5"}}));
+       {"split_disks", "1"},        {"ranking", "spectral"},     {"spectral_weight", "0.5"},
+       {"rigid_weight", "0.25"}}));
   EXPECT_DOUBLE_EQ(changed.analysis.signature.persistence_fraction, 0.1);
   EXPECT_EQ(changed.analysis.read.max_vertices, 100000u);
   EXPECT_EQ(changed.analysis.clean.max_vertices, 100000u);
@@ -42,6 +43,9 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   EXPECT_TRUE(changed.distance.split_disks_by_extremum);
   EXPECT_EQ(changed.analysis.repair, RepairMode::strict);
   EXPECT_EQ(changed.analysis.wrap.resolution, 96);
+  EXPECT_EQ(changed.distance.method, RankingMethod::spectral);
+  EXPECT_FALSE(changed.automatic_rigid_weight);
+  EXPECT_DOUBLE_EQ(changed.distance.rigid_weight, 0.25);
   // Every setting differs from the defaults but the version.
   EXPECT_EQ(differing_settings(changed, CollectionSettings{}).size(),
             collection_setting_specs().size() - 1);
@@ -50,6 +54,29 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   ASSERT_FALSE(set_settings(read_back, setting_texts(changed), true));
   EXPECT_EQ(setting_texts(read_back), setting_texts(changed));
   EXPECT_TRUE(differing_settings(read_back, changed).empty());
+}
+
+// New collections rank by `auto`: the fused distance with the rigid weight their own term
+// agreement chooses; each method reads back as itself, and `auto` as `auto`, not `fused`.
+TEST(CollectionSettings, RankingAutoIsTheDefaultAndEveryMethodReadsBack) {
+  const CollectionSettings defaults;
+  EXPECT_EQ(setting_text(defaults, "ranking"), "auto");
+  EXPECT_TRUE(defaults.automatic_rigid_weight);
+  EXPECT_EQ(defaults.distance.method, RankingMethod::fused);
+  for (const char* method : {"rcu", "spectral", "rigid", "fused", "auto"}) {
+    CollectionSettings s;
+    ASSERT_FALSE(set_setting(s, "ranking", method)) << method;
+    EXPECT_EQ(setting_text(s, "ranking"), method);
+    EXPECT_EQ(s.automatic_rigid_weight, std::string(method) == "auto");
+  }
+  CollectionSettings rigid;
+  ASSERT_FALSE(set_setting(rigid, "ranking", "rigid"));
+  EXPECT_EQ(rigid.distance.method, RankingMethod::rigid);
+  // The rigid term alone needs no spectrum; fused and auto do.
+  EXPECT_FALSE(set_settings(rigid, {{"eigenvalues", "0"}}));
+  CollectionSettings fused;
+  EXPECT_TRUE(set_settings(fused, {{"ranking", "auto"}, {"eigenvalues", "0"}}));
+  EXPECT_TRUE(set_setting(fused, "rigid_weight", "1.5"));
 }
 
 TEST(CollectionSettings, RealsKeepEveryBit) {
