@@ -50,6 +50,9 @@ find_package(spectra 1.0 CONFIG REQUIRED)
 # package has neither a CMake nor a pkg-config file.
 find_library(LIBCSV_LIBRARY NAMES libcsv.a csv REQUIRED)  # static: nothing to install to run
 find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
+# The rigid descriptor's transforms along each ring of a sphere
+# (core/signatures/spherical_harmonic_energies.cpp).
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 # The reader process's system call filter (reader/reader_sandbox.cpp).
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 
@@ -69,7 +72,8 @@ if(REEBDEX_FUZZ)
 endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
-                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra PNG::PNG)
+                      ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra PNG::PNG
+                      PkgConfig::FFTW3)
 
 # Where the daemon looks for the reader last (core/reading/reader_location.h): the build's own,
 # for the test executables in build/tests/. On this one file only: the rest of core keeps its
