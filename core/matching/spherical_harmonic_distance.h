@@ -1,0 +1,17 @@
+// The rigid term's distance: Euclidean between two spherical harmonic descriptors
+// (core/signatures/spherical_harmonic_descriptor.h), as Kazhdan et al. compare them. It bounds
+// from below the L2 distance between the two voxel functions over all rotations of one of them.
+#pragma once
+
+#include <limits>
+#include <span>
+
+namespace reebdex {
+
+// When either descriptor is missing (empty) or they were made with other options (lengths
+// differ): the one value every reader of this distance tests for.
+constexpr double kNoSphericalHarmonicDistance = std::numeric_limits<double>::max();
+
+double spherical_harmonic_distance(std::span<const float> a, std::span<const float> b);
+
+}  // namespace reebdex
