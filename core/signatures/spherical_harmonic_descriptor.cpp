@@ -4,6 +4,7 @@
 #include <new>
 #include <numbers>
 
+#include "core/cleaning/power_of_two_scale.h"
 #include "core/signatures/spherical_harmonic_energies.h"
 #include "core/signatures/surface_frame.h"
 
@@ -47,7 +48,11 @@ Result<std::vector<float>> spherical_harmonic_descriptor(const TriangleMesh& mes
                                                          const SphericalHarmonicOptions& options) {
   if (!valid(options))
     return make_error("rigid_descriptor_failed", "spherical harmonic options out of range");
-  const std::optional<SurfaceFrame> frame = surface_frame(mesh);
+  // In units of a power of two (exact): a mesh 1e-300 or 1e300 across neither underflows nor
+  // overflows the areas, moments and voxels per unit that follow, and others get the same bits.
+  TriangleMesh scaled{mesh.positions, mesh.triangles};
+  scale_positions(scaled.positions, normalising_exponent(mesh.positions, mesh.triangles));
+  const std::optional<SurfaceFrame> frame = surface_frame(scaled);
   if (!frame)
     return make_error("rigid_descriptor_failed",
                       "no triangle of positive area, or the surface is a single point");
@@ -57,7 +62,7 @@ Result<std::vector<float>> spherical_harmonic_descriptor(const TriangleMesh& mes
   placement.voxels_per_unit = options.grid / 2.0 / (options.grid_radius * frame->rms_radius);
   try {
     const VoxelField field =
-        surface_voxel_field(mesh, placement, options.function, options.gaussian_width);
+        surface_voxel_field(scaled, placement, options.function, options.gaussian_width);
     SphericalHarmonicEnergies transform(options.spheres, options.sphere_samples,
                                         options.max_degree);
     sample_spheres(field, options, transform.samples());

@@ -98,6 +98,16 @@ TEST(SphericalHarmonicDescriptor, InvariantToRotationTranslationScaleAndRenumber
   EXPECT_LT(worst, 0.08);  // measured 0.048: the voxels' resampling of the moved surface
 }
 
+// Scaled by powers of two, a mesh gives the same bits however large or small: 1e-300 across, its
+// areas would underflow; 1e300 across, overflow.
+TEST(SphericalHarmonicDescriptor, TheSameAtEveryScaleADoubleHolds) {
+  const TriangleMesh shape = shapes::body_with_limbs(1, 8);
+  const std::vector<float> d = descriptor(shape);
+  const auto identity = shapes::rotation_matrix({0, 0, 1}, 0);
+  for (double scale : {0x1p-1000, 0x1p-20, 0x1p40, 0x1p1000})
+    EXPECT_EQ(descriptor(shapes::transformed(shape, identity, {}, scale)), d) << scale;
+}
+
 TEST(SphericalHarmonicDescriptor, OtherShapesAndPosesAreFartherThanAMovedCopy) {
   const TriangleMesh one_limb = shapes::body_with_limbs(1, 12);
   const std::vector<float> d = descriptor(one_limb);
