@@ -1,6 +1,7 @@
 // The rigid term's distance: Euclidean between two spherical harmonic descriptors
-// (core/signatures/spherical_harmonic_descriptor.h), as Kazhdan et al. compare them. It bounds
-// from below the L2 distance between the two voxel functions over all rotations of one of them.
+// (core/signatures/spherical_harmonic_descriptor.h), as Kazhdan et al. compare them; 0..2 for
+// the unit-length descriptors. Up to the sampling, it bounds from below the L2 distance over the
+// ball between the two voxel functions (each scaled to unit norm), whichever rotation of one.
 #pragma once
 
 #include <limits>

@@ -11,8 +11,8 @@
 // the frame, to rotation by construction (up to the voxels' resampling), and it needs no
 // manifold: the triangles are rasterised as they are (soups, open, many parts).
 //
-// Error code: "rigid_descriptor_failed" (no triangle of positive finite area, every point at one
-// place, or options out of range).
+// Error codes: "rigid_descriptor_failed" (no triangle of positive finite area, every point at one
+// place, or options out of range), "out_of_memory".
 #pragma once
 
 #include <vector>
