@@ -1,6 +1,7 @@
 #include "core/signatures/panoramic_views.h"
 
 #include <embree3/rtcore.h>
+#include <Eigen/Core>
 #include <fftw3.h>
 
 #include <algorithm>
@@ -191,14 +192,14 @@ double panoramic_distance(std::span<const float> a, std::span<const float> b) {
   // Which principal axis is which is a guess when two variances are close (a square table, a
   // cylinder): every cylinder of one is compared with every cylinder of the other, and the
   // distance is the best of the six ways to pair them (9 block distances, not 6 full ones).
-  const std::size_t block = a.size() / 3;
+  // The block sums are Eigen's, vectorised: ranking calls this once a model.
+  const Eigen::Index block = Eigen::Index(a.size() / 3);
+  using Block = Eigen::Map<const Eigen::ArrayXf>;
   double cylinder[3][3];
   for (int p = 0; p < 3; ++p)
-    for (int q = 0; q < 3; ++q) {
-      double sum = 0;
-      for (std::size_t i = 0; i < block; ++i) sum += std::abs(a[p * block + i] - b[q * block + i]);
-      cylinder[p][q] = sum;
-    }
+    for (int q = 0; q < 3; ++q)
+      cylinder[p][q] =
+          (Block(a.data() + p * block, block) - Block(b.data() + q * block, block)).abs().sum();
   std::array<int, 3> pairing = {0, 1, 2};
   double best = std::numeric_limits<double>::infinity();
   do {
