@@ -22,10 +22,12 @@
 #include "core/evaluation/retrieval_metrics.h"
 #include "core/matching/chart_set.h"
 #include "core/matching/ranking.h"
+#include "core/matching/spherical_harmonic_distance.h"
 #include "core/matching/term_agreement.h"
 #include "core/pipeline/analysis_chart_set.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "core/signatures/d2_distribution.h"
+#include "core/signatures/spherical_harmonic_descriptor.h"
 #include "server/command_app.h"
 #include "server/commands.h"
 #include "server/csv_text.h"
@@ -58,11 +60,14 @@ struct EvaluatedModel {
   double analysis_ms = 0;             // read, clean and signature, on one of the eval's threads
   std::vector<Repair> repairs;        // what was done to the file's mesh to analyse it
   std::optional<WrapDeviation> wrap;  // when the wrap was analysed, relative to the diagonal
+  // The spherical harmonic descriptor of the analysed mesh (the baseline `shd`; empty if it
+  // failed, and the model then ranks last under it).
+  std::vector<float> harmonics{};
 };
 
 struct MethodResult {
   std::string name;
-  nlohmann::json weights;  // fused: the weights it ranked with, and where they came from
+  nlohmann::json weights;         // fused: the weights it ranked with, and where they came from
   std::vector<double> distances;  // n x n
   RetrievalEvaluation evaluation;
 };
@@ -91,6 +96,8 @@ std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
                              analysis->total_ms(),
                              analysis->clean.repairs,
                              analysis->wrap};
+      if (auto harmonics = spherical_harmonic_descriptor(analysis->clean.mesh))
+        model->harmonics = std::move(*harmonics);
     } else {
       failure = file + ": " + analysis.error().code + ": " + analysis.error().message;
     }
@@ -148,6 +155,15 @@ double fused_rigid_weight(const std::vector<EvaluatedModel>& models,
   return weight;
 }
 
+std::vector<double> harmonics_matrix(const std::vector<EvaluatedModel>& models) {
+  const std::size_t n = models.size();
+  std::vector<double> d(n * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      d[i * n + j] = spherical_harmonic_distance(models[i].harmonics, models[j].harmonics);
+  return d;
+}
+
 std::string percent(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f %%", 100 * x);
@@ -168,7 +184,8 @@ void print_report(const std::vector<MethodResult>& results,
       "| method | NN | 1st tier | 2nd tier | E-measure | DCG |\n|---|---:|---:|---:|---:|---:|\n");
   for (const auto& r : results) print_scores_row(r.name, r.evaluation.mean);
   for (const auto& r : results)
-    if (!r.weights.is_null()) std::printf("\n%s weights: %s\n", r.name.c_str(), r.weights.dump().c_str());
+    if (!r.weights.is_null())
+      std::printf("\n%s weights: %s\n", r.name.c_str(), r.weights.dump().c_str());
   const RetrievalEvaluation& first = results.front().evaluation;
   std::printf(
       "\nper class (%s):\n\n| class | models | NN | 1st tier | 2nd tier | E-measure | DCG |\n"
@@ -270,10 +287,10 @@ std::vector<std::string> split_list(const std::string& text) {
 }
 
 // Every method eval knows, in the order `--method all` reports them.
-const std::vector<std::string> kMethods = {"fused", "rcu", "spectral", "rigid", "hba", "d2"};
+const std::vector<std::string> kMethods = {"fused", "rcu", "spectral", "rigid", "hba", "d2", "shd"};
 
 std::string method_title(const std::string& method) {
-  if (method == "rcu" || method == "hba" || method == "d2") {
+  if (method == "rcu" || method == "hba" || method == "d2" || method == "shd") {
     std::string upper = method;
     for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
     return upper;
@@ -399,13 +416,15 @@ std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& ar
   add_required(app, "DIR", args.dir, "", "the folder of the meshes");
   add_required(app, "--labels", args.labels, "labels.csv", "file,class per mesh of DIR");
   std::string methods = "fused";
-  app.add_option("--method", methods,
-                 "fused (the default ranking: Reeb charts, spectrum and panoramic views), rcu (Reeb charts), "
-                 "spectral (Laplace-Beltrami spectrum), rigid (panoramic views), hba (chart areas and "
-                 "f-spans), d2 (shape "
-                 "distribution), several separated by commas, or all")
+  app.add_option(
+         "--method", methods,
+         "fused (the default ranking: Reeb charts, spectrum and panoramic views), rcu (Reeb "
+         "charts), "
+         "spectral (Laplace-Beltrami spectrum), rigid (panoramic views), hba (chart areas and "
+         "f-spans), d2 (shape distribution), shd (spherical harmonics: the candidate the "
+         "panoramic views beat), several separated by commas, or all")
       ->capture_default_str()
-      ->type_name("fused|rcu|spectral|rigid|hba|d2|all")
+      ->type_name("fused|rcu|spectral|rigid|hba|d2|shd|all")
       ->check(accepting(
           [](const std::string& text) {
             const auto list = split_list(text);
@@ -414,7 +433,7 @@ std::optional<int> parse_eval_arguments(int argc, char** argv, EvalArguments& ar
               if (std::find(kMethods.begin(), kMethods.end(), m) == kMethods.end()) return false;
             return !list.empty();
           },
-          "fused, rcu, spectral, rigid, hba, d2 (several separated by commas) or all"));
+          "fused, rcu, spectral, rigid, hba, d2, shd (several separated by commas) or all"));
   app.add_option("--matrix", args.matrix, "write the first method's distance matrix")
       ->type_name("OUT.csv");
   app.add_option("--plot", args.plot, "write the methods' precision-recall curves")
@@ -462,6 +481,8 @@ int run_eval(const EvalArguments& args) {
     r.name = method_title(method);
     if (method == "d2") {
       r.distances = d2_matrix(models);
+    } else if (method == "shd") {
+      r.distances = harmonics_matrix(models);
     } else {
       // The collection's chart settings and spectral weight, whatever its ranking setting.
       ModelDistanceOptions o = settings.distance;
