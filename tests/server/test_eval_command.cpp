@@ -38,7 +38,7 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["models"], 100);
-  ASSERT_EQ(j["methods"].size(), 5u);
+  ASSERT_EQ(j["methods"].size(), 7u);
   for (const auto& m : j["methods"]) {
     for (const char* key : {"nn", "first_tier", "second_tier", "e_measure", "dcg"}) {
       const double x = m["scores"][key];
@@ -51,6 +51,15 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
   EXPECT_EQ(j["methods"][0]["method"], "fused");
   EXPECT_EQ(j["methods"][1]["method"], "RCU");
   EXPECT_EQ(j["methods"][2]["method"], "spectral");
+  EXPECT_EQ(j["methods"][3]["method"], "rigid");
+  EXPECT_EQ(j["methods"][6]["method"], "SHD");
+  // Ranking auto: the fused row says which rigid weight the set's own term agreement chose; on
+  // posed characters the intrinsic terms agree more and the rigid term gets almost nothing.
+  const auto& weights = j["methods"][0]["weights"];
+  EXPECT_EQ(weights["agreement"]["models"], 100);
+  EXPECT_GT(weights["agreement"]["intrinsic"].get<double>(),
+            weights["agreement"]["extrinsic"].get<double>());
+  EXPECT_LT(weights["rigid_weight"].get<double>(), 0.05);
   // With the kinds, the default ranks every query's class first (README, Quality on TOSCA).
   EXPECT_EQ(j["methods"][0]["scores"]["nn"], 1.0);
   // One entry a model analysed: what was analysed, how long it took, what was repaired.
@@ -70,7 +79,7 @@ TEST(EvalCommand, JsonMatrixAndPlotForAllMethods) {
   }
   EXPECT_EQ(j["analyses"][0]["file"], "cat0.off");
   // Pose-invariant charts beat the pose-sensitive global D2 on this articulated set.
-  EXPECT_GT(j["methods"][1]["scores"]["first_tier"], j["methods"][4]["scores"]["first_tier"]);
+  EXPECT_GT(j["methods"][1]["scores"]["first_tier"], j["methods"][5]["scores"]["first_tier"]);
 
   std::istringstream csv(read_file(matrix));
   std::string header, row;
