@@ -84,9 +84,10 @@ double DistanceBound::charts_bound(const ChartSet& query, const ChartSet& model)
 // The spectral and rigid parts are exact (and cheap); the charts' is bounded. The fusion grows
 // with its chart part, so the fused bound is the fusion of the chart bound.
 double DistanceBound::operator()(const ChartSet& query, const ChartSet& model) {
-  const double spectral = uses_spectrum(options_)
-                              ? spectral_distance(query.log_spectrum, model.log_spectrum)
-                              : 0.0;
+  const double spectral =
+      uses_spectrum(options_)
+          ? spectral_distance(query.log_spectrum, model.log_spectrum, options_.spectral_form)
+          : 0.0;
   const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
   const bool charts =
       options_.method == RankingMethod::rcu || options_.method == RankingMethod::fused;

@@ -23,6 +23,13 @@ enum class RankingMethod {
   fused,     // fused_distance of the three
 };
 
+// How two log spectra (core/matching/spectral_distance.h) are compared.
+enum class SpectralForm {
+  log_l2,   // sqrt(sum (log a_i - log b_i)^2): a ratio counts the same at every rank
+  log_l1,   // sum |log a_i - log b_i|
+  weyl_l2,  // sqrt(sum ((a_i - b_i) / i)^2): ShapeDNA with Reuter's normalisation lambda_i / i
+};
+
 enum class UnmatchedCost {
   free,      // left-over charts cost nothing
   constant,  // each left-over chart costs unmatched_price
@@ -50,6 +57,7 @@ struct ModelDistanceOptions {
   // The rigid term's share of fused_distance: fixed by a collection's `rigid_weight` setting, or
   // chosen from the collection's term agreement (core/matching/term_agreement.h) under `auto`.
   double rigid_weight = 0;
+  SpectralForm spectral_form = SpectralForm::log_l2;
   // Partial similarity (docs/matching.md): how well the model contains the query. A pair costs
   // its distance weighted by the query chart's area alone, the query's left-over charts their
   // unmatched cost (the price times their share of the query), the model's left-over charts

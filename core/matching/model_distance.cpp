@@ -145,9 +145,10 @@ double ModelMatcher::combined(double rcu, double spectral, double rigid) const {
 
 double ModelMatcher::distance(const ChartSet& query, const ChartSet& model) {
   const RankingMethod method = options_.method;
-  const double spectral = uses_spectrum(options_)
-                              ? spectral_distance(query.log_spectrum, model.log_spectrum)
-                              : 0.0;
+  const double spectral =
+      uses_spectrum(options_)
+          ? spectral_distance(query.log_spectrum, model.log_spectrum, options_.spectral_form)
+          : 0.0;
   const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
   const bool charts = method == RankingMethod::rcu || method == RankingMethod::fused;
   const double rcu = charts ? total(query, model, nullptr) : 0.0;
@@ -157,7 +158,7 @@ double ModelMatcher::distance(const ChartSet& query, const ChartSet& model) {
 ModelDistance ModelMatcher::distance_with_matches(const ChartSet& query, const ChartSet& model) {
   ModelDistance out;
   out.rcu = total(query, model, &out.matches);
-  out.spectral = spectral_distance(query.log_spectrum, model.log_spectrum);
+  out.spectral = spectral_distance(query.log_spectrum, model.log_spectrum, options_.spectral_form);
   out.rigid = rigid_distance(query.rigid, model.rigid);
   out.distance = combined(out.rcu, out.spectral, out.rigid);
   return out;

@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/matching/distance_options.h"
+
 namespace reebdex {
 
 // spectral_distance() when either shape has no spectrum (a model analysed without one): the one
@@ -15,11 +17,12 @@ constexpr double kNoSpectralDistance = std::numeric_limits<double>::max();
 // log of each eigenvalue, as ranking keeps it (narrowed to float, computed once).
 std::vector<float> log_spectrum(const std::vector<double>& eigenvalues);
 
-// sqrt(sum_i (log a_i - log b_i)^2) over the eigenvalues both have. The ratio of two eigenvalues
-// is what counts, whatever their rank (on TOSCA, L2 on log eigenvalues ranked better than L2 on
-// the eigenvalues, on the eigenvalues over their index, or L1: docs/choices.md, "Spectrum").
-// kNoSpectralDistance when either is empty.
-double spectral_distance(const std::vector<float>& a, const std::vector<float>& b);
+// The distance of two log spectra in `form`, over the eigenvalues both have: by default
+// sqrt(sum_i (log a_i - log b_i)^2), where the ratio of two eigenvalues is what counts, whatever
+// their rank (on the development sets it ranks as well as or better than L1 of the logarithms or
+// L2 of lambda_i / i: docs/choices.md, "Spectrum"). kNoSpectralDistance when either is empty.
+double spectral_distance(const std::vector<float>& a, const std::vector<float>& b,
+                         SpectralForm form = SpectralForm::log_l2);
 
 // rcu^(1 - w) * spectral^w: a weighted geometric mean, which ranks the same whatever the scale of
 // either distance, so it needs no normalising constant from the collection (docs/choices.md,

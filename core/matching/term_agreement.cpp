@@ -36,7 +36,7 @@ std::vector<double> term_row(const std::vector<const ChartSet*>& sets, std::size
         row[j] = matcher.distance(a, b);
         break;
       case spectrum:
-        row[j] = spectral_distance(a.log_spectrum, b.log_spectrum);
+        row[j] = spectral_distance(a.log_spectrum, b.log_spectrum, matcher.options().spectral_form);
         break;
       case panorama:
         row[j] = rigid_distance(a.rigid, b.rigid);

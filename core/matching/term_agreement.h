@@ -32,7 +32,8 @@ constexpr std::size_t kAgreementMinimum = 4 * kAgreementNeighbours;
 std::vector<std::size_t> agreement_sample(std::size_t models);
 
 // The agreement over `sample` (models without a spectrum, panoramic views or D2 are left out),
-// the charts compared under `charts`' chart options. O(sample²) distances on `threads` threads.
+// the charts compared under `charts`' chart options and the spectra in its spectral_form.
+// O(sample²) distances on `threads` threads.
 TermAgreement term_agreement(std::span<const ChartSet* const> sample,
                              const ModelDistanceOptions& charts, int threads = 0);
 

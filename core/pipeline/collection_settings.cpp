@@ -1,10 +1,10 @@
 #include "core/pipeline/collection_settings.h"
 
-#include "core/matching/model_distance.h"
-
 #include <array>
 #include <charconv>
 #include <cmath>
+
+#include "core/matching/model_distance.h"
 
 namespace reebdex {
 namespace {
@@ -22,7 +22,7 @@ struct SettingField {
 using S = CollectionSettings;
 constexpr double kCount = 1e9;  // caps and counts: whatever an int64 and a size_t both hold
 
-const std::array<SettingField, 23> kFields{{
+const std::array<SettingField, 24> kFields{{
     {{"persistence", SettingKind::real,
       "Reeb graph branches with an f-span below this fraction of max f are cancelled"},
      0,
@@ -216,6 +216,17 @@ const std::array<SettingField, 23> kFields{{
      {},
      [](const S& s) { return s.distance.rigid_weight; },
      [](S& s, double v) { s.distance.rigid_weight = v; }},
+    // Indexes written before the choice compared log spectra by L2.
+    {{"spectral_distance", SettingKind::choice,
+      "spectral distance: log (L2 of log lambda), log_l1 (L1 of log lambda) or weyl (L2 of "
+      "lambda_i / i, ShapeDNA)",
+      true, "log"},
+     0,
+     0,
+     false,
+     {"log", "log_l1", "weyl"},
+     [](const S& s) { return double(int(s.distance.spectral_form)); },
+     [](S& s, double v) { s.distance.spectral_form = SpectralForm(int(v)); }},
     {{"signature_version", SettingKind::integer,
       "the version of the signature code that made the charts (set by reebdex)", false},
      1,

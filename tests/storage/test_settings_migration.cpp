@@ -16,6 +16,7 @@
 #include "storage/model_table.h"
 #include "storage/prepared_model.h"
 #include "storage/schema_migrations.h"
+#include "storage/settings_table.h"
 #include "support/http_testing.h"
 
 namespace reebdex {
@@ -167,6 +168,34 @@ TEST_F(SettingsMigration, ASettingAddedLaterReadsAsTheIndexWasBuilt) {
   EXPECT_EQ(setting_text(settings, "ranking"), "rcu");
   EXPECT_EQ(setting_text(settings, "spectrum_vertices"), "5000");
   EXPECT_EQ(setting_text(settings, "spectral_weight"), "0.95");
+}
+
+// A collection written before spectral_distance existed (its checksum over the rows it had) read
+// its spectra by L2 of their logarithms, and still does: a later default cannot reinterpret it.
+// One created with another form keeps that form.
+TEST_F(SettingsMigration, TheSpectralDistanceOfACollectionMadeBeforeTheChoiceIsLog) {
+  CollectionSettings weyl;
+  ASSERT_FALSE(set_settings(weyl, {{"spectral_distance", "weyl"}}));
+  {
+    auto index = ModelIndex::open(path_);
+    ASSERT_TRUE(index);
+    ASSERT_TRUE((*index)->create_collection("old", weyl));
+    ASSERT_TRUE((*index)->create_collection("weyl", weyl));
+  }
+  {
+    Result<SqliteConnection> c = SqliteConnection::open(path_);
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(c->execute(
+        "DELETE FROM collection_settings WHERE key = 'spectral_distance' AND collection_id = "
+        "(SELECT id FROM collections WHERE name = 'old')"));
+    ASSERT_TRUE(fill_settings_checksums(*c));  // as the code before the choice wrote them
+  }
+  auto index = ModelIndex::open(path_);
+  ASSERT_TRUE(index) << index.error().message;
+  EXPECT_EQ((*index)->collection("old")->settings.distance.spectral_form, SpectralForm::log_l2);
+  EXPECT_EQ((*index)->snapshot()->find("old")->settings.distance.spectral_form,
+            SpectralForm::log_l2);
+  EXPECT_EQ((*index)->collection("weyl")->settings.distance.spectral_form, SpectralForm::weyl_l2);
 }
 
 // An index from before the spectrum (version 2, its settings rows as version 2 wrote them) ranks

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/matching/distance_bound.h"
 #include "core/matching/model_distance.h"
 #include "core/matching/ranking.h"
 #include "core/matching/spectral_distance.h"
@@ -41,8 +42,29 @@ TEST(SpectralDistance, SameRatioCountsTheSameAtAnyEigenvalue) {
 }
 
 TEST(SpectralDistance, WithoutASpectrumOnEitherSideItIsTheLargestDouble) {
-  EXPECT_EQ(spectral_distance({}, log_spectrum({1, 2})), kNone);
-  EXPECT_EQ(spectral_distance(log_spectrum({1, 2}), {}), kNone);
+  for (SpectralForm form : {SpectralForm::log_l2, SpectralForm::log_l1, SpectralForm::weyl_l2}) {
+    EXPECT_EQ(spectral_distance({}, log_spectrum({1, 2}), form), kNone);
+    EXPECT_EQ(spectral_distance(log_spectrum({1, 2}), {}, form), kNone);
+  }
+}
+
+TEST(SpectralDistance, LogL1IsTheSumOfTheAbsoluteLogRatios) {
+  const auto a = log_spectrum({1, 2, 4}), b = log_spectrum({2, 2, 1});
+  EXPECT_NEAR(spectral_distance(a, b, SpectralForm::log_l1), std::log(2.0) + std::log(4.0), 1e-6);
+  EXPECT_EQ(spectral_distance(a, a, SpectralForm::log_l1), 0.0);
+}
+
+// ShapeDNA with Reuter's normalisation: the eigenvalues themselves, each divided by its rank
+// (from 1), so that Weyl's linear growth does not let the highest outweigh the rest.
+TEST(SpectralDistance, WeylIsTheEuclideanDistanceOfTheEigenvaluesOverTheirRank) {
+  const auto a = log_spectrum({10, 20, 30}), b = log_spectrum({12, 20, 21});
+  EXPECT_NEAR(spectral_distance(a, b, SpectralForm::weyl_l2),
+              std::sqrt(std::pow(2.0 / 1, 2) + std::pow(9.0 / 3, 2)), 1e-4);
+  EXPECT_EQ(spectral_distance(a, a, SpectralForm::weyl_l2), 0.0);
+  // Unlike the logarithms, a difference counts by its size: the same ratio weighs more high up.
+  EXPECT_LT(
+      spectral_distance(log_spectrum({10, 1000}), log_spectrum({20, 1000}), SpectralForm::weyl_l2),
+      spectral_distance(log_spectrum({10, 1000}), log_spectrum({10, 2000}), SpectralForm::weyl_l2));
 }
 
 TEST(FusedDistance, IsTheWeightedGeometricMean) {
@@ -96,6 +118,23 @@ TEST(ModelMatcherMethods, EachMethodRanksByItsOwnPartsAndMatchesAlwaysComeWithBo
     ModelMatcher matcher(o);
     EXPECT_EQ(matcher.distance(query, model), matcher.distance_with_matches(query, model).distance);
   }
+}
+
+// The matcher and the bound compare spectra in the collection's form.
+TEST(ModelMatcherMethods, TheSpectralPartIsInTheOptionsForm) {
+  const ChartSet query = one_disk(1.0f, {10, 20, 30});
+  const ChartSet model = one_disk(2.0f, {10, 25, 30});
+  ModelDistanceOptions o;
+  o.method = RankingMethod::spectral;
+  for (SpectralForm form : {SpectralForm::log_l2, SpectralForm::log_l1, SpectralForm::weyl_l2}) {
+    o.spectral_form = form;
+    const double expected = spectral_distance(query.log_spectrum, model.log_spectrum, form);
+    EXPECT_EQ(model_distance(query, model, o).distance, expected);
+    EXPECT_EQ(ModelMatcher(o).distance(query, model), expected);
+    EXPECT_EQ(DistanceBound(o)(query, model), expected);
+  }
+  EXPECT_NEAR(spectral_distance(query.log_spectrum, model.log_spectrum, SpectralForm::weyl_l2),
+              5.0 / 2, 1e-4);
 }
 
 // Collections made before the spectrum have none: fused ranks them by charts alone, spectral

@@ -17,6 +17,9 @@ TEST(CollectionSettings, DefaultsAreTheOptionsDefaults) {
   EXPECT_EQ(setting_text(s, "max_vertices"), "2000000");
   EXPECT_EQ(setting_text(s, "simplify_above"), "100000");
   EXPECT_EQ(setting_text(s, "repair"), "auto");
+  EXPECT_EQ(setting_text(s, "eigenvalues"), "20");
+  EXPECT_EQ(setting_text(s, "spectrum_vertices"), "5000");
+  EXPECT_EQ(setting_text(s, "spectral_distance"), "log");
   EXPECT_EQ(setting_text(s, "signature_version"), std::to_string(kSignatureVersion));
   EXPECT_EQ(setting_texts(s).size(), collection_setting_specs().size());
 }
@@ -25,14 +28,14 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   CollectionSettings changed;
   ASSERT_FALSE(set_settings(
       changed,
-      {{"persistence", "0.1"},      {"feature_radius", "0.15"},  {"span_floor", "0.03"},
-       {"max_vertices", "100000"},  {"max_faces", "400000"},     {"min_vertices", "0"},
-       {"simplify_above", "50000"}, {"max_hole_area", "0.25"},   {"repair", "strict"},
-       {"wrap_resolution", "96"},   {"eigenvalues", "10"},       {"spectrum_vertices", "3000"},
-       {"chart_metric", "l1"},      {"unmatched", "neutral"},    {"unmatched_price", "2.5"},
-       {"area_weight", "false"},    {"attribute_weight", "0.5"}, {"normalise", "true"},
-       {"split_disks", "1"},        {"ranking", "spectral"},     {"spectral_weight", "0.5"},
-       {"rigid_weight", "0.25"}}));
+      {{"persistence", "0.1"},      {"feature_radius", "0.15"},   {"span_floor", "0.03"},
+       {"max_vertices", "100000"},  {"max_faces", "400000"},      {"min_vertices", "0"},
+       {"simplify_above", "50000"}, {"max_hole_area", "0.25"},    {"repair", "strict"},
+       {"wrap_resolution", "96"},   {"eigenvalues", "10"},        {"spectrum_vertices", "3000"},
+       {"chart_metric", "l1"},      {"unmatched", "neutral"},     {"unmatched_price", "2.5"},
+       {"area_weight", "false"},    {"attribute_weight", "0.5"},  {"normalise", "true"},
+       {"split_disks", "1"},        {"ranking", "spectral"},      {"spectral_weight", "0.5"},
+       {"rigid_weight", "0.25"},    {"spectral_distance", "weyl"}}));
   EXPECT_DOUBLE_EQ(changed.analysis.signature.persistence_fraction, 0.1);
   EXPECT_EQ(changed.analysis.read.max_vertices, 100000u);
   EXPECT_EQ(changed.analysis.clean.max_vertices, 100000u);
@@ -46,6 +49,7 @@ TEST(CollectionSettings, EveryTextReadsBackToTheSameSettings) {
   EXPECT_EQ(changed.distance.method, RankingMethod::spectral);
   EXPECT_FALSE(changed.automatic_rigid_weight);
   EXPECT_DOUBLE_EQ(changed.distance.rigid_weight, 0.25);
+  EXPECT_EQ(changed.distance.spectral_form, SpectralForm::weyl_l2);
   // Every setting differs from the defaults but the version.
   EXPECT_EQ(differing_settings(changed, CollectionSettings{}).size(),
             collection_setting_specs().size() - 1);
@@ -115,6 +119,7 @@ TEST(CollectionSettings, RefusalsNameTheSetting) {
   expect_refused("max_vertices", "99999999999999999999", "max_vertices");
   expect_refused("chart_metric", "L1", "chart_metric");
   expect_refused("unmatched", "cheap", "unmatched");
+  expect_refused("spectral_distance", "shapedna", "spectral_distance");
   expect_refused("area_weight", "yes", "area_weight");
   expect_refused("signature_version", "1", "signature_version");  // reebdex's own
 }
