@@ -1060,7 +1060,7 @@ components:
         repair: {type: string, enum: [strict, auto, wrap], default: auto}
         wrap_resolution: {type: integer, minimum: 16, maximum: 1024, default: 64}
         eigenvalues: {type: integer, minimum: 0, maximum: 200, default: 20}
-        spectrum_vertices: {type: integer, minimum: 500, maximum: 100000, default: 5000}
+        spectrum_vertices: {type: integer, minimum: 500, maximum: 100000, default: 10000}
         chart_metric: {type: string, enum: [l1, log, attributes], default: log}
         unmatched: {type: string, enum: [free, constant, neutral], default: constant}
         unmatched_price: {type: number, minimum: 0, default: 1}
@@ -1070,6 +1070,7 @@ components:
         split_disks: {type: boolean, default: false}
         ranking: {type: string, enum: [rcu, spectral, fused], default: fused}
         spectral_weight: {type: number, minimum: 0, maximum: 1, default: 0.95}
+        spectral_distance: {type: string, enum: [log, log_l1, weyl], default: log}
         signature_version: {type: integer}
     ModelSummary:
       type: object

@@ -17,8 +17,10 @@ struct SpectrumOptions {
   // How many non-zero eigenvalues are kept (chosen by measurement, docs/choices.md).
   int eigenvalues = 20;
   // Meshes with more vertices are simplified to this many for the spectrum alone (its cost grows
-  // with the vertex count; the lowest eigenvalues hardly change, docs/choices.md, "Spectrum").
-  int max_vertices = 5000;
+  // faster than the vertex count). A simplification moves the eigenvalues enough to rank worse:
+  // 10,000 rather than 5,000 ranked realworld better and TOSCA the same (docs/choices.md,
+  // "Spectrum").
+  int max_vertices = 10000;
 };
 
 // The `count` smallest non-zero eigenvalues, ascending, of the mesh scaled to unit surface area

@@ -86,12 +86,14 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
   ASSERT_TRUE(old) << old.error().message;
   // Version 1's defaults are today's, but for the version of the oldest model, and but for
   // the settings added later: a version 1 index analysed every mesh whole, and refused what
-  // cleaning could not mend instead of wrapping it.
+  // cleaning could not mend instead of wrapping it. Its spectrum_vertices is 5,000, the default
+  // when the setting came, not today's: a later default cannot change how it was built.
   CollectionSettings expected;
   expected.signature_version = 1;
   expected.analysis.simplify_above = 1'000'000'000;
   expected.analysis.repair = RepairMode::strict;
   expected.analysis.spectrum.eigenvalues = 0;
+  expected.analysis.spectrum.max_vertices = 5000;
   expected.distance.method = RankingMethod::rcu;
   EXPECT_EQ(setting_texts(old->settings), setting_texts(expected));
   EXPECT_EQ(old->settings_generation, 1);

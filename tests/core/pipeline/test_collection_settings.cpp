@@ -18,7 +18,7 @@ TEST(CollectionSettings, DefaultsAreTheOptionsDefaults) {
   EXPECT_EQ(setting_text(s, "simplify_above"), "100000");
   EXPECT_EQ(setting_text(s, "repair"), "auto");
   EXPECT_EQ(setting_text(s, "eigenvalues"), "20");
-  EXPECT_EQ(setting_text(s, "spectrum_vertices"), "5000");
+  EXPECT_EQ(setting_text(s, "spectrum_vertices"), "10000");
   EXPECT_EQ(setting_text(s, "spectral_distance"), "log");
   EXPECT_EQ(setting_text(s, "signature_version"), std::to_string(kSignatureVersion));
   EXPECT_EQ(setting_texts(s).size(), collection_setting_specs().size());
