@@ -1,16 +1,19 @@
-// The spectral term and its fusion with the charts' matching: the distance between log spectra,
-// the geometric-mean fusion (whose ranking no rescaling of either part changes), and what the
-// matcher computes for each ranking method, with and without spectra.
+// The spectral term and its fusion with the charts' matching: the distance between log spectra in
+// each form, the geometric-mean fusion (whose ranking no rescaling of either part changes), and
+// what the matcher computes for each ranking method, with and without spectra.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "core/matching/distance_bound.h"
 #include "core/matching/model_distance.h"
 #include "core/matching/ranking.h"
 #include "core/matching/spectral_distance.h"
+#include "core/signatures/laplace_spectrum.h"
+#include "support/shapes.h"
 
 namespace reebdex {
 namespace {
@@ -118,6 +121,36 @@ TEST(ModelMatcherMethods, EachMethodRanksByItsOwnPartsAndMatchesAlwaysComeWithBo
     ModelMatcher matcher(o);
     EXPECT_EQ(matcher.distance(query, model), matcher.distance_with_matches(query, model).distance);
   }
+}
+
+// On real spectra: an icosphere's computed eigenvalues are near the sphere's closed form, 4 pi
+// l(l+1) with multiplicity 2l+1 at unit area, in every form, and an ellipsoid's far from it.
+TEST(SpectralDistance, EveryFormPutsAnIcosphereNearTheSphereAndAnEllipsoidFar) {
+  constexpr int kCount = 20;  // l = 1 to 4, each 2l+1 times, but the last
+  std::vector<double> closed_form;
+  for (int l = 1; int(closed_form.size()) < kCount; ++l)
+    for (int m = 0; m < 2 * l + 1 && int(closed_form.size()) < kCount; ++m)
+      closed_form.push_back(4 * std::numbers::pi * l * (l + 1));
+  const TriangleMesh sphere = shapes::icosphere(4);  // 2562 vertices
+  const TriangleMesh ellipsoid =
+      shapes::transformed(sphere, {1.6, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}, 1.0);
+  auto sphere_spectrum = laplace_beltrami_spectrum(sphere, kCount);
+  auto ellipsoid_spectrum = laplace_beltrami_spectrum(ellipsoid, kCount);
+  ASSERT_TRUE(sphere_spectrum && ellipsoid_spectrum);
+  const auto exact = log_spectrum(closed_form);
+  for (SpectralForm form : {SpectralForm::log_l2, SpectralForm::log_l1, SpectralForm::weyl_l2}) {
+    const double near = spectral_distance(log_spectrum(*sphere_spectrum), exact, form);
+    const double far = spectral_distance(log_spectrum(*ellipsoid_spectrum), exact, form);
+    EXPECT_LT(near, 0.1 * far) << int(form);
+  }
+  // weyl's figure itself: the sphere's eigenvalues over their rank, doubled, are as far away as
+  // they are long.
+  double length = 0;
+  for (int i = 0; i < kCount; ++i) length += std::pow(closed_form[i] / (i + 1), 2);
+  std::vector<double> doubled = closed_form;
+  for (double& e : doubled) e *= 2;
+  EXPECT_NEAR(spectral_distance(exact, log_spectrum(doubled), SpectralForm::weyl_l2),
+              std::sqrt(length), 1e-5 * std::sqrt(length));
 }
 
 // The matcher and the bound compare spectra in the collection's form.
