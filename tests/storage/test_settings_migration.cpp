@@ -95,6 +95,7 @@ TEST_F(SettingsMigration, AVersion1FileGetsItsSettingsWrittenDown) {
   expected.analysis.spectrum.eigenvalues = 0;
   expected.analysis.spectrum.max_vertices = 5000;
   expected.distance.method = RankingMethod::rcu;
+  expected.automatic_rigid_weight = false;  // ranked by its charts alone, not `auto`
   EXPECT_EQ(setting_texts(old->settings), setting_texts(expected));
   EXPECT_EQ(old->settings_generation, 1);
   EXPECT_EQ(old->models, 2);
