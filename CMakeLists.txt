@@ -52,8 +52,9 @@ find_library(LIBCSV_LIBRARY NAMES libcsv.a csv REQUIRED)  # static: nothing to i
 find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 # The reader process's system call filter (reader/reader_sandbox.cpp).
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
-# The rigid term's transforms (FFTW; its thread-safe planner lives in fftw3_threads) and its rays
-# (Embree 3): core/signatures/panoramic_views.cpp.
+# Fourier transforms (FFTW; the thread-safe planner lives in fftw3_threads): the rigid term's
+# (core/signatures/panoramic_views.cpp) and the spherical harmonics' along each ring of a sphere
+# (spherical_harmonic_energies.cpp). Rays: Embree 3, for the panoramic views.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
 find_package(embree 3.13 CONFIG REQUIRED)

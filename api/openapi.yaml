@@ -1074,7 +1074,7 @@ components:
         repair: {type: string, enum: [strict, auto, wrap], default: auto}
         wrap_resolution: {type: integer, minimum: 16, maximum: 1024, default: 64}
         eigenvalues: {type: integer, minimum: 0, maximum: 200, default: 20}
-        spectrum_vertices: {type: integer, minimum: 500, maximum: 100000, default: 5000}
+        spectrum_vertices: {type: integer, minimum: 500, maximum: 100000, default: 10000}
         chart_metric: {type: string, enum: [l1, log, attributes], default: log}
         unmatched: {type: string, enum: [free, constant, neutral], default: constant}
         unmatched_price: {type: number, minimum: 0, default: 1}
@@ -1097,6 +1097,7 @@ components:
           maximum: 1
           default: 0
           description: r of the fused distance under ranking fused (unused under auto)
+        spectral_distance: {type: string, enum: [log, log_l1, weyl], default: log}
         signature_version: {type: integer}
     ModelSummary:
       type: object
