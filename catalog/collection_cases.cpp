@@ -61,12 +61,16 @@ Result<CollectionView> Catalog::collection(const std::string& alias_or_name) {
     }
     view.damaged = c->damage_count();
     view.damaged_models = c->damaged;
+    view.weights = term_weights_.weights(*c, options.ranking_threads);
   }
   return view;
 }
 
 Result<bool> Catalog::delete_collection(const std::string& name) {
-  return index_.delete_collection(name);
+  const auto before = index_.snapshot()->find(name);
+  Result<bool> deleted = index_.delete_collection(name);
+  if (deleted && before) term_weights_.forget(before->uid);
+  return deleted;
 }
 
 Result<std::shared_ptr<const CollectionSnapshot>> Catalog::published(
