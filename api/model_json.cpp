@@ -119,10 +119,6 @@ nlohmann::json term_weights_to_json(const TermWeights& weights) {
            weights.agreement ? nlohmann::json(weights.measured_at_models) : nlohmann::json()}};
 }
 
-}  // namespace reebdex
-
-namespace reebdex {
-
 nlohmann::json term_weights_to_json(const std::optional<TermWeights>& weights) {
   return weights ? term_weights_to_json(*weights) : nlohmann::json();
 }

@@ -1195,7 +1195,7 @@ components:
     TermWeights:
       type: object
       description: |
-        The weights a collection ranks with (docs/api.md, Ranking weights): its settings' own, or
+        The weights a collection ranks with (docs/api.md, Ranking terms and weights): its settings' own, or
         under ranking auto the rigid weight chosen from its term agreement, measured on a sample
         of at most 256 of its models and kept until its model count moves by 10 % or a reindex.
       properties:

@@ -57,15 +57,20 @@ TermWeightCache::Measure TermWeightCache::measure_and_keep(const CollectionSnaps
     m = measure(collection, threads);
   } catch (...) {  // out of memory: the waiters fail as this search does
     std::lock_guard<std::mutex> lock(mutex_);
-    entries_[collection.uid].measuring = {};
+    if (const auto found = entries_.find(collection.uid); found != entries_.end())
+      found->second.measuring = {};
     measured.set_exception(std::current_exception());
     throw;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  Entry& entry = entries_[collection.uid];
-  entry.kept = m;
-  entry.measuring = {};
   measured.set_value(m);
+  // A collection deleted meanwhile keeps no entry; a search that still held a snapshot from
+  // before a reindex does not replace the newer settings' weight.
+  const auto found = entries_.find(collection.uid);
+  if (found == entries_.end()) return m;
+  Entry& entry = found->second;
+  entry.measuring = {};
+  if (!entry.kept || m.settings_generation >= entry.kept->settings_generation) entry.kept = m;
   return m;
 }
 

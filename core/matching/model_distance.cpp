@@ -131,10 +131,14 @@ bool uses_rigid(const ModelDistanceOptions& options) {
 double method_distance(const ModelDistanceOptions& options, double rcu, double spectral,
                        double rigid) {
   switch (options.method) {
-    case RankingMethod::rcu: return rcu;
-    case RankingMethod::spectral: return spectral;
-    case RankingMethod::rigid: return rigid;
-    case RankingMethod::fused: break;
+    case RankingMethod::rcu:
+      return rcu;
+    case RankingMethod::spectral:
+      return spectral;
+    case RankingMethod::rigid:
+      return rigid;
+    case RankingMethod::fused:
+      break;
   }
   return fused_distance(rcu, spectral, rigid, options.spectral_weight, options.rigid_weight);
 }

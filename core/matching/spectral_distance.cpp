@@ -1,9 +1,9 @@
 #include "core/matching/spectral_distance.h"
 
-#include "core/matching/rigid_distance.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "core/matching/rigid_distance.h"
 
 namespace reebdex {
 

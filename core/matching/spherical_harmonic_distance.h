@@ -1,7 +1,8 @@
-// The rigid term's distance: Euclidean between two spherical harmonic descriptors
-// (core/signatures/spherical_harmonic_descriptor.h), as Kazhdan et al. compare them; 0..2 for
-// the unit-length descriptors. Up to the sampling, it bounds from below the L2 distance over the
-// ball between the two voxel functions (each scaled to unit norm), whichever rotation of one.
+// The `shd` baseline's distance (reebdex eval): Euclidean between two spherical harmonic
+// descriptors (core/signatures/spherical_harmonic_descriptor.h), as Kazhdan et al. compare them;
+// 0..2 for the unit-length descriptors. Up to the sampling, it bounds from below the L2 distance
+// over the ball between the two voxel functions (each scaled to unit norm), whichever rotation of
+// one.
 #pragma once
 
 #include <limits>

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/base/parallel_for.h"
 #include "core/matching/model_distance.h"
 #include "core/matching/rigid_distance.h"
 #include "core/matching/spectral_distance.h"
+#include "core/signatures/d2_distribution.h"
 
 namespace reebdex {
 namespace {
@@ -16,10 +18,14 @@ bool has_every_term(const ChartSet& set) {
   return !set.log_spectrum.empty() && !set.rigid.empty() && !set.d2.empty();
 }
 
-double d2_l1(const std::vector<float>& a, const std::vector<float>& b) {
-  double sum = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) sum += std::abs(a[i] - b[i]);
-  return sum;
+// d2_distance of two stored histograms; a histogram of another size is none (ranks last).
+double d2_part(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != std::size_t(kD2Bins) || b.size() != std::size_t(kD2Bins))
+    return std::numeric_limits<double>::infinity();
+  D2Histogram x, y;
+  std::copy(a.begin(), a.end(), x.begin());
+  std::copy(b.begin(), b.end(), y.begin());
+  return d2_distance(x, y);
 }
 
 enum Term { charts, spectrum, panorama, d2, term_count };
@@ -42,9 +48,11 @@ std::vector<double> term_row(const std::vector<const ChartSet*>& sets, std::size
         row[j] = rigid_distance(a.rigid, b.rigid);
         break;
       default:
-        row[j] = d2_l1(a.d2, b.d2);
+        row[j] = d2_part(a.d2, b.d2);
         break;
     }
+    // A NaN would break the nearest neighbours' ordering (as in ranking): it ranks last.
+    if (!std::isfinite(row[j])) row[j] = std::numeric_limits<double>::infinity();
   }
   return row;
 }

@@ -1,6 +1,5 @@
 #include "core/pipeline/mesh_analysis.h"
 
-
 #include <algorithm>
 #include <chrono>
 #include <limits>

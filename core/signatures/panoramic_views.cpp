@@ -1,9 +1,9 @@
 #include "core/signatures/panoramic_views.h"
 
 #include <embree3/rtcore.h>
-#include <Eigen/Core>
 #include <fftw3.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -25,28 +25,43 @@ struct SceneRelease {
 using Device = std::unique_ptr<RTCDeviceTy, DeviceRelease>;
 using Scene = std::unique_ptr<RTCSceneTy, SceneRelease>;
 
-// The surface in its principal frame (in mean radii), as Embree's triangles.
-Scene framed_scene(RTCDevice device, const TriangleMesh& mesh, const PrincipalFrame& frame) {
+Error ray_caster_short_of_memory() {
+  return make_error("out_of_memory", "not enough memory for the ray caster (Embree)");
+}
+
+// The surface in its principal frame (in mean radii), as Embree's triangles. Embree reports a
+// failure (memory, mostly) by null handles and buffers and its device's error, never by throwing.
+Result<Scene> framed_scene(RTCDevice device, const TriangleMesh& mesh,
+                           const PrincipalFrame& frame) {
   Scene scene(rtcNewScene(device));
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  if (!scene || !geometry) {
+    if (geometry) rtcReleaseGeometry(geometry);
+    return ray_caster_short_of_memory();
+  }
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
                                                                RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                                mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(unsigned), mesh.triangles.size()));
+  if (!vertices || !indices) {
+    rtcReleaseGeometry(geometry);
+    return ray_caster_short_of_memory();
+  }
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const Vec3 p = frame_coordinates(frame, mesh.positions[i]);
     vertices[3 * i] = static_cast<float>(p.x);
     vertices[3 * i + 1] = static_cast<float>(p.y);
     vertices[3 * i + 2] = static_cast<float>(p.z);
   }
-  auto* indices = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                              3 * sizeof(unsigned), mesh.triangles.size()));
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
     for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(scene.get(), geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(scene.get());
+  if (rtcGetDeviceError(device) != RTC_ERROR_NONE) return ray_caster_short_of_memory();
   return scene;
 }
 
@@ -121,12 +136,12 @@ class PanoramaTransform {
     in_ = fftw_alloc_real(options.heights * options.angles);
     out_ = fftw_alloc_complex(options.heights * columns_);
     plan_ = fftw_plan_dft_r2c_2d(options.heights, options.angles, in_, out_, FFTW_ESTIMATE);
+    if (!in_ || !out_ || !plan_) {
+      release();
+      throw std::bad_alloc();  // rigid_terms answers it as out_of_memory
+    }
   }
-  ~PanoramaTransform() {
-    fftw_destroy_plan(plan_);
-    fftw_free(in_);
-    fftw_free(out_);
-  }
+  ~PanoramaTransform() { release(); }
   PanoramaTransform(const PanoramaTransform&) = delete;
   PanoramaTransform& operator=(const PanoramaTransform&) = delete;
 
@@ -151,11 +166,20 @@ class PanoramaTransform {
   }
 
  private:
+  void release() {
+    if (plan_) fftw_destroy_plan(plan_);
+    fftw_free(in_);
+    fftw_free(out_);
+    plan_ = nullptr;
+    in_ = nullptr;
+    out_ = nullptr;
+  }
+
   PanoramaOptions options_;
   int columns_;
-  double* in_;
-  fftw_complex* out_;
-  fftw_plan plan_;
+  double* in_ = nullptr;
+  fftw_complex* out_ = nullptr;
+  fftw_plan plan_ = nullptr;
 };
 
 }  // namespace
@@ -170,17 +194,15 @@ Result<std::vector<float>> panoramic_descriptor(const TriangleMesh& mesh,
   auto frame = principal_frame(mesh);
   if (!frame) return frame.error();
   Device device(rtcNewDevice("threads=1,verbose=0"));
-  if (!device)
-    return make_error("rigid_descriptor_failed", "the ray caster (Embree) could not start");
-  const Scene scene = framed_scene(device.get(), mesh, *frame);
-  if (rtcGetDeviceError(device.get()) != RTC_ERROR_NONE)
-    return make_error("rigid_descriptor_failed", "the ray caster (Embree) refused the surface");
+  if (!device) return ray_caster_short_of_memory();
+  auto scene = framed_scene(device.get(), mesh, *frame);
+  if (!scene) return scene.error();
   PanoramaTransform transform(options);
   std::vector<float> out;
   out.reserve(panorama_size(options));
   for (int axis = 0; axis < 3; ++axis) {
     const CylinderMaps maps =
-        cylinder_maps(scene.get(), outer_radius(mesh, *frame, axis), axis, options);
+        cylinder_maps(scene->get(), outer_radius(mesh, *frame, axis), axis, options);
     transform.append_magnitudes(maps.distance, out);
     transform.append_magnitudes(maps.alignment, out);
   }

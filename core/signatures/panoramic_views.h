@@ -33,7 +33,8 @@ struct PanoramaOptions {
 std::size_t panorama_size(const PanoramaOptions& options = {});
 
 // Works on any triangles (soups, open surfaces, many pieces). Fails with "rigid_descriptor_failed"
-// when the surface has no area or no pose (principal_frame) or the ray caster cannot start.
+// when the surface has no area or no pose (principal_frame), the mesh's fault; with
+// "out_of_memory" when the ray caster (Embree) cannot start or allocate, or FFTW cannot plan.
 Result<std::vector<float>> panoramic_descriptor(const TriangleMesh& mesh,
                                                 const PanoramaOptions& options = {});
 

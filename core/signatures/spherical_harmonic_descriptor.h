@@ -24,7 +24,8 @@
 namespace reebdex {
 
 // The defaults ranked best of the variants measured on the development sets, at about 1.3 ms a
-// model (docs/matching.md, "Spherical harmonic descriptor (measured candidate)").
+// model (docs/matching.md, "Spherical harmonic descriptor (the candidate the panoramic views
+// beat)").
 struct SphericalHarmonicOptions {
   int grid = 48;  // voxels per side of the cube
   // The cube's half side in root mean square radii of the surface: parts farther from the

@@ -32,7 +32,8 @@ std::vector<double> fejer_weights(int n);
 std::vector<double> normalised_legendre(int max_degree, double x);
 
 // A transform for `spheres` spheres of n x n samples, up to degree max_degree (< n / 2). Owns its
-// FFTW plan (made and destroyed under FFTW's thread-safe planner): make one per thread, or per call.
+// FFTW plan (made and destroyed under FFTW's thread-safe planner): make one per thread, or per
+// call.
 class SphericalHarmonicEnergies {
  public:
   SphericalHarmonicEnergies(int spheres, int n, int max_degree);

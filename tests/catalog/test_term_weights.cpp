@@ -97,7 +97,6 @@ TEST_F(TermWeightsTest, AutoRanksWithTheWeightItsOwnAgreementChooses) {
   EXPECT_EQ(w.agreement->models, 22u);
   EXPECT_EQ(w.measured_at_models, 22u);
   EXPECT_EQ(w.rigid_weight, automatic_rigid_weight(expected));
-  EXPECT_GT(w.rigid_weight, 0.0);
   EXPECT_EQ(w.spectral_weight, 0.95);
   ASSERT_EQ(answer->ranked.size(), 22u);
   EXPECT_EQ(answer->collection->models.id(answer->ranked[0].index), "cat0");

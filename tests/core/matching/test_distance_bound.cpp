@@ -5,6 +5,7 @@
 // giving far fewer models the full assignment.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -116,6 +117,9 @@ std::vector<ChartSet> tosca_collection(std::size_t copies_each, std::vector<Char
           for (float& x : samples) x *= noise(rng);
           chart = chart_descriptor(chart.chart_id, chart.area_ratio, chart.f_span_ratio, samples);
         }
+      // The other terms perturbed too, so that copies are not ties at 0 in them.
+      for (float& x : s.log_spectrum) x += std::log(noise(rng));
+      for (float& x : s.rigid) x *= noise(rng);
       out.push_back(std::move(s));
     }
   return out;
@@ -128,8 +132,11 @@ TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
   std::size_t refined = 0, bounded = 0;
   int queries = 0;
   // fused as ranking auto makes it of an asset library (mostly rigid), and of a posed set.
-  const std::pair<RankingMethod, double> methods[] = {
-      {RankingMethod::fused, 0.0}, {RankingMethod::fused, 0.885}, {RankingMethod::rcu, 0.0}};
+  const std::pair<RankingMethod, double> methods[] = {{RankingMethod::fused, 0.0},
+                                                      {RankingMethod::fused, 0.885},
+                                                      {RankingMethod::rcu, 0.0},
+                                                      {RankingMethod::rigid, 0.0}};
+  std::size_t nonzero = 0, answers = 0;
   for (auto [method, rigid_weight] : methods) {
     ModelDistanceOptions options;
     options.method = method;
@@ -146,6 +153,8 @@ TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
           ASSERT_EQ(pruned[r].rcu, exhaustive[r].rcu);
           ASSERT_EQ(pruned[r].spectral, exhaustive[r].spectral);
           ASSERT_EQ(pruned[r].rigid, exhaustive[r].rigid);
+          nonzero += pruned[r].distance > 0;
+          ++answers;
         }
         refined += work.refined;
         bounded += work.models;
@@ -155,6 +164,8 @@ TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
   std::printf("%d queries on %zu models: %.1f %% of the models refined\n", queries, models.size(),
               100.0 * double(refined) / double(bounded));
   EXPECT_LT(refined, bounded / 2) << "pruning should spare most of the assignments";
+  // Answers of ties at 0 would pass whatever the bound: the copies differ in every term.
+  EXPECT_GT(nonzero, answers * 9 / 10);
 }
 
 TEST(PrunedRanking, TiesAndDuplicatesRankAsTheScanRanksThem) {

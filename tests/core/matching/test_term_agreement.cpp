@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 
 #include "core/matching/term_agreement.h"
+#include "core/signatures/d2_distribution.h"
 #include "support/tagged_chart_set.h"
 
 namespace reebdex {
@@ -28,7 +30,8 @@ ChartSet model(float charts, float spectrum, float panorama, float d2) {
   ChartSet s = testing::constant_disk(charts);
   s.log_spectrum = {spectrum};
   s.rigid = {panorama, panorama, panorama};
-  s.d2 = {d2};
+  s.d2.assign(kD2Bins, 0.0f);  // a histogram's size, its first bin holding the value
+  s.d2[0] = d2;
   return s;
 }
 
@@ -77,6 +80,17 @@ TEST(TermAgreement, TooFewModelsWithEveryTermGiveTheEvenWeight) {
   const TermAgreement a = term_agreement(pointers(sets), {}, 1);
   EXPECT_LT(a.models, kAgreementMinimum);
   EXPECT_DOUBLE_EQ(automatic_rigid_weight(a), kMaxRigidWeight / 2);
+}
+
+// A chart distance that is NaN (ranking drops such models) ranks last among the neighbours, and
+// the sort stays a strict order: the posed collection's agreement is what it was.
+TEST(TermAgreement, ANaNDistanceRanksLast) {
+  auto sets = collection(true);
+  const TermAgreement clean = term_agreement(pointers(sets), {}, 1);
+  sets[7].log_spectrum = {std::numeric_limits<float>::quiet_NaN()};
+  const TermAgreement with_nan = term_agreement(pointers(sets), {}, 1);
+  EXPECT_NEAR(with_nan.intrinsic, clean.intrinsic, 0.05);
+  EXPECT_LT(automatic_rigid_weight(with_nan), 0.01);
 }
 
 TEST(TermAgreement, TheSampleSpreadsOverTheCollection) {

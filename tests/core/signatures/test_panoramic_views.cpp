@@ -2,9 +2,14 @@
 // a sphere's known answer, invariance to rigid motion, scale and numbering, that any triangles
 // will do, and that different shapes are far apart compared with moved copies of one.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <fstream>
 #include <numeric>
+#include <string>
 #include <thread>
 
 #include "core/signatures/panoramic_views.h"
@@ -123,6 +128,34 @@ TEST(PanoramicViews, ConcurrentCallsGiveTheSameDescriptor) {
   for (auto& r : results) threads.emplace_back([&r, &mesh] { r = *panoramic_descriptor(mesh); });
   for (auto& t : threads) t.join();
   for (const auto& r : results) EXPECT_EQ(r, reference);
+}
+
+// The address space a process has mapped now, from /proc/self/statm (pages).
+std::size_t mapped_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  statm >> pages;
+  return pages * std::size_t(sysconf(_SC_PAGESIZE));
+}
+
+// Embree reports memory it cannot get by null buffers, not by throwing: a ray caster short of
+// memory is an out_of_memory error, never a write through a null pointer. In a child process
+// whose address space is capped a little above what it has mapped.
+TEST(PanoramicViews, AShortageOfMemoryIsAnErrorNotACrash) {
+  const TriangleMesh large = shapes::icosphere(7);  // 163,842 vertices: a BVH of tens of MB
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const rlim_t cap = mapped_bytes() + (16u << 20);
+    const rlimit limit{cap, cap};
+    setrlimit(RLIMIT_AS, &limit);
+    const auto d = panoramic_descriptor(large);
+    _exit(d ? 2 : d.error().code == "out_of_memory" ? 0 : 3);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child died of signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "2: no shortage met (the cap is too high); 3: another error";
 }
 
 TEST(PanoramicViews, RefusesASurfaceWithoutArea) {
