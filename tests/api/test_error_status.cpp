@@ -43,7 +43,7 @@ TEST(ErrorStatus, AnalysisLimitsHaveTheirStatuses) {
   EXPECT_EQ(http_status_for("analysis_cancelled"), 499);
   // Issue 13: a mesh whose spectrum cannot be computed is refused as unprocessable, not a 500.
   EXPECT_EQ(http_status_for("spectrum_failed"), 422);
-  // Issue 29: and one whose panoramic views cannot be made.
+  // And one whose panoramic views cannot be made.
   EXPECT_EQ(http_status_for("rigid_descriptor_failed"), 422);
 }
 

@@ -133,7 +133,7 @@ TEST_F(CommandLine, ValuesThatDoNotParseOrAreOutOfRangeAreRefused) {
       {valid_line("serve") + " --eigenvalues 0", "eigenvalues must be at least 1"},
       {valid_line("index") + " --eigenvalues 0 --ranking spectral",
        "eigenvalues must be at least 1"},
-      // Issue 29: the rigid term's setting is a share, the ranking one of five.
+      // The rigid term's setting is a share, the ranking one of five.
       {valid_line("index") + " --rigid-weight 1.5", "--rigid-weight"},
       {valid_line("index") + " --ranking panorama", "--ranking"},
   };

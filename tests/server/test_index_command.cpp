@@ -91,7 +91,7 @@ TEST_F(IndexCommand, HeldBackPosesFindTheirClassFirst) {
   EXPECT_NE(table.out.find("(agreement intrinsic "), std::string::npos) << table.out;
 }
 
-// Issue 29: a collection made with ranking fused and its own rigid weight ranks with that weight
+// A collection made with ranking fused and its own rigid weight ranks with that weight
 // (no agreement measured), and the listing says how each collection ranks.
 TEST_F(IndexCommand, FusedWithARigidWeightOfItsOwn) {
   ASSERT_EQ(run_reebdex(index_args() + " --ranking fused --rigid-weight 0.3").exit_code, 0);
