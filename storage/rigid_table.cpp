@@ -1,25 +1,12 @@
 #include "storage/rigid_table.h"
 
-#include <bit>
 #include <cmath>
-#include <limits>
 #include <string>
+
+#include "storage/little_endian_floats.h"
 
 namespace reebdex {
 namespace {
-
-static_assert(sizeof(float) == 4 && std::numeric_limits<float>::is_iec559,
-              "rigid terms are stored as IEEE float32");
-
-std::string encode_floats(const std::vector<float>& values) {
-  std::string blob(values.size() * 4, '\0');
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(values[k]);
-    for (int byte = 0; byte < 4; ++byte)
-      blob[4 * k + std::size_t(byte)] = static_cast<char>((bits >> (8 * byte)) & 0xffu);
-  }
-  return blob;
-}
 
 // What either term may hold: magnitudes and histogram shares, finite and non-negative.
 bool is_term_value(float v) {
@@ -42,19 +29,6 @@ std::optional<std::string> implausible_terms(int version, const std::vector<floa
   return std::nullopt;
 }
 
-std::optional<std::vector<float>> decode_floats(std::string_view blob) {
-  if (blob.size() % 4 != 0) return std::nullopt;
-  std::vector<float> values(blob.size() / 4);
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    std::uint32_t bits = 0;
-    for (int byte = 0; byte < 4; ++byte)
-      bits |= std::uint32_t(static_cast<unsigned char>(blob[4 * k + std::size_t(byte)]))
-              << (8 * byte);
-    values[k] = std::bit_cast<float>(bits);
-  }
-  return values;
-}
-
 Error damaged_terms(std::int64_t model_row, const std::string& why) {
   return make_error("model_damaged",
                     "model row " + std::to_string(model_row) + " has damaged rigid terms: " + why);
@@ -65,8 +39,8 @@ Error damaged_terms(std::int64_t model_row, const std::string& why) {
 Result<StoredRigidTerms> decode_rigid_terms(const std::optional<RigidTermsColumns>& row,
                                             std::int64_t model_row) {
   if (!row) return StoredRigidTerms{};
-  std::optional<std::vector<float>> panorama = decode_floats(row->panorama);
-  std::optional<std::vector<float>> d2 = decode_floats(row->d2);
+  std::optional<std::vector<float>> panorama = decode_little_endian<float>(row->panorama);
+  std::optional<std::vector<float>> d2 = decode_little_endian<float>(row->d2);
   if (!panorama || !d2)
     return damaged_terms(model_row, std::to_string(row->panorama.size()) + " and " +
                                         std::to_string(row->d2.size()) + " bytes");
@@ -95,8 +69,8 @@ Result<bool> write_rigid_terms(SqliteConnection& connection, std::int64_t model_
   if (!insert) return insert.error();
   return insert->bind_int64(1, model_row)
       .bind_int64(2, terms.version)
-      .bind_blob(3, encode_floats(terms.panorama))
-      .bind_blob(4, encode_floats(terms.d2))
+      .bind_blob(3, encode_little_endian(std::span<const float>(terms.panorama)))
+      .bind_blob(4, encode_little_endian(std::span<const float>(terms.d2)))
       .run();
 }
 

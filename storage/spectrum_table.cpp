@@ -1,25 +1,12 @@
 #include "storage/spectrum_table.h"
 
-#include <bit>
 #include <cmath>
-#include <limits>
 #include <string>
+
+#include "storage/little_endian_floats.h"
 
 namespace reebdex {
 namespace {
-
-static_assert(sizeof(double) == 8 && std::numeric_limits<double>::is_iec559,
-              "eigenvalues are stored as IEEE float64");
-
-std::string encode_eigenvalues(const std::vector<double>& eigenvalues) {
-  std::string blob(eigenvalues.size() * 8, '\0');
-  for (std::size_t k = 0; k < eigenvalues.size(); ++k) {
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(eigenvalues[k]);
-    for (int byte = 0; byte < 8; ++byte)
-      blob[8 * k + std::size_t(byte)] = static_cast<char>((bits >> (8 * byte)) & 0xffu);
-  }
-  return blob;
-}
 
 // What a spectrum may hold (core's are positive and finite); anything else is refused both ways.
 bool is_eigenvalue(double e) {
@@ -32,20 +19,13 @@ Error corrupt_spectrum(std::int64_t model_row, const std::string& why) {
 }
 
 Result<std::vector<double>> decode_eigenvalues(std::string_view blob, std::int64_t model_row) {
-  if (blob.size() % 8 != 0)
-    return corrupt_spectrum(model_row, std::to_string(blob.size()) + " bytes");
-  std::vector<double> eigenvalues(blob.size() / 8);
-  for (std::size_t k = 0; k < eigenvalues.size(); ++k) {
-    std::uint64_t bits = 0;
-    for (int byte = 0; byte < 8; ++byte)
-      bits |= std::uint64_t(static_cast<unsigned char>(blob[8 * k + std::size_t(byte)]))
-              << (8 * byte);
-    eigenvalues[k] = std::bit_cast<double>(bits);
-    if (!is_eigenvalue(eigenvalues[k]))
+  std::optional<std::vector<double>> eigenvalues = decode_little_endian<double>(blob);
+  if (!eigenvalues) return corrupt_spectrum(model_row, std::to_string(blob.size()) + " bytes");
+  for (std::size_t k = 0; k < eigenvalues->size(); ++k)
+    if (!is_eigenvalue((*eigenvalues)[k]))
       return corrupt_spectrum(model_row,
                               "eigenvalue " + std::to_string(k + 1) + " is not positive");
-  }
-  return eigenvalues;
+  return *std::move(eigenvalues);
 }
 
 }  // namespace
@@ -71,7 +51,9 @@ Result<bool> write_spectrum(SqliteConnection& connection, std::int64_t model_row
   Result<SqliteStatement> insert =
       connection.prepare("INSERT INTO spectra (model_id, eigenvalues) VALUES (?1, ?2)");
   if (!insert) return insert.error();
-  return insert->bind_int64(1, model_row).bind_blob(2, encode_eigenvalues(eigenvalues)).run();
+  return insert->bind_int64(1, model_row)
+      .bind_blob(2, encode_little_endian(std::span<const double>(eigenvalues)))
+      .run();
 }
 
 Result<SpectrumReader> SpectrumReader::prepare(SqliteConnection& connection) {
