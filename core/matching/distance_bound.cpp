@@ -89,9 +89,7 @@ double DistanceBound::operator()(const ChartSet& query, const ChartSet& model) {
           ? spectral_distance(query.log_spectrum, model.log_spectrum, options_.spectral_form)
           : 0.0;
   const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
-  const bool charts =
-      options_.method == RankingMethod::rcu || options_.method == RankingMethod::fused;
-  const double rcu = charts ? charts_bound(query, model) : 0.0;
+  const double rcu = uses_charts(options_) ? charts_bound(query, model) : 0.0;
   return method_distance(options_, rcu, spectral, rigid);
 }
 

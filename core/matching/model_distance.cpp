@@ -119,6 +119,10 @@ double ModelMatcher::total(const ChartSet& query, const ChartSet& model,
   return options_.normalise_by_charts && charts > 0 ? sum / charts : sum;
 }
 
+bool uses_charts(const ModelDistanceOptions& options) {
+  return options.method == RankingMethod::rcu || options.method == RankingMethod::fused;
+}
+
 bool uses_spectrum(const ModelDistanceOptions& options) {
   return options.method == RankingMethod::spectral || options.method == RankingMethod::fused;
 }
@@ -148,14 +152,12 @@ double ModelMatcher::combined(double rcu, double spectral, double rigid) const {
 }
 
 double ModelMatcher::distance(const ChartSet& query, const ChartSet& model) {
-  const RankingMethod method = options_.method;
   const double spectral =
       uses_spectrum(options_)
           ? spectral_distance(query.log_spectrum, model.log_spectrum, options_.spectral_form)
           : 0.0;
   const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
-  const bool charts = method == RankingMethod::rcu || method == RankingMethod::fused;
-  const double rcu = charts ? total(query, model, nullptr) : 0.0;
+  const double rcu = uses_charts(options_) ? total(query, model, nullptr) : 0.0;
   return combined(rcu, spectral, rigid);
 }
 

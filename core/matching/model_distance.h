@@ -21,7 +21,8 @@ struct ModelDistance {
   std::vector<ChartMatch> matches;
 };
 
-// Whether the method reads the spectra, the panoramic views.
+// Whether the method reads the charts, the spectra, the panoramic views.
+bool uses_charts(const ModelDistanceOptions& options);
 bool uses_spectrum(const ModelDistanceOptions& options);
 bool uses_rigid(const ModelDistanceOptions& options);
 // The distance the method ranks by, from the parts it reads. A term one side lacks: `fused`
