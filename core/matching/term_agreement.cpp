@@ -22,10 +22,8 @@ bool has_every_term(const ChartSet& set) {
 double d2_part(const std::vector<float>& a, const std::vector<float>& b) {
   if (a.size() != std::size_t(kD2Bins) || b.size() != std::size_t(kD2Bins))
     return std::numeric_limits<double>::infinity();
-  D2Histogram x, y;
-  std::copy(a.begin(), a.end(), x.begin());
-  std::copy(b.begin(), b.end(), y.begin());
-  return d2_distance(x, y);
+  return d2_distance(std::span<const float, kD2Bins>(a.data(), kD2Bins),
+                     std::span<const float, kD2Bins>(b.data(), kD2Bins));
 }
 
 enum Term { charts, spectrum, panorama, d2, term_count };

@@ -165,7 +165,7 @@ D2Histogram d2_distribution(const TriangleMesh& mesh, const D2Options& options) 
   return histogram;
 }
 
-double d2_distance(const D2Histogram& a, const D2Histogram& b) {
+double d2_distance(std::span<const float, kD2Bins> a, std::span<const float, kD2Bins> b) {
   double l1 = 0;
   for (int k = 0; k < kD2Bins; ++k) l1 += std::fabs(static_cast<double>(a[k]) - b[k]);
   return l1;

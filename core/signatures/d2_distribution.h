@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 
 #include "core/mesh/mesh.h"
 
@@ -38,6 +39,6 @@ struct D2Options {
 D2Histogram d2_distribution(const TriangleMesh& mesh, const D2Options& options = {});
 
 // L1 distance between two histograms (0..2 for normalised ones).
-double d2_distance(const D2Histogram& a, const D2Histogram& b);
+double d2_distance(std::span<const float, kD2Bins> a, std::span<const float, kD2Bins> b);
 
 }  // namespace reebdex

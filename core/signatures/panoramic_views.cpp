@@ -29,34 +29,41 @@ Error ray_caster_short_of_memory() {
   return make_error("out_of_memory", "not enough memory for the ray caster (Embree)");
 }
 
-// The surface in its principal frame (in mean radii), as Embree's triangles. Embree reports a
-// failure (memory, mostly) by null handles and buffers and its device's error, never by throwing.
-Result<Scene> framed_scene(RTCDevice device, const TriangleMesh& mesh,
-                           const PrincipalFrame& frame) {
+// The vertices in the principal frame, in mean radii: computed once, read by the scene and by
+// each cylinder's radius.
+std::vector<Vec3> framed_positions(const TriangleMesh& mesh, const PrincipalFrame& frame) {
+  std::vector<Vec3> out;
+  out.reserve(mesh.positions.size());
+  for (Vec3 p : mesh.positions) out.push_back(frame_coordinates(frame, p));
+  return out;
+}
+
+// The surface in its frame as Embree's triangles. Embree reports a failure (memory, mostly) by
+// null handles and buffers and its device's error, never by throwing.
+Result<Scene> framed_scene(RTCDevice device, const std::vector<Vec3>& framed,
+                           const std::vector<Triangle>& triangles) {
   Scene scene(rtcNewScene(device));
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   if (!scene || !geometry) {
     if (geometry) rtcReleaseGeometry(geometry);
     return ray_caster_short_of_memory();
   }
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                               mesh.positions.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), framed.size()));
   auto* indices = static_cast<unsigned*>(
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                              3 * sizeof(unsigned), mesh.triangles.size()));
+                              3 * sizeof(unsigned), triangles.size()));
   if (!vertices || !indices) {
     rtcReleaseGeometry(geometry);
     return ray_caster_short_of_memory();
   }
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const Vec3 p = frame_coordinates(frame, mesh.positions[i]);
-    vertices[3 * i] = static_cast<float>(p.x);
-    vertices[3 * i + 1] = static_cast<float>(p.y);
-    vertices[3 * i + 2] = static_cast<float>(p.z);
+  for (std::size_t i = 0; i < framed.size(); ++i) {
+    vertices[3 * i] = static_cast<float>(framed[i].x);
+    vertices[3 * i + 1] = static_cast<float>(framed[i].y);
+    vertices[3 * i + 2] = static_cast<float>(framed[i].z);
   }
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(triangles[i][k]);
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(scene.get(), geometry);
   rtcReleaseGeometry(geometry);
@@ -70,10 +77,9 @@ double component(Vec3 p, int axis) {
 }
 
 // The largest distance of a vertex from the axis, in the frame.
-double outer_radius(const TriangleMesh& mesh, const PrincipalFrame& frame, int axis) {
+double outer_radius(const std::vector<Vec3>& framed, int axis) {
   double largest = 0;
-  for (Vec3 p : mesh.positions) {
-    const Vec3 q = frame_coordinates(frame, p);
+  for (Vec3 q : framed) {
     const double along = component(q, axis);
     largest = std::max(largest, std::sqrt(std::max(0.0, dot(q, q) - along * along)));
   }
@@ -195,14 +201,15 @@ Result<std::vector<float>> panoramic_descriptor(const TriangleMesh& mesh,
   if (!frame) return frame.error();
   Device device(rtcNewDevice("threads=1,verbose=0"));
   if (!device) return ray_caster_short_of_memory();
-  auto scene = framed_scene(device.get(), mesh, *frame);
+  const std::vector<Vec3> framed = framed_positions(mesh, *frame);
+  auto scene = framed_scene(device.get(), framed, mesh.triangles);
   if (!scene) return scene.error();
   PanoramaTransform transform(options);
   std::vector<float> out;
   out.reserve(panorama_size(options));
   for (int axis = 0; axis < 3; ++axis) {
     const CylinderMaps maps =
-        cylinder_maps(scene->get(), outer_radius(mesh, *frame, axis), axis, options);
+        cylinder_maps(scene->get(), outer_radius(framed, axis), axis, options);
     transform.append_magnitudes(maps.distance, out);
     transform.append_magnitudes(maps.alignment, out);
   }
