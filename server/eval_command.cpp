@@ -75,7 +75,8 @@ struct MethodResult {
 std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
                                                const std::map<std::string, std::string>& labels,
                                                const AnalysisOptions& options, SampleScale scale,
-                                               int threads, std::vector<std::string>& failures) {
+                                               int threads, std::vector<std::string>& failures,
+                                               bool harmonics = false) {
   std::vector<std::pair<std::string, std::string>> entries(labels.begin(), labels.end());
   std::vector<std::optional<EvaluatedModel>> slots(entries.size());
   std::mutex mutex;
@@ -96,8 +97,10 @@ std::vector<EvaluatedModel> analyse_collection(const std::string& dir,
                              analysis->total_ms(),
                              analysis->clean.repairs,
                              analysis->wrap};
-      if (auto harmonics = spherical_harmonic_descriptor(analysis->clean.mesh))
-        model->harmonics = std::move(*harmonics);
+      // The shd baseline's descriptor, only when it is scored: 1 to 4 ms a model.
+      if (harmonics)
+        if (auto descriptor = spherical_harmonic_descriptor(analysis->clean.mesh))
+          model->harmonics = std::move(*descriptor);
     } else {
       failure = file + ": " + analysis.error().code + ": " + analysis.error().message;
     }
@@ -465,8 +468,11 @@ int run_eval(const EvalArguments& args) {
   const CollectionSettings settings = settings_with(args.settings);
   const int threads = args.threads;
   std::vector<std::string> failures;
-  const auto models = analyse_collection(args.dir, *labels, settings.analysis,
-                                         sample_scale(settings.distance.metric), threads, failures);
+  const bool harmonics =
+      std::find(args.methods.begin(), args.methods.end(), "shd") != args.methods.end();
+  const auto models =
+      analyse_collection(args.dir, *labels, settings.analysis,
+                         sample_scale(settings.distance.metric), threads, failures, harmonics);
   if (models.size() < 2) {
     std::fprintf(stderr, "reebdex: fewer than two models could be analysed\n");
     return 1;
