@@ -156,9 +156,42 @@ double AssignmentSolver::run(const T* costs, int rows, int cols,
   return total;
 }
 
+template <class T>
+bool AssignmentSolver::cheapest_columns(const T* costs, int rows, int cols,
+                                        std::vector<std::pair<int, int>>* pairs, double& total) {
+  if (rows == 0 || rows > cols) return false;
+  taken_.assign(std::size_t(cols), 0);
+  col_of_row_.resize(std::size_t(rows));
+  for (int r = 0; r < rows; ++r) {
+    const T* row = costs + std::size_t(r) * std::size_t(cols);
+    int best = 0;
+    bool strict = true;
+    for (int c = 1; c < cols; ++c) {
+      if (row[c] < row[best]) {
+        best = c;
+        strict = true;
+      } else if (row[c] == row[best]) {
+        strict = false;
+      }
+    }
+    if (!strict || taken_[std::size_t(best)] || !(row[best] == row[best])) return false;  // NaN
+    taken_[std::size_t(best)] = 1;
+    col_of_row_[std::size_t(r)] = best;
+  }
+  if (pairs) pairs->clear();
+  total = 0;
+  for (int r = 0; r < rows; ++r) {
+    const int c = col_of_row_[std::size_t(r)];
+    total += static_cast<double>(costs[std::size_t(r) * std::size_t(cols) + std::size_t(c)]);
+    if (pairs) pairs->emplace_back(r, c);
+  }
+  return true;
+}
+
 double AssignmentSolver::solve(std::span<const double> costs, int rows, int cols,
                                std::vector<std::pair<int, int>>* pairs) {
   check_shape(costs.size(), rows, cols);
+  if (double total = 0; cheapest_columns(costs.data(), rows, cols, pairs, total)) return total;
   return rows <= cols ? run<double, false>(costs.data(), rows, cols, pairs)
                       : run<double, true>(costs.data(), rows, cols, pairs);
 }
@@ -166,6 +199,7 @@ double AssignmentSolver::solve(std::span<const double> costs, int rows, int cols
 double AssignmentSolver::solve(std::span<const float> costs, int rows, int cols,
                                std::vector<std::pair<int, int>>* pairs) {
   check_shape(costs.size(), rows, cols);
+  if (double total = 0; cheapest_columns(costs.data(), rows, cols, pairs, total)) return total;
   return rows <= cols ? run<float, false>(costs.data(), rows, cols, pairs)
                       : run<float, true>(costs.data(), rows, cols, pairs);
 }

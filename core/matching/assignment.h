@@ -51,6 +51,12 @@ class AssignmentSolver {
  private:
   template <class T, bool kTransposed>
   double run(const T* costs, int rows, int cols, std::vector<std::pair<int, int>>* pairs);
+  // When rows <= cols and each row has one strictly cheapest column, no two rows the same, those
+  // pairs are the one optimal assignment: writes them and their sum (in row order) and returns
+  // true without a search. Near-identical shapes, the bulk of a ranking's refinements, are so.
+  template <class T>
+  bool cheapest_columns(const T* costs, int rows, int cols, std::vector<std::pair<int, int>>* pairs,
+                        double& total);
 
   // Working problem: n rows (the shorter side), m columns (the longer side).
   std::vector<double> u_;        // row potentials, n
@@ -61,6 +67,7 @@ class AssignmentSolver {
   std::vector<int> col_of_row_;  // matched column of each row or -1, n
   std::vector<int> unscanned_;   // columns not yet scanned in this phase, in increasing order, m
   std::vector<int> scanned_;     // matched columns scanned in this phase, in scan order, m
+  std::vector<char> taken_;      // columns already some row's cheapest, m (cheapest_columns)
 };
 
 // One-off convenience: the same as AssignmentSolver::solve with a fresh solver.

@@ -15,10 +15,13 @@ namespace {
 // 1e-6 of the value); the margin is ten times that.
 constexpr double kRoundingMargin = 1e-5;
 
+// Added in a tree, as the exact distance is, so that the compiler vectorises it.
 double block_distance(const SignatureBlocks& a, const SignatureBlocks& b) {
-  float sum = 0;
-  for (int k = 0; k < kSignatureBlocks; ++k) sum += std::abs(a[k] - b[k]);
-  return double(sum) / kSignatureBlocks;
+  float part[kSignatureBlocks];
+  for (int k = 0; k < kSignatureBlocks; ++k) part[k] = std::abs(a[k] - b[k]);
+  for (int width = kSignatureBlocks / 2; width > 0; width /= 2)
+    for (int k = 0; k < width; ++k) part[k] += part[k + width];
+  return double(part[0]) / kSignatureBlocks;
 }
 
 }  // namespace

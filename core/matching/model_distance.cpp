@@ -4,18 +4,11 @@
 #include <cmath>
 
 #include "core/matching/rigid_distance.h"
+#include "core/matching/sample_distances.h"
 #include "core/matching/spectral_distance.h"
 
 namespace reebdex {
 namespace {
-
-// Mean absolute difference of the 64 samples, in float so that it vectorises: this is the
-// innermost loop of ranking.
-double mean_absolute_difference(const Signature& a, const Signature& b) {
-  float sum = 0;
-  for (int k = 0; k < kSignatureSamples; ++k) sum += std::abs(a[k] - b[k]);
-  return double(sum) / kSignatureSamples;
-}
 
 // lambda = 0 everywhere, no area, no span, in the metric's scale. Constants, made once: the
 // ranking bound prices unmatched charts for every model.
@@ -78,9 +71,12 @@ double ModelMatcher::match_type(std::span<const ChartDescriptor> a,
                                 std::vector<ChartMatch>* matches) {
   const int rows = int(a.size()), cols = int(b.size());
   costs_.resize(std::size_t(rows) * cols);
+  const bool samples = options_.metric != ChartMetric::attributes_l1;
+  if (samples) sample_distances(a, b, costs_);  // the chart distances, vectorised
   for (int i = 0; i < rows; ++i)
     for (int j = 0; j < cols; ++j) {
-      double d = chart_distance(a[i], b[j], options_.metric);
+      double d =
+          samples ? costs_[std::size_t(i) * cols + j] : chart_distance(a[i], b[j], options_.metric);
       if (options_.attribute_weight > 0)
         d += options_.attribute_weight * chart_distance(a[i], b[j], ChartMetric::attributes_l1);
       if (options_.area_weighted)

@@ -20,15 +20,26 @@ double spectral_distance(const std::vector<float>& a, const std::vector<float>& 
   if (a.empty() || b.empty()) return kNoSpectralDistance;
   const std::size_t n = std::min(a.size(), b.size());
   double sum = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    // The eigenvalues themselves come back from their logarithms: a float's 24 bits keep them
-    // to a relative 1e-6, far below the differences between shapes.
-    const double d = form == SpectralForm::weyl_l2
-                         ? (std::exp(double(a[i])) - std::exp(double(b[i]))) / double(i + 1)
-                         : double(a[i]) - b[i];
-    sum += form == SpectralForm::log_l1 ? std::abs(d) : d * d;
+  switch (form) {
+    case SpectralForm::log_l2:
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = double(a[i]) - b[i];
+        sum += d * d;
+      }
+      return std::sqrt(sum);
+    case SpectralForm::log_l1:
+      for (std::size_t i = 0; i < n; ++i) sum += std::abs(double(a[i]) - b[i]);
+      return sum;
+    case SpectralForm::weyl_l2:
+      for (std::size_t i = 0; i < n; ++i) {
+        // The eigenvalues themselves come back from their logarithms: a float's 24 bits keep
+        // them to a relative 1e-6, far below the differences between shapes.
+        const double d = (std::exp(double(a[i])) - std::exp(double(b[i]))) / double(i + 1);
+        sum += d * d;
+      }
+      return std::sqrt(sum);
   }
-  return form == SpectralForm::log_l1 ? sum : std::sqrt(sum);
+  return sum;
 }
 
 double fused_distance(double rcu, double spectral, double spectral_weight) {
