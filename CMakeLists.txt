@@ -58,6 +58,8 @@ pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
 find_package(embree 3.13 CONFIG REQUIRED)
+# SIMD with run-time dispatch (Highway): ranking's first stage (core/matching/summary_bound_kernel.cpp).
+find_package(hwy CONFIG REQUIRED)
 
 # core/: mesh in, Reeb charts and signatures out. No HTTP, no SQLite.
 file(GLOB_RECURSE REEBDEX_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -76,7 +78,7 @@ endif()
 target_include_directories(reebdex_core PRIVATE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(reebdex_core PRIVATE assimp::assimp ${LIB3MF_LIBRARY} meshoptimizer::meshoptimizer
                       ${OPENVDB_LIBRARY} TBB::tbb Imath::Imath Spectra::Spectra PNG::PNG
-                      embree ${FFTW3_THREADS_LIBRARY} PkgConfig::FFTW3)
+                      embree ${FFTW3_THREADS_LIBRARY} PkgConfig::FFTW3 hwy::hwy)
 
 # Where the daemon looks for the reader last (core/reading/reader_location.h): the build's own,
 # for the test executables in build/tests/. On this one file only: the rest of core keeps its

@@ -15,6 +15,7 @@
 #include "core/matching/chart_set.h"
 #include "core/matching/match_mode.h"
 #include "core/matching/ranking.h"
+#include "core/matching/summary_bound.h"
 #include "core/pipeline/analysis_chart_set.h"
 #include "core/pipeline/mesh_analysis.h"
 #include "server/command_app.h"
@@ -31,6 +32,8 @@ struct BenchRankingArguments {
   std::vector<std::size_t> models = {106, 1000, 10000};
   int check = 0;      // queries whose pruned answer is compared with the exhaustive one, per size
   std::string parts;  // a folder of parts: they are the queries, ranked in partial mode
+  bool pruned_only = false;
+  std::string queries;  // a folder of meshes to query with instead of the real sets themselves
   SettingTexts settings;
 };
 
@@ -88,12 +91,13 @@ struct RankingTimes {
   double ms = 0;
   // Shares of the models given the full assignment (pruned only): median, least and most.
   double refined = 0, least_refined = 0, most_refined = 0;
+  double bounded = 0;  // median share past the summary bound, given DistanceBound's
 };
 
 // Median over `runs` queries, taken in turn from the real sets: top 10 with their matches.
-RankingTimes median_ms(const std::vector<ChartSet>& queries, const std::vector<ChartSet>& models,
+RankingTimes median_ms(const std::vector<ChartSet>& queries, const ChartSetPages& models,
                        const ModelDistanceOptions& options, int threads, int runs, bool pruned) {
-  std::vector<double> ms, refined;
+  std::vector<double> ms, refined, bounded;
   for (int r = 0; r < runs; ++r) {
     const ChartSet& query = queries[std::size_t(r) % queries.size()];
     RankingWork work;
@@ -103,16 +107,49 @@ RankingTimes median_ms(const std::vector<ChartSet>& queries, const std::vector<C
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                      .count());
     refined.push_back(work.models ? double(work.refined) / double(work.models) : 1);
-    if (ranked.empty()) return {-1, 0, 0, 0};
+    bounded.push_back(work.models ? double(work.past_summary) / double(work.models) : 1);
+    if (ranked.empty()) return {-1, 0, 0, 0, 0};
   }
   std::sort(ms.begin(), ms.end());
   std::sort(refined.begin(), refined.end());
-  return {ms[ms.size() / 2], refined[refined.size() / 2], refined.front(), refined.back()};
+  std::sort(bounded.begin(), bounded.end());
+  return {ms[ms.size() / 2], refined[refined.size() / 2], refined.front(), refined.back(),
+          bounded[bounded.size() / 2]};
+}
+
+// The first stage alone over every page, one thread: Highway's kernel against the same bound in
+// plain loops (what the compiler vectorises by itself), median ms over the queries.
+std::pair<double, double> first_stage_ms(const std::vector<ChartSet>& queries,
+                                         const ChartSetPages& models,
+                                         const ModelDistanceOptions& options, int runs) {
+  std::vector<double> simd, plain;
+  std::vector<float> out(models.size());
+  for (int r = 0; r < runs; ++r) {
+    const SummaryQuery q = summary_query(queries[std::size_t(r) % queries.size()], options);
+    for (bool highway : {true, false}) {
+      const auto start = std::chrono::steady_clock::now();
+      for (std::size_t p = 0; p < models.page_count(); ++p) {
+        const std::span<float> page(out.data() + models.page_start(p), models.page(p).sets.size());
+        if (highway) {
+          summary_log_bounds(q, *models.page(p).summary, page);
+        } else {
+          summary_log_bounds_plain(q, *models.page(p).summary, page);
+        }
+      }
+      (highway ? simd : plain)
+          .push_back(
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                  .count());
+    }
+  }
+  std::sort(simd.begin(), simd.end());
+  std::sort(plain.begin(), plain.end());
+  return {simd[simd.size() / 2], plain[plain.size() / 2]};
 }
 
 // `queries` perturbed copies of the real sets (a seed of their own: none is in the fill), each
 // ranked pruned and exhaustively: the count whose top 10 differ in an id or a distance.
-int mismatches(const std::vector<ChartSet>& real, const std::vector<ChartSet>& models,
+int mismatches(const std::vector<ChartSet>& real, const ChartSetPages& models,
                const ModelDistanceOptions& options, int queries) {
   int differ = 0;
   for (const ChartSet& query :
@@ -177,6 +214,12 @@ std::optional<int> parse_bench_ranking_arguments(int argc, char** argv,
                  "a folder of parts (reebdex cut-parts): they are the queries, analysed as parts "
                  "and ranked in partial mode")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--queries", args.queries,
+                 "a folder of meshes queried instead of the fill's own sources (as bench-http "
+                 "queries michael3, not among its sources)")
+      ->check(CLI::ExistingDirectory);
+  app.add_flag("--pruned-only", args.pruned_only,
+               "time the pruned ranking only (the exhaustive columns print 0)");
   add_setting_flags(app, args.settings);
   return app.parse_line(argc, argv);
 }
@@ -195,24 +238,38 @@ int run_bench_ranking(const BenchRankingArguments& args) {
     std::fprintf(stderr, "reebdex: no part in %s could be analysed\n", args.parts.c_str());
     return 1;
   }
+  const auto queried = args.queries.empty() ? std::vector<ChartSet>{}
+                                            : real_chart_sets(args.queries, settings.analysis);
   const ModelDistanceOptions o =
       args.parts.empty() ? settings.distance : mode_distance(MatchMode::partial, settings.distance);
   const int runs = args.runs, cores = worker_count(0);
   int failed = 0;
   std::printf(
       "| models | exhaustive, 1 thread | exhaustive, %d | pruned, 1 thread | pruned, %d | "
-      "refined: median (least-most) |\n|---:|---:|---:|---:|---:|---:|\n",
+      "past the summary | refined: median (least-most) |\n|---:|---:|---:|---:|---:|---:|---:|\n",
       cores, cores);
   for (std::size_t n : args.models) {
-    const auto models = collection(real, n, sample_scale(o.metric));
-    const auto asked = queries(parts.empty() ? real : parts, sample_scale(o.metric));
-    const RankingTimes e1 = median_ms(asked, models, o, 1, runs, false),
-                       en = median_ms(asked, models, o, 0, runs, false),
+    const SummarisedChartSets fill(collection(real, n, sample_scale(o.metric)));
+    const ChartSetPages models = fill.pages();
+    const auto asked = queries(!parts.empty()     ? parts
+                               : !queried.empty() ? queried
+                                                  : real,
+                               sample_scale(o.metric));
+    // The exhaustive scan takes seconds a query at a million models: --pruned-only skips it.
+    const RankingTimes e1 = args.pruned_only ? RankingTimes{}
+                                             : median_ms(asked, models, o, 1, runs, false),
+                       en = args.pruned_only ? RankingTimes{}
+                                             : median_ms(asked, models, o, 0, runs, false),
                        p1 = median_ms(asked, models, o, 1, runs, true),
                        pn = median_ms(asked, models, o, 0, runs, true);
-    std::printf("| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.1f %% (%.1f-%.1f) |\n", n, e1.ms,
-                en.ms, p1.ms, pn.ms, 100 * pn.refined, 100 * pn.least_refined,
-                100 * pn.most_refined);
+    std::printf("| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.2f %% | %.2f %% (%.2f-%.2f) |\n",
+                n, e1.ms, en.ms, p1.ms, pn.ms, 100 * pn.bounded, 100 * pn.refined,
+                100 * pn.least_refined, 100 * pn.most_refined);
+    const auto [simd, plain] = first_stage_ms(asked, models, o, runs);
+    std::printf(
+        "%zu models: first stage alone, one thread: %.2f ms (Highway, %s), %.2f ms (plain "
+        "loops)\n",
+        n, simd, summary_bound_target(), plain);
     if (args.check > 0) {
       const int differ = mismatches(real, models, o, args.check);
       std::printf("%zu models: %d of %d queries ranked differently by the pruned ranking\n", n,

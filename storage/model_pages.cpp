@@ -19,6 +19,12 @@ std::shared_ptr<SnapshotPage> page_of(const SnapshotPage& from, std::size_t begi
   return page;
 }
 
+// A page is summarised once its models are final; it is never modified after.
+std::shared_ptr<SnapshotPage> summarised(std::shared_ptr<SnapshotPage> page) {
+  page->summary = SummaryColumns(page->charts);
+  return page;
+}
+
 }  // namespace
 
 ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
@@ -35,7 +41,7 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
       page->charts.push_back(std::move(charts[i]));
       page->payloads.push_back(std::move(payloads[i]));
     }
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(summarised(std::move(page)));
   }
   out.restart();
   return out;
@@ -98,10 +104,10 @@ std::vector<std::string> ModelPages::ids() const {
 }
 
 ChartSetPages ModelPages::chart_sets() const {
-  std::vector<std::span<const ChartSet>> spans;
-  spans.reserve(pages_.size());
-  for (const auto& page : pages_) spans.emplace_back(page->charts);
-  return ChartSetPages(std::move(spans));
+  std::vector<ChartSetPage> pages;
+  pages.reserve(pages_.size());
+  for (const auto& page : pages_) pages.push_back({page->charts, &page->summary});
+  return ChartSetPages(std::move(pages));
 }
 
 ModelPages ModelPages::with(const std::string& id, const std::string& label, ChartSet charts,
@@ -113,7 +119,7 @@ ModelPages ModelPages::with(const std::string& id, const std::string& label, Cha
     page->labels.push_back(label);
     page->charts.push_back(std::move(charts));
     page->payloads.push_back(std::move(payload));
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(summarised(std::move(page)));
     out.restart();
     return out;
   }
@@ -138,10 +144,10 @@ ModelPages ModelPages::with(const std::string& id, const std::string& label, Cha
   out.pages_.insert(out.pages_.end(), pages_.begin(), pages_.begin() + std::ptrdiff_t(p));
   if (page->ids.size() >= 2 * kModelsPerPage) {  // split, so that a page's copy stays small
     const std::size_t half = page->ids.size() / 2;
-    out.pages_.push_back(page_of(*page, 0, half));
-    out.pages_.push_back(page_of(*page, half, page->ids.size()));
+    out.pages_.push_back(summarised(page_of(*page, 0, half)));
+    out.pages_.push_back(summarised(page_of(*page, half, page->ids.size())));
   } else {
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(summarised(std::move(page)));
   }
   out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
   out.restart();
@@ -164,7 +170,7 @@ ModelPages ModelPages::without(const std::string& id) const {
     page->labels.erase(where(page->labels));
     page->charts.erase(where(page->charts));
     page->payloads.erase(where(page->payloads));
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(summarised(std::move(page)));
   }
   out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
   out.restart();

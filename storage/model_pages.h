@@ -11,6 +11,7 @@
 
 #include "core/matching/chart_set.h"
 #include "core/matching/chart_set_pages.h"
+#include "core/matching/summary_columns.h"
 #include "storage/model_payload.h"
 
 namespace reebdex {
@@ -22,6 +23,7 @@ struct SnapshotPage {
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;
   std::vector<SharedPayload> payloads;  // null where a model has none
+  SummaryColumns summary;               // of charts, row for row: ranking's first stage
 };
 
 class ModelPages {

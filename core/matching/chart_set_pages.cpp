@@ -5,13 +5,12 @@
 namespace reebdex {
 
 ChartSetPages::ChartSetPages(std::span<const ChartSet> all)
-    : ChartSetPages(std::vector<std::span<const ChartSet>>{all}) {}
+    : ChartSetPages(std::vector<ChartSetPage>{{all, nullptr}}) {}
 
-ChartSetPages::ChartSetPages(std::vector<std::span<const ChartSet>> pages)
-    : pages_(std::move(pages)) {
+ChartSetPages::ChartSetPages(std::vector<ChartSetPage> pages) : pages_(std::move(pages)) {
   starts_.reserve(pages_.size() + 1);
   starts_.push_back(0);
-  for (const auto& page : pages_) starts_.push_back(starts_.back() + page.size());
+  for (const auto& page : pages_) starts_.push_back(starts_.back() + page.sets.size());
 }
 
 const ChartSet& ChartSetPages::operator[](std::size_t position) const {
@@ -19,7 +18,22 @@ const ChartSet& ChartSetPages::operator[](std::size_t position) const {
   // next one, so it is never the last.
   const auto after = std::upper_bound(starts_.begin(), starts_.end() - 1, position);
   const std::size_t page = std::size_t(after - starts_.begin()) - 1;
-  return pages_[page][position - starts_[page]];
+  return pages_[page].sets[position - starts_[page]];
+}
+
+SummarisedChartSets::SummarisedChartSets(std::vector<ChartSet> sets, std::size_t page_size)
+    : sets_(std::move(sets)), page_size_(std::max<std::size_t>(page_size, 1)) {
+  for (std::size_t start = 0; start < sets_.size(); start += page_size_)
+    summaries_.emplace_back(std::span<const ChartSet>(sets_).subspan(
+        start, std::min(page_size_, sets_.size() - start)));
+}
+
+ChartSetPages SummarisedChartSets::pages() const {
+  std::vector<ChartSetPage> pages;
+  for (std::size_t p = 0; p < summaries_.size(); ++p)
+    pages.push_back({std::span<const ChartSet>(sets_).subspan(p * page_size_, summaries_[p].size()),
+                     &summaries_[p]});
+  return ChartSetPages(std::move(pages));
 }
 
 }  // namespace reebdex

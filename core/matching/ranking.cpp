@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "core/base/parallel_for.h"
+#include "core/matching/bound_order.h"
 #include "core/matching/distance_bound.h"
+#include "core/matching/summary_bound.h"
 
 namespace reebdex {
 namespace {
@@ -87,75 +89,201 @@ std::vector<RankedModel> rank_models_exhaustive(const ChartSet& query, const Cha
   return with_matches(query, models, scored, options);
 }
 
+namespace {
+
+// The refinement reads models scattered over memory, each in several allocations: asking for the
+// next ones early hides most of the waits (a fifth of a refinement's time was spent in them).
+void prefetch_set(const ChartSet& set) {
+  for (const void* p :
+       {static_cast<const void*>(set.disks.data()), static_cast<const void*>(set.annuli.data()),
+        static_cast<const void*>(set.log_spectrum.data()),
+        static_cast<const void*>(set.rigid.data())})
+    __builtin_prefetch(p);
+}
+
+// A run of models whose first-stage bounds are computed together: a page with its summary, or a
+// slice of a page without one, summarised for this ranking.
+struct SummaryRun {
+  std::size_t page, offset, size;
+};
+
+constexpr std::size_t kUnsummarisedRun = 256;
+
+std::vector<SummaryRun> summary_runs(const ChartSetPages& models) {
+  std::vector<SummaryRun> runs;
+  for (std::size_t p = 0; p < models.page_count(); ++p) {
+    const ChartSetPage& page = models.page(p);
+    const std::size_t step = page.summary ? page.sets.size() : kUnsummarisedRun;
+    for (std::size_t at = 0; at < page.sets.size(); at += step)
+      runs.push_back({p, at, std::min(step, page.sets.size() - at)});
+  }
+  return runs;
+}
+
+// The first stage: log of a lower bound of every model's distance, from the summaries alone.
+std::vector<float> first_stage(const ChartSet& query, const ChartSetPages& models,
+                               const ModelDistanceOptions& options, int workers) {
+  const SummaryQuery summary = summary_query(query, options);
+  const std::vector<SummaryRun> runs = summary_runs(models);
+  std::vector<float> out(models.size());
+  in_parallel(runs.size(), workers, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t r = begin; r < end; ++r) {
+      const SummaryRun& run = runs[r];
+      const ChartSetPage& page = models.page(run.page);
+      const std::span<float> bounds(out.data() + models.page_start(run.page) + run.offset,
+                                    run.size);
+      if (page.summary) {
+        summary_log_bounds(summary, *page.summary, bounds);
+      } else {
+        summary_log_bounds(summary, SummaryColumns(page.sets.subspan(run.offset, run.size)),
+                           bounds);
+      }
+      for (float& b : bounds)
+        if (std::isnan(b)) b = -std::numeric_limits<float>::infinity();  // bounds nothing
+    }
+  });
+  return out;
+}
+
+// The k best (distance, index) so far, in the answer's order.
+class BestSoFar {
+ public:
+  explicit BestSoFar(std::size_t top) : top_(top) {}
+  void add(double distance, int index) {
+    if (std::isfinite(distance)) best_.push_back({distance, index});
+  }
+  void settle() {
+    std::sort(best_.begin(), best_.end());
+    if (best_.size() > top_) best_.resize(top_);
+  }
+  // Whether a model of distance at least `bound` can no longer enter: it would rank after the
+  // k-th, even on a tie (ties rank by index).
+  bool excludes(double bound, int index) const {
+    if (top_ == 0) return true;
+    if (best_.size() < top_) return false;
+    return bound > best_.back().first ||
+           (bound == best_.back().first && index > best_.back().second);
+  }
+  // The same from a first-stage bound, a logarithm with its margin (no tie can be told apart).
+  bool excludes_log(float log_bound) const {
+    if (top_ == 0) return true;
+    if (best_.size() < top_) return false;
+    return log_bound > float(std::log(best_.back().first));
+  }
+  const std::vector<Scored>& best() const { return best_; }
+
+ private:
+  std::size_t top_;
+  std::vector<Scored> best_;
+};
+
+// Second-stage bounds computed at a time, per thread: a few milliseconds of work.
+constexpr std::size_t kBoundedPerThread = 1024;
+// Refinements at a time grow from kRefinedPerThread to this (per thread) while the ranking goes
+// on: a large cluster of near copies is refined in a few batches, not in thousands of thread
+// starts, while the first batches stay small enough that the k-th best tightens early.
+constexpr std::size_t kMostRefinedPerThread = 2048;
+// The second stage is skipped once it has excluded less than this share of the models it
+// bounded (at least kBoundedPerThread of them): in a cluster of near copies it costs half an
+// assignment and spares none.
+constexpr double kUsefulSecondStage = 0.5;
+
+}  // namespace
+
 std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages& models, int k,
                                      const ModelDistanceOptions& options, int threads,
                                      RankingWork* work, std::span<const std::uint8_t> admitted) {
   // The sub-graph matching has no bound but 0 (DistanceBound): every model would be refined, in
   // batches; the exhaustive scan is the same answer without them.
   if (options.part_matching()) {
-    if (work) *work = {models.size(), models.size()};
+    if (work) *work = {models.size(), models.size(), models.size()};
     return rank_models_exhaustive(query, models, k, options, threads, admitted);
   }
   const int workers = thread_count(threads, models.size());
-  std::vector<double> bound(models.size());
-  in_parallel(models.size(), workers, [&](std::size_t begin, std::size_t end) {
-    DistanceBound bound_of(options);
-    for (std::size_t i = begin; i < end; ++i) {
-      if (!admitted.empty() && !admitted[i]) continue;  // never bounded, never ordered
-      const double b = bound_of(query, models[i]);
-      bound[i] = std::isnan(b) ? -std::numeric_limits<double>::infinity() : b;  // refine it
-    }
-  });
-  // The models admitted, in collection order; n of them.
-  std::vector<int> order;
-  order.reserve(models.size());
-  for (std::size_t i = 0; i < models.size(); ++i)
-    if (admitted.empty() || admitted[i]) order.push_back(int(i));
-  const std::size_t n = order.size(), top = std::min<std::size_t>(std::max(k, 0), n);
-  const auto before = [&](int a, int b) {
-    return bound[std::size_t(a)] < bound[std::size_t(b)] || (bound[a] == bound[b] && a < b);
-  };
-  // Put in bound order as far as the refinement reaches, not whole: it stops after a few percent
-  // of the models, and sorting a million of them took a tenth of a query. order[0, sorted) is
-  // sorted and holds the smallest; each extension at least doubles it.
-  std::size_t sorted = 0;
-  const auto sorted_to = [&](std::size_t at) {
-    if (at < sorted) return;
-    const std::size_t end = std::min(n, std::max(at + 1, 2 * sorted + 1024));
-    std::nth_element(order.begin() + std::ptrdiff_t(sorted),
-                     order.begin() + std::ptrdiff_t(end - 1), order.end(), before);
-    std::sort(order.begin() + std::ptrdiff_t(sorted), order.begin() + std::ptrdiff_t(end), before);
-    sorted = end;
-  };
-  // Refined in bound order until the next bound is above the k-th best: every model left has a
-  // distance at least its bound, so none of them can enter the answer, not even on a tie.
-  std::vector<Scored> best;
+  const std::vector<float> first = first_stage(query, models, options, workers);
+  BoundOrder order(first, admitted);
+  std::size_t admitted_count = 0;
+  for (std::size_t i = 0; i < models.size(); ++i) admitted_count += admitted.empty() || admitted[i];
+  BestSoFar best(std::min<std::size_t>(std::max(k, 0), admitted_count));
+  // Models past the first stage with their second-stage bounds, waiting for the full assignment;
+  // refined in order of that bound, as long as it is below the next first-stage bound.
+  // Kept sorted; the ones refined are taken from the front.
+  std::vector<Scored> pending, batch_bounds;
+  std::size_t head = 0;
   std::vector<int> batch;
   std::vector<double> exact;
-  std::size_t next = 0, refined = 0;
-  const auto beaten = [&](std::size_t at) {
-    sorted_to(at);
-    return top == 0 || (best.size() == top && bound[std::size_t(order[at])] > best.back().first);
-  };
-  while (next < n && !beaten(next)) {
+  std::size_t bounded = 0, refined = 0, passed = 0, past_summary = 0;
+  std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
+  bool second_stage = true;
+  for (;;) {
+    const float frontier = order.next_bound();
+    const bool order_done =
+        frontier == std::numeric_limits<float>::infinity() || best.excludes_log(frontier);
+    // The largest bounds are at the back: those the k-th best now excludes go first.
+    while (pending.size() > head && best.excludes(pending.back().first, pending.back().second))
+      pending.pop_back();
+    if (order_done && pending.size() == head) break;
+    if (pending.size() > head &&
+        (order_done || pending[head].first <= std::exp(double(frontier)))) {
+      // Refine the smallest second-stage bounds.
+      const std::size_t take = std::min(pending.size() - head, refine_at_once);
+      refine_at_once = std::min(2 * refine_at_once, kMostRefinedPerThread * std::size_t(workers));
+      batch.clear();
+      for (std::size_t i = 0; i < take; ++i) batch.push_back(pending[head + i].second);
+      head += take;
+      exact.assign(batch.size(), 0);
+      in_parallel(batch.size(), std::min<int>(workers, int(batch.size())),
+                  [&](std::size_t begin, std::size_t end) {
+                    ModelMatcher matcher(options);
+                    for (std::size_t i = begin; i < end; ++i) {
+                      if (i + 2 < end) prefetch_set(models[std::size_t(batch[i + 2])]);
+                      exact[i] = matcher.distance(query, models[std::size_t(batch[i])]);
+                    }
+                  });
+      refined += batch.size();
+      for (std::size_t i = 0; i < batch.size(); ++i) best.add(exact[i], batch[i]);
+      best.settle();
+      continue;
+    }
+    // Bound the next models of the first stage's order with the second stage.
     batch.clear();
-    while (next < n && batch.size() < kRefinedPerThread * std::size_t(workers) && !beaten(next))
-      batch.push_back(order[next++]);
-    exact.assign(batch.size(), 0);
-    in_parallel(batch.size(), std::min<int>(workers, int(batch.size())),
-                [&](std::size_t begin, std::size_t end) {
-                  ModelMatcher matcher(options);
-                  for (std::size_t i = begin; i < end; ++i)
-                    exact[i] = matcher.distance(query, models[std::size_t(batch[i])]);
-                });
-    refined += batch.size();
-    for (std::size_t i = 0; i < batch.size(); ++i)
-      if (std::isfinite(exact[i])) best.push_back({exact[i], batch[i]});
-    std::sort(best.begin(), best.end());
-    if (best.size() > top) best.resize(top);
+    while (batch.size() < kBoundedPerThread * std::size_t(workers)) {
+      const float b = order.next_bound();
+      if (b == std::numeric_limits<float>::infinity() || best.excludes_log(b)) break;
+      batch.push_back(order.take());
+    }
+    past_summary += batch.size();
+    batch_bounds.assign(batch.size(), {0.0, 0});
+    if (second_stage) {
+      in_parallel(batch.size(), std::min<int>(workers, int(batch.size() / 256 + 1)),
+                  [&](std::size_t begin, std::size_t end) {
+                    DistanceBound bound_of(options);
+                    for (std::size_t i = begin; i < end; ++i) {
+                      const double b = bound_of(query, models[std::size_t(batch[i])]);
+                      batch_bounds[i] = {
+                          std::isnan(b) ? -std::numeric_limits<double>::infinity() : b, batch[i]};
+                    }
+                  });
+      bounded += batch.size();
+    } else {  // the first stage's bound, out of its logarithm
+      for (std::size_t i = 0; i < batch.size(); ++i)
+        batch_bounds[i] = {std::exp(double(first[std::size_t(batch[i])])), batch[i]};
+    }
+    std::erase_if(batch_bounds, [&](const Scored& s) { return best.excludes(s.first, s.second); });
+    if (second_stage) {
+      passed += batch_bounds.size();
+      second_stage = bounded < kBoundedPerThread * std::size_t(workers) ||
+                     double(passed) < kUsefulSecondStage * double(bounded);
+    }
+    std::sort(batch_bounds.begin(), batch_bounds.end());
+    pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(head));
+    head = 0;
+    const std::size_t middle = pending.size();
+    pending.insert(pending.end(), batch_bounds.begin(), batch_bounds.end());
+    std::inplace_merge(pending.begin(), pending.begin() + std::ptrdiff_t(middle), pending.end());
   }
-  if (work) *work = {n, refined};
-  return with_matches(query, models, best, options);
+  if (work) *work = {admitted_count, refined, past_summary};
+  return with_matches(query, models, best.best(), options);
 }
 
 }  // namespace reebdex

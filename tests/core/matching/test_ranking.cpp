@@ -96,8 +96,12 @@ TEST(Ranking, ResultsCarryValidChartMatches) {
 TEST(Ranking, PagesRankAsOneVector) {
   const auto models = collection(1500, 6);
   const std::span<const ChartSet> all(models);
-  const ChartSetPages pages({all.subspan(0, 7), all.subspan(7, 0), all.subspan(7, 600),
-                             all.subspan(607, 1), all.subspan(608, 892), all.subspan(1500, 0)});
+  const ChartSetPages pages(std::vector<ChartSetPage>{{all.subspan(0, 7)},
+                                                      {all.subspan(7, 0)},
+                                                      {all.subspan(7, 600)},
+                                                      {all.subspan(607, 1)},
+                                                      {all.subspan(608, 892)},
+                                                      {all.subspan(1500, 0)}});
   ASSERT_EQ(pages.size(), models.size());
   for (std::size_t i : {0u, 6u, 7u, 606u, 607u, 608u, 1499u}) EXPECT_EQ(&pages[i], &models[i]);
   for (std::size_t q : {0u, 7u, 607u, 1499u}) {

@@ -1,0 +1,174 @@
+// summary_log_bounds on Highway's vectors, compiled once for each x86 target and chosen at run
+// time for the machine (a build for Debian's baseline still runs AVX-512 where it is found).
+// The same bound as summary_log_bounds_plain (summary_bound.cpp), lane by lane.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/matching/summary_bound_kernel.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+// The include order matters: foreach_target first, then highway.
+#include <hwy/contrib/math/math-inl.h>
+#include <hwy/highway.h>
+
+#include "core/matching/summary_bound.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace reebdex {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using Term = SummaryQuery::Term;
+using D = hn::ScalableTag<float>;
+using V = hn::Vec<D>;
+
+// weight * log(x), and whether x is too small for a logarithm (the bound is then -infinity).
+V weighted_log(D d, V x, float weight, hn::Mask<D>& nothing) {
+  const V tiny = hn::Set(d, 1e-30f);
+  nothing = hn::Or(nothing, hn::Not(hn::Gt(x, tiny)));  // NaN too
+  return hn::Mul(hn::Set(d, weight), hn::Log(d, hn::Max(x, tiny)));
+}
+
+V spectral_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::size_t block,
+                 std::size_t lane, hn::Mask<D>& nothing) {
+  using namespace summary_column;
+  const V count = hn::LoadU(d, columns.lanes(block, eigenvalue_count) + lane);
+  V sum = hn::Zero(d);
+  for (int e = 0; e < q.eigenvalues; ++e) {
+    const V diff = hn::Sub(hn::Set(d, q.log_spectrum[e]),
+                           hn::LoadU(d, columns.lanes(block, eigenvalues + e) + lane));
+    const V term = q.spectral_l1 ? hn::Abs(diff) : hn::Mul(diff, diff);
+    sum = hn::Add(sum, hn::IfThenElseZero(hn::Gt(count, hn::Set(d, float(e))), term));
+  }
+  nothing = hn::Or(nothing, hn::Eq(count, hn::Zero(d)));
+  const V s = q.spectral_l1 ? sum : hn::Sqrt(sum);
+  return hn::Mul(s, hn::Set(d, 1 - 1e-5f));
+}
+
+V rigid_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::size_t block,
+              std::size_t lane, hn::Mask<D>& nothing) {
+  using namespace summary_column;
+  V model[kSummaryRigidParts];
+  for (int p = 0; p < kSummaryRigidParts; ++p)
+    model[p] = hn::LoadU(d, columns.lanes(block, rigid + p) + lane);
+  nothing = hn::Or(nothing, hn::IsNaN(model[0]));
+  V pair[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      V sum = hn::Zero(d);
+      for (int t = 0; t < 6; ++t)
+        sum =
+            hn::Add(sum, hn::Abs(hn::Sub(hn::Set(d, q.rigid_parts[6 * a + t]), model[6 * b + t])));
+      pair[a][b] = sum;
+    }
+  const auto sum3 = [](V x, V y, V z) { return hn::Add(hn::Add(x, y), z); };
+  const V best = hn::Min(
+      hn::Min(hn::Min(sum3(pair[0][0], pair[1][1], pair[2][2]),
+                      sum3(pair[0][0], pair[1][2], pair[2][1])),
+              hn::Min(sum3(pair[0][1], pair[1][0], pair[2][2]),
+                      sum3(pair[0][1], pair[1][2], pair[2][0]))),
+      hn::Min(sum3(pair[0][2], pair[1][0], pair[2][1]), sum3(pair[0][2], pair[1][1], pair[2][0])));
+  return hn::Sub(hn::Mul(best, hn::Set(d, 1 - 1e-4f)), hn::Set(d, 2e-5f));
+}
+
+V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::size_t block,
+               std::size_t lane) {
+  using namespace summary_column;
+  const auto load = [&](int c) { return hn::LoadU(d, columns.lanes(block, c) + lane); };
+  V sum = hn::Zero(d);
+  const V zero = hn::Zero(d), half = hn::Set(d, 0.5f), shrink = hn::Set(d, 1 - 1e-4f);
+  for (int g = 0; g < 2; ++g) {
+    const int first = chart_group(g);
+    const V smallest = load(first + smallest_area), count = load(first + chart_count);
+    const V rest_lowest = load(first + rest_lowest_mean),
+            rest_highest = load(first + rest_highest_mean),
+            rest_area = load(first + rest_smallest_area);
+    V slot_means[kSummarySlots], slot_areas[kSummarySlots];
+    for (int s = 0; s < kSummarySlots; ++s) {
+      slot_means[s] = load(first + slot_mean + s);
+      slot_areas[s] = load(first + slot_area + s);
+    }
+    for (const SummaryQuery::Chart& c : q.groups[g]) {
+      V pair = zero;
+      if (q.chart_means) {
+        const V mean = hn::Set(d, c.mean), area = hn::Set(d, c.area), margin = hn::Set(d, c.margin);
+        const auto cost = [&](V gap, V model_area) {
+          const V weight = !q.area_weighted ? hn::Set(d, 1.0f)
+                           : q.containment  ? area
+                                            : hn::Mul(half, hn::Add(area, model_area));
+          return hn::Mul(weight, hn::Max(zero, hn::Sub(hn::Mul(gap, shrink), margin)));
+        };
+        pair = cost(hn::Max(hn::Max(hn::Sub(rest_lowest, mean), hn::Sub(mean, rest_highest)), zero),
+                    rest_area);
+        for (int s = 0; s < kSummarySlots; ++s)
+          pair = hn::Min(pair, cost(hn::Abs(hn::Sub(mean, slot_means[s])), slot_areas[s]));
+      }
+      sum = hn::Add(sum, hn::Min(pair, hn::Set(d, c.unmatched)));
+    }
+    const V surplus = hn::Max(zero, hn::Sub(count, hn::Set(d, float(q.groups[g].size()))));
+    const V price = hn::Set(d, q.surplus_price);
+    sum = hn::MulAdd(surplus, q.area_weighted ? hn::Mul(price, smallest) : price, sum);
+  }
+  if (q.normalise) {
+    const V charts =
+        hn::Max(hn::Set(d, q.query_charts),
+                hn::Add(load(chart_group(0) + chart_count), load(chart_group(1) + chart_count)));
+    sum = hn::IfThenElse(hn::Gt(charts, zero), sum / charts, sum);
+  }
+  return hn::Mul(sum, shrink);
+}
+
+void LogBounds(const SummaryQuery& q, const SummaryColumns& columns, float* out) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const bool any = q.charts || q.spectrum == Term::bounded || q.rigid == Term::bounded;
+  const V minus_infinity = hn::Set(d, -std::numeric_limits<float>::infinity());
+  // A block is a whole number of vectors on every target, so every load stays inside it.
+  for (std::size_t row = 0; row < columns.size(); row += lanes) {
+    const std::size_t block = row / kSummaryLanes, lane = row % kSummaryLanes;
+    hn::Mask<D> nothing = hn::FirstN(d, (!any || q.spectral_weight < 0) ? lanes : 0);
+    V log_bound = hn::Zero(d);
+    if (q.spectrum == Term::bounded)
+      log_bound =
+          hn::Add(log_bound, weighted_log(d, spectral_bound(d, q, columns, block, lane, nothing),
+                                          q.spectral_weight, nothing));
+    if (q.rigid == Term::bounded)
+      log_bound =
+          hn::Add(log_bound, weighted_log(d, rigid_bound(d, q, columns, block, lane, nothing),
+                                          q.rigid_weight, nothing));
+    if (q.charts)
+      log_bound = hn::Add(log_bound, weighted_log(d, charts_bound(d, q, columns, block, lane),
+                                                  q.charts_weight, nothing));
+    const V margin = hn::MulAdd(hn::Abs(log_bound), hn::Set(d, 1e-6f), hn::Set(d, 1e-5f));
+    const V bound = hn::IfThenElse(nothing, minus_infinity, hn::Sub(log_bound, margin));
+    const std::size_t left = columns.size() - row;
+    if (left >= lanes) {
+      hn::StoreU(bound, d, out + row);
+    } else {
+      hn::BlendedStore(bound, hn::FirstN(d, left), d, out + row);
+    }
+  }
+}
+
+const char* TargetName() {
+  return hwy::TargetName(HWY_TARGET);
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace reebdex
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace reebdex {
+
+HWY_EXPORT(LogBounds);
+HWY_EXPORT(TargetName);
+
+void summary_log_bounds(const SummaryQuery& query, const SummaryColumns& columns,
+                        std::span<float> out) {
+  HWY_DYNAMIC_DISPATCH(LogBounds)(query, columns, out.data());
+}
+
+const char* summary_bound_target() {
+  return HWY_DYNAMIC_DISPATCH(TargetName)();
+}
+
+}  // namespace reebdex
+#endif

@@ -1,0 +1,166 @@
+// Ranking's first stage (core/matching/summary_bound.h): the bound from a model's summary is never
+// above its distance under any option that shapes the distance, on random sets and on real TOSCA
+// ones perturbed in every term; Highway's kernel gives the plain loops' bound; a hand-computed
+// case; models lacking a term are left to the second stage; and the ranking through paged
+// summaries is the exhaustive one, ties by index included.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/matching/chart_set_pages.h"
+#include "core/matching/ranking.h"
+#include "core/matching/summary_bound.h"
+#include "support/ranking_fixtures.h"
+
+namespace reebdex {
+namespace {
+
+constexpr float kMinusInfinity = -std::numeric_limits<float>::infinity();
+
+// Both kernels' bounds of every model of `models` against `query`.
+std::pair<std::vector<float>, std::vector<float>> bounds(const ChartSet& query,
+                                                         const std::vector<ChartSet>& models,
+                                                         const ModelDistanceOptions& options) {
+  const SummaryColumns columns(models);
+  const SummaryQuery q = summary_query(query, options);
+  std::vector<float> simd(models.size()), plain(models.size());
+  summary_log_bounds(q, columns, simd);
+  summary_log_bounds_plain(q, columns, plain);
+  return {simd, plain};
+}
+
+// Checks the bounds of `query` against every model under `options`; counts those that bound.
+int check_bounds(const ChartSet& query, const std::vector<ChartSet>& models,
+                 const ModelDistanceOptions& options) {
+  const auto [simd, plain] = bounds(query, models, options);
+  ModelMatcher matcher(options);
+  int finite = 0;
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    const double exact = matcher.distance(query, models[m]);
+    for (float b : {simd[m], plain[m]}) {
+      EXPECT_FALSE(std::isnan(b));
+      if (b == kMinusInfinity) continue;
+      EXPECT_LE(double(b), std::log(exact))
+          << "model " << m << ", method " << int(options.method) << ", metric "
+          << int(options.metric) << ", unmatched " << int(options.unmatched);
+    }
+    // The two kernels agree but for the order of float sums and the logarithm's last bits.
+    if (plain[m] == kMinusInfinity) {
+      EXPECT_EQ(simd[m], kMinusInfinity) << "model " << m;
+    } else {
+      EXPECT_NEAR(simd[m], plain[m], 1e-4 * (1 + std::abs(plain[m]))) << "model " << m;
+      ++finite;
+    }
+  }
+  return finite;
+}
+
+TEST(SummaryBound, NeverAboveTheDistanceOnRandomSetsUnderAnyOption) {
+  const auto [linear_sets, log_sets] = random_sets_in_both_scales(60);
+  int finite = 0;
+  for (const ModelDistanceOptions& options : every_shaping_option())
+    for (SpectralForm form : {SpectralForm::log_l2, SpectralForm::log_l1, SpectralForm::weyl_l2}) {
+      ModelDistanceOptions o = options;
+      o.spectral_form = form;
+      const auto& sets = sample_scale(o.metric) == SampleScale::log ? log_sets : linear_sets;
+      for (std::size_t q = 0; q < sets.size(); q += 5) finite += check_bounds(sets[q], sets, o);
+    }
+  EXPECT_GT(finite, 10000) << "a bound of -infinity everywhere would exclude nothing";
+}
+
+TEST(SummaryBound, NeverAboveTheDistanceOnRealShapes) {
+  std::vector<ChartSet> real;
+  const std::vector<ChartSet> models = tosca_collection(4, real);  // 25 x 4 = 100
+  ASSERT_GE(models.size(), 100u);
+  std::size_t finite = 0, checked = 0;
+  for (double rigid_weight : {0.0, 0.3, 0.885, 1.0})
+    for (RankingMethod method : {RankingMethod::fused, RankingMethod::rcu, RankingMethod::spectral,
+                                 RankingMethod::rigid}) {
+      ModelDistanceOptions o;
+      o.method = method;
+      o.rigid_weight = rigid_weight;
+      for (const ChartSet& query : real) {
+        finite += std::size_t(check_bounds(query, models, o));
+        checked += models.size();
+      }
+    }
+  // Real shapes are far apart in some term: nearly every model gets a finite bound.
+  EXPECT_GT(finite, checked * 9 / 10);
+}
+
+// One chart a side, its 64 samples constant: log lambda 1 against 3, areas 0.5. The assignment
+// pairs them at 0.5 * (0.5 + 0.5) * |1 - 3| = 1; the bound lets the query chart pay the least of
+// that pair and its unmatched price (1 x 0.5): 0.5.
+TEST(SummaryBound, KnownAnswerOnOneChartEach) {
+  const auto constant = [](float log_lambda) {
+    Signature s;
+    s.fill(std::exp(log_lambda));
+    return s;
+  };
+  const auto one_chart = [&](float log_lambda) {
+    ChartSet set;
+    set.annuli.push_back(chart_descriptor(0, 0.5, 0.5, constant(log_lambda)));
+    return set;
+  };
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rcu;
+  const ChartSet query = one_chart(1), model = one_chart(3);
+  EXPECT_NEAR(ModelMatcher(o).distance(query, model), 1.0, 1e-5);
+  const auto [simd, plain] = bounds(query, {model}, o);
+  EXPECT_NEAR(std::exp(simd[0]), 0.5, 1e-3);
+  EXPECT_NEAR(std::exp(plain[0]), 0.5, 1e-3);
+  // The same model with a second annulus: its surplus chart pays its price times its area.
+  ChartSet two = model;
+  two.annuli.push_back(chart_descriptor(1, 0.25, 0.5, constant(3)));
+  EXPECT_NEAR(std::exp(bounds(query, {two}, o).first[0]), 0.5 + 0.25, 1e-3);
+}
+
+TEST(SummaryBound, ModelsLackingATermAreLeftToTheSecondStage) {
+  std::mt19937 rng(4);
+  const ChartSet query = random_set(rng, true);
+  ChartSet no_spectrum = random_set(rng, true), no_views = random_set(rng, true);
+  no_spectrum.log_spectrum.clear();
+  no_views.rigid.clear();
+  ModelDistanceOptions o;
+  o.rigid_weight = 0.5;
+  const auto [simd, plain] = bounds(query, {no_spectrum, no_views, random_set(rng, true)}, o);
+  EXPECT_EQ(simd[0], kMinusInfinity);
+  EXPECT_EQ(simd[1], kMinusInfinity);
+  EXPECT_GT(simd[2], kMinusInfinity);
+  EXPECT_EQ(plain[0], kMinusInfinity);
+  EXPECT_EQ(plain[1], kMinusInfinity);
+  // Partial similarity's sub-graph matching is not bounded by the summary at all.
+  const auto partial = bounds(query, {random_set(rng, true)}, partial_options(o)).first;
+  EXPECT_EQ(partial[0], kMinusInfinity);
+}
+
+TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
+  std::vector<ChartSet> real;
+  std::vector<ChartSet> models = tosca_collection(24, real);  // 25 x 24 = 600
+  // Exact copies of some queries scattered over pages: ties, to be ranked by index.
+  for (std::size_t i : {3u, 250u, 251u, 517u}) models[i] = real[2];
+  for (std::size_t page_size : {256u, 37u}) {
+    const SummarisedChartSets fill(models, page_size);
+    for (double rigid_weight : {0.0, 0.885}) {
+      ModelDistanceOptions o;
+      o.rigid_weight = rigid_weight;
+      for (std::size_t q = 0; q < real.size(); ++q)
+        for (int k : {1, 4, 10}) {
+          RankingWork work;
+          const auto pruned = rank_models(real[q], fill.pages(), k, o, 2, &work);
+          const auto exhaustive = rank_models_exhaustive(real[q], models, k, o, 2);
+          ASSERT_EQ(pruned.size(), exhaustive.size());
+          for (std::size_t r = 0; r < pruned.size(); ++r) {
+            ASSERT_EQ(pruned[r].index, exhaustive[r].index) << "query " << q << ", rank " << r;
+            ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
+          }
+          EXPECT_LE(work.refined, work.past_summary);
+          EXPECT_LE(work.past_summary, work.models);
+        }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace reebdex
