@@ -19,7 +19,8 @@ struct SearchScope {
   int k = 10;
   int offset = 0;                   // ranked answers skipped before the k returned
   std::vector<std::string> labels;  // a model is admitted with any of them; none: every label
-  // A model is admitted when its payload has every (key, value) (ModelPayload::matches).
+  // A model is admitted when its payload has every (key, value) (ModelPayload::matches), as
+  // its page's filter columns tell (storage/page_filter_columns.h).
   std::vector<std::pair<std::string, std::string>> filters;
   // What the ranking measures (core/matching/match_mode.h): partial ranks by how well each model
   // contains the query, and analyses an uploaded query as a part (part_analysis_options).

@@ -19,6 +19,12 @@ std::shared_ptr<SnapshotPage> page_of(const SnapshotPage& from, std::size_t begi
   return page;
 }
 
+// The page as readers get it: complete, with the columns its filters read.
+std::shared_ptr<const SnapshotPage> published(std::shared_ptr<SnapshotPage> page) {
+  page->filters = page_filter_columns(page->labels, page->payloads);
+  return page;
+}
+
 }  // namespace
 
 ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
@@ -35,7 +41,7 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
       page->charts.push_back(std::move(charts[i]));
       page->payloads.push_back(std::move(payloads[i]));
     }
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(published(std::move(page)));
   }
   out.restart();
   return out;
@@ -113,7 +119,7 @@ ModelPages ModelPages::with(const std::string& id, const std::string& label, Cha
     page->labels.push_back(label);
     page->charts.push_back(std::move(charts));
     page->payloads.push_back(std::move(payload));
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(published(std::move(page)));
     out.restart();
     return out;
   }
@@ -138,10 +144,10 @@ ModelPages ModelPages::with(const std::string& id, const std::string& label, Cha
   out.pages_.insert(out.pages_.end(), pages_.begin(), pages_.begin() + std::ptrdiff_t(p));
   if (page->ids.size() >= 2 * kModelsPerPage) {  // split, so that a page's copy stays small
     const std::size_t half = page->ids.size() / 2;
-    out.pages_.push_back(page_of(*page, 0, half));
-    out.pages_.push_back(page_of(*page, half, page->ids.size()));
+    out.pages_.push_back(published(page_of(*page, 0, half)));
+    out.pages_.push_back(published(page_of(*page, half, page->ids.size())));
   } else {
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(published(std::move(page)));
   }
   out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
   out.restart();
@@ -164,7 +170,7 @@ ModelPages ModelPages::without(const std::string& id) const {
     page->labels.erase(where(page->labels));
     page->charts.erase(where(page->charts));
     page->payloads.erase(where(page->payloads));
-    out.pages_.push_back(std::move(page));
+    out.pages_.push_back(published(std::move(page)));
   }
   out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
   out.restart();

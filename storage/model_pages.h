@@ -6,12 +6,14 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/matching/chart_set.h"
 #include "core/matching/chart_set_pages.h"
 #include "storage/model_payload.h"
+#include "storage/page_filter_columns.h"
 
 namespace reebdex {
 
@@ -22,6 +24,7 @@ struct SnapshotPage {
   std::vector<std::string> ids, labels;
   std::vector<ChartSet> charts;
   std::vector<SharedPayload> payloads;  // null where a model has none
+  PageFilterColumns filters;            // of labels and payloads, built as the page is published
 };
 
 class ModelPages {
@@ -43,6 +46,8 @@ class ModelPages {
   // What ranking reads; positions are those of id() and charts().
   ChartSetPages chart_sets() const;
   std::size_t page_count() const { return pages_.size(); }
+  // The pages in order, for what reads a column page by page (filters, catalog/search_scope).
+  std::span<const std::shared_ptr<const SnapshotPage>> pages() const { return pages_; }
 
   // Copies that share every page but the one changed: the model inserted (or replacing the one
   // of the same id), or removed (unchanged if absent).
