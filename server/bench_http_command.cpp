@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "api/url_text.h"
 #include "catalog/catalog.h"
 #include "server/command_app.h"
 #include "server/commands.h"
@@ -28,6 +29,7 @@ struct BenchFillArguments {
   std::vector<std::string> meshes;  // the sources, analysed once each
   SettingTexts settings;
   bool by_sql = false;  // each source stored once, then copied by SQL with perturbed samples
+  int buckets = 0;      // copies spread over labels and payloads (add_model_copies)
 };
 
 // What `reebdex bench-http` was asked to measure.
@@ -36,6 +38,7 @@ struct BenchHttpArguments {
   std::string collection, mesh;
   int clients = 1, requests = 50;
   std::string mode = "global";
+  std::vector<std::string> labels, filters;  // the searches' ?label= and ?filter=
 };
 
 std::optional<int> parse_bench_fill_arguments(int argc, char** argv, BenchFillArguments& args) {
@@ -50,6 +53,9 @@ std::optional<int> parse_bench_fill_arguments(int argc, char** argv, BenchFillAr
   app.add_flag("--copies-by-sql", args.by_sql,
                "store each mesh once, then copy it by SQL with its samples perturbed by up to 5 %: "
                "minutes for a million models, where storing each copy takes hours");
+  add_whole_number(app, "--buckets", args.buckets, 1, 1'000'000,
+                   "put copy i in bucket b = i mod N: labelled LABEL-b and given the payload "
+                   "{\"bucket\": b, \"copy\": i}, so that a filter on one bucket keeps 1/N");
   return app.parse_line(argc, argv);
 }
 
@@ -65,7 +71,18 @@ std::optional<int> parse_bench_http_arguments(int argc, char** argv, BenchHttpAr
   app.add_option("--mode", args.mode, "the searches' ?mode=: global or partial (a part's search)")
       ->check(CLI::IsMember({"global", "partial"}))
       ->capture_default_str();
+  app.add_option("--label", args.labels, "search only models with one of these labels");
+  app.add_option("--filter", args.filters, "search only models whose payload has key:value");
   return app.parse_line(argc, argv);
+}
+
+// "&label=...&filter=..." for each one given.
+std::string scope_query(const std::vector<std::string>& labels,
+                        const std::vector<std::string>& filters) {
+  std::string query;
+  for (const std::string& label : labels) query += "&label=" + percent_encode_segment(label);
+  for (const std::string& filter : filters) query += "&filter=" + percent_encode_segment(filter);
+  return query;
 }
 
 int run_bench_fill(const BenchFillArguments& args) {
@@ -114,8 +131,8 @@ int run_bench_fill(const BenchFillArguments& args) {
     index->reset();  // the copies are made on the closed file
     for (std::size_t s = 0; s < sources.size(); ++s) {
       const std::size_t copies = models / sources.size() + (s < models % sources.size()) - 1;
-      auto made =
-          add_model_copies(args.db, args.collection, "src-" + std::to_string(s), int(copies), true);
+      auto made = add_model_copies(args.db, args.collection, "src-" + std::to_string(s),
+                                   int(copies), true, args.buckets);
       if (!made) return std::fprintf(stderr, "reebdex: %s\n", made.error().message.c_str()), 1;
     }
     std::printf("%zu models in %s/%s\n", models, args.db.c_str(), args.collection.c_str());
@@ -127,8 +144,14 @@ int run_bench_fill(const BenchFillArguments& args) {
     std::snprintf(id, sizeof id, "copy-%06zu", i);
     // Each copy differs by a trailing comment, so content hashes differ as for real files.
     const std::string bytes = s.bytes + "\n# copy " + id + "\n";
-    auto put = (*index)->put_model(
-        args.collection, {id, "copy", bytes, s.format, &s.analysis, std::nullopt, false}, true);
+    ModelToStore model{id, "copy", bytes, s.format, &s.analysis, std::nullopt, false};
+    if (args.buckets > 0) {  // as add_model_copies does
+      const std::string bucket = std::to_string(i % std::size_t(args.buckets));
+      model.label += "-" + bucket;
+      model.payload =
+          *parse_payload("{\"bucket\":" + bucket + ",\"copy\":" + std::to_string(i) + "}");
+    }
+    auto put = (*index)->put_model(args.collection, model, true);
     if (!put) return std::fprintf(stderr, "reebdex: %s\n", put.error().message.c_str()), 1;
   }
   std::printf("%zu models in %s/%s\n", models, args.db.c_str(), args.collection.c_str());
@@ -141,7 +164,8 @@ int run_bench_http(const BenchHttpArguments& args) {
   if (!body) return std::fprintf(stderr, "reebdex: %s\n", body.error().message.c_str()), 1;
   const std::string format = mesh_format_name(mesh_format_from_name(args.mesh));
   const std::string path = "/v1/collections/" + args.collection + "/search?k=10&format=" + format +
-                           (args.mode == "partial" ? "&mode=partial" : "");
+                           (args.mode == "partial" ? "&mode=partial" : "") +
+                           scope_query(args.labels, args.filters);
   std::vector<double> latencies;
   std::mutex mutex;
   int errors = 0;

@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cstdint>
 
 #include "storage/chart_blob.h"
@@ -39,7 +40,7 @@ void perturbed_samples(sqlite3_context* context, int, sqlite3_value** values) {
 }  // namespace
 
 Result<bool> add_model_copies(const std::string& path, const std::string& collection,
-                              const std::string& id, int copies, bool perturbed) {
+                              const std::string& id, int copies, bool perturbed, int buckets) {
   if (copies <= 0) return true;
   Result<SqliteConnection> connection = open_index_connection(path);
   if (!connection) return connection.error();
@@ -59,6 +60,9 @@ Result<bool> add_model_copies(const std::string& path, const std::string& collec
   const std::string from = std::to_string(source->column_int64(0));
   source->reset();  // its read of models would lock the table the inserts write
   const std::string last = std::to_string(copies);
+  const auto bucket = [&](const std::string& i) {
+    return "(" + i + " % " + std::to_string(std::max(buckets, 1)) + ")";
+  };
   // The copies are the rows made after this one.
   Result<std::string> newest = connection->query_text("SELECT max(id) FROM models");
   if (!newest) return newest.error();
@@ -69,7 +73,9 @@ Result<bool> add_model_copies(const std::string& path, const std::string& collec
       ") SELECT i FROM n;"
       "INSERT INTO models (collection_id, external_id, label, vertices, faces, genus, "
       "surface_area, content_hash, signature_version, mesh_format, mesh_size, created_at, mesh) "
-      "SELECT m.collection_id, m.external_id || printf('-%07d', n.i), m.label, m.vertices, "
+      "SELECT m.collection_id, m.external_id || printf('-%07d', n.i), " +
+      std::string(buckets > 0 ? "m.label || '-' || " + bucket("n.i") : "m.label") +
+      ", m.vertices, "
       "m.faces, m.genus, m.surface_area, m.content_hash, m.signature_version, m.mesh_format, 0, "
       "m.created_at, x'' FROM models m, copies n WHERE m.id = " +
       from +
@@ -86,8 +92,13 @@ Result<bool> add_model_copies(const std::string& path, const std::string& collec
       ";"
       "INSERT INTO rigid_terms SELECT m.id, r.version, r.panorama, r.d2 FROM models m, "
       "rigid_terms r WHERE m.id > " +
-      *newest + " AND r.model_id = " + from +
-      ";"
+      *newest + " AND r.model_id = " + from + ";" +
+      // A copy's number is the end of its id.
+      (buckets > 0 ? "INSERT INTO payloads SELECT id, json_object('bucket', " + bucket("i") +
+                         ", 'copy', i) FROM (SELECT id, CAST(substr(external_id, -7) AS INTEGER) "
+                         "AS i FROM models WHERE id > " +
+                         *newest + ");"
+                   : std::string()) +
       "DROP TABLE copies;");
   if (done) done = fill_model_checks(*connection);
   if (!done) return done;

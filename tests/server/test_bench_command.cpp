@@ -3,13 +3,16 @@
 // run, and the totals are summarised (median, p95, the slowest). And `reebdex bench-open`, whose
 // index of N copies must open whole, with every copy in the snapshot. And `reebdex bench-fill`,
 // whose collection gets the settings its copies are analysed with, and which writes into an
-// existing collection only if it has them.
+// existing collection only if it has them, and whose --buckets spread the copies over labels and
+// payloads that a filter keeps 1/N of.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "catalog/search_scope.h"
+#include "storage/model_index.h"
 #include "support/command_run.h"
 #include "support/raw_sql.h"
 
@@ -81,6 +84,40 @@ TEST(BenchCommand, FillMakesItsCollectionWithItsSettingsAndRefusesOtherSettings)
   EXPECT_NE(refused.err.find("persistence = 0.1"), std::string::npos) << refused.err;
   EXPECT_EQ(reebdex::testing::run_reebdex(fill + "0.1").exit_code, 0) << "the same settings";
   fs::remove(db);
+}
+
+// Both ways of filling (copies by SQL, and each model stored) give copy i the label copy-b and
+// the payload {"bucket": b, "copy": i}, b = i mod N, and the index loads them whole (a copy's
+// checksum covers its new label).
+TEST(BenchCommand, FillBucketsKeepOneNthOfTheCopiesByLabelAndByPayload) {
+  for (const std::string way : {" --copies-by-sql", ""}) {
+    const fs::path db = fs::path(::testing::TempDir()) / "bench-fill-buckets.db";
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
+    const auto fill = reebdex::testing::run_reebdex(
+        "bench-fill " + kTosca + "/cat0.off " + kTosca + "/dog0.off --db " + db.string() +
+        " --collection c --models 202 --buckets 10" + way);
+    ASSERT_EQ(fill.exit_code, 0) << fill.out;
+    auto index = reebdex::ModelIndex::open(db.string());
+    ASSERT_TRUE(index) << index.error().message;
+    const auto c = (*index)->snapshot()->find("c");
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->models.size(), 202u) << way;
+    EXPECT_EQ(c->damage_count(), 0) << way;
+    reebdex::SearchScope by_label, by_payload;
+    by_label.labels = {"copy-3"};
+    by_payload.filters = {{"bucket", "3"}};
+    const auto labelled = reebdex::admitted_models(c->models, by_label);
+    EXPECT_EQ(labelled, reebdex::admitted_models(c->models, by_payload)) << way;
+    // By SQL: copies 1..100 of each source (its first model keeps "copy"); else models 0..201.
+    EXPECT_EQ(std::count(labelled.begin(), labelled.end(), 1), 20) << way;
+    for (std::size_t i = 0; i < c->models.size(); ++i)
+      if (labelled[i]) {
+        const std::string text = c->models.payload(i)->json;
+        EXPECT_NE(text.find("\"bucket\":3,\"copy\":"), std::string::npos) << text;
+      }
+    index->reset();
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
+  }
 }
 
 }  // namespace
