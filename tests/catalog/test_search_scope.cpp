@@ -176,17 +176,21 @@ TEST(SearchScope, AKeyEveryModelHasIsAColumnOfCodesAndARareOneNamesItsModels) {
   const ModelPages models = ModelPages::from_sorted(ids, labels, charts, payloads);
   ASSERT_EQ(models.page_count(), 1u);
   const PageFilterColumns& c = models.pages()[0]->filters;
-  EXPECT_EQ(c.label_texts.size(), 2u);
-  EXPECT_EQ(c.label_codes.size(), kModelsPerPage);
-  ASSERT_EQ(c.key_texts.size(), 3u);  // bucket, copy, rare
-  // bucket: 10 values, an entry a model and no slots; copy: 256 values; rare: one model, named.
-  EXPECT_EQ(c.key_values[1] - c.key_values[0], 10u);
-  EXPECT_EQ(c.key_entries[1] - c.key_entries[0], kModelsPerPage);
-  EXPECT_EQ(c.key_values[2] - c.key_values[1], kModelsPerPage);
-  EXPECT_EQ(c.key_slots[2], 0u);
-  EXPECT_EQ(c.key_entries[3] - c.key_entries[2], 1u);
-  ASSERT_EQ(c.entry_slots.size(), 1u);
-  EXPECT_EQ(c.entry_slots[0], 7u);
+  ASSERT_EQ(c.label_count, 2u);
+  EXPECT_EQ(c.text(0), "even");
+  EXPECT_EQ(c.text(1), "odd");
+  ASSERT_EQ(c.keys.size(), 3u);  // bucket, copy, rare
+  // bucket: 10 values and an entry a model, no slots; copy: 256 values; rare: one model, named.
+  EXPECT_EQ(c.text(c.keys[0].text), "bucket");
+  EXPECT_EQ(c.keys[0].value_count, 10u);
+  EXPECT_EQ(c.keys[0].entry_count, kModelsPerPage);
+  EXPECT_EQ(c.keys[0].slots, c.keys[1].codes);
+  EXPECT_EQ(c.keys[1].value_count, kModelsPerPage);
+  EXPECT_EQ(c.text(c.keys[2].text), "rare");
+  ASSERT_EQ(c.keys[2].entry_count, 1u);
+  EXPECT_EQ(c.codes[c.keys[2].slots], 7u);
+  EXPECT_EQ(c.codes.size(), 3 * kModelsPerPage + 2);  // labels, bucket, copy, rare's entry and slot
+  EXPECT_EQ(c.text_ends.size(), 2 + 1 + 10 + 1 + kModelsPerPage + 1 + 1);
 
   SearchScope scope;
   scope.labels = {"odd"};
