@@ -1,20 +1,19 @@
 #include "catalog/search_scope.h"
 
-#include <algorithm>
-
 namespace reebdex {
 
 std::vector<std::uint8_t> admitted_models(const ModelPages& models, const SearchScope& scope) {
   if (!scope.filtered()) return {};
   std::vector<std::uint8_t> admitted(models.size(), 0);
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    if (!scope.labels.empty() &&
-        std::find(scope.labels.begin(), scope.labels.end(), models.label(i)) == scope.labels.end())
-      continue;
-    const SharedPayload& payload = models.payload(i);
-    admitted[i] = std::all_of(scope.filters.begin(), scope.filters.end(), [&](const auto& f) {
-      return payload && payload->matches(f.first, f.second);
-    });
+  const FilterTerms terms{scope.labels, scope.filters};
+  const auto pages = models.pages();
+  std::size_t start = 0;
+  for (std::size_t p = 0; p < pages.size(); ++p) {
+    // The scan waits on memory, not on its comparisons: the next page is fetched meanwhile.
+    if (p + 1 < pages.size()) prefetch_filter_columns(pages[p + 1]->filters);
+    const std::size_t size = pages[p]->ids.size();
+    admit_page_models(pages[p]->filters, terms, std::span(admitted).subspan(start, size));
+    start += size;
   }
   return admitted;
 }
