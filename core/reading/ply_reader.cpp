@@ -194,29 +194,33 @@ class BodyReader {
     soup_.faces.resize(element.count);
     for (std::uint64_t f = 0; f < element.count; ++f) {
       if (auto stop = deadline_error_at(options_.deadline, f)) return stop;
-      std::string context = "face " + std::to_string(f) + " of " + std::to_string(element.count);
+      // Named only on failure: building the name for each of 4M faces took a tenth of the read.
+      auto context = [&] {
+        return "face " + std::to_string(f) + " of " + std::to_string(element.count);
+      };
       for (int k = 0; k < static_cast<int>(element.properties.size()); ++k) {
         const PlyProperty& p = element.properties[k];
         if (k == list) {
           if (auto error = read_indices(p, soup_.faces[f], context)) return error;
         } else if (!skip_property(p)) {
-          return src_.failure(context);
+          return src_.failure(context());
         }
       }
     }
     return std::nullopt;
   }
 
+  template <class Context>
   std::optional<Error> read_indices(const PlyProperty& p, std::vector<std::int64_t>& face,
-                                    const std::string& context) {
+                                    const Context& context) {
     std::int64_t count = 0;
-    if (!src_.read_int(p.count_type, count)) return src_.failure(context);
-    if (count < 0) return make_error("mesh_parse_error", context + ": negative vertex count");
+    if (!src_.read_int(p.count_type, count)) return src_.failure(context());
+    if (count < 0) return make_error("mesh_parse_error", context() + ": negative vertex count");
     if (!src_.can_hold_items(count, p.type))
-      return truncated_error(context + " announces " + std::to_string(count) + " vertices");
+      return truncated_error(context() + " announces " + std::to_string(count) + " vertices");
     face.resize(count);
     for (std::int64_t& index : face)
-      if (!src_.read_int(p.type, index)) return src_.failure(context);
+      if (!src_.read_int(p.type, index)) return src_.failure(context());
     return std::nullopt;
   }
 
