@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <new>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -50,23 +51,22 @@ std::array<unsigned, 3> sorted_corners(const unsigned* t) {
 int remove_folds(std::vector<unsigned>& indices) {
   const std::size_t faces = indices.size() / 3;
   std::vector<char> drop(faces, 0);
-  // Repeated vertex sets, whatever the orientation, and faces with a repeated corner.
-  std::vector<std::uint32_t> order(faces);
-  for (std::size_t f = 0; f < faces; ++f) order[f] = static_cast<std::uint32_t>(f);
-  auto key = [&](std::uint32_t f) { return sorted_corners(&indices[3 * f]); };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const auto ka = key(a), kb = key(b);
-    return ka != kb ? ka < kb : a < b;
-  });
+  // Repeated vertex sets, whatever the orientation, and faces with a repeated corner. Sorted with
+  // their keys beside them: computed in the comparison, they were most of the removal's time.
+  std::vector<std::pair<std::array<unsigned, 3>, std::uint32_t>> keyed(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+    keyed[f] = {sorted_corners(&indices[3 * f]), static_cast<std::uint32_t>(f)};
+  std::sort(keyed.begin(), keyed.end());
   for (std::size_t i = 0; i < faces;) {
     std::size_t j = i + 1;
-    while (j < faces && key(order[j]) == key(order[i])) ++j;
-    const auto k = key(order[i]);
+    while (j < faces && keyed[j].first == keyed[i].first) ++j;
+    const auto& k = keyed[i].first;
     const bool degenerate = k[0] == k[1] || k[1] == k[2];
     if (j - i > 1 || degenerate)
-      for (std::size_t m = i; m < j; ++m) drop[order[m]] = 1;
+      for (std::size_t m = i; m < j; ++m) drop[keyed[m].second] = 1;
     i = j;
   }
+  keyed = {};
   // Edges with more than two of the remaining faces: (lower, higher, face) sorted.
   std::vector<std::array<std::uint32_t, 3>> edges;
   edges.reserve(indices.size());
@@ -96,13 +96,16 @@ int remove_folds(std::vector<unsigned>& indices) {
 }
 
 // Quadric edge collapses of `indices` (global vertex ids) down to about target_indices; no error
-// bound: the budget decides, as its setting says (1e9 of the extent is never reached). The
-// vertices the faces use are numbered compactly first, so that meshoptimizer's per-vertex arrays
-// are of the part's size.
+// bound: the budget decides, as its setting says (1e9 of the extent is never reached). The error
+// comes back in the units of `positions` (the mesh's extent is 1). The vertices the faces use are
+// numbered compactly first, in the order the faces use them, so that meshoptimizer's per-vertex
+// arrays are of the part's size and its accesses stay local. `local` (one entry per vertex, all
+// ~0u) is scratch, left as it was found.
 std::vector<unsigned> collapse_edges(const std::vector<float>& positions,
-                                     const std::vector<unsigned>& indices,
-                                     std::size_t target_indices, unsigned options, float& error) {
-  std::vector<unsigned> local(positions.size() / 3, ~0u), global;
+                                     std::span<const unsigned> indices, std::size_t target_indices,
+                                     unsigned options, std::vector<unsigned>& local, float& error) {
+  if (indices.empty()) return {};
+  std::vector<unsigned> global;
   std::vector<float> part_positions;
   std::vector<unsigned> part(indices.size());
   for (std::size_t i = 0; i < indices.size(); ++i) {
@@ -115,45 +118,85 @@ std::vector<unsigned> collapse_edges(const std::vector<float>& positions,
     }
     part[i] = id;
   }
-  local = {};
+  for (unsigned v : global) local[v] = ~0u;
+  // meshoptimizer's error is relative to the extent of what it is given: a part's, here the mesh's.
+  std::array<float, 3> low = {part_positions[0], part_positions[1], part_positions[2]}, high = low;
+  for (std::size_t v = 0; v < part_positions.size(); v += 3)
+    for (int a = 0; a < 3; ++a) {
+      low[a] = std::min(low[a], part_positions[v + a]);
+      high[a] = std::max(high[a], part_positions[v + a]);
+    }
+  const float extent = std::max({high[0] - low[0], high[1] - low[1], high[2] - low[2]});
   std::vector<unsigned> simplified(part.size());
   simplified.resize(meshopt_simplify(simplified.data(), part.data(), part.size(),
                                      part_positions.data(), global.size(), 3 * sizeof(float),
-                                     target_indices, 1e9f, options, &error));
+                                     std::min(target_indices, part.size()), 1e9f, options, &error));
   for (unsigned& v : simplified) v = global[v];
+  error *= extent;
   return simplified;
 }
 
-// The faces on either side of the median of their centroids along the box's longest axis (ties
-// by face index: deterministic). Each half is simplified with its cut locked, so that the halves
-// still meet along it, on two threads: meshoptimizer's collapses are most of a large mesh's
-// analysis (README, "Benchmark").
-std::array<std::vector<unsigned>, 2> split_in_halves(const std::vector<float>& positions,
-                                                     const std::vector<unsigned>& indices) {
+std::vector<unsigned> collapse_edges(const std::vector<float>& positions,
+                                     std::span<const unsigned> indices, std::size_t target_indices,
+                                     float& error) {
+  std::vector<unsigned> local(positions.size() / 3, ~0u);
+  return collapse_edges(positions, indices, target_indices, 0, local, error);
+}
+
+// A large mesh in parts: its faces in the order of their centroids along a Morton curve
+// (meshoptimizer's spatial sort), cut into runs of about part_faces, each run collapsed with its
+// border locked to its share of `headroom` times the target, on the threads, then the whole once
+// more, unlocked, to the target, which thins the parts' borders like the rest. Why: on 4M faces
+// meshoptimizer's collapses are most of an analysis, and parts of a few ten thousand faces keep
+// its arrays in the caches (docs/choices.md, "Simplification": under half the CPU time of two
+// halves, the same largest error).
+// The result depends on the parts, never on the thread count.
+std::vector<unsigned> collapse_in_parts(const std::vector<float>& positions,
+                                        std::vector<unsigned> indices, std::size_t target_indices,
+                                        const SimplifyOptions& options, float& error) {
+  {
+    std::vector<unsigned> sorted(indices.size());
+    meshopt_spatialSortTriangles(sorted.data(), indices.data(), indices.size(), positions.data(),
+                                 positions.size() / 3, 3 * sizeof(float));
+    indices.swap(sorted);
+  }
   const std::size_t faces = indices.size() / 3;
-  std::array<float, 3> low = {positions[0], positions[1], positions[2]}, high = low;
-  for (std::size_t v = 0; v < positions.size(); v += 3)
-    for (int a = 0; a < 3; ++a) {
-      low[a] = std::min(low[a], positions[v + a]);
-      high[a] = std::max(high[a], positions[v + a]);
-    }
-  int axis = 0;
-  for (int a = 1; a < 3; ++a)
-    if (high[a] - low[a] > high[axis] - low[axis]) axis = a;
-  std::vector<std::pair<float, std::uint32_t>> keys(faces);
-  for (std::size_t f = 0; f < faces; ++f)
-    keys[f] = {positions[3 * indices[3 * f] + axis] + positions[3 * indices[3 * f + 1] + axis] +
-                   positions[3 * indices[3 * f + 2] + axis],
-               static_cast<std::uint32_t>(f)};
-  std::nth_element(keys.begin(), keys.begin() + faces / 2, keys.end());
-  std::vector<char> first(faces, 0);
-  for (std::size_t i = 0; i < faces / 2; ++i) first[keys[i].second] = 1;
-  std::array<std::vector<unsigned>, 2> halves;
-  for (int h = 0; h < 2; ++h) halves[h].reserve(3 * (faces / 2 + 1));
-  for (std::size_t f = 0; f < faces; ++f)
-    halves[first[f] ? 0 : 1].insert(halves[first[f] ? 0 : 1].end(), &indices[3 * f],
-                                    &indices[3 * f] + 3);
-  return halves;
+  const std::size_t part_faces = std::max<std::size_t>(options.part_faces, 1);
+  const std::size_t parts = (faces + part_faces - 1) / part_faces;
+  const double share = options.part_headroom * static_cast<double>(target_indices) /
+                       static_cast<double>(indices.size());
+  std::vector<std::vector<unsigned>> collapsed(parts);
+  std::vector<float> errors(parts, 0);
+  std::atomic<std::size_t> next = 0;
+  std::atomic<bool> out_of_memory = false;
+  parallel_for(
+      std::min(parts, static_cast<std::size_t>(worker_count(options.threads))), options.threads,
+      [&](std::size_t) {
+        try {
+          std::vector<unsigned> local(positions.size() / 3, ~0u);
+          for (std::size_t p; (p = next.fetch_add(1)) < parts;) {
+            const std::size_t first = 3 * (faces * p / parts);
+            const std::size_t last = 3 * (faces * (p + 1) / parts);
+            const auto run = std::span<const unsigned>(indices).subspan(first, last - first);
+            const std::size_t target = 3 * static_cast<std::size_t>(share * (last - first) / 3);
+            collapsed[p] = collapse_edges(positions, run, target, meshopt_SimplifyLockBorder, local,
+                                          errors[p]);
+          }
+        } catch (const std::bad_alloc&) {
+          out_of_memory = true;  // a thread must not throw; rethrown on the caller's
+        }
+      });
+  if (out_of_memory) throw std::bad_alloc();
+  indices.clear();
+  for (std::vector<unsigned>& part : collapsed) {
+    indices.insert(indices.end(), part.begin(), part.end());
+    part = {};
+  }
+  const float parts_error = *std::max_element(errors.begin(), errors.end());
+  indices = collapse_edges(positions, indices, target_indices, error);
+  // The final pass measures from the parts' result: the two errors add up at most.
+  error += parts_error;
+  return indices;
 }
 
 }  // namespace
@@ -175,32 +218,15 @@ SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices,
     // indices than there are: its assertion would abort the process.
     const std::size_t target_indices =
         std::min(6 * static_cast<std::size_t>(target_vertices), indices.size());
-    if (indices.size() / 3 <= options.halved_above_faces) {
-      float error = 0;
-      indices = collapse_edges(positions, indices, target_indices, 0, error);
-      out.relative_error = error;
-    } else {
-      std::array<std::vector<unsigned>, 2> halves = split_in_halves(positions, indices);
-      indices = {};
-      std::array<float, 2> errors{};
-      // Each half's share of the target, by its faces (fixed before either half changes).
-      const std::size_t all = halves[0].size() + halves[1].size();
-      const std::array<std::size_t, 2> shares = {target_indices * halves[0].size() / all,
-                                                 target_indices * halves[1].size() / all};
-      std::atomic<bool> out_of_memory = false;
-      parallel_for(2, options.threads, [&](std::size_t h) {
-        try {
-          halves[h] = collapse_edges(positions, halves[h], shares[h], meshopt_SimplifyLockBorder,
-                                     errors[h]);
-        } catch (const std::bad_alloc&) {
-          out_of_memory = true;  // a thread must not throw; rethrown on the caller's
-        }
-      });
-      if (out_of_memory) throw std::bad_alloc();
-      indices = std::move(halves[0]);
-      indices.insert(indices.end(), halves[1].begin(), halves[1].end());
-      out.relative_error = std::max(errors[0], errors[1]);
-    }
+    float error = 0;
+    const bool in_parts =
+        indices.size() / 3 > options.parts_above_faces &&
+        options.part_headroom * static_cast<double>(target_indices) < indices.size();
+    if (!in_parts)
+      indices = collapse_edges(positions, indices, target_indices, error);
+    else
+      indices = collapse_in_parts(positions, std::move(indices), target_indices, options, error);
+    out.relative_error = error;
   }
   out.removed_fold_faces = remove_folds(indices);
   // The vertices still used, in input order.

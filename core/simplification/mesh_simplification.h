@@ -22,10 +22,12 @@ struct SimplifiedMesh {
 };
 
 struct SimplifyOptions {
-  // A mesh with more faces is cut in two halves at the median along its longest axis, simplified
-  // apart with the cut kept (its vertices stay: about a thousandth of a million-face mesh's),
-  // on up to two threads.
-  std::size_t halved_above_faces = 1'000'000;
+  // A mesh with more faces is simplified in parts of about part_faces faces (runs of a spatial
+  // sort), each with its border kept, to part_headroom times its share of the target, on up to
+  // `threads` threads; then the whole to the target, borders included (mesh_simplification.cpp).
+  std::size_t parts_above_faces = 1'000'000;
+  std::size_t part_faces = 32'768;
+  double part_headroom = 2;
   int threads = 1;  // 0: the machine's cores; the result does not depend on it
 };
 

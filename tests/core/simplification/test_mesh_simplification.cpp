@@ -66,23 +66,30 @@ TEST(MeshSimplification, ReachesAboutTheTargetAndStaysClosedWithItsGenus) {
   expect_closed_with_genus(s, 1, "torus");
 }
 
-// A large mesh is simplified in two halves with their cut kept: still closed with its genus, about
-// the target, and the same on one thread as on two.
-TEST(MeshSimplification, HalvesMeetAlongTheirCutWhateverTheThreadCount) {
-  const TriangleMesh full = armadillo();
-  SimplifyOptions one{.halved_above_faces = 10000, .threads = 1};
-  SimplifyOptions two{.halved_above_faces = 10000, .threads = 2};
-  SimplifiedMesh a = simplify_mesh(full, 8000, one);
-  SimplifiedMesh b = simplify_mesh(full, 8000, two);
-  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
-  ASSERT_EQ(a.mesh.positions.size(), b.mesh.positions.size());
-  EXPECT_EQ(std::memcmp(a.mesh.positions.data(), b.mesh.positions.data(),
-                        a.mesh.positions.size() * sizeof(Vec3)),
-            0);
-  // The cut's vertices stay (a few hundred of the armadillo's).
-  EXPECT_GE(a.mesh.vertex_count(), 8000 * 0.97);
-  EXPECT_LE(a.mesh.vertex_count(), 8000 * 1.15);
-  expect_closed_with_genus(a, 0, "armadillo in halves");
+// A large mesh is simplified in parts with their borders kept, then as a whole: still closed with
+// its genus, at the target like the whole mesh's simplification, its largest error of the same
+// order, and the same whatever the thread count.
+TEST(MeshSimplification, PartsMeetAlongTheirBordersWhateverTheThreadCount) {
+  const TriangleMesh full = armadillo();  // 51,998 faces: 13 parts of 4,096 or fewer
+  SimplifiedMesh whole = simplify_mesh(full, 8000);
+  SimplifiedMesh one =
+      simplify_mesh(full, 8000, {.parts_above_faces = 10000, .part_faces = 4096, .threads = 1});
+  for (int threads : {2, 3}) {
+    SimplifiedMesh more = simplify_mesh(
+        full, 8000, {.parts_above_faces = 10000, .part_faces = 4096, .threads = threads});
+    EXPECT_EQ(one.mesh.triangles, more.mesh.triangles) << threads;
+    ASSERT_EQ(one.mesh.positions.size(), more.mesh.positions.size()) << threads;
+    EXPECT_EQ(std::memcmp(one.mesh.positions.data(), more.mesh.positions.data(),
+                          one.mesh.positions.size() * sizeof(Vec3)),
+              0)
+        << threads;
+  }
+  EXPECT_NE(one.mesh.triangles, whole.mesh.triangles);  // the parts did change the collapses
+  EXPECT_GE(one.mesh.vertex_count(), 8000 * 0.97);
+  EXPECT_LE(one.mesh.vertex_count(), 8000 * 1.03);
+  EXPECT_LT(one.relative_error, 3 * whole.relative_error)
+      << one.relative_error << " against " << whole.relative_error;
+  expect_closed_with_genus(one, 0, "armadillo in parts");
 }
 
 TEST(MeshSimplification, KeepsInputVerticesInOrderAndLeavesSmallMeshesAlone) {
@@ -111,7 +118,7 @@ TEST(MeshSimplification, TargetJustBelowTheVertexCountIsReachedWithoutAborting) 
   EXPECT_LE(s.mesh.vertex_count(), sphere.vertex_count());
   EXPECT_GT(s.mesh.vertex_count(), sphere.vertex_count() - 10);
   const SimplifiedMesh halved =
-      simplify_mesh(sphere, sphere.vertex_count() - 1, {.halved_above_faces = 1000});
+      simplify_mesh(sphere, sphere.vertex_count() - 1, {.parts_above_faces = 1000});
   EXPECT_LE(halved.mesh.vertex_count(), sphere.vertex_count());
 }
 
