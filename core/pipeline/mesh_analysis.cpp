@@ -51,7 +51,8 @@ void refine_coarse_mesh(CleanMesh& clean, int min_vertices) {
 // "simplified" last among the reading's, so that cleaning reports it first. Done before cleaning:
 // each cleaning step costs up to half a second on 2M vertices, and a simplified mesh still goes
 // through every one of them. A soup cleaning would refuse is left for it to name the defect.
-std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget) {
+std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget,
+                                         const AnalysisDeadline& deadline) {
   if (soup.positions.size() <= static_cast<std::size_t>(budget)) return std::nullopt;
   if (validate_soup(soup, soup.positions.size())) return std::nullopt;
   try {
@@ -67,8 +68,10 @@ std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget) {
     soup = PolygonSoup{};
     // On two threads, the one stage that is: on a large mesh it is most of the analysis, and its
     // result does not depend on the thread count.
-    SimplifiedMesh simplified = simplify_mesh(welded, budget, {.threads = 2});
+    SimplifiedMesh simplified =
+        simplify_mesh(welded, budget, {.threads = 2, .deadline = &deadline});
     welded = TriangleMesh{};
+    if (auto stop = deadline.reached()) return *stop;  // the mesh means nothing then
     const int to = simplified.mesh.vertex_count();
     repairs.push_back(
         {"simplified", from - to, simplification_message(from, simplified) + message});
@@ -120,7 +123,8 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
   MeshAnalysis out;
   out.read_ms = read_ms;
   const auto simplify_start = std::chrono::steady_clock::now();
-  if (auto error = simplify_large_soup(*soup, options.simplify_above)) return *error;
+  if (auto error = simplify_large_soup(*soup, options.simplify_above, options.deadline))
+    return *error;
   out.simplify_ms = elapsed_ms(simplify_start);
   if (auto stop = options.deadline.reached()) return *stop;
   const auto start = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <new>
 #include <span>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -168,25 +169,30 @@ std::vector<unsigned> collapse_in_parts(const std::vector<float>& positions,
   std::vector<std::vector<unsigned>> collapsed(parts);
   std::vector<float> errors(parts, 0);
   std::atomic<std::size_t> next = 0;
-  std::atomic<bool> out_of_memory = false;
+  std::atomic<bool> out_of_memory = false, stop = false;
+  const std::thread::id caller = std::this_thread::get_id();
   parallel_for(
       std::min(parts, static_cast<std::size_t>(worker_count(options.threads))), options.threads,
       [&](std::size_t) {
         try {
           std::vector<unsigned> local(positions.size() / 3, ~0u);
-          for (std::size_t p; (p = next.fetch_add(1)) < parts;) {
+          for (std::size_t p; !stop && (p = next.fetch_add(1)) < parts;) {
             const std::size_t first = 3 * (faces * p / parts);
             const std::size_t last = 3 * (faces * (p + 1) / parts);
             const auto run = std::span<const unsigned>(indices).subspan(first, last - first);
             const std::size_t target = 3 * static_cast<std::size_t>(share * (last - first) / 3);
             collapsed[p] = collapse_edges(positions, run, target, meshopt_SimplifyLockBorder, local,
                                           errors[p]);
+            if (options.deadline && std::this_thread::get_id() == caller &&
+                options.deadline->passed())
+              stop = true;
           }
         } catch (const std::bad_alloc&) {
           out_of_memory = true;  // a thread must not throw; rethrown on the caller's
         }
       });
   if (out_of_memory) throw std::bad_alloc();
+  if (stop) return {};
   indices.clear();
   for (std::vector<unsigned>& part : collapsed) {
     indices.insert(indices.end(), part.begin(), part.end());

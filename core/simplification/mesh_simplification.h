@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <string>
 
+#include "core/base/analysis_deadline.h"
 #include "core/mesh/mesh.h"
 
 namespace reebdex {
@@ -29,10 +30,15 @@ struct SimplifyOptions {
   std::size_t part_faces = 32'768;
   double part_headroom = 2;
   int threads = 1;  // 0: the machine's cores; the result does not depend on it
+  // Checked after each part on the calling thread (its hook may answer on that thread only):
+  // once passed, simplify_mesh returns early with a mesh that means nothing. meshoptimizer
+  // cannot be interrupted, so a part is the longest stretch without a check.
+  const AnalysisDeadline* deadline = nullptr;
 };
 
 // To about `target_vertices` vertices (a few more when the collapses that remain would fold the
-// surface). A mesh with at most that many vertices comes back unchanged. Deterministic.
+// surface). A mesh with at most that many vertices comes back unchanged. Deterministic. Check
+// the deadline after, if one is given.
 // Positions are given to meshoptimizer in single precision, relative to the bounding box's
 // centre; the vertices kept keep their double positions. May throw std::bad_alloc.
 SimplifiedMesh simplify_mesh(const TriangleMesh& mesh, int target_vertices,

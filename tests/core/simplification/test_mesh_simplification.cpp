@@ -6,6 +6,8 @@
 
 #include <cstring>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "core/cleaning/mesh_cleaning.h"
 #include "core/matching/chart_set.h"
@@ -90,6 +92,34 @@ TEST(MeshSimplification, PartsMeetAlongTheirBordersWhateverTheThreadCount) {
   EXPECT_LT(one.relative_error, 3 * whole.relative_error)
       << one.relative_error << " against " << whole.relative_error;
   expect_closed_with_genus(one, 0, "armadillo in parts");
+}
+
+// The deadline is checked between parts, on the calling thread only (the daemon's hook asks that
+// thread's connection), and once it has passed no part is started.
+TEST(MeshSimplification, PartsStopAtTheDeadlineCheckedOnTheCallingThread) {
+  const TriangleMesh full = armadillo();
+  std::vector<std::thread::id> askers;
+  const AnalysisDeadline cancelled(AnalysisDeadline::Clock::time_point::max(), [&] {
+    askers.push_back(std::this_thread::get_id());
+    return true;
+  });
+  const SimplifiedMesh s = simplify_mesh(
+      full, 8000,
+      {.parts_above_faces = 10000, .part_faces = 4096, .threads = 2, .deadline = &cancelled});
+  ASSERT_FALSE(askers.empty());
+  for (std::thread::id asker : askers) EXPECT_EQ(asker, std::this_thread::get_id());
+  EXPECT_LE(askers.size(), 2u);  // the first part on this thread stopped the rest
+  EXPECT_TRUE(s.mesh.triangles.empty());
+  // Through the pipeline (its first check passes, the one after the simplification does not): the
+  // analysis is cancelled there, its meaningless mesh never cleaned.
+  int calls = 0;
+  AnalysisOptions options;
+  options.simplify_above = 8000;
+  options.deadline =
+      AnalysisDeadline(AnalysisDeadline::Clock::time_point::max(), [&] { return ++calls > 1; });
+  auto a = analyse_polygon_soup(soup_of(full), options);
+  ASSERT_FALSE(a);
+  EXPECT_EQ(a.error().code, "analysis_cancelled");
 }
 
 TEST(MeshSimplification, KeepsInputVerticesInOrderAndLeavesSmallMeshesAlone) {
