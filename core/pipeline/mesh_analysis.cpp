@@ -57,6 +57,7 @@ std::optional<Error> simplify_large_soup(PolygonSoup& soup, int budget,
   if (validate_soup(soup, soup.positions.size())) return std::nullopt;
   try {
     TriangleMesh welded = welded_triangles(soup);
+    if (auto stop = deadline.reached()) return *stop;
     const int from = welded.vertex_count();
     if (from <= budget) return std::nullopt;
     std::string message;

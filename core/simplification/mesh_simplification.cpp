@@ -161,6 +161,7 @@ std::vector<unsigned> collapse_in_parts(const std::vector<float>& positions,
                                  positions.size() / 3, 3 * sizeof(float));
     indices.swap(sorted);
   }
+  if (options.deadline && options.deadline->passed()) return {};
   const std::size_t faces = indices.size() / 3;
   const std::size_t part_faces = std::max<std::size_t>(options.part_faces, 1);
   const std::size_t parts = (faces + part_faces - 1) / part_faces;
