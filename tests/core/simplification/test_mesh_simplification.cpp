@@ -6,6 +6,8 @@
 
 #include <cstring>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "core/cleaning/mesh_cleaning.h"
 #include "core/matching/chart_set.h"
@@ -66,23 +68,58 @@ TEST(MeshSimplification, ReachesAboutTheTargetAndStaysClosedWithItsGenus) {
   expect_closed_with_genus(s, 1, "torus");
 }
 
-// A large mesh is simplified in two halves with their cut kept: still closed with its genus, about
-// the target, and the same on one thread as on two.
-TEST(MeshSimplification, HalvesMeetAlongTheirCutWhateverTheThreadCount) {
+// A large mesh is simplified in parts with their borders kept, then as a whole: still closed with
+// its genus, at the target like the whole mesh's simplification, its largest error of the same
+// order, and the same whatever the thread count.
+TEST(MeshSimplification, PartsMeetAlongTheirBordersWhateverTheThreadCount) {
+  const TriangleMesh full = armadillo();  // 51,998 faces: 13 parts of 4,096 or fewer
+  SimplifiedMesh whole = simplify_mesh(full, 8000);
+  SimplifiedMesh one =
+      simplify_mesh(full, 8000, {.parts_above_faces = 10000, .part_faces = 4096, .threads = 1});
+  for (int threads : {2, 3}) {
+    SimplifiedMesh more = simplify_mesh(
+        full, 8000, {.parts_above_faces = 10000, .part_faces = 4096, .threads = threads});
+    EXPECT_EQ(one.mesh.triangles, more.mesh.triangles) << threads;
+    ASSERT_EQ(one.mesh.positions.size(), more.mesh.positions.size()) << threads;
+    EXPECT_EQ(std::memcmp(one.mesh.positions.data(), more.mesh.positions.data(),
+                          one.mesh.positions.size() * sizeof(Vec3)),
+              0)
+        << threads;
+  }
+  EXPECT_NE(one.mesh.triangles, whole.mesh.triangles);  // the parts did change the collapses
+  EXPECT_GE(one.mesh.vertex_count(), 8000 * 0.97);
+  EXPECT_LE(one.mesh.vertex_count(), 8000 * 1.03);
+  EXPECT_LT(one.relative_error, 3 * whole.relative_error)
+      << one.relative_error << " against " << whole.relative_error;
+  expect_closed_with_genus(one, 0, "armadillo in parts");
+}
+
+// The deadline is checked between parts, on the calling thread only (the daemon's hook asks that
+// thread's connection), and once it has passed no part is started.
+TEST(MeshSimplification, PartsStopAtTheDeadlineCheckedOnTheCallingThread) {
   const TriangleMesh full = armadillo();
-  SimplifyOptions one{.halved_above_faces = 10000, .threads = 1};
-  SimplifyOptions two{.halved_above_faces = 10000, .threads = 2};
-  SimplifiedMesh a = simplify_mesh(full, 8000, one);
-  SimplifiedMesh b = simplify_mesh(full, 8000, two);
-  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
-  ASSERT_EQ(a.mesh.positions.size(), b.mesh.positions.size());
-  EXPECT_EQ(std::memcmp(a.mesh.positions.data(), b.mesh.positions.data(),
-                        a.mesh.positions.size() * sizeof(Vec3)),
-            0);
-  // The cut's vertices stay (a few hundred of the armadillo's).
-  EXPECT_GE(a.mesh.vertex_count(), 8000 * 0.97);
-  EXPECT_LE(a.mesh.vertex_count(), 8000 * 1.15);
-  expect_closed_with_genus(a, 0, "armadillo in halves");
+  std::vector<std::thread::id> askers;
+  const AnalysisDeadline cancelled(AnalysisDeadline::Clock::time_point::max(), [&] {
+    askers.push_back(std::this_thread::get_id());
+    return true;
+  });
+  const SimplifiedMesh s = simplify_mesh(
+      full, 8000,
+      {.parts_above_faces = 10000, .part_faces = 4096, .threads = 2, .deadline = &cancelled});
+  ASSERT_FALSE(askers.empty());
+  for (std::thread::id asker : askers) EXPECT_EQ(asker, std::this_thread::get_id());
+  EXPECT_LE(askers.size(), 2u);  // the first part on this thread stopped the rest
+  EXPECT_TRUE(s.mesh.triangles.empty());
+  // Through the pipeline (its first check passes, the one after the simplification does not): the
+  // analysis is cancelled there, its meaningless mesh never cleaned.
+  int calls = 0;
+  AnalysisOptions options;
+  options.simplify_above = 8000;
+  options.deadline =
+      AnalysisDeadline(AnalysisDeadline::Clock::time_point::max(), [&] { return ++calls > 1; });
+  auto a = analyse_polygon_soup(soup_of(full), options);
+  ASSERT_FALSE(a);
+  EXPECT_EQ(a.error().code, "analysis_cancelled");
 }
 
 TEST(MeshSimplification, KeepsInputVerticesInOrderAndLeavesSmallMeshesAlone) {
@@ -111,7 +148,7 @@ TEST(MeshSimplification, TargetJustBelowTheVertexCountIsReachedWithoutAborting) 
   EXPECT_LE(s.mesh.vertex_count(), sphere.vertex_count());
   EXPECT_GT(s.mesh.vertex_count(), sphere.vertex_count() - 10);
   const SimplifiedMesh halved =
-      simplify_mesh(sphere, sphere.vertex_count() - 1, {.halved_above_faces = 1000});
+      simplify_mesh(sphere, sphere.vertex_count() - 1, {.parts_above_faces = 1000});
   EXPECT_LE(halved.mesh.vertex_count(), sphere.vertex_count());
 }
 
