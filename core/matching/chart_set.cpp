@@ -30,6 +30,14 @@ bool charts_touch(const ChartDescriptor& a, const ChartDescriptor& b) {
 
 ChartSet chart_set(std::span<const GroupedChart> charts) {
   ChartSet set;
+  // Exactly as many as there are: a million resident sets would otherwise keep the spare
+  // capacity of push_back's growth (three charts of 312 bytes for five annuli).
+  const auto annuli =
+      std::size_t(std::count_if(charts.begin(), charts.end(), [](const GroupedChart& c) {
+        return c.group == ChartGroup::annulus;
+      }));
+  set.annuli.reserve(annuli);
+  set.disks.reserve(charts.size() - annuli);
   std::vector<ChartDescriptor> maximum_disks;
   for (const GroupedChart& c : charts) {
     if (c.group == ChartGroup::annulus)

@@ -171,6 +171,7 @@ class BestSoFar {
     return log_bound > float(std::log(best_.back().first));
   }
   const std::vector<Scored>& best() const { return best_; }
+  bool full() const { return best_.size() >= top_; }
 
  private:
   std::size_t top_;
@@ -183,10 +184,6 @@ constexpr std::size_t kBoundedPerThread = 1024;
 // on: a large cluster of near copies is refined in a few batches, not in thousands of thread
 // starts, while the first batches stay small enough that the k-th best tightens early.
 constexpr std::size_t kMostRefinedPerThread = 2048;
-// The second stage is skipped once it has excluded less than this share of the models it
-// bounded (at least kBoundedPerThread of them): in a cluster of near copies it costs half an
-// assignment and spares none.
-constexpr double kUsefulSecondStage = 0.5;
 
 }  // namespace
 
@@ -212,9 +209,8 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::size_t head = 0;
   std::vector<int> batch;
   std::vector<double> exact;
-  std::size_t bounded = 0, refined = 0, passed = 0, past_summary = 0;
+  std::size_t refined = 0, past_summary = 0;
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
-  bool second_stage = true;
   for (;;) {
     const float frontier = order.next_bound();
     const bool order_done =
@@ -223,14 +219,19 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     while (pending.size() > head && best.excludes(pending.back().first, pending.back().second))
       pending.pop_back();
     if (order_done && pending.size() == head) break;
+    // Refine while the pending bounds are the tightest known (and at once until there is a k-th
+    // best): the optimal multi-step order, which refines no model a tighter bound would spare.
     if (pending.size() > head &&
-        (order_done || pending[head].first <= std::exp(double(frontier)))) {
+        (order_done || !best.full() || pending[head].first <= std::exp(double(frontier)))) {
       // Refine the smallest second-stage bounds.
       const std::size_t take = std::min(pending.size() - head, refine_at_once);
       refine_at_once = std::min(2 * refine_at_once, kMostRefinedPerThread * std::size_t(workers));
       batch.clear();
       for (std::size_t i = 0; i < take; ++i) batch.push_back(pending[head + i].second);
       head += take;
+      // In collection order: the models were loaded, and allocated, in that order, so the reads
+      // run forwards through memory.
+      std::sort(batch.begin(), batch.end());
       exact.assign(batch.size(), 0);
       in_parallel(batch.size(), std::min<int>(workers, int(batch.size())),
                   [&](std::size_t begin, std::size_t end) {
@@ -254,27 +255,16 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     }
     past_summary += batch.size();
     batch_bounds.assign(batch.size(), {0.0, 0});
-    if (second_stage) {
-      in_parallel(batch.size(), std::min<int>(workers, int(batch.size() / 256 + 1)),
-                  [&](std::size_t begin, std::size_t end) {
-                    DistanceBound bound_of(options);
-                    for (std::size_t i = begin; i < end; ++i) {
-                      const double b = bound_of(query, models[std::size_t(batch[i])]);
-                      batch_bounds[i] = {
-                          std::isnan(b) ? -std::numeric_limits<double>::infinity() : b, batch[i]};
-                    }
-                  });
-      bounded += batch.size();
-    } else {  // the first stage's bound, out of its logarithm
-      for (std::size_t i = 0; i < batch.size(); ++i)
-        batch_bounds[i] = {std::exp(double(first[std::size_t(batch[i])])), batch[i]};
-    }
+    in_parallel(batch.size(), std::min<int>(workers, int(batch.size() / 256 + 1)),
+                [&](std::size_t begin, std::size_t end) {
+                  DistanceBound bound_of(options);
+                  for (std::size_t i = begin; i < end; ++i) {
+                    const double b = bound_of(query, models[std::size_t(batch[i])]);
+                    batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
+                                       batch[i]};
+                  }
+                });
     std::erase_if(batch_bounds, [&](const Scored& s) { return best.excludes(s.first, s.second); });
-    if (second_stage) {
-      passed += batch_bounds.size();
-      second_stage = bounded < kBoundedPerThread * std::size_t(workers) ||
-                     double(passed) < kUsefulSecondStage * double(bounded);
-    }
     std::sort(batch_bounds.begin(), batch_bounds.end());
     pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(head));
     head = 0;

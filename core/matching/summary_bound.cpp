@@ -58,19 +58,14 @@ void set_spectrum(SummaryQuery& q, const ChartSet& query, const ModelDistanceOpt
 }
 
 void set_rigid(SummaryQuery& q, const ChartSet& query) {
-  if (query.rigid.size() != panorama_size()) return;
-  const std::size_t per_map = panorama_size() / 6;
-  double parts[kSummaryRigidParts] = {};
-  for (std::size_t i = 0; i < query.rigid.size(); ++i)
-    parts[3 * (i / per_map) + std::size_t(panorama_part(int(i % per_map)))] += query.rigid[i];
-  for (int p = 0; p < kSummaryRigidParts; ++p) q.rigid_parts[p] = float(parts[p]);
+  panorama_part_sums(query.rigid, q.rigid_parts);
 }
 
 void set_charts(SummaryQuery& q, const ChartSet& query, const ModelDistanceOptions& o) {
   const std::span<const ChartDescriptor> groups[2] = {query.annuli, query.disks};
   for (int g = 0; g < 2; ++g)
     for (const ChartDescriptor& c : groups[g]) {
-      const float mean = mean_sample(c);
+      const float mean = summary_clamp(mean_sample(c));
       // The means are sums of 64 floats: rounding moves them by far less than this.
       q.groups[g].push_back(
           {mean, c.area_ratio, float(unmatched_chart_cost(c, o)), 1e-5f * (1 + std::abs(mean))});
@@ -109,13 +104,19 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
   const bool any = q.charts || q.spectrum == Term::bounded || q.rigid == Term::bounded;
   for (std::size_t row = 0; row < columns.size(); ++row) {
     const auto at = [&](int c) { return columns.value(row, c); };
+    // A stored value's distance to x, less its rounding; a stored area, less its rounding.
+    const auto apart = [&](float x, int c) {
+      const float m = at(c);
+      return std::max(0.0f, std::abs(x - m) - summary_error(m));
+    };
+    const auto area_at = [&](int c) { return std::max(0.0f, at(c) - summary_error(at(c))); };
     float log_bound = 0;
     bool nothing = !any || q.spectral_weight < 0;
     if (q.spectrum == Term::bounded) {
       const float count = at(eigenvalue_count);
       float sum = 0;
       for (int e = 0; e < q.eigenvalues; ++e) {
-        const float d = q.log_spectrum[e] - at(eigenvalues + e);
+        const float d = apart(q.log_spectrum[e], eigenvalues + e);
         if (float(e) < count) sum += q.spectral_l1 ? std::abs(d) : d * d;
       }
       const float s = (q.spectral_l1 ? sum : std::sqrt(sum)) * (1 - 1e-5f);
@@ -127,8 +128,8 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) {
           float sum = 0;
-          for (int t = 0; t < 6; ++t)
-            sum += std::abs(q.rigid_parts[6 * a + t] - at(rigid + 6 * b + t));
+          for (int t = 0; t < kCylinderParts; ++t)
+            sum += apart(q.rigid_parts[kCylinderParts * a + t], rigid + kCylinderParts * b + t);
           pair[a][b] = sum;
         }
       const float best =
@@ -143,7 +144,7 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
       float sum = 0;
       for (int g = 0; g < 2; ++g) {
         const int first = chart_group(g);
-        const float smallest = at(first + smallest_area), count = at(first + chart_count);
+        const float smallest = area_at(first + smallest_area), count = at(first + chart_count);
         for (const SummaryQuery::Chart& c : q.groups[g]) {
           float pair = 0;
           if (q.chart_means) {
@@ -155,12 +156,14 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
                                                     : 0.5f * (c.area + area);
               return weight * std::max(0.0f, gap * (1 - 1e-4f) - c.margin);
             };
-            pair = cost(std::max({at(first + rest_lowest_mean) - c.mean,
-                                  c.mean - at(first + rest_highest_mean), 0.0f}),
-                        at(first + rest_smallest_area));
+            const float lowest = at(first + rest_lowest_mean),
+                        highest = at(first + rest_highest_mean);
+            pair = cost(std::max({lowest - summary_error(lowest) - c.mean,
+                                  c.mean - highest - summary_error(highest), 0.0f}),
+                        area_at(first + rest_smallest_area));
             for (int s = 0; s < kSummarySlots; ++s)
-              pair = std::min(pair, cost(std::abs(c.mean - at(first + slot_mean + s)),
-                                         at(first + slot_area + s)));
+              pair = std::min(
+                  pair, cost(apart(c.mean, first + slot_mean + s), area_at(first + slot_area + s)));
           }
           sum += std::min(pair, c.unmatched);
         }

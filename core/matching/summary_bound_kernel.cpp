@@ -18,6 +18,28 @@ namespace hn = hwy::HWY_NAMESPACE;
 using Term = SummaryQuery::Term;
 using D = hn::ScalableTag<float>;
 using V = hn::Vec<D>;
+using D16 = hn::Rebind<hwy::float16_t, D>;
+
+// The half floats of column c of a block, from `lane` on, as floats.
+V load(D d, const SummaryColumns& columns, std::size_t block, std::size_t lane, int c) {
+  return hn::PromoteTo(
+      d, hn::LoadU(D16(), reinterpret_cast<const hwy::float16_t*>(columns.lanes(block, c) + lane)));
+}
+
+// summary_error of stored values.
+V error_of(D d, V stored) {
+  return hn::MulAdd(hn::Abs(stored), hn::Set(d, 1.0f / 2048), hn::Set(d, 3e-8f));
+}
+
+// |x - stored|, less the stored value's rounding, at least 0.
+V apart(D d, V x, V stored) {
+  return hn::Max(hn::Zero(d), hn::Sub(hn::Abs(hn::Sub(x, stored)), error_of(d, stored)));
+}
+
+// A stored area less its rounding, at least 0.
+V lower_area(D d, V stored) {
+  return hn::Max(hn::Zero(d), hn::Sub(stored, error_of(d, stored)));
+}
 
 // weight * log(x), and whether x is too small for a logarithm (the bound is then -infinity).
 V weighted_log(D d, V x, float weight, hn::Mask<D>& nothing) {
@@ -29,12 +51,12 @@ V weighted_log(D d, V x, float weight, hn::Mask<D>& nothing) {
 V spectral_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::size_t block,
                  std::size_t lane, hn::Mask<D>& nothing) {
   using namespace summary_column;
-  const V count = hn::LoadU(d, columns.lanes(block, eigenvalue_count) + lane);
+  const V count = load(d, columns, block, lane, eigenvalue_count);
   V sum = hn::Zero(d);
   for (int e = 0; e < q.eigenvalues; ++e) {
-    const V diff = hn::Sub(hn::Set(d, q.log_spectrum[e]),
-                           hn::LoadU(d, columns.lanes(block, eigenvalues + e) + lane));
-    const V term = q.spectral_l1 ? hn::Abs(diff) : hn::Mul(diff, diff);
+    const V diff =
+        apart(d, hn::Set(d, q.log_spectrum[e]), load(d, columns, block, lane, eigenvalues + e));
+    const V term = q.spectral_l1 ? diff : hn::Mul(diff, diff);
     sum = hn::Add(sum, hn::IfThenElseZero(hn::Gt(count, hn::Set(d, float(e))), term));
   }
   nothing = hn::Or(nothing, hn::Eq(count, hn::Zero(d)));
@@ -46,16 +68,15 @@ V rigid_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::si
               std::size_t lane, hn::Mask<D>& nothing) {
   using namespace summary_column;
   V model[kSummaryRigidParts];
-  for (int p = 0; p < kSummaryRigidParts; ++p)
-    model[p] = hn::LoadU(d, columns.lanes(block, rigid + p) + lane);
+  for (int p = 0; p < kSummaryRigidParts; ++p) model[p] = load(d, columns, block, lane, rigid + p);
   nothing = hn::Or(nothing, hn::IsNaN(model[0]));
   V pair[3][3];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       V sum = hn::Zero(d);
-      for (int t = 0; t < 6; ++t)
-        sum =
-            hn::Add(sum, hn::Abs(hn::Sub(hn::Set(d, q.rigid_parts[6 * a + t]), model[6 * b + t])));
+      for (int t = 0; t < kCylinderParts; ++t)
+        sum = hn::Add(sum, apart(d, hn::Set(d, q.rigid_parts[kCylinderParts * a + t]),
+                                 model[kCylinderParts * b + t]));
       pair[a][b] = sum;
     }
   const auto sum3 = [](V x, V y, V z) { return hn::Add(hn::Add(x, y), z); };
@@ -71,19 +92,22 @@ V rigid_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::si
 V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::size_t block,
                std::size_t lane) {
   using namespace summary_column;
-  const auto load = [&](int c) { return hn::LoadU(d, columns.lanes(block, c) + lane); };
+  const auto at = [&](int c) { return load(d, columns, block, lane, c); };
   V sum = hn::Zero(d);
   const V zero = hn::Zero(d), half = hn::Set(d, 0.5f), shrink = hn::Set(d, 1 - 1e-4f);
   for (int g = 0; g < 2; ++g) {
     const int first = chart_group(g);
-    const V smallest = load(first + smallest_area), count = load(first + chart_count);
-    const V rest_lowest = load(first + rest_lowest_mean),
-            rest_highest = load(first + rest_highest_mean),
-            rest_area = load(first + rest_smallest_area);
+    const V smallest = lower_area(d, at(first + smallest_area)), count = at(first + chart_count);
+    // The rest's range widened by its rounding.
+    const V stored_lowest = at(first + rest_lowest_mean),
+            stored_highest = at(first + rest_highest_mean);
+    const V rest_lowest = hn::Sub(stored_lowest, error_of(d, stored_lowest)),
+            rest_highest = hn::Add(stored_highest, error_of(d, stored_highest)),
+            rest_area = lower_area(d, at(first + rest_smallest_area));
     V slot_means[kSummarySlots], slot_areas[kSummarySlots];
     for (int s = 0; s < kSummarySlots; ++s) {
-      slot_means[s] = load(first + slot_mean + s);
-      slot_areas[s] = load(first + slot_area + s);
+      slot_means[s] = at(first + slot_mean + s);
+      slot_areas[s] = lower_area(d, at(first + slot_area + s));
     }
     for (const SummaryQuery::Chart& c : q.groups[g]) {
       V pair = zero;
@@ -98,7 +122,7 @@ V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::s
         pair = cost(hn::Max(hn::Max(hn::Sub(rest_lowest, mean), hn::Sub(mean, rest_highest)), zero),
                     rest_area);
         for (int s = 0; s < kSummarySlots; ++s)
-          pair = hn::Min(pair, cost(hn::Abs(hn::Sub(mean, slot_means[s])), slot_areas[s]));
+          pair = hn::Min(pair, cost(apart(d, mean, slot_means[s]), slot_areas[s]));
       }
       sum = hn::Add(sum, hn::Min(pair, hn::Set(d, c.unmatched)));
     }
@@ -107,9 +131,8 @@ V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::s
     sum = hn::MulAdd(surplus, q.area_weighted ? hn::Mul(price, smallest) : price, sum);
   }
   if (q.normalise) {
-    const V charts =
-        hn::Max(hn::Set(d, q.query_charts),
-                hn::Add(load(chart_group(0) + chart_count), load(chart_group(1) + chart_count)));
+    const V charts = hn::Max(hn::Set(d, q.query_charts), hn::Add(at(chart_group(0) + chart_count),
+                                                                 at(chart_group(1) + chart_count)));
     sum = hn::IfThenElse(hn::Gt(charts, zero), sum / charts, sum);
   }
   return hn::Mul(sum, shrink);

@@ -1,6 +1,9 @@
 #include "core/matching/summary_columns.h"
 
+#include <Imath/half.h>
+
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -9,11 +12,28 @@
 namespace reebdex {
 namespace {
 
-// The mean range of a group without charts: far from every chart, finite so that a product
-// with an area of 0 stays 0.
-constexpr float kFar = 1e30f;
+// The mean of a slot without a chart, and the range of a group without charts: far from every
+// chart, finite so that a product with an area of 0 stays 0.
+constexpr float kFar = kSummaryFar;
 
 }  // namespace
+
+float summary_clamp(float value) {
+  return std::clamp(value, -kSummaryFar, kSummaryFar);
+}
+
+float SummaryColumns::value(std::size_t row, int c) const {
+  Imath::half h;
+  h.setBits(lanes(row / kSummaryLanes, c)[row % kSummaryLanes]);
+  return float(h);
+}
+
+void SummaryColumns::store(std::size_t row, int c, float value) {
+  // NaN (no views) stays NaN; the rest rounds to the nearest half float.
+  const Imath::half h(std::isnan(value) ? value : summary_clamp(value));
+  values_[((row / kSummaryLanes) * summary_column::count + std::size_t(c)) * kSummaryLanes +
+          row % kSummaryLanes] = h.bits();
+}
 
 float mean_sample(const ChartDescriptor& chart) {
   double sum = 0;
@@ -24,13 +44,24 @@ float mean_sample(const ChartDescriptor& chart) {
 int panorama_part(int coefficient) {
   const PanoramaOptions o;
   const int columns = o.angular_frequencies + 1;
-  const int height = coefficient / columns - o.height_frequencies, angular = coefficient % columns;
-  if (height == 0 && angular == 0) return 0;
-  return std::abs(height) <= 1 && angular <= 1 ? 1 : 2;
+  const int height = std::abs(coefficient / columns - o.height_frequencies),
+            angular = coefficient % columns;
+  return std::min(std::max(height, angular), kPanoramaParts - 1);
+}
+
+bool panorama_part_sums(std::span<const float> descriptor, float (&parts)[kSummaryRigidParts]) {
+  if (descriptor.size() != panorama_size()) return false;
+  double sums[kSummaryRigidParts] = {};
+  const std::size_t per_map = panorama_size() / 6;
+  for (std::size_t i = 0; i < descriptor.size(); ++i)
+    sums[kPanoramaParts * (i / per_map) + std::size_t(panorama_part(int(i % per_map)))] +=
+        descriptor[i];
+  for (int p = 0; p < kSummaryRigidParts; ++p) parts[p] = float(sums[p]);
+  return true;
 }
 
 SummaryColumns::SummaryColumns(std::span<const ChartSet> sets) : size_(sets.size()) {
-  values_.assign(blocks() * summary_column::count * kSummaryLanes, 0.0f);
+  values_.assign(blocks() * summary_column::count * kSummaryLanes, 0);
   // Rows past size() keep zeros: they are computed with the rest of a vector, never ranked.
   for (std::size_t row = 0; row < sets.size(); ++row) add(row, sets[row]);
 }
@@ -40,19 +71,13 @@ void SummaryColumns::add(std::size_t row, const ChartSet& set) {
   const std::size_t eigenvalues_kept =
       std::min<std::size_t>(set.log_spectrum.size(), kSummaryEigenvalues);
   for (std::size_t e = 0; e < eigenvalues_kept; ++e)
-    at(row, eigenvalues + int(e)) = set.log_spectrum[e];
-  at(row, eigenvalue_count) = float(set.log_spectrum.size());
+    store(row, eigenvalues + int(e), set.log_spectrum[e]);
+  store(row, eigenvalue_count, float(set.log_spectrum.size()));
 
-  if (set.rigid.size() == panorama_size()) {
-    double parts[kSummaryRigidParts] = {};
-    const std::size_t per_map = panorama_size() / 6;
-    for (std::size_t i = 0; i < set.rigid.size(); ++i)
-      parts[3 * (i / per_map) + std::size_t(panorama_part(int(i % per_map)))] += set.rigid[i];
-    for (int p = 0; p < kSummaryRigidParts; ++p) at(row, rigid + p) = float(parts[p]);
-  } else {
-    for (int p = 0; p < kSummaryRigidParts; ++p)
-      at(row, rigid + p) = std::numeric_limits<float>::quiet_NaN();
-  }
+  float parts[kSummaryRigidParts];
+  const bool views = panorama_part_sums(set.rigid, parts);
+  for (int p = 0; p < kSummaryRigidParts; ++p)
+    store(row, rigid + p, views ? parts[p] : std::numeric_limits<float>::quiet_NaN());
 
   const std::span<const ChartDescriptor> groups[2] = {set.annuli, set.disks};
   std::vector<std::pair<float, float>> charts;  // (area, mean), largest first
@@ -65,8 +90,8 @@ void SummaryColumns::add(std::size_t row, const ChartSet& set) {
     float smallest = charts.empty() ? 0 : std::numeric_limits<float>::max();
     for (int s = 0; s < kSummarySlots; ++s) {
       const bool used = std::size_t(s) < charts.size();
-      at(row, first + slot_mean + s) = used ? charts[std::size_t(s)].second : kFar;
-      at(row, first + slot_area + s) = used ? charts[std::size_t(s)].first : 0;
+      store(row, first + slot_mean + s, used ? charts[std::size_t(s)].second : kFar);
+      store(row, first + slot_area + s, used ? charts[std::size_t(s)].first : 0);
     }
     float lowest = kFar, highest = -kFar, rest_smallest = 0;
     if (charts.size() > kSummarySlots) rest_smallest = std::numeric_limits<float>::max();
@@ -77,11 +102,11 @@ void SummaryColumns::add(std::size_t row, const ChartSet& set) {
       highest = std::max(highest, charts[i].second);
       rest_smallest = std::min(rest_smallest, charts[i].first);
     }
-    at(row, first + rest_lowest_mean) = lowest;
-    at(row, first + rest_highest_mean) = highest;
-    at(row, first + rest_smallest_area) = rest_smallest;
-    at(row, first + smallest_area) = smallest;
-    at(row, first + chart_count) = float(charts.size());
+    store(row, first + rest_lowest_mean, lowest);
+    store(row, first + rest_highest_mean, highest);
+    store(row, first + rest_smallest_area, rest_smallest);
+    store(row, first + smallest_area, smallest);
+    store(row, first + chart_count, float(charts.size()));
   }
 }
 

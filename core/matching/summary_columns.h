@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -25,8 +26,10 @@ namespace reebdex {
 constexpr std::size_t kSummaryLanes = 16;
 // Eigenvalues kept (the collections' default count: the spectral term is then exact).
 constexpr int kSummaryEigenvalues = 20;
-// Panoramic views: 3 cylinders x 2 maps x 3 parts of their coefficients.
-constexpr int kSummaryRigidParts = 18;
+// Panoramic views: 3 cylinders x 2 maps x kPanoramaParts parts of their coefficients.
+constexpr int kPanoramaParts = 6;
+constexpr int kCylinderParts = 2 * kPanoramaParts;
+constexpr int kSummaryRigidParts = 3 * kCylinderParts;
 // The column of each value (a model's row is the same position in every column).
 namespace summary_column {
 constexpr int eigenvalues = 0;                                       // kSummaryEigenvalues of them
@@ -49,14 +52,30 @@ constexpr int chart_group(int g) {
 constexpr int count = charts + 2 * kGroupColumns;
 }  // namespace summary_column
 
+// The summary keeps half floats (IEEE binary16: 130 bytes a model, not 260: the first stage reads
+// every model's summary for every query, and memory's bandwidth is what it waits on). A stored
+// value is within summary_error of the value it rounds; the bound widens every difference by it.
+// Values are first clamped to +-kSummaryFar (the query's too: clamping both never lengthens a
+// difference), which also marks a slot without a chart.
+constexpr float kSummaryFar = 60000.0f;
+float summary_clamp(float value);
+// |stored - value| <= this, for the half-float `stored` that `value` (clamped) rounded to.
+inline float summary_error(float stored) {
+  return (stored < 0 ? -stored : stored) * (1.0f / 2048) + 3e-8f;
+}
+
 // The mean of a chart's samples: a chart distance (the mean of |a - b|) is at least the
 // difference of two charts' means.
 float mean_sample(const ChartDescriptor& chart);
 
 // The parts of one map's coefficients (panoramic_views.h keeps them row by row, 9 rows of
-// heights -4..4 and 9 angular frequencies 0..8): the constant one, its 5 neighbours, the rest.
-// The L1 distance of two maps is at least the sum over parts of the difference of part sums.
+// heights -4..4 and 9 angular frequencies 0..8), by the larger of the two frequencies: 0, 1, 2,
+// 3, 4, and 5 to 8. The L1 distance of two maps is at least the sum over parts of the difference
+// of part sums.
 int panorama_part(int coefficient);
+// The part sums of a descriptor of panorama_size(), cylinder by cylinder, map by map; false
+// (and nothing written) for a descriptor of another size.
+bool panorama_part_sums(std::span<const float> descriptor, float (&parts)[kSummaryRigidParts]);
 
 class SummaryColumns {
  public:
@@ -65,24 +84,20 @@ class SummaryColumns {
 
   std::size_t size() const { return size_; }
   std::size_t blocks() const { return (size_ + kSummaryLanes - 1) / kSummaryLanes; }
-  // Column c of block b: kSummaryLanes values, the rows past size() zero (never ranked).
-  const float* lanes(std::size_t b, int c) const {
+  // Column c of block b: kSummaryLanes half floats (their bits), the rows past size() zero
+  // (never ranked).
+  const std::uint16_t* lanes(std::size_t b, int c) const {
     return values_.data() + (b * summary_column::count + std::size_t(c)) * kSummaryLanes;
   }
-  float value(std::size_t row, int c) const {
-    return lanes(row / kSummaryLanes, c)[row % kSummaryLanes];
-  }
+  // The stored value, as a float.
+  float value(std::size_t row, int c) const;
 
  private:
-  float& at(std::size_t row, int c) {
-    return values_[((row / kSummaryLanes) * summary_column::count + std::size_t(c)) *
-                       kSummaryLanes +
-                   row % kSummaryLanes];
-  }
+  void store(std::size_t row, int c, float value);
   void add(std::size_t row, const ChartSet& set);
 
   std::size_t size_ = 0;
-  std::vector<float> values_;  // blocks() blocks of summary_column::count columns
+  std::vector<std::uint16_t> values_;  // blocks() blocks of summary_column::count columns
 };
 
 }  // namespace reebdex
