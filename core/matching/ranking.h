@@ -1,8 +1,8 @@
 // Ranking a query's charts against a collection (docs/matching.md, Ranking): exact, spread over
 // threads, deterministic on ties (equal distances rank by collection index). It filters and
-// refines: every model gets a cheap lower bound of its distance (core/matching/distance_bound.h)
-// and only those whose bound is not above the k-th best found so far get the full assignment; the
-// answer is that of the exhaustive scan, bit for bit.
+// refines: every model gets the bound of its summary (summary_bound.h), those it cannot exclude
+// the block bound (distance_bound.h), and only those whose bounds are not above the k-th best
+// found so far get the full assignment; the answer is that of the exhaustive scan, bit for bit.
 #pragma once
 
 #include <cstdint>
