@@ -116,6 +116,8 @@ constexpr CodeStatus kTable[] = {
     {"unauthenticated_busy", 503},
     // As many keyed requests wait for a worker as may (api/request_workers.h).
     {"workers_busy", 503},
+    // As many searches wait for a place as may (catalog/search_admission.h).
+    {"overloaded", 503},
     {"reindex_contended", 503},
     {"http_version_not_supported", 505},
     {"storage_full", 507},

@@ -95,7 +95,8 @@ void Metrics::record_analysis_stopped(std::string_view reason) {
   ++stopped_analyses_[std::string(reason)];
 }
 
-std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const {
+std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready,
+                                SearchLoad searches) const {
   std::string out;
   {
     std::lock_guard lock(mutex_);
@@ -124,6 +125,11 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready) const
   }
   header(out, "reebdex_ready", "gauge", "1 once the index is loaded and the daemon serves");
   out += std::string("reebdex_ready ") + (ready ? "1" : "0") + "\n";
+  header(out, "reebdex_searches_running", "gauge", "searches holding a place (--max-searches)");
+  out += "reebdex_searches_running " + std::to_string(searches.running) + "\n";
+  header(out, "reebdex_searches_waiting", "gauge",
+         "searches waiting for a place (at most --max-queued-searches)");
+  out += "reebdex_searches_waiting " + std::to_string(searches.waiting) + "\n";
   header(out, "reebdex_collections", "gauge", "collections in the index");
   out += "reebdex_collections " + std::to_string(snapshot.collections.size()) + "\n";
   header(out, "reebdex_models", "gauge", "models in the in-memory snapshot, by collection");

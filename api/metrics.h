@@ -6,6 +6,7 @@
 //   reebdex_analyses_stopped_total{reason}          counter, analyses cut short: timeout, cancelled
 //   reebdex_models{collection}, reebdex_charts{collection}, reebdex_collections   gauges (snapshot)
 //   reebdex_ready                                   gauge, 1 once the index is loaded
+//   reebdex_searches_running, reebdex_searches_waiting   gauges (catalog/search_admission.h)
 // `route` is the route's template (api/route_table.h), "unmatched" for anything else, so that
 // label values stay few whatever clients send.
 #pragma once
@@ -37,6 +38,11 @@ class Histogram {
   std::uint64_t count_ = 0;
 };
 
+// The searches holding a place and waiting for one, when the metrics are read.
+struct SearchLoad {
+  int running = 0, waiting = 0;
+};
+
 class Metrics {
  public:
   void record_request(std::string_view route, int status, double seconds);
@@ -45,7 +51,7 @@ class Metrics {
   // An analysis cut short: by its time limit ("timeout") or because its client had gone
   // ("cancelled").
   void record_analysis_stopped(std::string_view reason);
-  std::string prometheus(const IndexSnapshot& snapshot, bool ready) const;
+  std::string prometheus(const IndexSnapshot& snapshot, bool ready, SearchLoad searches = {}) const;
 
  private:
   mutable std::mutex mutex_;

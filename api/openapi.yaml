@@ -496,6 +496,7 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
 
   /v1/collections/{collection}/models/{id}/charts:
     parameters:
@@ -563,6 +564,8 @@ paths:
         `offset` and `k` page through the ranking; `label` and `filter` narrow the models ranked
         before the top k is taken, so a filtered answer is exact: the k nearest of the models
         admitted. A request without a body (no Content-Length, not chunked) is 400 mesh_missing.
+        Searches (and similars) take a place among --max-searches; past --max-queued-searches
+        waiting for one, 503 overloaded with Retry-After: 1 (docs/api.md, Searches at once).
       parameters:
         - $ref: "#/components/parameters/k"
         - $ref: "#/components/parameters/offset"
@@ -1001,7 +1004,9 @@ components:
         501 transfer_encoding_unsupported; 503 out_of_memory, not_ready, storage_busy, imports_busy (four imports running), reindex_contended,
         unauthenticated_busy (the workers that requests without a key may hold are all taken),
         workers_busy (every worker is busy and as many requests wait for one as may),
-        analysis_timeout (the analysis ran longer than --max-analysis-seconds);
+        overloaded (as many searches wait for a place as --max-queued-searches lets),
+        analysis_timeout (the analysis ran longer than --max-analysis-seconds); every 503 has
+        Retry-After: 1;
         505 http_version_not_supported; 507 storage_full. (An analysis whose client has gone
         ends with analysis_cancelled, 499, which no client receives.) Range and If-Range are
         ignored: every answer is the whole body.

@@ -56,6 +56,8 @@ void send_error(ApiContext& ctx, httplib::Response& res, const Error& error) {
   const int status = http_status_for(error);
   send_json(res, status, error_to_json(error));
   if (status == 401) res.set_header("WWW-Authenticate", "Bearer");
+  // Every 503 is a passing state (overloaded, busy, not ready yet), as the head refusals' are.
+  if (status == 503) res.set_header("Retry-After", "1");
   ctx.metrics.record_error(error.code);
 }
 

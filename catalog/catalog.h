@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "catalog/search_admission.h"
 #include "catalog/search_scope.h"
 #include "catalog/term_weights.h"
 #include "catalog/write_gate.h"
@@ -35,8 +36,9 @@ Result<MeshAnalysis> analyse_at_once(std::string_view bytes, MeshFormat format,
 
 struct CatalogOptions {
   CollectionSettings defaults;  // of new collections, and of signatures() (no collection)
-  int ranking_threads = 0;      // rank_models(): 0 = the machine's cores
-  int reindex_threads = 0;      // analyses at once during a reindex: 0 = the machine's cores
+  // The searches at once and the ranking threads they share (catalog/search_admission.h).
+  SearchLimits searches;
+  int reindex_threads = 0;  // analyses at once during a reindex: 0 = the machine's cores
 };
 
 struct CollectionView {
@@ -119,6 +121,7 @@ class Catalog {
   CatalogOptions options;
 
   ModelIndex& index() { return index_; }
+  const SearchAdmission& search_places() const { return searches_; }
 
   // ---- collections (catalog/collection_cases.cpp) ----
   // The defaults with `settings` applied ("invalid_setting" names a bad one).
@@ -161,6 +164,7 @@ class Catalog {
   // The upload analysed and ranked with the collection's settings, against its charts of those
   // settings even when a reindex swaps them meanwhile.
   // The scope's page of the ranking (catalog/search_scope.h): its filters apply before the top k.
+  // Each waits for a place among options.searches ("overloaded" when too many wait already).
   Result<SearchAnswer> search(const std::string& collection, std::string_view bytes,
                               MeshFormat format, const SearchScope& scope);
   Result<SimilarAnswer> similar(const std::string& collection, const std::string& id,
@@ -196,7 +200,7 @@ class Catalog {
   // for it under ranking auto (catalog/term_weights.h); partial mode measures nothing (it ranks
   // by the charts alone) and has no weights.
   ModelDistanceOptions ranking_distance(const CollectionSnapshot& c, MatchMode mode,
-                                        std::optional<TermWeights>& weights);
+                                        std::optional<TermWeights>& weights, int threads);
   // The collection as published now, or "collection_not_found".
   Result<std::shared_ptr<const CollectionSnapshot>> published(const std::string& name) const;
   Result<MeshAnalysis> analyse(std::string_view bytes, MeshFormat format,
@@ -208,6 +212,7 @@ class Catalog {
   std::mutex reindexing_mutex_;
   std::set<std::string> reindexing_;  // collections being reindexed
   TermWeightCache term_weights_;      // ranking auto's measured weights, by collection
+  SearchAdmission searches_;          // the places of searches and similars
 };
 
 // The id of an upload given none: its file name's stem if that can name a model, else the

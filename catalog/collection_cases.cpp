@@ -61,7 +61,7 @@ Result<CollectionView> Catalog::collection(const std::string& alias_or_name) {
     }
     view.damaged = c->damage_count();
     view.damaged_models = c->damaged;
-    view.weights = term_weights_.weights(*c, options.ranking_threads);
+    view.weights = term_weights_.weights(*c, options.searches.threads);
   }
   return view;
 }

@@ -35,10 +35,10 @@ std::vector<RankedModel> ranked_page(const ChartSet& query, const CollectionSnap
 }  // namespace
 
 ModelDistanceOptions Catalog::ranking_distance(const CollectionSnapshot& c, MatchMode mode,
-                                               std::optional<TermWeights>& weights) {
+                                               std::optional<TermWeights>& weights, int threads) {
   ModelDistanceOptions distance = c.settings.distance;
   if (mode == MatchMode::partial) return distance;
-  weights = term_weights_.weights(c, options.ranking_threads);
+  weights = term_weights_.weights(c, threads);
   distance.rigid_weight = weights->rigid_weight;
   return distance;
 }
@@ -48,6 +48,8 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
   const std::string collection = resolved(name);  // an alias reads its collection
   const auto before = published(collection);
   if (!before) return before.error();
+  const auto place = searches_.enter(options.searches);  // the analysis, then the ranking
+  if (!place) return place.error();
   SearchAnswer answer;
   const AnalysisOptions& settings = (*before)->settings.analysis;
   Result<MeshAnalysis> analysis = analyse(
@@ -70,10 +72,10 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
     if (auto refused = part_query_error(answer.query)) return *refused;
   // The weights' measure (under ranking auto, now and then) is part of the ranking's time.
   const auto ranking_start = std::chrono::steady_clock::now();
+  const int threads = place->threads();
   const ModelDistanceOptions distance =
-      ranking_distance(*answer.collection, scope.mode, answer.weights);
-  answer.ranked =
-      ranked_page(answer.query, *answer.collection, distance, scope, options.ranking_threads);
+      ranking_distance(*answer.collection, scope.mode, answer.weights, threads);
+  answer.ranked = ranked_page(answer.query, *answer.collection, distance, scope, threads);
   answer.ranking_ms = ms_since(ranking_start);
   return answer;
 }
@@ -91,10 +93,12 @@ Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::strin
   answer.query = int(*at);
   if (scope.mode == MatchMode::partial)
     if (auto refused = part_query_error(c.models.charts(*at))) return *refused;
+  const auto place = searches_.enter(options.searches);
+  if (!place) return place.error();
   const auto start = std::chrono::steady_clock::now();
-  const ModelDistanceOptions distance = ranking_distance(c, scope.mode, answer.weights);
-  answer.ranked =
-      ranked_page(c.models.charts(*at), c, distance, scope, options.ranking_threads, answer.query);
+  const int threads = place->threads();
+  const ModelDistanceOptions distance = ranking_distance(c, scope.mode, answer.weights, threads);
+  answer.ranked = ranked_page(c.models.charts(*at), c, distance, scope, threads, answer.query);
   answer.ranking_ms = ms_since(start);
   return answer;
 }

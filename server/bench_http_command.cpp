@@ -37,6 +37,7 @@ struct BenchHttpArguments {
   int port = 0;
   std::string collection, mesh;
   int clients = 1, requests = 50;
+  int seconds = 0;  // when set, each client searches until then instead of `requests` in all
   std::string mode = "global";
   std::vector<std::string> labels, filters;  // the searches' ?label= and ?filter=
 };
@@ -68,6 +69,8 @@ std::optional<int> parse_bench_http_arguments(int argc, char** argv, BenchHttpAr
   add_required(app, "--collection", args.collection, "NAME", "the collection searched");
   add_whole_number(app, "--clients", args.clients, 1, 10000, "concurrent clients");
   add_whole_number(app, "--requests", args.requests, 1, 100'000'000, "searches in all");
+  add_whole_number(app, "--seconds", args.seconds, 0, 86'400,
+                   "search for this long instead (each client one search after another)");
   app.add_option("--mode", args.mode, "the searches' ?mode=: global or partial (a part's search)")
       ->check(CLI::IsMember({"global", "partial"}))
       ->capture_default_str();
@@ -170,12 +173,16 @@ int run_bench_http(const BenchHttpArguments& args) {
   std::mutex mutex;
   int errors = 0;
   const auto start = std::chrono::steady_clock::now();
+  const auto until = start + std::chrono::seconds(args.seconds);
+  const auto more = [&](int done) {
+    return args.seconds > 0 ? std::chrono::steady_clock::now() < until : done < requests / clients;
+  };
   std::vector<std::thread> pool;
   for (int c = 0; c < clients; ++c)
     pool.emplace_back([&] {
       httplib::Client client("127.0.0.1", port);
       client.set_read_timeout(60);
-      for (int r = 0; r < requests / clients; ++r) {
+      for (int r = 0; more(r); ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         auto res = client.Post(path, *body, "application/octet-stream");
         const double ms =

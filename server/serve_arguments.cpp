@@ -115,8 +115,13 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                    "seconds an idle connection is kept");
   add_whole_number(app, "--max-analyses", args.max_analyses, 1, 10'000,
                    "analyses run at once (default: the cores)");
-  add_whole_number(app, "--ranking-threads", args.ranking_threads, 1, 1024,
-                   "threads ranking one search (default: the cores)");
+  add_whole_number(
+      app, "--ranking-threads", args.ranking_threads, 1, 1024,
+      "threads the searches running share, all to a search alone (default: the cores)");
+  add_whole_number(app, "--max-searches", args.max_searches, 0, 10'000,
+                   "searches run at once, analysis and ranking (0: the cores)");
+  add_whole_number(app, "--max-queued-searches", args.max_queued_searches, 0, 100'000,
+                   "searches waiting for a place; past that 503 overloaded");
   add_whole_number(app, "--max-analysis-seconds", args.max_analysis_seconds, 0, kMaxCount,
                    "an analysis running longer is stopped with a 503 (0: never)");
   app.add_option("--max-body", max_body, "the largest request body")

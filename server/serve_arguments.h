@@ -32,6 +32,8 @@ struct ServeArguments {
   // once the read (write) timeout has passed: a real uplink far exceeds it, a trickle is cut.
   std::size_t min_body_rate = std::size_t(10) << 10;
   long max_analyses = 0, ranking_threads = 0;  // set to the core count by the parser
+  // Searches at once and waiting for a place (catalog/search_admission.h); 0 running: the cores.
+  long max_searches = 0, max_queued_searches = 64;
   // The largest mesh the caps let in (2M vertices) takes 15-20 s alone on this project's 2-core
   // VM and about twice that with another analysis beside it: 60 s lets every mesh under the caps
   // finish on a busy machine, and still frees a core held by one that never would (README).

@@ -91,7 +91,8 @@ int run_serve(const ServeArguments& args) {
   ApiContext context(**index, args.db, int(args.max_analyses));
   // The defaults of collections created from now on; each collection keeps its own.
   context.catalog.options.defaults = settings_with(args.settings);
-  context.catalog.options.ranking_threads = int(args.ranking_threads);
+  context.catalog.options.searches = {int(args.ranking_threads), int(args.max_searches),
+                                      int(args.max_queued_searches)};
   context.catalog.options.reindex_threads = int(args.max_analyses);
   context.max_analysis_seconds = double(args.max_analysis_seconds);
   context.limits.body.max_bytes = args.max_body;

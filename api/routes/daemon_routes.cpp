@@ -26,7 +26,9 @@ Result<Reply> ready(Call& call) {
 
 Result<Reply> metrics(Call& call) {
   call.res.status = 200;
-  call.res.set_content(call.ctx.metrics.prometheus(*call.ctx.index.snapshot(), call.ctx.ready),
+  const SearchAdmission& searches = call.ctx.catalog.search_places();
+  call.res.set_content(call.ctx.metrics.prometheus(*call.ctx.index.snapshot(), call.ctx.ready,
+                                                   {searches.running(), searches.waiting()}),
                        "text/plain; version=0.0.4; charset=utf-8");
   return Reply{200, json(), true};
 }

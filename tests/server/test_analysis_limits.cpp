@@ -39,16 +39,6 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// The value of one sample line of /metrics ("NAME{LABELS} VALUE"), or -1 if absent.
-double metric(int port, const std::string& sample) {
-  httplib::Client client("127.0.0.1", port);
-  auto r = client.Get("/metrics");
-  if (!r) return -1;
-  const std::size_t at = r->body.find("\n" + sample + " ");
-  if (at == std::string::npos) return -1;
-  return std::stod(r->body.substr(at + sample.size() + 2));
-}
-
 std::string index_with_two_models(const TempDir& dir) {
   const std::string meshes = std::string(REEBDEX_SHARED_DIR) + "/datasets/tosca5k/meshes/";
   const std::string db = dir.file("index.db");

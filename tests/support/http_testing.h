@@ -27,6 +27,16 @@ inline std::string tosca_mesh(const std::string& name) {
   return bytes;
 }
 
+// The value of one sample line of the daemon's /metrics ("NAME{LABELS} VALUE"), or -1 if absent.
+inline double metric(int port, const std::string& sample) {
+  httplib::Client client("127.0.0.1", port);
+  auto r = client.Get("/metrics");
+  if (!r) return -1;
+  const std::size_t at = r->body.find("\n" + sample + " ");
+  if (at == std::string::npos) return -1;
+  return std::stod(r->body.substr(at + sample.size() + 2));
+}
+
 // A fresh folder per test, named after it, removed at the end.
 class TempDir {
  public:
