@@ -104,9 +104,16 @@ Result<ChartReader> ChartReader::prepare(SqliteConnection& connection) {
 }
 
 Result<std::vector<StoredChart>> ChartReader::charts_of(std::int64_t model_row) {
+  std::vector<StoredChart> charts;
+  Result<bool> read = read_into(model_row, charts);
+  if (!read) return read.error();
+  return charts;
+}
+
+Result<bool> ChartReader::read_into(std::int64_t model_row, std::vector<StoredChart>& charts) {
   statement_.reset();
   statement_.bind_int64(1, model_row);
-  std::vector<StoredChart> charts;
+  charts.clear();
   for (;;) {
     Result<bool> row = statement_.step();
     if (!row) return row.error();
@@ -120,7 +127,7 @@ Result<std::vector<StoredChart>> ChartReader::charts_of(std::int64_t model_row) 
     charts.push_back(std::move(*chart));
   }
   statement_.reset();  // releases the read of the table
-  return charts;
+  return true;
 }
 
 }  // namespace reebdex

@@ -29,6 +29,9 @@ class ChartReader {
   // In chart_index order. "model_damaged" for samples of the wrong length, an unknown chart
   // type, or chart indices that are not 0, 1, 2, ...
   Result<std::vector<StoredChart>> charts_of(std::int64_t model_row);
+  // The same into `charts` (emptied first), whose storage is reused: the load reads a million
+  // models' charts through two batches of buffers instead of allocating and freeing each one's.
+  Result<bool> read_into(std::int64_t model_row, std::vector<StoredChart>& charts);
 
  private:
   explicit ChartReader(SqliteStatement statement) : statement_(std::move(statement)) {}

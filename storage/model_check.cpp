@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstring>
 
 namespace reebdex {
 namespace {
@@ -15,16 +16,16 @@ class ChecksumFeed {
   explicit ChecksumFeed(std::size_t bytes) { buffer_.reserve(bytes); }
   void integer(std::int64_t v) { bytes(std::bit_cast<std::uint64_t>(v)); }
   void real(double v) { bytes(std::bit_cast<std::uint64_t>(v)); }
+  // In one copy where the platform is little-endian: a value at a time, the panoramic views'
+  // floats took half of the checksum's time in a load.
   void floats(std::span<const float> values) {
-    for (float v : values) bytes(std::bit_cast<std::uint32_t>(v), 4);
-  }
-  void samples(const Signature& samples) {
     if constexpr (std::endian::native == std::endian::little) {
-      buffer_.append(reinterpret_cast<const char*>(samples.data()), sizeof(Signature));
+      buffer_.append(reinterpret_cast<const char*>(values.data()), values.size_bytes());
     } else {
-      for (float sample : samples) bytes(std::bit_cast<std::uint32_t>(sample), 4);
+      for (float v : values) bytes(std::bit_cast<std::uint32_t>(v), 4);
     }
   }
+  void samples(const Signature& samples) { floats(samples); }
   void text(std::string_view s) {
     integer(std::int64_t(s.size()));
     buffer_.append(s);
@@ -37,7 +38,10 @@ class ChecksumFeed {
  private:
   void bytes(std::uint64_t v, int n = 8) {
     char b[8];
-    for (int i = 0; i < n; ++i) b[i] = char((v >> (8 * i)) & 0xffu);
+    if constexpr (std::endian::native == std::endian::little)
+      std::memcpy(b, &v, 8);
+    else
+      for (int i = 0; i < n; ++i) b[i] = char((v >> (8 * i)) & 0xffu);
     buffer_.append(b, std::size_t(n));
   }
   std::string buffer_;

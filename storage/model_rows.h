@@ -32,5 +32,9 @@ Result<ModelRows> read_model_rows(ChartReader& charts, SpectrumReader& spectra,
 Result<ModelRows> read_model_rows(ChartReader& charts, std::int64_t model_row,
                                   Result<std::vector<double>> spectrum,
                                   Result<StoredRigidTerms> rigid);
+// The same into `rows`, whose charts' storage is reused (the snapshot's load).
+Result<bool> read_model_rows_into(ChartReader& charts, std::int64_t model_row,
+                                  Result<std::vector<double>> spectrum,
+                                  Result<StoredRigidTerms> rigid, ModelRows& rows);
 
 }  // namespace reebdex

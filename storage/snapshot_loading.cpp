@@ -82,64 +82,70 @@ BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const Re
   return built;
 }
 
-// The next models of `models` (at most kModelsPerBatch), `ended` once it has none left: stepping
-// a finished statement again would start it over. Errors are the file's (SQLite cannot read it),
+// The next models of `models` (at most kModelsPerBatch) into `batch`, whose models' storage is
+// reused (a fresh batch each time made the kernel hand out and zero about 6 KB a model again
+// and again: a fifth of the reading thread's time); `ended` once it has none left: stepping a
+// finished statement again would start it over. Errors are the file's (SQLite cannot read it),
 // which refuse the whole index.
-Result<std::vector<ReadModel>> read_batch(SqliteStatement& models, ChartReader& charts,
-                                          bool& ended) {
-  std::vector<ReadModel> out;
-  while (out.size() < kModelsPerBatch) {
+Result<bool> read_batch(SqliteStatement& models, ChartReader& charts, bool& ended,
+                        std::vector<ReadModel>& batch) {
+  std::size_t n = 0;
+  while (n < kModelsPerBatch) {
     Result<bool> row = models.step();
     if (!row) return row.error();
     if (!*row) {
       ended = true;
       break;
     }
-    ReadModel m;
+    if (n == batch.size()) batch.emplace_back();
+    ReadModel& m = batch[n];
     m.key = {models.column_int64(0), models.column_text(1), models.column_text(2)};
     Result<std::vector<double>> spectrum = decode_spectrum(
         models.column_is_null(3) ? std::nullopt
                                  : std::optional<std::string_view>(models.column_blob(3)),
         m.key.row);
+    m.checksum.reset();
     if (!models.column_is_null(4)) m.checksum = models.column_int64(4);
+    m.payload.reset();
     if (!models.column_is_null(5)) m.payload = models.column_text(5);
     std::optional<RigidTermsColumns> rigid;
     if (!models.column_is_null(6))
       rigid =
           RigidTermsColumns{models.column_int64(6), models.column_blob(7), models.column_blob(8)};
-    Result<ModelRows> rows = read_model_rows(charts, m.key.row, std::move(spectrum),
-                                             decode_rigid_terms(rigid, m.key.row));
+    Result<bool> rows = read_model_rows_into(charts, m.key.row, std::move(spectrum),
+                                             decode_rigid_terms(rigid, m.key.row), m.rows);
     if (!rows) return rows.error();
-    m.rows = std::move(*rows);
-    out.push_back(std::move(m));
+    ++n;
   }
-  return out;
+  batch.resize(n);
+  return true;
 }
 
 using BuiltBatch = std::vector<std::pair<ModelKey, BuiltModel>>;
 
 // Every model of the collection, in id order in batches, checked and built: batch n+1 is read
-// while batch n is built.
+// into one buffer while batch n is built from the other.
 Result<std::vector<BuiltBatch>> read_and_build(SqliteConnection& connection, ChartReader& charts,
                                                const CollectionRow& row) {
   Result<SqliteStatement> models = connection.prepare(kSelectModels);
   if (!models) return models.error();
   models->bind_int64(1, row.row);
   std::vector<BuiltBatch> batches;
+  std::vector<ReadModel> buffers[2];
   std::future<void> building;
-  for (bool ended = false; !ended;) {
-    Result<std::vector<ReadModel>> batch = read_batch(*models, charts, ended);
+  bool ended = false;
+  for (int next = 0; !ended; next = 1 - next) {
+    Result<bool> read = read_batch(*models, charts, ended, buffers[next]);
     if (building.valid()) building.get();
-    if (!batch) return batch.error();
-    if (batch->empty()) break;
-    batches.emplace_back(batch->size());
-    building = std::async(std::launch::async,
-                          [&row, &out = batches.back(), read = std::move(*batch)]() mutable {
-                            for (std::size_t i = 0; i < read.size(); ++i) {
-                              BuiltModel built = build_model(row, read[i].key, read[i]);
-                              out[i] = {std::move(read[i].key), std::move(built)};
-                            }
-                          });
+    if (!read) return read.error();
+    if (buffers[next].empty()) break;
+    batches.emplace_back(buffers[next].size());
+    building = std::async(std::launch::async, [&row, &out = batches.back(), &read = buffers[next]] {
+      for (std::size_t i = 0; i < read.size(); ++i) {
+        BuiltModel built = build_model(row, read[i].key, read[i]);
+        out[i] = {std::move(read[i].key), std::move(built)};
+      }
+    });
   }
   if (building.valid()) building.get();
   return batches;
