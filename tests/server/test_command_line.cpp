@@ -174,6 +174,7 @@ TEST_F(CommandLine, EveryCommandHasHelpWithItsDefaults) {
   EXPECT_NE(line_of(help["signature"], "--persistence").find("0.07"), std::string::npos);
   EXPECT_NE(line_of(help["serve"], "--listen").find("127.0.0.1:8080"), std::string::npos);
   EXPECT_NE(line_of(help["serve"], "--max-body").find("64m"), std::string::npos);
+  EXPECT_NE(line_of(help["serve"], "--max-queued-searches").find("64"), std::string::npos);
   EXPECT_NE(line_of(help["search"], "-k").find("10"), std::string::npos);
   EXPECT_NE(line_of(help["bench"], "--runs").find("11"), std::string::npos);
   EXPECT_NE(line_of(help["bench-soak"], "--searchers").find("16"), std::string::npos);
