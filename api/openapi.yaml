@@ -487,6 +487,9 @@ paths:
                       charts: {type: integer}
                       disks: {type: integer}
                       annuli: {type: integer}
+                  ranking_threads:
+                    type: integer
+                    description: its ranking's share of --ranking-threads (docs/api.md, Searches at once)
                   timings_ms:
                     type: object
                     properties:
@@ -609,6 +612,9 @@ paths:
                         type: array
                         items: {$ref: "#/components/schemas/Repair"}
                       geometry: {$ref: "#/components/schemas/Geometry"}
+                  ranking_threads:
+                    type: integer
+                    description: its ranking's share of --ranking-threads (docs/api.md, Searches at once)
                   timings_ms:
                     type: object
                     properties:

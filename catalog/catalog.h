@@ -92,6 +92,7 @@ struct SearchAnswer {
   // What it was ranked with; none in partial mode, which ranks by the charts alone.
   std::optional<TermWeights> weights;
   double analysis_ms = 0, ranking_ms = 0;
+  int ranking_threads = 1;  // its share of the budget (catalog/search_admission.h)
 };
 
 struct SimilarAnswer {
@@ -100,6 +101,7 @@ struct SimilarAnswer {
   std::vector<RankedModel> ranked;
   std::optional<TermWeights> weights;  // as SearchAnswer's
   double ranking_ms = 0;
+  int ranking_threads = 1;
 };
 
 struct ReindexReport {

@@ -72,7 +72,7 @@ Result<SearchAnswer> Catalog::search(const std::string& name, std::string_view b
     if (auto refused = part_query_error(answer.query)) return *refused;
   // The weights' measure (under ranking auto, now and then) is part of the ranking's time.
   const auto ranking_start = std::chrono::steady_clock::now();
-  const int threads = place->threads();
+  const int threads = answer.ranking_threads = place->threads();
   const ModelDistanceOptions distance =
       ranking_distance(*answer.collection, scope.mode, answer.weights, threads);
   answer.ranked = ranked_page(answer.query, *answer.collection, distance, scope, threads);
@@ -96,7 +96,7 @@ Result<SimilarAnswer> Catalog::similar(const std::string& name, const std::strin
   const auto place = searches_.enter(options.searches);
   if (!place) return place.error();
   const auto start = std::chrono::steady_clock::now();
-  const int threads = place->threads();
+  const int threads = answer.ranking_threads = place->threads();
   const ModelDistanceOptions distance = ranking_distance(c, scope.mode, answer.weights, threads);
   answer.ranked = ranked_page(c.models.charts(*at), c, distance, scope, threads, answer.query);
   answer.ranking_ms = ms_since(start);

@@ -60,6 +60,7 @@ Result<Reply> similar_models(Call& call) {
                {"charts", c.models.charts(at).size()},
                {"disks", c.models.charts(at).disks.size()},
                {"annuli", c.models.charts(at).annuli.size()}}},
+             {"ranking_threads", answer->ranking_threads},
              {"timings_ms", {{"ranking", answer->ranking_ms}, {"total", ms_since(start)}}}});
 }
 
@@ -86,6 +87,7 @@ Result<Reply> search(Call& call) {
              {"results", ranked_to_json(answer->ranked, *answer->collection)},
              {"weights", term_weights_to_json(answer->weights)},
              {"query", query_json},
+             {"ranking_threads", answer->ranking_threads},
              {"timings_ms",
               {{"analysis", answer->analysis_ms},
                {"ranking", answer->ranking_ms},
