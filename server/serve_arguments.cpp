@@ -81,6 +81,8 @@ const char* kServeNotes =
     "Keys also come from REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is\n"
     "open and the daemon only listens on a loopback address. Port 0 picks a free port. Analyses\n"
     "are capped by --max-analyses and each stopped after --max-analysis-seconds with a 503.\n"
+    "Searches are capped by --max-searches and share --ranking-threads; past\n"
+    "--max-queued-searches waiting, a search is answered 503 overloaded.\n"
     "Requests without a key hold at most --unauthenticated-threads; a body arriving slower than\n"
     "--min-body-rate after --read-timeout is answered 408.\n"
     "--cors-origin names the origins of pages elsewhere that may call the API from a browser\n"
