@@ -81,6 +81,8 @@ const char* kServeNotes =
     "Keys also come from REEBDEX_ADMIN_KEY and REEBDEX_SEARCH_KEY; without any key the API is\n"
     "open and the daemon only listens on a loopback address. Port 0 picks a free port. Analyses\n"
     "are capped by --max-analyses and each stopped after --max-analysis-seconds with a 503.\n"
+    "Searches are capped by --max-searches and share --ranking-threads; past\n"
+    "--max-queued-searches waiting, a search is answered 503 overloaded.\n"
     "Requests without a key hold at most --unauthenticated-threads; a body arriving slower than\n"
     "--min-body-rate after --read-timeout is answered 408.\n"
     "--cors-origin names the origins of pages elsewhere that may call the API from a browser\n"
@@ -115,8 +117,13 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                    "seconds an idle connection is kept");
   add_whole_number(app, "--max-analyses", args.max_analyses, 1, 10'000,
                    "analyses run at once (default: the cores)");
-  add_whole_number(app, "--ranking-threads", args.ranking_threads, 1, 1024,
-                   "threads ranking one search (default: the cores)");
+  add_whole_number(
+      app, "--ranking-threads", args.ranking_threads, 1, 1024,
+      "threads the searches running share, all to a search alone (default: the cores)");
+  add_whole_number(app, "--max-searches", args.max_searches, 0, 10'000,
+                   "searches run at once, analysis and ranking (0: the cores)");
+  add_whole_number(app, "--max-queued-searches", args.max_queued_searches, 0, 100'000,
+                   "searches waiting for a place; past that 503 overloaded");
   add_whole_number(app, "--max-analysis-seconds", args.max_analysis_seconds, 0, kMaxCount,
                    "an analysis running longer is stopped with a 503 (0: never)");
   app.add_option("--max-body", max_body, "the largest request body")
