@@ -20,6 +20,14 @@ class BoundOrder {
   float next_bound();
   // The next model's position; call only after next_bound() was finite or -infinity.
   int take();
+  // The position take() would return, without taking it.
+  int peek() const { return sorted_[next_]; }
+  // Hands out nothing more: the ranking has taken the rest by another road.
+  void finish() {
+    batch_ = thresholds_.size();
+    sorted_.clear();
+    next_ = 0;
+  }
 
  private:
   void fill();  // the next batch, sorted

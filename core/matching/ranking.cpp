@@ -168,7 +168,12 @@ class BestSoFar {
   bool excludes_log(float log_bound) const {
     if (top_ == 0) return true;
     if (best_.size() < top_) return false;
-    return log_bound > float(std::log(best_.back().first));
+    return log_bound > log_kth();
+  }
+  // log of the k-th best distance, as the first stage's bounds are compared with it.
+  float log_kth() const {
+    return best_.size() < top_ ? std::numeric_limits<float>::infinity()
+                               : float(std::log(best_.back().first));
   }
   const std::vector<Scored>& best() const { return best_; }
   bool full() const { return best_.size() >= top_; }
@@ -177,6 +182,16 @@ class BestSoFar {
   std::size_t top_;
   std::vector<Scored> best_;
 };
+
+// Whether the summary bound lets more than a quarter of the admitted models through the k-th
+// best so far.
+bool summary_spares_few(const std::vector<float>& first, std::span<const std::uint8_t> admitted,
+                        std::size_t admitted_count, float log_kth) {
+  std::size_t through = 0;
+  for (std::size_t i = 0; i < first.size(); ++i)
+    through += (admitted.empty() || admitted[i]) && !(first[i] > log_kth);
+  return through > admitted_count / 4;
+}
 
 // Second-stage bounds computed at a time, per thread: a few milliseconds of work.
 constexpr std::size_t kBoundedPerThread = 1024;
@@ -211,6 +226,37 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::vector<double> exact;
   std::size_t refined = 0, past_summary = 0;
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
+  std::vector<std::uint8_t> taken(models.size());  // handed to the second stage
+  bool in_memory_order = false;
+  // The block bounds of `positions`, those not excluded merged into `pending`.
+  const auto second_stage = [&](const std::vector<int>& positions) {
+    past_summary += positions.size();
+    batch_bounds.assign(positions.size(), {0.0, 0});
+    in_parallel(positions.size(), std::min<int>(workers, int(positions.size() / 256 + 1)),
+                [&](std::size_t begin, std::size_t end) {
+                  DistanceBound bound_of(options);
+                  for (std::size_t i = begin; i < end; ++i) {
+                    const double b = bound_of(query, models[std::size_t(positions[i])]);
+                    batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
+                                       positions[i]};
+                  }
+                });
+    std::erase_if(batch_bounds, [&](const Scored& s) { return best.excludes(s.first, s.second); });
+    std::sort(batch_bounds.begin(), batch_bounds.end());
+    pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(head));
+    head = 0;
+    const std::size_t middle = pending.size();
+    pending.insert(pending.end(), batch_bounds.begin(), batch_bounds.end());
+    std::inplace_merge(pending.begin(), pending.begin() + std::ptrdiff_t(middle), pending.end());
+  };
+  const auto bound_in_memory_order = [&] {
+    std::vector<int> rest;
+    for (std::size_t i = 0; i < models.size(); ++i)
+      if ((admitted.empty() || admitted[i]) && !taken[i] && !best.excludes_log(first[i]))
+        rest.push_back(int(i));
+    order.finish();
+    second_stage(rest);
+  };
   for (;;) {
     const float frontier = order.next_bound();
     const bool order_done =
@@ -244,6 +290,13 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
       refined += batch.size();
       for (std::size_t i = 0; i < batch.size(); ++i) best.add(exact[i], batch[i]);
       best.settle();
+      if (!in_memory_order && best.full() &&
+          summary_spares_few(first, admitted, admitted_count, best.log_kth())) {
+        // The summary cannot exclude most models: bound every one it lets through in collection
+        // order, which reads memory forwards, rather than in its order, which jumps.
+        in_memory_order = true;
+        bound_in_memory_order();
+      }
       continue;
     }
     // Bound the next models of the first stage's order with the second stage.
@@ -251,26 +304,10 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     while (batch.size() < kBoundedPerThread * std::size_t(workers)) {
       const float b = order.next_bound();
       if (b == std::numeric_limits<float>::infinity() || best.excludes_log(b)) break;
+      taken[std::size_t(order.peek())] = 1;
       batch.push_back(order.take());
     }
-    past_summary += batch.size();
-    batch_bounds.assign(batch.size(), {0.0, 0});
-    in_parallel(batch.size(), std::min<int>(workers, int(batch.size() / 256 + 1)),
-                [&](std::size_t begin, std::size_t end) {
-                  DistanceBound bound_of(options);
-                  for (std::size_t i = begin; i < end; ++i) {
-                    const double b = bound_of(query, models[std::size_t(batch[i])]);
-                    batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
-                                       batch[i]};
-                  }
-                });
-    std::erase_if(batch_bounds, [&](const Scored& s) { return best.excludes(s.first, s.second); });
-    std::sort(batch_bounds.begin(), batch_bounds.end());
-    pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(head));
-    head = 0;
-    const std::size_t middle = pending.size();
-    pending.insert(pending.end(), batch_bounds.begin(), batch_bounds.end());
-    std::inplace_merge(pending.begin(), pending.begin() + std::ptrdiff_t(middle), pending.end());
+    second_stage(batch);
   }
   if (work) *work = {admitted_count, refined, past_summary};
   return with_matches(query, models, best.best(), options);

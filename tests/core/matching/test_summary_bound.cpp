@@ -142,9 +142,15 @@ TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
   for (std::size_t i : {3u, 250u, 251u, 517u}) models[i] = real[2];
   for (std::size_t page_size : {256u, 37u}) {
     const SummarisedChartSets fill(models, page_size);
-    for (double rigid_weight : {0.0, 0.885}) {
+    // The Weyl form has no summary bound: every model passes the first stage, and the ranking
+    // bounds them in collection order.
+    for (double rigid_weight : {0.0, 0.885, -1.0}) {
       ModelDistanceOptions o;
-      o.rigid_weight = rigid_weight;
+      o.rigid_weight = std::max(rigid_weight, 0.0);
+      if (rigid_weight < 0) {
+        o.method = RankingMethod::spectral;
+        o.spectral_form = SpectralForm::weyl_l2;
+      }
       for (std::size_t q = 0; q < real.size(); ++q)
         for (int k : {1, 4, 10}) {
           RankingWork work;
