@@ -51,14 +51,17 @@ void set_weights(SummaryQuery& q, const ChartSet& query, const ModelDistanceOpti
 
 void set_spectrum(SummaryQuery& q, const ChartSet& query, const ModelDistanceOptions& o) {
   q.eigenvalues = int(std::min<std::size_t>(query.log_spectrum.size(), kSummaryEigenvalues));
-  for (int e = 0; e < q.eigenvalues; ++e) q.log_spectrum[e] = query.log_spectrum[std::size_t(e)];
+  // Clamped as the models' stored values are: a difference of clamped values is never longer.
+  for (int e = 0; e < q.eigenvalues; ++e)
+    q.log_spectrum[e] = summary_clamp(query.log_spectrum[std::size_t(e)]);
   q.spectral_l1 = o.spectral_form == SpectralForm::log_l1;
   // The Weyl form compares eigenvalues, not their logarithms: no bound but 0 from the summary.
   if (o.spectral_form == SpectralForm::weyl_l2) q.spectral_weight = q.spectral_weight > 0 ? -1 : 0;
 }
 
 void set_rigid(SummaryQuery& q, const ChartSet& query) {
-  panorama_part_sums(query.rigid, q.rigid_parts);
+  if (panorama_part_sums(query.rigid, q.rigid_parts))
+    for (float& part : q.rigid_parts) part = summary_clamp(part);
 }
 
 void set_charts(SummaryQuery& q, const ChartSet& query, const ModelDistanceOptions& o) {

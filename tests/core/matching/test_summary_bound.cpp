@@ -135,6 +135,29 @@ TEST(SummaryBound, ModelsLackingATermAreLeftToTheSecondStage) {
   EXPECT_EQ(partial[0], kMinusInfinity);
 }
 
+// Values past the half float's clamp on both sides: the model's are clamped when stored, so the
+// query's must be too, or a difference of 8 in one eigenvalue, or of 1 in one coefficient, reads
+// as the distance of the query's value to the clamp.
+TEST(SummaryBound, HugeSpectraAndViewsAreClampedOnTheQuerySideToo) {
+  std::mt19937 rng(7);
+  ChartSet query = random_set(rng, true);
+  ChartSet model = query;
+  query.log_spectrum[3] = 1e5f;
+  model.log_spectrum[3] = 1e5f + 8;
+  for (float& x : query.rigid) x = 5000;
+  model.rigid = query.rigid;
+  model.rigid[0] += 1;
+  for (RankingMethod method : {RankingMethod::spectral, RankingMethod::rigid}) {
+    ModelDistanceOptions o;
+    o.method = method;
+    const double exact = ModelMatcher(o).distance(query, model);
+    ASSERT_GT(exact, 0.5);
+    const auto [simd, plain] = bounds(query, {model}, o);
+    EXPECT_LE(double(simd[0]), std::log(exact)) << "method " << int(method);
+    EXPECT_LE(double(plain[0]), std::log(exact)) << "method " << int(method);
+  }
+}
+
 TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
   std::vector<ChartSet> real;
   std::vector<ChartSet> models = tosca_collection(24, real);  // 25 x 24 = 600
