@@ -113,6 +113,9 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
       return std::max(0.0f, std::abs(x - m) - summary_error(m));
     };
     const auto area_at = [&](int c) { return std::max(0.0f, at(c) - summary_error(at(c))); };
+    // A stored chart count's range of whole numbers (past 2048 a half float skips some).
+    const auto count_at_least = [&](int c) { return std::ceil(at(c) - summary_error(at(c))); };
+    const auto count_at_most = [&](int c) { return std::floor(at(c) + summary_error(at(c))); };
     float log_bound = 0;
     bool nothing = !any || q.spectral_weight < 0;
     if (q.spectrum == Term::bounded) {
@@ -147,7 +150,8 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
       float sum = 0;
       for (int g = 0; g < 2; ++g) {
         const int first = chart_group(g);
-        const float smallest = area_at(first + smallest_area), count = at(first + chart_count);
+        const float smallest = area_at(first + smallest_area),
+                    count = count_at_least(first + chart_count);
         for (const SummaryQuery::Chart& c : q.groups[g]) {
           float pair = 0;
           if (q.chart_means) {
@@ -174,8 +178,9 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
         sum += surplus * q.surplus_price * (q.area_weighted ? smallest : 1.0f);
       }
       if (q.normalise) {
-        const float charts = std::max(
-            q.query_charts, at(chart_group(0) + chart_count) + at(chart_group(1) + chart_count));
+        const float charts =
+            std::max(q.query_charts, count_at_most(chart_group(0) + chart_count) +
+                                         count_at_most(chart_group(1) + chart_count));
         if (charts > 0) sum /= charts;
       }
       const float rcu = sum * (1 - 1e-4f);

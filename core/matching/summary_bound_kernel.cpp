@@ -41,6 +41,14 @@ V lower_area(D d, V stored) {
   return hn::Max(hn::Zero(d), hn::Sub(stored, error_of(d, stored)));
 }
 
+// A stored chart count's range of whole numbers (past 2048 a half float skips some).
+V count_at_least(D d, V stored) {
+  return hn::Ceil(hn::Sub(stored, error_of(d, stored)));
+}
+V count_at_most(D d, V stored) {
+  return hn::Floor(hn::Add(stored, error_of(d, stored)));
+}
+
 // weight * log(x), and whether x is too small for a logarithm (the bound is then -infinity).
 V weighted_log(D d, V x, float weight, hn::Mask<D>& nothing) {
   const V tiny = hn::Set(d, 1e-30f);
@@ -97,7 +105,8 @@ V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::s
   const V zero = hn::Zero(d), half = hn::Set(d, 0.5f), shrink = hn::Set(d, 1 - 1e-4f);
   for (int g = 0; g < 2; ++g) {
     const int first = chart_group(g);
-    const V smallest = lower_area(d, at(first + smallest_area)), count = at(first + chart_count);
+    const V smallest = lower_area(d, at(first + smallest_area)),
+            count = count_at_least(d, at(first + chart_count));
     // The rest's range widened by its rounding.
     const V stored_lowest = at(first + rest_lowest_mean),
             stored_highest = at(first + rest_highest_mean);
@@ -131,8 +140,9 @@ V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::s
     sum = hn::MulAdd(surplus, q.area_weighted ? hn::Mul(price, smallest) : price, sum);
   }
   if (q.normalise) {
-    const V charts = hn::Max(hn::Set(d, q.query_charts), hn::Add(at(chart_group(0) + chart_count),
-                                                                 at(chart_group(1) + chart_count)));
+    const V charts = hn::Max(hn::Set(d, q.query_charts),
+                             hn::Add(count_at_most(d, at(chart_group(0) + chart_count)),
+                                     count_at_most(d, at(chart_group(1) + chart_count))));
     sum = hn::IfThenElse(hn::Gt(charts, zero), sum / charts, sum);
   }
   return hn::Mul(sum, shrink);

@@ -158,6 +158,46 @@ TEST(SummaryBound, HugeSpectraAndViewsAreClampedOnTheQuerySideToo) {
   }
 }
 
+// A group of more than 2048 charts: its count is no longer a whole half float (2051 is stored as
+// 2052), and the surplus it implies must not be charged. Identical sets are at distance 0.
+TEST(SummaryBound, ChartCountsPastHalfFloatPrecisionChargeNoSurplus) {
+  std::mt19937 rng(8);
+  ChartSet set;
+  for (int i = 0; i < 2051; ++i) set.annuli.push_back(random_chart(rng, i, SampleScale::log));
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rcu;
+  ASSERT_EQ(ModelMatcher(o).distance(set, set), 0.0);
+  const auto [simd, plain] = bounds(set, {set}, o);
+  EXPECT_EQ(simd[0], kMinusInfinity);
+  EXPECT_EQ(plain[0], kMinusInfinity);
+}
+
+// Normalised by the chart count: 2049 charts, stored as 2048, would divide by too little.
+TEST(SummaryBound, ChartCountsPastHalfFloatPrecisionDivideByNoFewer) {
+  std::mt19937 rng(9);
+  ChartSet model, query;
+  Signature zero, high;
+  zero.fill(0);  // stored without rounding: the bound's pair is the exact chart distance
+  high.fill(100);
+  for (int i = 0; i < 2049; ++i)
+    model.annuli.push_back(chart_descriptor(i, 1, 1, zero, SampleScale::linear));
+  query.annuli.push_back(chart_descriptor(0, 1, 1, high, SampleScale::linear));
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rcu;
+  o.metric = ChartMetric::signature_l1;
+  o.area_weighted = false;
+  // Containment by assignment: the model's other charts are free, the query's one is paired (its
+  // price is above the pair's).
+  o.containment = true, o.subgraph = false;
+  o.unmatched_price = 1e6;
+  o.normalise_by_charts = true;
+  const double exact = ModelMatcher(o).distance(query, model);
+  ASSERT_GT(exact, 0);
+  const auto [simd, plain] = bounds(query, {model}, o);
+  EXPECT_LE(double(simd[0]), std::log(exact));
+  EXPECT_LE(double(plain[0]), std::log(exact));
+}
+
 TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
   std::vector<ChartSet> real;
   std::vector<ChartSet> models = tosca_collection(24, real);  // 25 x 24 = 600
