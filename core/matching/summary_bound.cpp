@@ -91,6 +91,10 @@ constexpr float kMinusInfinity = -std::numeric_limits<float>::infinity();
 SummaryQuery summary_query(const ChartSet& query, const ModelDistanceOptions& options) {
   SummaryQuery q;
   if (options.part_matching()) return q;  // every weight 0: nothing bounded
+  // Views of another size: the distance compares them with a model's of that size, whose summary
+  // has none (rigid_distance); nothing is bounded.
+  if (uses_rigid(options) && !query.rigid.empty() && query.rigid.size() != panorama_size())
+    return q;
   set_weights(q, query, options);
   if (q.spectral_weight != 0 && q.spectrum != Term::none) q.spectrum = Term::bounded;
   if (q.rigid_weight > 0) q.rigid = Term::bounded;

@@ -198,6 +198,23 @@ TEST(SummaryBound, ChartCountsPastHalfFloatPrecisionDivideByNoFewer) {
   EXPECT_LE(double(plain[0]), std::log(exact));
 }
 
+// Views of another size than panorama_size() on both sides: the distance compares them (the
+// rigid term is fused, at a distance near 0), so the bound cannot leave the term out.
+TEST(SummaryBound, ViewsOfAnotherSizeAreNotLeftOutOfTheBound) {
+  std::mt19937 rng(10);
+  ChartSet query = random_set(rng, true), model = random_set(rng, true);
+  query.rigid.assign(6, 1.0f);
+  model.rigid.assign(6, 1.0f);
+  model.rigid[0] = 1.001f;
+  ModelDistanceOptions o;
+  o.rigid_weight = 0.5;
+  const double exact = ModelMatcher(o).distance(query, model);
+  ASSERT_GT(exact, 0);
+  const auto [simd, plain] = bounds(query, {model}, o);
+  EXPECT_LE(double(simd[0]), std::log(exact));
+  EXPECT_LE(double(plain[0]), std::log(exact));
+}
+
 TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
   std::vector<ChartSet> real;
   std::vector<ChartSet> models = tosca_collection(24, real);  // 25 x 24 = 600
