@@ -248,5 +248,44 @@ TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
   }
 }
 
+// Pages with and without summaries, an empty one among them; copies of the query (ties at 0),
+// a model whose charts give NaN, huge values and models lacking terms; filters admitting some:
+// the pruned ranking is the exhaustive one for every k, from 0 to past the admitted count.
+TEST(PrunedRanking, MixedPagesMasksAndOddModelsGiveTheExhaustiveAnswer) {
+  std::mt19937 rng(11);
+  std::vector<ChartSet> models;
+  for (int i = 0; i < 90; ++i) models.push_back(random_set(rng, i % 9 != 0));
+  for (std::size_t i : {17u, 39u, 63u}) models[i] = models[5];
+  models[20].disks.at(0).samples[3] = std::numeric_limits<float>::quiet_NaN();
+  for (ChartDescriptor& c : models[30].annuli) c.samples.fill(1e6f);
+  for (std::size_t i = 40; i < 50; ++i)  // past the summary's clamp, near each other
+    if (!models[i].log_spectrum.empty()) models[i].log_spectrum[0] += 1e5f;
+  models[32].disks.clear(), models[32].annuli.clear(), models[32].minimum_disks = 0;
+  const std::span<const ChartSet> all(models);
+  const SummaryColumns first(all.subspan(0, 25)), last(all.subspan(60));
+  const ChartSetPages pages(std::vector<ChartSetPage>{{all.subspan(0, 25), &first},
+                                                      {all.subspan(25, 0), nullptr},
+                                                      {all.subspan(25, 35), nullptr},
+                                                      {all.subspan(60), &last}});
+  std::vector<std::uint8_t> admitted(models.size());
+  for (std::size_t i = 0; i < models.size(); ++i)
+    admitted[i] = i % 3 != 1 && i % 9 != 0;  // none lacking a term
+  for (ModelDistanceOptions o : every_shaping_option()) {
+    if (o.metric != ChartMetric::signature_log_l1 || o.part_matching()) continue;
+    for (std::span<const std::uint8_t> mask : {std::span<const std::uint8_t>(), {admitted}})
+      for (std::size_t q : {5u, 41u})
+        for (int k : {0, 1, 3, 7, 200}) {
+          const auto pruned = rank_models(models[q], pages, k, o, 2, nullptr, mask);
+          const auto exhaustive = rank_models_exhaustive(models[q], models, k, o, 2, mask);
+          ASSERT_EQ(pruned.size(), exhaustive.size()) << "k " << k;
+          for (std::size_t r = 0; r < pruned.size(); ++r) {
+            ASSERT_EQ(pruned[r].index, exhaustive[r].index)
+                << "query " << q << ", method " << int(o.method) << ", k " << k << ", rank " << r;
+            ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
+          }
+        }
+  }
+}
+
 }  // namespace
 }  // namespace reebdex
