@@ -26,6 +26,18 @@ V load(D d, const SummaryColumns& columns, std::size_t block, std::size_t lane, 
       d, hn::LoadU(D16(), reinterpret_cast<const hwy::float16_t*>(columns.lanes(block, c) + lane)));
 }
 
+// Whether the half floats of column c from `lane` on are NaN, from their bits: targets without
+// F16C promote a half NaN to a finite float (Highway 1.0's emulation).
+hn::Mask<D> stored_nan(D d, const SummaryColumns& columns, std::size_t block, std::size_t lane,
+                       int c) {
+  const hn::Rebind<std::uint32_t, D> du32;
+  const auto bits = hn::PromoteTo(
+      du32, hn::LoadU(hn::Rebind<std::uint16_t, D>(), columns.lanes(block, c) + lane));
+  const auto exponent = hn::Set(du32, 0x7c00), mantissa = hn::Set(du32, 0x03ff);
+  return hn::RebindMask(d, hn::And(hn::Eq(hn::And(bits, exponent), exponent),
+                                   hn::Ne(hn::And(bits, mantissa), hn::Zero(du32))));
+}
+
 // summary_error of stored values.
 V error_of(D d, V stored) {
   return hn::MulAdd(hn::Abs(stored), hn::Set(d, 1.0f / 2048), hn::Set(d, 3e-8f));
@@ -77,7 +89,7 @@ V rigid_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::si
   using namespace summary_column;
   V model[kSummaryRigidParts];
   for (int p = 0; p < kSummaryRigidParts; ++p) model[p] = load(d, columns, block, lane, rigid + p);
-  nothing = hn::Or(nothing, hn::IsNaN(model[0]));
+  nothing = hn::Or(nothing, stored_nan(d, columns, block, lane, rigid));
   V pair[3][3];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {

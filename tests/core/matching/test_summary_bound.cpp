@@ -4,6 +4,7 @@
 // case; models lacking a term are left to the second stage; and the ranking through paged
 // summaries is the exhaustive one, ties by index included.
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <cmath>
 #include <limits>
@@ -87,6 +88,26 @@ TEST(SummaryBound, NeverAboveTheDistanceOnRealShapes) {
     }
   // Real shapes are far apart in some term: nearly every model gets a finite bound.
   EXPECT_GT(finite, checked * 9 / 10);
+}
+
+// Every Highway target the build has and the machine runs (SSE4, AVX2, AVX-512: 4, 8, 16
+// lanes, or none) gives the plain loops' bound, on a collection whose size is no whole block,
+// some models with a spectrum but no views (their summary marks them by NaN half floats).
+TEST(SummaryBound, EveryTargetGivesThePlainBound) {
+  std::vector<ChartSet> log_sets = random_sets_in_both_scales(37).second;
+  for (std::size_t i = 3; i < log_sets.size(); i += 5) log_sets[i].rigid.clear();
+  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  for (int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    ASSERT_STREQ(summary_bound_target(), hwy::TargetName(target));
+    SCOPED_TRACE(hwy::TargetName(target));
+    for (ModelDistanceOptions o : every_shaping_option()) {
+      if (o.metric != ChartMetric::signature_log_l1) continue;
+      for (std::size_t q = 0; q < log_sets.size(); q += 6) check_bounds(log_sets[q], log_sets, o);
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GE(targets.size(), 2u) << "only one target: the others are not compared";
 }
 
 // One chart a side, its 64 samples constant: log lambda 1 against 3, areas 0.5. The assignment
