@@ -51,14 +51,17 @@ void set_weights(SummaryQuery& q, const ChartSet& query, const ModelDistanceOpti
 
 void set_spectrum(SummaryQuery& q, const ChartSet& query, const ModelDistanceOptions& o) {
   q.eigenvalues = int(std::min<std::size_t>(query.log_spectrum.size(), kSummaryEigenvalues));
-  for (int e = 0; e < q.eigenvalues; ++e) q.log_spectrum[e] = query.log_spectrum[std::size_t(e)];
+  // Clamped as the models' stored values are: a difference of clamped values is never longer.
+  for (int e = 0; e < q.eigenvalues; ++e)
+    q.log_spectrum[e] = summary_clamp(query.log_spectrum[std::size_t(e)]);
   q.spectral_l1 = o.spectral_form == SpectralForm::log_l1;
   // The Weyl form compares eigenvalues, not their logarithms: no bound but 0 from the summary.
   if (o.spectral_form == SpectralForm::weyl_l2) q.spectral_weight = q.spectral_weight > 0 ? -1 : 0;
 }
 
 void set_rigid(SummaryQuery& q, const ChartSet& query) {
-  panorama_part_sums(query.rigid, q.rigid_parts);
+  if (panorama_part_sums(query.rigid, q.rigid_parts))
+    for (float& part : q.rigid_parts) part = summary_clamp(part);
 }
 
 void set_charts(SummaryQuery& q, const ChartSet& query, const ModelDistanceOptions& o) {
@@ -88,6 +91,10 @@ constexpr float kMinusInfinity = -std::numeric_limits<float>::infinity();
 SummaryQuery summary_query(const ChartSet& query, const ModelDistanceOptions& options) {
   SummaryQuery q;
   if (options.part_matching()) return q;  // every weight 0: nothing bounded
+  // Views of another size: the distance compares them with a model's of that size, whose summary
+  // has none (rigid_distance); nothing is bounded.
+  if (uses_rigid(options) && !query.rigid.empty() && query.rigid.size() != panorama_size())
+    return q;
   set_weights(q, query, options);
   if (q.spectral_weight != 0 && q.spectrum != Term::none) q.spectrum = Term::bounded;
   if (q.rigid_weight > 0) q.rigid = Term::bounded;
@@ -110,6 +117,9 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
       return std::max(0.0f, std::abs(x - m) - summary_error(m));
     };
     const auto area_at = [&](int c) { return std::max(0.0f, at(c) - summary_error(at(c))); };
+    // A stored chart count's range of whole numbers (past 2048 a half float skips some).
+    const auto count_at_least = [&](int c) { return std::ceil(at(c) - summary_error(at(c))); };
+    const auto count_at_most = [&](int c) { return std::floor(at(c) + summary_error(at(c))); };
     float log_bound = 0;
     bool nothing = !any || q.spectral_weight < 0;
     if (q.spectrum == Term::bounded) {
@@ -144,7 +154,8 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
       float sum = 0;
       for (int g = 0; g < 2; ++g) {
         const int first = chart_group(g);
-        const float smallest = area_at(first + smallest_area), count = at(first + chart_count);
+        const float smallest = area_at(first + smallest_area),
+                    count = count_at_least(first + chart_count);
         for (const SummaryQuery::Chart& c : q.groups[g]) {
           float pair = 0;
           if (q.chart_means) {
@@ -171,8 +182,9 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
         sum += surplus * q.surplus_price * (q.area_weighted ? smallest : 1.0f);
       }
       if (q.normalise) {
-        const float charts = std::max(
-            q.query_charts, at(chart_group(0) + chart_count) + at(chart_group(1) + chart_count));
+        const float charts =
+            std::max(q.query_charts, count_at_most(chart_group(0) + chart_count) +
+                                         count_at_most(chart_group(1) + chart_count));
         if (charts > 0) sum /= charts;
       }
       const float rcu = sum * (1 - 1e-4f);

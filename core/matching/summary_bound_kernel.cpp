@@ -26,6 +26,18 @@ V load(D d, const SummaryColumns& columns, std::size_t block, std::size_t lane, 
       d, hn::LoadU(D16(), reinterpret_cast<const hwy::float16_t*>(columns.lanes(block, c) + lane)));
 }
 
+// Whether the half floats of column c from `lane` on are NaN, from their bits: targets without
+// F16C promote a half NaN to a finite float (Highway 1.0's emulation).
+hn::Mask<D> stored_nan(D d, const SummaryColumns& columns, std::size_t block, std::size_t lane,
+                       int c) {
+  const hn::Rebind<std::uint32_t, D> du32;
+  const auto bits = hn::PromoteTo(
+      du32, hn::LoadU(hn::Rebind<std::uint16_t, D>(), columns.lanes(block, c) + lane));
+  const auto exponent = hn::Set(du32, 0x7c00), mantissa = hn::Set(du32, 0x03ff);
+  return hn::RebindMask(d, hn::And(hn::Eq(hn::And(bits, exponent), exponent),
+                                   hn::Ne(hn::And(bits, mantissa), hn::Zero(du32))));
+}
+
 // summary_error of stored values.
 V error_of(D d, V stored) {
   return hn::MulAdd(hn::Abs(stored), hn::Set(d, 1.0f / 2048), hn::Set(d, 3e-8f));
@@ -39,6 +51,14 @@ V apart(D d, V x, V stored) {
 // A stored area less its rounding, at least 0.
 V lower_area(D d, V stored) {
   return hn::Max(hn::Zero(d), hn::Sub(stored, error_of(d, stored)));
+}
+
+// A stored chart count's range of whole numbers (past 2048 a half float skips some).
+V count_at_least(D d, V stored) {
+  return hn::Ceil(hn::Sub(stored, error_of(d, stored)));
+}
+V count_at_most(D d, V stored) {
+  return hn::Floor(hn::Add(stored, error_of(d, stored)));
 }
 
 // weight * log(x), and whether x is too small for a logarithm (the bound is then -infinity).
@@ -69,7 +89,7 @@ V rigid_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::si
   using namespace summary_column;
   V model[kSummaryRigidParts];
   for (int p = 0; p < kSummaryRigidParts; ++p) model[p] = load(d, columns, block, lane, rigid + p);
-  nothing = hn::Or(nothing, hn::IsNaN(model[0]));
+  nothing = hn::Or(nothing, stored_nan(d, columns, block, lane, rigid));
   V pair[3][3];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
@@ -97,7 +117,8 @@ V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::s
   const V zero = hn::Zero(d), half = hn::Set(d, 0.5f), shrink = hn::Set(d, 1 - 1e-4f);
   for (int g = 0; g < 2; ++g) {
     const int first = chart_group(g);
-    const V smallest = lower_area(d, at(first + smallest_area)), count = at(first + chart_count);
+    const V smallest = lower_area(d, at(first + smallest_area)),
+            count = count_at_least(d, at(first + chart_count));
     // The rest's range widened by its rounding.
     const V stored_lowest = at(first + rest_lowest_mean),
             stored_highest = at(first + rest_highest_mean);
@@ -131,8 +152,9 @@ V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::s
     sum = hn::MulAdd(surplus, q.area_weighted ? hn::Mul(price, smallest) : price, sum);
   }
   if (q.normalise) {
-    const V charts = hn::Max(hn::Set(d, q.query_charts), hn::Add(at(chart_group(0) + chart_count),
-                                                                 at(chart_group(1) + chart_count)));
+    const V charts = hn::Max(hn::Set(d, q.query_charts),
+                             hn::Add(count_at_most(d, at(chart_group(0) + chart_count)),
+                                     count_at_most(d, at(chart_group(1) + chart_count))));
     sum = hn::IfThenElse(hn::Gt(charts, zero), sum / charts, sum);
   }
   return hn::Mul(sum, shrink);

@@ -4,6 +4,7 @@
 // case; models lacking a term are left to the second stage; and the ranking through paged
 // summaries is the exhaustive one, ties by index included.
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <cmath>
 #include <limits>
@@ -89,6 +90,26 @@ TEST(SummaryBound, NeverAboveTheDistanceOnRealShapes) {
   EXPECT_GT(finite, checked * 9 / 10);
 }
 
+// Every Highway target the build has and the machine runs (SSE4, AVX2, AVX-512: 4, 8, 16
+// lanes, or none) gives the plain loops' bound, on a collection whose size is no whole block,
+// some models with a spectrum but no views (their summary marks them by NaN half floats).
+TEST(SummaryBound, EveryTargetGivesThePlainBound) {
+  std::vector<ChartSet> log_sets = random_sets_in_both_scales(37).second;
+  for (std::size_t i = 3; i < log_sets.size(); i += 5) log_sets[i].rigid.clear();
+  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  for (int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    ASSERT_STREQ(summary_bound_target(), hwy::TargetName(target));
+    SCOPED_TRACE(hwy::TargetName(target));
+    for (ModelDistanceOptions o : every_shaping_option()) {
+      if (o.metric != ChartMetric::signature_log_l1) continue;
+      for (std::size_t q = 0; q < log_sets.size(); q += 6) check_bounds(log_sets[q], log_sets, o);
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GE(targets.size(), 2u) << "only one target: the others are not compared";
+}
+
 // One chart a side, its 64 samples constant: log lambda 1 against 3, areas 0.5. The assignment
 // pairs them at 0.5 * (0.5 + 0.5) * |1 - 3| = 1; the bound lets the query chart pay the least of
 // that pair and its unmatched price (1 x 0.5): 0.5.
@@ -135,6 +156,86 @@ TEST(SummaryBound, ModelsLackingATermAreLeftToTheSecondStage) {
   EXPECT_EQ(partial[0], kMinusInfinity);
 }
 
+// Values past the half float's clamp on both sides: the model's are clamped when stored, so the
+// query's must be too, or a difference of 8 in one eigenvalue, or of 1 in one coefficient, reads
+// as the distance of the query's value to the clamp.
+TEST(SummaryBound, HugeSpectraAndViewsAreClampedOnTheQuerySideToo) {
+  std::mt19937 rng(7);
+  ChartSet query = random_set(rng, true);
+  ChartSet model = query;
+  query.log_spectrum[3] = 1e5f;
+  model.log_spectrum[3] = 1e5f + 8;
+  for (float& x : query.rigid) x = 5000;
+  model.rigid = query.rigid;
+  model.rigid[0] += 1;
+  for (RankingMethod method : {RankingMethod::spectral, RankingMethod::rigid}) {
+    ModelDistanceOptions o;
+    o.method = method;
+    const double exact = ModelMatcher(o).distance(query, model);
+    ASSERT_GT(exact, 0.5);
+    const auto [simd, plain] = bounds(query, {model}, o);
+    EXPECT_LE(double(simd[0]), std::log(exact)) << "method " << int(method);
+    EXPECT_LE(double(plain[0]), std::log(exact)) << "method " << int(method);
+  }
+}
+
+// A group of more than 2048 charts: its count is no longer a whole half float (2051 is stored as
+// 2052), and the surplus it implies must not be charged. Identical sets are at distance 0.
+TEST(SummaryBound, ChartCountsPastHalfFloatPrecisionChargeNoSurplus) {
+  std::mt19937 rng(8);
+  ChartSet set;
+  for (int i = 0; i < 2051; ++i) set.annuli.push_back(random_chart(rng, i, SampleScale::log));
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rcu;
+  ASSERT_EQ(ModelMatcher(o).distance(set, set), 0.0);
+  const auto [simd, plain] = bounds(set, {set}, o);
+  EXPECT_EQ(simd[0], kMinusInfinity);
+  EXPECT_EQ(plain[0], kMinusInfinity);
+}
+
+// Normalised by the chart count: 2049 charts, stored as 2048, would divide by too little.
+TEST(SummaryBound, ChartCountsPastHalfFloatPrecisionDivideByNoFewer) {
+  std::mt19937 rng(9);
+  ChartSet model, query;
+  Signature zero, high;
+  zero.fill(0);  // stored without rounding: the bound's pair is the exact chart distance
+  high.fill(100);
+  for (int i = 0; i < 2049; ++i)
+    model.annuli.push_back(chart_descriptor(i, 1, 1, zero, SampleScale::linear));
+  query.annuli.push_back(chart_descriptor(0, 1, 1, high, SampleScale::linear));
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rcu;
+  o.metric = ChartMetric::signature_l1;
+  o.area_weighted = false;
+  // Containment by assignment: the model's other charts are free, the query's one is paired (its
+  // price is above the pair's).
+  o.containment = true, o.subgraph = false;
+  o.unmatched_price = 1e6;
+  o.normalise_by_charts = true;
+  const double exact = ModelMatcher(o).distance(query, model);
+  ASSERT_GT(exact, 0);
+  const auto [simd, plain] = bounds(query, {model}, o);
+  EXPECT_LE(double(simd[0]), std::log(exact));
+  EXPECT_LE(double(plain[0]), std::log(exact));
+}
+
+// Views of another size than panorama_size() on both sides: the distance compares them (the
+// rigid term is fused, at a distance near 0), so the bound cannot leave the term out.
+TEST(SummaryBound, ViewsOfAnotherSizeAreNotLeftOutOfTheBound) {
+  std::mt19937 rng(10);
+  ChartSet query = random_set(rng, true), model = random_set(rng, true);
+  query.rigid.assign(6, 1.0f);
+  model.rigid.assign(6, 1.0f);
+  model.rigid[0] = 1.001f;
+  ModelDistanceOptions o;
+  o.rigid_weight = 0.5;
+  const double exact = ModelMatcher(o).distance(query, model);
+  ASSERT_GT(exact, 0);
+  const auto [simd, plain] = bounds(query, {model}, o);
+  EXPECT_LE(double(simd[0]), std::log(exact));
+  EXPECT_LE(double(plain[0]), std::log(exact));
+}
+
 TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
   std::vector<ChartSet> real;
   std::vector<ChartSet> models = tosca_collection(24, real);  // 25 x 24 = 600
@@ -165,6 +266,45 @@ TEST(PrunedRanking, PagedSummariesGiveTheExhaustiveAnswerTiesIncluded) {
           EXPECT_LE(work.past_summary, work.models);
         }
     }
+  }
+}
+
+// Pages with and without summaries, an empty one among them; copies of the query (ties at 0),
+// a model whose charts give NaN, huge values and models lacking terms; filters admitting some:
+// the pruned ranking is the exhaustive one for every k, from 0 to past the admitted count.
+TEST(PrunedRanking, MixedPagesMasksAndOddModelsGiveTheExhaustiveAnswer) {
+  std::mt19937 rng(11);
+  std::vector<ChartSet> models;
+  for (int i = 0; i < 90; ++i) models.push_back(random_set(rng, i % 9 != 0));
+  for (std::size_t i : {17u, 39u, 63u}) models[i] = models[5];
+  models[20].disks.at(0).samples[3] = std::numeric_limits<float>::quiet_NaN();
+  for (ChartDescriptor& c : models[30].annuli) c.samples.fill(1e6f);
+  for (std::size_t i = 40; i < 50; ++i)  // past the summary's clamp, near each other
+    if (!models[i].log_spectrum.empty()) models[i].log_spectrum[0] += 1e5f;
+  models[32].disks.clear(), models[32].annuli.clear(), models[32].minimum_disks = 0;
+  const std::span<const ChartSet> all(models);
+  const SummaryColumns first(all.subspan(0, 25)), last(all.subspan(60));
+  const ChartSetPages pages(std::vector<ChartSetPage>{{all.subspan(0, 25), &first},
+                                                      {all.subspan(25, 0), nullptr},
+                                                      {all.subspan(25, 35), nullptr},
+                                                      {all.subspan(60), &last}});
+  std::vector<std::uint8_t> admitted(models.size());
+  for (std::size_t i = 0; i < models.size(); ++i)
+    admitted[i] = i % 3 != 1 && i % 9 != 0;  // none lacking a term
+  for (ModelDistanceOptions o : every_shaping_option()) {
+    if (o.metric != ChartMetric::signature_log_l1 || o.part_matching()) continue;
+    for (std::span<const std::uint8_t> mask : {std::span<const std::uint8_t>(), {admitted}})
+      for (std::size_t q : {5u, 41u})
+        for (int k : {0, 1, 3, 7, 200}) {
+          const auto pruned = rank_models(models[q], pages, k, o, 2, nullptr, mask);
+          const auto exhaustive = rank_models_exhaustive(models[q], models, k, o, 2, mask);
+          ASSERT_EQ(pruned.size(), exhaustive.size()) << "k " << k;
+          for (std::size_t r = 0; r < pruned.size(); ++r) {
+            ASSERT_EQ(pruned[r].index, exhaustive[r].index)
+                << "query " << q << ", method " << int(o.method) << ", k " << k << ", rank " << r;
+            ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
+          }
+        }
   }
 }
 
