@@ -227,7 +227,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::size_t refined = 0, past_summary = 0;
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
   std::vector<std::uint8_t> taken(models.size());  // handed to the second stage
-  bool in_memory_order = false;
+  bool order_judged = false;
   // The block bounds of `positions`, those not excluded merged into `pending`.
   const auto second_stage = [&](const std::vector<int>& positions) {
     past_summary += positions.size();
@@ -290,12 +290,13 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
       refined += batch.size();
       for (std::size_t i = 0; i < batch.size(); ++i) best.add(exact[i], batch[i]);
       best.settle();
-      if (!in_memory_order && best.full() &&
-          summary_spares_few(first, admitted, admitted_count, best.log_kth())) {
+      // Asked once, at the first k-th best (each asking reads every bound).
+      if (!order_judged && best.full()) {
+        order_judged = true;
         // The summary cannot exclude most models: bound every one it lets through in collection
         // order, which reads memory forwards, rather than in its order, which jumps.
-        in_memory_order = true;
-        bound_in_memory_order();
+        if (summary_spares_few(first, admitted, admitted_count, best.log_kth()))
+          bound_in_memory_order();
       }
       continue;
     }
