@@ -1,5 +1,5 @@
 // Searches take a place among --max-searches, at most --max-queued-searches wait for one, and a
-// search past that is answered at once with 503 overloaded and Retry-After (issue 30), on the
+// search past that is answered at once with 503 overloaded and Retry-After, on the
 // real daemon: the refusal changes nothing, and the place comes back when the search holding it
 // ends; the searches holding a place share the ranking threads. The holder is a search by a
 // 163,842-vertex mesh analysed whole (a second or more of analysis); the test waits for it to hold
