@@ -23,6 +23,12 @@ AnalysisDeadline AnalysisDeadline::after(double seconds, std::function<bool()> s
   return deadline;
 }
 
+AnalysisDeadline AnalysisDeadline::with_hook(std::function<bool()> should_stop) const {
+  AnalysisDeadline deadline = *this;
+  deadline.should_stop_ = std::move(should_stop);
+  return deadline;
+}
+
 std::optional<Error> AnalysisDeadline::reached() const {
   // The hook first: a client that has gone needs no answer, whatever the clock says.
   if (should_stop_ && should_stop_())

@@ -30,6 +30,9 @@ class AnalysisDeadline {
   }
   // Why it should stop, if it should.
   std::optional<Error> reached() const;
+  // The same time limit with `should_stop` in place of this deadline's hook: for work on another
+  // thread, where that hook may not answer (the daemon's asks the calling thread's connection).
+  AnalysisDeadline with_hook(std::function<bool()> should_stop) const;
 
  private:
   bool has_limit_ = false;

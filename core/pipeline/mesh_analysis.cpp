@@ -9,6 +9,7 @@
 #include <system_error>
 #include <thread>
 
+#include "core/base/watched_thread.h"
 #include "core/cleaning/power_of_two_scale.h"
 #include "core/mesh/mesh_writing.h"
 #include "core/reading/soup_validation.h"
@@ -110,7 +111,9 @@ Result<std::vector<double>> analysed_spectrum(const TriangleMesh& mesh,
   if (mesh.vertex_count() <= options.max_vertices)
     return laplace_beltrami_spectrum(mesh, options.eigenvalues, deadline);
   try {
-    const SimplifiedMesh coarse = simplify_mesh(mesh, options.max_vertices);
+    const SimplifiedMesh coarse =
+        simplify_mesh(mesh, options.max_vertices, {.deadline = &deadline});
+    if (auto stop = deadline.reached()) return *stop;  // the coarse mesh means nothing then
     return laplace_beltrami_spectrum(coarse.mesh, options.eigenvalues, deadline);
   } catch (const std::bad_alloc&) {
     return make_error("out_of_memory", "not enough memory to simplify the mesh for its spectrum");
@@ -149,16 +152,16 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
   // The spectrum needs the mesh only: computed beside the signature, on a thread of its own, it
   // adds less to an analysis's latency (warm daemon, 5,000 vertices: 52-57 ms against 74-76 ms
   // one after the other). Both only read the mesh; the thread is joined before it is scaled back.
-  // The deadline's time limit holds on both threads; the daemon's "client gone" hook answers on
-  // the request's thread only (it asks that thread's connection), so a spectrum under way when the
-  // client leaves runs to its end (bounded by the spectrum's vertex budget and the time limit).
+  // That thread stops with this one's deadline (core/base/watched_thread.h): the daemon's "client
+  // gone" hook answers on the request's thread only.
   const TriangleMesh& analysed = mesh;
   std::optional<Error> spectrum_error;
-  auto spectrum_of_mesh = [&out, &analysed, &options, &spectrum_error] {
+  auto spectrum_of_mesh = [&out, &analysed, &options,
+                           &spectrum_error](const AnalysisDeadline& deadline) {
     const auto spectrum_start = std::chrono::steady_clock::now();
     try {
       Result<std::vector<double>> spectrum =
-          analysed_spectrum(analysed, options.spectrum, options.deadline);
+          analysed_spectrum(analysed, options.spectrum, deadline);
       if (spectrum)
         out.spectrum.swap(*spectrum);
       else
@@ -167,6 +170,7 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
       spectrum_error = make_error("out_of_memory", "not enough memory for the mesh's spectrum");
     }
     out.spectrum_ms = elapsed_ms(spectrum_start);
+    if (!spectrum_error) spectrum_error = deadline.reached();
     if (spectrum_error) return;
     const auto rigid_start = std::chrono::steady_clock::now();
     auto rigid = rigid_terms(analysed, options.panorama);
@@ -178,34 +182,30 @@ Result<MeshAnalysis> analyse_read(Result<PolygonSoup> soup, double read_ms,
     }
     out.rigid_ms = elapsed_ms(rigid_start);
   };
-  std::thread beside;
-  // Joined on every way out, a throw included: a joinable thread's destructor would terminate.
-  struct Joiner {
-    std::thread& thread;
-    ~Joiner() {
-      if (thread.joinable()) thread.join();
-    }
-  } joiner{beside};
+  std::optional<WatchedThread> beside;
   if (options.spectrum_beside_signature) {
     try {
-      beside = std::thread(spectrum_of_mesh);
+      beside.emplace(options.deadline, spectrum_of_mesh);
     } catch (const std::system_error&) {
       // No thread to be had: the spectrum after the signature, on this one.
     }
   }
-  out.spectrum_in_parallel = beside.joinable();
+  out.spectrum_in_parallel = beside.has_value();
   const std::vector<HoleCap> cuts = options.holes_are_cuts && !out.wrap
                                         ? scaled_cuts(widest_cuts(out.clean.caps), exponent)
                                         : std::vector<HoleCap>{};
   auto signature =
       compute_shape_signature(mesh, out.clean.genus, options.signature, options.deadline, cuts);
-  if (beside.joinable())
-    beside.join();
-  else if (signature)
-    spectrum_of_mesh();
+  if (beside) {
+    if (!signature) beside->abandon();  // the spectrum would be thrown away
+    beside->wait();
+  } else if (signature) {
+    spectrum_of_mesh(options.deadline);
+  }
   scale_positions(mesh.positions, -exponent);
   if (!signature) return signature.error();
-  if (spectrum_error) return *spectrum_error;
+  // The deadline's own reason first: a spectrum abandoned for it would say "cancelled" either way.
+  if (spectrum_error) return options.deadline.reached().value_or(*spectrum_error);
   out.signature = std::move(*signature);
   scale_lengths(out.signature, -exponent);
   return out;

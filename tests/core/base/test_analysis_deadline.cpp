@@ -53,6 +53,43 @@ TEST(AnalysisDeadline, AHookTurningTrueCancelsALargeAnalysisWithinASecond) {
   EXPECT_LT(seconds, 0.15 + 1.0) << "the analysis went on after its client had gone";
 }
 
+// The daemon's hook asks the connection of the thread it is called on, so it answers on the
+// request's thread only: the spectrum, on a thread of its own, must stop with it all the same (it
+// ran to its end, the simplification of the whole mesh for it included). The client leaves once
+// the spectrum is under way: when the hook is first asked on another thread, or when the mesh is
+// simplified for the spectrum (which the old code asked no hook in).
+TEST(AnalysisDeadline, AHookThatAnswersOnItsOwnThreadOnlyStopsTheSpectrumBesideToo) {
+  const std::thread::id request_thread = std::this_thread::get_id();
+  std::atomic<bool> gone{false};
+  std::atomic<int> beside_calls{0};
+  std::atomic<Clock::rep> left_at{0};
+  AnalysisOptions options;
+  options.simplify_above = 1'000'000'000;  // analysed whole: the spectrum simplifies it
+  options.deadline = AnalysisDeadline::after(0, [&] {
+    if (std::this_thread::get_id() == request_thread) return gone.load();
+    if (beside_calls++ == 0) {
+      left_at = Clock::now().time_since_epoch().count();
+      gone = true;
+    }
+    return false;
+  });
+  ASSERT_TRUE(options.spectrum_beside_signature);
+  std::thread client([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    if (!gone.exchange(true)) left_at = Clock::now().time_since_epoch().count();
+  });
+  const Result<MeshAnalysis> analysis = analyse_polygon_soup(large_soup(), options);
+  const auto ended = Clock::now();
+  client.join();
+  const double seconds =
+      std::chrono::duration<double>(ended - Clock::time_point(Clock::duration(left_at.load())))
+          .count();
+  ASSERT_FALSE(analysis) << "the analysis finished before its client left: the mesh is too small";
+  EXPECT_EQ(analysis.error().code, "analysis_cancelled");
+  EXPECT_EQ(beside_calls, 0) << "the hook was asked on another thread";
+  EXPECT_LT(seconds, 0.25) << "the spectrum went on after the client had gone";
+}
+
 TEST(AnalysisDeadline, ATimeLimitStopsALargeAnalysisWithItsError) {
   const auto start = Clock::now();
   AnalysisOptions options;
@@ -67,11 +104,13 @@ TEST(AnalysisDeadline, ATimeLimitStopsALargeAnalysisWithItsError) {
 
 // Wherever the stop comes (the n-th check of the hook: each of the first 32, then about 100 more
 // spread evenly over every check an analysis makes), the analysis returns the cancellation: no
-// stage goes on with a cut-short result.
+// stage goes on with a cut-short result. The spectrum on this thread: beside, how often the
+// waiting thread checks depends on which thread finishes first, and the count would not repeat.
 TEST(AnalysisDeadline, AStopAtAnyCheckReturnsTheCancellation) {
   const PolygonSoup soup = soup_of(shapes::body_with_limbs(4, 12));
   int checks = 0;
   AnalysisOptions counting;
+  counting.spectrum_beside_signature = false;
   counting.deadline = AnalysisDeadline::after(0, [&] { return ++checks < 0; });
   ASSERT_TRUE(analyse_polygon_soup(soup, counting));
   ASSERT_GE(checks, 5) << "too few checks to stop at";
@@ -79,6 +118,7 @@ TEST(AnalysisDeadline, AStopAtAnyCheckReturnsTheCancellation) {
   for (int n = 1; n <= checks; n += n < 32 ? 1 : stride) {
     int calls = 0;
     AnalysisOptions options;
+    options.spectrum_beside_signature = false;
     options.deadline = AnalysisDeadline::after(0, [&] { return ++calls >= n; });
     const Result<MeshAnalysis> analysis = analyse_polygon_soup(soup, options);
     ASSERT_FALSE(analysis) << "the hook said stop at check " << n << " of " << checks
