@@ -27,8 +27,10 @@ WatchedThread::~WatchedThread() {
 void WatchedThread::wait() {
   {
     std::unique_lock<std::mutex> lock(mutex_);
+    // A time limit the work sees by itself (it has the same): only the hook's answer is passed
+    // on, so that the work stops with the reason the starter has.
     while (!ended_signal_.wait_for(lock, std::chrono::milliseconds(20), [this] { return ended_; }))
-      if (deadline_.passed()) abandon();
+      if (const auto why = deadline_.reached(); why && why->code == "analysis_cancelled") abandon();
   }
   if (thread_.joinable()) thread_.join();
 }

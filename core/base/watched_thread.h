@@ -28,7 +28,8 @@ class WatchedThread {
   // The work's deadline passes from now on (it sees that at its next check).
   void abandon() { abandoned_ = true; }
   // Waits for the work to end, checking the starting thread's deadline every 20 ms meanwhile
-  // (abandoning the work once it has passed), then joins the thread.
+  // (abandoning the work once its hook says stop; the time limit the work sees itself), then
+  // joins the thread.
   void wait();
 
  private:

@@ -87,7 +87,8 @@ TEST(AnalysisDeadline, AHookThatAnswersOnItsOwnThreadOnlyStopsTheSpectrumBesideT
   ASSERT_FALSE(analysis) << "the analysis finished before its client left: the mesh is too small";
   EXPECT_EQ(analysis.error().code, "analysis_cancelled");
   EXPECT_EQ(beside_calls, 0) << "the hook was asked on another thread";
-  EXPECT_LT(seconds, 0.25) << "the spectrum went on after the client had gone";
+  // Alone 0.05-0.1 s; under a loaded ctest -j2 up to 0.3 s.
+  EXPECT_LT(seconds, 1.0) << "the spectrum went on after the client had gone";
 }
 
 TEST(AnalysisDeadline, ATimeLimitStopsALargeAnalysisWithItsError) {
