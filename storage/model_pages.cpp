@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/base/parallel_for.h"
+
 namespace reebdex {
 namespace {
 
@@ -21,9 +23,10 @@ std::shared_ptr<SnapshotPage> page_of(const SnapshotPage& from, std::size_t begi
 
 // The page as readers get it: complete, with the columns its filters read and the summary
 // ranking's first stage reads; it is never modified after.
-std::shared_ptr<const SnapshotPage> published(std::shared_ptr<SnapshotPage> page) {
+std::shared_ptr<const SnapshotPage> published(std::shared_ptr<SnapshotPage> page,
+                                              const std::shared_ptr<const RigidPivots>& pivots) {
   page->filters = page_filter_columns(page->labels, page->payloads);
-  page->summary = SummaryColumns(page->charts);
+  page->summary = SummaryColumns(page->charts, pivots);
   return page;
 }
 
@@ -34,6 +37,10 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
                                    std::vector<SharedPayload> payloads) {
   payloads.resize(ids.size());
   ModelPages out;
+  out.pivots_ = RigidPivots::chosen_from(
+      charts.size(), [&](std::size_t i) { return std::span<const float>(charts[i].rigid); });
+  out.pivots_chosen_at_ = ids.size();
+  std::vector<std::shared_ptr<SnapshotPage>> pages;
   for (std::size_t begin = 0; begin < ids.size(); begin += kModelsPerPage) {
     const std::size_t end = std::min(ids.size(), begin + kModelsPerPage);
     auto page = std::make_shared<SnapshotPage>();
@@ -43,10 +50,22 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
       page->charts.push_back(std::move(charts[i]));
       page->payloads.push_back(std::move(payloads[i]));
     }
-    out.pages_.push_back(published(std::move(page)));
+    pages.push_back(std::move(page));
   }
+  // The columns of a page depend on it alone: built on every core (a load of a million models
+  // spent seconds here on one).
+  out.pages_.resize(pages.size());
+  parallel_for(pages.size(), 0,
+               [&](std::size_t p) { out.pages_[p] = published(std::move(pages[p]), out.pivots_); });
   out.restart();
   return out;
+}
+
+void ModelPages::choose_pivots() {
+  pivots_ = RigidPivots::chosen_from(
+      size(), [this](std::size_t i) { return std::span<const float>(charts(i).rigid); });
+  pivots_chosen_at_ = size();
+  for (auto& page : pages_) page = published(page_of(*page, 0, page->ids.size()), pivots_);
 }
 
 void ModelPages::restart() {
@@ -121,8 +140,9 @@ ModelPages ModelPages::with(const std::string& id, const std::string& label, Cha
     page->labels.push_back(label);
     page->charts.push_back(std::move(charts));
     page->payloads.push_back(std::move(payload));
-    out.pages_.push_back(published(std::move(page)));
+    out.pages_.push_back(published(std::move(page), nullptr));
     out.restart();
+    out.choose_pivots();
     return out;
   }
   const std::size_t p = page_for(id);
@@ -146,13 +166,16 @@ ModelPages ModelPages::with(const std::string& id, const std::string& label, Cha
   out.pages_.insert(out.pages_.end(), pages_.begin(), pages_.begin() + std::ptrdiff_t(p));
   if (page->ids.size() >= 2 * kModelsPerPage) {  // split, so that a page's copy stays small
     const std::size_t half = page->ids.size() / 2;
-    out.pages_.push_back(published(page_of(*page, 0, half)));
-    out.pages_.push_back(published(page_of(*page, half, page->ids.size())));
+    out.pages_.push_back(published(page_of(*page, 0, half), pivots_));
+    out.pages_.push_back(published(page_of(*page, half, page->ids.size()), pivots_));
   } else {
-    out.pages_.push_back(published(std::move(page)));
+    out.pages_.push_back(published(std::move(page), pivots_));
   }
   out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
   out.restart();
+  out.pivots_ = pivots_;
+  out.pivots_chosen_at_ = pivots_chosen_at_;
+  if (out.size() < kPivotsSettleAt && out.size() >= 2 * pivots_chosen_at_) out.choose_pivots();
   return out;
 }
 
@@ -172,10 +195,12 @@ ModelPages ModelPages::without(const std::string& id) const {
     page->labels.erase(where(page->labels));
     page->charts.erase(where(page->charts));
     page->payloads.erase(where(page->payloads));
-    out.pages_.push_back(published(std::move(page)));
+    out.pages_.push_back(published(std::move(page), pivots_));
   }
   out.pages_.insert(out.pages_.end(), pages_.begin() + std::ptrdiff_t(p + 1), pages_.end());
   out.restart();
+  out.pivots_ = pivots_;
+  out.pivots_chosen_at_ = pivots_chosen_at_;
   return out;
 }
 

@@ -20,6 +20,11 @@ namespace reebdex {
 
 // Models per page as a load cuts them; an insertion splits a page that reaches twice this.
 constexpr std::size_t kModelsPerPage = 256;
+// The summaries' rigid pivots (core/matching/rigid_pivots.h) are chosen by a load, from the whole
+// collection, and again by a write each time a collection under this size doubles (their columns
+// are then computed again for every model: a few milliseconds at this size); past it, they stay
+// until the next load.
+constexpr std::size_t kPivotsSettleAt = 4096;
 
 struct SnapshotPage {
   std::vector<std::string> ids, labels;
@@ -63,9 +68,13 @@ class ModelPages {
   // when id is above them all); pages_.size() when there are none.
   std::size_t page_for(const std::string& id) const;
   void restart();  // starts_ from pages_
+  // Pivots chosen again from the models as they are, every page published with them.
+  void choose_pivots();
 
   std::vector<std::shared_ptr<const SnapshotPage>> pages_;  // none empty
   std::vector<std::size_t> starts_;                         // pages_.size() + 1 entries
+  std::shared_ptr<const RigidPivots> pivots_;               // of every page's summary
+  std::size_t pivots_chosen_at_ = 0;                        // the model count they were chosen from
 };
 
 }  // namespace reebdex

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/base/parallel_for.h"
+
 namespace reebdex {
 
 ChartSetPages::ChartSetPages(std::span<const ChartSet> all)
@@ -23,9 +25,16 @@ const ChartSet& ChartSetPages::operator[](std::size_t position) const {
 
 SummarisedChartSets::SummarisedChartSets(std::vector<ChartSet> sets, std::size_t page_size)
     : sets_(std::move(sets)), page_size_(std::max<std::size_t>(page_size, 1)) {
-  for (std::size_t start = 0; start < sets_.size(); start += page_size_)
-    summaries_.emplace_back(std::span<const ChartSet>(sets_).subspan(
-        start, std::min(page_size_, sets_.size() - start)));
+  const auto pivots = RigidPivots::chosen_from(
+      sets_.size(), [this](std::size_t i) { return std::span<const float>(sets_[i].rigid); });
+  const std::size_t pages = (sets_.size() + page_size_ - 1) / page_size_;
+  summaries_.resize(pages);
+  parallel_for(pages, 0, [&](std::size_t p) {
+    const std::size_t start = p * page_size_;
+    summaries_[p] = SummaryColumns(
+        std::span<const ChartSet>(sets_).subspan(start, std::min(page_size_, sets_.size() - start)),
+        pivots);
+  });
 }
 
 ChartSetPages SummarisedChartSets::pages() const {

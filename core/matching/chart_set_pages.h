@@ -39,7 +39,7 @@ class ChartSetPages {
 
 // Chart sets with their summaries, cut in pages as a snapshot cuts them: for rankings repeated
 // over one collection outside the daemon (benchmarks, tests), which would otherwise summarise it
-// at every query.
+// at every query. The pivots are chosen from all of them, as a snapshot's load chooses them.
 class SummarisedChartSets {
  public:
   explicit SummarisedChartSets(std::vector<ChartSet> sets, std::size_t page_size = 256);

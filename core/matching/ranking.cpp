@@ -123,7 +123,22 @@ std::vector<SummaryRun> summary_runs(const ChartSetPages& models) {
 // The first stage: log of a lower bound of every model's distance, from the summaries alone.
 std::vector<float> first_stage(const ChartSet& query, const ChartSetPages& models,
                                const ModelDistanceOptions& options, int workers) {
+  // One query a set of pivots (the pages of a snapshot share one, but for those published
+  // before it was chosen).
   const SummaryQuery summary = summary_query(query, options);
+  std::vector<SummaryQuery> by_pivots = {summary};
+  for (std::size_t p = 0; p < models.page_count(); ++p) {
+    const SummaryColumns* columns = models.page(p).summary;
+    const RigidPivots* pivots = columns ? columns->pivots() : nullptr;
+    if (pivots && std::none_of(by_pivots.begin(), by_pivots.end(),
+                               [&](const SummaryQuery& q) { return q.pivots == pivots; }))
+      by_pivots.push_back(with_pivots(summary, query, pivots));
+  }
+  const auto query_for = [&](const SummaryColumns& columns) -> const SummaryQuery& {
+    for (const SummaryQuery& q : by_pivots)
+      if (q.pivots == columns.pivots()) return q;
+    return summary;
+  };
   const std::vector<SummaryRun> runs = summary_runs(models);
   std::vector<float> out(models.size());
   in_parallel(runs.size(), workers, [&](std::size_t begin, std::size_t end) {
@@ -133,7 +148,7 @@ std::vector<float> first_stage(const ChartSet& query, const ChartSetPages& model
       const std::span<float> bounds(out.data() + models.page_start(run.page) + run.offset,
                                     run.size);
       if (page.summary) {
-        summary_log_bounds(summary, *page.summary, bounds);
+        summary_log_bounds(query_for(*page.summary), *page.summary, bounds);
       } else {
         summary_log_bounds(summary, SummaryColumns(page.sets.subspan(run.offset, run.size)),
                            bounds);

@@ -105,6 +105,24 @@ SummaryQuery summary_query(const ChartSet& query, const ModelDistanceOptions& op
   return q;
 }
 
+SummaryQuery with_pivots(SummaryQuery q, const ChartSet& query, const RigidPivots* pivots) {
+  q.pivots = pivots;
+  q.pivot_count = 0;
+  if (pivots && q.rigid == Term::bounded && pivots->distances(query.rigid, q.pivot_distances))
+    q.pivot_count = pivots->size();
+  return q;
+}
+
+namespace {
+
+float pivot_bound(float query, float model) {
+  // Both distances are float sums of 486 terms (relative error under 1e-5), the model's also a
+  // half float's rounding.
+  return std::abs(query - model) - summary_error(model) - 1e-4f * (query + model);
+}
+
+}  // namespace
+
 void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& columns,
                               std::span<float> out) {
   using namespace summary_column;
@@ -142,10 +160,12 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
             sum += apart(q.rigid_parts[kCylinderParts * a + t], rigid + kCylinderParts * b + t);
           pair[a][b] = sum;
         }
-      const float best =
+      float best =
           std::min({pair[0][0] + pair[1][1] + pair[2][2], pair[0][0] + pair[1][2] + pair[2][1],
                     pair[0][1] + pair[1][0] + pair[2][2], pair[0][1] + pair[1][2] + pair[2][0],
                     pair[0][2] + pair[1][0] + pair[2][1], pair[0][2] + pair[1][1] + pair[2][0]});
+      for (int p = 0; p < q.pivot_count; ++p)
+        best = std::max(best, pivot_bound(q.pivot_distances[p], columns.pivot_value(row, p)));
       const float r = best * (1 - 1e-4f) - 2e-5f;
       nothing |= std::isnan(at(rigid)) || !(r > kTiny);
       log_bound += q.rigid_weight * std::log(std::max(r, kTiny));

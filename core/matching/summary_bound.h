@@ -6,7 +6,8 @@
 // each term (in logarithms, so that the geometric mean becomes a weighted sum):
 // - the spectral term is exact over the first kSummaryEigenvalues eigenvalues;
 // - the rigid term takes, for each pairing of cylinders, the difference of the maps' part sums
-//   (|sum a - sum b| <= sum |a - b| over each part);
+//   (|sum a - sum b| <= sum |a - b| over each part), or the largest difference of the query's and
+//   the model's distances to a pivot (the triangle inequality), whichever is more;
 // - the charts: every query chart pays at least the least of its unmatched cost and a pair with
 //   the nearest mean of the model's group (a chart distance is at least the difference of the
 //   means, the pair's area weight at least the group's smallest), and the model's surplus charts
@@ -34,6 +35,10 @@ struct SummaryQuery {
   bool spectral_l1 = false;
   float log_spectrum[kSummaryEigenvalues] = {};
   float rigid_parts[kSummaryRigidParts] = {};
+  // The pivots whose columns a page's summary has, and the query's rigid distance to each.
+  const RigidPivots* pivots = nullptr;
+  int pivot_count = 0;
+  float pivot_distances[kSummaryPivots] = {};
 
   struct Chart {
     float mean, area, unmatched, margin;
@@ -49,6 +54,8 @@ struct SummaryQuery {
 };
 
 SummaryQuery summary_query(const ChartSet& query, const ModelDistanceOptions& options);
+// The same query for pages whose summaries have the pivot columns of `pivots` (null: none).
+SummaryQuery with_pivots(SummaryQuery q, const ChartSet& query, const RigidPivots* pivots);
 
 // log of a lower bound of each model's distance, columns.size() of them: Highway's vectors on the
 // machine's widest target (summary_bound_kernel.cpp).

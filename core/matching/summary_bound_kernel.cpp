@@ -106,7 +106,16 @@ V rigid_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::si
               hn::Min(sum3(pair[0][1], pair[1][0], pair[2][2]),
                       sum3(pair[0][1], pair[1][2], pair[2][0]))),
       hn::Min(sum3(pair[0][2], pair[1][0], pair[2][1]), sum3(pair[0][2], pair[1][1], pair[2][0])));
-  return hn::Sub(hn::Mul(best, hn::Set(d, 1 - 1e-4f)), hn::Set(d, 2e-5f));
+  // The pivots: the triangle inequality (pivot_bound of summary_bound.cpp).
+  V by_pivots = best;
+  for (int p = 0; p < q.pivot_count; ++p) {
+    const V query = hn::Set(d, q.pivot_distances[p]);
+    const V model = hn::PromoteTo(d, hn::LoadU(D16(), reinterpret_cast<const hwy::float16_t*>(
+                                                          columns.pivot_lanes(block, p) + lane)));
+    const V slack = hn::MulAdd(hn::Add(query, model), hn::Set(d, 1e-4f), error_of(d, model));
+    by_pivots = hn::Max(by_pivots, hn::Sub(hn::Abs(hn::Sub(query, model)), slack));
+  }
+  return hn::Sub(hn::Mul(by_pivots, hn::Set(d, 1 - 1e-4f)), hn::Set(d, 2e-5f));
 }
 
 V charts_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::size_t block,

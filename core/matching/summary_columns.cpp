@@ -22,10 +22,24 @@ float summary_clamp(float value) {
   return std::clamp(value, -kSummaryFar, kSummaryFar);
 }
 
-float SummaryColumns::value(std::size_t row, int c) const {
+namespace {
+
+float from_half(std::uint16_t bits) {
   Imath::half h;
-  h.setBits(lanes(row / kSummaryLanes, c)[row % kSummaryLanes]);
+  h.setBits(bits);
   return float(h);
+}
+
+}  // namespace
+
+float SummaryColumns::value(std::size_t row, int c) const {
+  return from_half(lanes(row / kSummaryLanes, c)[row % kSummaryLanes]);
+}
+
+float SummaryColumns::pivot_value(std::size_t row, int p) const {
+  return pivot_values_.empty()
+             ? 0
+             : from_half(pivot_lanes(row / kSummaryLanes, p)[row % kSummaryLanes]);
 }
 
 void SummaryColumns::store(std::size_t row, int c, float value) {
@@ -60,7 +74,11 @@ bool panorama_part_sums(std::span<const float> descriptor, float (&parts)[kSumma
   return true;
 }
 
-SummaryColumns::SummaryColumns(std::span<const ChartSet> sets) : size_(sets.size()) {
+SummaryColumns::SummaryColumns(std::span<const ChartSet> sets,
+                               std::shared_ptr<const RigidPivots> pivots)
+    : size_(sets.size()), pivots_(std::move(pivots)) {
+  if (pivots_ && pivots_->size() == 0) pivots_ = nullptr;
+  if (pivots_) pivot_values_.assign(blocks() * kSummaryPivots * kSummaryLanes, 0);
   values_.assign(blocks() * summary_column::count * kSummaryLanes, 0);
   // Rows past size() keep zeros: they are computed with the rest of a vector, never ranked.
   for (std::size_t row = 0; row < sets.size(); ++row) add(row, sets[row]);
@@ -78,6 +96,11 @@ void SummaryColumns::add(std::size_t row, const ChartSet& set) {
   const bool views = panorama_part_sums(set.rigid, parts);
   for (int p = 0; p < kSummaryRigidParts; ++p)
     store(row, rigid + p, views ? parts[p] : std::numeric_limits<float>::quiet_NaN());
+  float to_pivots[kSummaryPivots] = {};
+  if (pivots_ && pivots_->distances(set.rigid, to_pivots))
+    for (int p = 0; p < pivots_->size(); ++p)
+      pivot_values_[((row / kSummaryLanes) * kSummaryPivots + std::size_t(p)) * kSummaryLanes +
+                    row % kSummaryLanes] = Imath::half(summary_clamp(to_pivots[p])).bits();
 
   const std::span<const ChartDescriptor> groups[2] = {set.annuli, set.disks};
   std::vector<std::pair<float, float>> charts;  // (area, mean), largest first

@@ -10,15 +10,18 @@
 // What a model's summary keeps: the logarithms of its first eigenvalues, sums of its panoramic
 // views over three parts of each map's coefficients, and for each chart group (annuli, disks) the
 // mean samples and areas of its largest charts, the range of the others', and its chart count. From
-// these SummaryBound (summary_bound.h) computes a lower bound of every default distance.
+// these, and its rigid distances to a few pivot models of the collection (rigid_pivots.h),
+// SummaryBound (summary_bound.h) computes a lower bound of every default distance.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "core/matching/chart_set.h"
+#include "core/matching/rigid_pivots.h"
 
 namespace reebdex {
 
@@ -52,7 +55,8 @@ constexpr int chart_group(int g) {
 constexpr int count = charts + 2 * kGroupColumns;
 }  // namespace summary_column
 
-// The summary keeps half floats (IEEE binary16: 130 bytes a model, not 260: the first stage reads
+// The summary keeps half floats (IEEE binary16: 166 bytes a model, not 332, and 64 for the pivot
+// distances; the first stage reads
 // every model's summary for every query, and memory's bandwidth is what it waits on). A stored
 // value is within summary_error of the value it rounds; the bound widens every difference by it.
 // Values are first clamped to +-kSummaryFar (the query's too: clamping both never lengthens a
@@ -80,7 +84,9 @@ bool panorama_part_sums(std::span<const float> descriptor, float (&parts)[kSumma
 class SummaryColumns {
  public:
   SummaryColumns() = default;
-  explicit SummaryColumns(std::span<const ChartSet> sets);
+  // Without pivots (null, or none chosen) the pivot columns are 0 and bound nothing.
+  explicit SummaryColumns(std::span<const ChartSet> sets,
+                          std::shared_ptr<const RigidPivots> pivots = nullptr);
 
   std::size_t size() const { return size_; }
   std::size_t blocks() const { return (size_ + kSummaryLanes - 1) / kSummaryLanes; }
@@ -91,13 +97,24 @@ class SummaryColumns {
   }
   // The stored value, as a float.
   float value(std::size_t row, int c) const;
+  // The rigid distances to the pivots (rigid_pivots.h), kept apart in blocks of their own, so
+  // that a ranking without the rigid term does not read them: pivot p of block b, as lanes().
+  // 0 past the pivots there are and for a model without views.
+  const std::uint16_t* pivot_lanes(std::size_t b, int p) const {
+    return pivot_values_.data() + (b * kSummaryPivots + std::size_t(p)) * kSummaryLanes;
+  }
+  float pivot_value(std::size_t row, int p) const;
+  // The pivots of the pivot columns; null without.
+  const RigidPivots* pivots() const { return pivots_.get(); }
 
  private:
   void store(std::size_t row, int c, float value);
   void add(std::size_t row, const ChartSet& set);
 
   std::size_t size_ = 0;
-  std::vector<std::uint16_t> values_;  // blocks() blocks of summary_column::count columns
+  std::shared_ptr<const RigidPivots> pivots_;
+  std::vector<std::uint16_t> values_;        // blocks() blocks of summary_column::count columns
+  std::vector<std::uint16_t> pivot_values_;  // blocks() blocks of kSummaryPivots; empty without
 };
 
 }  // namespace reebdex

@@ -2,12 +2,14 @@
 // random sequence of inserts, replacements and deletes keeps ids in order with their labels and
 // charts, splits pages before they reach twice their size, drops emptied pages, and shares
 // every page but the one changed, which is what makes a write's cost independent of the
-// collection's size.
+// collection's size. Every page's summary has the same rigid pivots, chosen by a load and again
+// by writes while a small collection doubles.
 #include <gtest/gtest.h>
 
 #include <map>
 #include <random>
 
+#include "core/signatures/panoramic_views.h"
 #include "storage/model_pages.h"
 #include "support/tagged_chart_set.h"
 
@@ -92,6 +94,50 @@ TEST(ModelPages, APageSplitsBeforeTwiceItsSizeAndAnEmptiedPageGoes) {
   EXPECT_EQ(pages.chart_sets().size(), 0u);
   pages = pages.with("again", "", tagged(1));
   EXPECT_EQ(pages.position_of("again"), 0u);
+}
+
+// A set tagged `tag` with views of their real size, every coefficient `tag` (distinct tags,
+// distinct views).
+ChartSet with_views(int tag) {
+  ChartSet s = tagged(tag);
+  s.rigid.assign(panorama_size(), float(tag));
+  return s;
+}
+
+// The pivots of the pages' summaries, checked to be one set for every page.
+const RigidPivots* shared_pivots(const ModelPages& pages) {
+  const RigidPivots* pivots = pages.pages().front()->summary.pivots();
+  for (const auto& page : pages.pages()) EXPECT_EQ(page->summary.pivots(), pivots);
+  return pivots;
+}
+
+TEST(ModelPages, PivotsAreChosenByALoadAndByWritesWhileTheCollectionIsSmall) {
+  std::vector<std::string> ids, labels;
+  std::vector<ChartSet> charts;
+  for (int i = 0; i < 1000; ++i) {
+    ids.push_back("m" + std::to_string(10000 + i));
+    labels.push_back("");
+    charts.push_back(with_views(i % 40));
+  }
+  const ModelPages loaded = ModelPages::from_sorted(ids, labels, charts);
+  const RigidPivots* chosen = shared_pivots(loaded);
+  ASSERT_NE(chosen, nullptr);
+  EXPECT_EQ(chosen->size(), kSummaryPivots);  // 40 distinct views
+  // A write that does not double the collection keeps them.
+  EXPECT_EQ(shared_pivots(loaded.with("m0", "", with_views(3))), chosen);
+  EXPECT_EQ(shared_pivots(loaded.without("m10000")), chosen);
+
+  // From empty, written one at a time: chosen at 1, 2, 4, ... models, so that a collection
+  // filled by writes gets pivots from more than its first model.
+  ModelPages grown;
+  int chosen_again = 0;
+  for (int i = 0; i < 300; ++i) {
+    const ModelPages before = grown;  // keeps its pivots alive: a new choice has a new address
+    grown = before.with("g" + std::to_string(1000 + i), "", with_views(i));
+    chosen_again += i == 0 || shared_pivots(grown) != shared_pivots(before);
+  }
+  EXPECT_EQ(chosen_again, 9) << "chosen at 1, 2, 4, ..., 256 models";
+  EXPECT_EQ(shared_pivots(grown)->size(), kSummaryPivots);
 }
 
 }  // namespace

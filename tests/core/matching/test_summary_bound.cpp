@@ -19,12 +19,18 @@ namespace {
 
 constexpr float kMinusInfinity = -std::numeric_limits<float>::infinity();
 
-// Both kernels' bounds of every model of `models` against `query`.
-std::pair<std::vector<float>, std::vector<float>> bounds(const ChartSet& query,
-                                                         const std::vector<ChartSet>& models,
-                                                         const ModelDistanceOptions& options) {
-  const SummaryColumns columns(models);
-  const SummaryQuery q = summary_query(query, options);
+// Pivots chosen from `models` as a snapshot's load chooses them.
+std::shared_ptr<const RigidPivots> pivots_of(const std::vector<ChartSet>& models) {
+  return RigidPivots::chosen_from(
+      models.size(), [&](std::size_t i) { return std::span<const float>(models[i].rigid); });
+}
+
+// Both kernels' bounds of every model of `models` against `query`, with pivots or without.
+std::pair<std::vector<float>, std::vector<float>> bounds(
+    const ChartSet& query, const std::vector<ChartSet>& models, const ModelDistanceOptions& options,
+    std::shared_ptr<const RigidPivots> pivots = nullptr) {
+  const SummaryColumns columns(models, pivots);
+  const SummaryQuery q = with_pivots(summary_query(query, options), query, pivots.get());
   std::vector<float> simd(models.size()), plain(models.size());
   summary_log_bounds(q, columns, simd);
   summary_log_bounds_plain(q, columns, plain);
@@ -33,8 +39,9 @@ std::pair<std::vector<float>, std::vector<float>> bounds(const ChartSet& query,
 
 // Checks the bounds of `query` against every model under `options`; counts those that bound.
 int check_bounds(const ChartSet& query, const std::vector<ChartSet>& models,
-                 const ModelDistanceOptions& options) {
-  const auto [simd, plain] = bounds(query, models, options);
+                 const ModelDistanceOptions& options,
+                 std::shared_ptr<const RigidPivots> pivots = nullptr) {
+  const auto [simd, plain] = bounds(query, models, options, pivots);
   ModelMatcher matcher(options);
   int finite = 0;
   for (std::size_t m = 0; m < models.size(); ++m) {
@@ -59,13 +66,17 @@ int check_bounds(const ChartSet& query, const std::vector<ChartSet>& models,
 
 TEST(SummaryBound, NeverAboveTheDistanceOnRandomSetsUnderAnyOption) {
   const auto [linear_sets, log_sets] = random_sets_in_both_scales(60);
+  // Pivots chosen from the linear sets serve the log ones too: the triangle inequality holds
+  // for any pivot.
+  const auto pivots = pivots_of(linear_sets);
   int finite = 0;
   for (const ModelDistanceOptions& options : every_shaping_option())
     for (SpectralForm form : {SpectralForm::log_l2, SpectralForm::log_l1, SpectralForm::weyl_l2}) {
       ModelDistanceOptions o = options;
       o.spectral_form = form;
       const auto& sets = sample_scale(o.metric) == SampleScale::log ? log_sets : linear_sets;
-      for (std::size_t q = 0; q < sets.size(); q += 5) finite += check_bounds(sets[q], sets, o);
+      for (std::size_t q = 0; q < sets.size(); q += 5)
+        finite += check_bounds(sets[q], sets, o, q % 10 == 0 ? pivots : nullptr);
     }
   EXPECT_GT(finite, 10000) << "a bound of -infinity everywhere would exclude nothing";
 }
@@ -83,7 +94,8 @@ TEST(SummaryBound, NeverAboveTheDistanceOnRealShapes) {
       o.rigid_weight = rigid_weight;
       for (const ChartSet& query : real) {
         finite += std::size_t(check_bounds(query, models, o));
-        checked += models.size();
+        finite += std::size_t(check_bounds(query, models, o, pivots_of(models)));
+        checked += 2 * models.size();
       }
     }
   // Real shapes are far apart in some term: nearly every model gets a finite bound.
@@ -103,7 +115,8 @@ TEST(SummaryBound, EveryTargetGivesThePlainBound) {
     SCOPED_TRACE(hwy::TargetName(target));
     for (ModelDistanceOptions o : every_shaping_option()) {
       if (o.metric != ChartMetric::signature_log_l1) continue;
-      for (std::size_t q = 0; q < log_sets.size(); q += 6) check_bounds(log_sets[q], log_sets, o);
+      for (std::size_t q = 0; q < log_sets.size(); q += 6)
+        check_bounds(log_sets[q], log_sets, o, pivots_of(log_sets));
     }
   }
   hwy::SetSupportedTargetsForTest(0);
@@ -283,7 +296,13 @@ TEST(PrunedRanking, MixedPagesMasksAndOddModelsGiveTheExhaustiveAnswer) {
     if (!models[i].log_spectrum.empty()) models[i].log_spectrum[0] += 1e5f;
   models[32].disks.clear(), models[32].annuli.clear(), models[32].minimum_disks = 0;
   const std::span<const ChartSet> all(models);
-  const SummaryColumns first(all.subspan(0, 25)), last(all.subspan(60));
+  // The two summarised pages with pivots of their own (a snapshot's pages published before and
+  // after its pivots were chosen again): each page is bounded with its own.
+  const std::vector<ChartSet> tail(models.begin() + 60, models.end());
+  const SummaryColumns first(all.subspan(0, 25), pivots_of(models)),
+      last(all.subspan(60), pivots_of(tail));
+  ASSERT_NE(first.pivots(), nullptr);
+  ASSERT_NE(last.pivots(), nullptr);
   const ChartSetPages pages(std::vector<ChartSetPage>{{all.subspan(0, 25), &first},
                                                       {all.subspan(25, 0), nullptr},
                                                       {all.subspan(25, 35), nullptr},

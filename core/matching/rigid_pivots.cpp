@@ -1,0 +1,60 @@
+#include "core/matching/rigid_pivots.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/signatures/panoramic_views.h"
+
+namespace reebdex {
+
+std::shared_ptr<const RigidPivots> RigidPivots::chosen_from(std::size_t count,
+                                                            const ViewsAt& views) {
+  std::vector<std::span<const float>> sample;
+  const std::size_t step = std::max<std::size_t>(1, count / kPivotSample);
+  for (std::size_t i = 0; i < count && sample.size() < kPivotSample; i += step)
+    if (std::span<const float> v = views(i); v.size() == panorama_size()) sample.push_back(v);
+  std::vector<std::vector<float>> chosen;
+  if (sample.empty()) return std::make_shared<const RigidPivots>(std::move(chosen));
+  // nearest[i]: the distance of sample i to the nearest pivot chosen; to the sample's first
+  // before any is, which only picks the first pivot (the sample's first is no pivot until it is
+  // the farthest from those chosen).
+  std::vector<double> nearest(sample.size());
+  for (std::size_t i = 0; i < sample.size(); ++i)
+    nearest[i] = panoramic_distance(sample[i], sample[0]);
+  while (chosen.size() < std::size_t(kSummaryPivots)) {
+    const std::size_t far =
+        std::size_t(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    if (!(nearest[far] > 0) && !chosen.empty()) break;  // every sampled view is one chosen
+    chosen.emplace_back(sample[far].begin(), sample[far].end());
+    const bool first = chosen.size() == 1;
+    for (std::size_t i = 0; i < sample.size(); ++i) {
+      const double d = panoramic_distance(sample[i], chosen.back());
+      nearest[i] = first ? d : std::min(nearest[i], d);
+    }
+  }
+  return std::make_shared<const RigidPivots>(chosen);
+}
+
+RigidPivots::RigidPivots(const std::vector<std::vector<float>>& views) : count_(int(views.size())) {
+  for (const std::vector<float>& v : views) views_.insert(views_.end(), v.begin(), v.end());
+}
+
+bool RigidPivots::distances(std::span<const float> views, float (&out)[kSummaryPivots]) const {
+  if (views.size() != panorama_size()) return false;
+  float cylinders[9 * kSummaryPivots];
+  pivot_cylinder_distances(views.data(), views_.data(), std::size_t(count_), views.size() / 3,
+                           cylinders);
+  // The best of the six pairings of cylinders, as panoramic_distance takes it.
+  static constexpr int kPairings[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                          {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int p = 0; p < count_; ++p) {
+    const float* c = cylinders + 9 * p;
+    float best = std::numeric_limits<float>::infinity();
+    for (const auto& pairing : kPairings)
+      best = std::min(best, c[pairing[0]] + c[3 + pairing[1]] + c[6 + pairing[2]]);
+    out[p] = best;
+  }
+  return true;
+}
+
+}  // namespace reebdex

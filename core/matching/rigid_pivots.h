@@ -1,0 +1,54 @@
+// A few models of a collection whose rigid distance to every model the summary keeps
+// (summary_columns.h), so that ranking's first stage bounds the rigid term by the triangle
+// inequality: |d(q, p) - d(m, p)| <= d(q, m) for any pivot p. The rigid distance is a metric of
+// the views up to the pairing of cylinders: L1 is one, and the six pairings are a group that acts
+// on both sides alike (docs/matching.md, Ranking).
+//
+// The part sums of the views bound the term poorly (a map's coefficients sum to 1, so their part
+// sums differ little): on a collection ranked mostly by the rigid term they let most models
+// through. A pivot near a model's class tells its rigid distance to within the query's distance
+// to that pivot.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace reebdex {
+
+// Pivots a summary keeps (its columns: one a pivot).
+constexpr int kSummaryPivots = 32;
+// Models sampled, evenly by position, to choose the pivots from.
+constexpr std::size_t kPivotSample = 1024;
+
+class RigidPivots {
+ public:
+  // The views of position i of `count` models (empty: none). The pivots are chosen farthest
+  // first among an even sample of those whose views are of panorama_size(): the first is the
+  // sampled model farthest from the sample's first, each next the one farthest from those chosen.
+  // Fewer when the sample has fewer distinct views; none when it has none.
+  using ViewsAt = std::function<std::span<const float>(std::size_t)>;
+  static std::shared_ptr<const RigidPivots> chosen_from(std::size_t count, const ViewsAt& views);
+  // Pivots given as they are, each of panorama_size().
+  explicit RigidPivots(const std::vector<std::vector<float>>& views);
+
+  int size() const { return count_; }
+  // The rigid distance of `views` to each pivot, as floats, into out[0, size()); false (nothing
+  // written) for views that are not of panorama_size(). Within 1e-5 of panoramic_distance's
+  // (the sums run in another order).
+  bool distances(std::span<const float> views, float (&out)[kSummaryPivots]) const;
+
+ private:
+  int count_ = 0;
+  std::vector<float> views_;  // the pivots' views one after the other
+};
+
+// out[9 p + 3 a + b]: the L1 distance of cylinder a of `views` to cylinder b of pivot p, for
+// `count` pivots whose views follow each other in `pivots`, each cylinder `block` floats
+// (rigid_pivots_kernel.cpp: Highway, on the machine's widest target).
+void pivot_cylinder_distances(const float* views, const float* pivots, std::size_t count,
+                              std::size_t block, float* out);
+
+}  // namespace reebdex

@@ -1,0 +1,137 @@
+// The summary's rigid pivots (core/matching/rigid_pivots.h): chosen farthest first among distinct
+// views, none without views; through them the first stage bounds the rigid term by the triangle
+// inequality, exactly enough that, on a collection of a few views copied many times (as the
+// benchmarks' fills are), ranking by the views lets only the nearest copies past the summary.
+#include <gtest/gtest.h>
+#include <hwy/targets.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "core/matching/chart_set_pages.h"
+#include "core/matching/ranking.h"
+#include "core/matching/rigid_distance.h"
+#include "core/matching/summary_bound.h"
+#include "core/signatures/panoramic_views.h"
+#include "support/ranking_fixtures.h"
+
+namespace reebdex {
+namespace {
+
+std::shared_ptr<const RigidPivots> pivots_of(const std::vector<ChartSet>& models) {
+  return RigidPivots::chosen_from(
+      models.size(), [&](std::size_t i) { return std::span<const float>(models[i].rigid); });
+}
+
+// `distinct` random sets, each copied `copies` times in turn (copy i is set i % distinct).
+std::vector<ChartSet> copies_of_random_sets(int distinct, int copies) {
+  std::mt19937 rng(7);
+  std::vector<ChartSet> sets;
+  for (int i = 0; i < distinct; ++i) sets.push_back(random_set(rng, true));
+  std::vector<ChartSet> out;
+  for (int c = 0; c < copies; ++c) out.insert(out.end(), sets.begin(), sets.end());
+  return out;
+}
+
+TEST(RigidPivots, DistinctViewsFarthestFirstNoneWithoutViews) {
+  const std::vector<ChartSet> five = copies_of_random_sets(5, 40);
+  const auto pivots = pivots_of(five);
+  // Five distinct views among 200: five pivots, one of each (their distances to each other > 0).
+  ASSERT_EQ(pivots->size(), 5);
+  std::set<int> which;
+  float d[kSummaryPivots];
+  for (int m = 0; m < 5; ++m) {
+    ASSERT_TRUE(pivots->distances(five[std::size_t(m)].rigid, d));
+    for (int p = 0; p < 5; ++p)
+      if (d[p] == 0) which.insert(m);
+  }
+  EXPECT_EQ(which.size(), 5u) << "a view was chosen twice or not at all";
+  // Many distinct views: as many pivots as the summary keeps.
+  EXPECT_EQ(pivots_of(copies_of_random_sets(100, 1))->size(), kSummaryPivots);
+  // All views alike: one pivot. No views: none.
+  EXPECT_EQ(pivots_of(copies_of_random_sets(1, 30))->size(), 1);
+  std::vector<ChartSet> none = copies_of_random_sets(3, 3);
+  for (ChartSet& s : none) s.rigid.clear();
+  EXPECT_EQ(pivots_of(none)->size(), 0);
+  EXPECT_FALSE(pivots->distances(std::vector<float>(7, 0.5f), d)) << "views of another size";
+}
+
+// Every Highway target the build has and the machine runs gives panoramic_distance to within
+// 1e-5 (the sums run in another order), the best of the six pairings included.
+TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
+  const std::vector<ChartSet> sets = copies_of_random_sets(40, 1);
+  std::vector<std::vector<float>> chosen;
+  for (int p = 0; p < kSummaryPivots; ++p) chosen.push_back(sets[std::size_t(p)].rigid);
+  const RigidPivots pivots(chosen);
+  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  for (int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    SCOPED_TRACE(hwy::TargetName(target));
+    for (const ChartSet& s : sets) {
+      float d[kSummaryPivots];
+      ASSERT_TRUE(pivots.distances(s.rigid, d));
+      for (int p = 0; p < kSummaryPivots; ++p) {
+        const double exact = panoramic_distance(s.rigid, chosen[std::size_t(p)]);
+        EXPECT_NEAR(d[p], exact, 1e-5 * exact + 1e-7);
+      }
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GE(targets.size(), 2u) << "only one target: the others are not compared";
+}
+
+TEST(RigidPivots, AModelThatIsAPivotIsBoundedWithinATenthOfAPercent) {
+  const std::vector<ChartSet> models = copies_of_random_sets(12, 20);
+  const auto pivots = pivots_of(models);
+  ASSERT_EQ(pivots->size(), 12);
+  const SummaryColumns with(models, pivots), without(models);
+  std::mt19937 rng(3);
+  const ChartSet query = random_set(rng, true);
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rigid;
+  const SummaryQuery q = with_pivots(summary_query(query, o), query, pivots.get());
+  ASSERT_EQ(q.pivot_count, 12);
+  std::vector<float> tight(models.size()), loose(models.size());
+  summary_log_bounds(q, with, tight);
+  summary_log_bounds(summary_query(query, o), without, loose);
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    const double exact = rigid_distance(query.rigid, models[m].rigid);
+    EXPECT_LE(std::exp(double(tight[m])), exact) << "model " << m;
+    EXPECT_GE(std::exp(double(tight[m])), exact * 0.999) << "model " << m;
+    EXPECT_GE(tight[m], loose[m]) << "the pivots loosened the bound of model " << m;
+  }
+}
+
+TEST(RigidPivots, CopiedViewsLetOnlyTheNearestCopiesPastTheSummary) {
+  const std::vector<ChartSet> models = copies_of_random_sets(20, 500);  // 10,000
+  std::mt19937 rng(5);
+  const ChartSet query = random_set(rng, true);
+  // The same pages without pivots: the part sums of random views differ little.
+  const std::span<const ChartSet> all(models);
+  std::vector<SummaryColumns> plain;
+  for (std::size_t at = 0; at < models.size(); at += 256)
+    plain.emplace_back(all.subspan(at, std::min<std::size_t>(256, models.size() - at)));
+  std::vector<ChartSetPage> plain_pages;
+  for (std::size_t p = 0; p < plain.size(); ++p)
+    plain_pages.push_back({all.subspan(256 * p, plain[p].size()), &plain[p]});
+  const SummarisedChartSets fill(models);
+  for (RankingMethod method : {RankingMethod::rigid, RankingMethod::fused}) {
+    ModelDistanceOptions o;
+    o.method = method;
+    o.rigid_weight = 1;  // fused: the views alone, through the fusion's weights
+    RankingWork work, unpivoted;
+    const auto pruned = rank_models(query, fill.pages(), 10, o, 2, &work);
+    rank_models(query, ChartSetPages(plain_pages), 10, o, 2, &unpivoted);
+    const auto exhaustive = rank_models_exhaustive(query, models, 10, o, 2);
+    ASSERT_EQ(pruned.size(), exhaustive.size());
+    for (std::size_t r = 0; r < pruned.size(); ++r) EXPECT_EQ(pruned[r].index, exhaustive[r].index);
+    // Only the first batch of the second stage (1,024 a thread, taken before there is a k-th
+    // best to exclude by) passes the summary; without pivots nearly every model does.
+    EXPECT_LE(work.past_summary, 2048u) << "method " << int(method);
+    EXPECT_GT(unpivoted.past_summary, 5000u) << "method " << int(method);
+  }
+}
+
+}  // namespace
+}  // namespace reebdex
