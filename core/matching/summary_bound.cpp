@@ -110,6 +110,10 @@ SummaryQuery with_pivots(SummaryQuery q, const ChartSet& query, const RigidPivot
   q.pivot_count = 0;
   if (pivots && q.rigid == Term::bounded && pivots->distances(query.rigid, q.pivot_distances))
     q.pivot_count = pivots->size();
+  // Clamped as the models' stored distances are: unclamped, a query past kSummaryFar from a pivot
+  // would bound every model also past it by the query's excess over kSummaryFar.
+  for (int p = 0; p < q.pivot_count; ++p)
+    q.pivot_distances[p] = summary_clamp(q.pivot_distances[p]);
   return q;
 }
 

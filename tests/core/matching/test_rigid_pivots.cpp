@@ -133,5 +133,48 @@ TEST(RigidPivots, CopiedViewsLetOnlyTheNearestCopiesPastTheSummary) {
   }
 }
 
+// Views far from every pivot (coefficients of 400: a rigid distance past kSummaryFar, which the
+// stored distances are clamped to): the query's distances are clamped alike, or their difference
+// to the stored ones bounds a model as far as the query is from the pivots, not from the model.
+TEST(RigidPivots, ViewsFartherFromThePivotsThanTheSummaryKeepsAreStillBoundedBelow) {
+  std::vector<ChartSet> models = copies_of_random_sets(20, 50);  // 1,000
+  const auto pivots = pivots_of(models);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> small(0, 0.01f);
+  ChartSet far = models[0];
+  for (float& v : far.rigid) v += 400;
+  ChartSet query = far;
+  for (float& v : query.rigid) v += small(rng);
+  models.push_back(far);
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rigid;
+  const SummaryColumns columns(std::span<const ChartSet>(models).last(1), pivots);
+  const SummaryQuery q = with_pivots(summary_query(query, o), query, pivots.get());
+  ASSERT_GT(q.pivot_count, 0);
+  float bound[1];
+  summary_log_bounds(q, columns, bound);
+  const double exact = rigid_distance(query.rigid, far.rigid);
+  ASSERT_GT(rigid_distance(query.rigid, models[1].rigid), double(kSummaryFar));
+  EXPECT_LE(std::exp(double(bound[0])), exact);
+  // So the ranking finds it among more copies farther from the query than the first stage's
+  // first batch takes (2,048 on 2 threads), all bounded alike by the pivots, as the exhaustive
+  // ranking does.
+  std::uniform_real_distribution<float> farther(0.2f, 0.3f);
+  models.pop_back();
+  for (int c = 0; c < 2100; ++c) {
+    ChartSet copy = far;
+    for (float& v : copy.rigid) v += farther(rng);
+    models.push_back(std::move(copy));
+  }
+  models.push_back(far);
+  const SummarisedChartSets fill(models);
+  const auto pruned = rank_models(query, fill.pages(), 1, o, 2);
+  const auto exhaustive = rank_models_exhaustive(query, models, 1, o, 2);
+  ASSERT_EQ(exhaustive.size(), 1u);
+  EXPECT_EQ(exhaustive[0].index, models.size() - 1);
+  ASSERT_EQ(pruned.size(), 1u);
+  EXPECT_EQ(pruned[0].index, exhaustive[0].index);
+}
+
 }  // namespace
 }  // namespace reebdex
