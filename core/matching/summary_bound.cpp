@@ -131,6 +131,7 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
                               std::span<float> out) {
   using namespace summary_column;
   const bool any = q.charts || q.spectrum == Term::bounded || q.rigid == Term::bounded;
+  const int pivots = shared_pivot_count(q, columns);
   for (std::size_t row = 0; row < columns.size(); ++row) {
     const auto at = [&](int c) { return columns.value(row, c); };
     // A stored value's distance to x, less its rounding; a stored area, less its rounding.
@@ -168,7 +169,7 @@ void summary_log_bounds_plain(const SummaryQuery& q, const SummaryColumns& colum
           std::min({pair[0][0] + pair[1][1] + pair[2][2], pair[0][0] + pair[1][2] + pair[2][1],
                     pair[0][1] + pair[1][0] + pair[2][2], pair[0][1] + pair[1][2] + pair[2][0],
                     pair[0][2] + pair[1][0] + pair[2][1], pair[0][2] + pair[1][1] + pair[2][0]});
-      for (int p = 0; p < q.pivot_count; ++p)
+      for (int p = 0; p < pivots; ++p)
         best = std::max(best, pivot_bound(q.pivot_distances[p], columns.pivot_value(row, p)));
       const float r = best * (1 - 1e-4f) - 2e-5f;
       nothing |= std::isnan(at(rigid)) || !(r > kTiny);

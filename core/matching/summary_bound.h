@@ -56,6 +56,11 @@ struct SummaryQuery {
 SummaryQuery summary_query(const ChartSet& query, const ModelDistanceOptions& options);
 // The same query for pages whose summaries have the pivot columns of `pivots` (null: none).
 SummaryQuery with_pivots(SummaryQuery q, const ChartSet& query, const RigidPivots* pivots);
+// How many of q's pivot distances bound the models of `columns`: none when their pivot columns are
+// of other pivots (or absent), whose distances the query's cannot be compared with.
+inline int shared_pivot_count(const SummaryQuery& q, const SummaryColumns& columns) {
+  return q.pivots == columns.pivots() ? q.pivot_count : 0;
+}
 
 // log of a lower bound of each model's distance, columns.size() of them: Highway's vectors on the
 // machine's widest target (summary_bound_kernel.cpp).

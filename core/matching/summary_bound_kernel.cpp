@@ -108,7 +108,7 @@ V rigid_bound(D d, const SummaryQuery& q, const SummaryColumns& columns, std::si
       hn::Min(sum3(pair[0][2], pair[1][0], pair[2][1]), sum3(pair[0][2], pair[1][1], pair[2][0])));
   // The pivots: the triangle inequality (pivot_bound of summary_bound.cpp).
   V by_pivots = best;
-  for (int p = 0; p < q.pivot_count; ++p) {
+  for (int p = 0, pivots = shared_pivot_count(q, columns); p < pivots; ++p) {
     const V query = hn::Set(d, q.pivot_distances[p]);
     const V model = hn::PromoteTo(d, hn::LoadU(D16(), reinterpret_cast<const hwy::float16_t*>(
                                                           columns.pivot_lanes(block, p) + lane)));

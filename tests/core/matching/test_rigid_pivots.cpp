@@ -176,5 +176,31 @@ TEST(RigidPivots, ViewsFartherFromThePivotsThanTheSummaryKeepsAreStillBoundedBel
   EXPECT_EQ(pruned[0].index, exhaustive[0].index);
 }
 
+// A query made for other pivots than a page's (another collection's, or a page's without any)
+// has distances to pivots whose columns the page has not: the bound takes them for none, in both
+// kernels.
+TEST(RigidPivots, AQueryForOtherPivotsIsBoundedByThePartSumsOnly) {
+  const std::vector<ChartSet> models = copies_of_random_sets(12, 4);
+  const std::vector<ChartSet> others = copies_of_random_sets(30, 1);
+  const auto mine = pivots_of(models), theirs = pivots_of(others);
+  std::mt19937 rng(13);
+  const ChartSet query = random_set(rng, true);
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rigid;
+  const SummaryQuery q = with_pivots(summary_query(query, o), query, theirs.get());
+  ASSERT_EQ(q.pivot_count, 30);
+  const SummaryColumns unpivoted(models), pivoted(models, mine);
+  std::vector<float> simd_expected(models.size()), plain_expected(models.size());
+  summary_log_bounds(summary_query(query, o), unpivoted, simd_expected);
+  summary_log_bounds_plain(summary_query(query, o), unpivoted, plain_expected);
+  for (const SummaryColumns* columns : {&unpivoted, &pivoted}) {
+    std::vector<float> simd(models.size()), plain(models.size());
+    summary_log_bounds(q, *columns, simd);
+    summary_log_bounds_plain(q, *columns, plain);
+    EXPECT_EQ(simd, simd_expected);
+    EXPECT_EQ(plain, plain_expected);
+  }
+}
+
 }  // namespace
 }  // namespace reebdex
