@@ -1,7 +1,8 @@
 // Work on a thread of its own that stops with the deadline of the thread that started it. A
 // deadline's hook may answer on its own thread only (the daemon's asks that thread's connection):
-// the work gets the same time limit with a hook of its own, which the starting thread turns true
-// when its deadline passes while it waits, or when it abandons the work.
+// the work gets the same time limit (which it sees by itself) with a hook of its own, which the
+// starting thread turns true when its own hook says stop while it waits, or when it abandons the
+// work.
 #pragma once
 
 #include <atomic>
