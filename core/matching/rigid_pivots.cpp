@@ -10,9 +10,12 @@ namespace reebdex {
 std::shared_ptr<const RigidPivots> RigidPivots::chosen_from(std::size_t count,
                                                             const ViewsAt& views) {
   std::vector<std::span<const float>> sample;
-  const std::size_t step = std::max<std::size_t>(1, count / kPivotSample);
-  for (std::size_t i = 0; i < count && sample.size() < kPivotSample; i += step)
-    if (std::span<const float> v = views(i); v.size() == panorama_size()) sample.push_back(v);
+  // Positions j * count / n: a whole step (count / n) stopped at the first n positions, short of
+  // the collection's end by up to half of it (1,024 of 2,047).
+  const std::size_t n = std::min(count, kPivotSample);
+  for (std::size_t j = 0; j < n; ++j)
+    if (std::span<const float> v = views(j * count / n); v.size() == panorama_size())
+      sample.push_back(v);
   std::vector<std::vector<float>> chosen;
   if (sample.empty()) return std::make_shared<const RigidPivots>(std::move(chosen));
   // nearest[i]: the distance of sample i to the nearest pivot chosen; to the sample's first

@@ -57,6 +57,15 @@ TEST(RigidPivots, DistinctViewsFarthestFirstNoneWithoutViews) {
   EXPECT_FALSE(pivots->distances(std::vector<float>(7, 0.5f), d)) << "views of another size";
 }
 
+// The sample spreads over the whole collection, not its first kPivotSample models: 1,500 models
+// whose first 1,100 have one view and the last 400 twenty others.
+TEST(RigidPivots, TheSampleSpansTheWholeCollection) {
+  std::vector<ChartSet> models = copies_of_random_sets(1, 1100);
+  const std::vector<ChartSet> rest = copies_of_random_sets(20, 20);
+  models.insert(models.end(), rest.begin(), rest.end());
+  EXPECT_EQ(pivots_of(models)->size(), 20);
+}
+
 // Every Highway target the build has and the machine runs gives panoramic_distance to within
 // 1e-5 (the sums run in another order), the best of the six pairings included.
 TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
