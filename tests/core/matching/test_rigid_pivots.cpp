@@ -57,6 +57,15 @@ TEST(RigidPivots, DistinctViewsFarthestFirstNoneWithoutViews) {
   EXPECT_FALSE(pivots->distances(std::vector<float>(7, 0.5f), d)) << "views of another size";
 }
 
+// The sample spreads over the whole collection, not its first kPivotSample models: 1,500 models
+// whose first 1,100 have one view and the last 400 twenty others.
+TEST(RigidPivots, TheSampleSpansTheWholeCollection) {
+  std::vector<ChartSet> models = copies_of_random_sets(1, 1100);
+  const std::vector<ChartSet> rest = copies_of_random_sets(20, 20);
+  models.insert(models.end(), rest.begin(), rest.end());
+  EXPECT_EQ(pivots_of(models)->size(), 20);
+}
+
 // Every Highway target the build has and the machine runs gives panoramic_distance to within
 // 1e-5 (the sums run in another order), the best of the six pairings included.
 TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
@@ -130,6 +139,75 @@ TEST(RigidPivots, CopiedViewsLetOnlyTheNearestCopiesPastTheSummary) {
     // best to exclude by) passes the summary; without pivots nearly every model does.
     EXPECT_LE(work.past_summary, 2048u) << "method " << int(method);
     EXPECT_GT(unpivoted.past_summary, 5000u) << "method " << int(method);
+  }
+}
+
+// Views far from every pivot (coefficients of 400: a rigid distance past kSummaryFar, which the
+// stored distances are clamped to): the query's distances are clamped alike, or their difference
+// to the stored ones bounds a model as far as the query is from the pivots, not from the model.
+TEST(RigidPivots, ViewsFartherFromThePivotsThanTheSummaryKeepsAreStillBoundedBelow) {
+  std::vector<ChartSet> models = copies_of_random_sets(20, 50);  // 1,000
+  const auto pivots = pivots_of(models);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> small(0, 0.01f);
+  ChartSet far = models[0];
+  for (float& v : far.rigid) v += 400;
+  ChartSet query = far;
+  for (float& v : query.rigid) v += small(rng);
+  models.push_back(far);
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rigid;
+  const SummaryColumns columns(std::span<const ChartSet>(models).last(1), pivots);
+  const SummaryQuery q = with_pivots(summary_query(query, o), query, pivots.get());
+  ASSERT_GT(q.pivot_count, 0);
+  float bound[1];
+  summary_log_bounds(q, columns, bound);
+  const double exact = rigid_distance(query.rigid, far.rigid);
+  ASSERT_GT(rigid_distance(query.rigid, models[1].rigid), double(kSummaryFar));
+  EXPECT_LE(std::exp(double(bound[0])), exact);
+  // So the ranking finds it among more copies farther from the query than the first stage's
+  // first batch takes (2,048 on 2 threads), all bounded alike by the pivots, as the exhaustive
+  // ranking does.
+  std::uniform_real_distribution<float> farther(0.2f, 0.3f);
+  models.pop_back();
+  for (int c = 0; c < 2100; ++c) {
+    ChartSet copy = far;
+    for (float& v : copy.rigid) v += farther(rng);
+    models.push_back(std::move(copy));
+  }
+  models.push_back(far);
+  const SummarisedChartSets fill(models);
+  const auto pruned = rank_models(query, fill.pages(), 1, o, 2);
+  const auto exhaustive = rank_models_exhaustive(query, models, 1, o, 2);
+  ASSERT_EQ(exhaustive.size(), 1u);
+  EXPECT_EQ(exhaustive[0].index, models.size() - 1);
+  ASSERT_EQ(pruned.size(), 1u);
+  EXPECT_EQ(pruned[0].index, exhaustive[0].index);
+}
+
+// A query made for other pivots than a page's (another collection's, or a page's without any)
+// has distances to pivots whose columns the page has not: the bound takes them for none, in both
+// kernels.
+TEST(RigidPivots, AQueryForOtherPivotsIsBoundedByThePartSumsOnly) {
+  const std::vector<ChartSet> models = copies_of_random_sets(12, 4);
+  const std::vector<ChartSet> others = copies_of_random_sets(30, 1);
+  const auto mine = pivots_of(models), theirs = pivots_of(others);
+  std::mt19937 rng(13);
+  const ChartSet query = random_set(rng, true);
+  ModelDistanceOptions o;
+  o.method = RankingMethod::rigid;
+  const SummaryQuery q = with_pivots(summary_query(query, o), query, theirs.get());
+  ASSERT_EQ(q.pivot_count, 30);
+  const SummaryColumns unpivoted(models), pivoted(models, mine);
+  std::vector<float> simd_expected(models.size()), plain_expected(models.size());
+  summary_log_bounds(summary_query(query, o), unpivoted, simd_expected);
+  summary_log_bounds_plain(summary_query(query, o), unpivoted, plain_expected);
+  for (const SummaryColumns* columns : {&unpivoted, &pivoted}) {
+    std::vector<float> simd(models.size()), plain(models.size());
+    summary_log_bounds(q, *columns, simd);
+    summary_log_bounds_plain(q, *columns, plain);
+    EXPECT_EQ(simd, simd_expected);
+    EXPECT_EQ(plain, plain_expected);
   }
 }
 
