@@ -125,7 +125,11 @@ std::pair<double, double> first_stage_ms(const std::vector<ChartSet>& queries,
   std::vector<double> simd, plain;
   std::vector<float> out(models.size());
   for (int r = 0; r < runs; ++r) {
-    const SummaryQuery q = summary_query(queries[std::size_t(r) % queries.size()], options);
+    // The fill's pages share one set of pivots (SummarisedChartSets).
+    const ChartSet& query = queries[std::size_t(r) % queries.size()];
+    const SummaryQuery q =
+        with_pivots(summary_query(query, options), query,
+                    models.page_count() ? models.page(0).summary->pivots() : nullptr);
     for (bool highway : {true, false}) {
       const auto start = std::chrono::steady_clock::now();
       for (std::size_t p = 0; p < models.page_count(); ++p) {

@@ -1,6 +1,8 @@
 #include "storage/model_pages.h"
 
 #include <algorithm>
+#include <atomic>
+#include <new>
 
 #include "core/base/parallel_for.h"
 
@@ -55,8 +57,15 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
   // The columns of a page depend on it alone: built on every core (a load of a million models
   // spent seconds here on one).
   out.pages_.resize(pages.size());
-  parallel_for(pages.size(), 0,
-               [&](std::size_t p) { out.pages_[p] = published(std::move(pages[p]), out.pivots_); });
+  std::atomic<bool> out_of_memory = false;
+  parallel_for(pages.size(), 0, [&](std::size_t p) {
+    try {
+      out.pages_[p] = published(std::move(pages[p]), out.pivots_);
+    } catch (const std::bad_alloc&) {
+      out_of_memory = true;  // nothing may leave a thread: thrown again on the caller's
+    }
+  });
+  if (out_of_memory) throw std::bad_alloc();
   out.restart();
   return out;
 }

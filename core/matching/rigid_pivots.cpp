@@ -38,8 +38,14 @@ std::shared_ptr<const RigidPivots> RigidPivots::chosen_from(std::size_t count,
   return std::make_shared<const RigidPivots>(chosen);
 }
 
-RigidPivots::RigidPivots(const std::vector<std::vector<float>>& views) : count_(int(views.size())) {
-  for (const std::vector<float>& v : views) views_.insert(views_.end(), v.begin(), v.end());
+RigidPivots::RigidPivots(const std::vector<std::vector<float>>& views) {
+  // At most kSummaryPivots, each of panorama_size(): distances() writes one a pivot and reads
+  // each as three cylinders of a third of that.
+  for (const std::vector<float>& v : views)
+    if (v.size() == panorama_size() && count_ < kSummaryPivots) {
+      views_.insert(views_.end(), v.begin(), v.end());
+      ++count_;
+    }
 }
 
 bool RigidPivots::distances(std::span<const float> views, float (&out)[kSummaryPivots]) const {

@@ -31,7 +31,7 @@ class RigidPivots {
   // Fewer when the sample has fewer distinct views; none when it has none.
   using ViewsAt = std::function<std::span<const float>(std::size_t)>;
   static std::shared_ptr<const RigidPivots> chosen_from(std::size_t count, const ViewsAt& views);
-  // Pivots given as they are, each of panorama_size().
+  // Pivots given as they are: the first kSummaryPivots of panorama_size() (others are left out).
   explicit RigidPivots(const std::vector<std::vector<float>>& views);
 
   int size() const { return count_; }

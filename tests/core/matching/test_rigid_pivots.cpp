@@ -90,6 +90,20 @@ TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
   EXPECT_GE(targets.size(), 2u) << "only one target: the others are not compared";
 }
 
+// Given too many views, or views of another size, the pivots keep the first kSummaryPivots of
+// the right size (distances() writes one a pivot into a buffer of that many).
+TEST(RigidPivots, GivenViewsArePivotsUpToTheSummarysCountAndOfTheirSize) {
+  const std::vector<ChartSet> sets = copies_of_random_sets(40, 1);
+  std::vector<std::vector<float>> given = {std::vector<float>(7, 0.5f)};
+  for (const ChartSet& s : sets) given.push_back(s.rigid);
+  const RigidPivots pivots(given);
+  ASSERT_EQ(pivots.size(), kSummaryPivots);
+  float d[kSummaryPivots];
+  ASSERT_TRUE(pivots.distances(sets[0].rigid, d));
+  EXPECT_EQ(d[0], 0) << "the first of the right size is the first pivot";
+  EXPECT_GT(d[1], 0);
+}
+
 TEST(RigidPivots, AModelThatIsAPivotIsBoundedWithinATenthOfAPercent) {
   const std::vector<ChartSet> models = copies_of_random_sets(12, 20);
   const auto pivots = pivots_of(models);
