@@ -57,7 +57,7 @@ template <class Factor>
 ChartSet rescaled(ChartSet s, SampleScale scale, Factor&& factor) {
   for (auto* charts : {&s.disks, &s.annuli})
     for (ChartDescriptor& c : *charts) {
-      Signature samples = c.samples;
+      Signature samples = c.samples.values();
       for (float& x : samples) x *= factor();
       // Only the samples (and their blocks) change: nodes and cut marks stay the chart's.
       const ChartDescriptor fresh =

@@ -13,12 +13,12 @@ namespace {
 // The file starts with these 8 bytes and its format; a file of another format (made before the
 // rigid terms, format 1 had no header) is refused whole, to be written again, never misread.
 constexpr char kMagic[8] = {'R', 'B', 'X', 'S', 'N', 'A', 'P', '\0'};
-constexpr std::uint32_t kFormat = 2;
+constexpr std::uint32_t kFormat = 3;  // 3: the samples in 16-bit steps
 constexpr std::size_t kHeaderBytes = sizeof kMagic + sizeof kFormat;
 
-// The descriptor's fields one after another, no padding: 4 + 4 + 4 + 256 + 32 + 8 bytes.
+// The descriptor's fields one after another, no padding: 4 + 4 + 4 + 136 + 32 + 8 bytes.
 constexpr std::size_t kChartBytes =
-    3 * sizeof(int) + 2 * sizeof(float) + sizeof(Signature) + sizeof(SignatureBlocks);
+    3 * sizeof(int) + 2 * sizeof(float) + sizeof(ChartSamples) + sizeof(SignatureBlocks);
 
 template <class T>
 void put(std::string& out, const T& value) {

@@ -9,13 +9,17 @@ namespace reebdex {
 
 ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
                                  const Signature& signature, SampleScale scale) {
-  ChartDescriptor d{chart_id, float(area_ratio), float(f_span_ratio), signature, {}, -1, -1, false};
+  Signature values = signature;
   if (scale == SampleScale::log)
-    for (float& s : d.samples) s = std::log(std::max(s, kLogSignatureFloor));
+    for (float& s : values) s = std::log(std::max(s, kLogSignatureFloor));
+  ChartDescriptor d{
+      chart_id, float(area_ratio), float(f_span_ratio), ChartSamples(values), {}, -1, -1, false};
+  // The blocks of the values as kept (rounded): the bound holds for what the distance compares.
+  const Signature kept = d.samples.values();
   constexpr int kPerBlock = kSignatureSamples / kSignatureBlocks;
   for (int b = 0; b < kSignatureBlocks; ++b) {
     float sum = 0;
-    for (int k = 0; k < kPerBlock; ++k) sum += d.samples[b * kPerBlock + k];
+    for (int k = 0; k < kPerBlock; ++k) sum += kept[std::size_t(b * kPerBlock + k)];
     d.blocks[b] = sum / kPerBlock;
   }
   return d;

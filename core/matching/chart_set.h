@@ -1,13 +1,14 @@
 // What ranking keeps of a shape: its charts' types, attributes and signatures, split by type
 // because disks are only ever matched with disks and annuli with annuli, and the logarithms of its
-// Laplace-Beltrami spectrum. Compact (one chart is 524 bytes, the spectrum 80) so that tens of
-// thousands of models stay in memory.
+// Laplace-Beltrami spectrum. Compact (one chart is 192 bytes, the spectrum 80) so that a
+// million models stay in memory.
 #pragma once
 
 #include <array>
 #include <span>
 #include <vector>
 
+#include "core/matching/chart_samples.h"
 #include "core/signatures/shape_signature.h"
 
 namespace reebdex {
@@ -21,10 +22,10 @@ struct ChartDescriptor {
   int chart_id = 0;  // id in the shape's own chart list, for reporting matches
   float area_ratio = 0;
   float f_span_ratio = 0;
-  // The 64 samples as the chart metric compares them (SampleScale): one copy per chart, since a
-  // resident collection holds millions; in log scale, log(max(lambda, 1e-3)) is computed once,
-  // so ranking calls no log.
-  Signature samples{};
+  // The 64 samples as the chart metric compares them (SampleScale), in 16-bit steps: one copy per
+  // chart, since a resident collection holds millions; in log scale, log(max(lambda, 1e-3)) is
+  // computed once, so ranking calls no log.
+  ChartSamples samples{};
   SignatureBlocks blocks{};  // block means of samples, computed with them (the ranking bound's)
   // The Reeb graph arc the chart is the preimage of (node ids of its shape's graph): two charts
   // sharing a node touch, which partial matching's sub-graph constraint reads. -1: not known (a

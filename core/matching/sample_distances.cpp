@@ -8,7 +8,8 @@ namespace reebdex {
 // sums, each over every sixteenth sample, then added in a fixed tree: the compiler vectorises it
 // (a single float sum is a chain it may not reorder: 4 times slower), and every target adds the
 // same numbers in the same order, so a distance is the same on every machine.
-double mean_absolute_difference(const Signature& a, const Signature& b) {
+double mean_absolute_difference(const ChartSamples& half_a, const ChartSamples& half_b) {
+  const Signature a = half_a.values(), b = half_b.values();
   constexpr int kParts = 16;
   static_assert(kSignatureSamples % kParts == 0);
   float part[kParts] = {};

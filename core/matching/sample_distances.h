@@ -13,7 +13,7 @@ namespace reebdex {
 
 // Sixteen partial sums, each over every sixteenth sample in order, then added in a tree (8, 4,
 // 2, 1 apart), divided by 64 in double: the reference of the kernel.
-double mean_absolute_difference(const Signature& a, const Signature& b);
+double mean_absolute_difference(const ChartSamples& a, const ChartSamples& b);
 
 // out[i * b.size() + j] = mean_absolute_difference(a[i].samples, b[j].samples).
 void sample_distances(std::span<const ChartDescriptor> a, std::span<const ChartDescriptor> b,

@@ -22,15 +22,23 @@ void SampleDistances(const ChartDescriptor* a, std::size_t rows, const ChartDesc
   HWY_ALIGN float part[kParts];
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t j = 0; j < cols; ++j) {
-      const float* x = a[i].samples.data();
-      const float* y = b[j].samples.data();
+      const ChartSamples& x = a[i].samples;
+      const ChartSamples& y = b[j].samples;
+      // least + step * steps, as ChartSamples decodes it (the product is exact, so a fused
+      // multiply-add rounds as the separate ones do).
+      const auto load = [&](const ChartSamples& c, std::size_t at) {
+        const auto steps =
+            hn::PromoteTo(hn::Rebind<std::int32_t, decltype(d)>(),
+                          hn::LoadU(hn::Rebind<std::uint16_t, decltype(d)>(), c.steps() + at));
+        return hn::MulAdd(hn::Set(d, c.step()), hn::ConvertTo(d, steps), hn::Set(d, c.least()));
+      };
       hn::Vec<decltype(d)> sum[kMaxVectors];
       // Lane l of vector v holds partial sum v * lanes + l: samples k = that, + 16, + 32, + 48.
       for (std::size_t v = 0; v < vectors; ++v) {
-        sum[v] = hn::Abs(hn::Sub(hn::LoadU(d, x + v * lanes), hn::LoadU(d, y + v * lanes)));
-        for (int k = kParts; k < kSignatureSamples; k += kParts)
-          sum[v] = hn::Add(sum[v], hn::Abs(hn::Sub(hn::LoadU(d, x + k + v * lanes),
-                                                   hn::LoadU(d, y + k + v * lanes))));
+        sum[v] = hn::Abs(hn::Sub(load(x, v * lanes), load(y, v * lanes)));
+        for (std::size_t k = kParts; k < std::size_t(kSignatureSamples); k += kParts)
+          sum[v] =
+              hn::Add(sum[v], hn::Abs(hn::Sub(load(x, k + v * lanes), load(y, k + v * lanes))));
       }
       // The tree, as far as it runs between whole vectors; the rest lane by lane.
       std::size_t count = vectors;

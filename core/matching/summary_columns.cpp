@@ -51,7 +51,7 @@ void SummaryColumns::store(std::size_t row, int c, float value) {
 
 float mean_sample(const ChartDescriptor& chart) {
   double sum = 0;
-  for (float x : chart.samples) sum += x;
+  for (float x : chart.samples.values()) sum += x;
   return float(sum / kSignatureSamples);
 }
 

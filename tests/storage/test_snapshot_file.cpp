@@ -74,7 +74,16 @@ TEST(SnapshotFile, AFileOfTheFormerFormatIsRefused) {
   auto read = read_snapshot_file(path);
   ASSERT_FALSE(read);
   EXPECT_EQ(read.error().code, "storage_corrupt");
-  EXPECT_NE(read.error().message.find("format 2"), std::string::npos) << read.error().message;
+  EXPECT_NE(read.error().message.find("format 3"), std::string::npos) << read.error().message;
+  // Format 2 kept the samples as floats: its records would be misread.
+  ASSERT_TRUE(write_snapshot_file(real_models(), path));
+  std::string former = read_file(path);
+  const std::uint32_t two = 2;
+  former.replace(8, sizeof two, reinterpret_cast<const char*>(&two), sizeof two);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << former;
+  read = read_snapshot_file(path);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().code, "storage_corrupt");
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ inline std::vector<ChartSet> tosca_collection(std::size_t copies_each,
       ChartSet s = r;
       for (auto* charts : {&s.disks, &s.annuli})
         for (ChartDescriptor& chart : *charts) {
-          Signature samples = chart.samples;
+          Signature samples = chart.samples.values();
           for (float& x : samples) x *= noise(rng);
           chart = chart_descriptor(chart.chart_id, chart.area_ratio, chart.f_span_ratio, samples);
         }

@@ -14,8 +14,7 @@ namespace reebdex::testing {
 
 inline bool same_chart(const ChartDescriptor& a, const ChartDescriptor& b) {
   return a.chart_id == b.chart_id && a.area_ratio == b.area_ratio &&
-         a.f_span_ratio == b.f_span_ratio &&
-         std::memcmp(a.samples.data(), b.samples.data(), sizeof(Signature)) == 0 &&
+         a.f_span_ratio == b.f_span_ratio && a.samples == b.samples &&
          std::memcmp(a.blocks.data(), b.blocks.data(), sizeof(SignatureBlocks)) == 0 &&
          a.lower_node == b.lower_node && a.upper_node == b.upper_node;
 }

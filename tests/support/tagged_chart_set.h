@@ -20,7 +20,9 @@ inline ChartSet constant_disk(float value) {
   ChartSet s;
   ChartDescriptor disk;
   disk.area_ratio = 1;
-  disk.samples.fill(value);
+  Signature values;
+  values.fill(value);
+  disk.samples = ChartSamples(values);
   s.disks.push_back(disk);
   s.minimum_disks = 1;
   return s;

@@ -18,8 +18,11 @@ std::vector<ChartDescriptor> charts(std::mt19937& rng, std::size_t n) {
   std::uniform_int_distribution<int> exponent(-20, 20);
   std::vector<ChartDescriptor> out(n);
   // Magnitudes far apart, so that any other order of the float sums would round differently.
-  for (ChartDescriptor& c : out)
-    for (float& x : c.samples) x = std::ldexp(mantissa(rng), exponent(rng));
+  for (ChartDescriptor& c : out) {
+    Signature values;
+    for (float& x : values) x = std::ldexp(mantissa(rng), exponent(rng));
+    c.samples = ChartSamples(values);
+  }
   return out;
 }
 

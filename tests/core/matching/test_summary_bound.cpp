@@ -290,8 +290,11 @@ TEST(PrunedRanking, MixedPagesMasksAndOddModelsGiveTheExhaustiveAnswer) {
   std::vector<ChartSet> models;
   for (int i = 0; i < 90; ++i) models.push_back(random_set(rng, i % 9 != 0));
   for (std::size_t i : {17u, 39u, 63u}) models[i] = models[5];
-  models[20].disks.at(0).samples[3] = std::numeric_limits<float>::quiet_NaN();
-  for (ChartDescriptor& c : models[30].annuli) c.samples.fill(1e6f);
+  Signature nan_at_3 = models[20].disks.at(0).samples.values(), huge;
+  nan_at_3[3] = std::numeric_limits<float>::quiet_NaN();
+  models[20].disks.at(0).samples = ChartSamples(nan_at_3);
+  huge.fill(1e6f);
+  for (ChartDescriptor& c : models[30].annuli) c.samples = ChartSamples(huge);
   for (std::size_t i = 40; i < 50; ++i)  // past the summary's clamp, near each other
     if (!models[i].log_spectrum.empty()) models[i].log_spectrum[0] += 1e5f;
   models[32].disks.clear(), models[32].annuli.clear(), models[32].minimum_disks = 0;

@@ -1,0 +1,35 @@
+#include "core/matching/chart_samples.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace reebdex {
+
+ChartSamples::ChartSamples(const Signature& values) {
+  Signature v;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    v[k] = std::isnan(values[k]) ? kSampleFar : std::clamp(values[k], -kSampleFar, kSampleFar);
+  const auto [low, high] = std::minmax_element(v.begin(), v.end());
+  least_ = *low;
+  const double range = double(*high) - double(*low);
+  // The least power of two whose 65,535 steps reach the largest sample (from least_, in float).
+  int exponent = range > 0 ? std::ilogb(range / 65535) : 0;
+  const auto reaches = [&](int e) {
+    return double(least_) + std::ldexp(65535.0, e) >= double(*high);
+  };
+  while (range > 0 && !reaches(exponent)) ++exponent;
+  while (range > 0 && reaches(exponent - 1)) --exponent;
+  step_ = range > 0 ? std::ldexp(1.0f, exponent) : 0.0f;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double steps = range > 0 ? std::round((double(v[k]) - least_) / step_) : 0;
+    steps_[k] = std::uint16_t(std::clamp(steps, 0.0, 65535.0));
+  }
+}
+
+Signature ChartSamples::values() const {
+  Signature out;
+  for (int k = 0; k < kSignatureSamples; ++k) out[std::size_t(k)] = (*this)[k];
+  return out;
+}
+
+}  // namespace reebdex
