@@ -20,8 +20,11 @@ ChartSamples::ChartSamples(const Signature& values) {
   while (range > 0 && !reaches(exponent)) ++exponent;
   while (range > 0 && reaches(exponent - 1)) --exponent;
   step_ = range > 0 ? std::ldexp(1.0f, exponent) : 0.0f;
+  // Times the step's inverse (a power of two too: exact), rounded to nearest: a load decodes
+  // millions of charts through here.
+  const double per_step = range > 0 ? 1.0 / double(step_) : 0.0;
   for (std::size_t k = 0; k < v.size(); ++k) {
-    const double steps = range > 0 ? std::round((double(v[k]) - least_) / step_) : 0;
+    const double steps = std::nearbyint((double(v[k]) - least_) * per_step);
     steps_[k] = std::uint16_t(std::clamp(steps, 0.0, 65535.0));
   }
 }
