@@ -9,14 +9,14 @@ ChartSamples::ChartSamples(const Signature& values) {
   Signature v;
   for (std::size_t k = 0; k < v.size(); ++k)
     v[k] = std::isnan(values[k]) ? kSampleFar : std::clamp(values[k], -kSampleFar, kSampleFar);
-  const auto [low, high] = std::minmax_element(v.begin(), v.end());
-  least_ = *low;
-  const double range = double(*high) - double(*low);
+  // Plain values, not a structured binding: clang (the fuzz build) cannot capture one.
+  const auto extremes = std::minmax_element(v.begin(), v.end());
+  least_ = *extremes.first;
+  const double most = *extremes.second;
+  const double range = most - double(least_);
   // The least power of two whose 65,535 steps reach the largest sample (from least_, in float).
   int exponent = range > 0 ? std::ilogb(range / 65535) : 0;
-  const auto reaches = [&](int e) {
-    return double(least_) + std::ldexp(65535.0, e) >= double(*high);
-  };
+  const auto reaches = [&](int e) { return double(least_) + std::ldexp(65535.0, e) >= most; };
   while (range > 0 && !reaches(exponent)) ++exponent;
   while (range > 0 && reaches(exponent - 1)) --exponent;
   step_ = range > 0 ? std::ldexp(1.0f, exponent) : 0.0f;
