@@ -4,7 +4,7 @@
 // log-scale chart spanning 7 units, where a half float would have kept 0.002. Every distance,
 // bound and mean is computed from the values kept, the query's as the models' (both are built by
 // chart_descriptor), so the pruned ranking stays the exhaustive one exactly (docs/matching.md,
-// What ranking keeps of a chart).
+// What a shape is for matching).
 #pragma once
 
 #include <array>

@@ -35,7 +35,7 @@ bool charts_touch(const ChartDescriptor& a, const ChartDescriptor& b) {
 ChartSet chart_set(std::span<const GroupedChart> charts) {
   ChartSet set;
   // Exactly as many as there are: a million resident sets would otherwise keep the spare
-  // capacity of push_back's growth (three charts of 312 bytes for five annuli).
+  // capacity of push_back's growth (three charts of 192 bytes for five annuli).
   const auto annuli =
       std::size_t(std::count_if(charts.begin(), charts.end(), [](const GroupedChart& c) {
         return c.group == ChartGroup::annulus;
