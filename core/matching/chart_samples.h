@@ -1,6 +1,6 @@
 // A chart's 64 samples as ranking keeps them: 16-bit steps above the chart's least sample, the
 // step a power of two, so that a resident model's charts take 120 bytes a chart less (of 312).
-// A sample is kept to within half a step, (largest - least) / 131,070 or less: 5e-5 for a
+// A sample is kept to within half a step, under (largest - least) / 65,535: 6e-5 for a
 // log-scale chart spanning 7 units, where a half float would have kept 0.002. Every distance,
 // bound and mean is computed from the values kept, the query's as the models' (both are built by
 // chart_descriptor), so the pruned ranking stays the exhaustive one exactly (docs/matching.md,
