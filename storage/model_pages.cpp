@@ -39,8 +39,7 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
                                    std::vector<SharedPayload> payloads) {
   payloads.resize(ids.size());
   ModelPages out;
-  out.pivots_ = RigidPivots::chosen_from(
-      charts.size(), [&](std::size_t i) { return std::span<const float>(charts[i].rigid); });
+  out.pivots_ = RigidPivots::chosen_from(charts);
   out.pivots_chosen_at_ = ids.size();
   std::vector<std::shared_ptr<SnapshotPage>> pages;
   for (std::size_t begin = 0; begin < ids.size(); begin += kModelsPerPage) {

@@ -25,8 +25,7 @@ const ChartSet& ChartSetPages::operator[](std::size_t position) const {
 
 SummarisedChartSets::SummarisedChartSets(std::vector<ChartSet> sets, std::size_t page_size)
     : sets_(std::move(sets)), page_size_(std::max<std::size_t>(page_size, 1)) {
-  const auto pivots = RigidPivots::chosen_from(
-      sets_.size(), [this](std::size_t i) { return std::span<const float>(sets_[i].rigid); });
+  const auto pivots = RigidPivots::chosen_from(sets_);
   const std::size_t pages = (sets_.size() + page_size_ - 1) / page_size_;
   summaries_.resize(pages);
   parallel_for(pages, 0, [&](std::size_t p) {

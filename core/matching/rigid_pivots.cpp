@@ -48,6 +48,11 @@ RigidPivots::RigidPivots(const std::vector<std::vector<float>>& views) {
     }
 }
 
+std::shared_ptr<const RigidPivots> RigidPivots::chosen_from(std::span<const ChartSet> sets) {
+  return chosen_from(sets.size(),
+                     [sets](std::size_t i) { return std::span<const float>(sets[i].rigid); });
+}
+
 bool RigidPivots::distances(std::span<const float> views, float (&out)[kSummaryPivots]) const {
   if (views.size() != panorama_size()) return false;
   float cylinders[9 * kSummaryPivots];

@@ -16,6 +16,8 @@
 #include <span>
 #include <vector>
 
+#include "core/matching/chart_set.h"
+
 namespace reebdex {
 
 // Pivots a summary keeps (its columns: one a pivot).
@@ -31,6 +33,8 @@ class RigidPivots {
   // Fewer when the sample has fewer distinct views; none when it has none.
   using ViewsAt = std::function<std::span<const float>(std::size_t)>;
   static std::shared_ptr<const RigidPivots> chosen_from(std::size_t count, const ViewsAt& views);
+  // The same, from the views of `sets`.
+  static std::shared_ptr<const RigidPivots> chosen_from(std::span<const ChartSet> sets);
   // Pivots given as they are: the first kSummaryPivots of panorama_size() (others are left out).
   explicit RigidPivots(const std::vector<std::vector<float>>& views);
 

@@ -19,11 +19,6 @@
 namespace reebdex {
 namespace {
 
-std::shared_ptr<const RigidPivots> pivots_of(const std::vector<ChartSet>& models) {
-  return RigidPivots::chosen_from(
-      models.size(), [&](std::size_t i) { return std::span<const float>(models[i].rigid); });
-}
-
 // `distinct` random sets, each copied `copies` times in turn (copy i is set i % distinct).
 std::vector<ChartSet> copies_of_random_sets(int distinct, int copies) {
   std::mt19937 rng(7);
@@ -36,7 +31,7 @@ std::vector<ChartSet> copies_of_random_sets(int distinct, int copies) {
 
 TEST(RigidPivots, DistinctViewsFarthestFirstNoneWithoutViews) {
   const std::vector<ChartSet> five = copies_of_random_sets(5, 40);
-  const auto pivots = pivots_of(five);
+  const auto pivots = RigidPivots::chosen_from(five);
   // Five distinct views among 200: five pivots, one of each (their distances to each other > 0).
   ASSERT_EQ(pivots->size(), 5);
   std::set<int> which;
@@ -48,12 +43,12 @@ TEST(RigidPivots, DistinctViewsFarthestFirstNoneWithoutViews) {
   }
   EXPECT_EQ(which.size(), 5u) << "a view was chosen twice or not at all";
   // Many distinct views: as many pivots as the summary keeps.
-  EXPECT_EQ(pivots_of(copies_of_random_sets(100, 1))->size(), kSummaryPivots);
+  EXPECT_EQ(RigidPivots::chosen_from(copies_of_random_sets(100, 1))->size(), kSummaryPivots);
   // All views alike: one pivot. No views: none.
-  EXPECT_EQ(pivots_of(copies_of_random_sets(1, 30))->size(), 1);
+  EXPECT_EQ(RigidPivots::chosen_from(copies_of_random_sets(1, 30))->size(), 1);
   std::vector<ChartSet> none = copies_of_random_sets(3, 3);
   for (ChartSet& s : none) s.rigid.clear();
-  EXPECT_EQ(pivots_of(none)->size(), 0);
+  EXPECT_EQ(RigidPivots::chosen_from(none)->size(), 0);
   EXPECT_FALSE(pivots->distances(std::vector<float>(7, 0.5f), d)) << "views of another size";
 }
 
@@ -63,7 +58,7 @@ TEST(RigidPivots, TheSampleSpansTheWholeCollection) {
   std::vector<ChartSet> models = copies_of_random_sets(1, 1100);
   const std::vector<ChartSet> rest = copies_of_random_sets(20, 20);
   models.insert(models.end(), rest.begin(), rest.end());
-  EXPECT_EQ(pivots_of(models)->size(), 20);
+  EXPECT_EQ(RigidPivots::chosen_from(models)->size(), 20);
 }
 
 // Every Highway target the build has and the machine runs gives panoramic_distance to within
@@ -106,7 +101,7 @@ TEST(RigidPivots, GivenViewsArePivotsUpToTheSummarysCountAndOfTheirSize) {
 
 TEST(RigidPivots, AModelThatIsAPivotIsBoundedWithinATenthOfAPercent) {
   const std::vector<ChartSet> models = copies_of_random_sets(12, 20);
-  const auto pivots = pivots_of(models);
+  const auto pivots = RigidPivots::chosen_from(models);
   ASSERT_EQ(pivots->size(), 12);
   const SummaryColumns with(models, pivots), without(models);
   std::mt19937 rng(3);
@@ -161,7 +156,7 @@ TEST(RigidPivots, CopiedViewsLetOnlyTheNearestCopiesPastTheSummary) {
 // to the stored ones bounds a model as far as the query is from the pivots, not from the model.
 TEST(RigidPivots, ViewsFartherFromThePivotsThanTheSummaryKeepsAreStillBoundedBelow) {
   std::vector<ChartSet> models = copies_of_random_sets(20, 50);  // 1,000
-  const auto pivots = pivots_of(models);
+  const auto pivots = RigidPivots::chosen_from(models);
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> small(0, 0.01f);
   ChartSet far = models[0];
@@ -205,7 +200,7 @@ TEST(RigidPivots, ViewsFartherFromThePivotsThanTheSummaryKeepsAreStillBoundedBel
 TEST(RigidPivots, AQueryForOtherPivotsIsBoundedByThePartSumsOnly) {
   const std::vector<ChartSet> models = copies_of_random_sets(12, 4);
   const std::vector<ChartSet> others = copies_of_random_sets(30, 1);
-  const auto mine = pivots_of(models), theirs = pivots_of(others);
+  const auto mine = RigidPivots::chosen_from(models), theirs = RigidPivots::chosen_from(others);
   std::mt19937 rng(13);
   const ChartSet query = random_set(rng, true);
   ModelDistanceOptions o;

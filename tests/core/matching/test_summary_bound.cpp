@@ -19,12 +19,6 @@ namespace {
 
 constexpr float kMinusInfinity = -std::numeric_limits<float>::infinity();
 
-// Pivots chosen from `models` as a snapshot's load chooses them.
-std::shared_ptr<const RigidPivots> pivots_of(const std::vector<ChartSet>& models) {
-  return RigidPivots::chosen_from(
-      models.size(), [&](std::size_t i) { return std::span<const float>(models[i].rigid); });
-}
-
 // Both kernels' bounds of every model of `models` against `query`, with pivots or without.
 std::pair<std::vector<float>, std::vector<float>> bounds(
     const ChartSet& query, const std::vector<ChartSet>& models, const ModelDistanceOptions& options,
@@ -68,7 +62,7 @@ TEST(SummaryBound, NeverAboveTheDistanceOnRandomSetsUnderAnyOption) {
   const auto [linear_sets, log_sets] = random_sets_in_both_scales(60);
   // Pivots chosen from the linear sets serve the log ones too: the triangle inequality holds
   // for any pivot.
-  const auto pivots = pivots_of(linear_sets);
+  const auto pivots = RigidPivots::chosen_from(linear_sets);
   int finite = 0;
   for (const ModelDistanceOptions& options : every_shaping_option())
     for (SpectralForm form : {SpectralForm::log_l2, SpectralForm::log_l1, SpectralForm::weyl_l2}) {
@@ -94,7 +88,7 @@ TEST(SummaryBound, NeverAboveTheDistanceOnRealShapes) {
       o.rigid_weight = rigid_weight;
       for (const ChartSet& query : real) {
         finite += std::size_t(check_bounds(query, models, o));
-        finite += std::size_t(check_bounds(query, models, o, pivots_of(models)));
+        finite += std::size_t(check_bounds(query, models, o, RigidPivots::chosen_from(models)));
         checked += 2 * models.size();
       }
     }
@@ -116,7 +110,7 @@ TEST(SummaryBound, EveryTargetGivesThePlainBound) {
     for (ModelDistanceOptions o : every_shaping_option()) {
       if (o.metric != ChartMetric::signature_log_l1) continue;
       for (std::size_t q = 0; q < log_sets.size(); q += 6)
-        check_bounds(log_sets[q], log_sets, o, pivots_of(log_sets));
+        check_bounds(log_sets[q], log_sets, o, RigidPivots::chosen_from(log_sets));
     }
   }
   hwy::SetSupportedTargetsForTest(0);
@@ -302,8 +296,8 @@ TEST(PrunedRanking, MixedPagesMasksAndOddModelsGiveTheExhaustiveAnswer) {
   // The two summarised pages with pivots of their own (a snapshot's pages published before and
   // after its pivots were chosen again): each page is bounded with its own.
   const std::vector<ChartSet> tail(models.begin() + 60, models.end());
-  const SummaryColumns first(all.subspan(0, 25), pivots_of(models)),
-      last(all.subspan(60), pivots_of(tail));
+  const SummaryColumns first(all.subspan(0, 25), RigidPivots::chosen_from(models)),
+      last(all.subspan(60), RigidPivots::chosen_from(tail));
   ASSERT_NE(first.pivots(), nullptr);
   ASSERT_NE(last.pivots(), nullptr);
   const ChartSetPages pages(std::vector<ChartSetPage>{{all.subspan(0, 25), &first},
