@@ -58,14 +58,14 @@ class Reader {
     at_ += n;
     return true;
   }
-  bool get_floats(std::vector<float>& values, std::uint32_t n) {
+  bool get_floats(std::pmr::vector<float>& values, std::uint32_t n) {
     if (std::size_t(end_ - at_) / sizeof(float) < n) return false;
     values.resize(n);
     for (float& x : values)
       if (!get(x)) return false;
     return true;
   }
-  bool get_charts(std::vector<ChartDescriptor>& charts, std::uint32_t n) {
+  bool get_charts(std::pmr::vector<ChartDescriptor>& charts, std::uint32_t n) {
     if (std::size_t(end_ - at_) / kChartBytes < n) return false;
     charts.resize(n);
     for (ChartDescriptor& c : charts)
@@ -105,7 +105,7 @@ Result<std::size_t> write_snapshot_file(const ModelPages& models, const std::str
     put(record, std::uint32_t(s.minimum_disks));
     put(record, std::uint32_t(s.disks.size()));
     put(record, std::uint32_t(s.annuli.size()));
-    for (const std::vector<float>* values : {&s.log_spectrum, &s.rigid, &s.d2}) {
+    for (const std::pmr::vector<float>* values : {&s.log_spectrum, &s.rigid, &s.d2}) {
       put(record, std::uint32_t(values->size()));
       for (float x : *values) put(record, x);
     }

@@ -48,7 +48,8 @@ ChartSet chart_set_from_stored(std::span<const StoredChart> charts,
     grouped.push_back({group, d});
   }
   ChartSet set = chart_set(grouped);
-  set.log_spectrum = log_spectrum(eigenvalues);
+  const std::vector<float> logs = log_spectrum(eigenvalues);
+  set.log_spectrum.assign(logs.begin(), logs.end());
   return set;
 }
 

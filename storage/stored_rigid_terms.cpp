@@ -13,8 +13,8 @@ StoredRigidTerms stored_rigid_terms(const MeshAnalysis& analysis) {
 
 ChartSet with_rigid_terms(ChartSet set, const StoredRigidTerms& terms) {
   if (terms.version != kPanoramaVersion || terms.empty()) return set;
-  set.rigid = terms.panorama;
-  set.d2 = terms.d2;
+  set.rigid.assign(terms.panorama.begin(), terms.panorama.end());
+  set.d2.assign(terms.d2.begin(), terms.d2.end());
   return set;
 }
 

@@ -56,6 +56,18 @@ ChartSet chart_set(std::span<const GroupedChart> charts) {
   return set;
 }
 
+ChartSet placed_in(const ChartSet& set, std::pmr::memory_resource* resource) {
+  ChartSet out{
+      std::pmr::vector<ChartDescriptor>(set.disks, resource),
+      std::pmr::vector<ChartDescriptor>(set.annuli, resource),
+      set.minimum_disks,
+      std::pmr::vector<float>(set.log_spectrum, resource),
+      std::pmr::vector<float>(set.rigid, resource),
+      std::pmr::vector<float>(set.d2, resource),
+  };
+  return out;
+}
+
 ChartGroup chart_group(const ShapeSignature& shape, const ReebChart& chart) {
   if (chart.type == ChartType::annulus) return ChartGroup::annulus;
   return shape.reeb_graph.nodes[chart.lower_node].kind == CriticalKind::minimum
@@ -79,7 +91,8 @@ ChartSet chart_set(const ShapeSignature& shape, SampleScale scale) {
 ChartSet chart_set(const ShapeSignature& shape, const std::vector<double>& eigenvalues,
                    SampleScale scale) {
   ChartSet set = chart_set(shape, scale);
-  set.log_spectrum = log_spectrum(eigenvalues);
+  const std::vector<float> logs = log_spectrum(eigenvalues);
+  set.log_spectrum.assign(logs.begin(), logs.end());
   return set;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -50,20 +51,26 @@ constexpr float kLogSignatureFloor = 1e-3f;
 ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_ratio,
                                  const Signature& signature, SampleScale scale = SampleScale::log);
 
+// Its vectors take their memory from a resource: the heap by default, and for a loaded
+// collection a file-backed arena that keeps the charts out of anonymous memory (storage/
+// chart_arena.h, docs/storage.md). A copy is always on the heap.
 struct ChartSet {
-  std::vector<ChartDescriptor> disks;  // those around minima of f (feature points) first
-  std::vector<ChartDescriptor> annuli;
+  std::pmr::vector<ChartDescriptor> disks;  // those around minima of f (feature points) first
+  std::pmr::vector<ChartDescriptor> annuli;
   std::size_t minimum_disks = 0;  // disks[0, minimum_disks) hold a minimum, the rest a maximum
   // log_spectrum() of the shape's eigenvalues; empty for a model analysed without (collections
   // made before the spectrum, whose ranking is by charts alone).
-  std::vector<float> log_spectrum{};
+  std::pmr::vector<float> log_spectrum{};
   // panoramic_descriptor() of the shape (the rigid term) and its D2 histogram (a second rigid
   // view that only term_agreement reads); empty for a model indexed before the rigid term.
-  std::vector<float> rigid{};
-  std::vector<float> d2{};
+  std::pmr::vector<float> rigid{};
+  std::pmr::vector<float> d2{};
 
   std::size_t size() const { return disks.size() + annuli.size(); }
 };
+
+// A copy of `set` whose vectors are allocated from `resource`, exactly as large as they need.
+ChartSet placed_in(const ChartSet& set, std::pmr::memory_resource* resource);
 
 // Which part of a ChartSet a chart goes to.
 enum class ChartGroup { minimum_disk, maximum_disk, annulus };

@@ -4,7 +4,7 @@
 
 namespace reebdex {
 
-double rigid_distance(const std::vector<float>& a, const std::vector<float>& b) {
+double rigid_distance(std::span<const float> a, std::span<const float> b) {
   if (a.empty() || b.empty() || a.size() != b.size()) return kNoRigidDistance;
   return panoramic_distance(a, b);
 }

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <limits>
-#include <vector>
+#include <span>
 
 namespace reebdex {
 
@@ -13,6 +13,6 @@ constexpr double kNoRigidDistance = std::numeric_limits<double>::max();
 
 // panoramic_distance of the two descriptors; kNoRigidDistance when either is empty or they were
 // made with other options (their sizes differ).
-double rigid_distance(const std::vector<float>& a, const std::vector<float>& b);
+double rigid_distance(std::span<const float> a, std::span<const float> b);
 
 }  // namespace reebdex

@@ -15,8 +15,7 @@ std::vector<float> log_spectrum(const std::vector<double>& eigenvalues) {
   return out;
 }
 
-double spectral_distance(const std::vector<float>& a, const std::vector<float>& b,
-                         SpectralForm form) {
+double spectral_distance(std::span<const float> a, std::span<const float> b, SpectralForm form) {
   if (a.empty() || b.empty()) return kNoSpectralDistance;
   const std::size_t n = std::min(a.size(), b.size());
   double sum = 0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "core/matching/distance_options.h"
@@ -21,7 +22,7 @@ std::vector<float> log_spectrum(const std::vector<double>& eigenvalues);
 // sqrt(sum_i (log a_i - log b_i)^2), where the ratio of two eigenvalues is what counts, whatever
 // their rank (on the development sets it ranks as well as or better than L1 of the logarithms or
 // L2 of lambda_i / i: docs/choices.md, "Spectrum"). kNoSpectralDistance when either is empty.
-double spectral_distance(const std::vector<float>& a, const std::vector<float>& b,
+double spectral_distance(std::span<const float> a, std::span<const float> b,
                          SpectralForm form = SpectralForm::log_l2);
 
 // rcu^(1 - w) * spectral^w: a weighted geometric mean, which ranks the same whatever the scale of

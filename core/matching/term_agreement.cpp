@@ -19,7 +19,7 @@ bool has_every_term(const ChartSet& set) {
 }
 
 // d2_distance of two stored histograms; a histogram of another size is none (ranks last).
-double d2_part(const std::vector<float>& a, const std::vector<float>& b) {
+double d2_part(std::span<const float> a, std::span<const float> b) {
   if (a.size() != std::size_t(kD2Bins) || b.size() != std::size_t(kD2Bins))
     return std::numeric_limits<double>::infinity();
   return d2_distance(std::span<const float, kD2Bins>(a.data(), kD2Bins),

@@ -61,7 +61,8 @@ TEST_F(RigidTermsTest, EveryModelsTermsComeBackBitForBit) {
     ASSERT_TRUE(at) << s.id;
     const ChartSet& loaded = c->models.charts(*at);
     ASSERT_EQ(loaded.rigid.size(), panorama_size()) << s.id;
-    EXPECT_EQ(loaded.rigid, s.analysis.rigid) << s.id;
+    EXPECT_EQ(std::vector<float>(loaded.rigid.begin(), loaded.rigid.end()), s.analysis.rigid)
+        << s.id;
     EXPECT_TRUE(
         std::equal(loaded.d2.begin(), loaded.d2.end(), s.analysis.d2.begin(), s.analysis.d2.end()))
         << s.id;

@@ -15,16 +15,18 @@ namespace {
 
 ChartSet shape(float chart, std::vector<float> spectrum, std::vector<float> rigid) {
   ChartSet s = testing::constant_disk(chart);
-  s.log_spectrum = std::move(spectrum);
-  s.rigid = std::move(rigid);
+  s.log_spectrum.assign(spectrum.begin(), spectrum.end());
+  s.rigid.assign(rigid.begin(), rigid.end());
   return s;
 }
 
 TEST(RigidDistance, IsThePanoramicDistanceOrNoneWhenEitherLacksIt) {
-  EXPECT_NEAR(rigid_distance({0.5f, 0.25f, 0.25f}, {0.25f, 0.5f, 0.25f}), 0, 1e-12);  // paired
-  EXPECT_NEAR(rigid_distance({0.5f, 0.25f, 0.25f}, {0.5f, 0.5f, 0.5f}), 0.5, 1e-7);
-  EXPECT_EQ(rigid_distance({}, {1, 2, 3}), kNoRigidDistance);
-  EXPECT_EQ(rigid_distance({1, 2, 3}, {1, 2, 3, 4, 5, 6}), kNoRigidDistance);
+  using Views = std::vector<float>;
+  EXPECT_NEAR(rigid_distance(Views{0.5f, 0.25f, 0.25f}, Views{0.25f, 0.5f, 0.25f}), 0,
+              1e-12);  // paired
+  EXPECT_NEAR(rigid_distance(Views{0.5f, 0.25f, 0.25f}, Views{0.5f, 0.5f, 0.5f}), 0.5, 1e-7);
+  EXPECT_EQ(rigid_distance(Views{}, Views{1, 2, 3}), kNoRigidDistance);
+  EXPECT_EQ(rigid_distance(Views{1, 2, 3}, Views{1, 2, 3, 4, 5, 6}), kNoRigidDistance);
 }
 
 TEST(FusedDistanceWithRigid, IsTheWeightedGeometricMeanOfTheThree) {

@@ -66,7 +66,8 @@ TEST(RigidPivots, TheSampleSpansTheWholeCollection) {
 TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
   const std::vector<ChartSet> sets = copies_of_random_sets(40, 1);
   std::vector<std::vector<float>> chosen;
-  for (int p = 0; p < kSummaryPivots; ++p) chosen.push_back(sets[std::size_t(p)].rigid);
+  for (int p = 0; p < kSummaryPivots; ++p)
+    chosen.emplace_back(sets[std::size_t(p)].rigid.begin(), sets[std::size_t(p)].rigid.end());
   const RigidPivots pivots(chosen);
   const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
   for (int64_t target : targets) {
@@ -90,7 +91,7 @@ TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
 TEST(RigidPivots, GivenViewsArePivotsUpToTheSummarysCountAndOfTheirSize) {
   const std::vector<ChartSet> sets = copies_of_random_sets(40, 1);
   std::vector<std::vector<float>> given = {std::vector<float>(7, 0.5f)};
-  for (const ChartSet& s : sets) given.push_back(s.rigid);
+  for (const ChartSet& s : sets) given.emplace_back(s.rigid.begin(), s.rigid.end());
   const RigidPivots pivots(given);
   ASSERT_EQ(pivots.size(), kSummaryPivots);
   float d[kSummaryPivots];

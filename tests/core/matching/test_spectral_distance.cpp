@@ -26,7 +26,8 @@ ChartSet one_disk(float lambda, std::vector<double> eigenvalues) {
   signature.fill(lambda);
   s.disks.push_back(chart_descriptor(0, 1.0, 0.5, signature));
   s.minimum_disks = 1;
-  s.log_spectrum = log_spectrum(eigenvalues);
+  const std::vector<float> logs = log_spectrum(eigenvalues);
+  s.log_spectrum.assign(logs.begin(), logs.end());
   return s;
 }
 
