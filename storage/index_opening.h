@@ -27,6 +27,10 @@ struct IndexOpenOptions {
   // knows it is this file's own): those models are served as damaged. A replay that fails
   // integrity_check or gives no index is still refused.
   bool accept_wal = false;
+  // The loaded chart sets on the heap rather than in a file beside the index (storage/
+  // chart_arena.h): for a machine with the memory to spare, or an index whose directory cannot
+  // take the file.
+  bool charts_on_heap = false;
 };
 
 struct OpenedIndexFile {

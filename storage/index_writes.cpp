@@ -180,12 +180,10 @@ std::vector<std::string> changed_models(const std::vector<ModelContent>& stored,
 
 }  // namespace
 
-Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(SqliteConnection& connection,
-                                                          const IndexSnapshot& current,
-                                                          const std::string& collection,
-                                                          const CollectionSettings& settings,
-                                                          const CollectionVersion& version,
-                                                          const RebuiltCollection& rebuilt) {
+Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
+    SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
+    const CollectionSettings& settings, const CollectionVersion& version,
+    const RebuiltCollection& rebuilt, std::shared_ptr<ChartArena> arena) {
   Result<CollectionRow> owner = existing_collection(connection, collection);
   if (!owner) return owner.error();
   if (auto refused = prepared_elsewhere(*owner, version)) return *refused;
@@ -231,7 +229,8 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(SqliteConnection& conn
     payloads.push_back(m.payload);
   }
   changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
-                                            std::move(payloads));
+                                            std::move(payloads), arena);
+  if (arena) arena->release_written();
   if (Result<bool> done = write_settings(connection, owner->row, settings); !done)
     return done.error();
   if (Result<bool> done = write_settings_generation(connection, owner->row, generation + 1); !done)

@@ -34,12 +34,10 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
                                                    const IndexSnapshot& current,
                                                    const std::string& collection,
                                                    PreparedModel& model, bool replace);
-Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(SqliteConnection& connection,
-                                                          const IndexSnapshot& current,
-                                                          const std::string& collection,
-                                                          const CollectionSettings& settings,
-                                                          const CollectionVersion& version,
-                                                          const RebuiltCollection& rebuilt);
+Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
+    SqliteConnection& connection, const IndexSnapshot& current, const std::string& collection,
+    const CollectionSettings& settings, const CollectionVersion& version,
+    const RebuiltCollection& rebuilt, std::shared_ptr<ChartArena> arena);
 Result<WriteOutcome<ModelSummary>> set_payload_write(SqliteConnection& connection,
                                                      const IndexSnapshot& current,
                                                      const std::string& collection,

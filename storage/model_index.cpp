@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "storage/alias_writes.h"
+#include "storage/chart_arena.h"
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/exception_barrier.h"
@@ -48,6 +49,9 @@ struct ModelIndex::State {
     return std::move(outcome->answer);
   }
 
+  // Where loads and reindexes place chart sets (load_snapshot's charts_beside): the index's
+  // path, or "" for the heap.
+  std::string charts_beside;
   // The one connection, for writes and reads alike; the mutex serialises every use of it.
   std::mutex mutex;
   SqliteConnection connection;
@@ -103,10 +107,13 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
       Result<int> migrated = migrate_schema(file->connection, schema_migrations());
       if (!migrated) return migrated.error();
     }
-    Result<std::shared_ptr<const IndexSnapshot>> first = load_snapshot(file->connection);
+    const std::string charts_beside = options.charts_on_heap ? "" : path;
+    Result<std::shared_ptr<const IndexSnapshot>> first =
+        load_snapshot(file->connection, charts_beside);
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
     index->state_ = std::make_unique<State>(std::move(*file), std::move(*first));
+    index->state_->charts_beside = charts_beside;
     index->state_->mended = std::move(*mended);
     return index;
   });
@@ -187,7 +194,8 @@ Result<ReplaceOutcome> ModelIndex::replace_charts(const std::string& collection,
   return without_exceptions([&]() -> Result<ReplaceOutcome> {
     if (auto error = check_names(collection, nullptr)) return *error;
     return state_->write<ReplaceOutcome>([&](SqliteConnection& c, const IndexSnapshot& current) {
-      return replace_charts_write(c, current, collection, settings, version, rebuilt);
+      return replace_charts_write(c, current, collection, settings, version, rebuilt,
+                                  chart_arena_beside(state_->charts_beside));
     });
   });
 }

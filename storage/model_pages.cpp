@@ -36,7 +36,8 @@ std::shared_ptr<const SnapshotPage> published(std::shared_ptr<SnapshotPage> page
 
 ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
                                    std::vector<ChartSet> charts,
-                                   std::vector<SharedPayload> payloads) {
+                                   std::vector<SharedPayload> payloads,
+                                   std::shared_ptr<ChartArena> arena) {
   payloads.resize(ids.size());
   ModelPages out;
   out.pivots_ = RigidPivots::chosen_from(charts);
@@ -44,11 +45,16 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
   std::vector<std::shared_ptr<SnapshotPage>> pages;
   for (std::size_t begin = 0; begin < ids.size(); begin += kModelsPerPage) {
     const std::size_t end = std::min(ids.size(), begin + kModelsPerPage);
-    auto page = std::make_shared<SnapshotPage>();
+    auto page = std::make_shared<SnapshotPage>(arena);
+    page->charts.reserve(end - begin);
     for (std::size_t i = begin; i < end; ++i) {
       page->ids.push_back(std::move(ids[i]));
       page->labels.push_back(std::move(labels[i]));
-      page->charts.push_back(std::move(charts[i]));
+      // A set built elsewhere is copied in (those of a load are placed as they are built).
+      if (arena && charts[i].disks.get_allocator().resource() != arena.get())
+        page->charts.push_back(placed_in(charts[i], arena.get()));
+      else
+        page->charts.push_back(std::move(charts[i]));
       page->payloads.push_back(std::move(payloads[i]));
     }
     pages.push_back(std::move(page));

@@ -13,6 +13,7 @@
 #include "core/matching/chart_set.h"
 #include "core/matching/chart_set_pages.h"
 #include "core/matching/summary_columns.h"
+#include "storage/chart_arena.h"
 #include "storage/model_payload.h"
 #include "storage/page_filter_columns.h"
 
@@ -27,8 +28,16 @@ constexpr std::size_t kModelsPerPage = 256;
 constexpr std::size_t kPivotsSettleAt = 4096;
 
 struct SnapshotPage {
+  SnapshotPage() = default;
+  explicit SnapshotPage(std::shared_ptr<ChartArena> in)
+      : arena(std::move(in)), charts(arena ? arena.get() : std::pmr::get_default_resource()) {}
+
+  // What `charts` and their vectors are allocated from when a load placed them in a file
+  // (storage/chart_arena.h); null for a page on the heap (any page a write made). First, so that
+  // it is released last.
+  std::shared_ptr<ChartArena> arena;
   std::vector<std::string> ids, labels;
-  std::vector<ChartSet> charts;
+  std::pmr::vector<ChartSet> charts;
   std::vector<SharedPayload> payloads;  // null where a model has none
   PageFilterColumns filters;            // of labels and payloads, built as the page is published
   SummaryColumns summary;               // of charts, row for row: ranking's first stage
@@ -37,10 +46,12 @@ struct SnapshotPage {
 class ModelPages {
  public:
   ModelPages() = default;
-  // Models already in id order, each present once; payloads empty when none has one.
+  // Models already in id order, each present once; payloads empty when none has one. With an
+  // arena, every page's chart sets are placed in it (storage/chart_arena.h).
   static ModelPages from_sorted(std::vector<std::string> ids, std::vector<std::string> labels,
                                 std::vector<ChartSet> charts,
-                                std::vector<SharedPayload> payloads = {});
+                                std::vector<SharedPayload> payloads = {},
+                                std::shared_ptr<ChartArena> arena = nullptr);
 
   std::size_t size() const { return starts_.empty() ? 0 : starts_.back(); }
   const std::string& id(std::size_t position) const;

@@ -4,6 +4,7 @@
 
 #include "core/matching/model_distance.h"
 #include "storage/alias_table.h"
+#include "storage/chart_arena.h"
 #include "storage/collection_table.h"
 #include "storage/model_check.h"
 #include "storage/model_check_table.h"
@@ -39,7 +40,9 @@ struct ReadModel {
 
 // What a loaded model is: its chart set and payload, or why it is damaged.
 struct BuiltModel {
-  ChartSet set;
+  // Emplaced, never assigned: a vector assigned takes the memory of the one it replaces, so an
+  // assignment would leave a placed set on the heap.
+  std::optional<ChartSet> set;
   SharedPayload payload;
   std::optional<std::string> damage;
 };
@@ -62,7 +65,8 @@ std::optional<std::string> damage_of(const CollectionRow& owner, const ModelKey&
   return std::nullopt;
 }
 
-BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const ReadModel& model) {
+BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const ReadModel& model,
+                       ChartArena* arena) {
   BuiltModel built;
   built.damage = damage_of(owner, key, model);
   if (!built.damage && model.payload) {
@@ -74,11 +78,16 @@ BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const Re
       built.damage = "its payload is not a JSON object of at most " +
                      std::to_string(kMaxPayloadBytes) + " bytes";
   }
-  if (!built.damage)
-    built.set =
-        with_rigid_terms(chart_set_from_stored(model.rows.charts, model.rows.spectrum,
-                                               sample_scale(owner.info.settings.distance.metric)),
-                         model.rows.rigid);
+  if (built.damage) return built;
+  ChartSet set =
+      with_rigid_terms(chart_set_from_stored(model.rows.charts, model.rows.spectrum,
+                                             sample_scale(owner.info.settings.distance.metric)),
+                       model.rows.rigid);
+  // Placed as it is built, so that the heap holds one batch of chart sets, not the collection.
+  if (arena)
+    built.set.emplace(placed_in(set, arena));
+  else
+    built.set.emplace(std::move(set));
   return built;
 }
 
@@ -126,7 +135,7 @@ using BuiltBatch = std::vector<std::pair<ModelKey, BuiltModel>>;
 // Every model of the collection, in id order in batches, checked and built: batch n+1 is read
 // into one buffer while batch n is built from the other.
 Result<std::vector<BuiltBatch>> read_and_build(SqliteConnection& connection, ChartReader& charts,
-                                               const CollectionRow& row) {
+                                               const CollectionRow& row, ChartArena* arena) {
   Result<SqliteStatement> models = connection.prepare(kSelectModels);
   if (!models) return models.error();
   models->bind_int64(1, row.row);
@@ -140,22 +149,23 @@ Result<std::vector<BuiltBatch>> read_and_build(SqliteConnection& connection, Cha
     if (!read) return read.error();
     if (buffers[next].empty()) break;
     batches.emplace_back(buffers[next].size());
-    building = std::async(std::launch::async, [&row, &out = batches.back(), &read = buffers[next]] {
-      for (std::size_t i = 0; i < read.size(); ++i) {
-        BuiltModel built = build_model(row, read[i].key, read[i]);
-        out[i] = {std::move(read[i].key), std::move(built)};
-      }
-    });
+    building =
+        std::async(std::launch::async, [&row, &out = batches.back(), &read = buffers[next], arena] {
+          for (std::size_t i = 0; i < read.size(); ++i) {
+            BuiltModel built = build_model(row, read[i].key, read[i], arena);
+            out[i] = {std::move(read[i].key), std::move(built)};
+          }
+        });
   }
   if (building.valid()) building.get();
   return batches;
 }
 
-Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnection& connection,
-                                                                  ChartReader& chart_reader,
-                                                                  const CollectionRow& row,
-                                                                  std::int64_t lost) {
-  Result<std::vector<BuiltBatch>> batches = read_and_build(connection, chart_reader, row);
+Result<std::shared_ptr<const CollectionSnapshot>> load_collection(
+    SqliteConnection& connection, ChartReader& chart_reader, const CollectionRow& row,
+    std::int64_t lost, std::shared_ptr<ChartArena> arena) {
+  Result<std::vector<BuiltBatch>> batches =
+      read_and_build(connection, chart_reader, row, arena.get());
   if (!batches) return batches.error();
   std::size_t models = 0;
   for (const BuiltBatch& b : *batches) models += b.size();
@@ -180,17 +190,19 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(SqliteConnecti
       }
       ids.push_back(std::move(key.id));
       labels.push_back(std::move(key.label));
-      charts.push_back(std::move(model.set));
+      charts.push_back(std::move(*model.set));
       payloads.push_back(std::move(model.payload));
     }
   collection->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
-                                               std::move(payloads));
+                                               std::move(payloads), arena);
+  if (arena) arena->release_written();
   return std::shared_ptr<const CollectionSnapshot>(std::move(collection));
 }
 
 }  // namespace
 
-Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& connection) {
+Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& connection,
+                                                           const std::string& charts_beside) {
   Result<std::vector<CollectionRow>> rows = all_collections(connection);
   if (!rows) return rows.error();
   Result<ChartReader> charts = ChartReader::prepare(connection);
@@ -201,7 +213,8 @@ Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& con
   for (const CollectionRow& row : *rows) {
     const auto lost_here = lost->find(row.row);
     Result<std::shared_ptr<const CollectionSnapshot>> collection =
-        load_collection(connection, *charts, row, lost_here == lost->end() ? 0 : lost_here->second);
+        load_collection(connection, *charts, row, lost_here == lost->end() ? 0 : lost_here->second,
+                        chart_arena_beside(charts_beside));
     if (!collection) return collection.error();
     snapshot->collections.push_back(std::move(*collection));
   }

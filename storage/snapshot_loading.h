@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "core/base/result.h"
 #include "storage/model_index.h"
@@ -14,7 +15,10 @@ namespace reebdex {
 // A model whose rows are damaged (unreadable BLOBs, a checksum that does not match, values no
 // analysis gives, too few eigenvalues) is left out and listed in its collection's `damaged`.
 // Errors are the file's: SQLite cannot read it ("storage_corrupt" for a malformed file).
-Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& connection);
+// With `charts_beside` (the index file's path), each collection's chart sets are placed in a
+// ChartArena in the file's directory (storage/chart_arena.h); without, on the heap.
+Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& connection,
+                                                           const std::string& charts_beside = "");
 
 // Damaged and lost models of every collection.
 std::int64_t damaged_models(const IndexSnapshot& snapshot);

@@ -1,8 +1,9 @@
 // Reindexing a collection on a real index with real TOSCA meshes: searches running meanwhile
 // never fail and never mix old charts with new settings (a stored mesh searched for is always at
 // distance 0 of itself); models written during the reindex end up with the new settings' charts;
-// a model the new settings refuse leaves the collection as it was; one reindex at a time; and the
-// new settings and charts survive a reopen.
+// a model the new settings refuse leaves the collection as it was; one reindex at a time, whose
+// collection is placed beside the index as a load's; and the new settings and charts survive a
+// reopen.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -182,6 +183,14 @@ TEST_F(ReindexTest, OneReindexOfACollectionAtATime) {
   EXPECT_TRUE(report->changed_settings.empty());
   EXPECT_EQ(report->info.settings_generation, 2);
   expect_charts_of_the_settings();
+  // The collection made afresh is placed beside the index as a load places it, not on the heap.
+  const auto c = index_->snapshot()->find("c");
+  ASSERT_TRUE(c);
+  for (const auto& page : c->models.pages()) {
+    ASSERT_NE(page->arena, nullptr);
+    for (const ChartSet& s : page->charts)
+      EXPECT_EQ(s.rigid.get_allocator().resource(), page->arena.get());
+  }
   EXPECT_TRUE(catalog_->reindex("c", {})) << "the claim was released";
 }
 
