@@ -152,6 +152,10 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                "replay a WAL that the opening takes for another file's, after a crash when it is "
                "this file's own: the models it damages are served as damaged, none of its writes "
                "lost (docs/storage.md, Opening)");
+  app.add_flag("--charts-on-heap", args.charts_on_heap,
+               "keep the loaded charts in the daemon's own memory rather than in a file beside "
+               "the index that the kernel pages in as ranking reads them (docs/storage.md, What "
+               "a resident model costs)");
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   args.listen = *parse_listen(listen);
   args.max_body = *parse_bytes(max_body);

@@ -42,8 +42,9 @@ struct ServeArguments {
   std::string admin_key_file, search_key_file;  // empty: the key comes from the environment
   std::string web_root;                         // the parser's default: web/ beside the binary
   std::vector<std::string> cors_origins;
-  SettingTexts settings;    // the defaults of the collections the daemon creates
-  bool accept_wal = false;  // IndexOpenOptions::accept_wal
+  SettingTexts settings;        // the defaults of the collections the daemon creates
+  bool accept_wal = false;      // IndexOpenOptions::accept_wal
+  bool charts_on_heap = false;  // IndexOpenOptions::charts_on_heap
 };
 
 // nullopt when the line parsed into `args`; otherwise the exit code (help or error printed).

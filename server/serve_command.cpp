@@ -75,6 +75,7 @@ int run_serve(const ServeArguments& args) {
   IndexOpenOptions opening;
   opening.read_only_if_unwritable = true;
   opening.accept_wal = args.accept_wal;
+  opening.charts_on_heap = args.charts_on_heap;
   auto index = ModelIndex::open(args.db, opening);
   if (!index) {
     std::fprintf(stderr, "reebdex serve: cannot open %s: %s (%s)\n", args.db.c_str(),
