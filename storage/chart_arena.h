@@ -38,7 +38,7 @@ class ChartArena final : public std::pmr::memory_resource {
   ChartArena& operator=(const ChartArena&) = delete;
 
   // Unmaps the pages written so far from this process (they stay in the file and the page
-  // cache): what a load calls once it has filled the arena.
+  // cache): what ModelPages::from_sorted calls as it summarises the pages placed in the arena.
   void release_written();
   ChartArenaUse use() const;
 

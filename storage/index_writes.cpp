@@ -230,7 +230,6 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
   }
   changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
                                             std::move(payloads), arena);
-  if (arena) arena->release_written();
   if (Result<bool> done = write_settings(connection, owner->row, settings); !done)
     return done.error();
   if (Result<bool> done = write_settings_generation(connection, owner->row, generation + 1); !done)

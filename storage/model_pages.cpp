@@ -60,16 +60,23 @@ ModelPages ModelPages::from_sorted(std::vector<std::string> ids, std::vector<std
     pages.push_back(std::move(page));
   }
   // The columns of a page depend on it alone: built on every core (a load of a million models
-  // spent seconds here on one).
+  // spent seconds here on one). Reading the charts to summarise them maps an arena's pages into
+  // the process again: released every kPagesPublishedAtOnce, so that a load's peak holds a part
+  // of the charts, not all of them.
+  constexpr std::size_t kPagesPublishedAtOnce = 256;
   out.pages_.resize(pages.size());
   std::atomic<bool> out_of_memory = false;
-  parallel_for(pages.size(), 0, [&](std::size_t p) {
-    try {
-      out.pages_[p] = published(std::move(pages[p]), out.pivots_);
-    } catch (const std::bad_alloc&) {
-      out_of_memory = true;  // nothing may leave a thread: thrown again on the caller's
-    }
-  });
+  for (std::size_t first = 0; first < pages.size(); first += kPagesPublishedAtOnce) {
+    const std::size_t n = std::min(kPagesPublishedAtOnce, pages.size() - first);
+    parallel_for(n, 0, [&](std::size_t i) {
+      try {
+        out.pages_[first + i] = published(std::move(pages[first + i]), out.pivots_);
+      } catch (const std::bad_alloc&) {
+        out_of_memory = true;  // nothing may leave a thread: thrown again on the caller's
+      }
+    });
+    if (arena) arena->release_written();
+  }
   if (out_of_memory) throw std::bad_alloc();
   out.restart();
   return out;

@@ -195,7 +195,6 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(
     }
   collection->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
                                                std::move(payloads), arena);
-  if (arena) arena->release_written();
   return std::shared_ptr<const CollectionSnapshot>(std::move(collection));
 }
 

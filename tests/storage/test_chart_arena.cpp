@@ -47,6 +47,24 @@ std::string mapping_of(const void* p) {
   return "";
 }
 
+// The kB of the mapping that holds `p` resident in this process (smaps' Rss), -1 for none.
+long resident_kb_of_mapping(const void* p) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  bool inside = false;
+  for (std::string line; std::getline(smaps, line);) {
+    std::uintptr_t begin = 0, end = 0;
+    char dash = 0;
+    std::istringstream range(line);
+    if (range >> std::hex >> begin >> dash >> end && dash == '-') {
+      inside = begin <= at && at < end;
+    } else if (inside && line.rfind("Rss:", 0) == 0) {
+      return std::stol(line.substr(4));
+    }
+  }
+  return -1;
+}
+
 std::vector<ChartSet> random_sets(int n) {
   std::mt19937 rng(5);
   std::vector<ChartSet> sets;
@@ -164,6 +182,31 @@ TEST_F(ChartArenaIndex, ALoadPlacesEachCollectionInAnArenaAndWritesMakeHeapPages
   EXPECT_TRUE(same_set(
       first.models.charts(*first.models.position_of("cat0")),
       loaded->collections[0]->models.charts(*loaded->collections[0]->models.position_of("cat0"))));
+}
+
+// What makes the charts cost no resident memory until ranking reads them: the load writes them,
+// then reads them all to summarise the pages, and releases what it touched.
+TEST_F(ChartArenaIndex, AfterALoadNoneOfTheArenasPagesAreInTheProcess) {
+  {
+    auto index = open_index();
+    ASSERT_TRUE(index->create_collection("models"));
+    for (int copy = 0; copy < 40; ++copy)  // 400 models, about 1.5 MB of chart sets
+      for (const testing::Sample& s : samples())
+        ASSERT_TRUE(
+            index->put_model("models", to_store(s, s.id + std::to_string(copy), s.label), false));
+  }
+  auto index = open_index();
+  const ModelPages& models = index->snapshot()->collections[0]->models;
+  ASSERT_EQ(models.size(), 400u);
+  const float* views = models.charts(0).rigid.data();
+  ASSERT_NE(mapping_of(views).find("(deleted)"), std::string::npos);
+  // Reading the first set's header faulted in its page and the kernel's fault-around (16 pages).
+  EXPECT_LE(resident_kb_of_mapping(views), 64 + 4);
+  float sum = 0;
+  for (std::size_t m = 0; m < models.size(); ++m)
+    for (float v : models.charts(m).rigid) sum += v;
+  EXPECT_GT(sum, 0);
+  EXPECT_GT(resident_kb_of_mapping(views), 0) << "reading them maps them in again";
 }
 
 TEST_F(ChartArenaIndex, ASnapshotHeldPastItsIndexKeepsItsCharts) {
