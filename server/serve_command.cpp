@@ -1,6 +1,7 @@
 // `reebdex serve`: the daemon. Opens the index, loads its snapshot, serves the HTTP API of
 // api/routes.h, and stops gracefully on SIGTERM or SIGINT (the requests being served finish, the
 // database is closed, exit 0). Only wiring: everything the API does is in api/.
+#include <malloc.h>
 #include <pthread.h>
 #include <signal.h>
 
@@ -83,6 +84,9 @@ int run_serve(const ServeArguments& args) {
     return 1;
   }
   report_opening(**index, args.db, "serve");
+  // The load's batches were freed, but main() has glibc keep up to 1 GiB of free heap: given back
+  // once, since nothing that large is allocated again until a large analysis (which trims too).
+  malloc_trim(0);
   // Only now, with the index's lock held: no other daemon can be writing a copy of it.
   if (!(*index)->read_only())
     if (const std::size_t stale = remove_stale_snapshot_copies(args.db))
