@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -13,8 +14,10 @@
 namespace reebdex {
 namespace {
 
-// Large enough that a million models take a few dozen mappings, small enough that the last
-// one's unused part (reserved on disk) stays small beside the collection.
+// Chunks double from the first to the largest: a collection of a dozen models reserves 64 KiB
+// on disk, not 64 MiB (every collection has its own arena), and a million models take a few
+// dozen mappings, the last one's unused part small beside them.
+constexpr std::size_t kFirstChunkBytes = std::size_t(64) << 10;
 constexpr std::size_t kChunkBytes = std::size_t(64) << 20;
 
 std::size_t page_multiple(std::size_t bytes) {
@@ -37,30 +40,44 @@ int unlinked_file(const std::string& directory, std::string& why) {
   return fd;
 }
 
+// `size` bytes of the file reserved on disk and mapped shared; null, and why, when they cannot be.
+char* reserved_mapping(int fd, std::size_t size, const std::string& directory, std::string& why) {
+  if (const int e = posix_fallocate(fd, 0, off_t(size)); e != 0) {
+    why = "cannot reserve " + std::to_string(size >> 10) + " KiB in " + directory + ": " +
+          std::strerror(e);
+    return nullptr;
+  }
+  void* base = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  if (base == MAP_FAILED) {
+    why = std::string("cannot map the charts' file: ") + std::strerror(errno);
+    return nullptr;
+  }
+  return static_cast<char*>(base);
+}
+
 }  // namespace
 
-ChartArena::ChartArena(std::string directory) : directory_(std::move(directory)) {}
+ChartArena::ChartArena(std::string directory)
+    : directory_(std::move(directory)), next_chunk_(kFirstChunkBytes) {}
 
 ChartArena::~ChartArena() {
   for (const Chunk& c : chunks_) munmap(c.base, c.size);
-  if (fd_ >= 0) close(fd_);
 }
 
 std::string ChartArena::grow(std::size_t bytes) {
   std::string why;
-  if (fd_ < 0) fd_ = unlinked_file(directory_, why);
-  if (fd_ < 0) return why;
-  const std::size_t size = page_multiple(std::max(bytes, kChunkBytes));
-  if (const int e = posix_fallocate(fd_, off_t(file_size_), off_t(size)); e != 0)
-    return "cannot reserve " + std::to_string(size >> 20) + " MiB in " + directory_ + ": " +
-           std::strerror(e);
-  void* base = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, off_t(file_size_));
-  if (base == MAP_FAILED)
-    return std::string("cannot map the charts' file: ") + std::strerror(errno);
-  file_size_ += size;
+  const int fd = unlinked_file(directory_, why);
+  if (fd < 0) return why;
+  const std::size_t size = page_multiple(std::max(bytes, next_chunk_));
+  char* base = reserved_mapping(fd, size, directory_, why);
+  // The mapping keeps the file: a descriptor held per collection would use up the daemon's
+  // (api/http_server.cpp keeps 256 for its own files) with a few hundred collections.
+  close(fd);
+  if (!base) return why;
+  next_chunk_ = std::min(2 * next_chunk_, kChunkBytes);
   // The chunk filled before is complete: its pages leave this process (not the page cache).
   if (!chunks_.empty()) madvise(chunks_.back().base, chunks_.back().size, MADV_DONTNEED);
-  chunks_.push_back({static_cast<char*>(base), size});
+  chunks_.push_back({base, size});
   used_in_last_ = 0;
   return "";
 }

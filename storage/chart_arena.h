@@ -2,16 +2,18 @@
 // (docs/storage.md, What a resident model costs). The charts and views are most of what a model
 // costs, and ranking reads them only for the few models its summary cannot exclude: in a file's
 // pages the kernel keeps those that ranking touches and may drop the others, where anonymous memory
-// would keep all of them. The file is made already unlinked, so a crash leaves nothing behind; it
-// is a copy of what the load read from SQLite and checked, and it lives as long as the arena.
+// would keep all of them. The files are made already unlinked, so a crash leaves nothing behind;
+// they are a copy of what the load read from SQLite and checked, and live as long as the arena.
 //
-// A bump allocator over chunks of the file, each mapped shared: freeing is a no-op (a loaded
-// collection's pages are never modified, only replaced by copies on the heap), and the file is
-// released when the last page allocated from it is dropped. Each chunk's blocks are reserved on
-// disk before it is mapped (a write into a page of a file whose disk is full would raise SIGBUS);
-// a chunk that cannot be had, for a full disk or an unwritable directory, is taken from the heap
-// instead. Chunks already filled are unmapped from this process as the next one starts: they stay
-// in the page cache and are faulted back in when read.
+// A bump allocator over chunks, each an unlinked file of its own mapped shared, its descriptor
+// closed once mapped (the mapping keeps the file): freeing is a no-op (a loaded collection's
+// pages are never modified, only replaced by copies on the heap), and the files are released when
+// the last page allocated from them is dropped. Chunks double in size from 64 KiB to 64 MiB. Each
+// chunk's blocks are reserved on disk before it is mapped (a write into a page of a file whose
+// disk is full would raise SIGBUS); a chunk that cannot be had, for a full disk or an unwritable
+// directory, is taken from the heap instead, and so is every allocation after. The pages of
+// chunks already filled leave this process as the next one starts: they stay in the page cache
+// and are faulted back in when read.
 #pragma once
 
 #include <cstddef>
@@ -58,8 +60,7 @@ class ChartArena final : public std::pmr::memory_resource {
 
   std::string directory_;
   mutable std::mutex mutex_;
-  int fd_ = -1;
-  std::size_t file_size_ = 0;
+  std::size_t next_chunk_;  // the size of the next chunk, unless an allocation needs more
   std::vector<Chunk> chunks_;
   std::size_t used_in_last_ = 0;  // bytes handed out from chunks_.back()
   ChartArenaUse use_;

@@ -1,14 +1,17 @@
 // Chart sets placed in a file beside the index (storage/chart_arena.h): their memory is a shared
 // mapping of an unlinked file in the arena's directory, they read back as the sets they copy
 // (also after their pages were released from the process), a directory that cannot take the file
-// leaves them on the heap with the reason, and nothing is left in the directory. An index opened
-// from a file places every loaded page in one arena per collection; pages that writes make are on
-// the heap, and a snapshot still held after its index is closed keeps its arena.
+// leaves them on the heap with the reason, nothing is left in the directory, and a small arena
+// reserves little and holds no descriptor. An index opened from a file places every loaded page
+// in one arena per collection; pages that writes make are on the heap, and a snapshot still held
+// after its index is closed keeps its arena.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -65,6 +68,19 @@ long resident_kb_of_mapping(const void* p) {
   return -1;
 }
 
+// The size of the mapping that holds `p` (0 when none does).
+std::size_t mapping_bytes_of(const void* p) {
+  std::istringstream range(mapping_of(p));
+  std::uintptr_t begin = 0, end = 0;
+  char dash = 0;
+  range >> std::hex >> begin >> dash >> end;
+  return std::size_t(end - begin);
+}
+
+std::size_t open_descriptors() {
+  return std::size_t(std::distance(fs::directory_iterator("/proc/self/fd"), {}));
+}
+
 std::vector<ChartSet> random_sets(int n) {
   std::mt19937 rng(5);
   std::vector<ChartSet> sets;
@@ -110,6 +126,27 @@ TEST(ChartArena, AnAllocationLargerThanAChunkGetsOneOfItsOwn) {
   const ChartSet placed = placed_in(big, &arena);
   EXPECT_TRUE(same_set(placed, big));
   EXPECT_EQ(arena.use().heap_bytes, 0u);
+}
+
+// Every collection has an arena: one of a few models must not reserve a whole large chunk on
+// disk (or in memory, on a tmpfs), nor keep a descriptor open for as long as it lives.
+TEST(ChartArena, ManySmallArenasReserveLittleAndHoldNoDescriptor) {
+  const std::string dir = empty_directory("small");
+  const std::vector<ChartSet> sets = random_sets(5);
+  const std::size_t descriptors = open_descriptors();
+  std::vector<std::unique_ptr<ChartArena>> arenas;
+  std::vector<ChartSet> placed;  // after the arenas, so that it is destroyed first
+  for (int a = 0; a < 40; ++a) {
+    arenas.push_back(std::make_unique<ChartArena>(dir));
+    for (const ChartSet& s : sets) placed.push_back(placed_in(s, arenas.back().get()));
+  }
+  EXPECT_EQ(open_descriptors(), descriptors);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    ASSERT_TRUE(same_set(placed[i], sets[i % sets.size()])) << i;
+    ASSERT_NE(mapping_of(placed[i].rigid.data()).find("(deleted)"), std::string::npos);
+    EXPECT_LE(mapping_bytes_of(placed[i].rigid.data()), std::size_t(64) << 10) << i;
+  }
+  for (const auto& arena : arenas) EXPECT_EQ(arena->use().heap_bytes, 0u);
 }
 
 TEST(ChartArena, ADirectoryThatCannotTakeTheFileLeavesTheSetsOnTheHeapWithTheReason) {
