@@ -142,12 +142,9 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready,
     out += "reebdex_damaged_models{collection=\"" + prometheus_label_value(c->name) + "\"} " +
            std::to_string(c->damage_count()) + "\n";
   header(out, "reebdex_charts", "gauge", "Reeb charts in the in-memory snapshot, by collection");
-  for (const auto& c : snapshot.collections) {
-    std::size_t charts = 0;
-    for (std::size_t m = 0; m < c->models.size(); ++m) charts += c->models.charts(m).size();
+  for (const auto& c : snapshot.collections)
     out += "reebdex_charts{collection=\"" + prometheus_label_value(c->name) + "\"} " +
-           std::to_string(charts) + "\n";
-  }
+           std::to_string(c->models.disk_count() + c->models.annulus_count()) + "\n";
   header(out, "process_resident_memory_bytes", "gauge", "resident memory of the daemon");
   out += "process_resident_memory_bytes " + std::to_string(resident_memory_bytes()) + "\n";
   return out;

@@ -55,10 +55,8 @@ Result<CollectionView> Catalog::collection(const std::string& alias_or_name) {
   CollectionView view;
   view.info = std::move(*info);
   if (const auto c = index_.snapshot()->find(name)) {
-    for (std::size_t m = 0; m < c->models.size(); ++m) {
-      view.disks += c->models.charts(m).disks.size();
-      view.annuli += c->models.charts(m).annuli.size();
-    }
+    view.disks = c->models.disk_count();
+    view.annuli = c->models.annulus_count();
     view.damaged = c->damage_count();
     view.damaged_models = c->damaged;
     view.weights = term_weights_.weights(*c, options.searches.threads);

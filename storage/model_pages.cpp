@@ -29,6 +29,11 @@ std::shared_ptr<const SnapshotPage> published(std::shared_ptr<SnapshotPage> page
                                               const std::shared_ptr<const RigidPivots>& pivots) {
   page->filters = page_filter_columns(page->labels, page->payloads);
   page->summary = SummaryColumns(page->charts, pivots);
+  page->disks = page->annuli = 0;
+  for (const ChartSet& s : page->charts) {
+    page->disks += s.disks.size();
+    page->annuli += s.annuli.size();
+  }
   return page;
 }
 
@@ -136,6 +141,18 @@ std::optional<std::size_t> ModelPages::position_of(const std::string& id) const 
   const auto at = std::lower_bound(ids.begin(), ids.end(), id);
   if (at == ids.end() || *at != id) return std::nullopt;
   return starts_[page] + std::size_t(at - ids.begin());
+}
+
+std::size_t ModelPages::disk_count() const {
+  std::size_t n = 0;
+  for (const auto& page : pages_) n += page->disks;
+  return n;
+}
+
+std::size_t ModelPages::annulus_count() const {
+  std::size_t n = 0;
+  for (const auto& page : pages_) n += page->annuli;
+  return n;
 }
 
 std::vector<std::string> ModelPages::ids() const {

@@ -41,6 +41,9 @@ struct SnapshotPage {
   std::vector<SharedPayload> payloads;  // null where a model has none
   PageFilterColumns filters;            // of labels and payloads, built as the page is published
   SummaryColumns summary;               // of charts, row for row: ranking's first stage
+  // The disks and annuli of `charts`, counted as the page is published: totals (/metrics, a
+  // collection's view) read these, not every chart set, which would fault an arena's back in.
+  std::size_t disks = 0, annuli = 0;
 };
 
 class ModelPages {
@@ -59,6 +62,9 @@ class ModelPages {
   const ChartSet& charts(std::size_t position) const;
   const SharedPayload& payload(std::size_t position) const;
   std::optional<std::size_t> position_of(const std::string& id) const;
+  // The disks and annuli of every model, from the pages' counts (SnapshotPage::disks).
+  std::size_t disk_count() const;
+  std::size_t annulus_count() const;
   // Every id, in order (a copy: for reindexing and tests).
   std::vector<std::string> ids() const;
   // What ranking reads; positions are those of id() and charts().

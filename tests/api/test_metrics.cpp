@@ -1,10 +1,13 @@
 // The Prometheus text of api/metrics.h.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <vector>
 
 #include "api/metrics.h"
 #include "api/resident_memory.h"
+#include "support/process_mappings.h"
 
 namespace {
 
@@ -50,6 +53,30 @@ TEST(Metrics, RequestsErrorsSignaturesAndModels) {
         "reebdex_models{collection=\"to\\\"sca\"} 2\n",
         "reebdex_charts{collection=\"to\\\"sca\"} 3\n"})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+}
+
+// Counting a collection's charts reads none of its chart sets: those of a load are in a file
+// whose pages would all come back into the process at every scrape.
+TEST(Metrics, TheChartCountLeavesALoadsChartsOutOfTheProcess) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / ("reebdex_metrics_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  auto arena = std::make_shared<reebdex::ChartArena>(dir.string());
+  std::vector<reebdex::ChartSet> charts(2);
+  charts[1].annuli.resize(2);
+  reebdex::IndexSnapshot snapshot;
+  auto c = std::make_shared<reebdex::CollectionSnapshot>();
+  c->name = "placed";
+  c->models =
+      reebdex::ModelPages::from_sorted({"a", "b"}, {"x", "y"}, std::move(charts), {}, arena);
+  snapshot.collections.push_back(c);
+  const void* sets = &c->models.charts(0);  // its address, not read
+  ASSERT_NE(reebdex::testing::mapping_of(sets).find("(deleted)"), std::string::npos);
+  EXPECT_EQ(reebdex::testing::resident_kb_of_mapping(sets), 0);
+  const std::string text = reebdex::Metrics().prometheus(snapshot, true);
+  EXPECT_NE(text.find("reebdex_charts{collection=\"placed\"} 2\n"), std::string::npos) << text;
+  EXPECT_EQ(reebdex::testing::resident_kb_of_mapping(sets), 0);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

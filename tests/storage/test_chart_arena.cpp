@@ -3,8 +3,9 @@
 // (also after their pages were released from the process), a directory that cannot take the file
 // leaves them on the heap with the reason, nothing is left in the directory, and a small arena
 // reserves little and holds no descriptor. An index opened from a file places every loaded page
-// in one arena per collection; pages that writes make are on the heap, and a snapshot still held
-// after its index is closed keeps its arena.
+// in one arena per collection, none of it left in the process after the load nor brought back by
+// counting its charts; pages that writes make are on the heap, and a snapshot still held after
+// its index is closed keeps its arena.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -18,6 +19,7 @@
 
 #include "storage/chart_arena.h"
 #include "support/model_index_fixture.h"
+#include "support/process_mappings.h"
 #include "support/ranking_fixtures.h"
 #include "support/snapshot_equality.h"
 
@@ -25,6 +27,10 @@ namespace reebdex {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::mapping_bytes_of;
+using testing::mapping_of;
+using testing::resident_kb_of_arenas_in;
+using testing::resident_kb_of_mapping;
 using testing::same_set;
 
 // A fresh empty directory for one test.
@@ -34,47 +40,6 @@ std::string empty_directory(const std::string& tag) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
-}
-
-// The line of /proc/self/maps whose range holds `p` ("" when none does).
-std::string mapping_of(const void* p) {
-  std::ifstream maps("/proc/self/maps");
-  const auto at = reinterpret_cast<std::uintptr_t>(p);
-  for (std::string line; std::getline(maps, line);) {
-    std::uintptr_t begin = 0, end = 0;
-    char dash = 0;
-    std::istringstream range(line);
-    range >> std::hex >> begin >> dash >> end;
-    if (begin <= at && at < end) return line;
-  }
-  return "";
-}
-
-// The kB of the mapping that holds `p` resident in this process (smaps' Rss), -1 for none.
-long resident_kb_of_mapping(const void* p) {
-  std::ifstream smaps("/proc/self/smaps");
-  const auto at = reinterpret_cast<std::uintptr_t>(p);
-  bool inside = false;
-  for (std::string line; std::getline(smaps, line);) {
-    std::uintptr_t begin = 0, end = 0;
-    char dash = 0;
-    std::istringstream range(line);
-    if (range >> std::hex >> begin >> dash >> end && dash == '-') {
-      inside = begin <= at && at < end;
-    } else if (inside && line.rfind("Rss:", 0) == 0) {
-      return std::stol(line.substr(4));
-    }
-  }
-  return -1;
-}
-
-// The size of the mapping that holds `p` (0 when none does).
-std::size_t mapping_bytes_of(const void* p) {
-  std::istringstream range(mapping_of(p));
-  std::uintptr_t begin = 0, end = 0;
-  char dash = 0;
-  range >> std::hex >> begin >> dash >> end;
-  return std::size_t(end - begin);
 }
 
 std::size_t open_descriptors() {
@@ -235,15 +200,27 @@ TEST_F(ChartArenaIndex, AfterALoadNoneOfTheArenasPagesAreInTheProcess) {
   auto index = open_index();
   const ModelPages& models = index->snapshot()->collections[0]->models;
   ASSERT_EQ(models.size(), 400u);
+  const std::string dir = fs::path(path_).parent_path().string();
+  EXPECT_EQ(resident_kb_of_arenas_in(dir), 0);
+  // Counting the charts (/metrics, a collection's view) reads no chart set.
+  const std::size_t disks = models.disk_count(), annuli = models.annulus_count();
+  EXPECT_EQ(resident_kb_of_arenas_in(dir), 0);
   const float* views = models.charts(0).rigid.data();
   ASSERT_NE(mapping_of(views).find("(deleted)"), std::string::npos);
   // Reading the first set's header faulted in its page and the kernel's fault-around (16 pages).
-  EXPECT_LE(resident_kb_of_mapping(views), 64 + 4);
+  EXPECT_LE(resident_kb_of_arenas_in(dir), 64 + 4);
   float sum = 0;
   for (std::size_t m = 0; m < models.size(); ++m)
     for (float v : models.charts(m).rigid) sum += v;
   EXPECT_GT(sum, 0);
   EXPECT_GT(resident_kb_of_mapping(views), 0) << "reading them maps them in again";
+  std::size_t counted_disks = 0, counted_annuli = 0;
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    counted_disks += models.charts(m).disks.size();
+    counted_annuli += models.charts(m).annuli.size();
+  }
+  EXPECT_EQ(disks, counted_disks);
+  EXPECT_EQ(annuli, counted_annuli);
 }
 
 TEST_F(ChartArenaIndex, ASnapshotHeldPastItsIndexKeepsItsCharts) {

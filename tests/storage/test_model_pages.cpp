@@ -2,8 +2,8 @@
 // random sequence of inserts, replacements and deletes keeps ids in order with their labels and
 // charts, splits pages before they reach twice their size, drops emptied pages, and shares
 // every page but the one changed, which is what makes a write's cost independent of the
-// collection's size. Every page's summary has the same rigid pivots, chosen by a load and again
-// by writes while a small collection doubles.
+// collection's size; the pages' chart counts are always those of their sets. Every page's summary
+// has the same rigid pivots, chosen by a load and again by writes while a small collection doubles.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -22,8 +22,10 @@ void expect_holds(const ModelPages& pages, const std::map<std::string, int>& ref
   ASSERT_EQ(pages.size(), reference.size());
   const ChartSetPages sets = pages.chart_sets();
   ASSERT_EQ(sets.size(), reference.size());
-  std::size_t position = 0;
+  std::size_t position = 0, disks = 0, annuli = 0;
   for (const auto& [id, tag] : reference) {
+    disks += pages.charts(position).disks.size();
+    annuli += pages.charts(position).annuli.size();
     EXPECT_EQ(pages.id(position), id);
     EXPECT_EQ(pages.label(position), "label " + std::to_string(tag));
     EXPECT_EQ(pages.charts(position).disks[0].chart_id, tag);
@@ -32,6 +34,8 @@ void expect_holds(const ModelPages& pages, const std::map<std::string, int>& ref
     ++position;
   }
   EXPECT_EQ(pages.ids().size(), reference.size());
+  EXPECT_EQ(pages.disk_count(), disks);
+  EXPECT_EQ(pages.annulus_count(), annuli);
 }
 
 TEST(ModelPages, RandomEditsMatchASortedMap) {
