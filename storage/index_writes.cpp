@@ -223,9 +223,11 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     if (!done) return done.error();
     ids.push_back(m.id);
     labels.push_back(m.label);
-    charts.push_back(with_rigid_terms(
+    ChartSet set = with_rigid_terms(
         chart_set_from_stored(r.charts, r.spectrum, sample_scale(settings.distance.metric)),
-        r.rigid));
+        r.rigid);
+    // Placed as it is built, as a load places it: the heap holds one set, not the collection's.
+    charts.push_back(arena ? placed_in(set, arena.get()) : std::move(set));
     payloads.push_back(m.payload);
   }
   changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
