@@ -7,6 +7,19 @@ namespace {
 
 constexpr std::size_t kDamagedNamed = 10;
 
+// A load that could not place a collection's charts beside the index (an unwritable directory,
+// a full disk) kept them on the heap: the daemon's own memory then holds them, which the
+// operator sizing the machine should know.
+void report_charts_on_heap(const CollectionSnapshot& c, const std::string& command) {
+  if (c.models.page_count() == 0 || !c.models.pages().front()->arena) return;
+  const ChartArenaUse use = c.models.pages().front()->arena->use();
+  if (use.heap_reason.empty()) return;
+  std::fprintf(stderr,
+               "reebdex %s: collection %s: %zu KiB of its charts are on the heap, not in a file "
+               "beside the index (%s)\n",
+               command.c_str(), c.name.c_str(), use.heap_bytes >> 10, use.heap_reason.c_str());
+}
+
 }  // namespace
 
 void report_opening(const ModelIndex& index, const std::string& db, const std::string& command) {
@@ -18,6 +31,7 @@ void report_opening(const ModelIndex& index, const std::string& db, const std::s
                  index.mended().c_str());
   std::size_t named = 0;
   for (const auto& collection : index.snapshot()->collections) {
+    report_charts_on_heap(*collection, command);
     if (collection->damage_count() == 0) continue;
     std::fprintf(stderr,
                  "reebdex %s: collection %s: %lld damaged models left out of ranking "

@@ -1,6 +1,7 @@
 // An index on a read-only mount, and a read-only index file, against the real binary: the
 // commands that read work (they failed with "disk I/O error"), `serve` serves searches and
-// refuses writes with 403 read_only, and `index` and `reindex` say the file cannot be written.
+// refuses writes with 403 read_only, and `index` and `reindex` say the file cannot be written;
+// on a read-only mount, `serve` says its charts are on the heap (no file beside the index).
 // Making a file or mount read-only for root takes privileges (a bind mount, chattr +i): a
 // machine without them skips, saying so.
 #include <gtest/gtest.h>
@@ -71,6 +72,7 @@ class ReadOnlyIndex : public ::testing::Test {
     }
     Daemon daemon({"--db", db, "--listen", "127.0.0.1:0"}, dir_.file("daemon.log"));
     ASSERT_GT(daemon.port(), 0) << daemon.log();
+    daemon_log_ = daemon.log();  // the opening's report is written before it listens
     EXPECT_NE(daemon.log().find("serving it read-only"), std::string::npos) << daemon.log();
     httplib::Client client("127.0.0.1", daemon.port());
     auto search = client.Post("/v1/collections/c/search?format=off&k=1",
@@ -88,7 +90,7 @@ class ReadOnlyIndex : public ::testing::Test {
   }
 
   TempDir dir_{"reebdex-read-only"};
-  std::string db_, mount_;
+  std::string db_, mount_, daemon_log_;
   bool immutable_ = false;
 };
 
@@ -97,6 +99,9 @@ TEST_F(ReadOnlyIndex, OnAReadOnlyMount) {
   if (db.empty()) GTEST_SKIP() << "no permission for a read-only bind mount on this machine";
   const std::string before = read_file(db_);
   expect_read_only_behaviour(db);
+  EXPECT_NE(daemon_log_.find("KiB of its charts are on the heap, not in a file beside"),
+            std::string::npos)
+      << daemon_log_;
   EXPECT_EQ(read_file(db_), before);
   EXPECT_FALSE(fs::exists(db_ + "-wal"));
 }
