@@ -1,20 +1,25 @@
 // Chart sets placed in a file beside the index (storage/chart_arena.h): their memory is a shared
 // mapping of an unlinked file in the arena's directory, they read back as the sets they copy
 // (also after their pages were released from the process), a directory that cannot take the file
-// leaves them on the heap with the reason, and nothing is left in the directory. An index opened
-// from a file places every loaded page in one arena per collection; pages that writes make are on
-// the heap, and a snapshot still held after its index is closed keeps its arena.
+// leaves them on the heap with the reason, nothing is left in the directory, and a small arena
+// reserves little and holds no descriptor. An index opened from a file places every loaded page
+// in one arena per collection, none of it left in the process after the load nor brought back by
+// counting its charts; pages that writes make are on the heap, and a snapshot still held after
+// its index is closed keeps its arena.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include "storage/chart_arena.h"
 #include "support/model_index_fixture.h"
+#include "support/process_mappings.h"
 #include "support/ranking_fixtures.h"
 #include "support/snapshot_equality.h"
 
@@ -22,6 +27,10 @@ namespace reebdex {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::mapping_bytes_of;
+using testing::mapping_of;
+using testing::resident_kb_of_arenas_in;
+using testing::resident_kb_of_mapping;
 using testing::same_set;
 
 // A fresh empty directory for one test.
@@ -33,36 +42,8 @@ std::string empty_directory(const std::string& tag) {
   return dir.string();
 }
 
-// The line of /proc/self/maps whose range holds `p` ("" when none does).
-std::string mapping_of(const void* p) {
-  std::ifstream maps("/proc/self/maps");
-  const auto at = reinterpret_cast<std::uintptr_t>(p);
-  for (std::string line; std::getline(maps, line);) {
-    std::uintptr_t begin = 0, end = 0;
-    char dash = 0;
-    std::istringstream range(line);
-    range >> std::hex >> begin >> dash >> end;
-    if (begin <= at && at < end) return line;
-  }
-  return "";
-}
-
-// The kB of the mapping that holds `p` resident in this process (smaps' Rss), -1 for none.
-long resident_kb_of_mapping(const void* p) {
-  std::ifstream smaps("/proc/self/smaps");
-  const auto at = reinterpret_cast<std::uintptr_t>(p);
-  bool inside = false;
-  for (std::string line; std::getline(smaps, line);) {
-    std::uintptr_t begin = 0, end = 0;
-    char dash = 0;
-    std::istringstream range(line);
-    if (range >> std::hex >> begin >> dash >> end && dash == '-') {
-      inside = begin <= at && at < end;
-    } else if (inside && line.rfind("Rss:", 0) == 0) {
-      return std::stol(line.substr(4));
-    }
-  }
-  return -1;
+std::size_t open_descriptors() {
+  return std::size_t(std::distance(fs::directory_iterator("/proc/self/fd"), {}));
 }
 
 std::vector<ChartSet> random_sets(int n) {
@@ -110,6 +91,27 @@ TEST(ChartArena, AnAllocationLargerThanAChunkGetsOneOfItsOwn) {
   const ChartSet placed = placed_in(big, &arena);
   EXPECT_TRUE(same_set(placed, big));
   EXPECT_EQ(arena.use().heap_bytes, 0u);
+}
+
+// Every collection has an arena: one of a few models must not reserve a whole large chunk on
+// disk (or in memory, on a tmpfs), nor keep a descriptor open for as long as it lives.
+TEST(ChartArena, ManySmallArenasReserveLittleAndHoldNoDescriptor) {
+  const std::string dir = empty_directory("small");
+  const std::vector<ChartSet> sets = random_sets(5);
+  const std::size_t descriptors = open_descriptors();
+  std::vector<std::unique_ptr<ChartArena>> arenas;
+  std::vector<ChartSet> placed;  // after the arenas, so that it is destroyed first
+  for (int a = 0; a < 40; ++a) {
+    arenas.push_back(std::make_unique<ChartArena>(dir));
+    for (const ChartSet& s : sets) placed.push_back(placed_in(s, arenas.back().get()));
+  }
+  EXPECT_EQ(open_descriptors(), descriptors);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    ASSERT_TRUE(same_set(placed[i], sets[i % sets.size()])) << i;
+    ASSERT_NE(mapping_of(placed[i].rigid.data()).find("(deleted)"), std::string::npos);
+    EXPECT_LE(mapping_bytes_of(placed[i].rigid.data()), std::size_t(64) << 10) << i;
+  }
+  for (const auto& arena : arenas) EXPECT_EQ(arena->use().heap_bytes, 0u);
 }
 
 TEST(ChartArena, ADirectoryThatCannotTakeTheFileLeavesTheSetsOnTheHeapWithTheReason) {
@@ -198,15 +200,27 @@ TEST_F(ChartArenaIndex, AfterALoadNoneOfTheArenasPagesAreInTheProcess) {
   auto index = open_index();
   const ModelPages& models = index->snapshot()->collections[0]->models;
   ASSERT_EQ(models.size(), 400u);
+  const std::string dir = fs::path(path_).parent_path().string();
+  EXPECT_EQ(resident_kb_of_arenas_in(dir), 0);
+  // Counting the charts (/metrics, a collection's view) reads no chart set.
+  const std::size_t disks = models.disk_count(), annuli = models.annulus_count();
+  EXPECT_EQ(resident_kb_of_arenas_in(dir), 0);
   const float* views = models.charts(0).rigid.data();
   ASSERT_NE(mapping_of(views).find("(deleted)"), std::string::npos);
   // Reading the first set's header faulted in its page and the kernel's fault-around (16 pages).
-  EXPECT_LE(resident_kb_of_mapping(views), 64 + 4);
+  EXPECT_LE(resident_kb_of_arenas_in(dir), 64 + 4);
   float sum = 0;
   for (std::size_t m = 0; m < models.size(); ++m)
     for (float v : models.charts(m).rigid) sum += v;
   EXPECT_GT(sum, 0);
   EXPECT_GT(resident_kb_of_mapping(views), 0) << "reading them maps them in again";
+  std::size_t counted_disks = 0, counted_annuli = 0;
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    counted_disks += models.charts(m).disks.size();
+    counted_annuli += models.charts(m).annuli.size();
+  }
+  EXPECT_EQ(disks, counted_disks);
+  EXPECT_EQ(annuli, counted_annuli);
 }
 
 TEST_F(ChartArenaIndex, ASnapshotHeldPastItsIndexKeepsItsCharts) {
