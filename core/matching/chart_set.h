@@ -53,7 +53,9 @@ ChartDescriptor chart_descriptor(int chart_id, double area_ratio, double f_span_
 
 // Its vectors take their memory from a resource: the heap by default, and for a loaded
 // collection a file-backed arena that keeps the charts out of anonymous memory (storage/
-// chart_arena.h, docs/storage.md). A copy is always on the heap.
+// chart_arena.h, docs/storage.md). A set copy-constructed is on the heap and one moved keeps its
+// memory, but one assigned keeps the memory of the set it replaces (std::pmr does not propagate
+// on assignment): place a set with placed_in, construct it, never assign it.
 struct ChartSet {
   std::pmr::vector<ChartDescriptor> disks;  // those around minima of f (feature points) first
   std::pmr::vector<ChartDescriptor> annuli;
