@@ -13,6 +13,7 @@
 #include "storage/settings_table.h"
 #include "storage/snapshot_edits.h"
 #include "storage/spectrum_table.h"
+#include "storage/stored_chart_set.h"
 #include "storage/thumbnail_table.h"
 #include "storage/utc_timestamp.h"
 
@@ -156,12 +157,11 @@ Result<WriteOutcome<ModelSummary>> put_model_write(SqliteConnection& connection,
   summary.replaced = existing->has_value();
   summary.payload = payload;
   const CollectionSnapshot& before = *published_collection(current, collection);
-  auto changed = collection_with_model(
-      before, id, summary.label,
-      with_rigid_terms(chart_set_from_stored(model.charts, model.spectrum,
+  auto changed =
+      collection_with_model(before, id, summary.label,
+                            stored_chart_set(model.charts, model.spectrum, model.rigid,
                                              sample_scale(before.settings.distance.metric)),
-                       model.rigid),
-      std::move(payload));
+                            std::move(payload));
   return WriteOutcome<ModelSummary>{std::move(summary), index_with_collection(current, changed)};
 }
 
@@ -223,11 +223,8 @@ Result<WriteOutcome<ReplaceOutcome>> replace_charts_write(
     if (!done) return done.error();
     ids.push_back(m.id);
     labels.push_back(m.label);
-    ChartSet set = with_rigid_terms(
-        chart_set_from_stored(r.charts, r.spectrum, sample_scale(settings.distance.metric)),
-        r.rigid);
-    // Placed as it is built, as a load places it: the heap holds one set, not the collection's.
-    charts.push_back(arena ? placed_in(set, arena.get()) : std::move(set));
+    charts.push_back(stored_chart_set(r.charts, r.spectrum, r.rigid,
+                                      sample_scale(settings.distance.metric), arena.get()));
     payloads.push_back(m.payload);
   }
   changed->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),

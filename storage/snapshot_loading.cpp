@@ -12,6 +12,7 @@
 #include "storage/model_table.h"
 #include "storage/rigid_table.h"
 #include "storage/spectrum_table.h"
+#include "storage/stored_chart_set.h"
 
 namespace reebdex {
 namespace {
@@ -78,16 +79,9 @@ BuiltModel build_model(const CollectionRow& owner, const ModelKey& key, const Re
       built.damage = "its payload is not a JSON object of at most " +
                      std::to_string(kMaxPayloadBytes) + " bytes";
   }
-  if (built.damage) return built;
-  ChartSet set =
-      with_rigid_terms(chart_set_from_stored(model.rows.charts, model.rows.spectrum,
-                                             sample_scale(owner.info.settings.distance.metric)),
-                       model.rows.rigid);
-  // Placed as it is built, so that the heap holds one batch of chart sets, not the collection.
-  if (arena)
-    built.set.emplace(placed_in(set, arena));
-  else
-    built.set.emplace(std::move(set));
+  if (!built.damage)
+    built.set.emplace(stored_chart_set(model.rows.charts, model.rows.spectrum, model.rows.rigid,
+                                       sample_scale(owner.info.settings.distance.metric), arena));
   return built;
 }
 
