@@ -5,8 +5,6 @@
 #include <limits>
 
 #include "core/matching/model_distance.h"
-#include "core/matching/rigid_distance.h"
-#include "core/matching/spectral_distance.h"
 
 namespace reebdex {
 namespace {
@@ -87,13 +85,13 @@ double DistanceBound::charts_bound(const ChartSet& query, const ChartSet& model)
 // The spectral and rigid parts are exact (and cheap); the charts' is bounded. The fusion grows
 // with its chart part, so the fused bound is the fusion of the chart bound.
 double DistanceBound::operator()(const ChartSet& query, const ChartSet& model) {
-  const double spectral =
-      uses_spectrum(options_)
-          ? spectral_distance(query.log_spectrum, model.log_spectrum, options_.spectral_form)
-          : 0.0;
-  const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
+  return (*this)(query, model, shape_terms(query, model, options_));
+}
+
+double DistanceBound::operator()(const ChartSet& query, const ChartSet& model,
+                                 const ShapeTerms& terms) {
   const double rcu = uses_charts(options_) ? charts_bound(query, model) : 0.0;
-  return method_distance(options_, rcu, spectral, rigid);
+  return method_distance(options_, rcu, terms.spectral, terms.rigid);
 }
 
 }  // namespace reebdex

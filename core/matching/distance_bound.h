@@ -25,6 +25,8 @@ class DistanceBound {
   // Never above ModelMatcher(options).distance(query, model): rounding is allowed for with a
   // margin far wider than the float sums' error.
   double operator()(const ChartSet& query, const ChartSet& model);
+  // The same given the pair's shape_terms (model_distance.h): only the charts are bounded.
+  double operator()(const ChartSet& query, const ChartSet& model, const ShapeTerms& terms);
 
  private:
   double charts_bound(const ChartSet& query, const ChartSet& model);

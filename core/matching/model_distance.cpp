@@ -147,14 +147,24 @@ double ModelMatcher::combined(double rcu, double spectral, double rigid) const {
   return method_distance(options_, rcu, spectral, rigid);
 }
 
+ShapeTerms shape_terms(const ChartSet& query, const ChartSet& model,
+                       const ModelDistanceOptions& options) {
+  ShapeTerms terms;
+  if (uses_spectrum(options))
+    terms.spectral =
+        spectral_distance(query.log_spectrum, model.log_spectrum, options.spectral_form);
+  if (uses_rigid(options)) terms.rigid = rigid_distance(query.rigid, model.rigid);
+  return terms;
+}
+
 double ModelMatcher::distance(const ChartSet& query, const ChartSet& model) {
-  const double spectral =
-      uses_spectrum(options_)
-          ? spectral_distance(query.log_spectrum, model.log_spectrum, options_.spectral_form)
-          : 0.0;
-  const double rigid = uses_rigid(options_) ? rigid_distance(query.rigid, model.rigid) : 0.0;
+  return distance(query, model, shape_terms(query, model, options_));
+}
+
+double ModelMatcher::distance(const ChartSet& query, const ChartSet& model,
+                              const ShapeTerms& terms) {
   const double rcu = uses_charts(options_) ? total(query, model, nullptr) : 0.0;
-  return combined(rcu, spectral, rigid);
+  return combined(rcu, terms.spectral, terms.rigid);
 }
 
 ModelDistance ModelMatcher::distance_with_matches(const ChartSet& query, const ChartSet& model) {

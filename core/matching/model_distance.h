@@ -30,6 +30,15 @@ bool uses_rigid(const ModelDistanceOptions& options);
 double method_distance(const ModelDistanceOptions& options, double rcu, double spectral,
                        double rigid);
 
+// The parts of a distance that are not the charts': the spectra's and the panoramic views'
+// distances where the method reads them (0 where it does not). They are exact in a bound as in
+// the distance, so a ranking computes them once a model and gives them to both.
+struct ShapeTerms {
+  double spectral = 0, rigid = 0;
+};
+ShapeTerms shape_terms(const ChartSet& query, const ChartSet& model,
+                       const ModelDistanceOptions& options);
+
 // Chart distance under `metric` (0 for identical charts).
 double chart_distance(const ChartDescriptor& a, const ChartDescriptor& b, ChartMetric metric);
 // What a chart left over costs under `options` (its share of the surface when area-weighted).
@@ -42,6 +51,8 @@ class ModelMatcher {
 
   // As the method ranks; only the parts the method needs are computed.
   double distance(const ChartSet& query, const ChartSet& model);
+  // The same given the pair's shape_terms: only the charts are matched.
+  double distance(const ChartSet& query, const ChartSet& model, const ShapeTerms& terms);
   // With both parts and the chart matches, whatever the method.
   ModelDistance distance_with_matches(const ChartSet& query, const ChartSet& model);
 

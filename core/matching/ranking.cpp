@@ -208,6 +208,16 @@ bool summary_spares_few(const std::vector<float>& first, std::span<const std::ui
   return through > admitted_count / 4;
 }
 
+// A model past the first stage: its block bound, and the terms its bound and its distance share.
+struct Candidate {
+  double bound;
+  int position;
+  ShapeTerms terms;
+  bool operator<(const Candidate& other) const {
+    return bound < other.bound || (bound == other.bound && position < other.position);
+  }
+};
+
 // Second-stage bounds computed at a time, per thread: a few milliseconds of work.
 constexpr std::size_t kBoundedPerThread = 1024;
 // Refinements at a time grow from kRefinedPerThread to this (per thread) while the ranking goes
@@ -235,9 +245,10 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   // Models past the first stage with their second-stage bounds, waiting for the full assignment;
   // refined in order of that bound, as long as it is below the next first-stage bound.
   // Kept sorted; the ones refined are taken from the front.
-  std::vector<Scored> pending, batch_bounds;
+  std::vector<Candidate> pending, batch_bounds;
   std::size_t head = 0;
   std::vector<int> batch;
+  std::vector<Candidate> refining;
   std::vector<double> exact;
   std::size_t refined = 0, past_summary = 0;
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
@@ -246,17 +257,20 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   // The block bounds of `positions`, those not excluded merged into `pending`.
   const auto second_stage = [&](const std::vector<int>& positions) {
     past_summary += positions.size();
-    batch_bounds.assign(positions.size(), {0.0, 0});
+    batch_bounds.resize(positions.size());
     in_parallel(positions.size(), std::min<int>(workers, int(positions.size() / 256 + 1)),
                 [&](std::size_t begin, std::size_t end) {
                   DistanceBound bound_of(options);
                   for (std::size_t i = begin; i < end; ++i) {
-                    const double b = bound_of(query, models[std::size_t(positions[i])]);
+                    const ChartSet& model = models[std::size_t(positions[i])];
+                    const ShapeTerms terms = shape_terms(query, model, options);
+                    const double b = bound_of(query, model, terms);
                     batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
-                                       positions[i]};
+                                       positions[i], terms};
                   }
                 });
-    std::erase_if(batch_bounds, [&](const Scored& s) { return best.excludes(s.first, s.second); });
+    std::erase_if(batch_bounds,
+                  [&](const Candidate& c) { return best.excludes(c.bound, c.position); });
     std::sort(batch_bounds.begin(), batch_bounds.end());
     pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(head));
     head = 0;
@@ -277,33 +291,35 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     const bool order_done =
         frontier == std::numeric_limits<float>::infinity() || best.excludes_log(frontier);
     // The largest bounds are at the back: those the k-th best now excludes go first.
-    while (pending.size() > head && best.excludes(pending.back().first, pending.back().second))
+    while (pending.size() > head && best.excludes(pending.back().bound, pending.back().position))
       pending.pop_back();
     if (order_done && pending.size() == head) break;
     // Refine while the pending bounds are the tightest known (and at once until there is a k-th
     // best): the optimal multi-step order, which refines no model a tighter bound would spare.
     if (pending.size() > head &&
-        (order_done || !best.full() || pending[head].first <= std::exp(double(frontier)))) {
+        (order_done || !best.full() || pending[head].bound <= std::exp(double(frontier)))) {
       // Refine the smallest second-stage bounds.
       const std::size_t take = std::min(pending.size() - head, refine_at_once);
       refine_at_once = std::min(2 * refine_at_once, kMostRefinedPerThread * std::size_t(workers));
-      batch.clear();
-      for (std::size_t i = 0; i < take; ++i) batch.push_back(pending[head + i].second);
+      refining.assign(pending.begin() + std::ptrdiff_t(head),
+                      pending.begin() + std::ptrdiff_t(head + take));
       head += take;
       // In collection order: the models were loaded, and allocated, in that order, so the reads
       // run forwards through memory.
-      std::sort(batch.begin(), batch.end());
-      exact.assign(batch.size(), 0);
-      in_parallel(batch.size(), std::min<int>(workers, int(batch.size())),
+      std::sort(refining.begin(), refining.end(),
+                [](const Candidate& a, const Candidate& b) { return a.position < b.position; });
+      exact.assign(refining.size(), 0);
+      in_parallel(refining.size(), std::min<int>(workers, int(refining.size())),
                   [&](std::size_t begin, std::size_t end) {
                     ModelMatcher matcher(options);
                     for (std::size_t i = begin; i < end; ++i) {
-                      if (i + 2 < end) prefetch_set(models[std::size_t(batch[i + 2])]);
-                      exact[i] = matcher.distance(query, models[std::size_t(batch[i])]);
+                      if (i + 2 < end) prefetch_set(models[std::size_t(refining[i + 2].position)]);
+                      const Candidate& c = refining[i];
+                      exact[i] = matcher.distance(query, models[std::size_t(c.position)], c.terms);
                     }
                   });
-      refined += batch.size();
-      for (std::size_t i = 0; i < batch.size(); ++i) best.add(exact[i], batch[i]);
+      refined += refining.size();
+      for (std::size_t i = 0; i < refining.size(); ++i) best.add(exact[i], refining[i].position);
       best.settle();
       // Asked once, at the first k-th best (each asking reads every bound).
       if (!order_judged && best.full()) {
