@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/matching/block_distances.h"
 #include "core/matching/model_distance.h"
 
 namespace reebdex {
@@ -13,26 +14,25 @@ namespace {
 // 1e-6 of the value); the margin is ten times that.
 constexpr double kRoundingMargin = 1e-5;
 
-// Added in a tree, as the exact distance is, so that the compiler vectorises it.
-double block_distance(const SignatureBlocks& a, const SignatureBlocks& b) {
-  float part[kSignatureBlocks];
-  for (int k = 0; k < kSignatureBlocks; ++k) part[k] = std::abs(a[k] - b[k]);
-  for (int width = kSignatureBlocks / 2; width > 0; width /= 2)
-    for (int k = 0; k < width; ++k) part[k] += part[k + width];
-  return double(part[0]) / kSignatureBlocks;
-}
-
 }  // namespace
 
-double DistanceBound::pair_bound(const ChartDescriptor& a, const ChartDescriptor& b) const {
-  double d = options_.metric == ChartMetric::attributes_l1
-                 ? chart_distance(a, b, options_.metric)  // no samples compared: exact
-                 : block_distance(a.blocks, b.blocks);
-  if (options_.attribute_weight > 0)
-    d += options_.attribute_weight * chart_distance(a, b, ChartMetric::attributes_l1);
-  if (options_.area_weighted)
-    d *= options_.containment ? double(a.area_ratio) : 0.5 * (double(a.area_ratio) + b.area_ratio);
-  return d;
+void DistanceBound::pair_bounds(std::span<const ChartDescriptor> a,
+                                std::span<const ChartDescriptor> b) {
+  const std::size_t cols = b.size();
+  costs_.resize(a.size() * cols);
+  const bool samples = options_.metric != ChartMetric::attributes_l1;
+  if (samples) block_distances(a, b, costs_);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < cols; ++j) {
+      // The attributes' distance has no samples to bound: it is exact.
+      double d = samples ? costs_[i * cols + j] : chart_distance(a[i], b[j], options_.metric);
+      if (options_.attribute_weight > 0)
+        d += options_.attribute_weight * chart_distance(a[i], b[j], ChartMetric::attributes_l1);
+      if (options_.area_weighted)
+        d *= options_.containment ? double(a[i].area_ratio)
+                                  : 0.5 * (double(a[i].area_ratio) + b[j].area_ratio);
+      costs_[i * cols + j] = d;
+    }
 }
 
 double DistanceBound::cheapest_unmatched(std::span<const ChartDescriptor> charts,
@@ -51,18 +51,27 @@ double DistanceBound::cheapest_unmatched(std::span<const ChartDescriptor> charts
 // pays at least its cheapest pair; the larger side's surplus is left over.
 double DistanceBound::group_bound(std::span<const ChartDescriptor> a,
                                   std::span<const ChartDescriptor> b) {
-  const bool a_smaller = a.size() <= b.size();
-  const std::span<const ChartDescriptor> small = a_smaller ? a : b, large = a_smaller ? b : a;
+  const std::size_t rows = a.size(), cols = b.size();
+  const bool a_smaller = rows <= cols;
+  pair_bounds(a, b);
   double sum = 0;
-  for (const ChartDescriptor& s : small) {
-    double cheapest = std::numeric_limits<double>::infinity();
-    for (const ChartDescriptor& l : large)
-      cheapest = std::min(cheapest, a_smaller ? pair_bound(s, l) : pair_bound(l, s));
-    sum += cheapest;
+  if (a_smaller) {
+    for (std::size_t i = 0; i < rows; ++i) {
+      double cheapest = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < cols; ++j) cheapest = std::min(cheapest, costs_[i * cols + j]);
+      sum += cheapest;
+    }
+  } else {
+    for (std::size_t j = 0; j < cols; ++j) {
+      double cheapest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < rows; ++i) cheapest = std::min(cheapest, costs_[i * cols + j]);
+      sum += cheapest;
+    }
   }
   // Under containment the model's surplus is free (and only the query's costs).
   if (options_.containment && a_smaller) return sum;
-  return sum + cheapest_unmatched(large, large.size() - small.size());
+  const std::span<const ChartDescriptor> large = a_smaller ? b : a;
+  return sum + cheapest_unmatched(large, large.size() - std::min(rows, cols));
 }
 
 double DistanceBound::charts_bound(const ChartSet& query, const ChartSet& model) {

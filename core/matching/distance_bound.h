@@ -31,12 +31,13 @@ class DistanceBound {
  private:
   double charts_bound(const ChartSet& query, const ChartSet& model);
   double group_bound(std::span<const ChartDescriptor> a, std::span<const ChartDescriptor> b);
-  double pair_bound(const ChartDescriptor& a, const ChartDescriptor& b) const;
+  // costs_[i * b.size() + j]: the bound of a[i]'s cost against b[j] (a the query's charts).
+  void pair_bounds(std::span<const ChartDescriptor> a, std::span<const ChartDescriptor> b);
   // The `count` smallest unmatched costs of `charts`, summed.
   double cheapest_unmatched(std::span<const ChartDescriptor> charts, std::size_t count);
 
   ModelDistanceOptions options_;
-  std::vector<double> cheapest_;   // per chart of the smaller side
+  std::vector<double> costs_;      // the pair bounds of one chart type
   std::vector<double> unmatched_;  // of the larger side
 };
 
