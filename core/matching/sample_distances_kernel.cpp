@@ -27,6 +27,22 @@ void Decode(const ChartSamples& c, float* HWY_RESTRICT to) {
               d, to + k);
 }
 
+// The lanes of `v` added in the reference's tree: the upper half onto the lower, until one is
+// left (lane l and l + 8, then l + 4, then l + 2, then l + 1 of the 16 partial sums).
+template <class D>
+HWY_INLINE float SumByHalves([[maybe_unused]] D d, hn::Vec<D> v) {
+#if HWY_TARGET == HWY_SCALAR  // one lane, and no halves
+  return hn::GetLane(v);
+#else
+  if constexpr (hn::MaxLanes(d) == 1) {
+    return hn::GetLane(v);
+  } else {
+    const hn::Half<D> half;
+    return SumByHalves(half, hn::Add(hn::LowerHalf(half, v), hn::UpperHalf(half, v)));
+  }
+#endif
+}
+
 // Models' chart lists are short: their samples are decoded once each into a buffer of this many
 // charts (more are decoded pair by pair).
 constexpr std::size_t kDecodedColumns = 64;
@@ -36,7 +52,6 @@ void SampleDistances(const ChartDescriptor* a, std::size_t rows, const ChartDesc
   const hn::ScalableTag<float> d;
   constexpr std::size_t kMaxVectors = kParts;  // 16 lanes of one float each, at the narrowest
   const std::size_t lanes = hn::Lanes(d), vectors = kParts / lanes;
-  HWY_ALIGN float part[kParts];
   HWY_ALIGN float row[kSignatureSamples], column[kSignatureSamples];
   HWY_ALIGN float columns[kDecodedColumns * kSignatureSamples];
   const bool decoded = cols <= kDecodedColumns;
@@ -59,14 +74,11 @@ void SampleDistances(const ChartDescriptor* a, std::size_t rows, const ChartDesc
           sum[v] = hn::Add(sum[v], hn::Abs(hn::Sub(hn::Load(d, x + k + v * lanes),
                                                    hn::Load(d, y + k + v * lanes))));
       }
-      // The tree, as far as it runs between whole vectors; the rest lane by lane.
+      // The tree, as far as it runs between whole vectors; the rest by halves of a vector.
       std::size_t count = vectors;
       for (; count > 1; count /= 2)
         for (std::size_t v = 0; v < count / 2; ++v) sum[v] = hn::Add(sum[v], sum[v + count / 2]);
-      hn::Store(sum[0], d, part);
-      for (std::size_t width = lanes / 2; width > 0; width /= 2)
-        for (std::size_t l = 0; l < width; ++l) part[l] += part[l + width];
-      out[i * cols + j] = double(part[0]) / kSignatureSamples;
+      out[i * cols + j] = double(SumByHalves(d, sum[0])) / kSignatureSamples;
     }
   }
 }
