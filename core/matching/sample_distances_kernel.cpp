@@ -5,6 +5,7 @@
 // The include order matters: foreach_target first, then highway.
 #include <hwy/highway.h>
 
+#include "core/base/sum_by_halves-inl.h"
 #include "core/matching/sample_distances.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -25,22 +26,6 @@ void Decode(const ChartSamples& c, float* HWY_RESTRICT to) {
     hn::Store(hn::MulAdd(step, hn::ConvertTo(d, hn::PromoteTo(di, hn::LoadU(du16, c.steps() + k))),
                          least),
               d, to + k);
-}
-
-// The lanes of `v` added in the reference's tree: the upper half onto the lower, until one is
-// left (lane l and l + 8, then l + 4, then l + 2, then l + 1 of the 16 partial sums).
-template <class D>
-HWY_INLINE float SumByHalves([[maybe_unused]] D d, hn::Vec<D> v) {
-#if HWY_TARGET == HWY_SCALAR  // one lane, and no halves
-  return hn::GetLane(v);
-#else
-  if constexpr (hn::MaxLanes(d) == 1) {
-    return hn::GetLane(v);
-  } else {
-    const hn::Half<D> half;
-    return SumByHalves(half, hn::Add(hn::LowerHalf(half, v), hn::UpperHalf(half, v)));
-  }
-#endif
 }
 
 // Models' chart lists are short: their samples are decoded once each into a buffer of this many

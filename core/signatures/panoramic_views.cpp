@@ -3,7 +3,6 @@
 #include <embree3/rtcore.h>
 #include <fftw3.h>
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -214,28 +213,6 @@ Result<std::vector<float>> panoramic_descriptor(const TriangleMesh& mesh,
     transform.append_magnitudes(maps.alignment, out);
   }
   return out;
-}
-
-double panoramic_distance(std::span<const float> a, std::span<const float> b) {
-  if (a.size() != b.size() || a.size() % 3 != 0) return std::numeric_limits<double>::infinity();
-  // Which principal axis is which is a guess when two variances are close (a square table, a
-  // cylinder): every cylinder of one is compared with every cylinder of the other, and the
-  // distance is the best of the six ways to pair them (9 block distances, not 6 full ones).
-  // The block sums are Eigen's, vectorised: ranking calls this once a model.
-  const Eigen::Index block = Eigen::Index(a.size() / 3);
-  using Block = Eigen::Map<const Eigen::ArrayXf>;
-  double cylinder[3][3];
-  for (int p = 0; p < 3; ++p)
-    for (int q = 0; q < 3; ++q)
-      cylinder[p][q] =
-          (Block(a.data() + p * block, block) - Block(b.data() + q * block, block)).abs().sum();
-  std::array<int, 3> pairing = {0, 1, 2};
-  double best = std::numeric_limits<double>::infinity();
-  do {
-    best =
-        std::min(best, cylinder[0][pairing[0]] + cylinder[1][pairing[1]] + cylinder[2][pairing[2]]);
-  } while (std::next_permutation(pairing.begin(), pairing.end()));
-  return best;
 }
 
 }  // namespace reebdex

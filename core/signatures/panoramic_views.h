@@ -40,6 +40,7 @@ Result<std::vector<float>> panoramic_descriptor(const TriangleMesh& mesh,
 
 // L1 between two descriptors of the same options (each map's coefficients sum to 1), the
 // smaller over the six pairings of the two models' cylinders; infinite for different sizes.
+// Vectorised (panoramic_distance_kernel.cpp), to the same bits on every machine.
 double panoramic_distance(std::span<const float> a, std::span<const float> b);
 
 }  // namespace reebdex
