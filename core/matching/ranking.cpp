@@ -254,23 +254,48 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
   std::vector<std::uint8_t> taken(models.size());  // handed to the second stage
   bool order_judged = false;
-  // The block bounds of `positions`, those not excluded merged into `pending`.
-  const auto second_stage = [&](const std::vector<int>& positions) {
+  std::vector<double> matched_at_once;
+  std::vector<std::uint8_t> matched;
+  // The block bounds of `positions`, those not excluded merged into `pending`. With
+  // `match_at_once` and a k-th best known, a model its bound cannot exclude now is matched at
+  // once, while its charts are in cache: for near copies, which no bound short of the match tells
+  // apart, a second pass over their memory cost as much as the match itself.
+  const auto second_stage = [&](const std::vector<int>& positions, bool match_at_once) {
     past_summary += positions.size();
     batch_bounds.resize(positions.size());
+    matched.assign(positions.size(), 0);
+    matched_at_once.resize(positions.size());
+    const bool at_once = match_at_once && best.full();
     in_parallel(positions.size(), std::min<int>(workers, int(positions.size() / 256 + 1)),
                 [&](std::size_t begin, std::size_t end) {
                   DistanceBound bound_of(options);
+                  ModelMatcher matcher(options);
                   for (std::size_t i = begin; i < end; ++i) {
+                    if (i + 2 < end) prefetch_set(models[std::size_t(positions[i + 2])]);
                     const ChartSet& model = models[std::size_t(positions[i])];
                     const ShapeTerms terms = shape_terms(query, model, options);
                     const double b = bound_of(query, model, terms);
                     batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
                                        positions[i], terms};
+                    if (at_once && !best.excludes(batch_bounds[i].bound, positions[i])) {
+                      matched_at_once[i] = matcher.distance(query, model, terms);
+                      matched[i] = 1;
+                    }
                   }
                 });
-    std::erase_if(batch_bounds,
-                  [&](const Candidate& c) { return best.excludes(c.bound, c.position); });
+    if (at_once) {
+      for (std::size_t i = 0; i < batch_bounds.size(); ++i)
+        if (matched[i]) {
+          best.add(matched_at_once[i], batch_bounds[i].position);
+          ++refined;
+        }
+      best.settle();
+    }
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < batch_bounds.size(); ++i)
+      if (!matched[i] && !best.excludes(batch_bounds[i].bound, batch_bounds[i].position))
+        batch_bounds[kept++] = batch_bounds[i];
+    batch_bounds.resize(kept);
     std::sort(batch_bounds.begin(), batch_bounds.end());
     pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(head));
     head = 0;
@@ -284,7 +309,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
       if ((admitted.empty() || admitted[i]) && !taken[i] && !best.excludes_log(first[i]))
         rest.push_back(int(i));
     order.finish();
-    second_stage(rest);
+    second_stage(rest, false);
   };
   for (;;) {
     const float frontier = order.next_bound();
@@ -339,7 +364,9 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
       taken[std::size_t(order.peek())] = 1;
       batch.push_back(order.take());
     }
-    second_stage(batch);
+    // In collection order, which reads memory forwards: the order within a batch changes nothing.
+    std::sort(batch.begin(), batch.end());
+    second_stage(batch, true);
   }
   if (work) *work = {admitted_count, refined, past_summary};
   return with_matches(query, models, best.best(), options);
