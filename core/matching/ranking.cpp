@@ -250,7 +250,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::vector<int> batch;
   std::vector<Candidate> refining;
   std::vector<double> exact;
-  std::size_t refined = 0, past_summary = 0;
+  std::size_t refined = 0, past_summary = 0, at_once_count = 0;
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
   std::vector<std::uint8_t> taken(models.size());  // handed to the second stage
   bool order_judged = false;
@@ -288,6 +288,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
         if (matched[i]) {
           best.add(matched_at_once[i], batch_bounds[i].position);
           ++refined;
+          ++at_once_count;
         }
       best.settle();
     }
@@ -368,7 +369,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     std::sort(batch.begin(), batch.end());
     second_stage(batch, true);
   }
-  if (work) *work = {admitted_count, refined, past_summary};
+  if (work) *work = {admitted_count, refined, past_summary, at_once_count};
   return with_matches(query, models, best.best(), options);
 }
 

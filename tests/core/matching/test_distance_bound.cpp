@@ -82,6 +82,52 @@ TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
   EXPECT_GT(nonzero, answers * 9 / 10);
 }
 
+// Past the first batch of block bounds, a model the k-th best cannot exclude is matched as soon
+// as it is bounded. That happens where the query's cluster of near copies is larger than a batch
+// (1,024 models on one thread) and only the match tells them apart, as in the HTTP benchmark's
+// fill: 1,200 copies of each of 16 TOSCA models, their samples perturbed by up to 5 % and their
+// spectra and views as they are, queried by 6 others. The answer is still the exhaustive one, and
+// the path is taken.
+TEST(PrunedRanking, ModelsMatchedAtOnceGiveTheExhaustiveAnswer) {
+  std::vector<ChartSet> real;
+  tosca_collection(0, real);
+  const std::size_t sources = 16, queries = 6;
+  ASSERT_GE(real.size(), sources + queries);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> noise(0.95f, 1.05f);
+  std::vector<ChartSet> models;
+  for (int c = 0; c < 1200; ++c)
+    for (std::size_t source = 0; source < sources; ++source) {
+      ChartSet copy = real[source];
+      for (auto* charts : {&copy.disks, &copy.annuli})
+        for (ChartDescriptor& chart : *charts) {
+          Signature samples = chart.samples.values();  // log lambda
+          for (float& x : samples) x = std::exp(x) * noise(rng);
+          chart = chart_descriptor(chart.chart_id, chart.area_ratio, chart.f_span_ratio, samples);
+        }
+      models.push_back(std::move(copy));
+    }
+  std::size_t at_once = 0;
+  for (double rigid_weight : {0.0, 0.885}) {
+    ModelDistanceOptions options;
+    options.rigid_weight = rigid_weight;
+    for (int threads : {1, 2})
+      for (std::size_t q = sources; q < sources + queries; ++q) {
+        RankingWork work;
+        const auto pruned = rank_models(real[q], models, 10, options, threads, &work);
+        const auto exhaustive = rank_models_exhaustive(real[q], models, 10, options, threads);
+        ASSERT_EQ(pruned.size(), exhaustive.size());
+        for (std::size_t r = 0; r < pruned.size(); ++r) {
+          ASSERT_EQ(pruned[r].index, exhaustive[r].index) << "query " << q << ", rank " << r;
+          ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
+        }
+        ASSERT_LE(work.matched_at_once, work.refined);
+        at_once += work.matched_at_once;
+      }
+  }
+  EXPECT_GT(at_once, 0u) << "no model was matched at once: the test misses the path";
+}
+
 TEST(PrunedRanking, TiesAndDuplicatesRankAsTheScanRanksThem) {
   std::mt19937 rng(3);
   std::vector<ChartSet> models;

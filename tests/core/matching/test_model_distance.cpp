@@ -121,6 +121,31 @@ TEST(ModelDistance, MatcherReuseGivesTheSameAnswers) {
 // Partial similarity: a query that is a piece of a model (some of its charts) is at zero from it
 // under containment, while the global distance prices the model's other charts; the query's own
 // left-over charts cost their area share; and a pair is weighted by the query chart's area alone.
+// A ranking computes a model's spectral and rigid terms once and gives them to its bound and its
+// distance: given them, the distance is the distance, under every method; given other terms, it
+// is made of those (so the terms given are the ones used, not computed again).
+TEST(ModelDistance, GivenItsShapeTermsTheDistanceIsTheDistance) {
+  ChartSet a{{log_chart(0, 0.5f), log_chart(1, 0.8f)}, {log_chart(2, 3.0f)}};
+  ChartSet b{{log_chart(0, 0.6f)}, {log_chart(1, 2.0f), log_chart(2, 1.0f)}};
+  a.log_spectrum = {0.1f, 0.9f, 1.4f};
+  b.log_spectrum = {0.2f, 0.7f, 1.9f};
+  a.rigid = {0.1f, 0.2f, 0.3f};
+  b.rigid = {0.3f, 0.1f, 0.4f};
+  for (RankingMethod method :
+       {RankingMethod::fused, RankingMethod::rcu, RankingMethod::spectral, RankingMethod::rigid}) {
+    ModelDistanceOptions o;
+    o.method = method;
+    o.rigid_weight = 0.5;
+    ModelMatcher matcher(o);
+    const ShapeTerms terms = shape_terms(a, b, o);
+    EXPECT_EQ(matcher.distance(a, b, terms), matcher.distance(a, b));
+    const ShapeTerms doubled{2 * terms.spectral, 2 * terms.rigid};
+    if (method != RankingMethod::rcu) {
+      EXPECT_NE(matcher.distance(a, b, doubled), matcher.distance(a, b));
+    }
+  }
+}
+
 TEST(ModelDistance, ContainmentFreesTheRestOfTheModelNotTheRestOfTheQuery) {
   ModelDistanceOptions global;
   global.metric = ChartMetric::signature_l1;
