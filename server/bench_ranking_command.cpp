@@ -5,6 +5,7 @@
 // all cores, with the share of models the pruned ranking matched in full.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -13,6 +14,7 @@
 
 #include "core/base/parallel_for.h"
 #include "core/matching/chart_set.h"
+#include "core/matching/distance_bound.h"
 #include "core/matching/match_mode.h"
 #include "core/matching/ranking.h"
 #include "core/matching/summary_bound.h"
@@ -151,6 +153,50 @@ std::pair<double, double> first_stage_ms(const std::vector<ChartSet>& queries,
   return {simd[simd.size() / 2], plain[plain.size() / 2]};
 }
 
+// What a model past the summary costs the first query on one thread, part by part, in µs: its
+// spectral and rigid terms, its block bound and the match of its charts (each given the terms).
+struct PartCosts {
+  double terms = 0, bound = 0, match = 0;
+};
+
+// Over the first `count` models, `passes` times: 256 models stay in cache, 100,000 do not.
+PartCosts part_costs(const ChartSet& query, const ChartSetPages& models,
+                     const ModelDistanceOptions& options, std::size_t count, int passes) {
+  count = std::min(count, models.size());
+  DistanceBound bound_of(options);
+  ModelMatcher matcher(options);
+  double sink = 0;
+  const auto us = [&](const auto& part) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int p = 0; p < passes; ++p)
+      for (std::size_t i = 0; i < count; ++i) sink += part(models[i]);
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+               .count() /
+           double(std::max<std::size_t>(count, 1) * std::size_t(passes));
+  };
+  PartCosts out;
+  out.terms = us([&](const ChartSet& m) {
+    const ShapeTerms t = shape_terms(query, m, options);
+    return t.spectral + t.rigid;
+  });
+  out.bound = us([&](const ChartSet& m) { return bound_of(query, m, ShapeTerms{}); });
+  out.match = us([&](const ChartSet& m) { return matcher.distance(query, m, ShapeTerms{}); });
+  if (std::isnan(sink)) std::fprintf(stderr, "reebdex: a part cost was not a number\n");
+  return out;
+}
+
+void print_part_costs(std::size_t n, const ChartSet& query, const ChartSetPages& models,
+                      const ModelDistanceOptions& options) {
+  const PartCosts cached = part_costs(query, models, options, 256, 200),
+                  memory = part_costs(query, models, options, 100000, 1);
+  std::printf(
+      "%zu models: a model past the summary, one thread: spectral and rigid terms %.2f us, block "
+      "bound %.2f us, charts matched %.2f us in cache (256 models); %.2f, %.2f, %.2f us from "
+      "memory (%zu models)\n",
+      n, cached.terms, cached.bound, cached.match, memory.terms, memory.bound, memory.match,
+      std::min<std::size_t>(100000, models.size()));
+}
+
 // `queries` perturbed copies of the real sets (a seed of their own: none is in the fill), each
 // ranked pruned and exhaustively: the count whose top 10 differ in an id or a distance.
 int mismatches(const std::vector<ChartSet>& real, const ChartSetPages& models,
@@ -274,6 +320,7 @@ int run_bench_ranking(const BenchRankingArguments& args) {
         "%zu models: first stage alone, one thread: %.2f ms (Highway, %s), %.2f ms (plain "
         "loops)\n",
         n, simd, summary_bound_target(), plain);
+    print_part_costs(n, asked.front(), models, o);
     if (args.check > 0) {
       const int differ = mismatches(real, models, o, args.check);
       std::printf("%zu models: %d of %d queries ranked differently by the pruned ranking\n", n,
