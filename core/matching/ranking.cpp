@@ -254,7 +254,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
   std::vector<std::uint8_t> taken(models.size());  // handed to the second stage
   bool order_judged = false;
-  std::vector<double> matched_at_once;
+  std::vector<double> at_once_distances;
   std::vector<std::uint8_t> matched;
   // The block bounds of `positions`, those not excluded merged into `pending`. With
   // `match_at_once` and a k-th best known, a model its bound cannot exclude now is matched at
@@ -264,7 +264,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     past_summary += positions.size();
     batch_bounds.resize(positions.size());
     matched.assign(positions.size(), 0);
-    matched_at_once.resize(positions.size());
+    at_once_distances.resize(positions.size());
     const bool at_once = match_at_once && best.full();
     in_parallel(positions.size(), std::min<int>(workers, int(positions.size() / 256 + 1)),
                 [&](std::size_t begin, std::size_t end) {
@@ -278,7 +278,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
                     batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
                                        positions[i], terms};
                     if (at_once && !best.excludes(batch_bounds[i].bound, positions[i])) {
-                      matched_at_once[i] = matcher.distance(query, model, terms);
+                      at_once_distances[i] = matcher.distance(query, model, terms);
                       matched[i] = 1;
                     }
                   }
@@ -286,7 +286,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     if (at_once) {
       for (std::size_t i = 0; i < batch_bounds.size(); ++i)
         if (matched[i]) {
-          best.add(matched_at_once[i], batch_bounds[i].position);
+          best.add(at_once_distances[i], batch_bounds[i].position);
           ++refined;
           ++at_once_count;
         }
@@ -320,8 +320,10 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     while (pending.size() > head && best.excludes(pending.back().bound, pending.back().position))
       pending.pop_back();
     if (order_done && pending.size() == head) break;
-    // Refine while the pending bounds are the tightest known (and at once until there is a k-th
-    // best): the optimal multi-step order, which refines no model a tighter bound would spare.
+    // Refine while the pending bounds are the tightest known (and without waiting until there is
+    // a k-th best): the optimal multi-step order, which refines no model a tighter bound would
+    // spare (models matched with their block bound are judged against the k-th best of the start
+    // of their batch instead).
     if (pending.size() > head &&
         (order_done || !best.full() || pending[head].bound <= std::exp(double(frontier)))) {
       // Refine the smallest second-stage bounds.

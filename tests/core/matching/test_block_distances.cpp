@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/matching/block_distances.h"
+#include "support/highway_targets.h"
 
 namespace reebdex {
 namespace {
@@ -26,10 +27,7 @@ std::vector<ChartDescriptor> charts(std::mt19937& rng, std::size_t n) {
 
 TEST(BlockDistances, BitForBitTheReferenceOnEveryTarget) {
   std::mt19937 rng(11);
-  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  ASSERT_FALSE(targets.empty());
-  for (int64_t target : targets) {
-    hwy::SetSupportedTargetsForTest(target);
+  on_every_highway_target([&](int64_t target) {
     for (std::size_t rows : {0u, 1u, 3u, 17u})
       for (std::size_t cols : {0u, 1u, 5u, 16u, 33u, 64u, 70u, 131u}) {
         const std::vector<ChartDescriptor> a = charts(rng, rows), b = charts(rng, cols);
@@ -41,8 +39,7 @@ TEST(BlockDistances, BitForBitTheReferenceOnEveryTarget) {
                 << hwy::TargetName(target) << ", " << rows << " x " << cols << " at " << i << ", "
                 << j;
       }
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
 }
 
 TEST(BlockDistances, TheMeanOfTheBlocksDifferences) {

@@ -86,8 +86,8 @@ TEST(PrunedRanking, GivesTheExhaustiveAnswerBitForBit) {
 // as it is bounded. That happens where the query's cluster of near copies is larger than a batch
 // (1,024 models on one thread) and only the match tells them apart, as in the HTTP benchmark's
 // fill: 1,200 copies of each of 16 TOSCA models, their samples perturbed by up to 5 % and their
-// spectra and views as they are, queried by 6 others. The answer is still the exhaustive one, and
-// the path is taken.
+// spectra and views as they are, every other one an exact twin (ties by index), queried by 6
+// others. The answer is still the exhaustive one, and the path is taken.
 TEST(PrunedRanking, ModelsMatchedAtOnceGiveTheExhaustiveAnswer) {
   std::vector<ChartSet> real;
   tosca_collection(0, real);
@@ -105,25 +105,26 @@ TEST(PrunedRanking, ModelsMatchedAtOnceGiveTheExhaustiveAnswer) {
           for (float& x : samples) x = std::exp(x) * noise(rng);
           chart = chart_descriptor(chart.chart_id, chart.area_ratio, chart.f_span_ratio, samples);
         }
-      models.push_back(std::move(copy));
+      // Every other copy is its predecessor's twin: ties at every rank, told apart by index.
+      models.push_back(c % 2 == 1 ? models[models.size() - sources] : std::move(copy));
     }
   std::size_t at_once = 0;
   for (double rigid_weight : {0.0, 0.885}) {
     ModelDistanceOptions options;
     options.rigid_weight = rigid_weight;
-    for (int threads : {1, 2})
-      for (std::size_t q = sources; q < sources + queries; ++q) {
-        RankingWork work;
-        const auto pruned = rank_models(real[q], models, 10, options, threads, &work);
-        const auto exhaustive = rank_models_exhaustive(real[q], models, 10, options, threads);
-        ASSERT_EQ(pruned.size(), exhaustive.size());
-        for (std::size_t r = 0; r < pruned.size(); ++r) {
-          ASSERT_EQ(pruned[r].index, exhaustive[r].index) << "query " << q << ", rank " << r;
-          ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
-        }
-        ASSERT_LE(work.matched_at_once, work.refined);
-        at_once += work.matched_at_once;
+    for (std::size_t q = sources; q < sources + queries; ++q) {
+      // One thread: two bound 2,048 models at a time, more than the query's cluster.
+      RankingWork work;
+      const auto pruned = rank_models(real[q], models, 10, options, 1, &work);
+      const auto exhaustive = rank_models_exhaustive(real[q], models, 10, options, 1);
+      ASSERT_EQ(pruned.size(), exhaustive.size());
+      for (std::size_t r = 0; r < pruned.size(); ++r) {
+        ASSERT_EQ(pruned[r].index, exhaustive[r].index) << "query " << q << ", rank " << r;
+        ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
       }
+      ASSERT_LE(work.matched_at_once, work.refined);
+      at_once += work.matched_at_once;
+    }
   }
   EXPECT_GT(at_once, 0u) << "no model was matched at once: the test misses the path";
 }

@@ -118,9 +118,6 @@ TEST(ModelDistance, MatcherReuseGivesTheSameAnswers) {
   EXPECT_DOUBLE_EQ(model_distance(a, b, plain_l1()).distance, first);
 }
 
-// Partial similarity: a query that is a piece of a model (some of its charts) is at zero from it
-// under containment, while the global distance prices the model's other charts; the query's own
-// left-over charts cost their area share; and a pair is weighted by the query chart's area alone.
 // A ranking computes a model's spectral and rigid terms once and gives them to its bound and its
 // distance: given them, the distance is the distance, under every method; given other terms, it
 // is made of those (so the terms given are the ones used, not computed again).
@@ -146,6 +143,9 @@ TEST(ModelDistance, GivenItsShapeTermsTheDistanceIsTheDistance) {
   }
 }
 
+// Partial similarity: a query that is a piece of a model (some of its charts) is at zero from it
+// under containment, while the global distance prices the model's other charts; the query's own
+// left-over charts cost their area share; and a pair is weighted by the query chart's area alone.
 TEST(ModelDistance, ContainmentFreesTheRestOfTheModelNotTheRestOfTheQuery) {
   ModelDistanceOptions global;
   global.metric = ChartMetric::signature_l1;

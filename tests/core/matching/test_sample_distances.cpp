@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/matching/sample_distances.h"
+#include "support/highway_targets.h"
 
 namespace reebdex {
 namespace {
@@ -28,10 +29,7 @@ std::vector<ChartDescriptor> charts(std::mt19937& rng, std::size_t n) {
 
 TEST(SampleDistances, BitForBitTheReferenceOnEveryTarget) {
   std::mt19937 rng(5);
-  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  ASSERT_FALSE(targets.empty());
-  for (int64_t target : targets) {
-    hwy::SetSupportedTargetsForTest(target);
+  on_every_highway_target([&](int64_t target) {
     for (std::size_t rows : {0u, 1u, 3u, 17u})
       for (std::size_t cols : {0u, 1u, 5u, 16u, 33u}) {
         const std::vector<ChartDescriptor> a = charts(rng, rows), b = charts(rng, cols);
@@ -42,8 +40,7 @@ TEST(SampleDistances, BitForBitTheReferenceOnEveryTarget) {
             ASSERT_EQ(out[i * cols + j], mean_absolute_difference(a[i].samples, b[j].samples))
                 << hwy::TargetName(target) << ", " << rows << " x " << cols;
       }
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/signatures/panoramic_views.h"
+#include "support/highway_targets.h"
 
 namespace reebdex {
 namespace {
@@ -33,14 +34,12 @@ TEST(PanoramicDistance, TheSameBitsOnEveryTarget) {
       const std::vector<float> a = descriptor(rng, 3 * block), b = descriptor(rng, 3 * block);
       hwy::SetSupportedTargetsForTest(targets.back());
       const double reference = panoramic_distance(a, b);
-      for (int64_t target : targets) {
-        hwy::SetSupportedTargetsForTest(target);
+      on_every_highway_target([&](int64_t target) {
         ASSERT_EQ(panoramic_distance(a, b), reference)
             << hwy::TargetName(target) << ", cylinders of " << block;
-      }
+      });
     }
   }
-  hwy::SetSupportedTargetsForTest(0);
 }
 
 TEST(PanoramicDistance, TheBestPairingOfCylinders) {
