@@ -5,6 +5,7 @@
 // all cores, with the share of models the pruned ranking matched in full.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -13,6 +14,7 @@
 
 #include "core/base/parallel_for.h"
 #include "core/matching/chart_set.h"
+#include "core/matching/distance_bound.h"
 #include "core/matching/match_mode.h"
 #include "core/matching/ranking.h"
 #include "core/matching/summary_bound.h"
@@ -92,12 +94,13 @@ struct RankingTimes {
   // Shares of the models given the full assignment (pruned only): median, least and most.
   double refined = 0, least_refined = 0, most_refined = 0;
   double bounded = 0;  // median share past the summary bound, given DistanceBound's
+  double at_once = 0;  // median share matched with their block bound (of all the models)
 };
 
 // Median over `runs` queries, taken in turn from the real sets: top 10 with their matches.
 RankingTimes median_ms(const std::vector<ChartSet>& queries, const ChartSetPages& models,
                        const ModelDistanceOptions& options, int threads, int runs, bool pruned) {
-  std::vector<double> ms, refined, bounded;
+  std::vector<double> ms, refined, bounded, at_once;
   for (int r = 0; r < runs; ++r) {
     const ChartSet& query = queries[std::size_t(r) % queries.size()];
     RankingWork work;
@@ -108,13 +111,15 @@ RankingTimes median_ms(const std::vector<ChartSet>& queries, const ChartSetPages
                      .count());
     refined.push_back(work.models ? double(work.refined) / double(work.models) : 1);
     bounded.push_back(work.models ? double(work.past_summary) / double(work.models) : 1);
-    if (ranked.empty()) return {-1, 0, 0, 0, 0};
+    at_once.push_back(work.models ? double(work.matched_at_once) / double(work.models) : 0);
+    if (ranked.empty()) return {-1, 0, 0, 0, 0, 0};
   }
   std::sort(ms.begin(), ms.end());
   std::sort(refined.begin(), refined.end());
   std::sort(bounded.begin(), bounded.end());
-  return {ms[ms.size() / 2], refined[refined.size() / 2], refined.front(), refined.back(),
-          bounded[bounded.size() / 2]};
+  std::sort(at_once.begin(), at_once.end());
+  return {ms[ms.size() / 2], refined[refined.size() / 2], refined.front(),
+          refined.back(),    bounded[bounded.size() / 2], at_once[at_once.size() / 2]};
 }
 
 // The first stage alone over every page, one thread: Highway's kernel against the same bound in
@@ -149,6 +154,50 @@ std::pair<double, double> first_stage_ms(const std::vector<ChartSet>& queries,
   std::sort(simd.begin(), simd.end());
   std::sort(plain.begin(), plain.end());
   return {simd[simd.size() / 2], plain[plain.size() / 2]};
+}
+
+// What a model past the summary costs the first query on one thread, part by part, in µs: its
+// spectral and rigid terms, its block bound and the match of its charts (each given the terms).
+struct PartCosts {
+  double terms = 0, bound = 0, match = 0;
+};
+
+// Over the first `count` models, `passes` times: 256 models stay in cache, 100,000 do not.
+PartCosts part_costs(const ChartSet& query, const ChartSetPages& models,
+                     const ModelDistanceOptions& options, std::size_t count, int passes) {
+  count = std::min(count, models.size());
+  DistanceBound bound_of(options);
+  ModelMatcher matcher(options);
+  double sink = 0;
+  const auto us = [&](const auto& part) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int p = 0; p < passes; ++p)
+      for (std::size_t i = 0; i < count; ++i) sink += part(models[i]);
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+               .count() /
+           double(std::max<std::size_t>(count, 1) * std::size_t(passes));
+  };
+  PartCosts out;
+  out.terms = us([&](const ChartSet& m) {
+    const ShapeTerms t = shape_terms(query, m, options);
+    return t.spectral + t.rigid;
+  });
+  out.bound = us([&](const ChartSet& m) { return bound_of(query, m, ShapeTerms{}); });
+  out.match = us([&](const ChartSet& m) { return matcher.distance(query, m, ShapeTerms{}); });
+  if (std::isnan(sink)) std::fprintf(stderr, "reebdex: a part cost was not a number\n");
+  return out;
+}
+
+void print_part_costs(std::size_t n, const ChartSet& query, const ChartSetPages& models,
+                      const ModelDistanceOptions& options) {
+  const PartCosts cached = part_costs(query, models, options, 256, 200),
+                  memory = part_costs(query, models, options, 100000, 1);
+  std::printf(
+      "%zu models: a model past the summary, one thread: spectral and rigid terms %.2f us, block "
+      "bound %.2f us, charts matched %.2f us in cache (256 models); %.2f, %.2f, %.2f us from "
+      "memory (%zu models)\n",
+      n, cached.terms, cached.bound, cached.match, memory.terms, memory.bound, memory.match,
+      std::min<std::size_t>(100000, models.size()));
 }
 
 // `queries` perturbed copies of the real sets (a seed of their own: none is in the fill), each
@@ -250,7 +299,8 @@ int run_bench_ranking(const BenchRankingArguments& args) {
   int failed = 0;
   std::printf(
       "| models | exhaustive, 1 thread | exhaustive, %d | pruned, 1 thread | pruned, %d | "
-      "past the summary | refined: median (least-most) |\n|---:|---:|---:|---:|---:|---:|---:|\n",
+      "past the summary | refined: median (least-most) | of them matched at once |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|\n",
       cores, cores);
   for (std::size_t n : args.models) {
     const SummarisedChartSets fill(collection(real, n, sample_scale(o.metric)));
@@ -266,14 +316,17 @@ int run_bench_ranking(const BenchRankingArguments& args) {
                                              : median_ms(asked, models, o, 0, runs, false),
                        p1 = median_ms(asked, models, o, 1, runs, true),
                        pn = median_ms(asked, models, o, 0, runs, true);
-    std::printf("| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.2f %% | %.2f %% (%.2f-%.2f) |\n",
-                n, e1.ms, en.ms, p1.ms, pn.ms, 100 * pn.bounded, 100 * pn.refined,
-                100 * pn.least_refined, 100 * pn.most_refined);
+    std::printf(
+        "| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.2f %% | %.2f %% (%.2f-%.2f) | %.2f %% "
+        "|\n",
+        n, e1.ms, en.ms, p1.ms, pn.ms, 100 * pn.bounded, 100 * pn.refined, 100 * pn.least_refined,
+        100 * pn.most_refined, 100 * pn.at_once);
     const auto [simd, plain] = first_stage_ms(asked, models, o, runs);
     std::printf(
         "%zu models: first stage alone, one thread: %.2f ms (Highway, %s), %.2f ms (plain "
         "loops)\n",
         n, simd, summary_bound_target(), plain);
+    print_part_costs(n, asked.front(), models, o);
     if (args.check > 0) {
       const int differ = mismatches(real, models, o, args.check);
       std::printf("%zu models: %d of %d queries ranked differently by the pruned ranking\n", n,

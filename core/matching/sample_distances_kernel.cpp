@@ -5,6 +5,7 @@
 // The include order matters: foreach_target first, then highway.
 #include <hwy/highway.h>
 
+#include "core/base/sum_by_halves-inl.h"
 #include "core/matching/sample_distances.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -36,7 +37,6 @@ void SampleDistances(const ChartDescriptor* a, std::size_t rows, const ChartDesc
   const hn::ScalableTag<float> d;
   constexpr std::size_t kMaxVectors = kParts;  // 16 lanes of one float each, at the narrowest
   const std::size_t lanes = hn::Lanes(d), vectors = kParts / lanes;
-  HWY_ALIGN float part[kParts];
   HWY_ALIGN float row[kSignatureSamples], column[kSignatureSamples];
   HWY_ALIGN float columns[kDecodedColumns * kSignatureSamples];
   const bool decoded = cols <= kDecodedColumns;
@@ -59,14 +59,11 @@ void SampleDistances(const ChartDescriptor* a, std::size_t rows, const ChartDesc
           sum[v] = hn::Add(sum[v], hn::Abs(hn::Sub(hn::Load(d, x + k + v * lanes),
                                                    hn::Load(d, y + k + v * lanes))));
       }
-      // The tree, as far as it runs between whole vectors; the rest lane by lane.
+      // The tree, as far as it runs between whole vectors; the rest by halves of a vector.
       std::size_t count = vectors;
       for (; count > 1; count /= 2)
         for (std::size_t v = 0; v < count / 2; ++v) sum[v] = hn::Add(sum[v], sum[v + count / 2]);
-      hn::Store(sum[0], d, part);
-      for (std::size_t width = lanes / 2; width > 0; width /= 2)
-        for (std::size_t l = 0; l < width; ++l) part[l] += part[l + width];
-      out[i * cols + j] = double(part[0]) / kSignatureSamples;
+      out[i * cols + j] = double(SumByHalves(d, sum[0])) / kSignatureSamples;
     }
   }
 }
