@@ -147,6 +147,11 @@ std::string Metrics::prometheus(const IndexSnapshot& snapshot, bool ready,
            std::to_string(c->models.disk_count() + c->models.annulus_count()) + "\n";
   header(out, "process_resident_memory_bytes", "gauge", "resident memory of the daemon");
   out += "process_resident_memory_bytes " + std::to_string(resident_memory_bytes()) + "\n";
+  header(out, "reebdex_resident_file_memory_bytes", "gauge",
+         "of the resident memory, pages of files (the charts file, the program) the kernel can "
+         "take back");
+  out +=
+      "reebdex_resident_file_memory_bytes " + std::to_string(resident_file_memory_bytes()) + "\n";
   return out;
 }
 

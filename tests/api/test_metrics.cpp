@@ -1,5 +1,7 @@
 // The Prometheus text of api/metrics.h.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -82,6 +84,35 @@ TEST(Metrics, TheChartCountLeavesALoadsChartsOutOfTheProcess) {
 }  // namespace
 
 // The resident memory gauge reads this process's real RSS: a 64 MB block, touched, shows.
+// The charts file's pages count in the resident memory but are the kernel's to take back: the
+// file gauge rises by a file mapped and read (as the charts file is), not by a heap block.
+TEST(Metrics, FilePagesAreToldApartFromTheRest) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("reebdex-file-pages-" + std::to_string(::getpid()));
+  constexpr std::size_t kBytes = 64u << 20;
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0600);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::ftruncate(fd, off_t(kBytes)), 0);
+  void* mapped = ::mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  ::close(fd);
+  std::filesystem::remove(path);
+  ASSERT_NE(mapped, MAP_FAILED);
+  const std::size_t file_before = reebdex::resident_file_memory_bytes();
+  std::vector<char> block(kBytes, 1);
+  const std::size_t file_after_heap = reebdex::resident_file_memory_bytes();
+  auto* bytes = static_cast<volatile char*>(mapped);
+  for (std::size_t at = 0; at < kBytes; at += 4096) bytes[at] = 1;
+  const std::size_t file_after_mapping = reebdex::resident_file_memory_bytes();
+  ::munmap(mapped, kBytes);
+  EXPECT_LT(file_after_heap, file_before + (8u << 20)) << block[block.size() / 2];
+  EXPECT_GT(file_after_mapping, file_after_heap + (48u << 20));
+  EXPECT_LE(file_after_mapping, reebdex::resident_memory_bytes() + kBytes);
+  reebdex::Metrics m;
+  EXPECT_NE(
+      m.prometheus(reebdex::IndexSnapshot{}, true).find("\nreebdex_resident_file_memory_bytes "),
+      std::string::npos);
+}
+
 TEST(Metrics, ResidentMemoryFollowsTheProcess) {
   const std::size_t before = reebdex::resident_memory_bytes();
   ASSERT_GT(before, 0u);
