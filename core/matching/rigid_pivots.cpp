@@ -55,19 +55,10 @@ std::shared_ptr<const RigidPivots> RigidPivots::chosen_from(std::span<const Char
 
 bool RigidPivots::distances(std::span<const float> views, float (&out)[kSummaryPivots]) const {
   if (views.size() != panorama_size()) return false;
-  float cylinders[9 * kSummaryPivots];
-  pivot_cylinder_distances(views.data(), views_.data(), std::size_t(count_), views.size() / 3,
-                           cylinders);
-  // The best of the six pairings of cylinders, as panoramic_distance takes it.
-  static constexpr int kPairings[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                          {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int p = 0; p < count_; ++p) {
-    const float* c = cylinders + 9 * p;
-    float best = std::numeric_limits<float>::infinity();
-    for (const auto& pairing : kPairings)
-      best = std::min(best, c[pairing[0]] + c[3 + pairing[1]] + c[6 + pairing[2]]);
-    out[p] = best;
-  }
+  const std::span<const float> all(views_);
+  for (int p = 0; p < count_; ++p)
+    out[p] =
+        float(panoramic_distance(views, all.subspan(std::size_t(p) * views.size(), views.size())));
   return true;
 }
 

@@ -39,20 +39,13 @@ class RigidPivots {
   explicit RigidPivots(const std::vector<std::vector<float>>& views);
 
   int size() const { return count_; }
-  // The rigid distance of `views` to each pivot, as floats, into out[0, size()); false (nothing
-  // written) for views that are not of panorama_size(). Within 1e-5 of panoramic_distance's
-  // (the sums run in another order).
+  // The rigid distance of `views` to each pivot (panoramic_distance), rounded to float, into
+  // out[0, size()); false (nothing written) for views that are not of panorama_size().
   bool distances(std::span<const float> views, float (&out)[kSummaryPivots]) const;
 
  private:
   int count_ = 0;
   std::vector<float> views_;  // the pivots' views one after the other
 };
-
-// out[9 p + 3 a + b]: the L1 distance of cylinder a of `views` to cylinder b of pivot p, for
-// `count` pivots whose views follow each other in `pivots`, each cylinder `block` floats
-// (rigid_pivots_kernel.cpp: Highway, on the machine's widest target).
-void pivot_cylinder_distances(const float* views, const float* pivots, std::size_t count,
-                              std::size_t block, float* out);
 
 }  // namespace reebdex
