@@ -61,8 +61,8 @@ TEST(RigidPivots, TheSampleSpansTheWholeCollection) {
   EXPECT_EQ(RigidPivots::chosen_from(models)->size(), 20);
 }
 
-// Every Highway target the build has and the machine runs gives panoramic_distance to within
-// 1e-5 (the sums run in another order), the best of the six pairings included.
+// Every Highway target the build has and the machine runs gives panoramic_distance rounded to
+// float, the best of the six pairings included.
 TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
   const std::vector<ChartSet> sets = copies_of_random_sets(40, 1);
   std::vector<std::vector<float>> chosen;
@@ -78,7 +78,7 @@ TEST(RigidPivots, EveryTargetGivesTheRigidDistance) {
       ASSERT_TRUE(pivots.distances(s.rigid, d));
       for (int p = 0; p < kSummaryPivots; ++p) {
         const double exact = panoramic_distance(s.rigid, chosen[std::size_t(p)]);
-        EXPECT_NEAR(d[p], exact, 1e-5 * exact + 1e-7);
+        EXPECT_EQ(d[p], float(exact));
       }
     }
   }
