@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "storage/chart_set_record.h"
+
 namespace reebdex {
 namespace {
 
@@ -15,70 +17,6 @@ namespace {
 constexpr char kMagic[8] = {'R', 'B', 'X', 'S', 'N', 'A', 'P', '\0'};
 constexpr std::uint32_t kFormat = 3;  // 3: the samples in 16-bit steps
 constexpr std::size_t kHeaderBytes = sizeof kMagic + sizeof kFormat;
-
-// The descriptor's fields one after another, no padding: 4 + 4 + 4 + 136 + 32 + 8 bytes.
-constexpr std::size_t kChartBytes =
-    3 * sizeof(int) + 2 * sizeof(float) + sizeof(ChartSamples) + sizeof(SignatureBlocks);
-
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);
-}
-
-void put_text(std::string& out, const std::string& text) {
-  put(out, std::uint32_t(text.size()));
-  out += text;
-}
-
-void put_chart(std::string& out, const ChartDescriptor& c) {
-  put(out, c.chart_id);
-  put(out, c.area_ratio);
-  put(out, c.f_span_ratio);
-  put(out, c.samples);
-  put(out, c.blocks);
-  put(out, c.lower_node);
-  put(out, c.upper_node);
-}
-
-// Reads forward through one record; false once it would read past its end.
-class Reader {
- public:
-  Reader(const char* at, std::size_t size) : at_(at), end_(at + size) {}
-  template <class T>
-  bool get(T& value) {
-    if (std::size_t(end_ - at_) < sizeof value) return false;
-    std::memcpy(&value, at_, sizeof value);
-    at_ += sizeof value;
-    return true;
-  }
-  bool get_text(std::string& text) {
-    std::uint32_t n = 0;
-    if (!get(n) || std::size_t(end_ - at_) < n) return false;
-    text.assign(at_, n);
-    at_ += n;
-    return true;
-  }
-  bool get_floats(std::pmr::vector<float>& values, std::uint32_t n) {
-    if (std::size_t(end_ - at_) / sizeof(float) < n) return false;
-    values.resize(n);
-    for (float& x : values)
-      if (!get(x)) return false;
-    return true;
-  }
-  bool get_charts(std::pmr::vector<ChartDescriptor>& charts, std::uint32_t n) {
-    if (std::size_t(end_ - at_) / kChartBytes < n) return false;
-    charts.resize(n);
-    for (ChartDescriptor& c : charts)
-      if (!get(c.chart_id) || !get(c.area_ratio) || !get(c.f_span_ratio) || !get(c.samples) ||
-          !get(c.blocks) || !get(c.lower_node) || !get(c.upper_node))
-        return false;
-    return true;
-  }
-
- private:
-  const char* at_;
-  const char* end_;
-};
 
 bool has_header(const std::string& file) {
   std::uint32_t format = 0;
@@ -100,17 +38,9 @@ Result<std::size_t> write_snapshot_file(const ModelPages& models, const std::str
   for (std::size_t m = 0; m < models.size(); ++m) {
     const ChartSet& s = models.charts(m);
     record.clear();
-    put_text(record, models.id(m));
-    put_text(record, models.label(m));
-    put(record, std::uint32_t(s.minimum_disks));
-    put(record, std::uint32_t(s.disks.size()));
-    put(record, std::uint32_t(s.annuli.size()));
-    for (const std::pmr::vector<float>* values : {&s.log_spectrum, &s.rigid, &s.d2}) {
-      put(record, std::uint32_t(values->size()));
-      for (float x : *values) put(record, x);
-    }
-    for (const ChartDescriptor& c : s.disks) put_chart(record, c);
-    for (const ChartDescriptor& c : s.annuli) put_chart(record, c);
+    append_text(record, models.id(m));
+    append_text(record, models.label(m));
+    append_chart_set(record, s);
     const auto crc =
         std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(record.data()), record.size()));
     const auto length = std::uint32_t(record.size());
@@ -144,18 +74,11 @@ Result<ModelPages> read_snapshot_file(const std::string& path) {
     const char* record = all.data() + at + 8;
     if (std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(record), length)) != crc)
       return corrupt(at);
-    Reader in(record, length);
+    RecordReader in(record, length);
     std::string id, label;
-    std::uint32_t minimum = 0, disks = 0, annuli = 0, spectrum = 0, rigid = 0, d2 = 0;
     ChartSet s;
-    bool whole = in.get_text(id) && in.get_text(label) && in.get(minimum) && in.get(disks) &&
-                 in.get(annuli) && in.get(spectrum) && in.get_floats(s.log_spectrum, spectrum) &&
-                 in.get(rigid) && in.get_floats(s.rigid, rigid) && in.get(d2) &&
-                 in.get_floats(s.d2, d2);
-    whole = whole && in.get_charts(s.disks, disks) && in.get_charts(s.annuli, annuli) &&
-            minimum <= disks;
-    if (!whole) return corrupt(at);
-    s.minimum_disks = minimum;
+    if (!in.get_text(id) || !in.get_text(label) || !in.get_chart_set(s) || !in.at_end())
+      return corrupt(at);
     ids.push_back(std::move(id));
     labels.push_back(std::move(label));
     charts.push_back(std::move(s));
