@@ -174,6 +174,27 @@ CREATE TABLE rigid_terms (
 );
 )sql";
 
+// Version 10. The index's generation (storage/index_generation.h): a random value every write
+// to a table the load reads changes, by triggers, so that no writer (reebdex's, the sqlite3
+// shell's, a restore's) can change a model without it. The charts companion is trusted only
+// for the generation it was written at. Random, not a counter: a restored backup whose writes
+// then went another way would reach the same count with other rows.
+std::string version10_sql() {
+  std::string sql =
+      "CREATE TABLE IF NOT EXISTS index_generation (\n"
+      "  id INTEGER PRIMARY KEY CHECK (id = 1),\n"
+      "  value INTEGER NOT NULL\n"
+      ");\n"
+      "INSERT OR IGNORE INTO index_generation (id, value) VALUES (1, random());\n";
+  for (const char* table : {"collections", "collection_settings", "models", "charts", "spectra",
+                            "model_checks", "payloads", "rigid_terms"})
+    for (const char* change : {"INSERT", "UPDATE", "DELETE"})
+      sql += std::string("CREATE TRIGGER IF NOT EXISTS ") + table + "_" + change +
+             "_generation AFTER " + change + " ON " + table +
+             " BEGIN UPDATE index_generation SET value = random() WHERE id = 1; END;\n";
+  return sql;
+}
+
 // Migration 4's rows: the checksums of what was stored before it.
 Result<bool> fill_checksums(SqliteConnection& connection) {
   Result<bool> done = fill_model_checks(connection, RigidTermsTable::absent);
@@ -224,6 +245,7 @@ std::span<const SchemaMigration> schema_migrations() {
       {"the Reeb graph arc of each chart", kVersion7},
       {"an identity of each collection, never reused", kVersion8},
       {"the rigid terms of each model", kVersion9},
+      {"the index's generation, changed by every write", version10_sql()},
   };
   return kMigrations;
 }

@@ -48,7 +48,7 @@ class RigidTermsTest : public ModelIndexTest {
 
 TEST_F(RigidTermsTest, EveryModelsTermsComeBackBitForBit) {
   store_all();
-  EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), 9);
+  EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
   EXPECT_EQ(sql_number(path_,
                        "SELECT count(*) FROM rigid_terms WHERE version = 1 AND "
                        "length(panorama) = 4 * 486 AND length(d2) = 4 * 64"),
@@ -175,7 +175,7 @@ TEST_F(RigidTermsTest, ASchema8IndexOpensRanksWithoutTheTermAndAReindexGivesIt) 
   EXPECT_LT(after->ranked[1].rigid, kNoRigidDistance);
   EXPECT_EQ(after->ranked[1].distance, after->ranked[1].rigid);
   index.reset();
-  EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), 9);
+  EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
   EXPECT_EQ(sql_number(path_, "SELECT count(*) FROM rigid_terms"), std::int64_t(samples().size()));
 }
 
