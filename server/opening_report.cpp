@@ -29,6 +29,13 @@ void report_opening(const ModelIndex& index, const std::string& db, const std::s
   if (!index.mended().empty())
     std::fprintf(stderr, "reebdex %s: %s: %s\n", command.c_str(), db.c_str(),
                  index.mended().c_str());
+  if (command == "serve" && index.loaded_from_companion())
+    std::fprintf(stderr, "reebdex serve: %s: its models read from the charts companion\n",
+                 db.c_str());
+  else if (command == "serve" && !index.companion_refused().empty())
+    std::fprintf(stderr,
+                 "reebdex serve: %s: its models read from its rows (the charts companion: %s)\n",
+                 db.c_str(), index.companion_refused().c_str());
   std::size_t named = 0;
   for (const auto& collection : index.snapshot()->collections) {
     report_charts_on_heap(*collection, command);

@@ -4,6 +4,9 @@
 #include <malloc.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -37,6 +40,21 @@ int usage_error(const std::string& message) {
   std::fprintf(stderr, "reebdex serve: %s\nsee 'reebdex serve --help' for its flags\n",
                message.c_str());
   return 2;
+}
+
+// The charts companion, written once the daemon serves (storage/chart_companion.h), at a lower
+// priority than searches: the next start reads it instead of every chart row.
+void write_companion_when_ready(ModelIndex& index, const std::atomic<bool>& stop) {
+  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
+  const auto start = std::chrono::steady_clock::now();
+  Result<std::size_t> written = index.write_companion(stop);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (written && *written > 0)
+    log_line("reebdex serve: wrote the charts companion (" + std::to_string(*written >> 20) +
+             " MiB in " + std::to_string(int(seconds + 0.5)) + " s): the next start reads it");
+  else if (!written && written.error().code != "cancelled")
+    log_line("reebdex serve: the charts companion was not written: " + written.error().message);
 }
 
 int run_serve(const ServeArguments& args) {
@@ -163,10 +181,14 @@ int run_serve(const ServeArguments& args) {
   std::fflush(stdout);
 
   context.ready = true;
+  std::atomic<bool> companion_stop{false};
+  std::thread companion([&] { write_companion_when_ready(**index, companion_stop); });
   const bool listened = server.listen_after_bind();
   serving_ended = true;
+  companion_stop = true;
   pthread_kill(watcher.native_handle(), SIGUSR1);
   watcher.join();
+  companion.join();
   context.ready = false;
   context.imports->stop();  // the meshes in flight are stored; the rest of each import is not
   index->reset();           // closes the database (checkpointing its WAL)

@@ -6,9 +6,11 @@
 
 #include "storage/alias_writes.h"
 #include "storage/chart_arena.h"
+#include "storage/chart_companion.h"
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/exception_barrier.h"
+#include "storage/index_generation.h"
 #include "storage/index_writes.h"
 #include "storage/mesh_compression.h"
 #include "storage/model_table.h"
@@ -43,9 +45,13 @@ struct ModelIndex::State {
     if (!transaction) return transaction.error();
     Result<WriteOutcome<T>> outcome = change(connection, *published.load());
     if (!outcome) return outcome.error();
+    Result<std::int64_t> written_at = index_generation(connection);
+    if (!written_at) return written_at.error();
     Result<bool> committed = transaction->commit();
     if (!committed) return committed.error();
     published.store(std::move(outcome->snapshot));
+    if (*written_at != generation) companion_current = false;
+    generation = *written_at;
     return std::move(outcome->answer);
   }
 
@@ -60,6 +66,12 @@ struct ModelIndex::State {
   const bool read_only;
   const std::string unwritable;
   std::string mended;  // by the opening, before any other use
+  // The index's generation as of `published` (storage/index_generation.h), under `mutex`: the
+  // companion is written only while the file's is still this one (no other process wrote it).
+  std::int64_t generation = 0;
+  std::string companion_path;      // "" for an index in memory
+  bool companion_current = false;  // the opening read it, and no write has changed the index since
+  std::string companion_refused;
   // A read-only index keeps writers out of its file, and reads a replayed copy when the file has
   // a WAL beside it (storage/index_opening.h).
   std::optional<IndexFileLock> lock;
@@ -108,13 +120,17 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
       if (!migrated) return migrated.error();
     }
     const std::string charts_beside = options.charts_on_heap ? "" : path;
-    Result<std::shared_ptr<const IndexSnapshot>> first =
-        load_snapshot(file->connection, charts_beside);
+    const std::string companion = chart_companion_path(path);
+    Result<LoadedIndex> first = load_index(file->connection, charts_beside, companion);
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
-    index->state_ = std::make_unique<State>(std::move(*file), std::move(*first));
+    index->state_ = std::make_unique<State>(std::move(*file), std::move(first->snapshot));
     index->state_->charts_beside = charts_beside;
     index->state_->mended = std::move(*mended);
+    index->state_->generation = first->generation;
+    index->state_->companion_path = companion;
+    index->state_->companion_current = first->from_companion;
+    index->state_->companion_refused = std::move(first->companion_refused);
     return index;
   });
 }
@@ -129,6 +145,41 @@ const std::string& ModelIndex::unwritable() const {
 
 const std::string& ModelIndex::mended() const {
   return state_->mended;
+}
+
+bool ModelIndex::loaded_from_companion() const {
+  return state_->companion_current;
+}
+
+const std::string& ModelIndex::companion_refused() const {
+  return state_->companion_refused;
+}
+
+Result<std::size_t> ModelIndex::write_companion(const std::atomic<bool>& stop) {
+  return without_exceptions([&]() -> Result<std::size_t> {
+    std::shared_ptr<const IndexSnapshot> snapshot;
+    std::int64_t generation = 0;
+    {
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      if (state_->read_only || state_->companion_path.empty()) return std::size_t(0);
+      Result<std::int64_t> now = index_generation(state_->connection);
+      if (!now) return now.error();
+      if (*now != state_->generation)
+        return make_error("companion_stale",
+                          "another process wrote the index since it was loaded: the snapshot "
+                          "served is not its rows (a restart reads them)");
+      if (state_->companion_current) return std::size_t(0);
+      snapshot = state_->published.load();
+      generation = *now;
+    }
+    Result<std::size_t> written =
+        write_chart_companion(*snapshot, generation, state_->companion_path, stop);
+    if (written) {
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      if (state_->generation == generation) state_->companion_current = true;
+    }
+    return written;
+  });
 }
 
 std::shared_ptr<const IndexSnapshot> ModelIndex::snapshot() const {

@@ -4,6 +4,7 @@
 // HTTP.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -219,6 +220,16 @@ class ModelIndex {
   // What the opening mended, "" for nothing: indexes out of step with their tables, rebuilt
   // from them (storage/table_index_agreement.h).
   const std::string& mended() const;
+  // Whether the opening read the models from the charts companion (storage/chart_companion.h),
+  // and if it tried and could not, why.
+  bool loaded_from_companion() const;
+  const std::string& companion_refused() const;
+  // Writes the charts companion from the current snapshot (what serve does once it is ready),
+  // unless the opening read a current one and nothing was written since: the bytes written, 0
+  // for nothing to write (that, or an index in memory or read-only). "companion_stale" when
+  // another process wrote the file since the load (the snapshot is not its rows), "cancelled"
+  // once `stop` is set, "io_error" when the file cannot be written.
+  Result<std::size_t> write_companion(const std::atomic<bool>& stop);
 
  private:
   ModelIndex() = default;

@@ -5,7 +5,9 @@
 #include "core/matching/model_distance.h"
 #include "storage/alias_table.h"
 #include "storage/chart_arena.h"
+#include "storage/chart_companion.h"
 #include "storage/collection_table.h"
+#include "storage/index_generation.h"
 #include "storage/model_check.h"
 #include "storage/model_check_table.h"
 #include "storage/model_rows.h"
@@ -155,6 +157,23 @@ Result<std::vector<BuiltBatch>> read_and_build(SqliteConnection& connection, Cha
   return batches;
 }
 
+// The collection of `row` with the models a load read (from SQLite or the companion), paged.
+std::shared_ptr<const CollectionSnapshot> assembled(const CollectionRow& row, std::int64_t lost,
+                                                    CompanionCollection models,
+                                                    std::shared_ptr<ChartArena> arena) {
+  auto collection = std::make_shared<CollectionSnapshot>();
+  collection->name = row.info.name;
+  collection->uid = row.info.uid;
+  collection->settings = row.info.settings;
+  collection->settings_generation = row.info.settings_generation;
+  collection->lost_models = lost;
+  collection->damaged = std::move(models.damaged);
+  collection->models =
+      ModelPages::from_sorted(std::move(models.ids), std::move(models.labels),
+                              std::move(models.charts), std::move(models.payloads), arena);
+  return collection;
+}
+
 Result<std::shared_ptr<const CollectionSnapshot>> load_collection(
     SqliteConnection& connection, ChartReader& chart_reader, const CollectionRow& row,
     std::int64_t lost, std::shared_ptr<ChartArena> arena) {
@@ -163,41 +182,47 @@ Result<std::shared_ptr<const CollectionSnapshot>> load_collection(
   if (!batches) return batches.error();
   std::size_t models = 0;
   for (const BuiltBatch& b : *batches) models += b.size();
-  auto collection = std::make_shared<CollectionSnapshot>();
-  collection->name = row.info.name;
-  collection->uid = row.info.uid;
-  collection->settings = row.info.settings;
-  collection->settings_generation = row.info.settings_generation;
-  collection->lost_models = lost;
-  std::vector<std::string> ids, labels;
-  std::vector<ChartSet> charts;
-  std::vector<SharedPayload> payloads;
-  ids.reserve(models);
-  labels.reserve(models);
-  charts.reserve(models);
-  payloads.reserve(models);
+  CompanionCollection read;
+  read.ids.reserve(models);
+  read.labels.reserve(models);
+  read.charts.reserve(models);
+  read.payloads.reserve(models);
   for (BuiltBatch& batch : *batches)
     for (auto& [key, model] : batch) {
       if (model.damage) {
-        collection->damaged.push_back({std::move(key.id), std::move(*model.damage)});
+        read.damaged.push_back({std::move(key.id), std::move(*model.damage)});
         continue;
       }
-      ids.push_back(std::move(key.id));
-      labels.push_back(std::move(key.label));
-      charts.push_back(std::move(*model.set));
-      payloads.push_back(std::move(model.payload));
+      read.ids.push_back(std::move(key.id));
+      read.labels.push_back(std::move(key.label));
+      read.charts.push_back(std::move(*model.set));
+      read.payloads.push_back(std::move(model.payload));
     }
-  collection->models = ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts),
-                                               std::move(payloads), arena);
-  return std::shared_ptr<const CollectionSnapshot>(std::move(collection));
+  return assembled(row, lost, std::move(read), std::move(arena));
+}
+
+// The collection of `row` from the companion's records.
+Result<std::shared_ptr<const CollectionSnapshot>> companion_collection(
+    const ChartCompanion& companion, const CollectionRow& row, std::int64_t lost,
+    std::shared_ptr<ChartArena> arena) {
+  std::pmr::memory_resource* resource = arena ? arena.get() : std::pmr::get_default_resource();
+  Result<CompanionCollection> read =
+      companion.collection(row.info.uid, row.info.settings_generation, resource);
+  if (!read) return read.error();
+  return assembled(row, lost, std::move(*read), std::move(arena));
 }
 
 }  // namespace
 
 Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& connection,
-                                                           const std::string& charts_beside) {
+                                                           const std::string& charts_beside,
+                                                           const ChartCompanion* companion) {
   Result<std::vector<CollectionRow>> rows = all_collections(connection);
   if (!rows) return rows.error();
+  if (companion && companion->collection_count() != rows->size())
+    return make_error("companion_stale", "it has " + std::to_string(companion->collection_count()) +
+                                             " collections, the index " +
+                                             std::to_string(rows->size()));
   Result<ChartReader> charts = ChartReader::prepare(connection);
   if (!charts) return charts.error();
   Result<std::map<std::int64_t, std::int64_t>> lost = lost_models(connection);
@@ -205,9 +230,12 @@ Result<std::shared_ptr<const IndexSnapshot>> load_snapshot(SqliteConnection& con
   auto snapshot = std::make_shared<IndexSnapshot>();
   for (const CollectionRow& row : *rows) {
     const auto lost_here = lost->find(row.row);
+    const std::int64_t lost_count = lost_here == lost->end() ? 0 : lost_here->second;
     Result<std::shared_ptr<const CollectionSnapshot>> collection =
-        load_collection(connection, *charts, row, lost_here == lost->end() ? 0 : lost_here->second,
-                        chart_arena_beside(charts_beside));
+        companion
+            ? companion_collection(*companion, row, lost_count, chart_arena_beside(charts_beside))
+            : load_collection(connection, *charts, row, lost_count,
+                              chart_arena_beside(charts_beside));
     if (!collection) return collection.error();
     snapshot->collections.push_back(std::move(*collection));
   }
@@ -230,6 +258,42 @@ ModelDamage damage_of(const IndexSnapshot& snapshot) {
     if (c->lost_models > 0) damage[c->name] = c->lost_models;
   }
   return damage;
+}
+
+Result<LoadedIndex> load_index(SqliteConnection& connection, const std::string& charts_beside,
+                               const std::string& companion_path) {
+  // The generation and the rows it names, in one read: a write between them would pair a
+  // companion with rows it was not written from.
+  Result<bool> begun = connection.execute("BEGIN");
+  if (!begun) return begun.error();
+  const auto ended = [&](auto result) {
+    connection.execute(result ? "COMMIT" : "ROLLBACK");
+    return result;
+  };
+  Result<std::int64_t> generation = index_generation(connection);
+  if (!generation) return ended(Result<LoadedIndex>(generation.error()));
+  LoadedIndex loaded;
+  loaded.generation = *generation;
+  if (!companion_path.empty()) {
+    Result<ChartCompanion> companion = ChartCompanion::open(companion_path, *generation);
+    Result<std::shared_ptr<const IndexSnapshot>> from_companion =
+        companion ? load_snapshot(connection, charts_beside, &*companion)
+                  : Result<std::shared_ptr<const IndexSnapshot>>(companion.error());
+    if (from_companion) {
+      loaded.snapshot = std::move(*from_companion);
+      loaded.from_companion = true;
+      return ended(Result<LoadedIndex>(std::move(loaded)));
+    }
+    // A companion that cannot be read is a cache that missed: the rows are the index.
+    if (from_companion.error().code != "companion_stale" &&
+        from_companion.error().code != "storage_corrupt")
+      return ended(Result<LoadedIndex>(from_companion.error()));
+    loaded.companion_refused = from_companion.error().message;
+  }
+  Result<std::shared_ptr<const IndexSnapshot>> from_rows = load_snapshot(connection, charts_beside);
+  if (!from_rows) return ended(Result<LoadedIndex>(from_rows.error()));
+  loaded.snapshot = std::move(*from_rows);
+  return ended(Result<LoadedIndex>(std::move(loaded)));
 }
 
 }  // namespace reebdex

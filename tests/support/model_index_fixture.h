@@ -88,7 +88,9 @@ class ModelIndexTest : public ::testing::Test {
     return p;
   }
   static void remove_files(const std::string& p) {
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::filesystem::remove(p + suffix);
+    for (const char* suffix :
+         {"", "-wal", "-shm", "-journal", ".reebdex-charts", ".reebdex-charts.writing"})
+      std::filesystem::remove(p + suffix);
   }
 
   std::unique_ptr<ModelIndex> open_index() { return open_index(path_); }

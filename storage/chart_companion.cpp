@@ -1,0 +1,288 @@
+#include "storage/chart_companion.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "storage/chart_set_record.h"
+#include "storage/sidecar_name.h"
+
+namespace reebdex {
+namespace {
+
+// The file: a header (these 8 bytes, the format, the generation, the collection count), then per
+// collection a framed header record (uid, settings generation, models, damaged, the section's
+// length) and its framed records: models (id, label, payload, chart set), then damaged models
+// (id, why). A frame is the record's length and its CRC-32.
+constexpr char kMagic[8] = {'R', 'B', 'X', 'C', 'H', 'A', 'R', 'T'};
+constexpr std::uint32_t kFormat = 1;
+constexpr std::size_t kHeaderBytes = sizeof kMagic + 4 + 8 + 4;
+constexpr std::size_t kFrameBytes = 8;
+constexpr std::size_t kReleasedEvery = std::size_t(64) << 20;
+
+std::uint32_t crc_of(const char* bytes, std::size_t n) {
+  return std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(bytes), n));
+}
+
+Error stale(const std::string& why) {
+  return make_error("companion_stale", why);
+}
+
+// The record framed at `at`, its CRC-32 checked; nullptr past `end` or for a CRC that fails.
+const char* framed(const char* base, std::size_t at, std::size_t end, std::uint32_t& length) {
+  std::uint32_t crc = 0;
+  if (end < at || end - at < kFrameBytes) return nullptr;
+  std::memcpy(&length, base + at, 4);
+  std::memcpy(&crc, base + at + 4, 4);
+  if (end - at - kFrameBytes < length) return nullptr;
+  const char* record = base + at + kFrameBytes;
+  return crc_of(record, length) == crc ? record : nullptr;
+}
+
+// Writes records, each framed, through stdio's buffer; the first failure is kept.
+class FramedWriter {
+ public:
+  explicit FramedWriter(std::FILE* file) : file_(file) {}
+  void write(const std::string& record) {
+    const auto length = std::uint32_t(record.size());
+    const std::uint32_t crc = crc_of(record.data(), record.size());
+    put(&length, 4);
+    put(&crc, 4);
+    put(record.data(), record.size());
+  }
+  void put(const void* bytes, std::size_t n) {
+    if (ok_ && std::fwrite(bytes, 1, n, file_) != n) ok_ = false;
+    written_ += n;
+  }
+  bool ok() const { return ok_; }
+  std::size_t written() const { return written_; }
+
+ private:
+  std::FILE* file_;
+  bool ok_ = true;
+  std::size_t written_ = 0;
+};
+
+std::string collection_header(const CollectionSnapshot& c, std::uint64_t section_bytes) {
+  std::string record;
+  append_text(record, c.uid);
+  append_value(record, c.settings_generation);
+  append_value(record, std::uint64_t(c.models.size()));
+  append_value(record, std::uint64_t(c.damaged.size()));
+  append_value(record, section_bytes);
+  return record;
+}
+
+// One collection's section: its header (the length patched in once known), then its records.
+bool write_collection(std::FILE* file, FramedWriter& out, const CollectionSnapshot& c,
+                      const std::atomic<bool>& stop) {
+  const long header_at = std::ftell(file);
+  out.write(collection_header(c, 0));
+  const std::size_t begin = out.written();
+  std::string record;
+  for (std::size_t m = 0; m < c.models.size(); ++m) {
+    if (m % 4096 == 0 && stop.load(std::memory_order_relaxed)) return false;
+    record.clear();
+    append_text(record, c.models.id(m));
+    append_text(record, c.models.label(m));
+    const SharedPayload& payload = c.models.payload(m);
+    append_value(record, std::uint8_t(payload ? 1 : 0));
+    append_text(record, payload ? payload->json : std::string());
+    append_chart_set(record, c.models.charts(m));
+    out.write(record);
+  }
+  for (const DamagedModel& d : c.damaged) {
+    record.clear();
+    append_text(record, d.id);
+    append_text(record, d.reason);
+    out.write(record);
+  }
+  const std::size_t bytes = out.written() - begin;
+  if (!out.ok() || std::fseek(file, header_at, SEEK_SET) != 0) return false;
+  FramedWriter patch(file);
+  patch.write(collection_header(c, bytes));
+  return patch.ok() && std::fseek(file, 0, SEEK_END) == 0;
+}
+
+bool synced(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool ok = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0) ::close(fd);
+  return ok;
+}
+
+// A model's record: id, label, payload and chart set.
+bool read_model(RecordReader& in, CompanionCollection& out, std::pmr::memory_resource* resource) {
+  std::string id, label, payload;
+  std::uint8_t has_payload = 0;
+  if (!in.get_text(id) || !in.get_text(label) || !in.get(has_payload) || !in.get_text(payload))
+    return false;
+  SharedPayload parsed;
+  if (has_payload) {
+    Result<SharedPayload> p = parse_payload(payload);
+    if (!p) return false;
+    parsed = std::move(*p);
+  }
+  ChartSet set = placed_in(ChartSet{}, resource);
+  if (!in.get_chart_set(set) || !in.at_end()) return false;
+  out.ids.push_back(std::move(id));
+  out.labels.push_back(std::move(label));
+  out.payloads.push_back(std::move(parsed));
+  out.charts.push_back(std::move(set));
+  return true;
+}
+
+}  // namespace
+
+std::string chart_companion_path(const std::string& index_path) {
+  if (index_path.empty() || index_path == ":memory:") return "";
+  const std::filesystem::path index(index_path);
+  return (index.parent_path() / (sidecar_stem(index.filename().string()) + ".reebdex-charts"))
+      .string();
+}
+
+ChartCompanion::ChartCompanion(ChartCompanion&& other) noexcept
+    : path_(std::move(other.path_)),
+      base_(std::exchange(other.base_, nullptr)),
+      size_(std::exchange(other.size_, 0)),
+      sections_(std::move(other.sections_)) {}
+
+ChartCompanion::~ChartCompanion() {
+  if (base_) munmap(const_cast<char*>(base_), size_);
+}
+
+Result<ChartCompanion> ChartCompanion::open(const std::string& path, std::int64_t generation) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return stale("there is none (" + std::string(std::strerror(errno)) + ")");
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || std::size_t(st.st_size) < kHeaderBytes) {
+    ::close(fd);
+    return stale("it is not a companion of format " + std::to_string(kFormat));
+  }
+  const auto size = std::size_t(st.st_size);
+  void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (mapped == MAP_FAILED) return stale(std::string("cannot map it: ") + std::strerror(errno));
+  madvise(mapped, size, MADV_SEQUENTIAL);
+  ChartCompanion companion(path, static_cast<const char*>(mapped), size);
+  const char* base = companion.base_;
+  std::uint32_t format = 0, collections = 0;
+  std::int64_t written_at = 0;
+  std::memcpy(&format, base + sizeof kMagic, 4);
+  std::memcpy(&written_at, base + sizeof kMagic + 4, 8);
+  std::memcpy(&collections, base + sizeof kMagic + 12, 4);
+  if (std::memcmp(base, kMagic, sizeof kMagic) != 0 || format != kFormat)
+    return stale("it is not a companion of format " + std::to_string(kFormat));
+  if (written_at != generation)
+    return stale("it was written at another generation of the index (" +
+                 std::to_string(written_at) + ", the index is at " + std::to_string(generation) +
+                 ")");
+  std::size_t at = kHeaderBytes;
+  for (std::uint32_t i = 0; i < collections; ++i) {
+    std::uint32_t length = 0;
+    const char* record = framed(base, at, size, length);
+    RecordReader in(record, record ? length : 0);
+    std::string uid;
+    Section s;
+    std::uint64_t bytes = 0;
+    if (!record || !in.get_text(uid) || !in.get(s.settings_generation) || !in.get(s.models) ||
+        !in.get(s.damaged) || !in.get(bytes) || !in.at_end() ||
+        size - (at + kFrameBytes + length) < bytes)
+      return make_error("storage_corrupt",
+                        path + ": a damaged collection header at byte " + std::to_string(at));
+    s.begin = at + kFrameBytes + length;
+    s.end = s.begin + bytes;
+    at = s.end;
+    companion.sections_[uid] = s;
+  }
+  if (at != size || companion.sections_.size() != collections)
+    return make_error("storage_corrupt", path + ": bytes past its last collection");
+  return companion;
+}
+
+Result<CompanionCollection> ChartCompanion::collection(const std::string& uid,
+                                                       std::int64_t settings_generation,
+                                                       std::pmr::memory_resource* resource) const {
+  const auto found = sections_.find(uid);
+  if (found == sections_.end()) return stale("it has no collection " + uid);
+  const Section& s = found->second;
+  if (s.settings_generation != settings_generation)
+    return stale("it has collection " + uid + " at other settings");
+  CompanionCollection out;
+  out.ids.reserve(s.models);
+  out.labels.reserve(s.models);
+  out.charts.reserve(s.models);
+  out.payloads.reserve(s.models);
+  std::size_t at = s.begin;
+  const auto damaged = [&] {
+    return make_error("storage_corrupt",
+                      path_ + ": a damaged record at byte " + std::to_string(at));
+  };
+  // Read once: the pages read leave this process as it goes (not the page cache), so that a
+  // load holds a few of them at a time, not the collection.
+  const auto page = std::size_t(sysconf(_SC_PAGESIZE));
+  std::size_t released = s.begin / page * page;
+  const auto release = [&](std::size_t upto) {
+    const std::size_t until = upto / page * page;
+    if (until > released)
+      madvise(const_cast<char*>(base_ + released), until - released, MADV_DONTNEED);
+    released = std::max(released, until);
+  };
+  for (std::uint64_t m = 0; m < s.models + s.damaged; ++m) {
+    if (at - released >= kReleasedEvery) release(at);
+    std::uint32_t length = 0;
+    const char* record = framed(base_, at, s.end, length);
+    if (!record) return damaged();
+    RecordReader in(record, length);
+    if (m < s.models) {
+      if (!read_model(in, out, resource)) return damaged();
+    } else {
+      DamagedModel d;
+      if (!in.get_text(d.id) || !in.get_text(d.reason) || !in.at_end()) return damaged();
+      out.damaged.push_back(std::move(d));
+    }
+    at += kFrameBytes + length;
+  }
+  if (at != s.end) return damaged();
+  release(s.end + page - 1);
+  return out;
+}
+
+Result<std::size_t> write_chart_companion(const IndexSnapshot& snapshot, std::int64_t generation,
+                                          const std::string& path, const std::atomic<bool>& stop) {
+  const std::string temporary = path + ".writing";
+  std::FILE* file = std::fopen(temporary.c_str(), "wbe");
+  if (!file)
+    return make_error("io_error", "cannot write " + temporary + ": " + std::strerror(errno));
+  std::setvbuf(file, nullptr, _IOFBF, std::size_t(1) << 20);
+  FramedWriter out(file);
+  out.put(kMagic, sizeof kMagic);
+  out.put(&kFormat, 4);
+  out.put(&generation, 8);
+  const auto collections = std::uint32_t(snapshot.collections.size());
+  out.put(&collections, 4);
+  bool whole = out.ok();
+  for (const auto& c : snapshot.collections) whole = whole && write_collection(file, out, *c, stop);
+  whole = whole && std::fflush(file) == 0 && ::fsync(fileno(file)) == 0;
+  const int error = errno;
+  whole = std::fclose(file) == 0 && whole;
+  if (!whole || std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    if (stop.load()) return make_error("cancelled", "the daemon is stopping");
+    return make_error("io_error", "cannot write " + temporary + ": " + std::strerror(error));
+  }
+  // The rename itself is durable once the directory is.
+  std::filesystem::path directory = std::filesystem::path(path).parent_path();
+  synced(directory.empty() ? "." : directory.string());
+  return out.written();
+}
+
+}  // namespace reebdex
