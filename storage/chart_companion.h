@@ -7,6 +7,8 @@
 // a record that does not hold refuses the whole file, and the load reads SQLite instead.
 #pragma once
 
+#include <sys/types.h>
+
 #include <atomic>
 #include <cstdint>
 #include <map>
@@ -31,9 +33,11 @@ struct CompanionCollection {
 
 class ChartCompanion {
  public:
-  // The companion at `path` if it was written at `generation`, its header and its collections'
-  // headers checked (not yet their models); "companion_stale" when there is none, or it is of
-  // another generation or format, "storage_corrupt" when a header does not hold.
+  // The companion at `path` if it was written at `generation` by this build of reebdex (its
+  // schema version and executable's build id: another build may build chart sets otherwise),
+  // its header and its collections' headers checked (not yet their models); "companion_stale"
+  // when there is none, or it is not a regular file, or of another generation, build or format,
+  // "storage_corrupt" when a header does not hold.
   static Result<ChartCompanion> open(const std::string& path, std::int64_t generation);
   ChartCompanion(ChartCompanion&& other) noexcept;
   ChartCompanion& operator=(ChartCompanion&&) = delete;
@@ -43,10 +47,12 @@ class ChartCompanion {
 
   std::size_t collection_count() const { return sections_.size(); }
   // The models of collection `uid` as they were written, each record's CRC-32 checked and its
-  // chart set allocated from `resource`; "companion_stale" for a collection it does not have or
-  // had at other settings, "storage_corrupt" for a record that does not hold. Its pages leave
+  // chart set allocated from `resource`; "companion_stale" for a collection it does not have, or
+  // had at other settings or with another count of `models` (damaged ones included),
+  // "storage_corrupt" for a record that does not hold. Its pages leave
   // the process once read (they stay in the page cache).
   Result<CompanionCollection> collection(const std::string& uid, std::int64_t settings_generation,
+                                         std::int64_t models,
                                          std::pmr::memory_resource* resource) const;
 
  private:
@@ -66,9 +72,11 @@ class ChartCompanion {
 
 // Writes the companion of `snapshot`, whose rows are those of `generation`, to `path`: into a
 // file beside it, synced, then renamed over it, so that a crash leaves the old companion or the
-// new one, never a part. Returns its size; "cancelled" (and no file) once `stop` is set,
-// "io_error" when the file cannot be written (a full disk): the temporary file is removed.
+// new one, never a part, with `mode` (the index's). Returns its size; "cancelled" (and no file)
+// once `stop` is set, "io_error" when the file cannot be written or the disk has not twice its
+// size free: the temporary file is removed.
 Result<std::size_t> write_chart_companion(const IndexSnapshot& snapshot, std::int64_t generation,
-                                          const std::string& path, const std::atomic<bool>& stop);
+                                          const std::string& path, mode_t mode,
+                                          const std::atomic<bool>& stop);
 
 }  // namespace reebdex

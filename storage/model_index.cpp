@@ -1,5 +1,7 @@
 #include "storage/model_index.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
@@ -69,8 +71,10 @@ struct ModelIndex::State {
   // The index's generation as of `published` (storage/index_generation.h), under `mutex`: the
   // companion is written only while the file's is still this one (no other process wrote it).
   std::int64_t generation = 0;
-  std::string companion_path;      // "" for an index in memory
-  bool companion_current = false;  // the opening read it, and no write has changed the index since
+  std::string companion_path;      // "" for an index in memory or --no-charts-companion
+  mode_t companion_mode = 0600;    // the index file's
+  bool from_companion = false;     // the opening read it
+  bool companion_current = false;  // it is what is published: read or written, no write since
   std::string companion_refused;
   // A read-only index keeps writers out of its file, and reads a replayed copy when the file has
   // a WAL beside it (storage/index_opening.h).
@@ -120,7 +124,7 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
       if (!migrated) return migrated.error();
     }
     const std::string charts_beside = options.charts_on_heap ? "" : path;
-    const std::string companion = chart_companion_path(path);
+    const std::string companion = options.no_companion ? "" : chart_companion_path(path);
     Result<LoadedIndex> first = load_index(file->connection, charts_beside, companion);
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
@@ -128,9 +132,16 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
     index->state_->charts_beside = charts_beside;
     index->state_->mended = std::move(*mended);
     index->state_->generation = first->generation;
-    index->state_->companion_path = companion;
-    index->state_->companion_current = first->from_companion;
-    index->state_->companion_refused = std::move(first->companion_refused);
+    State& state = *index->state_;
+    state.companion_path = companion;
+    state.from_companion = state.companion_current = first->from_companion;
+    state.companion_refused = std::move(first->companion_refused);
+    if (struct stat st{}; ::stat(path.c_str(), &st) == 0) state.companion_mode = st.st_mode;
+    // A stale or damaged one only takes room, about as much as its successor will.
+    if (!state.companion_refused.empty() && !state.read_only) {
+      std::error_code ignored;
+      std::filesystem::remove(companion, ignored);
+    }
     return index;
   });
 }
@@ -148,7 +159,7 @@ const std::string& ModelIndex::mended() const {
 }
 
 bool ModelIndex::loaded_from_companion() const {
-  return state_->companion_current;
+  return state_->from_companion;
 }
 
 const std::string& ModelIndex::companion_refused() const {
@@ -172,8 +183,8 @@ Result<std::size_t> ModelIndex::write_companion(const std::atomic<bool>& stop) {
       snapshot = state_->published.load();
       generation = *now;
     }
-    Result<std::size_t> written =
-        write_chart_companion(*snapshot, generation, state_->companion_path, stop);
+    Result<std::size_t> written = write_chart_companion(
+        *snapshot, generation, state_->companion_path, state_->companion_mode, stop);
     if (written) {
       std::lock_guard<std::mutex> lock(state_->mutex);
       if (state_->generation == generation) state_->companion_current = true;

@@ -207,7 +207,7 @@ Result<std::shared_ptr<const CollectionSnapshot>> companion_collection(
     std::shared_ptr<ChartArena> arena) {
   std::pmr::memory_resource* resource = arena ? arena.get() : std::pmr::get_default_resource();
   Result<CompanionCollection> read =
-      companion.collection(row.info.uid, row.info.settings_generation, resource);
+      companion.collection(row.info.uid, row.info.settings_generation, row.info.models, resource);
   if (!read) return read.error();
   return assembled(row, lost, std::move(*read), std::move(arena));
 }
