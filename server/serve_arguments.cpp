@@ -156,6 +156,9 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                "keep the loaded charts in the daemon's own memory rather than in a file beside "
                "the index that the kernel pages in as ranking reads them (docs/storage.md, What "
                "a resident model costs)");
+  app.add_flag("--no-charts-companion", args.no_companion,
+               "neither read nor write the charts companion beside the index, which lets a start "
+               "skip reading every chart row (docs/storage.md, The charts companion)");
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   args.listen = *parse_listen(listen);
   args.max_body = *parse_bytes(max_body);

@@ -45,6 +45,7 @@ struct ServeArguments {
   SettingTexts settings;        // the defaults of the collections the daemon creates
   bool accept_wal = false;      // IndexOpenOptions::accept_wal
   bool charts_on_heap = false;  // IndexOpenOptions::charts_on_heap
+  bool no_companion = false;    // IndexOpenOptions::no_companion
 };
 
 // nullopt when the line parsed into `args`; otherwise the exit code (help or error printed).

@@ -53,6 +53,8 @@ void write_companion_when_ready(ModelIndex& index, const std::atomic<bool>& stop
   if (written && *written > 0)
     log_line("reebdex serve: wrote the charts companion (" + std::to_string(*written >> 20) +
              " MiB in " + std::to_string(int(seconds + 0.5)) + " s): the next start reads it");
+  else if (written && index.loaded_from_companion())
+    log_line("reebdex serve: the charts companion is current");
   else if (!written && written.error().code != "cancelled")
     log_line("reebdex serve: the charts companion was not written: " + written.error().message);
 }
@@ -95,6 +97,7 @@ int run_serve(const ServeArguments& args) {
   opening.read_only_if_unwritable = true;
   opening.accept_wal = args.accept_wal;
   opening.charts_on_heap = args.charts_on_heap;
+  opening.no_companion = args.no_companion;
   auto index = ModelIndex::open(args.db, opening);
   if (!index) {
     std::fprintf(stderr, "reebdex serve: cannot open %s: %s (%s)\n", args.db.c_str(),

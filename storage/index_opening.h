@@ -31,6 +31,9 @@ struct IndexOpenOptions {
   // chart_arena.h): for a machine with the memory to spare, or an index whose directory cannot
   // take the file.
   bool charts_on_heap = false;
+  // Neither read nor write the charts companion (storage/chart_companion.h): serve
+  // --no-charts-companion, for a disk without room for it.
+  bool no_companion = false;
 };
 
 struct OpenedIndexFile {
