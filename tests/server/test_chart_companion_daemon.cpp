@@ -1,7 +1,7 @@
 // The charts companion through the real daemon on a loopback port: once ready it writes the
 // companion beside the index and says so; the next start reads it, says so, and answers a search
 // exactly as the start from the rows did; after a write the next start reads the rows again (and
-// says why), serves the write, and writes the companion anew.
+// says why), serves the write, and writes the companion anew; --no-charts-companion does neither.
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -71,6 +71,7 @@ TEST(ChartCompanionDaemon, WrittenOnceReadyReadByTheNextStartAndRenewedAfterAWri
     EXPECT_NE(daemon.log().find("its models read from the charts companion"), std::string::npos)
         << daemon.log();
     EXPECT_EQ(search(daemon, "cat2.off"), from_rows);
+    ASSERT_TRUE(log_says(daemon, "the charts companion is current")) << daemon.log();
     httplib::Client client("127.0.0.1", daemon.port());
     auto put = client.Put("/v1/collections/c/models/wolf0?format=off",
                           read_file(kMeshes + "wolf0.off"), "application/octet-stream");
@@ -79,14 +80,25 @@ TEST(ChartCompanionDaemon, WrittenOnceReadyReadByTheNextStartAndRenewedAfterAWri
     EXPECT_EQ(daemon.log().find("wrote the charts companion"), std::string::npos)
         << "the companion it read was current until the put: " << daemon.log();
   }
-  Daemon daemon(serve, dir.file("third.log"));
+  {
+    Daemon daemon(serve, dir.file("third.log"));
+    ASSERT_GT(daemon.port(), 0) << daemon.log();
+    EXPECT_NE(daemon.log().find("its models read from its rows (the charts companion: it was "
+                                "written at another generation"),
+              std::string::npos)
+        << daemon.log();
+    EXPECT_EQ(search(daemon, "cat2.off").size(), 5u);
+    EXPECT_TRUE(log_says(daemon, "wrote the charts companion")) << daemon.log();
+    EXPECT_EQ(daemon.stop(), 0);
+  }
+  // Asked not to, a daemon neither reads the current companion nor writes one.
+  std::vector<std::string> without = serve;
+  without.push_back("--no-charts-companion");
+  Daemon daemon(without, dir.file("fourth.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
-  EXPECT_NE(daemon.log().find("its models read from its rows (the charts companion: it was "
-                              "written at another generation"),
-            std::string::npos)
-      << daemon.log();
   EXPECT_EQ(search(daemon, "cat2.off").size(), 5u);
-  EXPECT_TRUE(log_says(daemon, "wrote the charts companion")) << daemon.log();
+  EXPECT_EQ(daemon.stop(), 0);
+  EXPECT_EQ(daemon.log().find("charts companion"), std::string::npos) << daemon.log();
 }
 
 }  // namespace

@@ -5,8 +5,11 @@
 // companion is refused and the rows read instead; nothing is written when nothing changed or
 // once the daemon stops.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <zlib.h>
 
 #include <atomic>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -90,7 +93,9 @@ TEST_F(ChartCompanionTest, AStartAfterItWasWrittenReadsItAndHoldsWhatTheRowsGive
   EXPECT_EQ(write_companion(*index), 0u);
 }
 
-TEST_F(ChartCompanionTest, AWriteThroughTheIndexMakesTheNextStartReadTheRows) {
+// A companion written from a snapshot that writes made (a put, a payload, a delete) holds what a
+// start from the rows holds; a write after it makes the next start read the rows.
+TEST_F(ChartCompanionTest, WrittenAfterWritesItHoldsTheRowsAndAWriteAfterItIsNotMissed) {
   store();
   {
     auto index = open_index();
@@ -100,8 +105,22 @@ TEST_F(ChartCompanionTest, AWriteThroughTheIndexMakesTheNextStartReadTheRows) {
     auto index = open_index();
     ASSERT_TRUE(index->loaded_from_companion());
     ASSERT_TRUE(index->put_model("second", to_store(sample("cat0"), "c", "cat"), false));
-    // The companion is no longer what is served: written again, from the snapshot after the put.
+    ASSERT_TRUE(index->set_payload("second", "h", *parse_payload("{\"shelf\": 3}")));
+    ASSERT_TRUE(index->delete_model("first", "limbs0"));
+    // The companion it read is not what is served now: written again, from the snapshot.
     EXPECT_GT(write_companion(*index), 0u);
+  }
+  IndexOpenOptions from_rows;
+  from_rows.no_companion = true;
+  auto rows = ModelIndex::open(path_, from_rows);
+  ASSERT_TRUE(rows);
+  EXPECT_FALSE((*rows)->loaded_from_companion());
+  const std::shared_ptr<const IndexSnapshot> expected = (*rows)->snapshot();
+  rows->reset();
+  {
+    auto index = open_index();
+    EXPECT_TRUE(index->loaded_from_companion()) << index->companion_refused();
+    expect_same(*expected, *index->snapshot());
     ASSERT_TRUE(index->delete_model("second", "c"));
   }
   auto index = open_index();
@@ -109,6 +128,7 @@ TEST_F(ChartCompanionTest, AWriteThroughTheIndexMakesTheNextStartReadTheRows) {
   EXPECT_NE(index->companion_refused().find("another generation"), std::string::npos)
       << index->companion_refused();
   EXPECT_FALSE(index->snapshot()->find("second")->models.position_of("c").has_value());
+  EXPECT_FALSE(fs::exists(companion())) << "a stale companion is removed at the opening";
 }
 
 // Every table the load reads, changed from outside reebdex: even an update that leaves the row as
@@ -177,6 +197,51 @@ TEST_F(ChartCompanionTest, ADamagedCompanionIsRefusedAndTheRowsRead) {
   auto index = open_index();
   EXPECT_FALSE(index->loaded_from_companion());
   expect_same(*from_rows, *index->snapshot());
+}
+
+// Counts are believed only as far as the bytes can frame them: a header whose CRC-32 holds but
+// that claims 2^40 models is refused (a reserve of them would have failed the opening itself).
+TEST_F(ChartCompanionTest, AHeaderClaimingMoreModelsThanItsBytesIsRefused) {
+  store();
+  {
+    auto index = open_index();
+    write_companion(*index);
+  }
+  std::string bytes = read_file(companion());
+  std::uint32_t header = 0, length = 0, uid = 0;
+  std::memcpy(&header, bytes.data() + 12, 4);
+  const std::size_t at = 12 + 8 + header;  // the first collection's framed header
+  std::memcpy(&length, bytes.data() + at, 4);
+  std::memcpy(&uid, bytes.data() + at + 8, 4);
+  const std::uint64_t claimed = std::uint64_t(1) << 40;
+  std::memcpy(bytes.data() + at + 8 + 4 + uid + 8, &claimed, 8);
+  const auto crc = std::uint32_t(
+      crc32_z(0, reinterpret_cast<const Bytef*>(bytes.data() + at + 8), length));
+  std::memcpy(bytes.data() + at + 4, &crc, 4);
+  std::ofstream(companion(), std::ios::binary | std::ios::trunc) << bytes;
+  auto index = open_index();
+  ASSERT_TRUE(index);
+  EXPECT_FALSE(index->loaded_from_companion());
+  EXPECT_NE(index->companion_refused().find("damaged collection header"), std::string::npos)
+      << index->companion_refused();
+  EXPECT_EQ(index->snapshot()->find("first")->models.size(), samples().size() - 1);
+}
+
+// A FIFO where the companion would be is not opened (that would wait forever), and the companion
+// is made with the index file's mode: it holds every id, label and payload.
+TEST_F(ChartCompanionTest, AFifoIsNotOpenedAndTheCompanionHasTheIndexsMode) {
+  store();
+  ASSERT_EQ(mkfifo(companion().c_str(), 0600), 0);
+  fs::permissions(path_, fs::perms::owner_read | fs::perms::owner_write);
+  auto index = open_index();
+  ASSERT_TRUE(index);
+  EXPECT_FALSE(index->loaded_from_companion());
+  EXPECT_NE(index->companion_refused().find("not a companion"), std::string::npos)
+      << index->companion_refused();
+  EXPECT_GT(write_companion(*index), 0u);
+  EXPECT_TRUE(fs::is_regular_file(companion()));
+  EXPECT_EQ(fs::status(companion()).permissions(),
+            fs::perms::owner_read | fs::perms::owner_write);
 }
 
 TEST_F(ChartCompanionTest, AnotherIndexsCompanionIsNotRead) {

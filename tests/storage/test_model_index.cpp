@@ -242,8 +242,8 @@ TEST_F(ModelIndexTest, AwkwardIdsAreJustText) {
   index.reset();
   EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM models"), std::int64_t(ids.size()) - 1);
   // collections, collection_settings, models, charts, spectra, model_checks, aliases,
-  // thumbnails, payloads, rigid_terms: nothing else was made.
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 10);
+  // thumbnails, payloads, rigid_terms, index_generation: nothing else was made.
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 11);
 }
 
 TEST_F(ModelIndexTest, InvalidNamesAreRefusedEverywhere) {

@@ -28,7 +28,8 @@ using namespace testing;
 TEST_F(ModelIndexTest, NewFileGetsTheLatestSchemaVersion) {
   { ASSERT_TRUE(open_index()); }
   EXPECT_EQ(sql_number(path_, "PRAGMA user_version"), latest_schema_version());
-  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 10);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'"), 11);
+  EXPECT_EQ(sql_number(path_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'trigger'"), 24);
 }
 
 TEST_F(ModelIndexTest, ShortenedChartBlobLeavesItsModelOut) {
