@@ -126,6 +126,8 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                    "searches waiting for a place; past that 503 overloaded");
   add_whole_number(app, "--max-analysis-seconds", args.max_analysis_seconds, 0, kMaxCount,
                    "an analysis running longer is stopped with a 503 (0: never)");
+  add_whole_number(app, "--charts-companion-after", args.companion_quiet, 1, kMaxCount,
+                   "seconds without a write before a stale charts companion is written again");
   app.add_option("--max-body", max_body, "the largest request body")
       ->capture_default_str()
       ->type_name("BYTES[k|m|g]")

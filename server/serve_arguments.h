@@ -46,6 +46,9 @@ struct ServeArguments {
   bool accept_wal = false;      // IndexOpenOptions::accept_wal
   bool charts_on_heap = false;  // IndexOpenOptions::charts_on_heap
   bool no_companion = false;    // IndexOpenOptions::no_companion
+  // Seconds without a write before a stale charts companion is written again: long enough that
+  // a bulk import is not followed by a rewrite after each of its pauses.
+  long companion_quiet = 600;
 };
 
 // nullopt when the line parsed into `args`; otherwise the exit code (help or error printed).

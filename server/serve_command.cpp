@@ -42,21 +42,28 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
-// The charts companion, written once the daemon serves (storage/chart_companion.h), at a lower
-// priority than searches: the next start reads it instead of every chart row.
-void write_companion_when_ready(ModelIndex& index, const std::atomic<bool>& stop) {
+// The charts companion (storage/chart_companion.h), written once the daemon serves and again
+// once writes have made it stale and then stopped for `quiet`, at a lower priority than
+// searches: the next start reads it instead of every chart row.
+void keep_companion(ModelIndex& index, std::chrono::seconds quiet, const std::atomic<bool>& stop) {
   setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
-  const auto start = std::chrono::steady_clock::now();
-  Result<std::size_t> written = index.write_companion(stop);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (written && *written > 0)
-    log_line("reebdex serve: wrote the charts companion (" + std::to_string(*written >> 20) +
-             " MiB in " + std::to_string(int(seconds + 0.5)) + " s): the next start reads it");
-  else if (written && index.loaded_from_companion())
-    log_line("reebdex serve: the charts companion is current");
-  else if (!written && written.error().code != "cancelled")
-    log_line("reebdex serve: the charts companion was not written: " + written.error().message);
+  for (bool first = true; !stop.load(); first = false) {
+    if (!first) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      if (!index.companion_due(quiet)) continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    Result<std::size_t> written = index.write_companion(stop);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (written && *written > 0)
+      log_line("reebdex serve: wrote the charts companion (" + std::to_string(*written >> 20) +
+               " MiB in " + std::to_string(int(seconds + 0.5)) + " s): the next start reads it");
+    else if (written && first && index.loaded_from_companion())
+      log_line("reebdex serve: the charts companion is current");
+    else if (!written && written.error().code != "cancelled")
+      log_line("reebdex serve: the charts companion was not written: " + written.error().message);
+  }
 }
 
 int run_serve(const ServeArguments& args) {
@@ -185,7 +192,8 @@ int run_serve(const ServeArguments& args) {
 
   context.ready = true;
   std::atomic<bool> companion_stop{false};
-  std::thread companion([&] { write_companion_when_ready(**index, companion_stop); });
+  std::thread companion(
+      [&] { keep_companion(**index, std::chrono::seconds(args.companion_quiet), companion_stop); });
   const bool listened = server.listen_after_bind();
   serving_ended = true;
   companion_stop = true;

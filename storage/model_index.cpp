@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <system_error>
 
@@ -52,7 +53,10 @@ struct ModelIndex::State {
     Result<bool> committed = transaction->commit();
     if (!committed) return committed.error();
     published.store(std::move(outcome->snapshot));
-    if (*written_at != generation) companion_current = false;
+    if (*written_at != generation) {
+      companion_current = false;
+      last_change = std::chrono::steady_clock::now();
+    }
     generation = *written_at;
     return std::move(outcome->answer);
   }
@@ -75,6 +79,8 @@ struct ModelIndex::State {
   mode_t companion_mode = 0600;    // the index file's
   bool from_companion = false;     // the opening read it
   bool companion_current = false;  // it is what is published: read or written, no write since
+  // The last write that changed the index, or the last try at writing the companion since.
+  std::chrono::steady_clock::time_point last_change = std::chrono::steady_clock::now();
   std::string companion_refused;
   // A read-only index keeps writers out of its file, and reads a replayed copy when the file has
   // a WAL beside it (storage/index_opening.h).
@@ -166,6 +172,12 @@ const std::string& ModelIndex::companion_refused() const {
   return state_->companion_refused;
 }
 
+bool ModelIndex::companion_due(std::chrono::seconds quiet) const {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  return !state_->read_only && !state_->companion_path.empty() && !state_->companion_current &&
+         std::chrono::steady_clock::now() - state_->last_change >= quiet;
+}
+
 Result<std::size_t> ModelIndex::write_companion(const std::atomic<bool>& stop) {
   return without_exceptions([&]() -> Result<std::size_t> {
     std::shared_ptr<const IndexSnapshot> snapshot;
@@ -185,10 +197,10 @@ Result<std::size_t> ModelIndex::write_companion(const std::atomic<bool>& stop) {
     }
     Result<std::size_t> written = write_chart_companion(
         *snapshot, generation, state_->companion_path, state_->companion_mode, stop);
-    if (written) {
-      std::lock_guard<std::mutex> lock(state_->mutex);
-      if (state_->generation == generation) state_->companion_current = true;
-    }
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    if (written && state_->generation == generation) state_->companion_current = true;
+    // A failed try (a full disk) waits a quiet period again, as a write would.
+    if (!written) state_->last_change = std::chrono::steady_clock::now();
     return written;
   });
 }

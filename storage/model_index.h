@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -230,6 +231,9 @@ class ModelIndex {
   // another process wrote the file since the load (the snapshot is not its rows), "cancelled"
   // once `stop` is set, "io_error" when the file cannot be written.
   Result<std::size_t> write_companion(const std::atomic<bool>& stop);
+  // Whether the companion is stale (writes since it was read or written) and nothing has changed
+  // the index, nor a try at writing it failed, for `quiet`: when serve writes it again.
+  bool companion_due(std::chrono::seconds quiet) const;
 
  private:
   ModelIndex() = default;

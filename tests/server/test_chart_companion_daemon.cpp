@@ -1,7 +1,8 @@
 // The charts companion through the real daemon on a loopback port: once ready it writes the
 // companion beside the index and says so; the next start reads it, says so, and answers a search
 // exactly as the start from the rows did; after a write the next start reads the rows again (and
-// says why), serves the write, and writes the companion anew; --no-charts-companion does neither.
+// says why), serves the write, and writes the companion anew, and again once writes have stopped
+// for --charts-companion-after; --no-charts-companion does neither.
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -81,7 +82,9 @@ TEST(ChartCompanionDaemon, WrittenOnceReadyReadByTheNextStartAndRenewedAfterAWri
         << "the companion it read was current until the put: " << daemon.log();
   }
   {
-    Daemon daemon(serve, dir.file("third.log"));
+    std::vector<std::string> soon = serve;
+    soon.insert(soon.end(), {"--charts-companion-after", "1"});
+    Daemon daemon(soon, dir.file("third.log"));
     ASSERT_GT(daemon.port(), 0) << daemon.log();
     EXPECT_NE(daemon.log().find("its models read from its rows (the charts companion: it was "
                                 "written at another generation"),
@@ -89,14 +92,35 @@ TEST(ChartCompanionDaemon, WrittenOnceReadyReadByTheNextStartAndRenewedAfterAWri
         << daemon.log();
     EXPECT_EQ(search(daemon, "cat2.off").size(), 5u);
     EXPECT_TRUE(log_says(daemon, "wrote the charts companion")) << daemon.log();
+    // A write makes it stale; a second without another, and it is written again.
+    httplib::Client client("127.0.0.1", daemon.port());
+    auto put = client.Put("/v1/collections/c/models/wolf1?format=off",
+                          read_file(kMeshes + "wolf1.off"), "application/octet-stream");
+    ASSERT_TRUE(put && put->status / 100 == 2) << (put ? put->body : "no answer");
+    const std::string once = "wrote the charts companion";
+    bool twice = false;
+    for (int i = 0; i < 300 && !twice; ++i) {
+      const std::string log = daemon.log();
+      twice = log.find(once, log.find(once) + 1) != std::string::npos;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    EXPECT_TRUE(twice) << daemon.log();
+    EXPECT_EQ(daemon.stop(), 0);
+  }
+  {
+    Daemon daemon(serve, dir.file("fourth.log"));
+    ASSERT_GT(daemon.port(), 0) << daemon.log();
+    EXPECT_NE(daemon.log().find("its models read from the charts companion"), std::string::npos)
+        << daemon.log();
+    EXPECT_EQ(search(daemon, "cat2.off").size(), 6u) << "wolf1, written before the companion";
     EXPECT_EQ(daemon.stop(), 0);
   }
   // Asked not to, a daemon neither reads the current companion nor writes one.
   std::vector<std::string> without = serve;
   without.push_back("--no-charts-companion");
-  Daemon daemon(without, dir.file("fourth.log"));
+  Daemon daemon(without, dir.file("fifth.log"));
   ASSERT_GT(daemon.port(), 0) << daemon.log();
-  EXPECT_EQ(search(daemon, "cat2.off").size(), 5u);
+  EXPECT_EQ(search(daemon, "cat2.off").size(), 6u);
   EXPECT_EQ(daemon.stop(), 0);
   EXPECT_EQ(daemon.log().find("charts companion"), std::string::npos) << daemon.log();
 }
