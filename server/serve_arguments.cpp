@@ -126,6 +126,8 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                    "searches waiting for a place; past that 503 overloaded");
   add_whole_number(app, "--max-analysis-seconds", args.max_analysis_seconds, 0, kMaxCount,
                    "an analysis running longer is stopped with a 503 (0: never)");
+  add_whole_number(app, "--charts-companion-after", args.companion_quiet, 1, kMaxCount,
+                   "seconds without a write before a stale charts companion is written again");
   app.add_option("--max-body", max_body, "the largest request body")
       ->capture_default_str()
       ->type_name("BYTES[k|m|g]")
@@ -156,6 +158,9 @@ std::optional<int> parse_serve_arguments(int argc, char** argv, ServeArguments& 
                "keep the loaded charts in the daemon's own memory rather than in a file beside "
                "the index that the kernel pages in as ranking reads them (docs/storage.md, What "
                "a resident model costs)");
+  app.add_flag("--no-charts-companion", args.no_companion,
+               "neither read nor write the charts companion beside the index, which lets a start "
+               "skip reading every chart row (docs/storage.md, The charts companion)");
   if (auto exit_code = app.parse_line(argc, argv)) return exit_code;
   args.listen = *parse_listen(listen);
   args.max_body = *parse_bytes(max_body);

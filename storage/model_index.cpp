@@ -1,14 +1,19 @@
 #include "storage/model_index.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <system_error>
 
 #include "storage/alias_writes.h"
 #include "storage/chart_arena.h"
+#include "storage/chart_companion.h"
 #include "storage/chart_table.h"
 #include "storage/collection_table.h"
 #include "storage/exception_barrier.h"
+#include "storage/index_generation.h"
 #include "storage/index_writes.h"
 #include "storage/mesh_compression.h"
 #include "storage/model_table.h"
@@ -43,9 +48,16 @@ struct ModelIndex::State {
     if (!transaction) return transaction.error();
     Result<WriteOutcome<T>> outcome = change(connection, *published.load());
     if (!outcome) return outcome.error();
+    Result<std::int64_t> written_at = index_generation(connection);
+    if (!written_at) return written_at.error();
     Result<bool> committed = transaction->commit();
     if (!committed) return committed.error();
     published.store(std::move(outcome->snapshot));
+    if (*written_at != generation) {
+      companion_current = false;
+      last_change = std::chrono::steady_clock::now();
+    }
+    generation = *written_at;
     return std::move(outcome->answer);
   }
 
@@ -60,6 +72,16 @@ struct ModelIndex::State {
   const bool read_only;
   const std::string unwritable;
   std::string mended;  // by the opening, before any other use
+  // The index's generation as of `published` (storage/index_generation.h), under `mutex`: the
+  // companion is written only while the file's is still this one (no other process wrote it).
+  std::int64_t generation = 0;
+  std::string companion_path;      // "" for an index in memory or --no-charts-companion
+  mode_t companion_mode = 0600;    // the index file's
+  bool from_companion = false;     // the opening read it
+  bool companion_current = false;  // it is what is published: read or written, no write since
+  // The last write that changed the index, or the last try at writing the companion since.
+  std::chrono::steady_clock::time_point last_change = std::chrono::steady_clock::now();
+  std::string companion_refused;
   // A read-only index keeps writers out of its file, and reads a replayed copy when the file has
   // a WAL beside it (storage/index_opening.h).
   std::optional<IndexFileLock> lock;
@@ -108,13 +130,24 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
       if (!migrated) return migrated.error();
     }
     const std::string charts_beside = options.charts_on_heap ? "" : path;
-    Result<std::shared_ptr<const IndexSnapshot>> first =
-        load_snapshot(file->connection, charts_beside);
+    const std::string companion = options.no_companion ? "" : chart_companion_path(path);
+    Result<LoadedIndex> first = load_index(file->connection, charts_beside, companion);
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
-    index->state_ = std::make_unique<State>(std::move(*file), std::move(*first));
+    index->state_ = std::make_unique<State>(std::move(*file), std::move(first->snapshot));
     index->state_->charts_beside = charts_beside;
     index->state_->mended = std::move(*mended);
+    index->state_->generation = first->generation;
+    State& state = *index->state_;
+    state.companion_path = companion;
+    state.from_companion = state.companion_current = first->from_companion;
+    state.companion_refused = std::move(first->companion_refused);
+    if (struct stat st{}; ::stat(path.c_str(), &st) == 0) state.companion_mode = st.st_mode;
+    // A stale or damaged one only takes room, about as much as its successor will.
+    if (!state.companion_refused.empty() && !state.read_only) {
+      std::error_code ignored;
+      std::filesystem::remove(companion, ignored);
+    }
     return index;
   });
 }
@@ -129,6 +162,47 @@ const std::string& ModelIndex::unwritable() const {
 
 const std::string& ModelIndex::mended() const {
   return state_->mended;
+}
+
+bool ModelIndex::loaded_from_companion() const {
+  return state_->from_companion;
+}
+
+const std::string& ModelIndex::companion_refused() const {
+  return state_->companion_refused;
+}
+
+bool ModelIndex::companion_due(std::chrono::seconds quiet) const {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  return !state_->read_only && !state_->companion_path.empty() && !state_->companion_current &&
+         std::chrono::steady_clock::now() - state_->last_change >= quiet;
+}
+
+Result<std::size_t> ModelIndex::write_companion(const std::atomic<bool>& stop) {
+  return without_exceptions([&]() -> Result<std::size_t> {
+    std::shared_ptr<const IndexSnapshot> snapshot;
+    std::int64_t generation = 0;
+    {
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      if (state_->read_only || state_->companion_path.empty()) return std::size_t(0);
+      Result<std::int64_t> now = index_generation(state_->connection);
+      if (!now) return now.error();
+      if (*now != state_->generation)
+        return make_error("companion_stale",
+                          "another process wrote the index since it was loaded: the snapshot "
+                          "served is not its rows (a restart reads them)");
+      if (state_->companion_current) return std::size_t(0);
+      snapshot = state_->published.load();
+      generation = *now;
+    }
+    Result<std::size_t> written = write_chart_companion(
+        *snapshot, generation, state_->companion_path, state_->companion_mode, stop);
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    if (written && state_->generation == generation) state_->companion_current = true;
+    // A failed try (a full disk) waits a quiet period again, as a write would.
+    if (!written) state_->last_change = std::chrono::steady_clock::now();
+    return written;
+  });
 }
 
 std::shared_ptr<const IndexSnapshot> ModelIndex::snapshot() const {
