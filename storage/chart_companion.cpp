@@ -86,6 +86,14 @@ std::string collection_header(const CollectionSnapshot& c, std::uint64_t section
   return record;
 }
 
+// The charts file a load placed the collection's chart sets in; null when none did (an index in
+// memory, charts on the heap). Pages that writes made are on the heap, their siblings still in it.
+ChartArena* arena_of(const CollectionSnapshot& c) {
+  for (const auto& page : c.models.pages())
+    if (page->arena) return page->arena.get();
+  return nullptr;
+}
+
 // One collection's section: its header (the length patched in once known), then its records.
 bool write_collection(std::FILE* file, FramedWriter& out, const CollectionSnapshot& c,
                       const std::atomic<bool>& stop) {
@@ -93,8 +101,7 @@ bool write_collection(std::FILE* file, FramedWriter& out, const CollectionSnapsh
   out.write(collection_header(c, 0));
   const std::size_t begin = out.written();
   std::string record;
-  const auto& pages = c.models.pages();
-  ChartArena* arena = pages.empty() ? nullptr : pages.front()->arena.get();
+  ChartArena* arena = arena_of(c);
   for (std::size_t m = 0; m < c.models.size(); ++m) {
     if (m % 4096 == 0 && stop.load(std::memory_order_relaxed)) return false;
     // Reading every chart set maps the charts files back into the process: let them go again.
@@ -128,9 +135,8 @@ bool write_collection(std::FILE* file, FramedWriter& out, const CollectionSnapsh
 std::optional<Error> lacks_room(const IndexSnapshot& snapshot, const std::string& path) {
   std::uintmax_t needed = 0;
   for (const auto& c : snapshot.collections) {
-    const auto& pages = c->models.pages();
-    const std::size_t placed =
-        pages.empty() || !pages.front()->arena ? 0 : pages.front()->arena->use().file_bytes;
+    const ChartArena* arena = arena_of(*c);
+    const std::size_t placed = arena ? arena->use().file_bytes : 0;
     needed += std::max<std::uintmax_t>(placed, std::uintmax_t(c->models.size()) * 5000);
   }
   std::error_code error;
