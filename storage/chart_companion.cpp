@@ -4,7 +4,6 @@
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -30,26 +29,10 @@ namespace {
 constexpr char kMagic[8] = {'R', 'B', 'X', 'C', 'H', 'A', 'R', 'T'};
 constexpr std::uint32_t kFormat = 1;
 constexpr std::size_t kMarkBytes = sizeof kMagic + 4;
-constexpr std::size_t kFrameBytes = 8;
 constexpr std::size_t kReleasedEvery = std::size_t(64) << 20;
-
-std::uint32_t crc_of(const char* bytes, std::size_t n) {
-  return std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(bytes), n));
-}
 
 Error stale(const std::string& why) {
   return make_error("companion_stale", why);
-}
-
-// The record framed at `at`, its CRC-32 checked; nullptr past `end` or for a CRC that fails.
-const char* framed(const char* base, std::size_t at, std::size_t end, std::uint32_t& length) {
-  std::uint32_t crc = 0;
-  if (end < at || end - at < kFrameBytes) return nullptr;
-  std::memcpy(&length, base + at, 4);
-  std::memcpy(&crc, base + at + 4, 4);
-  if (end - at - kFrameBytes < length) return nullptr;
-  const char* record = base + at + kFrameBytes;
-  return crc_of(record, length) == crc ? record : nullptr;
 }
 
 // Writes records, each framed, through stdio's buffer; the first failure is kept.
@@ -57,10 +40,7 @@ class FramedWriter {
  public:
   explicit FramedWriter(std::FILE* file) : file_(file) {}
   void write(const std::string& record) {
-    const auto length = std::uint32_t(record.size());
-    const std::uint32_t crc = crc_of(record.data(), record.size());
-    put(&length, 4);
-    put(&crc, 4);
+    put(frame_of(record).data(), kFrameBytes);
     put(record.data(), record.size());
   }
   void put(const void* bytes, std::size_t n) {
@@ -217,7 +197,7 @@ Result<ChartCompanion> ChartCompanion::open(const std::string& path, std::int64_
   if (std::memcmp(base, kMagic, sizeof kMagic) != 0 || format != kFormat)
     return stale("it is not a companion of format " + std::to_string(kFormat));
   std::uint32_t length = 0, collections = 0;
-  const char* header = framed(base, kMarkBytes, size, length);
+  const char* header = framed_record(base, kMarkBytes, size, length);
   RecordReader index(header, header ? length : 0);
   std::int64_t written_at = 0;
   std::int32_t schema = 0;
@@ -234,7 +214,7 @@ Result<ChartCompanion> ChartCompanion::open(const std::string& path, std::int64_
     return stale("it was written by another build of reebdex (" + build + ")");
   std::size_t at = kMarkBytes + kFrameBytes + length;
   for (std::uint32_t i = 0; i < collections; ++i) {
-    const char* record = framed(base, at, size, length);
+    const char* record = framed_record(base, at, size, length);
     RecordReader in(record, record ? length : 0);
     std::string uid;
     Section s;
@@ -294,7 +274,7 @@ Result<CompanionCollection> ChartCompanion::collection(const std::string& uid,
   for (std::uint64_t m = 0; m < s.models + s.damaged; ++m) {
     if (at - released >= kReleasedEvery) release(at);
     std::uint32_t length = 0;
-    const char* record = framed(base_, at, s.end, length);
+    const char* record = framed_record(base_, at, s.end, length);
     if (!record) return damaged();
     RecordReader in(record, length);
     if (m < s.models) {

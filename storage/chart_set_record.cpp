@@ -1,5 +1,7 @@
 #include "storage/chart_set_record.h"
 
+#include <zlib.h>
+
 namespace reebdex {
 namespace {
 
@@ -18,6 +20,28 @@ void append_chart(std::string& out, const ChartDescriptor& c) {
 }
 
 }  // namespace
+
+std::array<char, kFrameBytes> frame_of(std::string_view record) {
+  const auto length = std::uint32_t(record.size());
+  const auto crc =
+      std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(record.data()), record.size()));
+  std::array<char, kFrameBytes> frame;
+  std::memcpy(frame.data(), &length, 4);
+  std::memcpy(frame.data() + 4, &crc, 4);
+  return frame;
+}
+
+const char* framed_record(const char* base, std::size_t at, std::size_t end,
+                          std::uint32_t& length) {
+  std::uint32_t crc = 0;
+  if (end < at || end - at < kFrameBytes) return nullptr;
+  std::memcpy(&length, base + at, 4);
+  std::memcpy(&crc, base + at + 4, 4);
+  if (end - at - kFrameBytes < length) return nullptr;
+  const char* record = base + at + kFrameBytes;
+  return std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(record), length)) == crc ? record
+                                                                                          : nullptr;
+}
 
 void append_text(std::string& out, const std::string& text) {
   append_value(out, std::uint32_t(text.size()));

@@ -4,10 +4,12 @@
 // frames its records with a length and a CRC-32 and says its format in its header.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <string_view>
 
 #include "core/matching/chart_set.h"
 
@@ -19,6 +21,13 @@ void append_value(std::string& out, const T& value) {
 }
 void append_text(std::string& out, const std::string& text);
 void append_chart_set(std::string& out, const ChartSet& set);
+
+// How both files frame a record: its length and its CRC-32 (zlib's), then its bytes.
+constexpr std::size_t kFrameBytes = 8;
+std::array<char, kFrameBytes> frame_of(std::string_view record);
+// The record framed at `at`, its length and CRC-32 checked against the bytes up to `end`;
+// nullptr when it would pass `end` or its CRC-32 does not hold.
+const char* framed_record(const char* base, std::size_t at, std::size_t end, std::uint32_t& length);
 
 // Reads forward through one record; false once a read would pass its end.
 class RecordReader {

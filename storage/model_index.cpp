@@ -135,10 +135,10 @@ Result<std::unique_ptr<ModelIndex>> ModelIndex::open(const std::string& path,
     if (!first) return first.error();
     std::unique_ptr<ModelIndex> index(new ModelIndex());
     index->state_ = std::make_unique<State>(std::move(*file), std::move(first->snapshot));
-    index->state_->charts_beside = charts_beside;
-    index->state_->mended = std::move(*mended);
-    index->state_->generation = first->generation;
     State& state = *index->state_;
+    state.charts_beside = charts_beside;
+    state.mended = std::move(*mended);
+    state.generation = first->generation;
     state.companion_path = companion;
     state.from_companion = state.companion_current = first->from_companion;
     state.companion_refused = std::move(first->companion_refused);

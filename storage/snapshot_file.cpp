@@ -1,7 +1,5 @@
 #include "storage/snapshot_file.h"
 
-#include <zlib.h>
-
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -41,13 +39,9 @@ Result<std::size_t> write_snapshot_file(const ModelPages& models, const std::str
     append_text(record, models.id(m));
     append_text(record, models.label(m));
     append_chart_set(record, s);
-    const auto crc =
-        std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(record.data()), record.size()));
-    const auto length = std::uint32_t(record.size());
-    file.write(reinterpret_cast<const char*>(&length), sizeof length);
-    file.write(reinterpret_cast<const char*>(&crc), sizeof crc);
+    file.write(frame_of(record).data(), kFrameBytes);
     file << record;
-    bytes += record.size() + 8;
+    bytes += kFrameBytes + record.size();
   }
   if (!file.flush()) return make_error("io_error", "cannot write " + path);
   return bytes;
@@ -66,14 +60,9 @@ Result<ModelPages> read_snapshot_file(const std::string& path) {
     return make_error("storage_corrupt", path + ": not a snapshot file of format " +
                                              std::to_string(kFormat) + " (write it again)");
   for (std::size_t at = kHeaderBytes; at < all.size();) {
-    std::uint32_t length = 0, crc = 0;
-    if (all.size() - at < 8) return corrupt(at);
-    std::memcpy(&length, all.data() + at, 4);
-    std::memcpy(&crc, all.data() + at + 4, 4);
-    if (all.size() - at - 8 < length) return corrupt(at);
-    const char* record = all.data() + at + 8;
-    if (std::uint32_t(crc32_z(0, reinterpret_cast<const Bytef*>(record), length)) != crc)
-      return corrupt(at);
+    std::uint32_t length = 0;
+    const char* record = framed_record(all.data(), at, all.size(), length);
+    if (!record) return corrupt(at);
     RecordReader in(record, length);
     std::string id, label;
     ChartSet s;
@@ -82,7 +71,7 @@ Result<ModelPages> read_snapshot_file(const std::string& path) {
     ids.push_back(std::move(id));
     labels.push_back(std::move(label));
     charts.push_back(std::move(s));
-    at += 8 + length;
+    at += kFrameBytes + length;
   }
   return ModelPages::from_sorted(std::move(ids), std::move(labels), std::move(charts));
 }
