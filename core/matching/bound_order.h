@@ -21,7 +21,7 @@ class BoundOrder {
   // The next model's position; call only after next_bound() was finite or -infinity.
   int take();
   // The position take() would return, without taking it.
-  int peek() const { return sorted_[next_]; }
+  int peek() const;
   // Hands out nothing more: the ranking has taken the rest by another road.
   void finish() {
     batch_ = thresholds_.size();
@@ -34,9 +34,9 @@ class BoundOrder {
 
   std::span<const float> bounds_;
   std::span<const std::uint8_t> admitted_;
-  std::vector<float> thresholds_;  // the batches' upper ends, rising, the last +infinity
-  std::size_t batch_ = 0;          // the next batch to fill
-  std::vector<int> sorted_;
+  std::vector<float> thresholds_;      // the batches' upper ends, rising, the last +infinity
+  std::size_t batch_ = 0;              // the next batch to fill
+  std::vector<std::uint64_t> sorted_;  // (bound, position) keys, bound_order.cpp
   std::size_t next_ = 0;
 };
 
