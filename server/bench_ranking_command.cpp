@@ -93,14 +93,15 @@ struct RankingTimes {
   double ms = 0;
   // Shares of the models given the full assignment (pruned only): median, least and most.
   double refined = 0, least_refined = 0, most_refined = 0;
-  double bounded = 0;  // median share past the summary bound, given DistanceBound's
-  double at_once = 0;  // median share matched with their block bound (of all the models)
+  double bounded = 0;    // median share past the summary bound, given DistanceBound's
+  double at_once = 0;    // median share matched with their block bound (of all the models)
+  double unbounded = 0;  // median share of those matched without it (BlockBoundYield)
 };
 
 // Median over `runs` queries, taken in turn from the real sets: top 10 with their matches.
 RankingTimes median_ms(const std::vector<ChartSet>& queries, const ChartSetPages& models,
                        const ModelDistanceOptions& options, int threads, int runs, bool pruned) {
-  std::vector<double> ms, refined, bounded, at_once;
+  std::vector<double> ms, refined, bounded, at_once, unbounded;
   for (int r = 0; r < runs; ++r) {
     const ChartSet& query = queries[std::size_t(r) % queries.size()];
     RankingWork work;
@@ -112,14 +113,21 @@ RankingTimes median_ms(const std::vector<ChartSet>& queries, const ChartSetPages
     refined.push_back(work.models ? double(work.refined) / double(work.models) : 1);
     bounded.push_back(work.models ? double(work.past_summary) / double(work.models) : 1);
     at_once.push_back(work.models ? double(work.matched_at_once) / double(work.models) : 0);
-    if (ranked.empty()) return {-1, 0, 0, 0, 0, 0};
+    unbounded.push_back(work.models ? double(work.unbounded) / double(work.models) : 0);
+    if (ranked.empty()) return {-1, 0, 0, 0, 0, 0, 0};
   }
   std::sort(ms.begin(), ms.end());
   std::sort(refined.begin(), refined.end());
   std::sort(bounded.begin(), bounded.end());
   std::sort(at_once.begin(), at_once.end());
-  return {ms[ms.size() / 2], refined[refined.size() / 2], refined.front(),
-          refined.back(),    bounded[bounded.size() / 2], at_once[at_once.size() / 2]};
+  std::sort(unbounded.begin(), unbounded.end());
+  return {ms[ms.size() / 2],
+          refined[refined.size() / 2],
+          refined.front(),
+          refined.back(),
+          bounded[bounded.size() / 2],
+          at_once[at_once.size() / 2],
+          unbounded[unbounded.size() / 2]};
 }
 
 // The first stage alone over every page, one thread: Highway's kernel against the same bound in
@@ -299,8 +307,9 @@ int run_bench_ranking(const BenchRankingArguments& args) {
   int failed = 0;
   std::printf(
       "| models | exhaustive, 1 thread | exhaustive, %d | pruned, 1 thread | pruned, %d | "
-      "past the summary | refined: median (least-most) | of them matched at once |\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+      "past the summary | refined: median (least-most) | of them matched at once | of those "
+      "without a block bound |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
       cores, cores);
   for (std::size_t n : args.models) {
     const SummarisedChartSets fill(collection(real, n, sample_scale(o.metric)));
@@ -318,9 +327,9 @@ int run_bench_ranking(const BenchRankingArguments& args) {
                        pn = median_ms(asked, models, o, 0, runs, true);
     std::printf(
         "| %zu | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.2f %% | %.2f %% (%.2f-%.2f) | %.2f %% "
-        "|\n",
+        "| %.2f %% |\n",
         n, e1.ms, en.ms, p1.ms, pn.ms, 100 * pn.bounded, 100 * pn.refined, 100 * pn.least_refined,
-        100 * pn.most_refined, 100 * pn.at_once);
+        100 * pn.most_refined, 100 * pn.at_once, 100 * pn.unbounded);
     const auto [simd, plain] = first_stage_ms(asked, models, o, runs);
     std::printf(
         "%zu models: first stage alone, one thread: %.2f ms (Highway, %s), %.2f ms (plain "

@@ -218,6 +218,53 @@ struct Candidate {
   }
 };
 
+// Whether the block bound is worth asking of the models matched at once. Each model it cannot
+// exclude is matched at once anyway, so it pays only for those it spares: in a cluster of near
+// copies it spares almost none (block means tell them apart no better than their summaries) and
+// cost about as much as their matches. Once it spares fewer than one in kWorthIfSparesOneIn of a
+// batch's models, it is asked of one model in kSampledEvery of the next batch only, the others
+// matched without it, which keeps measuring what it spares: a thread whose samples show it
+// sparing more asks it of every model again at once, and so does the next batch (as the ranking
+// leaves a cluster, or as the k-th best tightens on a rigid-weighted collection, whose first
+// batches are judged against a loose one).
+class BlockBoundYield {
+ public:
+  // One thread's share of a batch.
+  class Part {
+   public:
+    explicit Part(bool sampling) : sampling_(sampling) {}
+    bool asks(std::size_t i) const { return !sampling_ || i % kSampledEvery == 0; }
+    // After a model it asked: whether the bound spared it.
+    void saw(bool spared) {
+      if (!sampling_) return;
+      ++samples_;
+      spares_ += spared;
+      if (samples_ >= kJudgedFromSamples && spares_ * kWorthIfSparesOneIn >= samples_)
+        sampling_ = false;
+    }
+
+   private:
+    bool sampling_;
+    std::size_t samples_ = 0, spares_ = 0;
+  };
+
+  Part part() const { return Part(sampling_); }
+  // A batch's models bounded, and those of them the bound spared.
+  void record(std::size_t bounded, std::size_t spared) {
+    if (bounded >= kJudgedFrom) sampling_ = spared * kWorthIfSparesOneIn < bounded;
+  }
+
+ private:
+  static constexpr std::size_t kSampledEvery = 8;
+  static constexpr std::size_t kWorthIfSparesOneIn = 4;
+  static constexpr std::size_t kJudgedFrom = 64;        // fewer tell too little
+  static constexpr std::size_t kJudgedFromSamples = 8;  // within a thread's share
+  bool sampling_ = false;
+};
+
+// What the second stage did with a model it was asked to match at once.
+enum : std::uint8_t { kNotMatched, kMatchedBounded, kMatchedUnbounded };
+
 // Second-stage bounds computed at a time, per thread: a few milliseconds of work.
 constexpr std::size_t kBoundedPerThread = 1024;
 // Refinements at a time grow from kRefinedPerThread to this (per thread) while the ranking goes
@@ -250,7 +297,8 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::vector<int> batch;
   std::vector<Candidate> refining;
   std::vector<double> exact;
-  std::size_t refined = 0, past_summary = 0, at_once_count = 0;
+  std::size_t refined = 0, past_summary = 0, at_once_count = 0, unbounded_count = 0;
+  BlockBoundYield block_bound_yield;
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
   std::vector<std::uint8_t> taken(models.size());  // handed to the second stage
   bool order_judged = false;
@@ -259,7 +307,8 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   // The block bounds of `positions`, those not excluded merged into `pending`. With
   // `match_at_once` and a k-th best known, a model its bound cannot exclude now is matched at
   // once, while its charts are in cache: for near copies, which no bound short of the match tells
-  // apart, a second pass over their memory cost as much as the match itself.
+  // apart, a second pass over their memory cost as much as the match itself. Where the block
+  // bound spares few of them, most are matched without it (BlockBoundYield).
   const auto second_stage = [&](const std::vector<int>& positions, bool match_at_once) {
     past_summary += positions.size();
     batch_bounds.resize(positions.size());
@@ -270,31 +319,44 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
                 [&](std::size_t begin, std::size_t end) {
                   DistanceBound bound_of(options);
                   ModelMatcher matcher(options);
+                  BlockBoundYield::Part yield = block_bound_yield.part();
                   for (std::size_t i = begin; i < end; ++i) {
                     if (i + 2 < end) prefetch_set(models[std::size_t(positions[i + 2])]);
                     const ChartSet& model = models[std::size_t(positions[i])];
                     const ShapeTerms terms = shape_terms(query, model, options);
-                    const double b = bound_of(query, model, terms);
+                    const bool bounded = !at_once || yield.asks(i);
+                    const double b = bounded ? bound_of(query, model, terms)
+                                             : -std::numeric_limits<double>::infinity();
                     batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
                                        positions[i], terms};
-                    if (at_once && !best.excludes(batch_bounds[i].bound, positions[i])) {
+                    if (!at_once) continue;
+                    const bool spared = best.excludes(batch_bounds[i].bound, positions[i]);
+                    if (bounded) yield.saw(spared);
+                    if (!spared) {
                       at_once_distances[i] = matcher.distance(query, model, terms);
-                      matched[i] = 1;
+                      matched[i] = bounded ? kMatchedBounded : kMatchedUnbounded;
                     }
                   }
                 });
     if (at_once) {
-      for (std::size_t i = 0; i < batch_bounds.size(); ++i)
+      std::size_t bounded = 0, spared = 0;
+      for (std::size_t i = 0; i < batch_bounds.size(); ++i) {
         if (matched[i]) {
           best.add(at_once_distances[i], batch_bounds[i].position);
           ++refined;
           ++at_once_count;
         }
+        unbounded_count += matched[i] == kMatchedUnbounded;
+        bounded += matched[i] != kMatchedUnbounded;
+        spared += matched[i] == kNotMatched;
+      }
       best.settle();
+      block_bound_yield.record(bounded, spared);
     }
     std::size_t kept = 0;
     for (std::size_t i = 0; i < batch_bounds.size(); ++i)
-      if (!matched[i] && !best.excludes(batch_bounds[i].bound, batch_bounds[i].position))
+      if (matched[i] == kNotMatched &&
+          !best.excludes(batch_bounds[i].bound, batch_bounds[i].position))
         batch_bounds[kept++] = batch_bounds[i];
     batch_bounds.resize(kept);
     std::sort(batch_bounds.begin(), batch_bounds.end());
@@ -371,7 +433,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     std::sort(batch.begin(), batch.end());
     second_stage(batch, true);
   }
-  if (work) *work = {admitted_count, refined, past_summary, at_once_count};
+  if (work) *work = {admitted_count, refined, past_summary, at_once_count, unbounded_count};
   return with_matches(query, models, best.best(), options);
 }
 

@@ -108,7 +108,7 @@ TEST(PrunedRanking, ModelsMatchedAtOnceGiveTheExhaustiveAnswer) {
       // Every other copy is its predecessor's twin: ties at every rank, told apart by index.
       models.push_back(c % 2 == 1 ? models[models.size() - sources] : std::move(copy));
     }
-  std::size_t at_once = 0;
+  std::size_t at_once = 0, unbounded = 0;
   for (double rigid_weight : {0.0, 0.885}) {
     ModelDistanceOptions options;
     options.rigid_weight = rigid_weight;
@@ -123,10 +123,19 @@ TEST(PrunedRanking, ModelsMatchedAtOnceGiveTheExhaustiveAnswer) {
         ASSERT_EQ(pruned[r].distance, exhaustive[r].distance);
       }
       ASSERT_LE(work.matched_at_once, work.refined);
+      ASSERT_LE(work.unbounded, work.matched_at_once);
       at_once += work.matched_at_once;
+      unbounded += work.unbounded;
+      std::printf(
+          "rigid weight %.3f, query %zu: %zu refined, %zu at once, %zu without a block bound\n",
+          rigid_weight, q, work.refined, work.matched_at_once, work.unbounded);
     }
   }
   EXPECT_GT(at_once, 0u) << "no model was matched at once: the test misses the path";
+  // The block bound spares none of a cluster of near copies: past a batch, most are matched
+  // without it (BlockBoundYield).
+  EXPECT_GT(unbounded, 0u)
+      << "no model was matched without its block bound: the test misses the path";
 }
 
 TEST(PrunedRanking, TiesAndDuplicatesRankAsTheScanRanksThem) {
