@@ -94,8 +94,8 @@ struct RankingTimes {
   // Shares of the models given the full assignment (pruned only): median, least and most.
   double refined = 0, least_refined = 0, most_refined = 0;
   double bounded = 0;    // median share past the summary bound, given DistanceBound's
-  double at_once = 0;    // median share matched with their block bound (of all the models)
-  double unbounded = 0;  // median share of those matched without it (BlockBoundYield)
+  double at_once = 0;    // median share matched at once (of all the models)
+  double unbounded = 0;  // median share of them matched without a block bound (of all the models)
 };
 
 // Median over `runs` queries, taken in turn from the real sets: top 10 with their matches.
@@ -307,8 +307,8 @@ int run_bench_ranking(const BenchRankingArguments& args) {
   int failed = 0;
   std::printf(
       "| models | exhaustive, 1 thread | exhaustive, %d | pruned, 1 thread | pruned, %d | "
-      "past the summary | refined: median (least-most) | of them matched at once | of those "
-      "without a block bound |\n"
+      "past the summary | refined: median (least-most) | of them matched at once | of those, "
+      "without a block bound (share of all) |\n"
       "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
       cores, cores);
   for (std::size_t n : args.models) {

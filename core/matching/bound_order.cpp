@@ -12,8 +12,8 @@ constexpr std::size_t kSampleStride = 64;
 
 // A bound and its position as one integer that sorts as (bound, position) does: the float's bits
 // turned so that their unsigned order is the floats' (no NaN reaches here), then the position.
-// Sorting these rather than positions compared through the bounds reads no other memory: a
-// quarter of the time the ranking spent ordering its candidates.
+// Sorting these rather than positions compared through the bounds reads no other memory: the
+// indirect sort's random reads of the bounds took 4-5 % of a million-model search's CPU.
 std::uint64_t sort_key(float bound, int position) {
   if (bound == 0) bound = 0;  // -0 is +0's tie, not below it
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(bound);
@@ -63,10 +63,6 @@ void BoundOrder::fill() {
 float BoundOrder::next_bound() {
   if (next_ == sorted_.size()) fill();
   return next_ < sorted_.size() ? bound_of(sorted_[next_]) : std::numeric_limits<float>::infinity();
-}
-
-int BoundOrder::peek() const {
-  return int(std::uint32_t(sorted_[next_]));
 }
 
 int BoundOrder::take() {

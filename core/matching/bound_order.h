@@ -20,8 +20,6 @@ class BoundOrder {
   float next_bound();
   // The next model's position; call only after next_bound() was finite or -infinity.
   int take();
-  // The position take() would return, without taking it.
-  int peek() const;
   // Hands out nothing more: the ranking has taken the rest by another road.
   void finish() {
     batch_ = thresholds_.size();

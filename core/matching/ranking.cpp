@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/base/parallel_for.h"
+#include "core/matching/block_bound_yield.h"
 #include "core/matching/bound_order.h"
 #include "core/matching/distance_bound.h"
 #include "core/matching/summary_bound.h"
@@ -218,52 +219,8 @@ struct Candidate {
   }
 };
 
-// Whether the block bound is worth asking of the models matched at once. Each model it cannot
-// exclude is matched at once anyway, so it pays only for those it spares: in a cluster of near
-// copies it spares almost none (block means tell them apart no better than their summaries) and
-// cost about as much as their matches. Once it spares fewer than one in kWorthIfSparesOneIn of a
-// batch's models, it is asked of one model in kSampledEvery of the next batch only, the others
-// matched without it, which keeps measuring what it spares: a thread whose samples show it
-// sparing more asks it of every model again at once, and so does the next batch (as the ranking
-// leaves a cluster, or as the k-th best tightens on a rigid-weighted collection, whose first
-// batches are judged against a loose one).
-class BlockBoundYield {
- public:
-  // One thread's share of a batch.
-  class Part {
-   public:
-    explicit Part(bool sampling) : sampling_(sampling) {}
-    bool asks(std::size_t i) const { return !sampling_ || i % kSampledEvery == 0; }
-    // After a model it asked: whether the bound spared it.
-    void saw(bool spared) {
-      if (!sampling_) return;
-      ++samples_;
-      spares_ += spared;
-      if (samples_ >= kJudgedFromSamples && spares_ * kWorthIfSparesOneIn >= samples_)
-        sampling_ = false;
-    }
-
-   private:
-    bool sampling_;
-    std::size_t samples_ = 0, spares_ = 0;
-  };
-
-  Part part() const { return Part(sampling_); }
-  // A batch's models bounded, and those of them the bound spared.
-  void record(std::size_t bounded, std::size_t spared) {
-    if (bounded >= kJudgedFrom) sampling_ = spared * kWorthIfSparesOneIn < bounded;
-  }
-
- private:
-  static constexpr std::size_t kSampledEvery = 8;
-  static constexpr std::size_t kWorthIfSparesOneIn = 4;
-  static constexpr std::size_t kJudgedFrom = 64;        // fewer tell too little
-  static constexpr std::size_t kJudgedFromSamples = 8;  // within a thread's share
-  bool sampling_ = false;
-};
-
 // What the second stage did with a model it was asked to match at once.
-enum : std::uint8_t { kNotMatched, kMatchedBounded, kMatchedUnbounded };
+enum AtOnce : std::uint8_t { kNotMatched, kMatchedBounded, kMatchedUnbounded };
 
 // Second-stage bounds computed at a time, per thread: a few milliseconds of work.
 constexpr std::size_t kBoundedPerThread = 1024;
@@ -312,7 +269,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   const auto second_stage = [&](const std::vector<int>& positions, bool match_at_once) {
     past_summary += positions.size();
     batch_bounds.resize(positions.size());
-    matched.assign(positions.size(), 0);
+    matched.assign(positions.size(), kNotMatched);
     at_once_distances.resize(positions.size());
     const bool at_once = match_at_once && best.full();
     in_parallel(positions.size(), std::min<int>(workers, int(positions.size() / 256 + 1)),
@@ -324,7 +281,7 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
                     if (i + 2 < end) prefetch_set(models[std::size_t(positions[i + 2])]);
                     const ChartSet& model = models[std::size_t(positions[i])];
                     const ShapeTerms terms = shape_terms(query, model, options);
-                    const bool bounded = !at_once || yield.asks(i);
+                    const bool bounded = !at_once || yield.asks(positions[i]);
                     const double b = bounded ? bound_of(query, model, terms)
                                              : -std::numeric_limits<double>::infinity();
                     batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
@@ -339,19 +296,19 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
                   }
                 });
     if (at_once) {
-      std::size_t bounded = 0, spared = 0;
+      std::size_t bounded_count = 0, spared_count = 0;
       for (std::size_t i = 0; i < batch_bounds.size(); ++i) {
-        if (matched[i]) {
+        if (matched[i] != kNotMatched) {
           best.add(at_once_distances[i], batch_bounds[i].position);
           ++refined;
           ++at_once_count;
         }
         unbounded_count += matched[i] == kMatchedUnbounded;
-        bounded += matched[i] != kMatchedUnbounded;
-        spared += matched[i] == kNotMatched;
+        bounded_count += matched[i] != kMatchedUnbounded;
+        spared_count += matched[i] == kNotMatched;
       }
       best.settle();
-      block_bound_yield.record(bounded, spared);
+      block_bound_yield.record(bounded_count, spared_count);
     }
     std::size_t kept = 0;
     for (std::size_t i = 0; i < batch_bounds.size(); ++i)
@@ -384,8 +341,9 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     if (order_done && pending.size() == head) break;
     // Refine while the pending bounds are the tightest known (and without waiting until there is
     // a k-th best): the optimal multi-step order, which refines no model a tighter bound would
-    // spare (models matched with their block bound are judged against the k-th best of the start
-    // of their batch instead).
+    // spare (but for the models matched at once: those matched with their block bound are judged
+    // against the k-th best of the start of their batch, those BlockBoundYield matches without it
+    // against nothing).
     if (pending.size() > head &&
         (order_done || !best.full() || pending[head].bound <= std::exp(double(frontier)))) {
       // Refine the smallest second-stage bounds.
@@ -426,8 +384,9 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     while (batch.size() < kBoundedPerThread * std::size_t(workers)) {
       const float b = order.next_bound();
       if (b == std::numeric_limits<float>::infinity() || best.excludes_log(b)) break;
-      taken[std::size_t(order.peek())] = 1;
-      batch.push_back(order.take());
+      const int position = order.take();
+      taken[std::size_t(position)] = 1;
+      batch.push_back(position);
     }
     // In collection order, which reads memory forwards: the order within a batch changes nothing.
     std::sort(batch.begin(), batch.end());

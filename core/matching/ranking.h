@@ -26,8 +26,9 @@ struct RankingWork {
   std::size_t models = 0;           // ranked (admitted), each bounded by its summary
   std::size_t refined = 0;          // given the full assignment
   std::size_t past_summary = 0;     // not excluded by their summaries' bound
-  std::size_t matched_at_once = 0;  // of those refined: matched with their block bound
-  std::size_t unbounded = 0;        // of those: matched without it (BlockBoundYield, ranking.cpp)
+  std::size_t matched_at_once = 0;  // of those refined: matched as soon as they were bounded
+  std::size_t unbounded = 0;        // of those: matched without their block bound
+                                    // (block_bound_yield.h)
 };
 
 // The k nearest models with their chart matches. threads = 0 uses the machine's cores; small

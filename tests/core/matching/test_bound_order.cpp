@@ -1,7 +1,7 @@
 // The order the ranking takes its candidates in: every admitted model once, by its first-stage
-// bound, ties by position, whatever the bounds' spread (ties, -infinity, -0 against +0, values
-// of either sign) and whatever the mask leaves out; the batches are sorted as far as they are
-// taken, so one taken only in part hands out the same prefix.
+// bound, ties by position, whatever the bounds' spread (ties, -infinity, -0 against +0,
+// denormals, the largest floats, values of either sign) and whatever the mask leaves out; the
+// batches are sorted as far as they are taken, so one taken only in part hands out the same prefix.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,7 +32,6 @@ std::vector<int> handed_out(const std::vector<float>& bounds,
   std::vector<int> out;
   while (out.size() < most && order.next_bound() != std::numeric_limits<float>::infinity()) {
     const float b = order.next_bound();
-    EXPECT_EQ(order.peek(), order.peek());
     const int position = order.take();
     EXPECT_EQ(b, bounds[std::size_t(position)]) << "the bound handed out is not the model's";
     out.push_back(position);
@@ -41,7 +40,7 @@ std::vector<int> handed_out(const std::vector<float>& bounds,
 }
 
 std::vector<float> random_bounds(std::mt19937& rng, std::size_t n) {
-  std::uniform_int_distribution<int> kind(0, 9), level(-40, 40);
+  std::uniform_int_distribution<int> kind(0, 11), level(-40, 40);
   std::normal_distribution<float> spread(0, 3);
   std::vector<float> bounds(n);
   for (float& b : bounds) {

@@ -124,6 +124,9 @@ TEST(PrunedRanking, ModelsMatchedAtOnceGiveTheExhaustiveAnswer) {
       }
       ASSERT_LE(work.matched_at_once, work.refined);
       ASSERT_LE(work.unbounded, work.matched_at_once);
+      // Skipping the bound refines more only where it spares few: never most of the collection
+      // (as a rule judged on the first batches, against a loose k-th best, once did).
+      ASSERT_LT(work.refined, models.size() / 4) << "query " << q;
       at_once += work.matched_at_once;
       unbounded += work.unbounded;
       std::printf(
