@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/base/parallel_for.h"
+#include "core/matching/block_bound_yield.h"
 #include "core/matching/bound_order.h"
 #include "core/matching/distance_bound.h"
 #include "core/matching/summary_bound.h"
@@ -218,6 +219,9 @@ struct Candidate {
   }
 };
 
+// What the second stage did with a model it was asked to match at once.
+enum AtOnce : std::uint8_t { kNotMatched, kMatchedBounded, kMatchedUnbounded };
+
 // Second-stage bounds computed at a time, per thread: a few milliseconds of work.
 constexpr std::size_t kBoundedPerThread = 1024;
 // Refinements at a time grow from kRefinedPerThread to this (per thread) while the ranking goes
@@ -250,7 +254,8 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   std::vector<int> batch;
   std::vector<Candidate> refining;
   std::vector<double> exact;
-  std::size_t refined = 0, past_summary = 0, at_once_count = 0;
+  std::size_t refined = 0, past_summary = 0, at_once_count = 0, unbounded_count = 0;
+  BlockBoundYield block_bound_yield;
   std::size_t refine_at_once = kRefinedPerThread * std::size_t(workers);
   std::vector<std::uint8_t> taken(models.size());  // handed to the second stage
   bool order_judged = false;
@@ -259,42 +264,56 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
   // The block bounds of `positions`, those not excluded merged into `pending`. With
   // `match_at_once` and a k-th best known, a model its bound cannot exclude now is matched at
   // once, while its charts are in cache: for near copies, which no bound short of the match tells
-  // apart, a second pass over their memory cost as much as the match itself.
+  // apart, a second pass over their memory cost as much as the match itself. Where the block
+  // bound spares few of them, most are matched without it (BlockBoundYield).
   const auto second_stage = [&](const std::vector<int>& positions, bool match_at_once) {
     past_summary += positions.size();
     batch_bounds.resize(positions.size());
-    matched.assign(positions.size(), 0);
+    matched.assign(positions.size(), kNotMatched);
     at_once_distances.resize(positions.size());
     const bool at_once = match_at_once && best.full();
     in_parallel(positions.size(), std::min<int>(workers, int(positions.size() / 256 + 1)),
                 [&](std::size_t begin, std::size_t end) {
                   DistanceBound bound_of(options);
                   ModelMatcher matcher(options);
+                  BlockBoundYield::Part yield = block_bound_yield.part();
                   for (std::size_t i = begin; i < end; ++i) {
                     if (i + 2 < end) prefetch_set(models[std::size_t(positions[i + 2])]);
                     const ChartSet& model = models[std::size_t(positions[i])];
                     const ShapeTerms terms = shape_terms(query, model, options);
-                    const double b = bound_of(query, model, terms);
+                    const bool bounded = !at_once || yield.asks(positions[i]);
+                    const double b = bounded ? bound_of(query, model, terms)
+                                             : -std::numeric_limits<double>::infinity();
                     batch_bounds[i] = {std::isnan(b) ? -std::numeric_limits<double>::infinity() : b,
                                        positions[i], terms};
-                    if (at_once && !best.excludes(batch_bounds[i].bound, positions[i])) {
+                    if (!at_once) continue;
+                    const bool spared = best.excludes(batch_bounds[i].bound, positions[i]);
+                    if (bounded) yield.saw(spared);
+                    if (!spared) {
                       at_once_distances[i] = matcher.distance(query, model, terms);
-                      matched[i] = 1;
+                      matched[i] = bounded ? kMatchedBounded : kMatchedUnbounded;
                     }
                   }
                 });
     if (at_once) {
-      for (std::size_t i = 0; i < batch_bounds.size(); ++i)
-        if (matched[i]) {
+      std::size_t bounded_count = 0, spared_count = 0;
+      for (std::size_t i = 0; i < batch_bounds.size(); ++i) {
+        if (matched[i] != kNotMatched) {
           best.add(at_once_distances[i], batch_bounds[i].position);
           ++refined;
           ++at_once_count;
         }
+        unbounded_count += matched[i] == kMatchedUnbounded;
+        bounded_count += matched[i] != kMatchedUnbounded;
+        spared_count += matched[i] == kNotMatched;
+      }
       best.settle();
+      block_bound_yield.record(bounded_count, spared_count);
     }
     std::size_t kept = 0;
     for (std::size_t i = 0; i < batch_bounds.size(); ++i)
-      if (!matched[i] && !best.excludes(batch_bounds[i].bound, batch_bounds[i].position))
+      if (matched[i] == kNotMatched &&
+          !best.excludes(batch_bounds[i].bound, batch_bounds[i].position))
         batch_bounds[kept++] = batch_bounds[i];
     batch_bounds.resize(kept);
     std::sort(batch_bounds.begin(), batch_bounds.end());
@@ -322,8 +341,9 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     if (order_done && pending.size() == head) break;
     // Refine while the pending bounds are the tightest known (and without waiting until there is
     // a k-th best): the optimal multi-step order, which refines no model a tighter bound would
-    // spare (models matched with their block bound are judged against the k-th best of the start
-    // of their batch instead).
+    // spare (but for the models matched at once: those matched with their block bound are judged
+    // against the k-th best of the start of their batch, those BlockBoundYield matches without it
+    // against nothing).
     if (pending.size() > head &&
         (order_done || !best.full() || pending[head].bound <= std::exp(double(frontier)))) {
       // Refine the smallest second-stage bounds.
@@ -364,14 +384,15 @@ std::vector<RankedModel> rank_models(const ChartSet& query, const ChartSetPages&
     while (batch.size() < kBoundedPerThread * std::size_t(workers)) {
       const float b = order.next_bound();
       if (b == std::numeric_limits<float>::infinity() || best.excludes_log(b)) break;
-      taken[std::size_t(order.peek())] = 1;
-      batch.push_back(order.take());
+      const int position = order.take();
+      taken[std::size_t(position)] = 1;
+      batch.push_back(position);
     }
     // In collection order, which reads memory forwards: the order within a batch changes nothing.
     std::sort(batch.begin(), batch.end());
     second_stage(batch, true);
   }
-  if (work) *work = {admitted_count, refined, past_summary, at_once_count};
+  if (work) *work = {admitted_count, refined, past_summary, at_once_count, unbounded_count};
   return with_matches(query, models, best.best(), options);
 }
 
