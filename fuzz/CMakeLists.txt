@@ -28,3 +28,8 @@ target_sources(fuzz_request_head PRIVATE ${CMAKE_SOURCE_DIR}/api/request_head.cp
 target_sources(fuzz_csv_text PRIVATE ${CMAKE_SOURCE_DIR}/server/csv_text.cpp)
 target_link_libraries(fuzz_csv_text PRIVATE ${LIBCSV_LIBRARY})
 target_include_directories(fuzz_csv_text PRIVATE ${LIBCSV_INCLUDE_DIR})
+
+# The records of the charts companion and the snapshot file (storage/chart_set_record.cpp), read
+# from a file beside the index at each start: compiled from their own file, as above.
+target_sources(fuzz_chart_set_record PRIVATE ${CMAKE_SOURCE_DIR}/storage/chart_set_record.cpp)
+target_link_libraries(fuzz_chart_set_record PRIVATE ZLIB::ZLIB)
