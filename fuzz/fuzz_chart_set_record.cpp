@@ -30,7 +30,8 @@ void fuzz_chart_set_record(std::string_view bytes) {
   std::size_t at = 0;
   std::uint32_t length = 0;
   while (const char* record = framed_record(bytes.data(), at, bytes.size(), length)) {
-    fuzz_require(record + length <= bytes.data() + bytes.size(), "a framed record within the bytes");
+    fuzz_require(record + length <= bytes.data() + bytes.size(),
+                 "a framed record within the bytes");
     at += kFrameBytes + length;
   }
 }
