@@ -1,8 +1,10 @@
-// libFuzzer target: arbitrary bytes as a record of the charts companion or the snapshot file
-// (storage/chart_set_record.h), the decoder a start runs over a file beside the index once its
-// header names the index's generation and this build. Besides the sanitizers: a chart set read
-// holds no more minimum disks than disks and writes back as the very bytes it was read from, and
-// every framed record found lies within the bytes.
+// libFuzzer target: arbitrary bytes as the chart set of a record of the charts companion or the
+// snapshot file, and as their frames (storage/chart_set_record.h): the decoder a start runs over a
+// file beside the index once its header names the index's generation and this build. Besides the
+// sanitizers: a chart set read holds no more minimum disks than disks and writes back as the very
+// bytes it was read from, which read back whole, and every framed record found lies within the
+// bytes. (The fields before a record's chart set, its id, label and payload, are read by the same
+// RecordReader::get_text, not fuzzed here.)
 #include <cstddef>
 #include <cstdint>
 #include <memory_resource>
@@ -26,6 +28,12 @@ void fuzz_chart_set_record(std::string_view bytes) {
     append_chart_set(again, set);
     fuzz_require(bytes.substr(0, again.size()) == again,
                  "a chart set read writes back as the bytes it was read from");
+    // And those bytes are read whole, no more: a decoder reading a field the encoder does not
+    // write would pass the prefix check above.
+    ChartSet reread = placed_in(ChartSet{}, &arena);
+    RecordReader whole(again.data(), again.size());
+    fuzz_require(whole.get_chart_set(reread) && whole.at_end(),
+                 "a chart set written reads back to its last byte");
   }
   std::size_t at = 0;
   std::uint32_t length = 0;

@@ -47,8 +47,9 @@ TEST(ChartSetRecord, ASetReadsBackToTheBit) {
   }
 }
 
-// A model without charts, spectrum or views (fuzz_chart_set_record's first finding: an empty
-// vector's null data was handed to memcpy).
+// A model without charts, spectrum or views reads back. (fuzz_chart_set_record's first finding
+// was here: an empty vector's null data handed to memcpy, which this build, without sanitizers,
+// cannot see; the fuzz stage replays its seed empty.bin under UndefinedBehaviorSanitizer.)
 TEST(ChartSetRecord, AnEmptySetReadsBack) {
   std::pmr::monotonic_buffer_resource arena;
   const std::string bytes = bytes_of(ChartSet{});
