@@ -61,13 +61,16 @@ TEST(MeshAnalysis, SpectrumBesideTheSignatureIsTheSameAsAfterIt) {
   EXPECT_TRUE(two->spectrum_in_parallel);
   ASSERT_EQ(two->spectrum.size(), 20u);
   EXPECT_EQ(one->spectrum, two->spectrum);
-  // Side by side, the total is less than the sum of the parts and at least the longer of the two.
+  // Side by side, the total is less than the sum of the parts and at least the longer of the two
+  // sides: the signature, and the spectrum then the rigid term on the other thread. (The sum
+  // once left the rigid term out, which failed whenever a loaded machine made it the longer.)
   const double before = two->read_ms + two->simplify_ms + two->clean_ms;
   const double signature_ms = two->signature.timings_ms.total();
+  const double beside_ms = two->spectrum_ms + two->rigid_ms;
   ASSERT_GT(signature_ms, 0);
   ASSERT_GT(two->spectrum_ms, 0);
-  EXPECT_LT(two->total_ms(), before + signature_ms + two->spectrum_ms);
-  EXPECT_GE(two->total_ms(), before + std::max(signature_ms, two->spectrum_ms));
+  EXPECT_LT(two->total_ms(), before + signature_ms + beside_ms);
+  EXPECT_GE(two->total_ms(), before + std::max(signature_ms, beside_ms));
 }
 
 // A collection made before the spectrum asks for none: none is computed.
