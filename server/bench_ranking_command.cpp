@@ -110,24 +110,23 @@ RankingTimes median_ms(const std::vector<ChartSet>& queries, const ChartSetPages
                                : rank_models_exhaustive(query, models, 10, options, threads);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                      .count());
-    refined.push_back(work.models ? double(work.refined) / double(work.models) : 1);
-    bounded.push_back(work.models ? double(work.past_summary) / double(work.models) : 1);
-    at_once.push_back(work.models ? double(work.matched_at_once) / double(work.models) : 0);
-    unbounded.push_back(work.models ? double(work.unbounded) / double(work.models) : 0);
+    // Shares of the ranked models; with none ranked, every model counts as refined and bounded.
+    const auto share = [&](std::size_t count, double none) {
+      return work.models ? double(count) / double(work.models) : none;
+    };
+    refined.push_back(share(work.refined, 1));
+    bounded.push_back(share(work.past_summary, 1));
+    at_once.push_back(share(work.matched_at_once, 0));
+    unbounded.push_back(share(work.unbounded, 0));
     if (ranked.empty()) return {-1, 0, 0, 0, 0, 0, 0};
   }
-  std::sort(ms.begin(), ms.end());
-  std::sort(refined.begin(), refined.end());
-  std::sort(bounded.begin(), bounded.end());
-  std::sort(at_once.begin(), at_once.end());
-  std::sort(unbounded.begin(), unbounded.end());
-  return {ms[ms.size() / 2],
-          refined[refined.size() / 2],
-          refined.front(),
-          refined.back(),
-          bounded[bounded.size() / 2],
-          at_once[at_once.size() / 2],
-          unbounded[unbounded.size() / 2]};
+  const auto median = [](std::vector<double>& values) {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+  };
+  const double refined_median = median(refined);  // sorts refined: front and back follow
+  return {median(ms),      refined_median,  refined.front(),  refined.back(),
+          median(bounded), median(at_once), median(unbounded)};
 }
 
 // The first stage alone over every page, one thread: Highway's kernel against the same bound in

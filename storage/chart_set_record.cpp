@@ -71,8 +71,7 @@ bool RecordReader::get_text(std::string& text) {
 bool RecordReader::get_floats(std::pmr::vector<float>& values, std::uint32_t n) {
   if (std::size_t(end_ - at_) / sizeof(float) < n) return false;
   values.resize(n);
-  // An empty vector's data() may be null, which memcpy may not be given even for no bytes
-  // (fuzz_chart_set_record's seed empty.bin, under UndefinedBehaviorSanitizer).
+  // An empty vector's data() may be null, which memcpy may not be given even for no bytes.
   if (n > 0) std::memcpy(values.data(), at_, n * sizeof(float));
   at_ += n * sizeof(float);
   return true;
